@@ -1,0 +1,192 @@
+#!/usr/bin/env bash
+# slughorn set-up / build / run / test entry point.
+#
+#   ./build.sh demo          install deps, build, render out/demo.png with the CLI
+#   ./build.sh test          install deps, build, run all tests (except stress/bench labels)
+#   ./build.sh build         install deps, configure and build into build/
+#   ./build.sh stress        build, run the tests labelled "stress"
+#   ./build.sh bench [name]  build with benchmarks, run build/bin/slughorn_bench_<name> (or all)
+#   ./build.sh sanitize      ASan+UBSan Debug build in build-asan/, run the tests there
+#   ./build.sh deps          only install missing Debian packages
+#   ./build.sh clean         remove build/, build-asan/, out/
+#
+# Environment: JOBS (default 2) parallel build/test jobs.
+# To add a mode: write a mode_<name> function below and list it in usage().
+set -euo pipefail
+
+# Debian packages the whole project needs (libraries, tests, GL, tools). Extend here.
+PACKAGES=(
+  build-essential cmake pkg-config
+  libfreetype-dev libcairo2-dev libglm-dev
+  libgtest-dev libbenchmark-dev nlohmann-json3-dev
+  fonts-dejavu-core libharfbuzz-dev python3-fonttools
+  libopenscenegraph-dev openscenegraph
+  libegl-dev libegl1-mesa-dev libgl1-mesa-dri
+  xvfb xauth xdotool clang
+)
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+cd "$ROOT"
+
+BUILD_DIR=build
+ASAN_DIR=build-asan
+OUT_DIR=out
+JOBS="${JOBS:-2}"
+# Labels run by their own modes, not by `test`.
+EXCLUDED_LABELS="stress|bench"
+
+log() { printf '==> %s\n' "$*" >&2; }
+die() { printf 'build.sh: error: %s\n' "$*" >&2; exit 1; }
+
+usage() {
+  sed -n '2,13p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+}
+
+# Run as root directly, otherwise through sudo.
+as_root() {
+  if [[ "$(id -u)" -eq 0 ]]; then
+    "$@"
+  elif command -v sudo >/dev/null 2>&1; then
+    sudo "$@"
+  else
+    die "need root (or sudo) to run: $*"
+  fi
+}
+
+# Install only the packages from PACKAGES that are not installed yet.
+deps() {
+  local missing=() pkg status
+  for pkg in "${PACKAGES[@]}"; do
+    status="$(dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null || true)"
+    if [[ "$status" != "install ok installed" ]]; then
+      missing+=("$pkg")
+    fi
+  done
+  if [[ ${#missing[@]} -eq 0 ]]; then
+    return 0
+  fi
+  log "installing missing packages: ${missing[*]}"
+  # apt/dpkg stay quiet unless they fail; -o DPkg::Lock::Timeout waits for a
+  # concurrent apt/dpkg run instead of failing on its lock.
+  local aptlog
+  aptlog="$(mktemp)"
+  if ! as_root apt-get -o DPkg::Lock::Timeout=900 update -qq >"$aptlog" 2>&1 ||
+     ! as_root env DEBIAN_FRONTEND=noninteractive \
+         apt-get -o DPkg::Lock::Timeout=900 install -y -qq --no-install-recommends \
+         "${missing[@]}" >>"$aptlog" 2>&1; then
+    cat "$aptlog" >&2
+    rm -f "$aptlog"
+    die "installing packages failed: ${missing[*]}"
+  fi
+  rm -f "$aptlog"
+}
+
+# configure <dir> [cmake args...]: the build type defaults to RelWithDebInfo on first configure.
+configure() {
+  local dir="$1"; shift
+  local args=()
+  if [[ ! -f "$dir/CMakeCache.txt" ]]; then
+    args+=(-DCMAKE_BUILD_TYPE=RelWithDebInfo)
+  fi
+  log "configuring $dir"
+  cmake -S . -B "$dir" "${args[@]}" "$@"
+}
+
+# compile <dir>
+compile() {
+  log "building $1"
+  cmake --build "$1" -j"$JOBS"
+}
+
+# run_ctest <dir> [ctest args...]
+run_ctest() {
+  local dir="$1"; shift
+  ctest --test-dir "$dir" --output-on-failure "$@"
+}
+
+# ---------------------------------------------------------------------------
+# Modes
+# ---------------------------------------------------------------------------
+mode_deps() { :; }   # deps already ran
+
+mode_build() {
+  configure "$BUILD_DIR"
+  compile "$BUILD_DIR"
+}
+
+mode_demo() {
+  mode_build
+  local cli="$BUILD_DIR/bin/slughorn"
+  [[ -x "$cli" ]] || die "$cli was not built (is slughorn/tools populated?)"
+  mkdir -p "$OUT_DIR"
+  "$cli" render data/DejaVuSans.ttf g "$OUT_DIR/demo.png" --size 512
+  log "wrote $ROOT/$OUT_DIR/demo.png"
+  echo "$ROOT/$OUT_DIR/demo.png"
+}
+
+mode_test() {
+  mode_build
+  run_ctest "$BUILD_DIR" -j"$JOBS" -LE "$EXCLUDED_LABELS"
+}
+
+mode_stress() {
+  mode_build
+  run_ctest "$BUILD_DIR" -L stress
+}
+
+mode_bench() {
+  local name="${1:-}"
+  configure "$BUILD_DIR" -DSLUGHORN_BUILD_BENCHMARKS=ON
+  compile "$BUILD_DIR"
+  local benches=()
+  if [[ -n "$name" ]]; then
+    local exe="$BUILD_DIR/bin/slughorn_bench_$name"
+    if [[ ! -x "$exe" ]]; then
+      local known=("$BUILD_DIR"/bin/slughorn_bench_*)
+      if [[ -e "${known[0]}" ]]; then
+        die "unknown benchmark '$name'; available: $(printf '%s ' "${known[@]##*/slughorn_bench_}")"
+      fi
+      die "unknown benchmark '$name'; no benchmarks were built (tests/bench is empty?)"
+    fi
+    benches=("$exe")
+  else
+    local exe
+    for exe in "$BUILD_DIR"/bin/slughorn_bench_*; do
+      [[ -x "$exe" ]] && benches+=("$exe")
+    done
+    [[ ${#benches[@]} -gt 0 ]] || die "no benchmarks were built (tests/bench is empty?)"
+  fi
+  local exe
+  for exe in "${benches[@]}"; do
+    log "running $exe"
+    "$exe"
+  done
+}
+
+mode_sanitize() {
+  configure "$ASAN_DIR" -DSLUGHORN_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug
+  compile "$ASAN_DIR"
+  run_ctest "$ASAN_DIR" -j"$JOBS" -LE "$EXCLUDED_LABELS"
+}
+
+mode_clean() {
+  log "removing $BUILD_DIR $ASAN_DIR $OUT_DIR"
+  rm -rf -- "$BUILD_DIR" "$ASAN_DIR" "$OUT_DIR"
+}
+
+main() {
+  local mode="${1:-}"
+  case "$mode" in
+    -h|--help|help) usage; exit 0 ;;
+    "") usage >&2; exit 2 ;;
+  esac
+  shift
+  if ! declare -F "mode_$mode" >/dev/null; then
+    usage >&2
+    die "unknown mode '$mode'"
+  fi
+  deps
+  "mode_$mode" "$@"
+}
+
+main "$@"

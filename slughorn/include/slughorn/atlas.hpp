@@ -1,0 +1,210 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "composite_shape.hpp"
+#include "curve.hpp"
+#include "gradient.hpp"
+#include "key.hpp"
+#include "log.hpp"
+#include "scalar.hpp"
+#include "shape.hpp"
+#include "transform.hpp"
+
+namespace slughorn {
+
+// Owns shapes, composites and gradients, and packs them on build() into GPU-ready textures
+// (plain bytes, no GL). Immutable after build(). Texture layout: slughorn/FORMAT.md.
+class Atlas {
+public:
+	using Curve = slughorn::Curve;
+	using Curves = slughorn::Curves;
+	using Contours = slughorn::Contours;
+	using Shape = slughorn::Shape;
+
+	// Slots in an axis's indirection table; explicit splits snap to multiples of 1/32.
+	static constexpr uint32_t INDIRECTION_SIZE = 32;
+
+	// Named split positions k / 32, for ShapeInfo::splitsX / splitsY.
+	static constexpr slug_t SPLIT_01 = 1.0f / 32, SPLIT_02 = 2.0f / 32, SPLIT_03 = 3.0f / 32,
+		SPLIT_04 = 4.0f / 32, SPLIT_05 = 5.0f / 32, SPLIT_06 = 6.0f / 32, SPLIT_07 = 7.0f / 32,
+		SPLIT_08 = 8.0f / 32, SPLIT_09 = 9.0f / 32, SPLIT_10 = 10.0f / 32, SPLIT_11 = 11.0f / 32,
+		SPLIT_12 = 12.0f / 32, SPLIT_13 = 13.0f / 32, SPLIT_14 = 14.0f / 32, SPLIT_15 = 15.0f / 32,
+		SPLIT_16 = 16.0f / 32, SPLIT_17 = 17.0f / 32, SPLIT_18 = 18.0f / 32, SPLIT_19 = 19.0f / 32,
+		SPLIT_20 = 20.0f / 32, SPLIT_21 = 21.0f / 32, SPLIT_22 = 22.0f / 32, SPLIT_23 = 23.0f / 32,
+		SPLIT_24 = 24.0f / 32, SPLIT_25 = 25.0f / 32, SPLIT_26 = 26.0f / 32, SPLIT_27 = 27.0f / 32,
+		SPLIT_28 = 28.0f / 32, SPLIT_29 = 29.0f / 32, SPLIT_30 = 30.0f / 32, SPLIT_31 = 31.0f / 32;
+
+	// Most bands per axis (uniform bands; indirect axes have at most INDIRECTION_SIZE).
+	static constexpr uint32_t MAX_BANDS = 256;
+	// Most rows of a texture (GL_MAX_TEXTURE_SIZE of common hardware and llvmpipe).
+	static constexpr uint32_t MAX_TEXTURE_HEIGHT = 16384;
+	// Largest texture width accepted by the constructor.
+	static constexpr uint32_t MAX_TEXTURE_WIDTH = 16384;
+	// Band offsets and curve references are 16-bit: per-shape limits in texels.
+	static constexpr uint32_t MAX_BAND_BLOCK_TEXELS = 65536;
+	static constexpr uint32_t MAX_SHAPE_CURVE_TEXELS = 65536;
+
+	// A band placement policy: curves -> {splitsX, splitsY}, normalized to [0, 1].
+	using SplitStrategy = std::function<std::pair<std::vector<slug_t>, std::vector<slug_t>>(const Curves&)>;
+
+	// What a backend (or you) hands the atlas for one shape.
+	struct ShapeInfo {
+		using Origin = slughorn::Origin;
+
+		// Em-space curves; contours are closed (nonzero/even-odd fill).
+		Curves curves;
+		// Band counts per axis; 0 = chosen automatically. Ignored on an axis with splits.
+		uint32_t numBandsX = 0;
+		uint32_t numBandsY = 0;
+		// Explicit band boundaries in (0, 1), snapped to multiples of 1/INDIRECTION_SIZE.
+		std::vector<slug_t> splitsX;
+		std::vector<slug_t> splitsY;
+		// True: shift the curves so `origin` becomes (0, 0) and return the shift; metrics come
+		// from the curve extent. False: store the curves as given, return a zero Transform, and
+		// take the metrics below (or the curve extent when width and height are both 0).
+		bool autoMetrics = true;
+		Origin origin;
+		FillRule fillRule = FillRule::NonZero;
+		// Metrics used when autoMetrics is false (a font's horiBearing, width, height).
+		slug_t bearingX = 0;
+		slug_t bearingY = 0;
+		slug_t width = 0;
+		slug_t height = 0;
+		// Layout advance (em-space), either way.
+		slug_t advance = 0;
+	};
+
+	enum class TextureFormat : uint8_t { RGBA32F, RGBA16UI, RGBA8 };
+
+	// One texture as bytes: width x height texels of `format`, rows bottom to top as GL takes them.
+	struct TextureData {
+		uint32_t width = 0;
+		uint32_t height = 0;
+		TextureFormat format = TextureFormat::RGBA8;
+		std::vector<uint8_t> bytes;
+
+		friend bool operator==(const TextureData&, const TextureData&) = default;
+	};
+
+	// The three textures build() produces.
+	struct Textures {
+		TextureData curveTexture;    // RGBA32F
+		TextureData bandTexture;     // RGBA16UI
+		TextureData gradientTexture; // RGBA8, 256 x gradient count (height 0 without gradients)
+	};
+
+	// Counters for tuning; filled by build().
+	struct PackingStats {
+		uint32_t shapes = 0;
+		uint32_t emptyShapes = 0;
+		uint32_t composites = 0;
+		uint32_t gradients = 0;
+		uint32_t curves = 0;             // curves stored
+		uint32_t contourRuns = 0;        // runs of endpoint-sharing curves in the curve texture
+		uint32_t curveTexels = 0;        // texels used in the curve texture
+		uint32_t bands = 0;              // horizontal + vertical bands, all shapes
+		uint32_t indirectionTables = 0;  // axes using a slot table
+		uint32_t bandHeaderTexels = 0;
+		uint32_t bandListEntries = 0;    // curve references stored
+		uint32_t sharedBandLists = 0;    // bands reusing an identical list of the same shape
+		uint32_t axisParallelDropped = 0; // (curve, band) pairs skipped: line parallel to the band
+		uint32_t bandTexels = 0;         // texels used in the band texture
+		uint32_t textureWidth = 0;
+		uint32_t curveTextureHeight = 0;
+		uint32_t bandTextureHeight = 0;
+
+		friend bool operator==(const PackingStats&, const PackingStats&) = default;
+	};
+
+	// `width` is the texture width in texels: a power of two in [16, MAX_TEXTURE_WIDTH],
+	// else std::invalid_argument.
+	explicit Atlas(uint32_t width = 512);
+
+	// Registers a shape. Returns the local-origin Transform, or nothing when `key` is already
+	// present (the existing shape is kept, never overwritten; the log says so). Throws
+	// std::invalid_argument naming the key for non-finite curves or bad splits, and
+	// std::logic_error after build().
+	std::optional<Transform> addShape(const Key& key, ShapeInfo info);
+
+	// Registers a composite; false (and a log line) when `key` is already present.
+	// Throws std::logic_error after build().
+	bool addComposite(const Key& key, CompositeShape composite);
+
+	// Registers a gradient and returns its 1-based id. Throws std::invalid_argument when the
+	// gradient is unusable (no stops, t outside [0, 1], non-finite or singular transform) and
+	// std::logic_error after build().
+	uint32_t addGradient(GradientInfo gradient);
+
+	// Packs everything into textures; afterwards the atlas is immutable. Throws
+	// std::length_error when a layout limit is exceeded (the message names the shape and limit)
+	// and std::logic_error when called twice.
+	const Textures& build();
+
+	bool is_built() const noexcept { return _built; }
+
+	// The shape for `key` (metrics and curves before build, GPU fields after), or nullptr.
+	const Shape* getShape(const Key& key) const;
+
+	// The shape's curves split into contours; empty when the key is unknown.
+	Contours getShapeContours(const Key& key) const;
+
+	// The composite for `key`, or nullptr.
+	const CompositeShape* getComposite(const Key& key) const;
+
+	// All shapes, in insertion order (= Shape::index order).
+	const std::vector<Shape>& shapes() const noexcept { return _shapes; }
+	// Composite keys in insertion order.
+	const std::vector<Key>& compositeKeys() const noexcept { return _compositeKeys; }
+	// Gradients; id = position + 1.
+	const std::vector<GradientInfo>& gradients() const noexcept { return _gradients; }
+
+	const PackingStats& getPackingStats() const noexcept { return _stats; }
+	const TextureData& getCurveTextureData() const noexcept { return _textures.curveTexture; }
+	const TextureData& getBandTextureData() const noexcept { return _textures.bandTexture; }
+	const TextureData& getGradientTextureData() const noexcept { return _textures.gradientTexture; }
+	const Textures& textures() const noexcept { return _textures; }
+
+	uint32_t width() const noexcept { return _width; }
+
+	// Where diagnostics go (skipped duplicates, band choices).
+	void setLogCallback(LogCallback log) { _log = std::move(log); }
+
+	// Even splits: (n - 1) interior fractions per axis.
+	static std::pair<std::vector<slug_t>, std::vector<slug_t>> computeUniformSplits(
+		const Curves& curves, uint32_t numBandsX, uint32_t numBandsY);
+
+	// Splits at the lowest-density valleys of the curves' extents (a comparison baseline;
+	// it usually loses to uniform placement).
+	static std::pair<std::vector<slug_t>, std::vector<slug_t>> computeAdaptiveSplits(
+		const Curves& curves, uint32_t numBandsX, uint32_t numBandsY);
+
+private:
+	void requireMutable(const char* what) const;
+	void log(int level, const std::string& message) const;
+
+	uint32_t _width;
+	bool _built = false;
+	std::vector<Shape> _shapes;
+	// Requested band counts per shape (0 = automatic), consumed by build().
+	struct BandRequest {
+		uint32_t numBandsX = 0;
+		uint32_t numBandsY = 0;
+	};
+	std::vector<BandRequest> _bandRequests;
+	std::unordered_map<Key, std::size_t> _shapeIndex;
+	std::vector<Key> _compositeKeys;
+	std::unordered_map<Key, CompositeShape> _composites;
+	std::vector<GradientInfo> _gradients;
+	Textures _textures;
+	PackingStats _stats;
+	LogCallback _log;
+};
+
+} // namespace slughorn

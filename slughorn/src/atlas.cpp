@@ -1,0 +1,460 @@
+#include "slughorn/atlas.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "band_builder.hpp"
+#include "gradient_ramp.hpp"
+#include "texture_layout.hpp"
+
+namespace slughorn {
+
+namespace {
+
+// The largest float <= v (and the smallest >= v): boxes rounded outward never cut a curve.
+slug_t floatBelow(double v) {
+	slug_t f = cv(v);
+
+	if(double(f) > v) f = std::nextafter(f, -std::numeric_limits<slug_t>::infinity());
+
+	return f;
+}
+
+slug_t floatAbove(double v) {
+	slug_t f = cv(v);
+
+	if(double(f) < v) f = std::nextafter(f, std::numeric_limits<slug_t>::infinity());
+
+	return f;
+}
+
+// Subtracts (dx, dy) from every curve point, rounding each result once.
+Curves shifted(const Curves& curves, double dx, double dy) {
+	Curves out;
+
+	out.reserve(curves.size());
+
+	for(const Curve& c : curves) {
+		out.push_back({cv(double(c.x1) - dx), cv(double(c.y1) - dy), cv(double(c.x2) - dx),
+			cv(double(c.y2) - dy), cv(double(c.x3) - dx), cv(double(c.y3) - dy)});
+	}
+
+	return out;
+}
+
+std::string describe(const Key& key) {
+	return "'" + key.str() + "'";
+}
+
+// Checks splits for one axis: finite values strictly inside (0, 1).
+void validateSplits(const Key& key, const char* axis, const std::vector<slug_t>& splits) {
+	for(slug_t s : splits) {
+		if(!std::isfinite(s) || s <= 0 || s >= 1) {
+			std::ostringstream why;
+
+			why << "Atlas::addShape: shape " << describe(key) << " has split" << axis << " " << s
+				<< ", outside (0, 1)";
+
+			throw std::invalid_argument(why.str());
+		}
+	}
+}
+
+// Appends a texel of four floats to a little-endian RGBA32F byte buffer.
+void putFloatTexel(std::vector<uint8_t>& bytes, slug_t a, slug_t b, slug_t c, slug_t d) {
+	const slug_t values[4] = {a, b, c, d};
+	const std::size_t at = bytes.size();
+
+	bytes.resize(at + sizeof(values));
+	std::memcpy(bytes.data() + at, values, sizeof(values));
+}
+
+// Converts u16 texel channels to RGBA16UI bytes (little-endian).
+std::vector<uint8_t> toBytes(const std::vector<uint16_t>& channels) {
+	std::vector<uint8_t> bytes(channels.size() * 2);
+
+	for(std::size_t i = 0; i < channels.size(); i++) {
+		bytes[2 * i] = static_cast<uint8_t>(channels[i] & 0xFF);
+		bytes[2 * i + 1] = static_cast<uint8_t>(channels[i] >> 8);
+	}
+
+	return bytes;
+}
+
+uint16_t u16(uint32_t v) {
+	return static_cast<uint16_t>(v);
+}
+
+} // namespace
+
+Atlas::Atlas(uint32_t width): _width(width) {
+	if(width < 16 || width > MAX_TEXTURE_WIDTH || (width & (width - 1)) != 0) {
+		throw std::invalid_argument("slughorn::Atlas: width " + std::to_string(width) +
+			" must be a power of two in [16, " + std::to_string(MAX_TEXTURE_WIDTH) + "]");
+	}
+}
+
+void Atlas::requireMutable(const char* what) const {
+	if(_built) throw std::logic_error(std::string("Atlas::") + what + ": the atlas is built and immutable; start a new Atlas");
+}
+
+void Atlas::log(int level, const std::string& message) const {
+	if(_log) _log(level, message);
+}
+
+std::optional<Transform> Atlas::addShape(const Key& key, ShapeInfo info) {
+	requireMutable("addShape");
+
+	if(_shapeIndex.count(key)) {
+		log(LOG_NOTICE, "Atlas::addShape: shape " + describe(key) + " is already present; the new one is skipped");
+		return std::nullopt;
+	}
+
+	for(std::size_t i = 0; i < info.curves.size(); i++) {
+		if(!isFinite(info.curves[i])) {
+			throw std::invalid_argument("Atlas::addShape: shape " + describe(key) + " curve " + std::to_string(i) +
+				" has a non-finite coordinate");
+		}
+	}
+
+	validateSplits(key, "X", info.splitsX);
+	validateSplits(key, "Y", info.splitsY);
+
+	if(info.numBandsX > MAX_BANDS || info.numBandsY > MAX_BANDS) {
+		throw std::invalid_argument("Atlas::addShape: shape " + describe(key) + " asks for more than " +
+			std::to_string(MAX_BANDS) + " bands on an axis");
+	}
+
+	if(!std::isfinite(info.advance) || !std::isfinite(info.bearingX) || !std::isfinite(info.bearingY) ||
+		!std::isfinite(info.width) || !std::isfinite(info.height) || !std::isfinite(info.origin.x) ||
+		!std::isfinite(info.origin.y)) {
+		throw std::invalid_argument("Atlas::addShape: shape " + describe(key) + " has a non-finite metric or origin");
+	}
+
+	Shape shape;
+	Transform transform;
+	const CurveExtent given = exactExtent(info.curves);
+
+	shape.key = key;
+	shape.advance = info.advance;
+	shape.fillRule = info.fillRule;
+
+	if(info.autoMetrics) {
+		double dx = given.minX;
+		double dy = given.minY;
+
+		if(info.origin.type == Origin::Type::Centered) {
+			dx = 0.5 * (given.minX + given.maxX);
+			dy = 0.5 * (given.minY + given.maxY);
+		}
+
+		else if(info.origin.type == Origin::Type::Explicit) {
+			dx = info.origin.x;
+			dy = info.origin.y;
+		}
+
+		transform.x = cv(dx);
+		transform.y = cv(dy);
+		shape.curves = shifted(info.curves, double(transform.x), double(transform.y));
+	}
+
+	else shape.curves = std::move(info.curves);
+
+	const CurveExtent stored = exactExtent(shape.curves);
+	const bool givenMetrics = !info.autoMetrics && (info.width != 0 || info.height != 0);
+
+	if(givenMetrics) {
+		shape.bearingX = info.bearingX;
+		shape.bearingY = info.bearingY;
+		shape.width = info.width;
+		shape.height = info.height;
+	}
+
+	else if(!shape.curves.empty()) {
+		shape.bearingX = floatBelow(stored.minX);
+		shape.bearingY = floatAbove(stored.maxY);
+		shape.width = floatAbove(stored.maxX - double(shape.bearingX));
+		shape.height = floatAbove(double(shape.bearingY) - stored.minY);
+	}
+
+	shape.originX = transform.x;
+	shape.originY = transform.y;
+
+	// The local frame: the exact extent, largest side 1.
+	if(!shape.curves.empty()) {
+		shape.frameX = floatBelow(stored.minX);
+		shape.frameY = floatBelow(stored.minY);
+
+		const double size = std::max(stored.maxX - double(shape.frameX), stored.maxY - double(shape.frameY));
+
+		shape.frameSize = size > 0 ? floatAbove(size) : 1;
+	}
+
+	shape.splitsX = info.splitsX;
+	shape.splitsY = info.splitsY;
+
+	for(const auto* splits : {&info.splitsX, &info.splitsY}) {
+		if(splits->size() != snapSplits(*splits).size()) {
+			log(LOG_NOTICE, "Atlas::addShape: shape " + describe(key) +
+				": splits that snap to an edge or to the same 1/32 slot are merged");
+		}
+	}
+
+	shape.index = static_cast<uint32_t>(_shapes.size());
+	_shapeIndex.emplace(key, _shapes.size());
+	_shapes.push_back(std::move(shape));
+	_bandRequests.push_back({info.numBandsX, info.numBandsY});
+
+	return transform;
+}
+
+bool Atlas::addComposite(const Key& key, CompositeShape composite) {
+	requireMutable("addComposite");
+
+	if(_composites.count(key)) {
+		log(LOG_NOTICE, "Atlas::addComposite: composite " + describe(key) + " is already present; the new one is skipped");
+		return false;
+	}
+
+	_compositeKeys.push_back(key);
+	_composites.emplace(key, std::move(composite));
+
+	return true;
+}
+
+uint32_t Atlas::addGradient(GradientInfo gradient) {
+	requireMutable("addGradient");
+
+	const std::string problem = validateGradient(gradient);
+
+	if(!problem.empty()) {
+		throw std::invalid_argument("Atlas::addGradient: gradient " + std::to_string(_gradients.size() + 1) +
+			" is unusable: " + problem);
+	}
+
+	_gradients.push_back(std::move(gradient));
+
+	return static_cast<uint32_t>(_gradients.size());
+}
+
+const Shape* Atlas::getShape(const Key& key) const {
+	const auto it = _shapeIndex.find(key);
+
+	return it == _shapeIndex.end() ? nullptr : &_shapes[it->second];
+}
+
+Atlas::Contours Atlas::getShapeContours(const Key& key) const {
+	const Shape* shape = getShape(key);
+
+	return shape ? splitContours(shape->curves) : Contours{};
+}
+
+const CompositeShape* Atlas::getComposite(const Key& key) const {
+	const auto it = _composites.find(key);
+
+	return it == _composites.end() ? nullptr : &it->second;
+}
+
+const Atlas::Textures& Atlas::build() {
+	requireMutable("build");
+
+	const uint32_t shift = layout::widthShift(_width);
+	std::vector<uint8_t> curveBytes;
+	std::vector<uint16_t> bandChannels;
+	PackingStats stats;
+
+	stats.shapes = static_cast<uint32_t>(_shapes.size());
+	stats.composites = static_cast<uint32_t>(_composites.size());
+	stats.gradients = static_cast<uint32_t>(_gradients.size());
+	stats.textureWidth = _width;
+
+	// Packing results go to copies so that a failure leaves the atlas as it was.
+	std::vector<Shape> shapes = _shapes;
+
+	for(std::size_t s = 0; s < shapes.size(); s++) {
+		Shape& shape = shapes[s];
+		const std::string name = describe(shape.key);
+
+		// Local curves: what the textures store and the shader evaluates.
+		Curves local;
+
+		local.reserve(shape.curves.size());
+
+		for(const Curve& c : shape.curves) {
+			Curve l;
+
+			shape.toLocal(c.x1, c.y1, l.x1, l.y1);
+			shape.toLocal(c.x2, c.y2, l.x2, l.y2);
+			shape.toLocal(c.x3, c.y3, l.x3, l.y3);
+			local.push_back(l);
+		}
+
+		// Curve texture: runs of endpoint-sharing curves, one texel (p1, p2) per curve plus
+		// a closing texel (p3) per run.
+		const uint32_t curveBase = static_cast<uint32_t>(curveBytes.size() / 16);
+		std::vector<uint32_t> curveRef(local.size());
+
+		for(std::size_t i = 0; i < local.size(); i++) {
+			const Curve& c = local[i];
+			const bool continues = i > 0 && local[i - 1].x3 == c.x1 && local[i - 1].y3 == c.y1;
+
+			if(!continues) {
+				if(i > 0) putFloatTexel(curveBytes, local[i - 1].x3, local[i - 1].y3, 0, 0);
+
+				stats.contourRuns++;
+			}
+
+			curveRef[i] = static_cast<uint32_t>(curveBytes.size() / 16) - curveBase;
+			putFloatTexel(curveBytes, c.x1, c.y1, c.x2, c.y2);
+		}
+
+		if(!local.empty()) putFloatTexel(curveBytes, local.back().x3, local.back().y3, 0, 0);
+
+		const uint32_t curveSpan = static_cast<uint32_t>(curveBytes.size() / 16) - curveBase;
+
+		if(curveSpan > MAX_SHAPE_CURVE_TEXELS) {
+			throw std::length_error("Atlas::build: shape " + name + " needs " + std::to_string(curveSpan) +
+				" curve texels; a shape may use at most " + std::to_string(MAX_SHAPE_CURVE_TEXELS));
+		}
+
+		// Bands.
+		const BandRequest& request = _bandRequests[s];
+		const ShapeBands bands = buildBands(local, {shape.splitsX, request.numBandsX}, {shape.splitsY, request.numBandsY});
+		const uint32_t blockBase = static_cast<uint32_t>(bandChannels.size() / layout::CHANNELS);
+		const uint32_t bandCount = bands.y.count + bands.x.count;
+		const uint32_t headerBase = layout::headerStart(bands.x.indirect, bands.y.indirect);
+		std::vector<uint16_t> block((headerBase + layout::headerTexels(bandCount)) * layout::CHANNELS, 0);
+
+		uint32_t tableAt = 0;
+
+		for(const AxisBands* axis : {&bands.y, &bands.x}) {
+			if(!axis->indirect) continue;
+
+			for(uint32_t slot = 0; slot < layout::INDIRECTION_SLOTS; slot++) block[tableAt * layout::CHANNELS + slot] = axis->slotToBand[slot];
+
+			tableAt += layout::INDIRECTION_TEXELS;
+			stats.indirectionTables++;
+		}
+
+		// Lists, deduplicated within the shape; each starts on a texel boundary.
+		std::map<std::vector<uint16_t>, uint32_t> listOffsets;
+		uint32_t headerIndex = 0;
+
+		for(const auto* lists : {&bands.horizontal, &bands.vertical}) {
+			for(const std::vector<uint32_t>& list : *lists) {
+				std::vector<uint16_t> refs;
+
+				for(uint32_t curve : list) refs.push_back(u16(curveRef[curve]));
+
+				uint32_t offset = 0;
+
+				if(!refs.empty()) {
+					const auto found = listOffsets.find(refs);
+
+					if(found != listOffsets.end()) {
+						offset = found->second;
+						stats.sharedBandLists++;
+					}
+
+					else {
+						offset = static_cast<uint32_t>(block.size() / layout::CHANNELS);
+						listOffsets.emplace(refs, offset);
+						block.insert(block.end(), refs.begin(), refs.end());
+						block.resize((block.size() + layout::CHANNELS - 1) / layout::CHANNELS * layout::CHANNELS, 0);
+						stats.bandListEntries += static_cast<uint32_t>(refs.size());
+					}
+				}
+
+				if(refs.size() > 0xFFFF || offset > 0xFFFF) {
+					throw std::length_error("Atlas::build: shape " + name + " has a band list beyond the 16-bit count/offset limit (" +
+						std::to_string(refs.size()) + " curves at texel " + std::to_string(offset) + ")");
+				}
+
+				const std::size_t at = (headerBase + headerIndex / layout::HEADERS_PER_TEXEL) * layout::CHANNELS +
+					(headerIndex % layout::HEADERS_PER_TEXEL) * 2;
+
+				block[at] = u16(static_cast<uint32_t>(refs.size()));
+				block[at + 1] = u16(offset);
+				headerIndex++;
+			}
+		}
+
+		const uint32_t blockTexels = static_cast<uint32_t>(block.size() / layout::CHANNELS);
+
+		if(blockTexels > MAX_BAND_BLOCK_TEXELS) {
+			throw std::length_error("Atlas::build: shape " + name + " needs " + std::to_string(blockTexels) +
+				" band texels; a shape may use at most " + std::to_string(MAX_BAND_BLOCK_TEXELS));
+		}
+
+		bandChannels.insert(bandChannels.end(), block.begin(), block.end());
+
+		shape.curveTexX = curveBase & (_width - 1);
+		shape.curveTexY = curveBase >> shift;
+		shape.bandTexX = blockBase & (_width - 1);
+		shape.bandTexY = blockBase >> shift;
+		shape.bandMaxX = (bands.x.indirect ? layout::INDIRECTION_SLOTS : bands.x.count) - 1;
+		shape.bandMaxY = (bands.y.indirect ? layout::INDIRECTION_SLOTS : bands.y.count) - 1;
+		shape.bandScaleX = bands.x.scale;
+		shape.bandScaleY = bands.y.scale;
+		shape.bandOffsetX = bands.x.offset;
+		shape.bandOffsetY = bands.y.offset;
+		shape.bandIndirectX = bands.x.indirect;
+		shape.bandIndirectY = bands.y.indirect;
+		shape.splitsX = bands.x.splits;
+		shape.splitsY = bands.y.splits;
+
+		stats.curves += static_cast<uint32_t>(local.size());
+		stats.bands += bandCount;
+		stats.bandHeaderTexels += layout::headerTexels(bandCount);
+		stats.axisParallelDropped += bands.axisParallelDropped;
+
+		if(local.empty()) stats.emptyShapes++;
+	}
+
+	stats.curveTexels = static_cast<uint32_t>(curveBytes.size() / 16);
+	stats.bandTexels = static_cast<uint32_t>(bandChannels.size() / layout::CHANNELS);
+
+	// Whole rows; at least one so every texture is valid to upload.
+	const auto rows = [&](uint32_t texels, const char* what) {
+		const uint32_t height = std::max(1u, (texels + _width - 1) >> shift);
+
+		if(height > MAX_TEXTURE_HEIGHT) {
+			throw std::length_error(std::string("Atlas::build: the ") + what + " texture needs " + std::to_string(height) +
+				" rows at width " + std::to_string(_width) + ", more than " + std::to_string(MAX_TEXTURE_HEIGHT) +
+				"; use a wider atlas");
+		}
+
+		return height;
+	};
+
+	stats.curveTextureHeight = rows(stats.curveTexels, "curve");
+	stats.bandTextureHeight = rows(stats.bandTexels, "band");
+
+	curveBytes.resize(std::size_t(_width) * stats.curveTextureHeight * 16, 0);
+	bandChannels.resize(std::size_t(_width) * stats.bandTextureHeight * layout::CHANNELS, 0);
+
+	Textures textures;
+
+	textures.curveTexture = {_width, stats.curveTextureHeight, TextureFormat::RGBA32F, std::move(curveBytes)};
+	textures.bandTexture = {_width, stats.bandTextureHeight, TextureFormat::RGBA16UI, toBytes(bandChannels)};
+	textures.gradientTexture.width = GRADIENT_RAMP_WIDTH;
+	textures.gradientTexture.height = static_cast<uint32_t>(_gradients.size());
+	textures.gradientTexture.format = TextureFormat::RGBA8;
+
+	for(const GradientInfo& gradient : _gradients) appendGradientRamp(gradient, textures.gradientTexture.bytes);
+
+	_shapes = std::move(shapes);
+	_textures = std::move(textures);
+	_stats = stats;
+	_bandRequests.clear();
+	_built = true;
+
+	return _textures;
+}
+
+} // namespace slughorn

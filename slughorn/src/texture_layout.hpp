@@ -1,0 +1,42 @@
+#pragma once
+
+// The atlas texture layout shared by the packer (Atlas::build) and the decoder (render.cpp);
+// slughorn/FORMAT.md describes it in full and shaders/ mirror it.
+
+#include <cstdint>
+
+namespace slughorn::layout {
+
+// RGBA channels per texel in both textures.
+inline constexpr uint32_t CHANNELS = 4;
+
+// Band texture: two band headers (count, offset) per texel.
+inline constexpr uint32_t HEADERS_PER_TEXEL = 2;
+
+// Band texture: four 16-bit curve references per texel.
+inline constexpr uint32_t REFS_PER_TEXEL = 4;
+
+// Band texture: one 32-slot indirection table = 32 u16 band indices = 8 texels.
+inline constexpr uint32_t INDIRECTION_SLOTS = 32;
+inline constexpr uint32_t INDIRECTION_TEXELS = INDIRECTION_SLOTS / CHANNELS;
+
+// Texels before the band headers of a block: the Y table then the X table, each only if used.
+constexpr uint32_t headerStart(bool indirectX, bool indirectY) {
+	return (indirectY ? INDIRECTION_TEXELS : 0) + (indirectX ? INDIRECTION_TEXELS : 0);
+}
+
+// Texels holding `bandCount` headers.
+constexpr uint32_t headerTexels(uint32_t bandCount) {
+	return (bandCount + HEADERS_PER_TEXEL - 1) / HEADERS_PER_TEXEL;
+}
+
+// log2 of a power-of-two texture width.
+constexpr uint32_t widthShift(uint32_t width) {
+	uint32_t shift = 0;
+
+	while((1u << shift) < width) shift++;
+
+	return shift;
+}
+
+} // namespace slughorn::layout

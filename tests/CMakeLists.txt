@@ -1,0 +1,62 @@
+# Tests and benchmarks.
+#   slughorn_tests    GoogleTest suite from tests/slughorn/*.cpp
+#   install_consumer  installs the build and compiles tests/consumer against it
+#   tests/bench       benchmarks (SLUGHORN_BUILD_BENCHMARKS)
+#
+# Labels: tests labelled "stress" or "bench" are excluded from `./build.sh test`;
+# `./build.sh stress` runs the "stress" label.
+
+if(SLUGHORN_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+
+  file(GLOB SLUGHORN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/slughorn/*.cpp)
+  if(SLUGHORN_TEST_SOURCES)
+    add_executable(slughorn_tests ${SLUGHORN_TEST_SOURCES})
+    target_link_libraries(slughorn_tests PRIVATE
+      slughorn GTest::gtest_main $<BUILD_INTERFACE:slughorn_warnings>)
+    target_compile_definitions(slughorn_tests PRIVATE
+      SLUGHORN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+    gtest_discover_tests(slughorn_tests
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+      DISCOVERY_TIMEOUT 60
+      PROPERTIES LABELS unit TIMEOUT 300)
+  endif()
+
+  # Install the project into a scratch prefix and build a separate consumer
+  # project against it with find_package(slughorn).
+  add_test(NAME install_consumer
+    COMMAND ${CMAKE_COMMAND}
+      -DBUILD_DIR=${CMAKE_BINARY_DIR}
+      -DWORK_DIR=${CMAKE_BINARY_DIR}/install_consumer
+      -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+      -DGENERATOR=${CMAKE_GENERATOR}
+      -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+      -DC_COMPILER=${CMAKE_C_COMPILER}
+      -DBUILD_TYPE=$<CONFIG>
+      -DSANITIZE=${SLUGHORN_SANITIZE}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_install_consumer.cmake)
+  set_tests_properties(install_consumer PROPERTIES
+    LABELS install
+    TIMEOUT 600
+    RESOURCE_LOCK install_consumer)
+endif()
+
+if(SLUGHORN_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+    add_subdirectory(bench)
+  else()
+    # Convention: tests/bench/<name>.cpp -> bin/slughorn_bench_<name>
+    # (`./build.sh bench <name>` runs it). Google Benchmark supplies main().
+    find_package(benchmark REQUIRED)
+    file(GLOB SLUGHORN_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
+    foreach(_bench IN LISTS SLUGHORN_BENCH_SOURCES)
+      get_filename_component(_name ${_bench} NAME_WE)
+      add_executable(slughorn_bench_${_name} ${_bench})
+      target_link_libraries(slughorn_bench_${_name} PRIVATE
+        slughorn benchmark::benchmark_main $<BUILD_INTERFACE:slughorn_warnings>)
+      target_compile_definitions(slughorn_bench_${_name} PRIVATE
+        SLUGHORN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+    endforeach()
+  endif()
+endif()
