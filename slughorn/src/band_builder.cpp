@@ -88,19 +88,19 @@ AxisBands slotBands(const std::vector<uint32_t>& slots, Span span) {
 	return bands;
 }
 
-// The bands (first, last) of `bands` that the range [lo, hi] overlaps, margin included.
+// The bands (first, last) of `bands` that the range [lo, hi] overlaps, margin included
+// (first > last when none). Band ranges are sorted, so two binary searches find them.
 std::pair<uint32_t, uint32_t> overlappedBands(const AxisBands& bands, double lo, double hi) {
-	uint32_t first = bands.count;
-	uint32_t last = 0;
+	const auto firstIt = std::lower_bound(bands.upper.begin(), bands.upper.end(), lo,
+		[](double upper, double value) { return upper + BAND_OVERLAP < value; });
+	const auto lastIt = std::upper_bound(bands.lower.begin(), bands.lower.end(), hi,
+		[](double value, double lower) { return value < lower - BAND_OVERLAP; });
+	const auto first = static_cast<uint32_t>(firstIt - bands.upper.begin());
+	const auto last = static_cast<uint32_t>(lastIt - bands.lower.begin());
 
-	for(uint32_t j = 0; j < bands.count; j++) {
-		if(hi >= bands.lower[j] - BAND_OVERLAP && lo <= bands.upper[j] + BAND_OVERLAP) {
-			first = std::min(first, j);
-			last = j;
-		}
-	}
+	if(last == 0) return {1, 0};
 
-	return {first, last};
+	return {first, last - 1};
 }
 
 // Mean list length of `bands` over the curves' exact ranges on that axis.

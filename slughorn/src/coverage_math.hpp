@@ -39,16 +39,25 @@ inline uint calcRootCode(float y1, float y2, float y3) {
 	return (0x2E74u >> shift) & 0x0101u;
 }
 
-// Roots t1 = (b - d) / a and t2 = (b + d) / a of y(t) = a t^2 - 2 b t + c, in the stable form:
-// q = b + sign(b) d has no cancellation, one root is q / a and the other c / q. The eligible
-// root of a (nearly) straight curve is always the c / q one, so no threshold on a is needed.
-inline vec2 solveRoots(float a, float b, float c) {
-	const float d = glm::sqrt(glm::max(b * b - a * c, 0.0f));
+// Roots t1 = (b - d) / a and t2 = (b + d) / a of y(t) = a t^2 - 2 b t + c for the crossings
+// `code` marks eligible, in the stable form: q = b + sign(b) d has no cancellation, one root is
+// q / a and the other c / q. The eligible root of a (nearly) straight curve is always c / q, so
+// no threshold on a is needed. False when the code claims a pair of crossings but there is no
+// real root: the curve bends toward the ray without reaching it, and the pair would cancel.
+inline bool solveRoots(float a, float b, float c, uint code, vec2& t) {
+	const float disc = b * b - a * c;
+
+	if(code == 0x0101u && !(disc > 0.0f)) return false;
+
+	// A single eligible crossing always exists; a disc rounded below zero is a double root.
+	const float d = glm::sqrt(glm::max(disc, 0.0f));
 	const float q = b >= 0.0f ? b + d : b - d;
 	const float rootQ = q / a;
 	const float rootC = q != 0.0f ? c / q : 0.0f;
 
-	return b >= 0.0f ? vec2(rootC, rootQ) : vec2(rootQ, rootC);
+	t = b >= 0.0f ? vec2(rootC, rootQ) : vec2(rootQ, rootC);
+
+	return true;
 }
 
 // Adds one curve to the horizontal ray (toward +x) of a sample at the origin: p12 = (p1, p2),
@@ -60,7 +69,10 @@ inline void addHorizontal(RayState& s, vec4 p12, vec2 p3, float ppu) {
 
 	const float ay = p12.y - p12.w * 2.0f + p3.y;
 	const float by = p12.y - p12.w;
-	const vec2 t = solveRoots(ay, by, p12.y);
+	vec2 t;
+
+	if(!solveRoots(ay, by, p12.y, code, t)) return;
+
 	const float ax = p12.x - p12.z * 2.0f + p3.x;
 	const float bx = p12.x - p12.z;
 	const vec2 r = vec2((ax * t.x - bx * 2.0f) * t.x + p12.x, (ax * t.y - bx * 2.0f) * t.y + p12.x) * ppu;
@@ -85,7 +97,10 @@ inline void addVertical(RayState& s, vec4 p12, vec2 p3, float ppu) {
 
 	const float ax = p12.x - p12.z * 2.0f + p3.x;
 	const float bx = p12.x - p12.z;
-	const vec2 t = solveRoots(ax, bx, p12.x);
+	vec2 t;
+
+	if(!solveRoots(ax, bx, p12.x, code, t)) return;
+
 	const float ay = p12.y - p12.w * 2.0f + p3.y;
 	const float by = p12.y - p12.w;
 	const vec2 r = vec2((ay * t.x - by * 2.0f) * t.x + p12.y, (ay * t.y - by * 2.0f) * t.y + p12.y) * ppu;

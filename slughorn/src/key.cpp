@@ -7,13 +7,15 @@
 
 namespace slughorn {
 
-Key::Key(const char* name): _value(std::string(name ? name : "")) {
+Key::Key(const char* name): _type(Type::Name) {
 	if(!name) throw std::invalid_argument("slughorn::Key: null name");
+
+	_name = name;
 }
 
-Key::Key(std::string name): _value(std::move(name)) {}
+Key::Key(std::string name): _type(Type::Name), _name(std::move(name)) {}
 
-Key::Key(std::string_view name): _value(std::string(name)) {}
+Key::Key(std::string_view name): _type(Type::Name), _name(name) {}
 
 uint32_t Key::checkedCodepoint(long long value, bool wide) {
 	// A 64-bit unsigned value above LLONG_MAX arrives negative here; both are out of range.
@@ -24,29 +26,30 @@ uint32_t Key::checkedCodepoint(long long value, bool wide) {
 }
 
 uint32_t Key::codepoint() const {
-	if(const auto* cp = std::get_if<uint32_t>(&_value)) return *cp;
+	if(isName()) throw std::logic_error("slughorn::Key: '" + _name + "' is a name, not a codepoint");
 
-	throw std::logic_error("slughorn::Key: '" + std::get<std::string>(_value) + "' is a name, not a codepoint");
+	return _codepoint;
 }
 
 const std::string& Key::name() const {
-	if(const auto* name = std::get_if<std::string>(&_value)) return *name;
+	if(isCodepoint()) throw std::logic_error("slughorn::Key: " + str() + " is a codepoint, not a name");
 
-	throw std::logic_error("slughorn::Key: " + str() + " is a codepoint, not a name");
+	return _name;
 }
 
 std::string Key::str() const {
-	if(const auto* name = std::get_if<std::string>(&_value)) return *name;
+	if(isName()) return _name;
 
 	char buffer[16];
 
-	std::snprintf(buffer, sizeof(buffer), "U+%04X", std::get<uint32_t>(_value));
+	std::snprintf(buffer, sizeof(buffer), "U+%04X", _codepoint);
 
 	return buffer;
 }
 
 std::size_t Key::hash() const noexcept {
-	return std::hash<std::variant<uint32_t, std::string>>{}(_value);
+	// Names and codepoints hash apart: a name's hash is mixed with a constant.
+	return isName() ? std::hash<std::string>{}(_name) ^ 0x9E3779B97F4A7C15ull : std::hash<uint32_t>{}(_codepoint);
 }
 
 std::ostream& operator<<(std::ostream& os, const Key& key) {

@@ -7,7 +7,6 @@
 #include <iosfwd>
 #include <string>
 #include <string_view>
-#include <variant>
 
 namespace slughorn {
 
@@ -23,13 +22,13 @@ public:
 	// A codepoint; negative values or values above 32 bits throw std::invalid_argument.
 	template<std::integral T>
 		requires(!std::same_as<T, bool>)
-	Key(T codepoint): _value(checkedCodepoint(static_cast<long long>(codepoint), sizeof(T) > 4)) {}
+	Key(T codepoint): _codepoint(checkedCodepoint(static_cast<long long>(codepoint), sizeof(T) > 4)) {}
 
 	Key(const char* name);
 	Key(std::string name);
 	Key(std::string_view name);
 
-	Type type() const noexcept { return _value.index() == 0 ? Type::Codepoint : Type::Name; }
+	Type type() const noexcept { return _type; }
 	bool isCodepoint() const noexcept { return type() == Type::Codepoint; }
 	bool isName() const noexcept { return type() == Type::Name; }
 
@@ -45,8 +44,14 @@ public:
 	std::size_t hash() const noexcept;
 
 	// Codepoints order before names; each kind orders by value.
-	friend bool operator==(const Key& a, const Key& b) noexcept { return a._value == b._value; }
-	friend bool operator<(const Key& a, const Key& b) noexcept { return a._value < b._value; }
+	friend bool operator==(const Key& a, const Key& b) noexcept {
+		return a._type == b._type && a._codepoint == b._codepoint && a._name == b._name;
+	}
+	friend bool operator<(const Key& a, const Key& b) noexcept {
+		if(a._type != b._type) return a._type == Type::Codepoint;
+
+		return a._type == Type::Codepoint ? a._codepoint < b._codepoint : a._name < b._name;
+	}
 	friend bool operator!=(const Key& a, const Key& b) noexcept { return !(a == b); }
 	friend bool operator>(const Key& a, const Key& b) noexcept { return b < a; }
 	friend bool operator<=(const Key& a, const Key& b) noexcept { return !(b < a); }
@@ -55,7 +60,11 @@ public:
 private:
 	static uint32_t checkedCodepoint(long long value, bool wide);
 
-	std::variant<uint32_t, std::string> _value{uint32_t{0}};
+	// A tagged pair rather than std::variant: g++ 12 reports false maybe-uninitialized
+	// warnings for a variant holding a string.
+	Type _type = Type::Codepoint;
+	uint32_t _codepoint = 0;
+	std::string _name;
 };
 
 std::ostream& operator<<(std::ostream& os, const Key& key);

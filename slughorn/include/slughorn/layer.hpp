@@ -15,11 +15,11 @@ inline constexpr slug_t DEFAULT_EXPAND = static_cast<slug_t>(0.01);
 // One placed instance of a Shape.
 struct Layer {
 	// Which Shape to draw.
-	Key key;
+	Key key{};
 	// Flat RGBA; with a gradient only color.a stays active, as an opacity multiplier.
 	Color color{1, 1, 1, 1};
 	// World position of the shape's local origin; z is a depth offset.
-	Transform transform;
+	Transform transform{};
 	// Em-to-world scale (the font size for text; 1 for Canvas/SVG geometry).
 	slug_t scale = 1;
 	// Renderer-defined effect policy; 0 is a plain fill.

@@ -1,0 +1,546 @@
+#pragma once
+
+// The FreeType backend: TrueType/OpenType glyph outlines and font metrics into an Atlas.
+//
+// Header-only with a gated implementation. Either link the slughorn library built with
+// SLUGHORN_FREETYPE (it compiles src/freetype.cpp), or, in exactly one of your own .cpp files,
+//   #define SLUGHORN_FREETYPE_IMPLEMENTATION
+//   #include <slughorn/freetype.hpp>
+// (before any other inclusion of this header in that file), never both.
+//
+// Glyphs are loaded unhinted in font units and converted to em-space once (double math, one
+// rounding to slug_t): lines become quadratics with the control point at the midpoint, TrueType
+// conics are kept, cubics (CFF) become quadratics within DEFAULT_CUBIC_TOLERANCE em. Each contour
+// ends exactly (same floats) where it starts. A shape's key is its codepoint; its curves stay in
+// the glyph's em-space relative to the glyph origin (autoMetrics = false), with the font's
+// metrics: bearingX/bearingY = left/top edge, width/height, advance.
+//
+// Every loader returns the number of glyphs it added and skips, with a log line: codepoints
+// already in the atlas (LOG_INFO; incremental loading is safe), codepoints the font lacks
+// (LOG_NOTICE) and FreeType failures (LOG_WARN, with FreeType's error text). Loading into a built
+// atlas throws std::logic_error (from Atlas::addShape); a strategy's bad splits throw
+// std::invalid_argument naming the key.
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <ft2build.h>
+#include FT_FREETYPE_H
+
+#include "atlas.hpp"
+#include "font_metrics.hpp"
+#include "log.hpp"
+
+namespace slughorn::freetype {
+
+using slughorn::LOG_INFO;
+using slughorn::LOG_NOTICE;
+using slughorn::LOG_WARN;
+using LogCallback = slughorn::LogCallback;
+
+// Options for every loader; the default is right for plain text.
+struct LoadConfig {
+	// Band placement applied to each glyph's curves (sets ShapeInfo::splitsX/splitsY).
+	Atlas::SplitStrategy strategy = {};
+	// Receives the skip and failure lines; empty discards them.
+	LogCallback log = {};
+	// One shared em box for every glyph of the call (glyph-swap cycling, e.g. a digit counter):
+	// the union of their boxes. Equal advances (tabular digits) keep the curves in place;
+	// otherwise each glyph is centered horizontally in the union box (logged at LOG_INFO).
+	bool uniform = false;
+};
+
+// The font's metrics as em ratios: ascender/descender/lineGap from the OS/2 typo metrics
+// (hhea when OS/2 has none), capHeight/xHeight from OS/2 version 2+ (else measured from the
+// 'H' and 'x' glyph boxes, which loads those glyphs into face->glyph), underline position and
+// thickness from the post table (position negative below the baseline). The descender is a
+// positive ratio. Throws std::invalid_argument for a null face.
+FontMetrics readFontMetrics(FT_Face face);
+
+// readFontMetrics() of a font file. Throws std::runtime_error naming the path and FreeType's
+// error when the file is missing or not a font, e.g.
+//   "slughorn::freetype: cannot open font '/x/y.ttf': cannot open resource".
+FontMetrics loadFontMetrics(const std::string& path);
+
+// Adds the glyph for `codepoint`; true when it was added (false when skipped, see above).
+// Throws std::invalid_argument for a null face (as do all FT_Face loaders).
+bool loadGlyph(FT_Face face, uint32_t codepoint, Atlas& atlas, const LoadConfig& config = {});
+
+// Adds the glyphs first..last (inclusive; none when first > last).
+std::size_t loadGlyphRange(FT_Face face, uint32_t first, uint32_t last, Atlas& atlas, const LoadConfig& config = {});
+
+// Adds the glyphs of an explicit list (duplicates are loaded once).
+std::size_t loadGlyphs(FT_Face face, const std::vector<uint32_t>& codepoints, Atlas& atlas, const LoadConfig& config = {});
+
+// Adds every glyph of the face's charmap.
+std::size_t loadAllGlyphs(FT_Face face, Atlas& atlas, const LoadConfig& config = {});
+
+// File-based loaders: they open and close FreeType themselves and throw std::runtime_error
+// naming the path and FreeType's error when the font file is missing or corrupt.
+
+// Printable ASCII, codepoints 32..126.
+std::size_t loadAsciiFont(const std::string& path, Atlas& atlas, const LoadConfig& config = {});
+
+// An explicit list of codepoints.
+std::size_t loadFontGlyphs(
+	const std::string& path, const std::vector<uint32_t>& codepoints, Atlas& atlas, const LoadConfig& config = {});
+
+// Every glyph of the font's charmap (thousands for large fonts).
+std::size_t loadAllFontGlyphs(const std::string& path, Atlas& atlas, const LoadConfig& config = {});
+
+} // namespace slughorn::freetype
+
+#ifdef SLUGHORN_FREETYPE_IMPLEMENTATION
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+#include <tuple>
+#include <unordered_set>
+#include <utility>
+
+#include FT_OUTLINE_H
+#include FT_TRUETYPE_TABLES_H
+
+#include "cubic_to_quadratic.hpp"
+#include "key.hpp"
+#include "scalar.hpp"
+#include "shape.hpp"
+
+namespace slughorn::freetype {
+
+namespace {
+
+// Unhinted outlines in font units: the conversion to em-space is ours, with a single rounding.
+constexpr FT_Int32 OUTLINE_LOAD_FLAGS = FT_LOAD_NO_SCALE | FT_LOAD_NO_HINTING | FT_LOAD_NO_BITMAP;
+
+// The OS/2 version FreeType reports for a font without an OS/2 table.
+constexpr FT_UShort OS2_ABSENT = 0xFFFF;
+
+// The first OS/2 version with sCapHeight and sxHeight.
+constexpr FT_UShort OS2_VERSION_WITH_HEIGHTS = 2;
+
+// Printable ASCII.
+constexpr uint32_t ASCII_FIRST = 32;
+constexpr uint32_t ASCII_LAST = 126;
+
+// Glyphs whose boxes give the cap height and x-height when OS/2 lacks them.
+constexpr uint32_t CAP_HEIGHT_GLYPH = 'H';
+constexpr uint32_t X_HEIGHT_GLYPH = 'x';
+
+// FreeType's message for an error code, from its own error list (FT_Error_String needs a
+// FreeType built with FT_CONFIG_OPTION_ERROR_STRINGS, which distributions usually are not).
+const char* errorMessage(FT_Error error) {
+#undef FTERRORS_H_
+#define FT_ERROR_START_LIST switch(error) {
+#define FT_ERRORDEF(e, v, s) \
+	case v: return s;
+#define FT_ERROR_END_LIST }
+#include FT_ERRORS_H
+
+	return "unknown FreeType error";
+}
+
+void report(const LoadConfig& config, int level, const std::string& message) {
+	if(config.log) config.log(level, "slughorn::freetype: " + message);
+}
+
+void requireFace(FT_Face face) {
+	if(!face) throw std::invalid_argument("slughorn::freetype: null FT_Face");
+}
+
+// An FT_Library with one face, released together.
+class FontFile {
+public:
+	explicit FontFile(const std::string& path) {
+		if(const FT_Error error = FT_Init_FreeType(&_library))
+			throw std::runtime_error(std::string("slughorn::freetype: cannot initialize FreeType: ") + errorMessage(error));
+
+		if(const FT_Error error = FT_New_Face(_library, path.c_str(), 0, &_face)) {
+			FT_Done_FreeType(_library);
+
+			throw std::runtime_error("slughorn::freetype: cannot open font '" + path + "': " + errorMessage(error));
+		}
+	}
+
+	~FontFile() {
+		FT_Done_Face(_face);
+		FT_Done_FreeType(_library);
+	}
+
+	FontFile(const FontFile&) = delete;
+	FontFile& operator=(const FontFile&) = delete;
+
+	FT_Face face() const noexcept { return _face; }
+
+private:
+	FT_Library _library = nullptr;
+	FT_Face _face = nullptr;
+};
+
+// One outline command in font units as FT_Outline_Decompose reports it: `points` holds the
+// control points (none, one or two) followed by the end point.
+struct OutlineCommand {
+	enum class Kind : uint8_t { Move, Line, Conic, Cubic };
+
+	Kind kind;
+	FT_Vector points[3];
+};
+
+using OutlineCommands = std::vector<OutlineCommand>;
+
+int recordMove(const FT_Vector* to, void* user) {
+	static_cast<OutlineCommands*>(user)->push_back({OutlineCommand::Kind::Move, {*to, {}, {}}});
+	return 0;
+}
+
+int recordLine(const FT_Vector* to, void* user) {
+	static_cast<OutlineCommands*>(user)->push_back({OutlineCommand::Kind::Line, {*to, {}, {}}});
+	return 0;
+}
+
+int recordConic(const FT_Vector* control, const FT_Vector* to, void* user) {
+	static_cast<OutlineCommands*>(user)->push_back({OutlineCommand::Kind::Conic, {*control, *to, {}}});
+	return 0;
+}
+
+int recordCubic(const FT_Vector* control1, const FT_Vector* control2, const FT_Vector* to, void* user) {
+	static_cast<OutlineCommands*>(user)->push_back({OutlineCommand::Kind::Cubic, {*control1, *control2, *to}});
+	return 0;
+}
+
+// No shift or delta: the points stay in font units.
+const FT_Outline_Funcs OUTLINE_RECORDER = {recordMove, recordLine, recordConic, recordCubic, 0, 0};
+
+// Font-unit commands -> em-space curves, the outline moved right by `shiftX` font units. Every
+// value is computed in double and rounded once; a point's float is recomputed from the same
+// double wherever it is used, so curves chain exactly. Zero-length segments are dropped and each
+// contour is closed with a line when it does not end at its start.
+class CurveBuilder {
+public:
+	CurveBuilder(double unitsPerEm, double shiftX): _unitsPerEm(unitsPerEm), _shiftX(shiftX) {}
+
+	Curves build(const OutlineCommands& commands) {
+		for(const OutlineCommand& command : commands) {
+			const FT_Vector* p = command.points;
+
+			switch(command.kind) {
+			case OutlineCommand::Kind::Move:
+				close();
+				_x = _startX = emX(p[0]);
+				_y = _startY = emY(p[0]);
+				_open = true;
+				break;
+			case OutlineCommand::Kind::Line: lineTo(emX(p[0]), emY(p[0])); break;
+			case OutlineCommand::Kind::Conic: conicTo(emX(p[0]), emY(p[0]), emX(p[1]), emY(p[1])); break;
+			case OutlineCommand::Kind::Cubic:
+				cubicTo(emX(p[0]), emY(p[0]), emX(p[1]), emY(p[1]), emX(p[2]), emY(p[2]));
+				break;
+			}
+		}
+
+		close();
+
+		return std::move(_curves);
+	}
+
+private:
+	double emX(const FT_Vector& v) const { return (static_cast<double>(v.x) + _shiftX) / _unitsPerEm; }
+	double emY(const FT_Vector& v) const { return static_cast<double>(v.y) / _unitsPerEm; }
+
+	bool atCurrent(double x, double y) const { return cv(x) == cv(_x) && cv(y) == cv(_y); }
+
+	void moveCurrent(double x, double y) {
+		_x = x;
+		_y = y;
+	}
+
+	void lineTo(double x, double y) {
+		if(!atCurrent(x, y)) _curves.push_back({cv(_x), cv(_y), cv((_x + x) * 0.5), cv((_y + y) * 0.5), cv(x), cv(y)});
+
+		moveCurrent(x, y);
+	}
+
+	void conicTo(double cx, double cy, double x, double y) {
+		if(!atCurrent(cx, cy) || !atCurrent(x, y)) _curves.push_back({cv(_x), cv(_y), cv(cx), cv(cy), cv(x), cv(y)});
+
+		moveCurrent(x, y);
+	}
+
+	void cubicTo(double c1x, double c1y, double c2x, double c2y, double x, double y) {
+		if(!atCurrent(c1x, c1y) || !atCurrent(c2x, c2y) || !atCurrent(x, y))
+			appendCubicAsQuadratics(_curves, _x, _y, c1x, c1y, c2x, c2y, x, y, DEFAULT_CUBIC_TOLERANCE);
+
+		moveCurrent(x, y);
+	}
+
+	void close() {
+		if(_open) lineTo(_startX, _startY);
+
+		_open = false;
+	}
+
+	double _unitsPerEm;
+	double _shiftX;
+	Curves _curves;
+	double _x = 0;
+	double _y = 0;
+	double _startX = 0;
+	double _startY = 0;
+	bool _open = false;
+};
+
+// A glyph's box in font units.
+struct GlyphBox {
+	FT_Pos minX = 0;
+	FT_Pos minY = 0;
+	FT_Pos maxX = 0;
+	FT_Pos maxY = 0;
+
+	explicit GlyphBox(const FT_Glyph_Metrics& m):
+		minX(m.horiBearingX), minY(m.horiBearingY - m.height), maxX(m.horiBearingX + m.width), maxY(m.horiBearingY) {}
+
+	bool empty() const noexcept { return maxX <= minX && maxY <= minY; }
+	double centerX() const noexcept { return (static_cast<double>(minX) + static_cast<double>(maxX)) * 0.5; }
+
+	void unite(const GlyphBox& other) {
+		minX = std::min(minX, other.minX);
+		minY = std::min(minY, other.minY);
+		maxX = std::max(maxX, other.maxX);
+		maxY = std::max(maxY, other.maxY);
+	}
+};
+
+// A glyph read from the face, not yet converted.
+struct LoadedGlyph {
+	uint32_t codepoint;
+	OutlineCommands commands;
+	bool evenOdd;
+	GlyphBox box;
+	FT_Pos advance;
+};
+
+std::string fontName(FT_Face face) {
+	return face->family_name ? std::string("font '") + face->family_name + "'" : std::string("the font");
+}
+
+// Reads one glyph's outline and metrics; false (logged) when it is missing or fails to load.
+bool readGlyph(FT_Face face, uint32_t codepoint, const LoadConfig& config, std::vector<LoadedGlyph>& glyphs) {
+	const std::string label = Key(codepoint).str();
+	const FT_UInt index = FT_Get_Char_Index(face, codepoint);
+
+	if(index == 0) {
+		report(config, LOG_NOTICE, fontName(face) + " has no glyph for " + label + "; skipped");
+		return false;
+	}
+
+	if(const FT_Error error = FT_Load_Glyph(face, index, OUTLINE_LOAD_FLAGS)) {
+		report(config, LOG_WARN, "cannot load " + label + ": " + errorMessage(error));
+		return false;
+	}
+
+	const FT_GlyphSlot slot = face->glyph;
+
+	if(slot->format != FT_GLYPH_FORMAT_OUTLINE) {
+		report(config, LOG_WARN, label + " has no outline (bitmap-only glyph); skipped");
+		return false;
+	}
+
+	LoadedGlyph glyph{codepoint, {}, (slot->outline.flags & FT_OUTLINE_EVEN_ODD_FILL) != 0, GlyphBox(slot->metrics),
+		slot->metrics.horiAdvance};
+
+	if(const FT_Error error = FT_Outline_Decompose(&slot->outline, &OUTLINE_RECORDER, &glyph.commands)) {
+		report(config, LOG_WARN, "cannot decompose " + label + ": " + errorMessage(error));
+		return false;
+	}
+
+	glyphs.push_back(std::move(glyph));
+
+	return true;
+}
+
+// Loads one batch (one loader call): reads every new glyph, applies the uniform box, then adds
+// them in order.
+std::size_t loadBatch(FT_Face face, const std::vector<uint32_t>& codepoints, Atlas& atlas, const LoadConfig& config) {
+	requireFace(face);
+
+	if(!FT_IS_SCALABLE(face) || face->units_per_EM == 0) {
+		report(config, LOG_WARN, fontName(face) + " has no scalable outlines; nothing loaded");
+		return 0;
+	}
+
+	std::vector<LoadedGlyph> glyphs;
+	std::unordered_set<uint32_t> seen;
+
+	for(const uint32_t codepoint : codepoints) {
+		if(atlas.getShape(Key(codepoint)) || !seen.insert(codepoint).second) {
+			report(config, LOG_INFO, Key(codepoint).str() + " is already loaded; skipped");
+			continue;
+		}
+
+		readGlyph(face, codepoint, config, glyphs);
+	}
+
+	// Uniform mode: the union of the outlined glyphs' boxes, and whether advances are tabular.
+	std::optional<GlyphBox> shared;
+	bool centered = false;
+
+	if(config.uniform) {
+		for(const LoadedGlyph& glyph : glyphs) {
+			if(glyph.box.empty()) continue;
+
+			if(shared) shared->unite(glyph.box);
+			else shared = glyph.box;
+		}
+
+		centered = shared && std::any_of(glyphs.begin(), glyphs.end(),
+			[&](const LoadedGlyph& glyph) { return glyph.advance != glyphs.front().advance; });
+
+		if(centered)
+			report(config, LOG_INFO, "uniform: advances differ; centering " + std::to_string(glyphs.size()) +
+				" glyphs horizontally in the shared box");
+	}
+
+	const double unitsPerEm = static_cast<double>(face->units_per_EM);
+	const auto em = [unitsPerEm](FT_Pos value) { return cv(static_cast<double>(value) / unitsPerEm); };
+	std::size_t added = 0;
+
+	for(const LoadedGlyph& glyph : glyphs) {
+		const GlyphBox& box = shared ? *shared : glyph.box;
+		const double shiftX = centered && !glyph.box.empty() ? box.centerX() - glyph.box.centerX() : 0.0;
+
+		Atlas::ShapeInfo info;
+		info.curves = CurveBuilder(unitsPerEm, shiftX).build(glyph.commands);
+		info.autoMetrics = false;
+		info.fillRule = glyph.evenOdd ? FillRule::EvenOdd : FillRule::NonZero;
+		info.bearingX = em(box.minX);
+		info.bearingY = em(box.maxY);
+		info.width = em(box.maxX - box.minX);
+		info.height = em(box.maxY - box.minY);
+		info.advance = em(glyph.advance);
+
+		if(config.strategy && !info.curves.empty()) std::tie(info.splitsX, info.splitsY) = config.strategy(info.curves);
+
+		if(atlas.addShape(Key(glyph.codepoint), std::move(info))) added++;
+	}
+
+	return added;
+}
+
+// Top of a glyph's box in font units (0 when the font lacks the glyph).
+FT_Pos glyphTop(FT_Face face, uint32_t codepoint) {
+	const FT_UInt index = FT_Get_Char_Index(face, codepoint);
+
+	if(index == 0 || FT_Load_Glyph(face, index, OUTLINE_LOAD_FLAGS) != 0) return 0;
+
+	return face->glyph->metrics.horiBearingY;
+}
+
+} // namespace
+
+FontMetrics readFontMetrics(FT_Face face) {
+	requireFace(face);
+
+	FontMetrics metrics;
+	metrics.unitsPerEM = face->units_per_EM;
+
+	if(face->units_per_EM == 0) return metrics;
+
+	const double unitsPerEm = static_cast<double>(face->units_per_EM);
+	const auto ratio = [unitsPerEm](double value) { return cv(value / unitsPerEm); };
+
+	const auto* os2 = static_cast<const TT_OS2*>(FT_Get_Sfnt_Table(face, FT_SFNT_OS2));
+	const auto* hhea = static_cast<const TT_HoriHeader*>(FT_Get_Sfnt_Table(face, FT_SFNT_HHEA));
+	const auto* post = static_cast<const TT_Postscript*>(FT_Get_Sfnt_Table(face, FT_SFNT_POST));
+	const bool hasOs2 = os2 && os2->version != OS2_ABSENT;
+
+	double ascender = face->ascender;
+	double descender = face->descender;
+	double lineGap = static_cast<double>(face->height) - (ascender - descender);
+
+	if(hasOs2 && (os2->sTypoAscender != 0 || os2->sTypoDescender != 0)) {
+		ascender = os2->sTypoAscender;
+		descender = os2->sTypoDescender;
+		lineGap = os2->sTypoLineGap;
+	} else if(hhea) {
+		ascender = hhea->Ascender;
+		descender = hhea->Descender;
+		lineGap = hhea->Line_Gap;
+	}
+
+	metrics.ascenderRatio = ratio(ascender);
+	metrics.descenderRatio = ratio(std::abs(descender));
+	metrics.lineGapRatio = ratio(lineGap);
+
+	const bool hasHeights = hasOs2 && os2->version >= OS2_VERSION_WITH_HEIGHTS;
+
+	metrics.capHeightRatio = ratio(static_cast<double>(
+		hasHeights && os2->sCapHeight > 0 ? os2->sCapHeight : glyphTop(face, CAP_HEIGHT_GLYPH)));
+	metrics.xHeightRatio = ratio(static_cast<double>(
+		hasHeights && os2->sxHeight > 0 ? os2->sxHeight : glyphTop(face, X_HEIGHT_GLYPH)));
+
+	metrics.underlinePositionRatio = ratio(post ? post->underlinePosition : face->underline_position);
+	metrics.underlineThicknessRatio = ratio(post ? post->underlineThickness : face->underline_thickness);
+
+	return metrics;
+}
+
+FontMetrics loadFontMetrics(const std::string& path) {
+	const FontFile font(path);
+
+	return readFontMetrics(font.face());
+}
+
+bool loadGlyph(FT_Face face, uint32_t codepoint, Atlas& atlas, const LoadConfig& config) {
+	return loadBatch(face, {codepoint}, atlas, config) == 1;
+}
+
+std::size_t loadGlyphRange(FT_Face face, uint32_t first, uint32_t last, Atlas& atlas, const LoadConfig& config) {
+	std::vector<uint32_t> codepoints;
+
+	for(uint64_t codepoint = first; codepoint <= last; codepoint++) codepoints.push_back(static_cast<uint32_t>(codepoint));
+
+	return loadBatch(face, codepoints, atlas, config);
+}
+
+std::size_t loadGlyphs(FT_Face face, const std::vector<uint32_t>& codepoints, Atlas& atlas, const LoadConfig& config) {
+	return loadBatch(face, codepoints, atlas, config);
+}
+
+std::size_t loadAllGlyphs(FT_Face face, Atlas& atlas, const LoadConfig& config) {
+	requireFace(face);
+
+	std::vector<uint32_t> codepoints;
+	FT_UInt index = 0;
+
+	for(FT_ULong codepoint = FT_Get_First_Char(face, &index); index != 0; codepoint = FT_Get_Next_Char(face, codepoint, &index))
+		codepoints.push_back(static_cast<uint32_t>(codepoint));
+
+	return loadBatch(face, codepoints, atlas, config);
+}
+
+std::size_t loadAsciiFont(const std::string& path, Atlas& atlas, const LoadConfig& config) {
+	const FontFile font(path);
+
+	return loadGlyphRange(font.face(), ASCII_FIRST, ASCII_LAST, atlas, config);
+}
+
+std::size_t loadFontGlyphs(
+	const std::string& path, const std::vector<uint32_t>& codepoints, Atlas& atlas, const LoadConfig& config) {
+	const FontFile font(path);
+
+	return loadBatch(font.face(), codepoints, atlas, config);
+}
+
+std::size_t loadAllFontGlyphs(const std::string& path, Atlas& atlas, const LoadConfig& config) {
+	const FontFile font(path);
+
+	return loadAllGlyphs(font.face(), atlas, config);
+}
+
+} // namespace slughorn::freetype
+
+#endif // SLUGHORN_FREETYPE_IMPLEMENTATION
