@@ -11,12 +11,28 @@ if(SLUGHORN_BUILD_TESTS)
   include(GoogleTest)
 
   file(GLOB SLUGHORN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/slughorn/*.cpp)
+  # Suites of optional parts go only where those parts are built.
+  if(NOT SLUGHORN_FREETYPE)
+    list(FILTER SLUGHORN_TEST_SOURCES EXCLUDE REGEX "/test_freetype\\.cpp$")
+  endif()
+  if(NOT TARGET slughorn_cli)
+    list(FILTER SLUGHORN_TEST_SOURCES EXCLUDE REGEX "/test_cli\\.cpp$")
+  endif()
   if(SLUGHORN_TEST_SOURCES)
     add_executable(slughorn_tests ${SLUGHORN_TEST_SOURCES})
     target_link_libraries(slughorn_tests PRIVATE
       slughorn GTest::gtest_main $<BUILD_INTERFACE:slughorn_warnings>)
     target_compile_definitions(slughorn_tests PRIVATE
       SLUGHORN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+    if(TARGET slughorn_cli)
+      # test_cli.cpp: the CLI's pure parts compiled in, and the built binary run.
+      target_sources(slughorn_tests PRIVATE
+        ${PROJECT_SOURCE_DIR}/slughorn/tools/key_argument.cpp
+        ${PROJECT_SOURCE_DIR}/slughorn/tools/png_writer.cpp)
+      target_include_directories(slughorn_tests PRIVATE ${PROJECT_SOURCE_DIR}/slughorn/tools)
+      add_dependencies(slughorn_tests slughorn_cli)
+      target_compile_definitions(slughorn_tests PRIVATE SLUGHORN_CLI_PATH="$<TARGET_FILE:slughorn_cli>")
+    endif()
     gtest_discover_tests(slughorn_tests
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
       DISCOVERY_TIMEOUT 60

@@ -457,4 +457,67 @@ const Atlas::Textures& Atlas::build() {
 	return _textures;
 }
 
+Atlas Atlas::restore(BuiltParts parts) {
+	Atlas atlas(parts.width);
+	const auto fail = [](const std::string& what) { throw std::invalid_argument("Atlas::restore: " + what); };
+	const auto checkTexture = [&](const TextureData& t, TextureFormat format, uint32_t width, std::size_t texelBytes, const char* name) {
+		const std::string what = std::string("the ") + name + " texture ";
+
+		if(t.format != format) fail(what + "has the wrong format");
+		if(t.width != width) fail(what + "is " + std::to_string(t.width) + " wide, not " + std::to_string(width));
+		if(t.bytes.size() != std::size_t(t.width) * t.height * texelBytes)
+			fail(what + "holds " + std::to_string(t.bytes.size()) + " bytes for " + std::to_string(t.width) + " x " + std::to_string(t.height) + " texels");
+	};
+
+	checkTexture(parts.textures.curveTexture, TextureFormat::RGBA32F, parts.width, 16, "curve");
+	checkTexture(parts.textures.bandTexture, TextureFormat::RGBA16UI, parts.width, 8, "band");
+	checkTexture(parts.textures.gradientTexture, TextureFormat::RGBA8, GRADIENT_RAMP_WIDTH, 4, "gradient");
+
+	if(parts.textures.curveTexture.height == 0 || parts.textures.curveTexture.height > MAX_TEXTURE_HEIGHT ||
+		parts.textures.bandTexture.height == 0 || parts.textures.bandTexture.height > MAX_TEXTURE_HEIGHT)
+		fail("texture heights must be in [1, " + std::to_string(MAX_TEXTURE_HEIGHT) + "]");
+
+	if(parts.textures.gradientTexture.height != parts.gradients.size())
+		fail("the gradient texture has " + std::to_string(parts.textures.gradientTexture.height) + " rows for " +
+			std::to_string(parts.gradients.size()) + " gradients");
+
+	for(std::size_t i = 0; i < parts.shapes.size(); i++) {
+		const Shape& shape = parts.shapes[i];
+		const std::string name = "shape " + describe(shape.key);
+
+		if(shape.index != i) fail(name + " has index " + std::to_string(shape.index) + " at position " + std::to_string(i));
+		if(!atlas._shapeIndex.emplace(shape.key, i).second) fail(name + " appears twice");
+		if(shape.curveTexX >= parts.width || shape.curveTexY >= parts.textures.curveTexture.height)
+			fail(name + " has its curves outside the curve texture");
+		if(shape.bandTexX >= parts.width || shape.bandTexY >= parts.textures.bandTexture.height)
+			fail(name + " has its band block outside the band texture");
+		if(!(shape.frameSize > 0) || !std::isfinite(shape.frameSize) || !std::isfinite(shape.frameX) || !std::isfinite(shape.frameY))
+			fail(name + " has an invalid local frame");
+
+		for(const Curve& c : shape.curves)
+			if(!isFinite(c)) fail(name + " has a non-finite curve");
+	}
+
+	for(std::size_t i = 0; i < parts.gradients.size(); i++) {
+		const std::string problem = validateGradient(parts.gradients[i]);
+
+		if(!problem.empty()) fail("gradient " + std::to_string(i + 1) + " is unusable: " + problem);
+	}
+
+	for(auto& [key, composite] : parts.composites) {
+		if(atlas._composites.count(key)) fail("composite " + describe(key) + " appears twice");
+
+		atlas._compositeKeys.push_back(key);
+		atlas._composites.emplace(key, std::move(composite));
+	}
+
+	atlas._shapes = std::move(parts.shapes);
+	atlas._gradients = std::move(parts.gradients);
+	atlas._textures = std::move(parts.textures);
+	atlas._stats = parts.stats;
+	atlas._built = true;
+
+	return atlas;
+}
+
 } // namespace slughorn

@@ -528,3 +528,68 @@ TEST(Atlas, GradientTexture) {
 	EXPECT_EQ(texel(1, 250, 0), 0);
 	EXPECT_EQ(texel(1, 250, 3), 255);
 }
+
+TEST(Atlas, RestoreFromBuiltParts) {
+	Atlas atlas(64);
+	Atlas::ShapeInfo info;
+	GradientInfo g;
+
+	info.curves = test::circle(0, 0, 1, 8);
+	atlas.addShape("c", info);
+	atlas.addShape("e", {});
+	atlas.addComposite("both", {{Layer{.key = "c"}, Layer{.key = "e"}}, 0.5_cv});
+	g.stops = {{0, {1, 0, 0, 1}}};
+	atlas.addGradient(g);
+	atlas.build();
+
+	const auto parts = [&] {
+		Atlas::BuiltParts p;
+
+		p.width = atlas.width();
+		p.shapes = atlas.shapes();
+		p.composites = {{"both", *atlas.getComposite("both")}};
+		p.gradients = atlas.gradients();
+		p.textures = atlas.textures();
+		p.stats = atlas.getPackingStats();
+		return p;
+	};
+
+	const Atlas restored = Atlas::restore(parts());
+
+	EXPECT_TRUE(restored.is_built());
+	EXPECT_EQ(restored.getCurveTextureData(), atlas.getCurveTextureData());
+	EXPECT_EQ(restored.getBandTextureData(), atlas.getBandTextureData());
+	EXPECT_EQ(restored.getGradientTextureData(), atlas.getGradientTextureData());
+	EXPECT_EQ(*restored.getShape("c"), *atlas.getShape("c"));
+	EXPECT_EQ(*restored.getComposite("both"), *atlas.getComposite("both"));
+	EXPECT_EQ(restored.getPackingStats(), atlas.getPackingStats());
+
+	const auto expectError = [](Atlas::BuiltParts p, const std::string& what) {
+		try {
+			(void)Atlas::restore(std::move(p));
+			ADD_FAILURE() << "no error for " << what;
+		} catch(const std::invalid_argument& e) {
+			EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+		}
+	};
+
+	auto duplicate = parts();
+
+	duplicate.shapes[1].key = "c";
+	expectError(duplicate, "shape 'c' appears twice");
+
+	auto narrow = parts();
+
+	narrow.width = 32;
+	expectError(narrow, "the curve texture is 64 wide, not 32");
+
+	auto outside = parts();
+
+	outside.shapes[0].bandTexY = 1000;
+	expectError(outside, "shape 'c' has its band block outside the band texture");
+
+	auto gradients = parts();
+
+	gradients.gradients.clear();
+	expectError(gradients, "the gradient texture has 1 rows for 0 gradients");
+}

@@ -123,6 +123,21 @@ public:
 		friend bool operator==(const PackingStats&, const PackingStats&) = default;
 	};
 
+	// Everything a built atlas consists of: what a deserializer hands to restore().
+	struct BuiltParts {
+		uint32_t width = 512;
+		std::vector<Shape> shapes;
+		std::vector<std::pair<Key, CompositeShape>> composites;
+		std::vector<GradientInfo> gradients;
+		Textures textures;
+		PackingStats stats;
+	};
+
+	// A built, immutable atlas from its parts. Checks what the parts must agree on (width,
+	// texture sizes and formats, unique keys, shape indices, positions inside the textures,
+	// gradient rows) and throws std::invalid_argument saying which part is wrong.
+	static Atlas restore(BuiltParts parts);
+
 	// `width` is the texture width in texels: a power of two in [16, MAX_TEXTURE_WIDTH],
 	// else std::invalid_argument.
 	explicit Atlas(uint32_t width = 512);

@@ -19,8 +19,10 @@ struct CoverageOptions {
 	double flatness = 1e-7;
 
 	// Where contours cross or overlap, area accumulation cannot apply the fill rule; pixels that
-	// an edge passes through are then integrated from `supersample` scanlines per pixel, each
-	// measured exactly in x from the analytic crossings (at least 1).
+	// an edge passes through are then integrated from `supersample` scanlines per pixel (at least
+	// 1), each measured exactly in x from the analytic crossings, with the pixel row cut at every
+	// vertex and y extremum height first (so horizontal edges cost nothing; the remaining error is
+	// second order in 1 / supersample).
 	uint32_t supersample = 64;
 };
 

@@ -1,0 +1,324 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "slughorn/cubic_to_quadratic.hpp"
+
+using slughorn::Curve;
+using slughorn::Curves;
+using slughorn::cv;
+
+namespace {
+
+// Query points per output quadratic (and per piece's share of the cubic) when measuring error.
+constexpr int SAMPLES_PER_PIECE = 200;
+// Coarse samples seeding the nearest-point search (refined by Newton): the whole cubic, and
+// one output quadratic (a small, simple arc).
+constexpr int CUBIC_SEARCH_SAMPLES = 256;
+constexpr int QUADRATIC_SEARCH_SAMPLES = 32;
+// Newton steps refining a nearest point.
+constexpr int NEWTON_STEPS = 8;
+// sqrt(3) / 36, the bound's constant, recomputed here independently.
+const double BOUND_CONSTANT = std::sqrt(3.0) / 36.0;
+
+struct Point {
+	double x;
+	double y;
+};
+
+Point operator-(Point a, Point b) { return {a.x - b.x, a.y - b.y}; }
+double dot(Point a, Point b) { return a.x * b.x + a.y * b.y; }
+double distance(Point a, Point b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+struct Cubic {
+	Point p[4];
+
+	Point at(double t) const {
+		const double s = 1.0 - t;
+		const double w0 = s * s * s, w1 = 3.0 * s * s * t, w2 = 3.0 * s * t * t, w3 = t * t * t;
+
+		return {w0 * p[0].x + w1 * p[1].x + w2 * p[2].x + w3 * p[3].x,
+			w0 * p[0].y + w1 * p[1].y + w2 * p[2].y + w3 * p[3].y};
+	}
+
+	Point d1(double t) const {
+		const double s = 1.0 - t;
+		const double w0 = 3.0 * s * s, w1 = 6.0 * s * t, w2 = 3.0 * t * t;
+
+		return {w0 * (p[1].x - p[0].x) + w1 * (p[2].x - p[1].x) + w2 * (p[3].x - p[2].x),
+			w0 * (p[1].y - p[0].y) + w1 * (p[2].y - p[1].y) + w2 * (p[3].y - p[2].y)};
+	}
+
+	Point d2(double t) const {
+		const double s = 1.0 - t;
+
+		return {6.0 * (s * (p[2].x - 2.0 * p[1].x + p[0].x) + t * (p[3].x - 2.0 * p[2].x + p[1].x)),
+			6.0 * (s * (p[2].y - 2.0 * p[1].y + p[0].y) + t * (p[3].y - 2.0 * p[2].y + p[1].y))};
+	}
+
+	double thirdDifference() const {
+		return std::hypot(p[3].x - 3.0 * p[2].x + 3.0 * p[1].x - p[0].x, p[3].y - 3.0 * p[2].y + 3.0 * p[1].y - p[0].y);
+	}
+};
+
+// A stored quadratic, read back exactly (float -> double is exact).
+struct Quadratic {
+	Point p[3];
+
+	explicit Quadratic(const Curve& c): p{{c.x1, c.y1}, {c.x2, c.y2}, {c.x3, c.y3}} {}
+
+	Point at(double t) const {
+		const double s = 1.0 - t;
+
+		return {s * s * p[0].x + 2.0 * s * t * p[1].x + t * t * p[2].x, s * s * p[0].y + 2.0 * s * t * p[1].y + t * t * p[2].y};
+	}
+
+	Point d1(double t) const {
+		return {2.0 * ((1.0 - t) * (p[1].x - p[0].x) + t * (p[2].x - p[1].x)),
+			2.0 * ((1.0 - t) * (p[1].y - p[0].y) + t * (p[2].y - p[1].y))};
+	}
+
+	Point d2(double) const { return {2.0 * (p[2].x - 2.0 * p[1].x + p[0].x), 2.0 * (p[2].y - 2.0 * p[1].y + p[0].y)}; }
+};
+
+// Distance from q to a curve: Newton on (C(t) - q) . C'(t) = 0 from every local minimum of the
+// coarse samples (a loop's other branch may hold the nearest point), kept inside the
+// neighbouring sample intervals.
+template<int SEARCH_SAMPLES, typename C>
+double nearestDistance(const C& curve, Point q) {
+	double samples[SEARCH_SAMPLES + 1];
+
+	for(int i = 0; i <= SEARCH_SAMPLES; i++) samples[i] = distance(curve.at(static_cast<double>(i) / SEARCH_SAMPLES), q);
+
+	double nearest = *std::min_element(std::begin(samples), std::end(samples));
+
+	for(int i = 0; i <= SEARCH_SAMPLES; i++) {
+		const bool localMinimum =
+			(i == 0 || samples[i] <= samples[i - 1]) && (i == SEARCH_SAMPLES || samples[i] <= samples[i + 1]);
+
+		if(!localMinimum) continue;
+
+		const double lo = static_cast<double>(std::max(i - 1, 0)) / SEARCH_SAMPLES;
+		const double hi = static_cast<double>(std::min(i + 1, SEARCH_SAMPLES)) / SEARCH_SAMPLES;
+		double t = static_cast<double>(i) / SEARCH_SAMPLES;
+
+		for(int step = 0; step < NEWTON_STEPS; step++) {
+			const Point offset = curve.at(t) - q;
+			const Point tangent = curve.d1(t);
+			const double slope = dot(tangent, tangent) + dot(offset, curve.d2(t));
+
+			if(!(slope > 0.0)) break;
+
+			t = std::clamp(t - dot(offset, tangent) / slope, lo, hi);
+			nearest = std::min(nearest, distance(curve.at(t), q));
+		}
+	}
+
+	return nearest;
+}
+
+// The Hausdorff distance (estimated by dense sampling) between the cubic and the quadratics.
+double measuredError(const Cubic& cubic, const Curves& pieces) {
+	double worst = 0.0;
+
+	for(const Curve& piece : pieces) {
+		const Quadratic quadratic(piece);
+
+		for(int i = 0; i <= SAMPLES_PER_PIECE; i++)
+			worst = std::max(worst, nearestDistance<CUBIC_SEARCH_SAMPLES>(cubic, quadratic.at(static_cast<double>(i) / SAMPLES_PER_PIECE)));
+	}
+
+	const int cubicSamples = SAMPLES_PER_PIECE * static_cast<int>(pieces.size());
+
+	for(int i = 0; i <= cubicSamples; i++) {
+		const Point q = cubic.at(static_cast<double>(i) / cubicSamples);
+		double nearest = INFINITY;
+
+		for(const Curve& piece : pieces) nearest = std::min(nearest, nearestDistance<QUADRATIC_SEARCH_SAMPLES>(Quadratic(piece), q));
+
+		worst = std::max(worst, nearest);
+	}
+
+	return worst;
+}
+
+Curves convert(const Cubic& c, double tolerance) {
+	Curves out;
+	const std::size_t n = slughorn::appendCubicAsQuadratics(
+		out, c.p[0].x, c.p[0].y, c.p[1].x, c.p[1].y, c.p[2].x, c.p[2].y, c.p[3].x, c.p[3].y, tolerance);
+
+	EXPECT_EQ(n, out.size());
+
+	return out;
+}
+
+// Endpoints: the cubic's own (rounded once), shared exactly between consecutive pieces.
+void expectChained(const Cubic& c, const Curves& pieces) {
+	ASSERT_FALSE(pieces.empty());
+	EXPECT_EQ(pieces.front().x1, cv(c.p[0].x));
+	EXPECT_EQ(pieces.front().y1, cv(c.p[0].y));
+	EXPECT_EQ(pieces.back().x3, cv(c.p[3].x));
+	EXPECT_EQ(pieces.back().y3, cv(c.p[3].y));
+
+	for(std::size_t i = 1; i < pieces.size(); i++) {
+		EXPECT_EQ(pieces[i - 1].x3, pieces[i].x1) << "piece " << i;
+		EXPECT_EQ(pieces[i - 1].y3, pieces[i].y1) << "piece " << i;
+	}
+}
+
+// The piece count the bound asks for.
+std::size_t boundPieces(const Cubic& c, double tolerance) {
+	return std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(std::cbrt(BOUND_CONSTANT * c.thirdDifference() / tolerance))));
+}
+
+void expectWithinTolerance(const Cubic& c, double tolerance) {
+	const Curves pieces = convert(c, tolerance);
+
+	expectChained(c, pieces);
+	EXPECT_LE(measuredError(c, pieces), tolerance) << "pieces " << pieces.size();
+}
+
+} // namespace
+
+TEST(CubicToQuadratic, RandomCubicsStayWithinToleranceAtEveryScale) {
+	std::mt19937 rng(20240611);
+	std::uniform_real_distribution<double> unit(-1.0, 1.0);
+
+	for(const double scale : {1e-3, 1.0, 1e3}) {
+		for(const double relativeTolerance : {1e-2, 1e-3, 1e-4}) {
+			const double tolerance = relativeTolerance * scale;
+
+			for(int i = 0; i < 12; i++) {
+				Cubic c;
+
+				for(Point& p : c.p) p = {unit(rng) * scale, unit(rng) * scale};
+
+				SCOPED_TRACE(testing::Message() << "scale " << scale << " tolerance " << tolerance << " cubic " << i);
+				expectWithinTolerance(c, tolerance);
+			}
+		}
+	}
+}
+
+TEST(CubicToQuadratic, DefaultToleranceOnEmSizedCubics) {
+	std::mt19937 rng(7);
+	std::uniform_real_distribution<double> unit(0.0, 1.0);
+
+	for(int i = 0; i < 24; i++) {
+		Cubic c;
+
+		for(Point& p : c.p) p = {unit(rng), unit(rng)};
+
+		Curves pieces;
+		slughorn::appendCubicAsQuadratics(pieces, c.p[0].x, c.p[0].y, c.p[1].x, c.p[1].y, c.p[2].x, c.p[2].y, c.p[3].x, c.p[3].y);
+
+		expectChained(c, pieces);
+		EXPECT_LE(measuredError(c, pieces), static_cast<double>(slughorn::DEFAULT_CUBIC_TOLERANCE));
+	}
+}
+
+TEST(CubicToQuadratic, FarFromTheOriginTheRoundingIsAccountedFor) {
+	// At 1e3 the float spacing (6e-5) is a sizable share of the tolerance.
+	const Cubic c{{{1000.0, 1000.0}, {1000.3, 1000.9}, {1000.7, 1000.9}, {1001.0, 1000.0}}};
+
+	expectWithinTolerance(c, 1e-3);
+}
+
+TEST(CubicToQuadratic, LoopsAndCusps) {
+	const Cubic loop{{{0.0, 0.0}, {1.5, 1.0}, {-0.5, 1.0}, {1.0, 0.0}}};
+	// P2 + P3 = P0 + P1: the derivative vanishes at t = 0.5.
+	const Cubic cusp{{{0.0, 0.0}, {1.0, 1.0}, {0.0, 1.0}, {1.0, 0.0}}};
+	// Closed: starts and ends at the same point.
+	const Cubic teardrop{{{0.0, 0.0}, {2.0, 2.0}, {-2.0, 2.0}, {0.0, 0.0}}};
+
+	for(const Cubic& c : {loop, cusp, teardrop}) {
+		for(const double tolerance : {1e-2, 1e-3, 1.0 / 4096}) expectWithinTolerance(c, tolerance);
+	}
+}
+
+TEST(CubicToQuadratic, StraightCubicsBecomeOneLine) {
+	// Evenly spaced, a line written with coincident controls (as SVG converters do), diagonal
+	// with uneven spacing, and large coordinates.
+	const Cubic straight[] = {
+		{{{0.0, 0.0}, {1.0 / 3, 0.0}, {2.0 / 3, 0.0}, {1.0, 0.0}}},
+		{{{0.0, 0.0}, {0.0, 0.0}, {5.0, 5.0}, {5.0, 5.0}}},
+		{{{-2.0, 1.0}, {-1.9, 1.05}, {1.0, 2.5}, {2.0, 3.0}}},
+		{{{100.0, -300.0}, {100.0, 0.0}, {100.0, 50.0}, {100.0, 700.0}}},
+	};
+
+	for(const Cubic& c : straight) {
+		const Curves pieces = convert(c, 1.0 / 4096);
+
+		ASSERT_EQ(pieces.size(), 1u);
+		expectChained(c, pieces);
+		EXPECT_LE(measuredError(c, pieces), 1.0 / 4096);
+	}
+}
+
+TEST(CubicToQuadratic, CollinearCubicThatBacktracksIsNotCutShort) {
+	// The control point overshoots the end: the curve reaches x = 1.5 and comes back.
+	const Cubic c{{{0.0, 0.0}, {2.0, 0.0}, {2.0, 0.0}, {1.0, 0.0}}};
+	const Curves pieces = convert(c, 1e-3);
+
+	EXPECT_GT(pieces.size(), 1u);
+	expectChained(c, pieces);
+	EXPECT_LE(measuredError(c, pieces), 1e-3);
+}
+
+TEST(CubicToQuadratic, PointAndElevatedQuadraticAreOnePiece) {
+	const Cubic point{{{0.25, 0.5}, {0.25, 0.5}, {0.25, 0.5}, {0.25, 0.5}}};
+	// The degree elevation of the quadratic (0, 0) (1, 2) (2, 0): third difference 0.
+	const Cubic elevated{{{0.0, 0.0}, {2.0 / 3, 4.0 / 3}, {4.0 / 3, 4.0 / 3}, {2.0, 0.0}}};
+
+	const Curves onePoint = convert(point, 1e-3);
+
+	ASSERT_EQ(onePoint.size(), 1u);
+	EXPECT_EQ(onePoint[0], (Curve{0.25f, 0.5f, 0.25f, 0.5f, 0.25f, 0.5f}));
+
+	const Curves quadratic = convert(elevated, 1e-6);
+
+	ASSERT_EQ(quadratic.size(), 1u);
+	EXPECT_EQ(quadratic[0], (Curve{0.0f, 0.0f, 1.0f, 2.0f, 2.0f, 0.0f}));
+}
+
+TEST(CubicToQuadratic, PieceCountFollowsTheBound) {
+	const Cubic c{{{0.0, 0.0}, {0.2, 1.0}, {0.9, -0.6}, {1.0, 0.3}}};
+	std::size_t previous = 0;
+
+	for(const double tolerance : {1e-1, 1e-2, 1e-3, 1e-4, 1e-5}) {
+		const std::size_t n = convert(c, tolerance).size();
+		const std::size_t bound = boundPieces(c, tolerance);
+
+		// The rounding reserve may add one piece, never more.
+		EXPECT_GE(n, bound) << "tolerance " << tolerance;
+		EXPECT_LE(n, bound + 1) << "tolerance " << tolerance;
+		EXPECT_GE(n, previous);
+		previous = n;
+	}
+
+	// A tenfold smaller tolerance costs cbrt(10) ~ 2.15 times the pieces, not ten.
+	const double ratio = static_cast<double>(convert(c, 1e-5).size()) / static_cast<double>(convert(c, 1e-4).size());
+
+	EXPECT_LT(ratio, 2.6);
+}
+
+TEST(CubicToQuadratic, UnreachableToleranceIsCapped) {
+	const Cubic c{{{0.0, 0.0}, {1000.0, 3000.0}, {2000.0, -3000.0}, {3000.0, 0.0}}};
+	const Curves pieces = convert(c, 1e-9);
+
+	EXPECT_EQ(pieces.size(), slughorn::MAX_CUBIC_PIECES);
+	expectChained(c, pieces);
+}
+
+TEST(CubicToQuadratic, AppendsAfterExistingCurves) {
+	Curves out{Curve{1.0f, 1.0f, 2.0f, 2.0f, 3.0f, 3.0f}};
+	const std::size_t n = slughorn::appendCubicAsQuadratics(out, 3.0, 3.0, 4.0, 5.0, 6.0, 5.0, 7.0, 3.0);
+
+	ASSERT_EQ(out.size(), n + 1);
+	EXPECT_EQ(out[0], (Curve{1.0f, 1.0f, 2.0f, 2.0f, 3.0f, 3.0f}));
+	EXPECT_EQ(out[1].x1, 3.0f);
+	EXPECT_EQ(out[1].y1, 3.0f);
+}

@@ -1,0 +1,296 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <iostream>
+#include <random>
+
+#include <slughorn/exact_coverage.hpp>
+#include <slughorn/render.hpp>
+#include <slughorn/slughorn.hpp>
+
+#include "test_shapes.hpp"
+
+using namespace slughorn;
+using namespace slughorn::literals;
+
+namespace {
+
+// Errors of a rendered grid against exact coverage.
+struct ErrorStats {
+	double meanAbs = 0;
+	double max = 0;
+	std::size_t streaks = 0; // pixels off by more than 0.5
+	std::size_t pixels = 0;
+};
+
+ErrorStats compare(const render::Grid& grid, const std::vector<double>& exact) {
+	ErrorStats stats;
+
+	for(std::size_t i = 0; i < exact.size(); i++) {
+		const double e = std::fabs(double(grid.pixels[i]) - exact[i]);
+
+		stats.meanAbs += e;
+		stats.max = std::max(stats.max, e);
+		stats.streaks += e > 0.5 ? 1 : 0;
+	}
+
+	stats.pixels = exact.size();
+	stats.meanAbs /= double(std::max<std::size_t>(1, exact.size()));
+
+	return stats;
+}
+
+// A frame of `pixels` x `pixels` covering the curves' extent with a 2-pixel margin.
+GridFrame frameAround(const Curves& curves, uint32_t pixels) {
+	const CurveExtent e = exactExtent(curves);
+	const double size = std::max(e.maxX - e.minX, e.maxY - e.minY);
+	const double ppem = (pixels - 4) / size;
+
+	return {e.minX - 2 / ppem, e.maxY + 2 / ppem, ppem, pixels, pixels};
+}
+
+// Builds a one-shape atlas with the curves stored as authored (no shift) and decodes it.
+render::Sampler sampler(const Curves& curves, FillRule rule = FillRule::NonZero, Atlas::ShapeInfo info = {}) {
+	static std::vector<std::unique_ptr<Atlas>> keep;
+
+	info.curves = curves;
+	info.autoMetrics = false;
+	info.fillRule = rule;
+	keep.push_back(std::make_unique<Atlas>(256));
+	keep.back()->addShape("s", info);
+	keep.back()->build();
+
+	return render::decode(*keep.back(), "s");
+}
+
+// Renders against exact coverage and checks there are no streaks; returns the stats.
+ErrorStats checkAgainstExact(const Curves& curves, const GridFrame& frame, FillRule rule = FillRule::NonZero) {
+	const render::Sampler s = sampler(curves, rule);
+	const ErrorStats stats = compare(s.renderFrame(frame), exact::coverage(curves, frame, rule));
+
+	EXPECT_EQ(stats.streaks, 0u) << "max error " << stats.max;
+
+	return stats;
+}
+
+void report(const char* name, const ErrorStats& s) {
+	std::cout << "[coverage] " << name << ": pixels " << s.pixels << ", mean abs error " << s.meanAbs
+		<< ", max " << s.max << ", streaks " << s.streaks << "\n";
+}
+
+} // namespace
+
+TEST(Render, GridUsesTheRightPixelsPerEm) {
+	// A 2 x 1 em rectangle in a 64 x 64 grid: 32 pixels per em, centered vertically.
+	const render::Sampler s = sampler(test::rectangle(0, 0, 2, 1));
+	const GridFrame frame = s.fitFrame(64, 64);
+
+	EXPECT_DOUBLE_EQ(frame.pixelsPerEm, 32);
+	EXPECT_DOUBLE_EQ(frame.left, 0);
+	EXPECT_DOUBLE_EQ(frame.top, 1.5);
+
+	const render::Grid g = s.renderGrid(64, 64);
+
+	EXPECT_EQ(g.at(15, 10), 0);  // above
+	EXPECT_EQ(g.at(16, 10), 1);  // first row inside
+	EXPECT_EQ(g.at(47, 63), 1);
+	EXPECT_EQ(g.at(48, 10), 0);
+}
+
+TEST(Render, RectanglesMatchExactCoverage) {
+	// Fractional edges: every edge pixel is partially covered.
+	const Curves r = test::rectangle(0.13, 0.21, 0.77, 0.58);
+	const GridFrame frame{0, 1, 37.3, 40, 40};
+
+	report("rectangle", checkAgainstExact(r, frame));
+}
+
+TEST(Render, RotatedRectangleAndTriangleMatchExactCoverage) {
+	const double c = std::cos(0.4);
+	const double s = std::sin(0.4);
+	const auto rot = [&](double x, double y) { return std::pair{0.5 + c * x - s * y, 0.5 + s * x + c * y}; };
+	const auto [ax, ay] = rot(-0.3, -0.1);
+	const auto [bx, by] = rot(0.3, -0.1);
+	const auto [cx, cy] = rot(0.3, 0.1);
+	const auto [dx, dy] = rot(-0.3, 0.1);
+
+	report("rotated rectangle", checkAgainstExact(test::polygon({ax, ay, bx, by, cx, cy, dx, dy}), {0, 1, 50, 50, 50}));
+	report("triangle", checkAgainstExact(test::polygon({0.1, 0.1, 0.9, 0.2, 0.4, 0.95}), {0, 1, 61.7, 62, 62}));
+}
+
+TEST(Render, CirclesAndRingsMatchExactCoverage) {
+	const Curves disc = test::circle(0.5, 0.5, 0.4, 16);
+	const Curves ring = test::joined(test::circle(0.5, 0.5, 0.45, 16), test::circle(0.5, 0.5, 0.3, 16, true));
+
+	for(double ppem : {8.0, 24.0, 64.0, 200.0}) {
+		const auto n = uint32_t(std::ceil(ppem));
+
+		report("circle", checkAgainstExact(disc, {0, 1, ppem, n, n}));
+		report("ring", checkAgainstExact(ring, {0, 1, ppem, n, n}));
+	}
+}
+
+TEST(Render, RandomPolygonsMatchExactCoverage) {
+	std::mt19937 rng(77);
+	std::uniform_real_distribution<double> u(0.05, 0.95);
+	ErrorStats total;
+
+	for(int i = 0; i < 40; i++) {
+		// Convex-ish star polygons of straight edges.
+		Curves curves = test::randomContour(rng, 0.5, 0.5, 0.45, 5 + i % 9);
+
+		for(Curve& c : curves) {
+			c.x2 = cv(0.5 * (double(c.x1) + double(c.x3)));
+			c.y2 = cv(0.5 * (double(c.y1) + double(c.y3)));
+		}
+
+		const ErrorStats s = checkAgainstExact(curves, {0, 1, 48, 48, 48});
+
+		total.meanAbs += s.meanAbs / 40;
+		total.max = std::max(total.max, s.max);
+		total.pixels += s.pixels;
+	}
+
+	report("random polygons", total);
+}
+
+TEST(Render, OverlapsUnderBothFillRules) {
+	const Curves overlap = test::joined(test::rectangle(0.1, 0.1, 0.6, 0.6), test::rectangle(0.4, 0.4, 0.9, 0.9));
+	const GridFrame frame{0, 1, 40, 40, 40};
+
+	report("overlap nonzero", checkAgainstExact(overlap, frame, FillRule::NonZero));
+	report("overlap even-odd", checkAgainstExact(overlap, frame, FillRule::EvenOdd));
+
+	// The overlap region itself: covered under nonzero, empty under even-odd.
+	EXPECT_EQ(sampler(overlap).renderSample(0.5_cv, 0.5_cv).fill, 1);
+	EXPECT_EQ(sampler(overlap, FillRule::EvenOdd).renderSample(0.5_cv, 0.5_cv).fill, 0);
+}
+
+// The banded path must give what evaluating every curve gives, on hundreds of random shapes
+// (self-intersecting soups included), band placements and scales.
+TEST(Render, BandedEqualsAllCurves) {
+	std::mt19937 rng(2024);
+	std::size_t samples = 0;
+	uint64_t bandedIters = 0;
+	uint64_t allIters = 0;
+
+	for(int i = 0; i < 300; i++) {
+		Curves curves;
+
+		for(int c = 0; c <= i % 3; c++) curves = test::joined(curves, test::randomContour(rng, 0.3 * c, 0.1 * c, 1, 3 + (i + c) % 25));
+
+		Atlas::ShapeInfo info;
+
+		if(i % 4 == 1) info.numBandsX = info.numBandsY = 1 + uint32_t(i % 40);
+		if(i % 4 == 2) info.splitsX = {Atlas::SPLIT_05, Atlas::SPLIT_11, Atlas::SPLIT_12, Atlas::SPLIT_27};
+
+		const render::Sampler s = sampler(curves, i % 7 == 3 ? FillRule::EvenOdd : FillRule::NonZero, info);
+		const GridFrame frame = frameAround(curves, 24 + uint32_t(i % 5) * 8);
+
+		for(uint32_t row = 0; row < frame.height; row++) {
+			for(uint32_t col = 0; col < frame.width; col++) {
+				const slug_t x = cv(frame.left + (col + 0.5) / frame.pixelsPerEm);
+				const slug_t y = cv(frame.top - (row + 0.5) / frame.pixelsPerEm);
+				const slug_t ppem = cv(frame.pixelsPerEm);
+				const render::Sample a = s.renderSample(x, y, ppem);
+				const render::Sample b = s.renderSampleBanded(x, y, ppem);
+
+				ASSERT_NEAR(a.fill, b.fill, 2e-5) << "shape " << i << " at " << x << ", " << y;
+				ASSERT_NEAR(a.xcov, b.xcov, 2e-5);
+				ASSERT_NEAR(a.ycov, b.ycov, 2e-5);
+				ASSERT_NEAR(a.xwgt, b.xwgt, 2e-5);
+				ASSERT_NEAR(a.ywgt, b.ywgt, 2e-5);
+				samples++;
+				bandedIters += b.iters;
+				allIters += a.iters;
+			}
+		}
+	}
+
+	std::cout << "[banded] " << samples << " samples, curves evaluated per pixel: banded "
+		<< double(bandedIters) / double(samples) << ", all " << double(allIters) / double(samples) << "\n";
+	EXPECT_LT(bandedIters * 3, allIters);
+}
+
+// Authoring scale and position never reach the coverage math: the same shape scaled from 1e-5
+// to 1e5 renders the same pixels, and moved 1e4 em away (where float authoring rounds its
+// points to 1/1024 em) still matches its exact coverage with no streaks.
+TEST(Render, ScaleAndTranslationInvariance) {
+	const Curves base = test::joined(test::circle(0.5, 0.5, 0.4, 12), test::rectangle(0.3, 0.3, 0.7, 0.45));
+	const render::Sampler unit = sampler(base);
+	const GridFrame unitFrame{0, 1, 40, 40, 40};
+	const render::Grid reference = unit.renderFrame(unitFrame);
+
+	for(double scale : {1e-5, 1e-3, 1.0, 317.0, 1e5}) {
+		for(double offset : {0.0, 1e4}) {
+			Curves moved;
+
+			for(const Curve& c : base) {
+				const auto f = [&](slug_t v) { return cv(double(v) * scale + offset * scale); };
+
+				moved.push_back({f(c.x1), f(c.y1), f(c.x2), f(c.y2), f(c.x3), f(c.y3)});
+			}
+
+			const GridFrame frame{offset * scale, (offset + 1) * scale, 40 / scale, 40, 40};
+			const render::Grid g = sampler(moved).renderFrame(frame);
+			double maxDiff = 0;
+
+			for(std::size_t p = 0; p < g.pixels.size(); p++) maxDiff = std::max(maxDiff, double(std::fabs(g.pixels[p] - reference.pixels[p])));
+
+			if(offset == 0) {
+				EXPECT_LT(maxDiff, 1e-3) << "scale " << scale;
+			}
+			report(("scaled x" + std::to_string(scale) + " +" + std::to_string(offset)).c_str(),
+				checkAgainstExact(moved, frame));
+		}
+	}
+}
+
+TEST(Render, DecodeValidatesTextures) {
+	Atlas atlas(64);
+	Atlas::ShapeInfo info;
+
+	info.curves = test::rectangle(0, 0, 1, 1);
+	atlas.addShape("sq", info);
+
+	EXPECT_THROW(render::decode(atlas, "sq"), std::logic_error); // not built
+	atlas.build();
+	EXPECT_THROW(render::decode(atlas, "none"), std::out_of_range);
+
+	Shape shape = *atlas.getShape("sq");
+	Atlas::TextureData curves = atlas.getCurveTextureData();
+	Atlas::TextureData bands = atlas.getBandTextureData();
+
+	const auto expectError = [&](const Shape& s, const Atlas::TextureData& c, const Atlas::TextureData& b, const std::string& what) {
+		try {
+			render::decode(s, c, b);
+			ADD_FAILURE() << "no error for " << what;
+		} catch(const std::runtime_error& e) {
+			EXPECT_NE(std::string(e.what()).find("shape 'sq': " + what), std::string::npos) << e.what();
+		}
+	};
+
+	Atlas::TextureData truncated = bands;
+
+	truncated.bytes.resize(truncated.bytes.size() - 8);
+	expectError(shape, curves, truncated, "band texture holds");
+
+	Shape moved = shape;
+
+	moved.bandTexY = 99;
+	expectError(moved, curves, bands, "band block position is outside");
+
+	// A header whose list points past the texture.
+	Atlas::TextureData lying = bands;
+	const std::size_t headerChannel = (std::size_t(shape.bandTexY) * 64 + shape.bandTexX) * 4 + 1;
+	const uint16_t farOffset = 0xFFFF;
+
+	std::memcpy(lying.bytes.data() + headerChannel * 2, &farOffset, 2);
+	expectError(shape, curves, lying, "band data at block texel");
+
+	Atlas::TextureData wrongFormat = curves;
+
+	wrongFormat.format = Atlas::TextureFormat::RGBA8;
+	expectError(shape, wrongFormat, bands, "curve texture has the wrong format");
+}
