@@ -76,3 +76,16 @@ if(SLUGHORN_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench)
     endforeach()
   endif()
 endif()
+
+# GL tests: osgSlug rendered headless through EGL (llvmpipe in CI), compared with the CPU renderer.
+if(SLUGHORN_BUILD_TESTS AND TARGET osgSlug)
+  file(GLOB OSGSLUG_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/osgSlug/*.cpp)
+  add_executable(osgSlug_tests ${OSGSLUG_TEST_SOURCES})
+  target_link_libraries(osgSlug_tests PRIVATE
+    osgSlug GTest::gtest_main $<BUILD_INTERFACE:slughorn_warnings>)
+  target_compile_definitions(osgSlug_tests PRIVATE SLUGHORN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  gtest_discover_tests(osgSlug_tests
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS gl TIMEOUT 300 RESOURCE_LOCK gl)
+endif()

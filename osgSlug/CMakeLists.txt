@@ -1,0 +1,48 @@
+# osgSlug: the OpenSceneGraph node-kit over slughorn (shared library, OSG style).
+
+find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osg osgDB osgUtil osgGA osgViewer)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+
+# Shaders are embedded: shaders/*.glsl become one generated source (OSGSLUG_SHADER_PATH
+# overrides them at run time).
+file(GLOB OSGSLUG_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.glsl)
+set(OSGSLUG_EMBEDDED_SHADERS ${CMAKE_CURRENT_BINARY_DIR}/EmbeddedShaders.cpp)
+# The file list travels '|'-separated: a ';' would split the command line.
+string(REPLACE ";" "|" OSGSLUG_SHADER_LIST "${OSGSLUG_SHADER_FILES}")
+add_custom_command(
+  OUTPUT ${OSGSLUG_EMBEDDED_SHADERS}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${OSGSLUG_EMBEDDED_SHADERS} -DINPUTS=${OSGSLUG_SHADER_LIST}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/EmbedShaders.cmake
+  DEPENDS ${OSGSLUG_SHADER_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/EmbedShaders.cmake
+  COMMENT "Embedding osgSlug shaders"
+  VERBATIM)
+
+file(GLOB OSGSLUG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(osgSlug SHARED ${OSGSLUG_SOURCES} ${OSGSLUG_EMBEDDED_SHADERS})
+add_library(osgSlug::osgSlug ALIAS osgSlug)
+
+target_include_directories(osgSlug PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  ${OPENSCENEGRAPH_INCLUDE_DIRS})
+target_include_directories(osgSlug PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(osgSlug
+  PUBLIC slughorn ${OPENSCENEGRAPH_LIBRARIES}
+  PRIVATE PkgConfig::EGL $<BUILD_INTERFACE:slughorn_warnings>)
+# OSG's headers are not -Wconversion clean; they are system headers here.
+set_target_properties(osgSlug PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+
+install(TARGETS osgSlug EXPORT osgSlugTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/osgSlug DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT osgSlugTargets NAMESPACE osgSlug:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/osgSlug)
+configure_package_config_file(cmake/osgSlugConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/osgSlugConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/osgSlug)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/osgSlugConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/osgSlugConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/osgSlugConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/osgSlug)

@@ -1,0 +1,11 @@
+# Writes OUTPUT: every file of INPUTS ('|'-separated) as a raw string, looked up by file name.
+string(REPLACE "|" ";" INPUTS "${INPUTS}")
+set(body "// Generated from shaders/*.glsl by EmbedShaders.cmake; do not edit.\n#include \"EmbeddedShaders.hpp\"\n\nnamespace osgSlug::embedded {\n\nconst std::vector<Shader>& shaders() {\n\tstatic const std::vector<Shader> all = {\n")
+foreach(input IN LISTS INPUTS)
+  get_filename_component(name ${input} NAME)
+  file(READ ${input} text)
+  string(APPEND body "\t\t{\"${name}\", R\"OSGSLUG_GLSL(${text})OSGSLUG_GLSL\"},\n")
+endforeach()
+string(APPEND body "\t};\n\n\treturn all;\n}\n\n} // namespace osgSlug::embedded\n")
+file(WRITE ${OUTPUT}.tmp "${body}")
+file(COPY_FILE ${OUTPUT}.tmp ${OUTPUT} ONLY_IF_DIFFERENT)

@@ -1,0 +1,81 @@
+#pragma once
+
+// A slughorn::Atlas that also owns its GPU side: the curve, band and gradient textures and the
+// shape buffer every drawable of the atlas reads, and the StateSet they share.
+
+#include <cstdint>
+
+#include <osg/BufferIndexBinding>
+#include <osg/BufferObject>
+#include <osg/Referenced>
+#include <osg/StateSet>
+#include <osg/Texture2D>
+#include <slughorn/atlas.hpp>
+
+namespace osgSlug {
+
+class Atlas: public osg::Referenced, public slughorn::Atlas {
+public:
+	// Texture units of the atlas textures.
+	static constexpr unsigned int CURVE_TEXTURE_UNIT = 0;
+	static constexpr unsigned int BAND_TEXTURE_UNIT = 1;
+	static constexpr unsigned int GRADIENT_TEXTURE_UNIT = 2;
+
+	// Shader storage binding of the shape buffer (the layer buffer is binding 1).
+	static constexpr unsigned int SHAPE_BUFFER_BINDING = 0;
+
+	// Bytes per shape in the shape buffer: bandXform, shapeData, frame (3 x 16).
+	static constexpr unsigned int SHAPE_RECORD_BYTES = 48;
+
+	explicit Atlas(uint32_t width = 512);
+
+	// Takes over an atlas built elsewhere (read from a .slug file, say).
+	explicit Atlas(slughorn::Atlas&& atlas);
+
+	// Uploads the built atlas: curve (RGBA32F) and band (RGBA16UI) textures, nearest filtered;
+	// the gradient texture (RGBA8, linear) only when there are gradients; the shape buffer.
+	// Throws std::logic_error when the atlas is not built.
+	void packTextures();
+
+	bool isPacked() const { return _curveTexture.valid(); }
+
+	// The state every drawable of this atlas shares: textures, shape buffer, uniforms,
+	// premultiplied blending, TRANSPARENT_BIN, depth test on with depth writes off, and the
+	// #defines of the features this atlas uses. Merge it into a drawable's StateSet (or put it
+	// on a parent node). Throws std::logic_error before packTextures().
+	osg::ref_ptr<osg::StateSet> createDefaultStateSet() const;
+
+	osg::Texture2D* getCurveTexture() const { return _curveTexture.get(); }
+	osg::Texture2D* getBandTexture() const { return _bandTexture.get(); }
+	// Null when the atlas has no gradients.
+	osg::Texture2D* getGradientTexture() const { return _gradientTexture.get(); }
+	// 12 uints per shape (SHAPE_RECORD_BYTES), indexed by Shape::index.
+	osg::UIntArray* getShapeBuffer() const { return _shapeBuffer.get(); }
+
+	// True when some shape fills by the even-odd rule.
+	bool usesEvenOdd() const { return _usesEvenOdd; }
+
+protected:
+	~Atlas() override;
+
+private:
+	osg::ref_ptr<osg::Texture2D> _curveTexture;
+	osg::ref_ptr<osg::Texture2D> _bandTexture;
+	osg::ref_ptr<osg::Texture2D> _gradientTexture;
+	osg::ref_ptr<osg::UIntArray> _shapeBuffer;
+	osg::ref_ptr<osg::ShaderStorageBufferBinding> _shapeBinding;
+	bool _usesEvenOdd = false;
+};
+
+// Shows only some layers of every drawable under `stateSet`: bit (layer index + 1) of the
+// concatenated 32-bit words shows that layer; no words, or all zero, shows every layer. Compiles
+// the mask into the shaders (OSGSLUG_LAYER_MASK) only while set; an empty mask removes it.
+void setLayerMask(osg::StateSet* stateSet, const std::vector<uint32_t>& words);
+
+// Switches every drawable under `stateSet` into debug mode `mode` (user guide 16.2.1: 1
+// checkerboard bands, 2 band edges, 3 quad border, 4 heatmap, 5 heatmap + grid, 6 show quads);
+// 0 removes the debug code. OSGSLUG_DEBUG=# in the environment does this in
+// createDefaultStateSet(). Throws std::invalid_argument outside 0..6.
+void setDebugMode(osg::StateSet* stateSet, int mode);
+
+} // namespace osgSlug

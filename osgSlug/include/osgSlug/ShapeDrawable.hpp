@@ -1,0 +1,110 @@
+#pragma once
+
+// The drawables of osgSlug: one quad per layer of a slughorn::CompositeShape, covered by the
+// Slug fragment shader. ShapeDrawable owns the geometry loop; SSBOShapeDrawable (GL 4.3, the
+// default) keeps per-layer data in a shader storage buffer, GL3ShapeDrawable (GL 3.3) in vertex
+// attributes. Both draw the same pixels.
+//
+// Effect ids (Layer::effectId, setLayerEffectId):
+//   0  plain fill
+//   8  EFFECT_SPIN: rigid rotation about the layer origin by simulation time * param rad/s
+//   9  EFFECT_ROTATE: rigid rotation about the layer origin by the angle param (radians)
+// Other ids draw as 0; user effects hook in by overriding slug_emitVertex (shaders/
+// slug_vertex.glsl) through OSGSLUG_SHADER_PATH, where effectId and param arrive unchanged.
+
+#include <cstddef>
+#include <cstdint>
+
+#include <osg/Geometry>
+#include <slughorn/composite_shape.hpp>
+
+#include "Atlas.hpp"
+#include "LayerRecord.hpp"
+
+namespace osgSlug {
+
+class ShapeDrawable: public osg::Geometry {
+public:
+	static constexpr uint32_t EFFECT_NONE = 0;
+	static constexpr uint32_t EFFECT_SPIN = 8;
+	static constexpr uint32_t EFFECT_ROTATE = 9;
+
+	// The atlas must be built; compile() needs it packed.
+	void setAtlas(Atlas* atlas) { _atlas = atlas; }
+	Atlas* getAtlas() const { return _atlas.get(); }
+
+	// What to draw: the layers of a composite (copied), or one shape as a single white layer.
+	void setComposite(const slughorn::CompositeShape& composite) { _composite = composite; }
+	void setShape(const slughorn::Key& key, const slughorn::Color& color = {1, 1, 1, 1}, slughorn::slug_t scale = 1);
+	const slughorn::CompositeShape& getComposite() const { return _composite; }
+
+	// Builds the vertices and per-layer data and writes the program (and, for the SSBO path,
+	// the layer buffer binding) into this drawable's StateSet; merge the atlas'
+	// createDefaultStateSet() into it (or a parent's). Layers whose key the atlas lacks are
+	// reported through osg::notify and drawn as nothing. Throws std::logic_error without a
+	// packed atlas and std::out_of_range for a gradient id the atlas lacks.
+	void compile();
+	bool isCompiled() const { return _compiled; }
+
+	std::size_t getNumLayers() const { return _composite.layers.size(); }
+
+	// Runtime changes of one layer (0-based); each throws std::logic_error before compile() and
+	// std::out_of_range for a bad index. The change reaches the GPU after dirtyLayers().
+	void setLayerColor(std::size_t layer, const slughorn::Color& color);
+	void setLayerEffectId(std::size_t layer, uint32_t effectId, slughorn::slug_t param);
+	void setLayerEffectId(std::size_t layer, uint32_t effectId);
+	void setLayerVisible(std::size_t layer, bool visible);
+	// Draws another shape of the atlas in this layer's place (glyph-swap cycling: load the
+	// glyphs with LoadConfig::uniform so they share one box). Updates the layer's 4 vertices.
+	void setLayerShape(std::size_t layer, const slughorn::Key& key);
+	void setLayerShapeIndex(std::size_t layer, uint32_t shapeIndex);
+
+	// Uploads the changes of one layer, or of all layers.
+	virtual void dirtyLayers(std::size_t layer) = 0;
+	virtual void dirtyLayers() = 0;
+
+	// The layer a primitive (triangle) index of accept(PrimitiveFunctor) belongs to, e.g. from
+	// osgUtil::LineSegmentIntersector::Intersection::primitiveIndex.
+	static std::size_t layerOfPrimitive(unsigned int primitiveIndex) { return primitiveIndex / 2; }
+
+	osg::BoundingBox computeBoundingBox() const override;
+	void drawImplementation(osg::RenderInfo& renderInfo) const override;
+	// Triangles of every layer at its object-space quad, for picking and intersection.
+	void accept(osg::PrimitiveFunctor& functor) const override;
+	using osg::Geometry::accept;
+
+protected:
+	ShapeDrawable();
+	ShapeDrawable(Atlas* atlas, const slughorn::CompositeShape& composite);
+	ShapeDrawable(const ShapeDrawable& other, const osg::CopyOp& copyop);
+	~ShapeDrawable() override;
+
+	// The path's part of compile(): the per-layer arrays and the StateSet entries.
+	virtual void compilePath(osg::StateSet& stateSet) = 0;
+	// Writes layer `i`'s current record wherever the path keeps it.
+	virtual void writeLayer(std::size_t layer) = 0;
+
+	// Layer `i`'s record as it stands, and the shape it draws now (null when its key is missing).
+	const LayerRecord& layerRecord(std::size_t layer) const { return _records[layer]; }
+	const slughorn::Shape* layerShape(std::size_t layer) const { return _shapes[layer]; }
+
+	// a_position (xyz corner, w = 1-based layer) and a_emCoord (xy shape-local, zw uv): 4 per layer.
+	osg::ref_ptr<osg::Vec4Array> _positions;
+	osg::ref_ptr<osg::Vec4Array> _emCoords;
+
+	void requireCompiled(const char* what, std::size_t layer) const;
+	void markDynamic();
+
+	osg::ref_ptr<Atlas> _atlas;
+	slughorn::CompositeShape _composite;
+
+private:
+	void writeVertices(std::size_t layer);
+	void updateRecord(std::size_t layer);
+
+	std::vector<const slughorn::Shape*> _shapes;
+	std::vector<LayerRecord> _records;
+	bool _compiled = false;
+};
+
+} // namespace osgSlug

@@ -1,0 +1,253 @@
+#include "osgSlug/EGLGraphicsContext.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <mutex>
+
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+#include <osg/Notify>
+#include <osg/State>
+
+namespace osgSlug {
+
+namespace {
+
+// A display on Mesa's surfaceless platform, else the first EGL device, else nothing.
+EGLDisplay openDisplay(std::string& tried) {
+	EGLDisplay display = eglGetPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+
+	if(display != EGL_NO_DISPLAY && eglInitialize(display, nullptr, nullptr)) return display;
+
+	tried = "surfaceless Mesa platform unavailable";
+
+	const auto queryDevices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
+
+	if(!queryDevices) return EGL_NO_DISPLAY;
+
+	EGLDeviceEXT device = nullptr;
+	EGLint count = 0;
+
+	if(!queryDevices(1, &device, &count) || count < 1) {
+		tried += "; no EGL device";
+
+		return EGL_NO_DISPLAY;
+	}
+
+	display = eglGetPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, device, nullptr);
+
+	if(display != EGL_NO_DISPLAY && eglInitialize(display, nullptr, nullptr)) return display;
+
+	tried += "; EGL device platform unavailable";
+
+	return EGL_NO_DISPLAY;
+}
+
+// "4.5 (Compatibility Profile) Mesa ..." -> 4.5
+double parseVersion(const char* text) {
+	if(!text) return 0.0;
+
+	char* end = nullptr;
+	const long major = std::strtol(text, &end, 10);
+
+	if(end == text || *end != '.') return 0.0;
+
+	const long minor = std::strtol(end + 1, nullptr, 10);
+
+	return double(major) + double(minor) / 10.0;
+}
+
+class EGLWindowingSystem: public osg::GraphicsContext::WindowingSystemInterface {
+public:
+	EGLWindowingSystem() { setName("EGL"); }
+
+	unsigned int getNumScreens(const osg::GraphicsContext::ScreenIdentifier&) override { return 1; }
+
+	void getScreenSettings(const osg::GraphicsContext::ScreenIdentifier&, osg::GraphicsContext::ScreenSettings& settings) override {
+		// A pbuffer has no screen; report a nominal one so window-oriented code has numbers.
+		settings.width = 1024;
+		settings.height = 1024;
+		settings.refreshRate = 0.0;
+		settings.colorDepth = 32;
+	}
+
+	void enumerateScreenSettings(const osg::GraphicsContext::ScreenIdentifier& id, osg::GraphicsContext::ScreenSettingsList& list) override {
+		list.resize(1);
+		getScreenSettings(id, list.front());
+	}
+
+	osg::GraphicsContext* createGraphicsContext(osg::GraphicsContext::Traits* traits) override {
+		osg::ref_ptr<EGLGraphicsContext> context = new EGLGraphicsContext(traits);
+
+		return context.release();
+	}
+};
+
+} // namespace
+
+EGLGraphicsContext::EGLGraphicsContext(osg::GraphicsContext::Traits* traits) {
+	_traits = traits;
+
+	setState(new osg::State);
+	getState()->setGraphicsContext(this);
+
+	if(_traits.valid() && _traits->sharedContext.valid()) {
+		getState()->setContextID(_traits->sharedContext->getState()->getContextID());
+		incrementContextIDUsageCount(getState()->getContextID());
+	}
+
+	else getState()->setContextID(osg::GraphicsContext::createNewContextID());
+
+	// OSG's GL2 build on a compatibility context: the shaders read osg_ModelViewProjectionMatrix.
+	getState()->setUseModelViewAndProjectionUniforms(true);
+
+	_valid = _traits.valid() && _traits->width > 0 && _traits->height > 0;
+
+	if(!_valid) _error = "EGLGraphicsContext: traits need a positive width and height";
+}
+
+EGLGraphicsContext::~EGLGraphicsContext() {
+	close(true);
+}
+
+osg::ref_ptr<osg::GraphicsContext::Traits> EGLGraphicsContext::defaultTraits(int width, int height) {
+	osg::ref_ptr<osg::GraphicsContext::Traits> traits = new osg::GraphicsContext::Traits;
+
+	traits->x = 0;
+	traits->y = 0;
+	traits->width = width;
+	traits->height = height;
+	traits->red = traits->green = traits->blue = traits->alpha = 8;
+	traits->depth = 24;
+	traits->windowDecoration = false;
+	traits->doubleBuffer = true;
+	traits->pbuffer = true;
+	traits->windowingSystemPreference = "EGL";
+
+	return traits;
+}
+
+bool EGLGraphicsContext::fail(const std::string& what) {
+	_error = "EGLGraphicsContext: " + what + " (EGL error 0x" + [] {
+		char hex[16];
+		std::snprintf(hex, sizeof hex, "%04x", unsigned(eglGetError()));
+		return std::string(hex);
+	}() + ")";
+
+	OSG_WARN << _error << std::endl;
+	closeImplementation();
+	_valid = false;
+
+	return false;
+}
+
+bool EGLGraphicsContext::realizeImplementation() {
+	if(_realized) return true;
+	if(!_valid) return false;
+
+	std::string tried;
+	EGLDisplay display = openDisplay(tried);
+
+	if(display == EGL_NO_DISPLAY) return fail("no EGL display: " + tried);
+
+	_display = display;
+
+	if(!eglBindAPI(EGL_OPENGL_API)) return fail("desktop OpenGL is not available through EGL");
+
+	const EGLint configAttributes[] = {
+		EGL_SURFACE_TYPE, EGL_PBUFFER_BIT,
+		EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
+		EGL_RED_SIZE, EGLint(_traits->red),
+		EGL_GREEN_SIZE, EGLint(_traits->green),
+		EGL_BLUE_SIZE, EGLint(_traits->blue),
+		EGL_ALPHA_SIZE, EGLint(_traits->alpha),
+		EGL_DEPTH_SIZE, EGLint(_traits->depth),
+		EGL_STENCIL_SIZE, EGLint(_traits->stencil),
+		EGL_NONE};
+	EGLConfig config = nullptr;
+	EGLint configs = 0;
+
+	if(!eglChooseConfig(display, configAttributes, &config, 1, &configs) || configs < 1)
+		return fail("no pbuffer config with the requested color/depth/stencil bits");
+
+	const EGLint surfaceAttributes[] = {EGL_WIDTH, EGLint(_traits->width), EGL_HEIGHT, EGLint(_traits->height), EGL_NONE};
+
+	_surface = eglCreatePbufferSurface(display, config, surfaceAttributes);
+
+	if(_surface == EGL_NO_SURFACE) return fail("cannot create a " + std::to_string(_traits->width) + "x" + std::to_string(_traits->height) + " pbuffer");
+
+	// A compatibility context: Debian's OSG is a GL2 build (fixed-function state, gl_Vertex).
+	const EGLint contextAttributes[] = {EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT, EGL_NONE};
+	EGLContext shared = EGL_NO_CONTEXT;
+
+	if(_traits->sharedContext.valid()) {
+		if(auto* other = dynamic_cast<EGLGraphicsContext*>(_traits->sharedContext.get())) shared = other->_context;
+	}
+
+	_context = eglCreateContext(display, config, shared, contextAttributes);
+
+	if(_context == EGL_NO_CONTEXT) return fail("cannot create an OpenGL compatibility context");
+
+	if(!eglMakeCurrent(display, _surface, _surface, _context)) return fail("cannot make the context current");
+
+	using GetString = const unsigned char* (*)(unsigned int);
+	const auto getString = reinterpret_cast<GetString>(eglGetProcAddress("glGetString"));
+
+	_glVersion = getString ? parseVersion(reinterpret_cast<const char*>(getString(0x1F02 /* GL_VERSION */))) : 0.0;
+
+	eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+
+	_realized = true;
+
+	return true;
+}
+
+void EGLGraphicsContext::closeImplementation() {
+	auto display = static_cast<EGLDisplay>(_display);
+
+	if(display != EGL_NO_DISPLAY && display) {
+		eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+
+		if(_context) eglDestroyContext(display, _context);
+		if(_surface) eglDestroySurface(display, _surface);
+	}
+
+	// The display stays initialized: EGL displays are per-process singletons that other
+	// contexts of this process may still use.
+	_context = nullptr;
+	_surface = nullptr;
+	_display = nullptr;
+	_realized = false;
+}
+
+bool EGLGraphicsContext::makeCurrentImplementation() {
+	return _realized && eglMakeCurrent(_display, _surface, _surface, _context);
+}
+
+bool EGLGraphicsContext::makeContextCurrentImplementation(osg::GraphicsContext* readContext) {
+	auto* read = dynamic_cast<EGLGraphicsContext*>(readContext);
+
+	return _realized && eglMakeCurrent(_display, _surface, read ? read->_surface : _surface, _context);
+}
+
+bool EGLGraphicsContext::releaseContextImplementation() {
+	return _realized && eglMakeCurrent(_display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+}
+
+void EGLGraphicsContext::bindPBufferToTextureImplementation(GLenum) {
+	OSG_NOTICE << "EGLGraphicsContext: binding the pbuffer to a texture is not supported; render to an FBO instead" << std::endl;
+}
+
+void EGLGraphicsContext::swapBuffersImplementation() {
+	if(_realized) eglSwapBuffers(_display, _surface);
+}
+
+void registerEGLWindowingSystem() {
+	static std::once_flag once;
+
+	std::call_once(once, [] {
+		osg::GraphicsContext::getWindowingSystemInterfaces()->addWindowingSystemInterface(new EGLWindowingSystem);
+	});
+}
+
+} // namespace osgSlug

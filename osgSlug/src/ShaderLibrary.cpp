@@ -1,0 +1,70 @@
+#include "ShaderLibrary.hpp"
+
+#include <cstdlib>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+
+#include <osg/Shader>
+
+#include "EmbeddedShaders.hpp"
+
+namespace osgSlug::shaders {
+
+namespace {
+
+// The features a drawable's or atlas' StateSet may switch on with setDefine().
+const char* const FEATURE_DEFINES = "#pragma import_defines(OSGSLUG_GRADIENTS, OSGSLUG_EVEN_ODD, OSGSLUG_EFFECTS, OSGSLUG_DEBUG, OSGSLUG_LAYER_MASK)\n";
+
+std::string assemble(const char* version, std::initializer_list<const char*> files) {
+	std::string text = std::string("#version ") + version + "\n" + FEATURE_DEFINES;
+
+	for(const char* file : files) text += "// ---- " + std::string(file) + "\n" + source(file);
+
+	return text;
+}
+
+} // namespace
+
+std::string source(const std::string& name) {
+	if(const char* dir = std::getenv("OSGSLUG_SHADER_PATH"); dir && *dir) {
+		std::ifstream file(std::string(dir) + "/" + name);
+
+		if(file) {
+			std::ostringstream text;
+
+			text << file.rdbuf();
+
+			return text.str();
+		}
+	}
+
+	for(const embedded::Shader& shader : embedded::shaders()) {
+		if(name == shader.name) return shader.source;
+	}
+
+	throw std::runtime_error("osgSlug: no shader file '" + name + "' (embedded or in OSGSLUG_SHADER_PATH)");
+}
+
+osg::Program* program(Path path) {
+	static std::mutex mutex;
+	static osg::ref_ptr<osg::Program> programs[2];
+
+	std::lock_guard<std::mutex> lock(mutex);
+	osg::ref_ptr<osg::Program>& slot = programs[path == Path::SSBO ? 0 : 1];
+
+	if(!slot) {
+		const bool ssbo = path == Path::SSBO;
+		const char* version = ssbo ? "430" : "330";
+
+		slot = new osg::Program;
+		slot->setName(ssbo ? "osgSlug SSBO path" : "osgSlug GL3 path");
+		slot->addShader(new osg::Shader(osg::Shader::VERTEX, assemble(version, {"slug_vertex.glsl", ssbo ? "slug_ssbo.vert.glsl" : "slug_gl3.vert.glsl"})));
+		slot->addShader(new osg::Shader(osg::Shader::FRAGMENT, assemble(version, {"slug_coverage.glsl", "slug_fragment.glsl"})));
+	}
+
+	return slot.get();
+}
+
+} // namespace osgSlug::shaders

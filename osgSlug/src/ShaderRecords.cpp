@@ -1,0 +1,73 @@
+#include "ShaderRecords.hpp"
+
+#include <bit>
+#include <stdexcept>
+#include <string>
+
+namespace osgSlug::records {
+
+namespace {
+
+// The u16 at `texel`, channel `channel` of the band texture.
+uint32_t bandValue(const slughorn::Atlas::TextureData& bands, std::size_t texel, std::size_t channel) {
+	const std::size_t at = (texel * 4 + channel) * 2;
+
+	if(at + 1 >= bands.bytes.size()) throw std::out_of_range("osgSlug: band texel " + std::to_string(texel) + " is outside the band texture");
+
+	return uint32_t(bands.bytes[at]) | uint32_t(bands.bytes[at + 1]) << 8;
+}
+
+} // namespace
+
+ShapeRecord shapeRecord(const slughorn::Shape& shape, const slughorn::Atlas::TextureData& bandTexture) {
+	const uint32_t bandBase = shape.bandTexY * bandTexture.width + shape.bandTexX;
+	// An indirect Y axis' band count is its table's last slot + 1 (slot 31 = texel 7, channel 3).
+	const uint32_t bandsY = shape.bandIndirectY && !shape.empty() ? bandValue(bandTexture, bandBase + 7, 3) + 1 : shape.bandMaxY + 1;
+	const uint32_t flags = (shape.bandIndirectX ? FLAG_INDIRECT_X : 0u) | (shape.bandIndirectY ? FLAG_INDIRECT_Y : 0u) |
+		(shape.fillRule == slughorn::FillRule::EvenOdd ? FLAG_EVEN_ODD : 0u);
+
+	return {
+		osg::Vec4(shape.bandScaleX, shape.bandScaleY, shape.bandOffsetX, shape.bandOffsetY),
+		osg::Vec4ui(bandBase, shape.curveTexY * bandTexture.width + shape.curveTexX, shape.bandMaxX | shape.bandMaxY << 16, flags | bandsY << 8),
+		osg::Vec4(shape.frameX, shape.frameY, shape.frameSize, 0.0f)};
+}
+
+void appendShape(osg::UIntArray& buffer, const slughorn::Shape& shape, const slughorn::Atlas::TextureData& bandTexture) {
+	const ShapeRecord r = shapeRecord(shape, bandTexture);
+
+	for(int i = 0; i < 4; i++) buffer.push_back(std::bit_cast<uint32_t>(r.bandXform[i]));
+	for(int i = 0; i < 4; i++) buffer.push_back(r.data[i]);
+	for(int i = 0; i < 4; i++) buffer.push_back(std::bit_cast<uint32_t>(r.frame[i]));
+}
+
+LayerRecord layerRecord(const slughorn::Atlas& atlas, const slughorn::Layer& layer, const slughorn::Shape& shape) {
+	LayerRecord r;
+
+	r.color = osg::Vec4(layer.color.r, layer.color.g, layer.color.b, layer.color.a);
+	r.effectData = osg::Vec4(float(layer.effectId), float(shape.index), layer.visible ? layer.scale : 0.0f, layer.effectParam);
+
+	if(layer.gradientId == 0) return r;
+
+	if(layer.gradientId > atlas.gradients().size())
+		throw std::out_of_range("osgSlug: layer '" + layer.key.str() + "' uses gradient " + std::to_string(layer.gradientId) + " but the atlas has " + std::to_string(atlas.gradients().size()));
+
+	// The gradient maps em to gradient space, q = M em + t, and em = frame + frameSize local.
+	// Sweep only needs the angle of q, which any positive scale keeps, so its matrix stays M
+	// (whose determinant encodes the arc span) and q is divided by frameSize instead.
+	const slughorn::GradientInfo& gradient = atlas.gradients()[layer.gradientId - 1];
+	const slughorn::Matrix& m = gradient.transform;
+	const bool sweep = gradient.type == slughorn::GradientInfo::Type::Sweep;
+	const double size = shape.frameSize;
+	const double k = sweep ? 1.0 : size;
+	const double divide = sweep ? size : 1.0;
+	const double tx = (double(m.xx) * shape.frameX + double(m.xy) * shape.frameY + m.x0) / divide;
+	const double ty = (double(m.yx) * shape.frameX + double(m.yy) * shape.frameY + m.y0) / divide;
+	const float kind = gradient.type == slughorn::GradientInfo::Type::Linear ? GRADIENT_LINEAR : (sweep ? GRADIENT_SWEEP : gradient.innerRadius);
+
+	r.gradientMeta = osg::Vec4(float(layer.gradientId), float(tx), float(ty), kind);
+	r.gradientXform = osg::Vec4(float(m.xx * k), float(m.yx * k), float(m.xy * k), float(m.yy * k));
+
+	return r;
+}
+
+} // namespace osgSlug::records

@@ -1,0 +1,41 @@
+#pragma once
+
+// The records the shaders read, packed on the CPU: one per shape (the SSBO shape buffer, or the
+// GL3 path's per-vertex copies) and one per layer. shaders/ documents the same layouts.
+
+#include <cstddef>
+#include <cstdint>
+
+#include <osg/Array>
+#include <osg/Vec4>
+#include <osg/Vec4ui>
+#include <slughorn/atlas.hpp>
+
+#include "osgSlug/LayerRecord.hpp"
+
+namespace osgSlug::records {
+
+// uints per shape record: bandXform (4 floats as bits), data (4 uints), frame (4 floats).
+inline constexpr std::size_t SHAPE_UINTS = 12;
+
+// slug_coverage.glsl's flag bits and gradient kinds of slug_fragment.glsl.
+inline constexpr uint32_t FLAG_INDIRECT_X = 1;
+inline constexpr uint32_t FLAG_INDIRECT_Y = 2;
+inline constexpr uint32_t FLAG_EVEN_ODD = 4;
+inline constexpr float GRADIENT_LINEAR = -1.0f;
+inline constexpr float GRADIENT_SWEEP = -2.0f;
+
+struct ShapeRecord {
+	osg::Vec4 bandXform;
+	osg::Vec4ui data;
+	osg::Vec4 frame;
+};
+
+ShapeRecord shapeRecord(const slughorn::Shape& shape, const slughorn::Atlas::TextureData& bandTexture);
+
+void appendShape(osg::UIntArray& buffer, const slughorn::Shape& shape, const slughorn::Atlas::TextureData& bandTexture);
+
+// Throws std::out_of_range naming the layer's key when its gradient id is not in the atlas.
+LayerRecord layerRecord(const slughorn::Atlas& atlas, const slughorn::Layer& layer, const slughorn::Shape& shape);
+
+} // namespace osgSlug::records

@@ -1,0 +1,216 @@
+// The Slug coverage library: band decode and the two-ray coverage, line for line the same math
+// as slughorn/src/coverage_math.hpp and slughorn/src/render.cpp (see slughorn/FORMAT.md for the
+// texture layout). Any change here is a change there.
+
+uniform sampler2D osgSlug_curveTexture;  // RGBA32F, texelFetch only
+uniform usampler2D osgSlug_bandTexture;  // RGBA16UI
+uniform int osgSlug_textureWidthShift;   // log2 of the atlas width (both textures share it)
+
+// One shape of the atlas shape buffer (binding 0), or the GL3 path's flat attributes:
+//   bandXform = (bandScaleX, bandScaleY, bandOffsetX, bandOffsetY)
+//   data.x = band block base (linear texel), data.y = curve base (linear texel),
+//   data.z = bandMaxX | bandMaxY << 16, data.w = flags | horizontal band count << 8
+//   (flag bit 0: X indirect, bit 1: Y indirect, bit 2: even-odd fill)
+const uint SLUG_INDIRECT_X = 1u;
+const uint SLUG_INDIRECT_Y = 2u;
+const uint SLUG_EVEN_ODD = 4u;
+const uint SLUG_INDIRECTION_TEXELS = 8u;
+
+ivec2 slug_texel(uint linear) {
+	return ivec2(int(linear & ((1u << uint(osgSlug_textureWidthShift)) - 1u)), int(linear >> uint(osgSlug_textureWidthShift)));
+}
+
+uvec4 slug_bandTexel(uint base, uint texel) {
+	return texelFetch(osgSlug_bandTexture, slug_texel(base + texel), 0);
+}
+
+vec4 slug_curveTexel(uint base, uint ref) {
+	return texelFetch(osgSlug_curveTexture, slug_texel(base + ref), 0);
+}
+
+uint slug_component(uvec4 texel, uint i) {
+	return i == 0u ? texel.x : (i == 1u ? texel.y : (i == 2u ? texel.z : texel.w));
+}
+
+// The band of a local coordinate on one axis: direct, or through the axis' 32-slot table.
+uint slug_bandIndex(float local, float scale, float offset, uint maxBand, bool indirect, uint base, uint tableTexel) {
+	uint index = uint(clamp(local * scale + offset, 0.0, float(maxBand)));
+
+	if(indirect) index = slug_component(slug_bandTexel(base, tableTexel + index / 4u), index & 3u);
+
+	return index;
+}
+
+// Band header `index`: (curve count, list texel from the block start).
+uvec2 slug_bandHeader(uint base, uint headerBase, uint index) {
+	uvec4 texel = slug_bandTexel(base, headerBase + index / 2u);
+
+	return (index & 1u) == 0u ? texel.xy : texel.zw;
+}
+
+uint slug_curveRef(uint base, uint listTexel, uint i) {
+	return slug_component(slug_bandTexel(base, listTexel + i / 4u), i & 3u);
+}
+
+struct SlugRays {
+	float xcov;
+	float ycov;
+	float xwgt;
+	float ywgt;
+	uint iters;
+};
+
+uint slug_calcRootCode(float y1, float y2, float y3) {
+	uint i1 = floatBitsToUint(y1) >> 31u;
+	uint i2 = floatBitsToUint(y2) >> 30u;
+	uint i3 = floatBitsToUint(y3) >> 29u;
+	uint shift = (i2 & 2u) | (i1 & ~2u);
+
+	shift = (i3 & 4u) | (shift & ~4u);
+
+	return (0x2E74u >> shift) & 0x0101u;
+}
+
+bool slug_solveRoots(float a, float b, float c, uint code, out vec2 t) {
+	float disc = b * b - a * c;
+
+	t = vec2(0.0);
+
+	if(code == 0x0101u && !(disc > 0.0)) return false;
+
+	float d = sqrt(max(disc, 0.0));
+	float q = b >= 0.0 ? b + d : b - d;
+	float rootQ = q / a;
+	float rootC = q != 0.0 ? c / q : 0.0;
+
+	t = b >= 0.0 ? vec2(rootC, rootQ) : vec2(rootQ, rootC);
+
+	return true;
+}
+
+void slug_addHorizontal(inout SlugRays s, vec4 p12, vec2 p3, float ppu) {
+	uint code = slug_calcRootCode(p12.y, p12.w, p3.y);
+
+	if(code == 0u) return;
+
+	float ay = p12.y - p12.w * 2.0 + p3.y;
+	float by = p12.y - p12.w;
+	vec2 t;
+
+	if(!slug_solveRoots(ay, by, p12.y, code, t)) return;
+
+	float ax = p12.x - p12.z * 2.0 + p3.x;
+	float bx = p12.x - p12.z;
+	vec2 r = vec2((ax * t.x - bx * 2.0) * t.x + p12.x, (ax * t.y - bx * 2.0) * t.y + p12.x) * ppu;
+
+	if((code & 1u) != 0u) {
+		s.xcov += clamp(r.x + 0.5, 0.0, 1.0);
+		s.xwgt = max(s.xwgt, clamp(1.0 - abs(r.x) * 2.0, 0.0, 1.0));
+	}
+
+	if(code > 1u) {
+		s.xcov -= clamp(r.y + 0.5, 0.0, 1.0);
+		s.xwgt = max(s.xwgt, clamp(1.0 - abs(r.y) * 2.0, 0.0, 1.0));
+	}
+}
+
+void slug_addVertical(inout SlugRays s, vec4 p12, vec2 p3, float ppu) {
+	uint code = slug_calcRootCode(p12.x, p12.z, p3.x);
+
+	if(code == 0u) return;
+
+	float ax = p12.x - p12.z * 2.0 + p3.x;
+	float bx = p12.x - p12.z;
+	vec2 t;
+
+	if(!slug_solveRoots(ax, bx, p12.x, code, t)) return;
+
+	float ay = p12.y - p12.w * 2.0 + p3.y;
+	float by = p12.y - p12.w;
+	vec2 r = vec2((ay * t.x - by * 2.0) * t.x + p12.y, (ay * t.y - by * 2.0) * t.y + p12.y) * ppu;
+
+	if((code & 1u) != 0u) {
+		s.ycov -= clamp(r.x + 0.5, 0.0, 1.0);
+		s.ywgt = max(s.ywgt, clamp(1.0 - abs(r.x) * 2.0, 0.0, 1.0));
+	}
+
+	if(code > 1u) {
+		s.ycov += clamp(r.y + 0.5, 0.0, 1.0);
+		s.ywgt = max(s.ywgt, clamp(1.0 - abs(r.y) * 2.0, 0.0, 1.0));
+	}
+}
+
+float slug_combine(SlugRays s, bool evenOdd) {
+	float coverage = max(
+		abs(s.xcov * s.xwgt + s.ycov * s.ywgt) / max(s.xwgt + s.ywgt, 1.0 / 65536.0),
+		min(abs(s.xcov), abs(s.ycov)));
+
+	if(evenOdd) coverage = 1.0 - abs(1.0 - fract(coverage * 0.5) * 2.0);
+
+	return clamp(coverage, 0.0, 1.0);
+}
+
+// Where a sample's bands are: the header texel base and both band indices.
+struct SlugBands {
+	uint headerBase;
+	uint bandX;
+	uint bandY;
+	uint bandsY;
+};
+
+SlugBands slug_findBands(vec2 local, vec4 bandXform, uvec4 data) {
+	uint flags = data.w & 0xFFu;
+	bool indirectX = (flags & SLUG_INDIRECT_X) != 0u;
+	bool indirectY = (flags & SLUG_INDIRECT_Y) != 0u;
+	uint tableX = indirectY ? SLUG_INDIRECTION_TEXELS : 0u;
+	SlugBands b;
+
+	b.headerBase = tableX + (indirectX ? SLUG_INDIRECTION_TEXELS : 0u);
+	b.bandsY = data.w >> 8u;
+	b.bandY = slug_bandIndex(local.y, bandXform.y, bandXform.w, data.z >> 16u, indirectY, data.x, 0u);
+	b.bandX = slug_bandIndex(local.x, bandXform.x, bandXform.z, data.z & 0xFFFFu, indirectX, data.x, tableX);
+
+	return b;
+}
+
+// Coverage at a shape-local point; ppu = pixels per local unit along x (horizontal ray) and y.
+float slug_coverage(vec2 local, vec2 ppu, vec4 bandXform, uvec4 data, out uint iters) {
+	SlugBands b = slug_findBands(local, bandXform, data);
+	SlugRays s = SlugRays(0.0, 0.0, 0.0, 0.0, 0u);
+	uint base = data.x;
+	uint curveBase = data.y;
+
+	uvec2 h = slug_bandHeader(base, b.headerBase, b.bandY);
+
+	for(uint i = 0u; i < h.x; i++) {
+		uint ref = slug_curveRef(base, h.y, i);
+		vec4 p12 = slug_curveTexel(curveBase, ref) - vec4(local, local);
+		vec2 p3 = slug_curveTexel(curveBase, ref + 1u).xy - local;
+
+		if(max(max(p12.x, p12.z), p3.x) * ppu.x < -0.5) break;
+
+		slug_addHorizontal(s, p12, p3, ppu.x);
+		s.iters++;
+	}
+
+	uvec2 v = slug_bandHeader(base, b.headerBase, b.bandsY + b.bandX);
+
+	for(uint i = 0u; i < v.x; i++) {
+		uint ref = slug_curveRef(base, v.y, i);
+		vec4 p12 = slug_curveTexel(curveBase, ref) - vec4(local, local);
+		vec2 p3 = slug_curveTexel(curveBase, ref + 1u).xy - local;
+
+		if(max(max(p12.y, p12.w), p3.y) * ppu.y < -0.5) break;
+
+		slug_addVertical(s, p12, p3, ppu.y);
+		s.iters++;
+	}
+
+	iters = s.iters;
+
+#ifdef OSGSLUG_EVEN_ODD
+	return slug_combine(s, (data.w & SLUG_EVEN_ODD) != 0u);
+#else
+	return slug_combine(s, false);
+#endif
+}

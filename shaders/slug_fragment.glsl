@@ -1,0 +1,155 @@
+// The fragment stage shared by both drawable paths: coverage, color or gradient, premultiplied
+// output, and the optional features (each compiled in only when its #define is set).
+
+flat in vec4 v_color;          // straight RGBA
+flat in vec4 v_bandXform;
+flat in uvec4 v_shapeData;
+flat in vec4 v_gradientMeta;   // (gradientId, translation x, y, kind: see slug_gradientT)
+flat in vec4 v_gradientXform;  // column-major 2x2: shape-local -> gradient space
+flat in uint v_layer;          // 1-based layer index
+in vec2 v_local;               // shape-local coordinate
+in vec2 v_uv;                  // [0, 1] across the layer's quad
+
+out vec4 fragColor;
+
+#ifdef OSGSLUG_GRADIENTS
+uniform sampler2D osgSlug_gradientTexture; // RGBA8 premultiplied ramps, 256 texels per row
+uniform int osgSlug_gradientCount;
+
+const float SLUG_GRADIENT_LINEAR = -1.0;
+const float SLUG_GRADIENT_SWEEP = -2.0;
+const float SLUG_TWO_PI = 6.28318530717958647692;
+
+// The gradient parameter of a local point (slughorn/gradient.hpp defines each kind):
+// kind -1 linear t = q.x; kind -2 sweep t = angle(q) sqrt|det| / 2 pi; kind >= 0 radial with
+// that inner radius, t = (|q| - r0) / (1 - r0).
+float slug_gradientT(vec2 local) {
+	mat2 m = mat2(v_gradientXform.xy, v_gradientXform.zw);
+	vec2 q = m * local + v_gradientMeta.yz;
+	float kind = v_gradientMeta.w;
+
+	if(kind == SLUG_GRADIENT_LINEAR) return q.x;
+
+	if(kind == SLUG_GRADIENT_SWEEP) {
+		float angle = atan(q.y, q.x);
+
+		if(angle < 0.0) angle += SLUG_TWO_PI;
+
+		return angle * sqrt(abs(determinant(m))) / SLUG_TWO_PI;
+	}
+
+	return (length(q) - kind) / (1.0 - kind);
+}
+
+vec4 slug_gradientColor(vec2 local) {
+	float t = clamp(slug_gradientT(local), 0.0, 1.0);
+	vec2 uv = vec2((t * 255.0 + 0.5) / 256.0, (v_gradientMeta.x - 0.5) / float(osgSlug_gradientCount));
+
+	return texture(osgSlug_gradientTexture, uv);
+}
+#endif
+
+#ifdef OSGSLUG_LAYER_MASK
+// Bit (layer index) of word (layer index / 32) shows that layer (bit 0 of word 0 is unused, as
+// layers are 1-based); all words 0 shows every layer. OSGSLUG_LAYER_MASK = the word count.
+uniform int osgSlug_layerMask[OSGSLUG_LAYER_MASK];
+
+bool slug_layerVisible(uint layer) {
+	bool any = false;
+
+	for(int i = 0; i < OSGSLUG_LAYER_MASK; i++) any = any || osgSlug_layerMask[i] != 0;
+
+	uint word = layer / 32u;
+
+	if(!any || word >= uint(OSGSLUG_LAYER_MASK)) return !any;
+
+	return ((uint(osgSlug_layerMask[word]) >> (layer & 31u)) & 1u) != 0u;
+}
+#endif
+
+#ifdef OSGSLUG_DEBUG
+uniform int osgSlug_debugMode;
+
+// Half a pixel either side of the sample along each axis: true where the band changes.
+bvec2 slug_onBandEdge(vec2 local, vec2 pixel) {
+	SlugBands lo = slug_findBands(local - pixel * 0.5, v_bandXform, v_shapeData);
+	SlugBands hi = slug_findBands(local + pixel * 0.5, v_bandXform, v_shapeData);
+
+	return bvec2(lo.bandX != hi.bandX, lo.bandY != hi.bandY);
+}
+
+vec3 slug_heat(uint iters) {
+	float t = clamp(float(iters) / 32.0, 0.0, 1.0);
+
+	return t < 0.5 ? mix(vec3(0.0, 0.0, 1.0), vec3(0.0, 1.0, 0.0), t * 2.0) : mix(vec3(0.0, 1.0, 0.0), vec3(1.0, 0.0, 0.0), t * 2.0 - 1.0);
+}
+
+vec3 slug_hashColor(vec4 v) {
+	uvec4 bits = floatBitsToUint(v);
+	uint h = bits.x * 73856093u ^ bits.y * 19349663u ^ bits.z * 83492791u ^ bits.w * 2654435761u;
+
+	h ^= h >> 13u;
+	h *= 0x5bd1e995u;
+	h ^= h >> 15u;
+
+	return vec3(float(h & 255u), float((h >> 8u) & 255u), float((h >> 16u) & 255u)) / 255.0 * 0.75 + 0.25;
+}
+#endif
+
+void main() {
+#ifdef OSGSLUG_LAYER_MASK
+	if(!slug_layerVisible(v_layer)) discard;
+#endif
+
+	// Pixels per local unit along each axis: the length of the coordinate's screen gradient,
+	// which is the CPU renderer's isotropic scale under any rotation.
+	vec2 ppu = 1.0 / max(vec2(length(vec2(dFdx(v_local.x), dFdy(v_local.x))), length(vec2(dFdx(v_local.y), dFdy(v_local.y)))), vec2(1e-30));
+	uint iters;
+	float coverage = slug_coverage(v_local, ppu, v_bandXform, v_shapeData, iters);
+
+#ifdef OSGSLUG_GRADIENTS
+	vec4 color = v_gradientMeta.x > 0.0 ? slug_gradientColor(v_local) * v_color.a : vec4(v_color.rgb * v_color.a, v_color.a);
+#else
+	vec4 color = vec4(v_color.rgb * v_color.a, v_color.a);
+#endif
+
+	fragColor = color * coverage;
+
+#ifdef OSGSLUG_DEBUG
+	if(osgSlug_debugMode != 0) {
+		vec2 pixel = 1.0 / ppu;
+		bvec2 edge = slug_onBandEdge(v_local, pixel);
+
+		if(osgSlug_debugMode == 1) {
+			SlugBands b = slug_findBands(v_local, v_bandXform, v_shapeData);
+			float cell = ((b.bandX + b.bandY) & 1u) == 0u ? 0.25 : 0.5;
+
+			fragColor = vec4(vec3(cell), 1.0) * 0.5 + fragColor * 0.5;
+		}
+
+		else if(osgSlug_debugMode == 2) {
+			if(any(edge)) fragColor = vec4(vec3(1.0) - fragColor.rgb, 1.0);
+		}
+
+		else if(osgSlug_debugMode == 3) {
+			vec2 border = min(v_uv, 1.0 - v_uv) / fwidth(v_uv);
+
+			if(min(border.x, border.y) < 1.0) fragColor = vec4(slug_hashColor(v_bandXform), 1.0);
+		}
+
+		else if(osgSlug_debugMode == 4 || osgSlug_debugMode == 5) {
+			fragColor = vec4(slug_heat(iters), 1.0);
+
+			if(osgSlug_debugMode == 5 && any(edge)) fragColor = vec4(1.0);
+		}
+
+		else if(osgSlug_debugMode == 6) {
+			if(coverage == 0.0) fragColor = vec4(0.5);
+		}
+
+		return;
+	}
+#endif
+
+	if(fragColor.a == 0.0) discard;
+}

@@ -1,0 +1,76 @@
+// The vertex stage shared by both drawable paths: per-layer effects, then dynamic dilation.
+
+uniform mat4 osg_ModelViewProjectionMatrix;
+uniform vec2 osgSlug_viewportSize;  // pixels; set by the drawable at draw time
+#ifdef OSGSLUG_EFFECTS
+uniform float osg_SimulationTime;
+#endif
+
+flat out vec4 v_color;
+flat out vec4 v_bandXform;
+flat out uvec4 v_shapeData;
+flat out vec4 v_gradientMeta;
+flat out vec4 v_gradientXform;
+flat out uint v_layer;
+out vec2 v_local;
+out vec2 v_uv;
+
+// How far a half-pixel-and-a-quarter fringe reaches: coverage is nonzero up to half a pixel
+// outside an edge, and the quarter absorbs the rasterizer's rounding.
+const float SLUG_DILATION_PIXELS = 0.75;
+
+// Effect ids (osgSlug/ShapeDrawable.hpp documents them): rigid rotation about the layer origin
+// by simulation time * param radians per second, or by the angle param.
+const uint SLUG_EFFECT_SPIN = 8u;
+const uint SLUG_EFFECT_ROTATE = 9u;
+
+// Distance along the object-space unit direction e that moves p by `pixels` on screen, exactly
+// under perspective: with c = MVP p and d = MVP e, the screen offset of p + k e is
+// k L / (c.w (c.w + k d.w)) pixels, L = |screen-scaled (d.xy c.w - c.xy d.w)|.
+float slug_dilation(vec3 p, vec3 e, float pixels) {
+	vec4 c = osg_ModelViewProjectionMatrix * vec4(p, 1.0);
+	vec4 d = osg_ModelViewProjectionMatrix * vec4(e, 0.0);
+	float l = length((d.xy * c.w - c.xy * d.w) * osgSlug_viewportSize * 0.5);
+	float denominator = l - pixels * c.w * d.w;
+
+	return c.w > 0.0 && denominator > 0.0 ? pixels * c.w * c.w / denominator : 0.0;
+}
+
+// position: object-space corner; local: its shape-local coordinate; uv: corner in [0, 1];
+// worldPerLocal: object units per local unit; effect = (effectId, param); frame = the shape's
+// (frameX, frameY, frameSize) in em; scale = em to object units.
+// A scale of 0 hides the layer.
+void slug_emitVertex(vec3 position, vec2 local, vec2 uv, float worldPerLocal, vec2 effect, vec3 frame, float scale) {
+	if(scale == 0.0) {
+		gl_Position = vec4(2.0, 2.0, 2.0, 1.0);  // outside the clip volume
+		v_local = vec2(0.0);
+		v_uv = vec2(0.0);
+		return;
+	}
+
+	vec2 axisX = vec2(1.0, 0.0);
+	vec2 axisY = vec2(0.0, 1.0);
+
+#ifdef OSGSLUG_EFFECTS
+	uint effectId = uint(effect.x);
+
+	if(effectId == SLUG_EFFECT_SPIN || effectId == SLUG_EFFECT_ROTATE) {
+		float angle = effectId == SLUG_EFFECT_SPIN ? osg_SimulationTime * effect.y : effect.y;
+		vec2 origin = position.xy - (frame.xy + local * frame.z) * scale;
+		mat2 r = mat2(cos(angle), sin(angle), -sin(angle), cos(angle));
+
+		position.xy = origin + r * (position.xy - origin);
+		axisX = r * axisX;
+		axisY = r * axisY;
+	}
+#endif
+
+	vec2 outward = uv * 2.0 - 1.0;
+	float kx = slug_dilation(position, vec3(axisX, 0.0), SLUG_DILATION_PIXELS);
+	float ky = slug_dilation(position, vec3(axisY, 0.0), SLUG_DILATION_PIXELS);
+
+	position.xy += axisX * (kx * outward.x) + axisY * (ky * outward.y);
+	v_local = local + vec2(kx * outward.x, ky * outward.y) / worldPerLocal;
+	v_uv = uv;
+	gl_Position = osg_ModelViewProjectionMatrix * vec4(position, 1.0);
+}

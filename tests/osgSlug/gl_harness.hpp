@@ -1,0 +1,151 @@
+#pragma once
+
+// Shared by the GL tests: one headless renderer per image size, scenes aimed through an
+// explicit model-view-projection, and the CPU renderer's coverage for the same pixels.
+
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <osg/Geode>
+#include <osg/Image>
+#include <osg/Matrixd>
+#include <osgSlug/HeadlessRenderer.hpp>
+#include <slughorn/render.hpp>
+
+namespace osgSlug::test {
+
+// One renderer (EGL context + viewer) per size, kept for the whole test run.
+inline HeadlessRenderer& renderer(int width, int height) {
+	static std::map<std::pair<int, int>, std::unique_ptr<HeadlessRenderer>> renderers;
+	auto& slot = renderers[{width, height}];
+
+	if(!slot) slot = std::make_unique<HeadlessRenderer>(width, height, 4.3);
+
+	return *slot;
+}
+
+// Where the camera looks: view and projection; the image is width x height.
+struct View {
+	osg::Matrixd view;
+	osg::Matrixd projection;
+	int width = 64;
+	int height = 64;
+
+	// An orthographic window onto the z = 0 plane: the same pixels as slughorn::GridFrame.
+	static View ortho(const slughorn::GridFrame& frame) {
+		View v;
+		const double right = frame.left + frame.width / frame.pixelsPerEm;
+		const double bottom = frame.top - frame.height / frame.pixelsPerEm;
+
+		v.projection = osg::Matrixd::ortho(frame.left, right, bottom, frame.top, -1.0, 1.0);
+		v.width = int(frame.width);
+		v.height = int(frame.height);
+
+		return v;
+	}
+};
+
+inline osg::ref_ptr<osg::Image> render(osg::Node* scene, const View& view, double simulationTime = 0.0) {
+	HeadlessRenderer& r = renderer(view.width, view.height);
+
+	r.camera()->setViewMatrix(view.view);
+	r.camera()->setProjectionMatrix(view.projection);
+	r.setSceneData(scene);
+
+	osg::ref_ptr<osg::Image> image = r.render(1, simulationTime);
+
+	r.setSceneData(nullptr);
+
+	return image;
+}
+
+// Channel c (0 r, 1 g, 2 b, 3 a) of pixel (row from the top, col) in [0, 1].
+inline float channel(const osg::Image& image, int rowFromTop, int col, int c) {
+	return float(image.data(col, image.t() - 1 - rowFromTop)[c]) / 255.0f;
+}
+
+// The object-space point on z = 0 seen at the center of pixel (row from the top, col).
+inline osg::Vec3d unproject(const View& view, int rowFromTop, int col) {
+	const osg::Matrixd toWindow = view.view * view.projection * osg::Matrixd::translate(1.0, 1.0, 1.0) * osg::Matrixd::scale(0.5 * view.width, 0.5 * view.height, 0.5);
+	const osg::Matrixd inverse = osg::Matrixd::inverse(toWindow);
+	const double wx = col + 0.5;
+	const double wy = view.height - rowFromTop - 0.5;
+	const osg::Vec3d nearPoint = osg::Vec3d(wx, wy, 0.0) * inverse;
+	const osg::Vec3d farPoint = osg::Vec3d(wx, wy, 1.0) * inverse;
+	const double t = nearPoint.z() / (nearPoint.z() - farPoint.z());
+
+	return nearPoint + (farPoint - nearPoint) * t;
+}
+
+// The CPU renderer's banded coverage of a shape placed at `origin` with `scale`, at every pixel
+// of `view` (row 0 at the top). Pixels per em come from the local screen scale at each pixel.
+inline slughorn::render::Grid cpuCoverage(const slughorn::render::Sampler& sampler, const View& view, osg::Vec2d origin, double scale) {
+	slughorn::render::Grid grid;
+
+	grid.width = uint32_t(view.width);
+	grid.height = uint32_t(view.height);
+	grid.pixels.resize(grid.width * grid.height);
+
+	for(int row = 0; row < view.height; row++) {
+		for(int col = 0; col < view.width; col++) {
+			const osg::Vec3d p = unproject(view, row, col);
+			const osg::Vec3d px = unproject(view, row, col + 1);
+			const osg::Vec3d py = unproject(view, row + 1, col);
+			// Em units per pixel along the screen axes; their geometric mean is the scale.
+			const double emPerPixel = std::sqrt((px - p).length() * (py - p).length()) / scale;
+			const double emX = (p.x() - origin.x()) / scale;
+			const double emY = (p.y() - origin.y()) / scale;
+
+			grid.at(uint32_t(row), uint32_t(col)) = sampler.renderSampleBanded(slughorn::cv(emX), slughorn::cv(emY), slughorn::cv(1.0 / emPerPixel)).fill;
+		}
+	}
+
+	return grid;
+}
+
+// How far an image channel is from a coverage grid, in 1/255 steps.
+struct Difference {
+	int max = 0;
+	double mean = 0;
+	std::vector<int> histogram = std::vector<int>(256, 0); // pixels per |difference| in 1/255
+	int litPixels = 0;                                     // pixels with coverage > 0
+
+	std::string summary() const {
+		std::string s = "max " + std::to_string(max) + "/255, mean " + std::to_string(mean) + "/255, histogram";
+
+		for(int i = 0; i <= max; i++) {
+			if(histogram[std::size_t(i)]) s += " " + std::to_string(i) + ":" + std::to_string(histogram[std::size_t(i)]);
+		}
+
+		return s;
+	}
+};
+
+inline Difference compare(const osg::Image& image, const slughorn::render::Grid& expected, int c = 3, float gain = 1.0f) {
+	Difference d;
+	double sum = 0;
+
+	for(uint32_t row = 0; row < expected.height; row++) {
+		for(uint32_t col = 0; col < expected.width; col++) {
+			const int want = int(std::lround(expected.at(row, col) * gain * 255.0f));
+			const int got = int(image.data(int(col), image.t() - 1 - int(row))[c]);
+			const int diff = std::abs(want - got);
+
+			d.max = std::max(d.max, diff);
+			d.histogram[std::size_t(diff)]++;
+			sum += diff;
+
+			if(expected.at(row, col) > 0) d.litPixels++;
+		}
+	}
+
+	d.mean = sum / double(expected.width * expected.height);
+
+	return d;
+}
+
+} // namespace osgSlug::test

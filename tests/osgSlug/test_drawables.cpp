@@ -1,0 +1,107 @@
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include <osg/MatrixTransform>
+#include <osgSlug/GL3ShapeDrawable.hpp>
+#include <osgSlug/SSBOShapeDrawable.hpp>
+#include <slughorn/freetype.hpp>
+
+#include "gl_harness.hpp"
+
+namespace {
+
+using namespace osgSlug::test;
+using slughorn::slug_t;
+
+// DejaVu Sans printable ASCII, built and packed once.
+osgSlug::Atlas* fontAtlas() {
+	static osg::ref_ptr<osgSlug::Atlas> atlas = [] {
+		osg::ref_ptr<osgSlug::Atlas> a = new osgSlug::Atlas(512);
+
+		slughorn::freetype::loadAsciiFont(SLUGHORN_DATA_DIR "/DejaVuSans.ttf", *a);
+		a->build();
+		a->packTextures();
+
+		return a;
+	}();
+
+	return atlas.get();
+}
+
+enum class Path { SSBO, GL3 };
+
+osg::ref_ptr<osgSlug::ShapeDrawable> makeDrawable(Path path, osgSlug::Atlas* atlas, const slughorn::CompositeShape& composite) {
+	osg::ref_ptr<osgSlug::ShapeDrawable> d;
+
+	if(path == Path::SSBO) d = new osgSlug::SSBOShapeDrawable(atlas, composite);
+	else d = new osgSlug::GL3ShapeDrawable(atlas, composite);
+
+	d->compile();
+	d->getOrCreateStateSet()->merge(*atlas->createDefaultStateSet());
+
+	return d;
+}
+
+slughorn::CompositeShape single(const slughorn::Key& key, slug_t scale = 1, slughorn::Transform at = {}) {
+	slughorn::CompositeShape c;
+	slughorn::Layer layer;
+
+	layer.key = key;
+	layer.scale = scale;
+	layer.transform = at;
+	c.layers.push_back(layer);
+
+	return c;
+}
+
+osg::ref_ptr<osg::Geode> geodeOf(osg::Drawable* drawable) {
+	osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+
+	geode->addDrawable(drawable);
+
+	return geode;
+}
+
+struct GlyphCase {
+	Path path;
+	uint32_t codepoint;
+	double pixelsPerEm;
+};
+
+std::string caseName(const testing::TestParamInfo<GlyphCase>& info) {
+	return std::string(info.param.path == Path::SSBO ? "SSBO" : "GL3") + "_U" + std::to_string(info.param.codepoint) + "_" + std::to_string(int(info.param.pixelsPerEm)) + "px";
+}
+
+class GlyphPixels: public testing::TestWithParam<GlyphCase> {};
+
+// Every pixel of a glyph at em scale equals the CPU renderer's coverage within 2/255.
+TEST_P(GlyphPixels, MatchTheCpuRenderer) {
+	const GlyphCase& c = GetParam();
+	osgSlug::Atlas* atlas = fontAtlas();
+	const slughorn::render::Sampler sampler = slughorn::render::decode(*atlas, slughorn::Key(c.codepoint));
+	// A window a little larger than the glyph box, at a fractional offset from the pixel grid.
+	const slughorn::Shape& shape = sampler.shape();
+	const auto size = uint32_t(std::ceil((std::max(shape.width, shape.height) + 0.2) * c.pixelsPerEm));
+	const slughorn::GridFrame frame{shape.bearingX - 0.1 - 0.37 / c.pixelsPerEm, shape.bearingY + 0.1 + 0.21 / c.pixelsPerEm, c.pixelsPerEm, size, size};
+
+	osg::ref_ptr<osgSlug::ShapeDrawable> drawable = makeDrawable(c.path, atlas, single(slughorn::Key(c.codepoint)));
+	osg::ref_ptr<osg::Image> image = render(geodeOf(drawable.get()).get(), View::ortho(frame));
+	const Difference d = compare(*image, sampler.renderFrame(frame));
+
+	RecordProperty("difference", d.summary());
+	std::printf("    %s: %s (%d lit pixels)\n", caseName({c, 0}).c_str(), d.summary().c_str(), d.litPixels);
+
+	EXPECT_GT(d.litPixels, 20);
+	EXPECT_LE(d.max, 2) << d.summary();
+}
+
+INSTANTIATE_TEST_SUITE_P(Sizes, GlyphPixels,
+	testing::Values(
+		GlyphCase{Path::SSBO, 'g', 64}, GlyphCase{Path::GL3, 'g', 64},
+		GlyphCase{Path::SSBO, '@', 48}, GlyphCase{Path::GL3, '@', 48},
+		GlyphCase{Path::SSBO, 'W', 16}, GlyphCase{Path::GL3, 'W', 16},
+		GlyphCase{Path::SSBO, '&', 200}, GlyphCase{Path::GL3, '&', 200}),
+	caseName);
+
+} // namespace
