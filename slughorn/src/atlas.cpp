@@ -145,21 +145,7 @@ std::optional<Transform> Atlas::addShape(const Key& key, ShapeInfo info) {
 	shape.fillRule = info.fillRule;
 
 	if(info.autoMetrics) {
-		double dx = given.minX;
-		double dy = given.minY;
-
-		if(info.origin.type == Origin::Type::Centered) {
-			dx = 0.5 * (given.minX + given.maxX);
-			dy = 0.5 * (given.minY + given.maxY);
-		}
-
-		else if(info.origin.type == Origin::Type::Explicit) {
-			dx = info.origin.x;
-			dy = info.origin.y;
-		}
-
-		transform.x = cv(dx);
-		transform.y = cv(dy);
+		transform = info.origin.resolve(given);
 		shape.curves = shifted(info.curves, double(transform.x), double(transform.y));
 	}
 

@@ -2,6 +2,16 @@
 
 namespace slughorn {
 
+Transform Origin::resolve(const CurveExtent& extent) const {
+	switch(type) {
+	case Type::Centered: return {cv(0.5 * (extent.minX + extent.maxX)), cv(0.5 * (extent.minY + extent.maxY))};
+	case Type::Explicit: return {x, y};
+	case Type::Corner: break;
+	}
+
+	return {cv(extent.minX), cv(extent.minY)};
+}
+
 Quad Shape::computeQuad(const Transform& transform, slug_t scale, slug_t expand) const {
 	const double s = scale;
 	const double e = expand;

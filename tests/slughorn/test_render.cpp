@@ -9,6 +9,7 @@
 #include <slughorn/render.hpp>
 #include <slughorn/slughorn.hpp>
 
+#include "coverage_check.hpp"
 #include "test_shapes.hpp"
 
 using namespace slughorn;
@@ -16,30 +17,9 @@ using namespace slughorn::literals;
 
 namespace {
 
-// Errors of a rendered grid against exact coverage.
-struct ErrorStats {
-	double meanAbs = 0;
-	double max = 0;
-	std::size_t streaks = 0; // pixels off by more than 0.5
-	std::size_t pixels = 0;
-};
-
-ErrorStats compare(const render::Grid& grid, const std::vector<double>& exact) {
-	ErrorStats stats;
-
-	for(std::size_t i = 0; i < exact.size(); i++) {
-		const double e = std::fabs(double(grid.pixels[i]) - exact[i]);
-
-		stats.meanAbs += e;
-		stats.max = std::max(stats.max, e);
-		stats.streaks += e > 0.5 ? 1 : 0;
-	}
-
-	stats.pixels = exact.size();
-	stats.meanAbs /= double(std::max<std::size_t>(1, exact.size()));
-
-	return stats;
-}
+using test::compare;
+using test::ErrorStats;
+using test::report;
 
 // A frame of `pixels` x `pixels` covering the curves' extent with a 2-pixel margin.
 GridFrame frameAround(const Curves& curves, uint32_t pixels) {
@@ -72,11 +52,6 @@ ErrorStats checkAgainstExact(const Curves& curves, const GridFrame& frame, FillR
 	EXPECT_EQ(stats.streaks, 0u) << "max error " << stats.max;
 
 	return stats;
-}
-
-void report(const char* name, const ErrorStats& s) {
-	std::cout << "[coverage] " << name << ": pixels " << s.pixels << ", mean abs error " << s.meanAbs
-		<< ", max " << s.max << ", streaks " << s.streaks << "\n";
 }
 
 } // namespace

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <vector>
 
 #include <slughorn/curve.hpp>
 
@@ -16,8 +17,7 @@ inline Curve line(double x1, double y1, double x2, double y2) {
 }
 
 // A closed polygon through the points (x0, y0, x1, y1, ...).
-inline Curves polygon(std::initializer_list<double> coords) {
-	std::vector<double> v(coords);
+inline Curves polygon(const std::vector<double>& v) {
 	Curves curves;
 	const std::size_t n = v.size() / 2;
 
@@ -36,6 +36,10 @@ inline Curves polygon(std::initializer_list<double> coords) {
 	}
 
 	return curves;
+}
+
+inline Curves polygon(std::initializer_list<double> coords) {
+	return polygon(std::vector<double>(coords));
 }
 
 // An axis-aligned rectangle, counter-clockwise.

@@ -105,7 +105,7 @@ std::size_t loadAllFontGlyphs(const std::string& path, Atlas& atlas, const LoadC
 #include FT_OUTLINE_H
 #include FT_TRUETYPE_TABLES_H
 
-#include "cubic_to_quadratic.hpp"
+#include "contour_builder.hpp"
 #include "key.hpp"
 #include "scalar.hpp"
 #include "shape.hpp"
@@ -215,10 +215,8 @@ int recordCubic(const FT_Vector* control1, const FT_Vector* control2, const FT_V
 // No shift or delta: the points stay in font units.
 const FT_Outline_Funcs OUTLINE_RECORDER = {recordMove, recordLine, recordConic, recordCubic, 0, 0};
 
-// Font-unit commands -> em-space curves, the outline moved right by `shiftX` font units. Every
-// value is computed in double and rounded once; a point's float is recomputed from the same
-// double wherever it is used, so curves chain exactly. Zero-length segments are dropped and each
-// contour is closed with a line when it does not end at its start.
+// Font-unit commands -> em-space curves (see ContourBuilder), the outline moved right by
+// `shiftX` font units.
 class CurveBuilder {
 public:
 	CurveBuilder(double unitsPerEm, double shiftX): _unitsPerEm(unitsPerEm), _shiftX(shiftX) {}
@@ -228,69 +226,25 @@ public:
 			const FT_Vector* p = command.points;
 
 			switch(command.kind) {
-			case OutlineCommand::Kind::Move:
-				close();
-				_x = _startX = emX(p[0]);
-				_y = _startY = emY(p[0]);
-				_open = true;
-				break;
-			case OutlineCommand::Kind::Line: lineTo(emX(p[0]), emY(p[0])); break;
-			case OutlineCommand::Kind::Conic: conicTo(emX(p[0]), emY(p[0]), emX(p[1]), emY(p[1])); break;
+			case OutlineCommand::Kind::Move: _contours.moveTo(emX(p[0]), emY(p[0])); break;
+			case OutlineCommand::Kind::Line: _contours.lineTo(emX(p[0]), emY(p[0])); break;
+			case OutlineCommand::Kind::Conic: _contours.quadTo(emX(p[0]), emY(p[0]), emX(p[1]), emY(p[1])); break;
 			case OutlineCommand::Kind::Cubic:
-				cubicTo(emX(p[0]), emY(p[0]), emX(p[1]), emY(p[1]), emX(p[2]), emY(p[2]));
+				_contours.cubicTo(emX(p[0]), emY(p[0]), emX(p[1]), emY(p[1]), emX(p[2]), emY(p[2]));
 				break;
 			}
 		}
 
-		close();
-
-		return std::move(_curves);
+		return _contours.finish();
 	}
 
 private:
 	double emX(const FT_Vector& v) const { return (static_cast<double>(v.x) + _shiftX) / _unitsPerEm; }
 	double emY(const FT_Vector& v) const { return static_cast<double>(v.y) / _unitsPerEm; }
 
-	bool atCurrent(double x, double y) const { return cv(x) == cv(_x) && cv(y) == cv(_y); }
-
-	void moveCurrent(double x, double y) {
-		_x = x;
-		_y = y;
-	}
-
-	void lineTo(double x, double y) {
-		if(!atCurrent(x, y)) _curves.push_back({cv(_x), cv(_y), cv((_x + x) * 0.5), cv((_y + y) * 0.5), cv(x), cv(y)});
-
-		moveCurrent(x, y);
-	}
-
-	void conicTo(double cx, double cy, double x, double y) {
-		if(!atCurrent(cx, cy) || !atCurrent(x, y)) _curves.push_back({cv(_x), cv(_y), cv(cx), cv(cy), cv(x), cv(y)});
-
-		moveCurrent(x, y);
-	}
-
-	void cubicTo(double c1x, double c1y, double c2x, double c2y, double x, double y) {
-		if(!atCurrent(c1x, c1y) || !atCurrent(c2x, c2y) || !atCurrent(x, y))
-			appendCubicAsQuadratics(_curves, _x, _y, c1x, c1y, c2x, c2y, x, y, DEFAULT_CUBIC_TOLERANCE);
-
-		moveCurrent(x, y);
-	}
-
-	void close() {
-		if(_open) lineTo(_startX, _startY);
-
-		_open = false;
-	}
-
 	double _unitsPerEm;
 	double _shiftX;
-	Curves _curves;
-	double _x = 0;
-	double _y = 0;
-	double _startX = 0;
-	double _startY = 0;
-	bool _open = false;
+	ContourBuilder _contours;
 };
 
 // A glyph's box in font units.

@@ -27,6 +27,10 @@ struct Origin {
 	Origin(Type originType): type(originType) {}
 	Origin(slug_t pivotX, slug_t pivotY): type(Type::Explicit), x(pivotX), y(pivotY) {}
 
+	// The point of curves with this extent that becomes (0, 0), rounded once to slug_t: what
+	// Atlas::addShape subtracts and returns when autoMetrics is true.
+	Transform resolve(const CurveExtent& extent) const;
+
 	friend bool operator==(const Origin&, const Origin&) = default;
 };
 
