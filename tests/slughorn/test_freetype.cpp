@@ -1,8 +1,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <functional>
+#include <iomanip>
+#include <iostream>
+#include <iterator>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -11,8 +16,11 @@
 #include FT_TRUETYPE_TABLES_H
 
 #include "slughorn/atlas.hpp"
+#include "slughorn/exact_coverage.hpp"
 #include "slughorn/freetype.hpp"
 #include "slughorn/render.hpp"
+
+#include "coverage_check.hpp"
 
 namespace ft = slughorn::freetype;
 using slughorn::Atlas;
@@ -160,15 +168,60 @@ TEST(FreeType, CorruptFontFileNamesThePath) {
 
 	std::ofstream(path) << "this is not a font";
 
-	try {
-		ft::loadFontMetrics(path);
-		ADD_FAILURE() << "no exception";
-	} catch(const std::runtime_error& error) {
-		const std::string message = error.what();
+	Atlas atlas;
+	const std::vector<std::function<void()>> loaders = {
+		[&] { ft::loadFontMetrics(path); },
+		[&] { ft::loadAsciiFont(path, atlas); },
+		[&] { ft::loadFontGlyphs(path, {'A'}, atlas); },
+		[&] { ft::loadAllFontGlyphs(path, atlas); },
+	};
 
-		EXPECT_NE(message.find("'" + path + "'"), std::string::npos) << message;
-		EXPECT_NE(message.find("unknown file format"), std::string::npos) << message;
+	for(const auto& load : loaders) {
+		try {
+			load();
+			ADD_FAILURE() << "no exception";
+		} catch(const std::runtime_error& error) {
+			EXPECT_EQ(std::string(error.what()), "slughorn::freetype: cannot open font '" + path + "': unknown file format");
+		}
 	}
+
+	EXPECT_TRUE(atlas.shapes().empty());
+}
+
+// A font whose header and tables are intact but whose glyph data is garbage: FreeType opens it,
+// each outline fails to load, and each failure is logged with the codepoint and FreeType's error.
+TEST(FreeType, BrokenGlyphDataIsLoggedPerGlyph) {
+	std::ifstream in(FONT, std::ios::binary);
+	std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+	const auto u16 = [&](std::size_t at) { return std::size_t(uint8_t(bytes[at])) << 8 | uint8_t(bytes[at + 1]); };
+	const auto u32 = [&](std::size_t at) { return u16(at) << 16 | u16(at + 2); };
+	bool patched = false;
+
+	// The sfnt table directory: 12-byte header, then 16-byte records (tag, checksum, offset, length).
+	for(std::size_t record = 12; record < 12 + 16 * u16(4); record += 16) {
+		if(std::string(&bytes[record], 4) != "glyf") continue;
+
+		std::fill_n(bytes.begin() + std::ptrdiff_t(u32(record + 8)), u32(record + 12), char(0xFF));
+		patched = true;
+	}
+
+	ASSERT_TRUE(patched);
+
+	const std::string path = testing::TempDir() + "slughorn_broken_glyf.ttf";
+
+	std::ofstream(path, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
+
+	std::vector<LogLine> lines;
+	Atlas atlas;
+	const std::size_t added = ft::loadAsciiFont(path, atlas, recordingTo(lines));
+
+	EXPECT_LT(added, ASCII_COUNT);
+	EXPECT_EQ(added + countLines(lines, ft::LOG_WARN, "slughorn::freetype: cannot load U+"), ASCII_COUNT);
+	EXPECT_EQ(countLines(lines, ft::LOG_WARN, "slughorn::freetype: cannot load U+0041: invalid composite glyph"), 1u);
+	EXPECT_EQ(atlas.getShape('A'), nullptr);
+
+	// What did load has no outline to break (the space).
+	for(const slughorn::Shape& shape : atlas.shapes()) EXPECT_TRUE(shape.empty()) << shape.key.str();
 }
 
 TEST(FreeType, NullFaceIsRejected) {
@@ -316,7 +369,9 @@ TEST(FreeType, MissingCodepointIsLoggedAtNotice) {
 	Atlas atlas;
 
 	EXPECT_FALSE(ft::loadGlyph(face.get(), ABSENT, atlas, recordingTo(lines)));
-	EXPECT_EQ(countLines(lines, ft::LOG_NOTICE, "U+10FFFD"), 1u);
+	ASSERT_EQ(lines.size(), 1u);
+	EXPECT_EQ(lines[0].level, ft::LOG_NOTICE);
+	EXPECT_EQ(lines[0].message, "slughorn::freetype: font 'DejaVu Sans' has no glyph for U+10FFFD; skipped");
 	EXPECT_EQ(atlas.getShape(ABSENT), nullptr);
 	EXPECT_EQ(ft::loadFontGlyphs(FONT, {'A', ABSENT, 'B'}, atlas), 2u);
 }
@@ -337,6 +392,13 @@ TEST(FreeType, RangesListsAndTheCharmap) {
 
 	EXPECT_EQ(ft::loadAllGlyphs(face.get(), atlas), charmap - 30);
 	EXPECT_EQ(atlas.shapes().size(), charmap);
+
+	// The file loader loads the same charmap, and nothing more on top of what is there.
+	Atlas fromFile;
+
+	EXPECT_EQ(ft::loadAllFontGlyphs(FONT, fromFile), charmap);
+	EXPECT_EQ(ft::loadAllFontGlyphs(FONT, fromFile), 0u);
+	EXPECT_EQ(fromFile.getShape(0x2603)->curves, atlas.getShape(0x2603)->curves);
 }
 
 TEST(FreeType, UniformTabularDigitsShareOneBoxAndKeepTheirCurves) {
@@ -453,4 +515,54 @@ TEST(FreeType, LoadedGlyphsBuildAndRender) {
 	// 'g' covers a fair share of its box, far from all of it.
 	EXPECT_GT(ink, 0.15 * 32 * 32);
 	EXPECT_LT(ink, 0.7 * 32 * 32);
+}
+
+// Every printable ASCII glyph of DejaVu Sans at 64 px per em against its exact coverage: no pixel
+// off by more than 0.5, the mean absolute error per glyph printed as a table (and recorded).
+TEST(FreeType, EveryAsciiGlyphMatchesExactCoverageAt64Px) {
+	constexpr double PIXELS_PER_EM = 64;
+	// Pixels around the glyph box.
+	constexpr double MARGIN = 2;
+
+	Atlas atlas;
+
+	ASSERT_EQ(ft::loadAsciiFont(FONT, atlas), ASCII_COUNT);
+	atlas.build();
+
+	std::ostringstream table;
+	double worstMean = 0;
+	double worstMax = 0;
+	std::size_t glyphs = 0;
+
+	table << "[coverage] DejaVu Sans at 64 px/em, banded CPU render vs exact coverage\n"
+		<< "  glyph  pixels  mean-abs-error  max-error  streaks\n";
+
+	for(uint32_t c = 33; c <= 126; c++) {
+		const slughorn::Shape* shape = atlas.getShape(c);
+
+		ASSERT_NE(shape, nullptr);
+		ASSERT_FALSE(shape->empty()) << c;
+
+		const double m = MARGIN / PIXELS_PER_EM;
+		const auto pixels = [&](slug_t extent) { return uint32_t(std::ceil(double(extent) * PIXELS_PER_EM + 2 * MARGIN)); };
+		const slughorn::GridFrame frame{double(shape->bearingX) - m, double(shape->bearingY) + m, PIXELS_PER_EM,
+			pixels(shape->width), pixels(shape->height)};
+		const slughorn::test::ErrorStats stats = slughorn::test::compare(
+			slughorn::render::decode(atlas, c).renderFrame(frame),
+			slughorn::exact::coverage(shape->curves, frame, shape->fillRule));
+
+		EXPECT_EQ(stats.streaks, 0u) << "glyph '" << char(c) << "', max error " << stats.max;
+
+		table << "  '" << char(c) << "'    " << std::setw(6) << stats.pixels << "  " << std::setw(14) << std::fixed
+			<< std::setprecision(6) << stats.meanAbs << "  " << std::setw(9) << stats.max << "  " << std::setw(7)
+			<< stats.streaks << "\n";
+		RecordProperty("mae_U+" + std::to_string(c), std::to_string(stats.meanAbs));
+		worstMean = std::max(worstMean, stats.meanAbs);
+		worstMax = std::max(worstMax, stats.max);
+		glyphs++;
+	}
+
+	table << "  " << glyphs << " glyphs; worst mean abs error " << worstMean << ", worst pixel " << worstMax << "\n";
+	std::cout << table.str();
+	EXPECT_EQ(glyphs, ASCII_COUNT - 1);
 }
