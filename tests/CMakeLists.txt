@@ -75,7 +75,8 @@ if(SLUGHORN_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench)
       target_link_libraries(slughorn_bench_${_name} PRIVATE
         slughorn benchmark::benchmark_main $<BUILD_INTERFACE:slughorn_warnings>)
       target_compile_definitions(slughorn_bench_${_name} PRIVATE
-        SLUGHORN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+        SLUGHORN_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+        SLUGHORN_BUILD_TYPE="$<IF:$<BOOL:$<CONFIG>>,$<CONFIG>,unspecified>")
     endforeach()
   endif()
 endif()
