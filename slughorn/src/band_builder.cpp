@@ -29,6 +29,12 @@ bool parallelToBands(const Curve& c, AxisView bandAxis) {
 	return bandAxis.p1(c) == bandAxis.p2(c) && bandAxis.p2(c) == bandAxis.p3(c);
 }
 
+// Boundary k of n equal parts of the span (k = 0 .. n); one expression for every user, so
+// the automatic choice counts exactly what the built bands hold.
+double uniformBoundary(Span span, uint32_t n, uint32_t k) {
+	return span.lo + (span.hi - span.lo) * double(k) / double(n);
+}
+
 // Uniform bands: n equal parts of the span, mapped directly.
 AxisBands uniformBands(uint32_t n, Span span) {
 	AxisBands bands;
@@ -38,10 +44,12 @@ AxisBands uniformBands(uint32_t n, Span span) {
 	bands.indirect = false;
 	bands.scale = size > 0 ? cv(double(n) / size) : 0;
 	bands.offset = size > 0 ? cv(-span.lo * double(n) / size) : 0;
+	bands.lower.reserve(n);
+	bands.upper.reserve(n);
 
 	for(uint32_t j = 0; j < n; j++) {
-		bands.lower.push_back(span.lo + size * double(j) / double(n));
-		bands.upper.push_back(span.lo + size * double(j + 1) / double(n));
+		bands.lower.push_back(uniformBoundary(span, n, j));
+		bands.upper.push_back(uniformBoundary(span, n, j + 1));
 
 		if(j > 0) bands.splits.push_back(cv(double(j) / double(n)));
 	}
@@ -103,17 +111,46 @@ std::pair<uint32_t, uint32_t> overlappedBands(const AxisBands& bands, double lo,
 	return {first, last - 1};
 }
 
-// Mean list length of `bands` over the curves' exact ranges on that axis.
-double meanListLength(const AxisBands& bands, const std::vector<Span>& ranges) {
+// Mean list length (curve references per band) of n uniform bands over the curves' exact
+// ranges, without building the bands. Each range's first and last band are estimated from the
+// band size and then corrected against the same boundary values that overlappedBands()
+// searches in the built bands, so the counts are exactly those the lists will have.
+double uniformMeanListLength(uint32_t n, Span span, const std::vector<Span>& ranges) {
+	// Band edges with the margin applied, as overlappedBands() compares them.
+	std::array<double, MAX_AUTO_BANDS> upper;
+	std::array<double, MAX_AUTO_BANDS> lower;
+
+	for(uint32_t j = 0; j < n; j++) {
+		upper[j] = uniformBoundary(span, n, j + 1) + BAND_OVERLAP;
+		lower[j] = uniformBoundary(span, n, j) - BAND_OVERLAP;
+	}
+
+	const double bandsPerUnit = double(n) / (span.hi - span.lo);
+	// Truncation of a non-negative estimate, clamped to [0, n] (the corrections below make it exact).
+	const auto clampedIndex = [n](double estimate) {
+		return estimate >= double(n) ? n : static_cast<uint32_t>(std::max(estimate, 0.0));
+	};
+	const double firstBias = (BAND_OVERLAP + span.lo) * bandsPerUnit;
+	const double endBias = 1 + (BAND_OVERLAP - span.lo) * bandsPerUnit;
 	std::size_t entries = 0;
 
 	for(const Span& r : ranges) {
-		const auto [first, last] = overlappedBands(bands, r.lo, r.hi);
+		// first: the lowest band whose upper edge (plus margin) reaches r.lo.
+		uint32_t first = clampedIndex(r.lo * bandsPerUnit - firstBias);
 
-		if(first <= last) entries += last - first + 1;
+		while(first > 0 && !(upper[first - 1] < r.lo)) first--;
+		while(first < n && upper[first] < r.lo) first++;
+
+		// end: one past the highest band whose lower edge (minus margin) is at or below r.hi.
+		uint32_t end = clampedIndex(r.hi * bandsPerUnit + endBias);
+
+		while(end > 0 && r.hi < lower[end - 1]) end--;
+		while(end < n && !(r.hi < lower[end])) end++;
+
+		if(first < end) entries += end - first;
 	}
 
-	return double(entries) / double(bands.count);
+	return double(entries) / double(n);
 }
 
 // Bands for one axis: explicit splits, an explicit count, or the count with the lowest
@@ -125,20 +162,19 @@ AxisBands chooseBands(const AxisRequest& request, Span span, const std::vector<S
 
 	if(ranges.empty() || span.hi <= span.lo) return uniformBands(1, span);
 
-	AxisBands best = uniformBands(1, span);
-	double bestCost = meanListLength(best, ranges) + AUTO_BAND_PENALTY;
+	uint32_t best = 1;
+	double bestCost = uniformMeanListLength(1, span, ranges) + AUTO_BAND_PENALTY;
 
 	for(uint32_t n = 2; n <= MAX_AUTO_BANDS; n++) {
-		AxisBands candidate = uniformBands(n, span);
-		const double cost = meanListLength(candidate, ranges) + AUTO_BAND_PENALTY * double(n);
+		const double cost = uniformMeanListLength(n, span, ranges) + AUTO_BAND_PENALTY * double(n);
 
 		if(cost < bestCost) {
 			bestCost = cost;
-			best = std::move(candidate);
+			best = n;
 		}
 	}
 
-	return best;
+	return uniformBands(best, span);
 }
 
 slug_t maxControl(const Curve& c, AxisView axis) {
@@ -150,6 +186,10 @@ slug_t maxControl(const Curve& c, AxisView axis) {
 std::vector<std::vector<uint32_t>> fillLists(const Curves& curves, const std::vector<CurveExtent>& extents,
 	const AxisBands& bands, AxisView bandAxis, AxisView rayAxis, uint32_t& dropped) {
 	std::vector<std::vector<uint32_t>> lists(bands.count);
+	// The sort key of each curve, computed once.
+	std::vector<slug_t> reach(curves.size());
+
+	for(uint32_t i = 0; i < curves.size(); i++) reach[i] = maxControl(curves[i], rayAxis);
 
 	for(uint32_t i = 0; i < curves.size(); i++) {
 		const double lo = bandAxis.axis == 0 ? extents[i].minX : extents[i].minY;
@@ -167,9 +207,7 @@ std::vector<std::vector<uint32_t>> fillLists(const Curves& curves, const std::ve
 	}
 
 	for(auto& list : lists) {
-		std::stable_sort(list.begin(), list.end(), [&](uint32_t a, uint32_t b) {
-			return maxControl(curves[a], rayAxis) > maxControl(curves[b], rayAxis);
-		});
+		std::stable_sort(list.begin(), list.end(), [&](uint32_t a, uint32_t b) { return reach[a] > reach[b]; });
 	}
 
 	return lists;
