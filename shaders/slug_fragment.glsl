@@ -124,7 +124,7 @@ void main() {
 			SlugBands b = slug_findBands(v_local, v_bandXform, v_shapeData);
 			float cell = ((b.bandX + b.bandY) & 1u) == 0u ? 0.25 : 0.5;
 
-			fragColor = vec4(vec3(cell), 1.0) * 0.5 + fragColor * 0.5;
+			fragColor = vec4(vec3(cell) * (1.0 - fragColor.a) + fragColor.rgb, 1.0);  // the shape over the checker
 		}
 
 		else if(osgSlug_debugMode == 2) {

@@ -105,3 +105,60 @@ INSTANTIATE_TEST_SUITE_P(Sizes, GlyphPixels,
 	caseName);
 
 } // namespace
+
+namespace {
+
+struct ViewCase {
+	Path path;
+	double degrees;     // rotation about z
+	bool perspective;
+};
+
+std::string viewName(const testing::TestParamInfo<ViewCase>& info) {
+	return std::string(info.param.path == Path::SSBO ? "SSBO" : "GL3") + "_" + std::to_string(int(info.param.degrees)) + "deg" + (info.param.perspective ? "_perspective" : "");
+}
+
+class ViewPixels: public testing::TestWithParam<ViewCase> {};
+
+// A glyph drawn at 40 units per em, rotated (and seen in perspective, tilted 35 degrees), against
+// the CPU renderer sampled at the same object-space points with the local pixel scale.
+TEST_P(ViewPixels, MatchTheCpuRenderer) {
+	const ViewCase& c = GetParam();
+	osgSlug::Atlas* atlas = fontAtlas();
+	const slughorn::render::Sampler sampler = slughorn::render::decode(*atlas, slughorn::Key('R'));
+	const double scale = 40.0;
+	const slughorn::Transform at{-15.0f, -20.0f, 0.0f};
+	osg::ref_ptr<osgSlug::ShapeDrawable> drawable = makeDrawable(c.path, atlas, single(slughorn::Key('R'), slug_t(scale), at));
+	View view;
+
+	view.width = view.height = 64;
+	view.view = osg::Matrixd::rotate(osg::DegreesToRadians(c.degrees), osg::Vec3d(0, 0, 1));
+
+	if(c.perspective) {
+		view.view = view.view * osg::Matrixd::rotate(osg::DegreesToRadians(-35.0), osg::Vec3d(1, 0, 0)) * osg::Matrixd::translate(0, 0, -80);
+		view.projection = osg::Matrixd::perspective(45.0, 1.0, 1.0, 500.0);
+	}
+
+	else view.projection = osg::Matrixd::ortho(-32.0, 32.0, -32.0, 32.0, -1.0, 1.0);
+
+	osg::ref_ptr<osg::Image> image = render(geodeOf(drawable.get()).get(), view);
+	const Difference d = compare(*image, cpuCoverage(sampler, view, {at.x, at.y}, scale));
+
+	RecordProperty("difference", d.summary());
+	std::printf("    %s: %s (%d lit pixels)\n", viewName({c, 0}).c_str(), d.summary().c_str(), d.litPixels);
+
+	EXPECT_GT(d.litPixels, 300);
+	// Rotation keeps the scale isotropic, so the CPU renderer sees the same pixels; under
+	// perspective the GPU's per-axis scale differs slightly from the CPU's single one.
+	EXPECT_LE(d.max, c.perspective ? 16 : 2) << d.summary();
+	EXPECT_LE(d.mean, c.perspective ? 0.5 : 0.05) << d.summary();
+}
+
+INSTANTIATE_TEST_SUITE_P(Views, ViewPixels,
+	testing::Values(
+		ViewCase{Path::SSBO, 30, false}, ViewCase{Path::GL3, 30, false},
+		ViewCase{Path::SSBO, 90, false}, ViewCase{Path::GL3, 137, false},
+		ViewCase{Path::SSBO, 20, true}, ViewCase{Path::GL3, 20, true}),
+	viewName);
+
+} // namespace
