@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # slughorn set-up / build / run / test entry point.
 #
-#   ./build.sh demo          install deps, build, render out/demo.png with the CLI
+#   ./build.sh demo          install deps, build, render the headless osgSlug demo to out/demo.png
 #   ./build.sh test          install deps, build, run all tests (except stress/bench labels)
 #   ./build.sh build         install deps, configure and build into build/
 #   ./build.sh stress        build, run the tests labelled "stress"
@@ -116,10 +116,11 @@ mode_build() {
 
 mode_demo() {
   mode_build
-  local cli="$BUILD_DIR/bin/slughorn"
-  [[ -x "$cli" ]] || die "$cli was not built (is slughorn/tools populated?)"
+  # The headless osgSlug scene (EGL pbuffer, no X server needed).
+  local demo="$BUILD_DIR/bin/osgslug-demo"
+  [[ -x "$demo" ]] || die "$demo was not built (osgSlug, FreeType and Cairo are needed)"
   mkdir -p "$OUT_DIR"
-  "$cli" render data/DejaVuSans.ttf g "$OUT_DIR/demo.png" --size 512
+  "$demo" "$OUT_DIR/demo.png"
   log "wrote $ROOT/$OUT_DIR/demo.png"
   echo "$ROOT/$OUT_DIR/demo.png"
 }

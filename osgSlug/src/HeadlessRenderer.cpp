@@ -71,12 +71,8 @@ osg::ref_ptr<osg::Image> HeadlessRenderer::render(unsigned frames, double simula
 }
 
 void writePNG(const osg::Image& image, const std::string& path) {
-	// PNG rows run top-down; GL images bottom-up.
-	osg::ref_ptr<osg::Image> flipped = new osg::Image(image, osg::CopyOp::DEEP_COPY_ALL);
-
-	flipped->flipVertical();
-
-	if(!osgDB::writeImageFile(*flipped, path)) throw std::runtime_error("writePNG: cannot write '" + path + "' (is the osgdb_png plugin installed and the directory writable?)");
+	// osgDB's PNG writer turns the bottom-up rows of a GL image top-down itself.
+	if(!osgDB::writeImageFile(image, path)) throw std::runtime_error("writePNG: cannot write '" + path + "' (is the osgdb_png plugin installed and the directory writable?)");
 }
 
 } // namespace osgSlug

@@ -2,6 +2,8 @@
 
 #include <numbers>
 
+#include <cairo.h>
+
 #include <osg/MatrixTransform>
 #include <osgSlug/GL3ShapeDrawable.hpp>
 #include <osgSlug/SSBOShapeDrawable.hpp>
@@ -160,5 +162,40 @@ INSTANTIATE_TEST_SUITE_P(Views, ViewPixels,
 		ViewCase{Path::SSBO, 90, false}, ViewCase{Path::GL3, 137, false},
 		ViewCase{Path::SSBO, 20, true}, ViewCase{Path::GL3, 20, true}),
 	viewName);
+
+} // namespace
+
+namespace {
+
+// writePNG writes rows top-down: a shape in the upper half of the view is in the upper rows of
+// the file (read back with Cairo, which knows nothing of OSG's bottom-up images).
+TEST(HeadlessRenderer, WritesPngTopRowFirst) {
+	osgSlug::Atlas* atlas = fontAtlas();
+	const slughorn::GridFrame frame{-0.1, 2.0, 16, 32, 32};  // 'T' (em 0..0.73) sits in the lower half
+	osg::ref_ptr<osgSlug::ShapeDrawable> drawable = makeDrawable(Path::SSBO, atlas, single(slughorn::Key('T'), 1, {0, 1.05f, 0}));
+	osg::ref_ptr<osg::Image> image = render(geodeOf(drawable.get()).get(), View::ortho(frame));
+	const std::string path = testing::TempDir() + "osgslug_orientation.png";
+
+	osgSlug::writePNG(*image, path);
+
+	cairo_surface_t* png = cairo_image_surface_create_from_png(path.c_str());
+
+	ASSERT_EQ(cairo_surface_status(png), CAIRO_STATUS_SUCCESS);
+
+	const unsigned char* data = cairo_image_surface_get_data(png);
+	const int stride = cairo_image_surface_get_stride(png);
+	int top = 0;
+	int bottom = 0;
+
+	for(int row = 0; row < 32; row++) {
+		for(int col = 0; col < 32; col++) (row < 16 ? top : bottom) += data[row * stride + col * 4 + 3] > 0;
+	}
+
+	cairo_surface_destroy(png);
+
+	EXPECT_GT(top, 20);
+	EXPECT_EQ(bottom, 0);
+	EXPECT_THROW(osgSlug::writePNG(*image, "/nonexistent-dir/x.png"), std::runtime_error);
+}
 
 } // namespace
