@@ -40,6 +40,11 @@ else()
   set(SLUGHORN_GLM_FROM_CONFIG OFF)
 endif()
 
+# --- nlohmann JSON (header-only; serialization only, never in a public header) -----
+# BUILD_INTERFACE keeps it out of the exported link interface: installed consumers need nothing.
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(slughorn PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+
 # --- FreeType backend ---------------------------------------------------------
 # PUBLIC: slughorn/freetype.hpp takes FT_Face in its API.
 if(SLUGHORN_FREETYPE)

@@ -14,6 +14,7 @@ if(SLUGHORN_BUILD_TESTS)
   # Suites of optional parts go only where those parts are built.
   if(NOT SLUGHORN_FREETYPE)
     list(FILTER SLUGHORN_TEST_SOURCES EXCLUDE REGEX "/test_freetype\\.cpp$")
+    list(FILTER SLUGHORN_TEST_SOURCES EXCLUDE REGEX "/test_serial_upstream\\.cpp$")
   endif()
   if(NOT TARGET slughorn_cli)
     list(FILTER SLUGHORN_TEST_SOURCES EXCLUDE REGEX "/test_cli\\.cpp$")

@@ -1,0 +1,63 @@
+#pragma once
+
+// Atlas files: .slug (JSON, buffers in base64) and .slugb (a glTF-like binary container), both
+// holding a built atlas: textures, shapes (with their em-space curves), composites, gradients and
+// packing stats. Layout and version rules: slughorn/FORMAT.md ("Atlas files").
+//
+// The implementation is compiled into the slughorn library; SLUGHORN_SERIAL_IMPLEMENTATION (the
+// single-header convention of other backends) is accepted and changes nothing.
+
+#include <cstdint>
+#include <iosfwd>
+#include <span>
+#include <stdexcept>
+#include <string>
+
+#include "atlas.hpp"
+
+namespace slughorn::serial {
+
+// Version of the JSON layout this library writes and the newest it reads.
+inline constexpr uint32_t FORMAT_VERSION = 1;
+// Version of the .slugb container (header and chunks), shared with slughorn 1.x.
+inline constexpr uint32_t CONTAINER_VERSION = 1;
+
+// A file that cannot be read: what() is "slughorn::serial: '<source>': <field>: <problem>",
+// e.g. "slughorn::serial: 'font.slugb': shapes[3].band_tex_x: 600 is outside the band texture
+// (width 512)". `field` is empty for problems of the file as a whole.
+class ReadError : public std::runtime_error {
+public:
+	ReadError(std::string source, std::string field, const std::string& problem);
+
+	const std::string& source() const noexcept { return _source; }
+	const std::string& field() const noexcept { return _field; }
+
+private:
+	std::string _source;
+	std::string _field;
+};
+
+// Writes a built atlas, choosing the format by extension (.slug = JSON, .slugb = binary).
+// Throws std::logic_error for an unbuilt atlas, std::invalid_argument for another extension or
+// a non-finite value, std::runtime_error naming the path when the file cannot be written.
+void write(const Atlas& atlas, const std::string& path);
+
+// The JSON form (.slug) to a stream; same exceptions as write().
+void writeJSON(const Atlas& atlas, std::ostream& out);
+
+// The binary form (.slugb) to a stream; same exceptions as write().
+void writeBinary(const Atlas& atlas, std::ostream& out);
+
+// Reads an atlas file of this library or of slughorn 1.x (whose shapes are rebuilt from its
+// textures in this library's layout). The format comes from the first byte ('{' JSON, 'S'
+// binary). The result is built (is_built()) and needs no backend. Throws ReadError for anything
+// missing, malformed, inconsistent or too new; never reads outside the input.
+Atlas read(const std::string& path);
+
+// The same from a stream; `source` names it in errors.
+Atlas read(std::istream& in, const std::string& source = "<stream>");
+
+// The same from bytes in memory.
+Atlas read(std::span<const uint8_t> bytes, const std::string& source = "<memory>");
+
+} // namespace slughorn::serial

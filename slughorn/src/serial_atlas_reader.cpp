@@ -1,0 +1,254 @@
+// A document of this library's layout back into a built atlas (FORMAT.md, "Atlas files").
+// Every count, index and offset is checked before use; Atlas::restore() and render::decode()
+// then check what the parts must agree on, down to every band list and curve reference.
+
+#include <cstring>
+#include <stdexcept>
+
+#include "serial_document.hpp"
+#include "serial_names.hpp"
+#include "slughorn/render.hpp"
+#include "slughorn/serial.hpp"
+
+namespace slughorn::serial::detail {
+
+namespace {
+
+template<typename Enum, std::size_t N>
+Enum enumOf(const std::array<std::pair<const char*, Enum>, N>& names, const Field& field) {
+	const std::string& text = field.str();
+
+	for(const auto& [name, value] : names)
+		if(text == name) return value;
+
+	std::string known;
+
+	for(const auto& [name, value] : names) known += std::string(known.empty() ? "" : ", ") + name;
+
+	field.fail("is '" + text + "', not one of " + known);
+}
+
+Color colorOf(const Field& field) {
+	if(field.size() != 4) field.fail("has " + std::to_string(field.size()) + " components, not 4 (r, g, b, a)");
+
+	return {field.at(0).f32(), field.at(1).f32(), field.at(2).f32(), field.at(3).f32()};
+}
+
+std::vector<slug_t> splitsOf(const Field& field) {
+	std::vector<slug_t> splits;
+	const std::size_t n = field.size(Atlas::INDIRECTION_SIZE);
+
+	for(std::size_t i = 0; i < n; i++) {
+		const slug_t s = field.at(i).f32();
+
+		if(!(s > 0 && s < 1)) field.at(i).fail("is " + std::to_string(s) + ", outside (0, 1)");
+
+		splits.push_back(s);
+	}
+
+	return splits;
+}
+
+Shape shapeOf(const Field& f, uint32_t index) {
+	Shape s;
+
+	s.key = f["key"].key();
+	s.advance = f["advance"].f32();
+	s.bearingX = f["bearing_x"].f32();
+	s.bearingY = f["bearing_y"].f32();
+	s.width = f["width"].f32();
+	s.height = f["height"].f32();
+	s.originX = f["origin_x"].f32();
+	s.originY = f["origin_y"].f32();
+	s.fillRule = enumOf(FILL_RULES, f["fill_rule"]);
+	s.frameX = f["frame_x"].f32();
+	s.frameY = f["frame_y"].f32();
+	s.frameSize = f["frame_size"].f32();
+	s.index = index;
+	s.curveTexX = f["curve_tex_x"].u32();
+	s.curveTexY = f["curve_tex_y"].u32();
+	s.bandTexX = f["band_tex_x"].u32();
+	s.bandTexY = f["band_tex_y"].u32();
+	s.bandMaxX = f["band_max_x"].u32(Atlas::MAX_BANDS - 1);
+	s.bandMaxY = f["band_max_y"].u32(Atlas::MAX_BANDS - 1);
+	s.bandScaleX = f["band_scale_x"].f32();
+	s.bandScaleY = f["band_scale_y"].f32();
+	s.bandOffsetX = f["band_offset_x"].f32();
+	s.bandOffsetY = f["band_offset_y"].f32();
+	s.bandIndirectX = f["band_indirect_x"].boolean();
+	s.bandIndirectY = f["band_indirect_y"].boolean();
+	s.splitsX = splitsOf(f["splits_x"]);
+	s.splitsY = splitsOf(f["splits_y"]);
+
+	if(!(s.frameSize > 0)) f["frame_size"].fail("is " + std::to_string(s.frameSize) + ", not > 0");
+
+	return s;
+}
+
+CompositeShape compositeOf(const Field& f, std::size_t gradientCount) {
+	CompositeShape composite;
+	const Field layers = f["layers"];
+	const std::size_t n = layers.size();
+
+	composite.advance = f["advance"].f32();
+	composite.layers.reserve(n);
+
+	for(std::size_t i = 0; i < n; i++) {
+		const Field l = layers.at(i);
+		const Field transform = l["transform"];
+		Layer layer;
+
+		if(transform.size() != 3) transform.fail("has " + std::to_string(transform.size()) + " components, not 3 (x, y, z)");
+
+		layer.key = l["key"].key();
+		layer.color = colorOf(l["color"]);
+		layer.transform = {transform.at(0).f32(), transform.at(1).f32(), transform.at(2).f32()};
+		layer.scale = l["scale"].f32();
+		layer.effectId = l["effect_id"].u32();
+		layer.gradientId = l["gradient_id"].u32(static_cast<uint32_t>(gradientCount));
+		layer.expand = l["expand"].f32();
+		layer.visible = l["visible"].boolean();
+		layer.effectParam = l["effect_param"].f32();
+		composite.layers.push_back(layer);
+	}
+
+	return composite;
+}
+
+GradientInfo gradientOf(const Field& f) {
+	GradientInfo g;
+	const Field m = f["transform"];
+	const Field stops = f["stops"];
+	const std::size_t n = stops.size();
+
+	if(m.size() != 6) m.fail("has " + std::to_string(m.size()) + " entries, not 6 (xx, yx, xy, yy, x0, y0)");
+
+	g.type = enumOf(GRADIENT_TYPES, f["type"]);
+	g.transform = {m.at(0).f32(), m.at(1).f32(), m.at(2).f32(), m.at(3).f32(), m.at(4).f32(), m.at(5).f32()};
+	g.innerRadius = f["inner_radius"].f32();
+
+	for(std::size_t i = 0; i < n; i++) g.stops.push_back({stops.at(i)["t"].f32(), colorOf(stops.at(i)["color"])});
+
+	return g;
+}
+
+Atlas::TextureData textureOf(const Document& document, const Field& index, const char* format, Atlas::TextureFormat type,
+	uint32_t texelBytes, uint32_t width) {
+	const TextureView view = textureView(document, index, format, texelBytes, width);
+
+	return {view.width, view.height, type, std::vector<uint8_t>(view.bytes.begin(), view.bytes.end())};
+}
+
+} // namespace
+
+uint32_t viewIndex(const Document& document, const Field& indexField) {
+	if(document.views.empty()) indexField.fail("refers to a bufferView, but there are none");
+
+	return indexField.u32(static_cast<uint32_t>(document.views.size() - 1));
+}
+
+TextureView textureView(const Document& document, const Field& indexField, const char* format, uint32_t texelBytes, uint32_t width) {
+	const Field root(document.json, indexField.source());
+	const uint32_t index = viewIndex(document, indexField);
+	const Field views = root["bufferViews"];
+	const Field view = views.at(index);
+	const std::string& actual = view["format"].str();
+
+	if(actual != format) view["format"].fail("is '" + actual + "', not '" + format + "'");
+
+	TextureView out;
+
+	out.width = view["width"].u32(Atlas::MAX_TEXTURE_WIDTH);
+	out.height = view["height"].u32(Atlas::MAX_TEXTURE_HEIGHT);
+	out.bytes = document.views.at(index);
+
+	if(width != 0 && out.width != width) view["width"].fail("is " + std::to_string(out.width) + ", not " + std::to_string(width));
+	if(uint64_t(out.width) * out.height * texelBytes != out.bytes.size())
+		view["byteLength"].fail("is " + std::to_string(out.bytes.size()) + ", but " + std::to_string(out.width) + " x " +
+			std::to_string(out.height) + " texels of " + format + " take " + std::to_string(uint64_t(out.width) * out.height * texelBytes));
+
+	return out;
+}
+
+Atlas decodeAtlas(const Document& document, const std::string& source) {
+	const Field root(document.json, source);
+	Atlas::BuiltParts parts;
+
+	parts.width = root["width"].u32(Atlas::MAX_TEXTURE_WIDTH);
+
+	if(parts.width < 16 || (parts.width & (parts.width - 1)) != 0)
+		root["width"].fail("is " + std::to_string(parts.width) + ", not a power of two in [16, " + std::to_string(Atlas::MAX_TEXTURE_WIDTH) + "]");
+
+	parts.textures.curveTexture = textureOf(document, root["curve_texture"], CURVE_TEXTURE_FORMAT, Atlas::TextureFormat::RGBA32F, 16, parts.width);
+	parts.textures.bandTexture = textureOf(document, root["band_texture"], BAND_TEXTURE_FORMAT, Atlas::TextureFormat::RGBA16UI, 8, parts.width);
+	parts.textures.gradientTexture = textureOf(document, root["gradient_texture"], GRADIENT_TEXTURE_FORMAT, Atlas::TextureFormat::RGBA8, 4, 0);
+
+	// The em-space curves, handed out to the shapes in order.
+	const Field curvesIndex = root["curves"];
+	const uint32_t curvesView = viewIndex(document, curvesIndex);
+	const Field views = root["bufferViews"];
+	const Field curvesMeta = views.at(curvesView);
+
+	if(curvesMeta["format"].str() != CURVES_FORMAT) curvesMeta["format"].fail("is '" + curvesMeta["format"].str() + "', not '" + CURVES_FORMAT + "'");
+
+	const std::span<const uint8_t> curveBytes = document.views.at(curvesView);
+	const std::size_t curveTotal = curveBytes.size() / CURVE_BYTES;
+
+	if(curveBytes.size() % CURVE_BYTES != 0 || curvesMeta["count"].u32() != curveTotal)
+		curvesMeta["count"].fail("does not match byteLength " + std::to_string(curveBytes.size()) + " (" + std::to_string(CURVE_BYTES) + " bytes per curve)");
+
+	const Field stats = root["packing_stats"];
+
+	for(const auto& [name, member] : PACKING_STATS) parts.stats.*member = stats[name].u32();
+
+	const Field gradients = root["gradients"];
+	const std::size_t gradientCount = gradients.size();
+
+	for(std::size_t i = 0; i < gradientCount; i++) parts.gradients.push_back(gradientOf(gradients.at(i)));
+
+	const Field shapes = root["shapes"];
+	const std::size_t shapeCount = shapes.size();
+	std::size_t curveAt = 0;
+
+	parts.shapes.reserve(shapeCount);
+
+	for(std::size_t i = 0; i < shapeCount; i++) {
+		const Field f = shapes.at(i);
+		Shape shape = shapeOf(f, static_cast<uint32_t>(i));
+		const uint32_t count = f["curve_count"].u32();
+
+		if(count > curveTotal - curveAt)
+			f["curve_count"].fail("is " + std::to_string(count) + ", but only " + std::to_string(curveTotal - curveAt) + " curves are left in the curves buffer");
+
+		shape.curves.resize(count);
+
+		if(count) std::memcpy(shape.curves.data(), curveBytes.data() + curveAt * CURVE_BYTES, std::size_t(count) * CURVE_BYTES);
+
+		curveAt += count;
+
+		try {
+			// Checks every offset of the band block and every curve reference against the textures.
+			render::decode(shape, parts.textures.curveTexture, parts.textures.bandTexture);
+		} catch(const std::runtime_error& error) {
+			f.fail(error.what());
+		}
+
+		parts.shapes.push_back(std::move(shape));
+	}
+
+	if(curveAt != curveTotal) curvesMeta["count"].fail("is " + std::to_string(curveTotal) + ", but the shapes use " + std::to_string(curveAt));
+
+	const Field composites = root["composites"];
+	const std::size_t compositeCount = composites.size();
+
+	for(std::size_t i = 0; i < compositeCount; i++)
+		parts.composites.emplace_back(composites.at(i)["key"].key(), compositeOf(composites.at(i), gradientCount));
+
+	try {
+		return Atlas::restore(std::move(parts));
+	} catch(const std::invalid_argument& error) {
+		throw ReadError(source, "", error.what());
+	}
+}
+
+} // namespace slughorn::serial::detail

@@ -1,0 +1,156 @@
+// A built atlas as a document of this library's layout (FORMAT.md, "Atlas files").
+
+#include <bit>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+#include "serial_document.hpp"
+#include "serial_names.hpp"
+#include "slughorn/serial.hpp"
+
+namespace slughorn::serial::detail {
+
+namespace {
+
+static_assert(std::endian::native == std::endian::little, "atlas files store little-endian floats as they are in memory");
+
+// A float as JSON (its exact double value, which reads back to the same float).
+Json number(slug_t value, const Key& owner, const char* field) {
+	if(!std::isfinite(value))
+		throw std::invalid_argument("slughorn::serial: '" + owner.str() + "' has a non-finite " + field + "; atlas files hold finite values only");
+
+	return double(value);
+}
+
+Json keyJson(const Key& key) {
+	if(key.isCodepoint()) return {{"type", "codepoint"}, {"value", key.codepoint()}};
+
+	return {{"type", "name"}, {"value", key.name()}};
+}
+
+Json colorJson(const Color& c, const Key& owner, const char* field) {
+	return Json::array({number(c.r, owner, field), number(c.g, owner, field), number(c.b, owner, field), number(c.a, owner, field)});
+}
+
+Json splitsJson(const std::vector<slug_t>& splits, const Key& owner) {
+	Json out = Json::array();
+
+	for(slug_t s : splits) out.push_back(number(s, owner, "split"));
+
+	return out;
+}
+
+Json textureView(const Atlas::TextureData& texture, const char* format) {
+	return {{"byteLength", texture.bytes.size()}, {"format", format}, {"width", texture.width}, {"height", texture.height}};
+}
+
+template<typename Enum, std::size_t N>
+const char* nameOf(const std::array<std::pair<const char*, Enum>, N>& names, Enum value) {
+	for(const auto& [name, v] : names)
+		if(v == value) return name;
+
+	throw std::logic_error("slughorn::serial: an enumeration value has no file name");
+}
+
+Json shapeJson(const Shape& s) {
+	const Key& k = s.key;
+
+	return {{"key", keyJson(k)}, {"advance", number(s.advance, k, "advance")}, {"bearing_x", number(s.bearingX, k, "bearing_x")},
+		{"bearing_y", number(s.bearingY, k, "bearing_y")}, {"width", number(s.width, k, "width")},
+		{"height", number(s.height, k, "height")}, {"origin_x", number(s.originX, k, "origin_x")},
+		{"origin_y", number(s.originY, k, "origin_y")}, {"fill_rule", nameOf(FILL_RULES, s.fillRule)},
+		{"curve_count", s.curves.size()}, {"frame_x", number(s.frameX, k, "frame_x")}, {"frame_y", number(s.frameY, k, "frame_y")},
+		{"frame_size", number(s.frameSize, k, "frame_size")}, {"curve_tex_x", s.curveTexX}, {"curve_tex_y", s.curveTexY},
+		{"band_tex_x", s.bandTexX}, {"band_tex_y", s.bandTexY}, {"band_max_x", s.bandMaxX}, {"band_max_y", s.bandMaxY},
+		{"band_scale_x", number(s.bandScaleX, k, "band_scale_x")}, {"band_scale_y", number(s.bandScaleY, k, "band_scale_y")},
+		{"band_offset_x", number(s.bandOffsetX, k, "band_offset_x")}, {"band_offset_y", number(s.bandOffsetY, k, "band_offset_y")},
+		{"band_indirect_x", s.bandIndirectX}, {"band_indirect_y", s.bandIndirectY}, {"splits_x", splitsJson(s.splitsX, k)},
+		{"splits_y", splitsJson(s.splitsY, k)}};
+}
+
+Json compositeJson(const Key& key, const CompositeShape& composite) {
+	Json layers = Json::array();
+
+	for(const Layer& l : composite.layers) {
+		layers.push_back({{"key", keyJson(l.key)}, {"color", colorJson(l.color, key, "layer color")},
+			{"transform", Json::array({number(l.transform.x, key, "layer transform"), number(l.transform.y, key, "layer transform"),
+				number(l.transform.z, key, "layer transform")})},
+			{"scale", number(l.scale, key, "layer scale")}, {"effect_id", l.effectId}, {"gradient_id", l.gradientId},
+			{"expand", number(l.expand, key, "layer expand")}, {"visible", l.visible},
+			{"effect_param", number(l.effectParam, key, "layer effect_param")}});
+	}
+
+	return {{"key", keyJson(key)}, {"advance", number(composite.advance, key, "advance")}, {"layers", std::move(layers)}};
+}
+
+Json gradientJson(std::size_t index, const GradientInfo& g) {
+	const Key owner("gradient " + std::to_string(index + 1));
+	const Matrix& m = g.transform;
+	Json stops = Json::array();
+
+	for(const GradientStop& stop : g.stops)
+		stops.push_back({{"t", number(stop.t, owner, "stop t")}, {"color", colorJson(stop.color, owner, "stop color")}});
+
+	return {{"type", nameOf(GRADIENT_TYPES, g.type)},
+		{"transform", Json::array({number(m.xx, owner, "transform"), number(m.yx, owner, "transform"), number(m.xy, owner, "transform"),
+			number(m.yy, owner, "transform"), number(m.x0, owner, "transform"), number(m.y0, owner, "transform")})},
+		{"inner_radius", number(g.innerRadius, owner, "inner_radius")}, {"stops", std::move(stops)}};
+}
+
+} // namespace
+
+Encoded encodeAtlas(const Atlas& atlas) {
+	if(!atlas.is_built()) throw std::logic_error("slughorn::serial::write: the atlas is not built; call build() first");
+
+	Encoded encoded;
+	Json& json = encoded.json;
+	std::size_t curveCount = 0;
+
+	for(const Shape& shape : atlas.shapes()) curveCount += shape.curves.size();
+
+	encoded.curveBytes.resize(curveCount * CURVE_BYTES);
+
+	uint8_t* at = encoded.curveBytes.data();
+
+	static_assert(sizeof(Curve) == CURVE_BYTES, "Curve is six packed floats");
+
+	for(const Shape& shape : atlas.shapes()) {
+		if(shape.curves.empty()) continue;
+
+		std::memcpy(at, shape.curves.data(), shape.curves.size() * CURVE_BYTES);
+		at += shape.curves.size() * CURVE_BYTES;
+	}
+
+	json["asset"] = {{"generator", "slughorn"}, {"version", ASSET_VERSION}, {"format_version", FORMAT_VERSION}};
+	json["width"] = atlas.width();
+	json["bufferViews"] = Json::array({textureView(atlas.getCurveTextureData(), CURVE_TEXTURE_FORMAT),
+		textureView(atlas.getBandTextureData(), BAND_TEXTURE_FORMAT), textureView(atlas.getGradientTextureData(), GRADIENT_TEXTURE_FORMAT),
+		{{"byteLength", encoded.curveBytes.size()}, {"format", CURVES_FORMAT}, {"count", curveCount}}});
+	encoded.views = {atlas.getCurveTextureData().bytes, atlas.getBandTextureData().bytes, atlas.getGradientTextureData().bytes,
+		encoded.curveBytes};
+	json["curve_texture"] = 0;
+	json["band_texture"] = 1;
+	json["gradient_texture"] = 2;
+	json["curves"] = 3;
+
+	Json& stats = json["packing_stats"] = Json::object();
+
+	for(const auto& [name, member] : PACKING_STATS) stats[name] = atlas.getPackingStats().*member;
+
+	Json& shapes = json["shapes"] = Json::array();
+
+	for(const Shape& shape : atlas.shapes()) shapes.push_back(shapeJson(shape));
+
+	Json& composites = json["composites"] = Json::array();
+
+	for(const Key& key : atlas.compositeKeys()) composites.push_back(compositeJson(key, *atlas.getComposite(key)));
+
+	Json& gradients = json["gradients"] = Json::array();
+
+	for(std::size_t i = 0; i < atlas.gradients().size(); i++) gradients.push_back(gradientJson(i, atlas.gradients()[i]));
+
+	return encoded;
+}
+
+} // namespace slughorn::serial::detail

@@ -1,0 +1,230 @@
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <slughorn/render.hpp>
+#include <slughorn/serial.hpp>
+
+#include "atlas_equality.hpp"
+#include "feature_atlas.hpp"
+
+using namespace slughorn;
+namespace serial = slughorn::serial;
+
+namespace {
+
+std::string toJSON(const Atlas& atlas) {
+	std::ostringstream out;
+
+	serial::writeJSON(atlas, out);
+
+	return out.str();
+}
+
+std::string toBinary(const Atlas& atlas) {
+	std::ostringstream out;
+
+	serial::writeBinary(atlas, out);
+
+	return out.str();
+}
+
+Atlas fromString(const std::string& bytes, const std::string& source = "test") {
+	return serial::read(std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()), source);
+}
+
+// The message of the ReadError that reading `bytes` throws (fails the test if none).
+std::string readError(const std::string& bytes) {
+	try {
+		fromString(bytes, "bad.file");
+	} catch(const serial::ReadError& error) {
+		return error.what();
+	}
+
+	ADD_FAILURE() << "no ReadError";
+
+	return {};
+}
+
+void putU32(std::string& bytes, std::size_t at, uint32_t value) {
+	for(int i = 0; i < 4; i++) bytes[at + std::size_t(i)] = static_cast<char>((value >> (8 * i)) & 0xFF);
+}
+
+// Replaces the first occurrence of `from` (which must exist) by `to`.
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+	const std::size_t at = text.find(from);
+
+	EXPECT_NE(at, std::string::npos) << from;
+
+	return at == std::string::npos ? text : text.replace(at, from.size(), to);
+}
+
+bool contains(const std::string& text, const std::string& fragment) {
+	return text.find(fragment) != std::string::npos;
+}
+
+} // namespace
+
+TEST(Serial, JsonRoundTripKeepsEveryFieldAndRewritesIdentically) {
+	const Atlas atlas = test::featureAtlas();
+	const std::string first = toJSON(atlas);
+
+	ASSERT_EQ(first.front(), '{');
+
+	const Atlas read = fromString(first);
+
+	test::expectSameAtlas(atlas, read);
+	EXPECT_EQ(toJSON(read), first);
+}
+
+TEST(Serial, BinaryRoundTripKeepsEveryFieldAndRewritesIdentically) {
+	const Atlas atlas = test::featureAtlas();
+	const std::string first = toBinary(atlas);
+
+	ASSERT_EQ(first.substr(0, 4), "SLUG");
+	EXPECT_EQ(first.size() % 4, 0u);
+
+	const Atlas read = fromString(first);
+
+	test::expectSameAtlas(atlas, read);
+	EXPECT_EQ(toBinary(read), first);
+	// Each form converts to the other without loss.
+	EXPECT_EQ(toJSON(read), toJSON(atlas));
+}
+
+TEST(Serial, ReadAtlasRendersWithoutABackend) {
+	const Atlas atlas = test::featureAtlas();
+	const Atlas read = fromString(toBinary(atlas));
+
+	for(const Key& key : {Key('A'), Key("ring"), Key(0x2605u)}) {
+		const render::Grid expected = render::decode(atlas, key).renderGrid(24, 24);
+		const render::Grid actual = render::decode(read, key).renderGrid(24, 24);
+
+		EXPECT_EQ(actual.pixels, expected.pixels) << key;
+	}
+}
+
+TEST(Serial, FilesChooseTheFormatByExtension) {
+	const Atlas atlas = test::featureAtlas();
+	const std::string json = testing::TempDir() + "serial_features.slug";
+	const std::string binary = testing::TempDir() + "serial_features.SLUGB";
+
+	serial::write(atlas, json);
+	serial::write(atlas, binary);
+
+	std::ifstream jsonFile(json, std::ios::binary);
+	std::ifstream binaryFile(binary, std::ios::binary);
+
+	EXPECT_EQ(jsonFile.get(), '{');
+	EXPECT_EQ(binaryFile.get(), 'S');
+	test::expectSameAtlas(atlas, serial::read(json));
+	test::expectSameAtlas(atlas, serial::read(binary));
+
+	std::ifstream stream(binary, std::ios::binary);
+
+	test::expectSameAtlas(atlas, serial::read(stream, binary));
+}
+
+TEST(Serial, WriteRefusesWhatItCannotWrite) {
+	Atlas unbuilt;
+
+	EXPECT_THROW(serial::write(unbuilt, testing::TempDir() + "x.slug"), std::logic_error);
+	EXPECT_THROW(serial::write(test::featureAtlas(), testing::TempDir() + "x.json"), std::invalid_argument);
+
+	try {
+		serial::write(test::featureAtlas(), "/nonexistent/dir/x.slugb");
+		ADD_FAILURE() << "no exception";
+	} catch(const std::runtime_error& error) {
+		EXPECT_TRUE(contains(error.what(), "'/nonexistent/dir/x.slugb'")) << error.what();
+	}
+
+	Atlas badName;
+
+	badName.addShape(std::string("\xC3"), {});
+	badName.build();
+	EXPECT_THROW(toJSON(badName), std::invalid_argument);
+}
+
+TEST(Serial, ErrorsNameTheFileTheFieldAndTheValue) {
+	const std::string json = toJSON(test::featureAtlas());
+	const std::string message = readError(replaced(json, "\"band_tex_x\": 0", "\"band_tex_x\": 600"));
+
+	EXPECT_TRUE(contains(message, "'bad.file'")) << message;
+	EXPECT_TRUE(contains(message, "shapes[0]")) << message;
+	EXPECT_TRUE(contains(message, "band block")) << message;
+
+	const std::string missing = readError(replaced(json, "\"frame_size\"", "\"frame_sise\""));
+
+	EXPECT_TRUE(contains(missing, "shapes[0].frame_size: is missing")) << missing;
+
+	const std::string negative = readError(replaced(json, "\"band_max_y\": 0", "\"band_max_y\": -7"));
+
+	EXPECT_TRUE(contains(negative, "shapes[0].band_max_y: is -7, not an integer in [0, 255]")) << negative;
+
+	const std::string lyingCount = readError(replaced(json, "\"curve_count\": 4", "\"curve_count\": 4000000000"));
+
+	EXPECT_TRUE(contains(lyingCount, "shapes[0].curve_count: is 4000000000, but only")) << lyingCount;
+
+	EXPECT_TRUE(contains(readError(replaced(json, "\"fill_rule\": \"nonzero\"", "\"fill_rule\": \"winding\"")),
+		"shapes[0].fill_rule: is 'winding', not one of nonzero, evenodd"));
+	EXPECT_TRUE(contains(readError(replaced(json, "\"gradient_id\": 2", "\"gradient_id\": 9")), "composites[0].layers[0].gradient_id: is 9"));
+	EXPECT_TRUE(contains(readError(replaced(json, "\"data\": \"", "\"data\": \"!")), "bufferViews[0].data: is not valid base64"));
+	EXPECT_TRUE(contains(readError(json.substr(0, json.size() / 2)), "is not valid JSON"));
+	EXPECT_TRUE(contains(readError(""), "'bad.file': is empty"));
+	EXPECT_TRUE(contains(readError("PNG"), "starts with neither"));
+}
+
+TEST(Serial, NewerVersionsSaySo) {
+	const std::string json = toJSON(test::featureAtlas());
+	const std::string format = readError(replaced(json, "\"format_version\": 1", "\"format_version\": 2"));
+
+	EXPECT_TRUE(contains(format, "asset.format_version: 2 is newer than this reader (1)")) << format;
+	EXPECT_TRUE(contains(readError(replaced(json, "\"version\": \"2.0\"", "\"version\": \"3.0\"")), "asset.version: is '3.0'"));
+
+	std::string binary = toBinary(test::featureAtlas());
+
+	putU32(binary, 4, 2);
+	EXPECT_TRUE(contains(readError(binary), "container version: 2 is newer than this reader (1)"));
+}
+
+TEST(Serial, BinaryContainerErrorsSayWhatIsWrong) {
+	const std::string binary = toBinary(test::featureAtlas());
+
+	EXPECT_TRUE(contains(readError(binary.substr(0, binary.size() - 8)), "(truncated)"));
+	EXPECT_TRUE(contains(readError(binary.substr(0, 10)), "too short"));
+
+	std::string magic = binary;
+
+	magic[1] = 'X';
+	EXPECT_TRUE(contains(readError(magic), "magic: is 0x47555853, not \"SLUG\""));
+
+	std::string jsonLength = binary;
+
+	putU32(jsonLength, 12, 0xFFFFFFF0u);
+	EXPECT_TRUE(contains(readError(jsonLength), "chunk 0 length: 4294967280 runs past the end of the file"));
+
+	std::string binLength = binary;
+	const uint32_t jsonChunk = uint32_t(uint8_t(binary[12])) | uint32_t(uint8_t(binary[13])) << 8 | uint32_t(uint8_t(binary[14])) << 16;
+
+	putU32(binLength, 20 + jsonChunk, 12);
+	EXPECT_TRUE(contains(readError(binLength), "chunk 1 length: 12 does not match"));
+}
+
+TEST(Serial, LyingBufferViewsAreRejectedBeforeUse) {
+	std::string binary = toBinary(test::featureAtlas());
+	const std::string offset = "\"byteLength\":";
+	// The curve texture's byteLength is the first in the compact JSON chunk: make it huge
+	// without changing the JSON's length.
+	const std::size_t at = binary.find(offset) + offset.size();
+	const std::size_t digits = binary.find_first_not_of("0123456789", at) - at;
+
+	binary.replace(at, digits, std::string(digits, '9'));
+
+	const std::string message = readError(binary);
+
+	EXPECT_TRUE(contains(message, "bufferViews[0].byteLength")) << message;
+	EXPECT_TRUE(contains(message, "run past the BIN chunk") || contains(message, "not an integer")) << message;
+}
