@@ -11,6 +11,7 @@ option(SLUGHORN_BUILD_OSGSLUG     "Build the osgSlug node-kit and osgdb_slug plu
 option(SLUGHORN_BUILD_TOOLS       "Build the slughorn command-line tool" ON)
 option(SLUGHORN_BUILD_TESTS       "Build the GoogleTest suites and the install-consumer test" ON)
 option(SLUGHORN_BUILD_BENCHMARKS  "Build the benchmarks in tests/bench" OFF)
+option(SLUGHORN_BUILD_FUZZERS     "Build the libFuzzer harnesses in tests/fuzz (clang only)" OFF)
 option(SLUGHORN_SANITIZE          "Build everything with AddressSanitizer + UBSan" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -66,4 +67,8 @@ endif()
 
 if(SLUGHORN_BUILD_TESTS OR SLUGHORN_BUILD_BENCHMARKS)
   add_subdirectory(tests)
+endif()
+
+if(SLUGHORN_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()

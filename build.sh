@@ -7,6 +7,7 @@
 #   ./build.sh stress        build, run the tests labelled "stress"
 #   ./build.sh bench [name]  build with benchmarks, run build/bin/slughorn_bench_<name> (or all)
 #   ./build.sh sanitize      ASan+UBSan Debug build in build-asan/, run the tests there
+#   ./build.sh fuzz [secs]   clang libFuzzer build in build-fuzz/, fuzz the atlas reader (default 60 s)
 #   ./build.sh deps          only install missing Debian packages
 #   ./build.sh clean         remove build/, build-asan/, out/
 #
@@ -30,6 +31,7 @@ cd "$ROOT"
 
 BUILD_DIR=build
 ASAN_DIR=build-asan
+FUZZ_DIR=build-fuzz
 OUT_DIR=out
 JOBS="${JOBS:-2}"
 # Labels run by their own modes, not by `test`.
@@ -39,7 +41,7 @@ log() { printf '==> %s\n' "$*" >&2; }
 die() { printf 'build.sh: error: %s\n' "$*" >&2; exit 1; }
 
 usage() {
-  sed -n '2,13p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+  sed -n '2,14p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
 }
 
 # Run as root directly, otherwise through sudo.
@@ -169,9 +171,21 @@ mode_sanitize() {
   run_ctest "$ASAN_DIR" -j"$JOBS" -LE "$EXCLUDED_LABELS"
 }
 
+mode_fuzz() {
+  local seconds="${1:-60}"
+  local flags="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer"
+  CC=clang-14 CXX=clang++-14 configure "$FUZZ_DIR" -DSLUGHORN_BUILD_FUZZERS=ON -DSLUGHORN_BUILD_TESTS=OFF \
+    -DSLUGHORN_BUILD_TOOLS=OFF -DSLUGHORN_BUILD_OSGSLUG=OFF "-DCMAKE_CXX_FLAGS=$flags" "-DCMAKE_C_FLAGS=$flags"
+  cmake --build "$FUZZ_DIR" -j"$JOBS" --target slughorn_fuzz_read
+  # New inputs go to a scratch corpus; the committed seeds stay as they are.
+  mkdir -p "$FUZZ_DIR/corpus"
+  "$FUZZ_DIR/bin/slughorn_fuzz_read" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 \
+    "$FUZZ_DIR/corpus" tests/fuzz/corpus data/slughorn1
+}
+
 mode_clean() {
-  log "removing $BUILD_DIR $ASAN_DIR $OUT_DIR"
-  rm -rf -- "$BUILD_DIR" "$ASAN_DIR" "$OUT_DIR"
+  log "removing $BUILD_DIR $ASAN_DIR $FUZZ_DIR $OUT_DIR"
+  rm -rf -- "$BUILD_DIR" "$ASAN_DIR" "$FUZZ_DIR" "$OUT_DIR"
 }
 
 main() {

@@ -7,7 +7,12 @@
 #include <string_view>
 #include <vector>
 
+#include "convert_command.hpp"
+#include "font_command.hpp"
+#include "info_command.hpp"
+#include "list_command.hpp"
 #include "render_command.hpp"
+#include "svg_command.hpp"
 #include "usage_error.hpp"
 
 namespace {
@@ -23,8 +28,15 @@ struct Subcommand {
 };
 
 const Subcommand SUBCOMMANDS[] = {
-	{"render", "render a font glyph to a grayscale PNG", slughorn::cli::RENDER_SYNOPSIS, slughorn::cli::RENDER_HELP,
+	{"info", "atlas summary, or one shape or composite in detail", slughorn::cli::INFO_SYNOPSIS, slughorn::cli::INFO_HELP,
+		slughorn::cli::runInfo},
+	{"list", "list the keys of shapes and composites", slughorn::cli::LIST_SYNOPSIS, slughorn::cli::LIST_HELP, slughorn::cli::runList},
+	{"render", "render a shape or composite to a PNG", slughorn::cli::RENDER_SYNOPSIS, slughorn::cli::RENDER_HELP,
 		slughorn::cli::runRender},
+	{"svg", "a shape's decoded curves and bands as SVG", slughorn::cli::SVG_SYNOPSIS, slughorn::cli::SVG_HELP, slughorn::cli::runSvg},
+	{"font", "pack font glyphs into a new atlas file", slughorn::cli::FONT_SYNOPSIS, slughorn::cli::FONT_HELP, slughorn::cli::runFont},
+	{"convert", "any readable atlas to .slug or .slugb", slughorn::cli::CONVERT_SYNOPSIS, slughorn::cli::CONVERT_HELP,
+		slughorn::cli::runConvert},
 };
 
 void printUsage(std::ostream& out) {
@@ -32,7 +44,7 @@ void printUsage(std::ostream& out) {
 		   "       slughorn <command> --help\n\n"
 		   "commands:\n";
 
-	for(const Subcommand& command : SUBCOMMANDS) out << "  " << command.name << "    " << command.summary << "\n";
+	for(const Subcommand& command : SUBCOMMANDS) out << "  " << command.name << std::string(10 - command.name.size(), ' ') << command.summary << "\n";
 }
 
 const Subcommand* findSubcommand(std::string_view name) {

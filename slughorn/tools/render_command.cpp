@@ -1,21 +1,20 @@
 #include "render_command.hpp"
 
 #include <algorithm>
-#include <cctype>
-#include <charconv>
+#include <cmath>
 #include <cstdint>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
-#include <string_view>
 
+#include "arguments.hpp"
+#include "atlas_source.hpp"
 #include "key_argument.hpp"
 #include "png_writer.hpp"
 #include "slughorn/atlas.hpp"
-#include "slughorn/freetype.hpp"
-#include "slughorn/grid_frame.hpp"
 #include "slughorn/render.hpp"
 #include "usage_error.hpp"
 
@@ -30,61 +29,39 @@ constexpr double DEFAULT_MARGIN = 0.05;
 // Margins of half the size or more leave no room for the glyph.
 constexpr double MAX_MARGIN = 0.5;
 
+// The em-space window an N x N image covers.
+struct EmWindow {
+	double x0 = 0;
+	double y0 = 0;
+	double x1 = 1;
+	double y1 = 1;
+	uint32_t size = DEFAULT_SIZE;
+
+	double pixelX(uint32_t col) const { return x0 + (col + 0.5) * (x1 - x0) / size; }
+	double pixelY(uint32_t row) const { return y1 - (row + 0.5) * (y1 - y0) / size; }
+	// Pixels per em for the anti-aliasing ramp (the geometric mean for a non-square window).
+	double pixelsPerEm() const { return size / std::sqrt((x1 - x0) * (y1 - y0)); }
+};
+
 struct RenderOptions {
 	std::string source;
-	uint32_t key = 0;
-	std::string output;
+	Key key;
+	std::string png;
+	std::string raw;
 	uint32_t size = DEFAULT_SIZE;
 	double margin = DEFAULT_MARGIN;
 	bool reference = false;
+	std::optional<EmWindow> emBox;
 };
 
-bool endsWithNoCase(std::string_view text, std::string_view suffix) {
-	return text.size() >= suffix.size() &&
-		std::equal(suffix.begin(), suffix.end(), text.end() - static_cast<std::ptrdiff_t>(suffix.size()),
-			[](char a, char b) { return std::tolower(static_cast<unsigned char>(a)) == std::tolower(static_cast<unsigned char>(b)); });
-}
+// A file name for a key: U+0041.png, or the name with unsafe characters replaced.
+std::string defaultPngName(const Key& key) {
+	std::string name = key.str();
 
-bool isAtlasFile(std::string_view path) {
-	return endsWithNoCase(path, ".slug") || endsWithNoCase(path, ".slugb");
-}
+	for(char& c : name)
+		if(!std::isalnum(static_cast<unsigned char>(c)) && c != '+' && c != '-' && c != '_') c = '_';
 
-uint32_t parseSize(const std::string& text) {
-	uint32_t value = 0;
-	const char* end = text.data() + text.size();
-	const auto [stop, error] = std::from_chars(text.data(), end, value);
-
-	if(error != std::errc() || stop != end || value == 0 || value > MAX_SIZE)
-		throw UsageError("--size wants an integer in [1, " + std::to_string(MAX_SIZE) + "], not '" + text + "'");
-
-	return value;
-}
-
-double parseMargin(const std::string& text) {
-	double value = 0;
-	const char* end = text.data() + text.size();
-	const auto [stop, error] = std::from_chars(text.data(), end, value);
-
-	if(error != std::errc() || stop != end || !(value >= 0.0 && value < MAX_MARGIN))
-		throw UsageError("--margin wants a fraction in [0, 0.5), not '" + text + "'");
-
-	return value;
-}
-
-// --name VALUE or --name=VALUE; `i` moves past what was consumed.
-std::optional<std::string> optionValue(const std::vector<std::string>& args, std::size_t& i, std::string_view name) {
-	const std::string& arg = args[i];
-
-	if(arg == name) {
-		if(i + 1 >= args.size()) throw UsageError(std::string(name) + " needs a value");
-
-		return args[++i];
-	}
-
-	if(arg.size() > name.size() && arg.compare(0, name.size(), name) == 0 && arg[name.size()] == '=')
-		return arg.substr(name.size() + 1);
-
-	return std::nullopt;
+	return name + ".png";
 }
 
 RenderOptions parseOptions(const std::vector<std::string>& args) {
@@ -94,94 +71,165 @@ RenderOptions parseOptions(const std::vector<std::string>& args) {
 	for(std::size_t i = 0; i < args.size(); i++) {
 		const std::string& arg = args[i];
 
-		if(const auto size = optionValue(args, i, "--size")) options.size = parseSize(*size);
-		else if(const auto margin = optionValue(args, i, "--margin")) options.margin = parseMargin(*margin);
+		if(const auto size = optionValue(args, i, "--size")) options.size = parseInteger(*size, "--size", 1, MAX_SIZE);
+		else if(const auto margin = optionValue(args, i, "--margin")) {
+			options.margin = parseNumber(*margin, "--margin");
+
+			if(!(options.margin >= 0 && options.margin < MAX_MARGIN)) throw UsageError("--margin wants a fraction in [0, 0.5), not '" + *margin + "'");
+		}
+		else if(const auto raw = optionValue(args, i, "--raw")) options.raw = *raw;
 		else if(arg == "--reference") options.reference = true;
-		else if(arg.size() > 1 && arg[0] == '-') throw UsageError("unknown option '" + arg + "'");
+		else if(arg == "--em-box") {
+			if(i + 4 >= args.size()) throw UsageError("--em-box needs four numbers: x0 y0 x1 y1");
+
+			EmWindow box{parseNumber(args[i + 1], "--em-box"), parseNumber(args[i + 2], "--em-box"), parseNumber(args[i + 3], "--em-box"),
+				parseNumber(args[i + 4], "--em-box")};
+
+			if(!(box.x1 > box.x0 && box.y1 > box.y0)) throw UsageError("--em-box wants x0 < x1 and y0 < y1");
+
+			options.emBox = box;
+			i += 4;
+		}
+		else if(isOption(arg)) throw UsageError("unknown option '" + arg + "'");
 		else positional.push_back(arg);
 	}
 
-	if(positional.size() != 3)
-		throw UsageError("expected <font> <key> <out.png>, got " + std::to_string(positional.size()) + " argument(s)");
-
+	expectPositional(positional, 2, 3, "<atlas> <key> [out.png]");
 	options.source = positional[0];
 	options.key = parseKeyArgument(positional[1]);
-	options.output = positional[2];
+
+	if(positional.size() == 3) options.png = positional[2];
+	else if(options.raw.empty()) options.png = defaultPngName(options.key);
+
+	if(options.emBox) options.emBox->size = options.size;
 
 	return options;
 }
 
-// A square frame of `size` pixels showing the shape's em box (the em square for an empty shape)
-// centered, its larger side spanning size * (1 - 2 margin) pixels.
-GridFrame glyphFrame(const Shape& shape, uint32_t size, double margin) {
-	const bool hasBox = shape.width > 0 || shape.height > 0;
-	const double left = hasBox ? shape.bearingX : 0.0;
-	const double top = hasBox ? shape.bearingY : 1.0;
-	const double width = hasBox ? shape.width : 1.0;
-	const double height = hasBox ? shape.height : 1.0;
-	const double pixels = static_cast<double>(size);
-	const double pixelsPerEm = pixels * (1.0 - 2.0 * margin) / std::max(width, height);
-	const double halfView = pixels * 0.5 / pixelsPerEm;
+// A square window around an em box, its larger side spanning size * (1 - 2 margin) pixels.
+EmWindow windowAround(const Quad& box, uint32_t size, double margin) {
+	const double extent = std::max(double(box.width()), double(box.height()));
+	const double half = 0.5 * (extent > 0 ? extent : 1.0) / (1.0 - 2.0 * margin);
+	const double cx = 0.5 * (double(box.x0) + double(box.x1));
+	const double cy = 0.5 * (double(box.y0) + double(box.y1));
 
-	return {left + width * 0.5 - halfView, top - height * 0.5 + halfView, pixelsPerEm, size, size};
+	return {cx - half, cy - half, cx + half, cy + half, size};
 }
 
-// Curves evaluated per pixel, averaged over the frame: the pixel centers renderFrame() uses.
-double meanCurvesPerPixel(const render::Sampler& sampler, const GridFrame& frame, bool banded) {
+// A shape's em box (the em square for an empty shape).
+Quad emBox(const Shape& shape) {
+	if(!(shape.width > 0 || shape.height > 0)) return {0, 0, 1, 1};
+
+	return {shape.bearingX, shape.bearingY - shape.height, shape.bearingX + shape.width, shape.bearingY};
+}
+
+// Coverage of one shape placed at (tx, ty) with `scale`, per pixel of the window; adds the curves
+// evaluated to `iterations`.
+std::vector<slug_t> coverage(const render::Sampler& sampler, const EmWindow& window, double tx, double ty, double scale, bool banded,
+	uint64_t& iterations) {
 	const Shape& shape = sampler.shape();
-	const slug_t pixelsPerUnit = cv(frame.pixelsPerEm * static_cast<double>(shape.frameSize));
-	uint64_t total = 0;
+	const slug_t pixelsPerUnit = cv(window.pixelsPerEm() * scale * double(shape.frameSize));
+	std::vector<slug_t> out(std::size_t(window.size) * window.size);
 
-	for(uint32_t row = 0; row < frame.height; row++) {
-		const double y = frame.top - (static_cast<double>(row) + 0.5) / frame.pixelsPerEm;
+	for(uint32_t row = 0; row < window.size; row++) {
+		const double y = (window.pixelY(row) - ty) / scale;
 
-		for(uint32_t col = 0; col < frame.width; col++) {
-			const double x = frame.left + (static_cast<double>(col) + 0.5) / frame.pixelsPerEm;
+		for(uint32_t col = 0; col < window.size; col++) {
 			slug_t localX = 0;
 			slug_t localY = 0;
 
-			shape.toLocal(x, y, localX, localY);
-			total += (banded ? sampler.renderLocalBanded(localX, localY, pixelsPerUnit)
-					: sampler.renderLocal(localX, localY, pixelsPerUnit)).iters;
+			shape.toLocal((window.pixelX(col) - tx) / scale, y, localX, localY);
+
+			const render::Sample sample = banded ? sampler.renderLocalBanded(localX, localY, pixelsPerUnit)
+												 : sampler.renderLocal(localX, localY, pixelsPerUnit);
+
+			out[std::size_t(row) * window.size + col] = sample.fill;
+			iterations += sample.iters;
 		}
 	}
 
-	return static_cast<double>(total) / (static_cast<double>(frame.width) * static_cast<double>(frame.height));
+	return out;
+}
+
+void writeRaw(const std::vector<slug_t>& pixels, const std::string& path) {
+	static_assert(sizeof(slug_t) == 4);
+
+	std::ofstream file(path, std::ios::binary | std::ios::trunc);
+
+	// The host is little-endian (x86-64, ARM64 Linux), as the format asks.
+	file.write(reinterpret_cast<const char*>(pixels.data()), static_cast<std::streamsize>(pixels.size() * sizeof(slug_t)));
+	file.close();
+
+	if(!file) throw std::runtime_error("cannot write '" + path + "'");
 }
 
 } // namespace
 
 int runRender(const std::vector<std::string>& args) {
 	const RenderOptions options = parseOptions(args);
-
-	if(isAtlasFile(options.source))
-		throw std::runtime_error("'" + options.source + "': reading atlas files needs serialization (not built yet)");
-
-	const Key key(options.key);
-	Atlas atlas;
-	freetype::LoadConfig config;
-
-	config.log = [](int level, const std::string& message) {
-		if(level >= freetype::LOG_WARN) std::cerr << "warning: " << message << "\n";
-	};
-
-	freetype::loadFontGlyphs(options.source, {options.key}, atlas, config);
-
-	if(!atlas.getShape(key)) throw std::runtime_error("font '" + options.source + "' has no glyph for " + key.str());
-
-	atlas.build();
-
-	const render::Sampler sampler = render::decode(atlas, key);
-	const GridFrame frame = glyphFrame(sampler.shape(), options.size, options.margin);
+	const Atlas atlas = openAtlas(options.source, options.key);
 	const bool banded = !options.reference;
+	const Shape* shape = atlas.getShape(options.key);
+	const CompositeShape* composite = shape ? nullptr : atlas.getComposite(options.key);
+	uint64_t iterations = 0;
+	std::size_t curves = 0;
+	std::vector<slug_t> alpha;
+	EmWindow window;
 
-	writeCoveragePng(sampler.renderFrame(frame, banded), options.output);
+	if(!shape && !composite) throw std::runtime_error("'" + options.source + "' has no shape or composite " + options.key.str());
+
+	if(shape) {
+		window = options.emBox ? *options.emBox : windowAround(emBox(*shape), options.size, options.margin);
+
+		const render::Sampler sampler = render::decode(atlas, options.key);
+
+		alpha = coverage(sampler, window, 0, 0, 1, banded, iterations);
+		curves = shape->curves.size();
+
+		if(!options.png.empty()) writeCoveragePng({window.size, window.size, alpha}, options.png);
+	}
+
+	else {
+		const std::optional<Quad> box = composite->boundingBox(atlas);
+
+		window = options.emBox ? *options.emBox : windowAround(box ? *box : Quad{0, 0, 1, 1}, options.size, options.margin);
+
+		const std::size_t pixels = std::size_t(window.size) * window.size;
+		ColorImage image{window.size, window.size, std::vector<slug_t>(pixels * 3, 1)};
+
+		alpha.assign(pixels, 0);
+
+		// Straight "over" compositing onto white, first layer at the bottom.
+		for(const Layer& layer : composite->layers) {
+			const Shape* layerShape = atlas.getShape(layer.key);
+
+			if(!layer.visible || !layerShape || layerShape->empty()) continue;
+
+			const render::Sampler sampler = render::decode(atlas, layer.key);
+			const std::vector<slug_t> cover = coverage(sampler, window, layer.transform.x, layer.transform.y, layer.scale, banded, iterations);
+			const slug_t rgb[3] = {layer.color.r, layer.color.g, layer.color.b};
+
+			curves += layerShape->curves.size();
+
+			for(std::size_t p = 0; p < pixels; p++) {
+				const slug_t a = std::clamp(cover[p], 0.0f, 1.0f) * layer.color.a;
+
+				for(std::size_t c = 0; c < 3; c++) image.rgb[p * 3 + c] = image.rgb[p * 3 + c] * (1 - a) + rgb[c] * a;
+
+				alpha[p] = alpha[p] * (1 - a) + a;
+			}
+		}
+
+		if(!options.png.empty()) writeColorPng(image, options.png);
+	}
+
+	if(!options.raw.empty()) writeRaw(alpha, options.raw);
 
 	std::ostringstream line;
-	line << options.output << ": " << key.str() << " from " << options.source << ", " << frame.width << "x" << frame.height
-		 << " px, " << std::fixed << std::setprecision(1) << frame.pixelsPerEm << " px/em, "
-		 << sampler.shape().curves.size() << " curves, " << std::setprecision(2)
-		 << meanCurvesPerPixel(sampler, frame, banded) << " curves/pixel (" << (banded ? "banded" : "reference") << ")";
+	line << (options.png.empty() ? options.raw : options.png) << ": " << options.key.str() << " from " << options.source << ", "
+		 << window.size << "x" << window.size << " px, " << std::fixed << std::setprecision(1) << window.pixelsPerEm() << " px/em, "
+		 << curves << " curves, " << std::setprecision(2) << double(iterations) / double(alpha.size()) << " curves/pixel ("
+		 << (banded ? "banded" : "reference") << ")";
 
 	std::cout << line.str() << "\n";
 

@@ -5,18 +5,23 @@
 
 namespace slughorn::cli {
 
-// One-line synopsis and full help of `slughorn render`.
-inline constexpr const char* RENDER_SYNOPSIS = "render <font.ttf|.otf> <key> <out.png> [--size N] [--margin F] [--reference]";
+inline constexpr const char* RENDER_SYNOPSIS =
+	"render <atlas|font> <key> [out.png] [--size N] [--margin M] [--reference] [--raw out.f32] [--em-box x0 y0 x1 y1]";
 inline constexpr const char* RENDER_HELP =
-	"usage: slughorn render <font.ttf|.otf> <key> <out.png> [options]\n"
+	"usage: slughorn render <atlas|font> <key> [out.png] [options]\n"
 	"\n"
-	"Loads one glyph with the FreeType backend, builds an atlas and renders the glyph's coverage\n"
-	"on the CPU (the shader's math) into a grayscale PNG, dark on white.\n"
+	"Renders a shape's coverage on the CPU (the shader's math, through the band lists) into a\n"
+	"grayscale PNG, dark on white; a composite renders all its visible layers in their colors.\n"
+	"<atlas> is a .slug or .slugb file; any other path is a font whose glyph for <key> is loaded.\n"
 	"\n"
-	"  <key>          one character (UTF-8), U+XXXX, or a decimal codepoint\n"
-	"  --size N       image width and height in pixels (default 256)\n"
-	"  --margin F     empty border on each side, as a fraction of the size (default 0.05)\n"
-	"  --reference    evaluate every curve per pixel instead of the band lists\n"
+	"  <key>              U+XXXX, one character (its codepoint), or a name\n"
+	"  out.png            the PNG (default: <key>.png; none when only --raw is given)\n"
+	"  --size N           image width and height in pixels (default 256)\n"
+	"  --margin M         empty border on each side, as a fraction of the size (default 0.05)\n"
+	"  --reference        evaluate every curve per pixel instead of the band lists\n"
+	"  --raw out.f32      also write the coverage as little-endian float32, row-major, top row first\n"
+	"  --em-box x0 y0 x1 y1  the N x N grid covers exactly this em-space window: pixel (i, j) is\n"
+	"                     centered at (x0 + (j + 0.5)(x1 - x0)/N, y1 - (i + 0.5)(y1 - y0)/N)\n"
 	"\n"
 	"Prints one line: image size, pixels per em, curve count and curves evaluated per pixel.\n";
 

@@ -5,11 +5,14 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
+#include <iterator>
 #include <stdexcept>
 #include <string>
 
 #include "key_argument.hpp"
+#include "slughorn/key.hpp"
 #include "png_writer.hpp"
 #include "usage_error.hpp"
 
@@ -54,33 +57,16 @@ bool contains(const std::string& text, const std::string& fragment) {
 
 } // namespace
 
-TEST(Cli, KeyArgumentSingleCharacters) {
-	EXPECT_EQ(parseKeyArgument("g"), uint32_t{'g'});
-	// One digit is that digit, not codepoint 5.
-	EXPECT_EQ(parseKeyArgument("5"), uint32_t{'5'});
-	EXPECT_EQ(parseKeyArgument("\xC3\xA9"), 0xE9u);           // é
-	EXPECT_EQ(parseKeyArgument("\xE2\x98\x83"), 0x2603u);     // snowman
-	EXPECT_EQ(parseKeyArgument("\xF0\x9F\x98\x80"), 0x1F600u); // emoji, four bytes
-}
-
-TEST(Cli, KeyArgumentHexAndDecimal) {
-	EXPECT_EQ(parseKeyArgument("U+0041"), 0x41u);
-	EXPECT_EQ(parseKeyArgument("u+1f600"), 0x1F600u);
-	EXPECT_EQ(parseKeyArgument("U+10FFFF"), 0x10FFFFu);
-	EXPECT_EQ(parseKeyArgument("65"), 65u);
-	EXPECT_EQ(parseKeyArgument("9731"), 0x2603u);
-}
-
-TEST(Cli, KeyArgumentRejectsMalformedInput) {
-	for(const char* bad : {"", "ab", "U+", "U+12345678", "U+00G1", "0x41", "-5", "1.5", "\xC3", "\xC0\xAF",
-			"\xED\xA0\x80", "\xF4\x90\x80\x80", "U+110000", "U+D800", "1114112", "99999999999"}) {
-		EXPECT_THROW(parseKeyArgument(bad), UsageError) << "'" << bad << "'";
-	}
+TEST(Cli, KeyArgumentsFollowTheLibraryRuleAndAreUsageErrors) {
+	EXPECT_EQ(parseKeyArgument("g"), slughorn::Key('g'));
+	EXPECT_EQ(parseKeyArgument("U+0041"), slughorn::Key(0x41u));
+	EXPECT_EQ(parseKeyArgument("badge"), slughorn::Key("badge"));
 
 	try {
-		parseKeyArgument("ab");
+		parseKeyArgument("U+D800");
+		ADD_FAILURE() << "no UsageError";
 	} catch(const UsageError& error) {
-		EXPECT_TRUE(contains(error.what(), "'ab'")) << error.what();
+		EXPECT_TRUE(contains(error.what(), "'U+D800'")) << error.what();
 	}
 }
 
@@ -131,23 +117,30 @@ TEST(Cli, RenderWritesAPng) {
 }
 
 TEST(Cli, UsageErrorsExitWithTwo) {
-	for(const char* arguments : {"", "frobnicate", "render", "render font.ttf g", "render font.ttf ab out.png",
+	for(const char* arguments : {"", "frobnicate", "render", "render font.ttf", "render font.ttf U+D800 out.png",
 			"render font.ttf g out.png --size", "render font.ttf g out.png --size 0", "render font.ttf g out.png --margin 0.5",
-			"render font.ttf g out.png --bogus"}) {
+			"render font.ttf g out.png --bogus", "render font.ttf g --em-box 0 0 1", "render font.ttf g --em-box 1 0 0 1",
+			"info", "info a.slug g extra", "list a.slug --shapes --composites", "svg a.slug", "font f.ttf out.png",
+			"font f.ttf out.slug --ascii --all", "font f.ttf out.slug --range U+0050-U+0040", "convert a.slug", "convert a.slug b.txt"}) {
 		EXPECT_EQ(runCli(arguments).exitCode, EXIT_USAGE_CODE) << "slughorn " << arguments;
 	}
 
 	EXPECT_EQ(runCli("--help").exitCode, 0);
-	EXPECT_EQ(runCli("render --help").exitCode, 0);
+	for(const char* command : {"render", "info", "list", "svg", "font", "convert"}) {
+		const RunResult help = runCli(std::string(command) + " --help");
+
+		EXPECT_EQ(help.exitCode, 0) << command;
+		EXPECT_TRUE(contains(help.output, std::string("usage: slughorn ") + command)) << help.output;
+	}
 }
 
 TEST(Cli, FailuresExitWithOneAndSayWhy) {
 	const std::string out = testing::TempDir() + "slughorn_cli_fail.png";
 
-	const RunResult atlas = runCli("render ui.slugb A '" + out + "'");
+	const RunResult atlas = runCli("render /nonexistent/ui.slugb A '" + out + "'");
 
 	EXPECT_EQ(atlas.exitCode, EXIT_FAILURE_CODE);
-	EXPECT_TRUE(contains(atlas.output, "reading atlas files needs serialization (not built yet)")) << atlas.output;
+	EXPECT_TRUE(contains(atlas.output, "'/nonexistent/ui.slugb': cannot be opened")) << atlas.output;
 
 	const RunResult missingFont = runCli("render /nonexistent/font.ttf A '" + out + "'");
 
@@ -159,4 +152,100 @@ TEST(Cli, FailuresExitWithOneAndSayWhy) {
 	EXPECT_EQ(missingGlyph.exitCode, EXIT_FAILURE_CODE);
 	EXPECT_TRUE(contains(missingGlyph.output, FONT)) << missingGlyph.output;
 	EXPECT_TRUE(contains(missingGlyph.output, "U+10FFFD")) << missingGlyph.output;
+}
+
+namespace {
+
+std::string fileText(const std::string& path) {
+	std::ifstream file(path, std::ios::binary);
+
+	return {std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
+}
+
+} // namespace
+
+TEST(Cli, FontInfoListConvertAndRenderAnAtlas) {
+	const std::string dir = testing::TempDir();
+	const std::string atlas = dir + "cli_label.slugb";
+	const RunResult font = runCli("font '" + FONT + "' '" + atlas + "' --chars 'Hi g!' --progress");
+
+	ASSERT_EQ(font.exitCode, 0) << font.output;
+	EXPECT_TRUE(contains(font.output, "5 glyphs")) << font.output;
+	EXPECT_TRUE(contains(font.output, "5/5 glyphs")) << font.output; // the progress bar
+
+	const RunResult info = runCli("info '" + atlas + "'");
+
+	EXPECT_EQ(info.exitCode, 0) << info.output;
+	EXPECT_TRUE(contains(info.output, "shapes: 5 (1 empty)")) << info.output;
+	EXPECT_TRUE(contains(info.output, "curve: 512 x 1 RGBA32F")) << info.output;
+
+	const RunResult detail = runCli("info '" + atlas + "' U+0067");
+
+	EXPECT_TRUE(contains(detail.output, "shape U+0067")) << detail.output;
+	EXPECT_TRUE(contains(detail.output, "curves 29")) << detail.output;
+
+	const RunResult list = runCli("list '" + atlas + "' --shapes");
+
+	EXPECT_EQ(list.output, "U+0048\nU+0069\nU+0020\nU+0067\nU+0021\n");
+
+	const std::string json = dir + "cli_label.slug";
+
+	EXPECT_EQ(runCli("convert '" + atlas + "' '" + json + "'").exitCode, 0);
+	EXPECT_EQ(fileText(json).front(), '{');
+
+	// The atlas renders exactly what the font renders.
+	const std::string fromAtlas = dir + "cli_atlas.f32";
+	const std::string fromFont = dir + "cli_font.f32";
+
+	ASSERT_EQ(runCli("render '" + json + "' g --raw '" + fromAtlas + "' --size 16").exitCode, 0);
+	ASSERT_EQ(runCli("render '" + FONT + "' g --raw '" + fromFont + "' --size 16").exitCode, 0);
+	EXPECT_EQ(fileText(fromAtlas).size(), 16u * 16u * 4u);
+	EXPECT_EQ(fileText(fromAtlas), fileText(fromFont));
+
+	const RunResult missing = runCli("info '" + atlas + "' Q");
+
+	EXPECT_EQ(missing.exitCode, EXIT_FAILURE_CODE);
+	EXPECT_TRUE(contains(missing.output, "has no shape or composite U+0051")) << missing.output;
+}
+
+TEST(Cli, RawEmBoxPlacesPixelCenters) {
+	const std::string raw = testing::TempDir() + "cli_box.f32";
+	// 40 x 40 pixels over x in [0, 0.4], y in [0, 0.8]: column j is centered at x = (j + 0.5) / 100,
+	// row i at y = 0.8 - (i + 0.5) / 50. DejaVu's 'H' has its left stem at x in [0.098, 0.197], up to
+	// y = 0.729, and its bar near y = 0.4.
+	const RunResult run = runCli("render '" + FONT + "' H --raw '" + raw + "' --size 40 --em-box 0 0 0.4 0.8");
+
+	ASSERT_EQ(run.exitCode, 0) << run.output;
+
+	const std::string bytes = fileText(raw);
+
+	ASSERT_EQ(bytes.size(), 40u * 40u * 4u);
+
+	std::vector<float> pixels(40 * 40);
+
+	std::memcpy(pixels.data(), bytes.data(), bytes.size());
+
+	const auto at = [&](std::size_t row, std::size_t col) { return pixels[row * 40 + col]; };
+
+	EXPECT_GT(at(5, 14), 0.99f);  // (0.145, 0.69): in the stem
+	EXPECT_GT(at(35, 14), 0.99f); // (0.145, 0.09): in the stem
+	EXPECT_LT(at(5, 4), 0.01f);   // (0.045, 0.69): left of it
+	EXPECT_LT(at(1, 14), 0.01f);  // (0.145, 0.77): above it
+	EXPECT_LT(at(5, 34), 0.01f);  // (0.345, 0.69): between the stems, above the bar
+}
+
+TEST(Cli, SvgShowsDecodedCurvesAndBands) {
+	const std::string svg = testing::TempDir() + "cli_at.svg";
+	const RunResult run = runCli(std::string("svg '") + SLUGHORN_DATA_DIR "/slughorn1/dejavu-ascii.slugb' @ '" + svg + "'");
+
+	ASSERT_EQ(run.exitCode, 0) << run.output;
+
+	const std::string text = fileText(svg);
+	std::size_t paths = 0;
+
+	for(std::size_t at = text.find("<path"); at != std::string::npos; at = text.find("<path", at + 1)) paths++;
+
+	EXPECT_TRUE(contains(run.output, std::to_string(paths) + " curves")) << run.output;
+	EXPECT_GT(paths, 40u);
+	EXPECT_TRUE(contains(text, "stroke=\"red\"")) << "no band boundaries";
 }

@@ -1,0 +1,29 @@
+#pragma once
+
+// Command-line parsing shared by the subcommands; malformed input throws UsageError.
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace slughorn::cli {
+
+// --name VALUE or --name=VALUE at args[i]; `i` moves past what was consumed.
+std::optional<std::string> optionValue(const std::vector<std::string>& args, std::size_t& i, std::string_view name);
+
+// An integer in [min, max] given to `option`.
+uint32_t parseInteger(const std::string& text, std::string_view option, uint32_t min, uint32_t max);
+
+// A finite number given to `option`.
+double parseNumber(const std::string& text, std::string_view option);
+
+// True for an argument that looks like an option ("-x", "--x"; "-" alone is not one).
+bool isOption(const std::string& arg);
+
+// Checks the positional argument count: between `min` and `max`, else a UsageError naming `expected`.
+void expectPositional(const std::vector<std::string>& positional, std::size_t min, std::size_t max, std::string_view expected);
+
+} // namespace slughorn::cli

@@ -1,0 +1,46 @@
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+
+#include <slughorn/key_text.hpp>
+
+using slughorn::Key;
+using slughorn::parseKeyText;
+
+TEST(KeyText, SingleCharactersAreTheirCodepoints) {
+	EXPECT_EQ(parseKeyText("g"), Key('g'));
+	// One digit is that digit, not codepoint 5.
+	EXPECT_EQ(parseKeyText("5"), Key('5'));
+	EXPECT_EQ(parseKeyText("\xC3\xA9"), Key(0xE9u));           // é
+	EXPECT_EQ(parseKeyText("\xE2\x98\x83"), Key(0x2603u));     // snowman
+	EXPECT_EQ(parseKeyText("\xF0\x9F\x98\x80"), Key(0x1F600u)); // emoji, four bytes
+}
+
+TEST(KeyText, HexFormsAreCodepointsAndTheRestAreNames) {
+	EXPECT_EQ(parseKeyText("U+0041"), Key(0x41u));
+	EXPECT_EQ(parseKeyText("u+1f600"), Key(0x1F600u));
+	EXPECT_EQ(parseKeyText("U+10FFFF"), Key(0x10FFFFu));
+	EXPECT_EQ(parseKeyText("65"), Key("65"));
+	EXPECT_EQ(parseKeyText("ring"), Key("ring"));
+	EXPECT_EQ(parseKeyText("U+"), Key("U+"));
+	EXPECT_EQ(parseKeyText("U+00G1"), Key("U+00G1"));
+	EXPECT_EQ(parseKeyText("caf\xC3\xA9"), Key("caf\xC3\xA9"));
+}
+
+TEST(KeyText, RejectsMalformedInputQuotingIt) {
+	for(const char* bad : {"", "U+12345678", "U+110000", "U+D800", "\xC3", "\xC0\xAF", "\xED\xA0\x80", "\xF4\x90\x80\x80", "ab\xFF"})
+		EXPECT_THROW(parseKeyText(bad), std::invalid_argument) << "'" << bad << "'";
+
+	try {
+		parseKeyText("U+110000");
+	} catch(const std::invalid_argument& error) {
+		EXPECT_NE(std::string(error.what()).find("'U+110000'"), std::string::npos) << error.what();
+	}
+}
+
+TEST(KeyText, DecodesUtf8Text) {
+	EXPECT_EQ(slughorn::decodeUtf8("A\xC3\xA9\xE2\x98\x83"), (std::vector<uint32_t>{0x41, 0xE9, 0x2603}));
+	EXPECT_TRUE(slughorn::decodeUtf8("").empty());
+	EXPECT_THROW(slughorn::decodeUtf8("ok\xE2\x98"), std::invalid_argument);
+}
