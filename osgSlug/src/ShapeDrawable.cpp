@@ -42,18 +42,21 @@ _composite(other._composite) {
 
 ShapeDrawable::~ShapeDrawable() = default;
 
-void ShapeDrawable::setShape(const slughorn::Key& key, const slughorn::Color& color, slughorn::slug_t scale) {
+slughorn::CompositeShape ShapeDrawable::compositeFor(const slughorn::Atlas& atlas, const slughorn::Key& key) {
+	if(const slughorn::CompositeShape* composite = atlas.getComposite(key)) return *composite;
+
+	const slughorn::Shape* shape = atlas.getShape(key);
+
+	if(!shape) throw std::out_of_range("osgSlug: the atlas has no shape or composite '" + key.str() + "'");
+
+	slughorn::CompositeShape single;
 	slughorn::Layer layer;
 
 	layer.key = key;
-	layer.color = color;
-	layer.scale = scale;
-	_composite = {};
-	_composite.layers.push_back(layer);
+	single.layers.push_back(layer);
+	single.advance = shape->advance;
 
-	if(_atlas) {
-		if(const slughorn::Shape* shape = _atlas->getShape(key)) _composite.advance = shape->advance * scale;
-	}
+	return single;
 }
 
 void ShapeDrawable::compile() {

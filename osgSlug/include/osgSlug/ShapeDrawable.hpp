@@ -33,10 +33,13 @@ public:
 	void setAtlas(Atlas* atlas) { _atlas = atlas; }
 	Atlas* getAtlas() const { return _atlas.get(); }
 
-	// What to draw: the layers of a composite (copied), or one shape as a single white layer.
+	// What to draw: the layers of a composite (copied).
 	void setComposite(const slughorn::CompositeShape& composite) { _composite = composite; }
-	void setShape(const slughorn::Key& key, const slughorn::Color& color = {1, 1, 1, 1}, slughorn::slug_t scale = 1);
 	const slughorn::CompositeShape& getComposite() const { return _composite; }
+
+	// What `key` draws: the atlas' composite of that key, else its shape as one white layer at
+	// scale 1. Throws std::out_of_range naming the key when the atlas has neither.
+	static slughorn::CompositeShape compositeFor(const slughorn::Atlas& atlas, const slughorn::Key& key);
 
 	// Builds the vertices and per-layer data and writes the program (and, for the SSBO path,
 	// the layer buffer binding) into this drawable's StateSet; merge the atlas'
