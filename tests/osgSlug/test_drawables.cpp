@@ -9,6 +9,7 @@
 #include <osgSlug/SSBOShapeDrawable.hpp>
 #include <slughorn/freetype.hpp>
 
+#include "../slughorn/test_shapes.hpp"
 #include "gl_harness.hpp"
 
 namespace {
@@ -196,6 +197,97 @@ TEST(HeadlessRenderer, WritesPngTopRowFirst) {
 	EXPECT_GT(top, 20);
 	EXPECT_EQ(bottom, 0);
 	EXPECT_THROW(osgSlug::writePNG(*image, "/nonexistent-dir/x.png"), std::runtime_error);
+}
+
+} // namespace
+
+namespace {
+
+// Two atlases in one Geode: each drawable merges its own atlas' state and draws correctly.
+TEST(MultipleAtlases, TwoAtlasesShareOneGeode) {
+	osgSlug::Atlas* font = fontAtlas();
+	osg::ref_ptr<osgSlug::Atlas> shapes = new osgSlug::Atlas(64);
+	slughorn::Atlas::ShapeInfo bar;
+
+	bar.curves = slughorn::test::rectangle(0, 0, 0.5, 1);
+	shapes->addShape(slughorn::Key("bar"), bar);
+	shapes->build();
+	shapes->packTextures();
+
+	const slughorn::GridFrame frame{-0.2, 1.1, 32, 64, 48};
+	osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+
+	geode->addDrawable(makeDrawable(Path::SSBO, font, single(slughorn::Key('e'))).get());
+	geode->addDrawable(makeDrawable(Path::GL3, shapes.get(), single(slughorn::Key("bar"), 1, {1.0f, 0.0f, 0.0f})).get());
+
+	osg::ref_ptr<osg::Image> image = render(geode.get(), View::ortho(frame));
+	slughorn::render::Grid expected = slughorn::render::decode(*font, slughorn::Key('e')).renderFrame(frame);
+	const slughorn::render::Grid barCoverage = slughorn::render::decode(*shapes, slughorn::Key("bar")).renderFrame({frame.left - 1.0, frame.top, frame.pixelsPerEm, frame.width, frame.height});
+
+	// The shapes don't overlap: the expected image is the sum of both.
+	for(std::size_t i = 0; i < expected.pixels.size(); i++) expected.pixels[i] += barCoverage.pixels[i];
+
+	const Difference d = compare(*image, expected);
+
+	EXPECT_GT(d.litPixels, 500);
+	EXPECT_LE(d.max, 2) << d.summary();
+}
+
+// A 20,000-glyph drawable (32-bit indices, 80,000 vertices) renders every glyph correctly:
+// checked against the CPU renderer on a sample of 400 cells spread over the whole page.
+TEST(LargeDrawables, TwentyThousandGlyphs) {
+	osgSlug::Atlas* atlas = fontAtlas();
+	constexpr int COLUMNS = 160;
+	constexpr int ROWS = 125;
+	constexpr int CELL_W = 10;
+	constexpr int CELL_H = 12;
+	constexpr double PPEM = 8;
+	const int width = COLUMNS * CELL_W;
+	const int height = ROWS * CELL_H;
+	slughorn::CompositeShape page;
+
+	// Glyph origins at (col * CELL_W + 1, row * CELL_H + 3) pixels: boxes stay inside their cells.
+	for(int i = 0; i < COLUMNS * ROWS; i++) {
+		slughorn::Layer layer;
+
+		layer.key = slughorn::Key(uint32_t('!' + i % 94));
+		layer.scale = slug_t(PPEM);
+		layer.transform = {slug_t((i % COLUMNS) * CELL_W + 1), slug_t((i / COLUMNS) * CELL_H + 3), 0};
+		page.layers.push_back(layer);
+	}
+
+	osg::ref_ptr<osgSlug::ShapeDrawable> drawable = makeDrawable(Path::SSBO, atlas, page);
+	View view;
+
+	view.width = width;
+	view.height = height;
+	view.projection = osg::Matrixd::ortho(0, width, 0, height, -1, 1);
+
+	osg::ref_ptr<osg::Image> image = render(geodeOf(drawable.get()).get(), view);
+	int worst = 0;
+	int lit = 0;
+
+	for(int n = 0; n < 400; n++) {
+		const int i = (n * 7919) % (COLUMNS * ROWS);
+		const int cellX = (i % COLUMNS) * CELL_W;
+		const int cellY = (i / COLUMNS) * CELL_H;
+		const slughorn::Layer& layer = page.layers[std::size_t(i)];
+		const slughorn::GridFrame cell{(cellX - double(layer.transform.x)) / PPEM, (cellY + CELL_H - double(layer.transform.y)) / PPEM, PPEM, CELL_W, CELL_H};
+		const slughorn::render::Grid expected = slughorn::render::decode(*atlas, layer.key).renderFrame(cell);
+
+		for(int row = 0; row < CELL_H; row++) {
+			for(int col = 0; col < CELL_W; col++) {
+				const int want = int(std::lround(expected.at(uint32_t(row), uint32_t(col)) * 255));
+				const int got = image->data(cellX + col, cellY + CELL_H - 1 - row)[3];
+
+				worst = std::max(worst, std::abs(want - got));
+				lit += want > 0;
+			}
+		}
+	}
+
+	EXPECT_GT(lit, 5000);
+	EXPECT_LE(worst, 2);
 }
 
 } // namespace
