@@ -79,6 +79,21 @@ if(SLUGHORN_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench)
         SLUGHORN_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
         SLUGHORN_BUILD_TYPE="$<IF:$<BOOL:$<CONFIG>>,$<CONFIG>,unspecified>")
     endforeach()
+    # GL benchmarks: tests/bench/gl/<name>.cpp -> bin/slughorn_bench_gl_<name>, programs that
+    # print a table (frame times need a GL context, not Google Benchmark's loop).
+    if(TARGET osgSlug)
+      find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgText)
+      file(GLOB SLUGHORN_GL_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/gl/*.cpp)
+      foreach(_bench IN LISTS SLUGHORN_GL_BENCH_SOURCES)
+        get_filename_component(_name ${_bench} NAME_WE)
+        add_executable(slughorn_bench_gl_${_name} ${_bench})
+        target_link_libraries(slughorn_bench_gl_${_name} PRIVATE
+          osgSlug ${OPENSCENEGRAPH_LIBRARIES} $<BUILD_INTERFACE:slughorn_warnings>)
+        target_compile_definitions(slughorn_bench_gl_${_name} PRIVATE
+          SLUGHORN_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+          SLUGHORN_BUILD_TYPE="$<IF:$<BOOL:$<CONFIG>>,$<CONFIG>,unspecified>")
+      endforeach()
+    endif()
   endif()
 endif()
 
