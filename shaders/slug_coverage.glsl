@@ -48,10 +48,6 @@ uvec2 slug_bandHeader(uint base, uint headerBase, uint index) {
 	return (index & 1u) == 0u ? texel.xy : texel.zw;
 }
 
-uint slug_curveRef(uint base, uint listTexel, uint i) {
-	return slug_component(slug_bandTexel(base, listTexel + i / 4u), i & 3u);
-}
-
 struct SlugRays {
 	float xcov;
 	float ycov;
@@ -182,28 +178,45 @@ float slug_coverage(vec2 local, vec2 ppu, vec4 bandXform, uvec4 data, out uint i
 
 	uvec2 h = slug_bandHeader(base, b.headerBase, b.bandY);
 
-	for(uint i = 0u; i < h.x; i++) {
-		uint ref = slug_curveRef(base, h.y, i);
-		vec4 p12 = slug_curveTexel(curveBase, ref) - vec4(local, local);
-		vec2 p3 = slug_curveTexel(curveBase, ref + 1u).xy - local;
+	// Four curve references per band texel: fetch each texel once.
+	for(uint i = 0u; i < h.x; i += 4u) {
+		uvec4 refs = slug_bandTexel(base, h.y + i / 4u);
+		bool behind = false;
 
-		if(max(max(p12.x, p12.z), p3.x) * ppu.x < -0.5) break;
+		for(uint k = 0u; k < 4u && i + k < h.x; k++) {
+			vec4 p12 = slug_curveTexel(curveBase, refs[k]) - vec4(local, local);
+			vec2 p3 = slug_curveTexel(curveBase, refs[k] + 1u).xy - local;
 
-		slug_addHorizontal(s, p12, p3, ppu.x);
-		s.iters++;
+			behind = max(max(p12.x, p12.z), p3.x) * ppu.x < -0.5;
+
+			if(behind) break;
+
+			slug_addHorizontal(s, p12, p3, ppu.x);
+			s.iters++;
+		}
+
+		if(behind) break;
 	}
 
 	uvec2 v = slug_bandHeader(base, b.headerBase, b.bandsY + b.bandX);
 
-	for(uint i = 0u; i < v.x; i++) {
-		uint ref = slug_curveRef(base, v.y, i);
-		vec4 p12 = slug_curveTexel(curveBase, ref) - vec4(local, local);
-		vec2 p3 = slug_curveTexel(curveBase, ref + 1u).xy - local;
+	for(uint i = 0u; i < v.x; i += 4u) {
+		uvec4 refs = slug_bandTexel(base, v.y + i / 4u);
+		bool behind = false;
 
-		if(max(max(p12.y, p12.w), p3.y) * ppu.y < -0.5) break;
+		for(uint k = 0u; k < 4u && i + k < v.x; k++) {
+			vec4 p12 = slug_curveTexel(curveBase, refs[k]) - vec4(local, local);
+			vec2 p3 = slug_curveTexel(curveBase, refs[k] + 1u).xy - local;
 
-		slug_addVertical(s, p12, p3, ppu.y);
-		s.iters++;
+			behind = max(max(p12.y, p12.w), p3.y) * ppu.y < -0.5;
+
+			if(behind) break;
+
+			slug_addVertical(s, p12, p3, ppu.y);
+			s.iters++;
+		}
+
+		if(behind) break;
 	}
 
 	iters = s.iters;
