@@ -55,6 +55,7 @@ if(SLUGHORN_BUILD_TESTS)
       -DC_COMPILER=${CMAKE_C_COMPILER}
       -DBUILD_TYPE=$<CONFIG>
       -DSANITIZE=${SLUGHORN_SANITIZE}
+      -DWITH_OSGSLUG=$<TARGET_EXISTS:osgSlug>
       -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_install_consumer.cmake)
   set_tests_properties(install_consumer PROPERTIES
     LABELS install

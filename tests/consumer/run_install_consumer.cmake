@@ -1,7 +1,7 @@
 # Run by ctest (test "install_consumer") as `cmake -P`:
 #   1. cmake --install <BUILD_DIR> --prefix <WORK_DIR>/prefix
 #   2. configure tests/consumer against that prefix in <WORK_DIR>/build
-#   3. build it, 4. run it and require exit status 0.
+#   3. build it, 4. run it (and the osgSlug consumer, WITH_OSGSLUG) and require exit status 0.
 # WORK_DIR is wiped first so every run starts clean. No network is used.
 cmake_minimum_required(VERSION 3.20)
 
@@ -36,6 +36,9 @@ set(_configure_args
   -DCMAKE_BUILD_TYPE=${BUILD_TYPE}
   # Only the installed package may be found, never the build tree.
   -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF)
+if(WITH_OSGSLUG)
+  list(APPEND _configure_args -DWITH_OSGSLUG=ON)
+endif()
 if(C_COMPILER)
   list(APPEND _configure_args -DCMAKE_C_COMPILER=${C_COMPILER})
 endif()
@@ -53,4 +56,8 @@ if(NOT EXISTS ${_exe})
   message(FATAL_ERROR "install_consumer: ${_exe} was not built")
 endif()
 run_step(run ${_exe})
+if(WITH_OSGSLUG)
+  # The shared osgSlug library is found through the install's RPATH-free lib dir.
+  run_step(run_osgslug ${CMAKE_COMMAND} -E env "LD_LIBRARY_PATH=${_prefix}/lib" ${_build}/bin/osgslug_consumer${CMAKE_EXECUTABLE_SUFFIX})
+endif()
 message(STATUS "install_consumer: OK (${_prefix})")
