@@ -36,8 +36,15 @@ ShapeDrawable::ShapeDrawable(Atlas* atlas, const slughorn::CompositeShape& compo
 ShapeDrawable::ShapeDrawable(const ShapeDrawable& other, const osg::CopyOp& copyop):
 osg::Geometry(other, copyop),
 _atlas(other._atlas),
-_composite(other._composite) {
-	// A copy is compiled anew: its buffers and StateSet entries must be its own.
+_composite(other._composite) {}
+
+void ShapeDrawable::compileCopyOf(const ShapeDrawable& other) {
+	if(!other._compiled) return;
+
+	// Its own StateSet (sharing the attributes) and buffers: compiling must not touch the original's.
+	if(other.getStateSet()) setStateSet(new osg::StateSet(*other.getStateSet(), osg::CopyOp::SHALLOW_COPY));
+
+	compile();
 }
 
 ShapeDrawable::~ShapeDrawable() = default;
@@ -180,7 +187,10 @@ void ShapeDrawable::setLayerEffectId(std::size_t layer, uint32_t effectId, slugh
 	updateRecord(layer);
 	writeLayer(layer);
 
-	if(effectId != EFFECT_NONE) getOrCreateStateSet()->setDefine("OSGSLUG_EFFECTS");
+	if(effectId != EFFECT_NONE) {
+		getOrCreateStateSet()->setDataVariance(osg::Object::DYNAMIC);
+		getOrCreateStateSet()->setDefine("OSGSLUG_EFFECTS");
+	}
 
 	markDynamic();
 	dirtyBound();
@@ -278,7 +288,11 @@ void ShapeDrawable::accept(osg::PrimitiveFunctor& functor) const {
 	std::vector<osg::Vec3> corners(_positions->size());
 
 	for(std::size_t i = 0; i < corners.size(); i++) {
-		const osg::Vec4& p = (*_positions)[i];
+		// A hidden layer's corners collapse onto one point: its triangles keep their indices
+		// (primitive index / 2 = layer) but nothing can hit them.
+		const std::size_t layer = i / VERTICES_PER_LAYER;
+		const bool hidden = layer < _records.size() && _records[layer].effectData.z() == 0.0f;
+		const osg::Vec4& p = (*_positions)[hidden ? layer * VERTICES_PER_LAYER : i];
 
 		corners[i] = osg::Vec3(p.x(), p.y(), p.z());
 	}

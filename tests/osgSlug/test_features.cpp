@@ -418,6 +418,69 @@ TEST_P(Features, RotateEffectEqualsARotatedView) {
 	EXPECT_LE(compare(*spun, cpuCoverage(slughorn::render::decode(*atlas, slughorn::Key("square")), rotated, {0.5, 0.5}, 0.6)).max, 2);
 }
 
+// A copy (META_Object clone) draws the same and owns its layers: changing it leaves the original.
+TEST_P(Features, CopiesOwnTheirLayers) {
+	osgSlug::Atlas* atlas = shapeAtlas();
+	slughorn::CompositeShape c;
+
+	c.layers.push_back(layerOf("disc", {1, 1, 1, 1}));
+
+	osg::ref_ptr<osgSlug::ShapeDrawable> original = makeDrawable(GetParam(), atlas, c);
+	osg::ref_ptr<osgSlug::ShapeDrawable> copy = static_cast<osgSlug::ShapeDrawable*>(original->clone(osg::CopyOp::SHALLOW_COPY));
+
+	ASSERT_TRUE(copy->isCompiled());
+
+	osg::ref_ptr<osg::Image> before = draw(original.get());
+	osg::ref_ptr<osg::Image> copied = draw(copy.get());
+
+	EXPECT_EQ(compare(*copied, slughorn::render::decode(*atlas, slughorn::Key("disc")).renderFrame(FRAME)).max, compare(*before, slughorn::render::decode(*atlas, slughorn::Key("disc")).renderFrame(FRAME)).max);
+
+	copy->setLayerColor(0, {0, 0, 1, 1});
+	copy->dirtyLayers(0);
+	copied = draw(copy.get());
+
+	osg::ref_ptr<osg::Image> after = draw(original.get());
+	const int center = SIZE / 2;
+
+	EXPECT_EQ(after->data(center, center)[0], 255) << "the original stays white";
+	EXPECT_EQ(copied->data(center, center)[0], 0) << "the copy turned blue";
+	EXPECT_EQ(copied->data(center, center)[2], 255);
+}
+
+// Hidden layers neither draw nor pick.
+TEST_P(Features, HiddenLayersDoNotDrawOrPick) {
+	osgSlug::Atlas* atlas = shapeAtlas();
+	slughorn::CompositeShape c;
+
+	c.layers.push_back(layerOf("square", {1, 1, 1, 1}));
+
+	osg::ref_ptr<osgSlug::ShapeDrawable> drawable = makeDrawable(GetParam(), atlas, c);
+
+	drawable->setLayerVisible(0, false);
+	drawable->dirtyLayers(0);
+
+	osg::ref_ptr<osg::Image> image = draw(drawable.get());
+	int lit = 0;
+
+	for(int i = 0; i < SIZE * SIZE; i++) lit += image->data()[i * 4 + 3] != 0;
+
+	EXPECT_EQ(lit, 0);
+
+	osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+
+	geode->addDrawable(drawable.get());
+
+	osg::ref_ptr<osgUtil::LineSegmentIntersector> picker = new osgUtil::LineSegmentIntersector(osg::Vec3d(0.5, 0.5, 10), osg::Vec3d(0.5, 0.5, -10));
+	osgUtil::IntersectionVisitor visitor(picker.get());
+
+	geode->accept(visitor);
+	EXPECT_FALSE(picker->containsIntersections());
+
+	drawable->setLayerVisible(0, true);
+	drawable->dirtyLayers(0);
+	EXPECT_EQ(draw(drawable.get())->data(SIZE / 2, SIZE / 2)[3], 255);
+}
+
 INSTANTIATE_TEST_SUITE_P(Paths, Features, testing::Values(Path::SSBO, Path::GL3), [](const testing::TestParamInfo<Path>& info) { return std::string(pathName(info.param)); });
 
 // Calls that need compile() say so; bad indices and atlases are errors, not silence.

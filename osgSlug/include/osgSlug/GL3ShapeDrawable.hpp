@@ -12,7 +12,9 @@ public:
 	GL3ShapeDrawable() = default;
 	GL3ShapeDrawable(Atlas* atlas, const slughorn::CompositeShape& composite): ShapeDrawable(atlas, composite) {}
 	GL3ShapeDrawable(const GL3ShapeDrawable& other, const osg::CopyOp& copyop = osg::CopyOp::SHALLOW_COPY):
-	ShapeDrawable(other, copyop) {}
+	ShapeDrawable(other, copyop) {
+		compileCopyOf(other);
+	}
 
 	META_Object(osgSlug, GL3ShapeDrawable)
 

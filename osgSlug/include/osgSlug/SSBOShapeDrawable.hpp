@@ -18,7 +18,9 @@ public:
 	SSBOShapeDrawable() = default;
 	SSBOShapeDrawable(Atlas* atlas, const slughorn::CompositeShape& composite): ShapeDrawable(atlas, composite) {}
 	SSBOShapeDrawable(const SSBOShapeDrawable& other, const osg::CopyOp& copyop = osg::CopyOp::SHALLOW_COPY):
-	ShapeDrawable(other, copyop) {}
+	ShapeDrawable(other, copyop) {
+		compileCopyOf(other);
+	}
 
 	META_Object(osgSlug, SSBOShapeDrawable)
 

@@ -82,6 +82,10 @@ protected:
 	ShapeDrawable(const ShapeDrawable& other, const osg::CopyOp& copyop);
 	~ShapeDrawable() override;
 
+	// For the paths' copy constructors: a copy of a compiled drawable is compiled into its own
+	// buffers and a shallow copy of the original's StateSet.
+	void compileCopyOf(const ShapeDrawable& other);
+
 	// The path's part of compile(): the per-layer arrays and the StateSet entries.
 	virtual void compilePath(osg::StateSet& stateSet) = 0;
 	// Writes layer `i`'s current record wherever the path keeps it.
