@@ -291,3 +291,45 @@ TEST(LargeDrawables, TwentyThousandGlyphs) {
 }
 
 } // namespace
+
+namespace {
+
+// Glyph-swap cycling: a digit counter whose digits share one box (LoadConfig::uniform) swaps
+// a layer's glyph in place; the pixels are then exactly the new glyph's.
+TEST(GlyphSwap, UniformDigitsSwapInPlace) {
+	osg::ref_ptr<osgSlug::Atlas> atlas = new osgSlug::Atlas(256);
+	slughorn::freetype::LoadConfig config;
+
+	config.uniform = true;
+	slughorn::freetype::loadFontGlyphs(SLUGHORN_DATA_DIR "/DejaVuSans.ttf", {'0', '1', '2', '3', '4', '5', '6', '7', '8', '9'}, *atlas, config);
+	atlas->build();
+	atlas->packTextures();
+
+	const slughorn::GridFrame frame{-0.1, 1.0, 40, 32, 48};
+
+	for(Path path : {Path::SSBO, Path::GL3}) {
+		osg::ref_ptr<osgSlug::ShapeDrawable> counter = makeDrawable(path, atlas.get(), single(slughorn::Key('0')));
+		const osg::BoundingBox before = counter->getBoundingBox();
+
+		counter->setLayerShape(0, slughorn::Key('7'));
+		counter->dirtyLayers(0);
+
+		const osg::BoundingBox after = counter->getBoundingBox();
+
+		EXPECT_EQ(before.xMin(), after.xMin()) << "uniform boxes: the quad stays put";
+		EXPECT_EQ(before.yMax(), after.yMax());
+
+		osg::ref_ptr<osg::Image> image = render(geodeOf(counter.get()).get(), View::ortho(frame));
+		const Difference d = compare(*image, slughorn::render::decode(*atlas, slughorn::Key('7')).renderFrame(frame));
+
+		EXPECT_GT(d.litPixels, 100);
+		EXPECT_LE(d.max, 2) << d.summary();
+
+		counter->setLayerShapeIndex(0, atlas->getShape(slughorn::Key('3'))->index);
+		counter->dirtyLayers(0);
+		image = render(geodeOf(counter.get()).get(), View::ortho(frame));
+		EXPECT_LE(compare(*image, slughorn::render::decode(*atlas, slughorn::Key('3')).renderFrame(frame)).max, 2);
+	}
+}
+
+} // namespace
