@@ -67,6 +67,37 @@ bool slug_layerVisible(uint layer) {
 }
 #endif
 
+#ifdef OSGSLUG_TEXT
+uniform bool osgSlug_stemDarken;
+uniform float osgSlug_gamma;
+
+// Text mode: four samples on a rotated grid inside the pixel, each filtered over half a pixel
+// (so together they integrate the pixel box more closely than one sample), then stem darkening
+// (thickens partially covered edges: c + c (1 - c) / 2) and the gamma exponent.
+const vec2 SLUG_TEXT_SAMPLES[4] = vec2[4](vec2(0.125, 0.375), vec2(-0.375, 0.125), vec2(-0.125, -0.375), vec2(0.375, -0.125));
+
+float slug_textCoverage(vec2 local, vec2 ppu, out uint iters) {
+	vec2 pixelX = vec2(dFdx(local.x), dFdx(local.y));
+	vec2 pixelY = vec2(dFdy(local.x), dFdy(local.y));
+	float sum = 0.0;
+
+	iters = 0u;
+
+	for(int i = 0; i < 4; i++) {
+		uint n;
+
+		sum += slug_coverage(local + pixelX * SLUG_TEXT_SAMPLES[i].x + pixelY * SLUG_TEXT_SAMPLES[i].y, ppu * 2.0, v_bandXform, v_shapeData, n);
+		iters += n;
+	}
+
+	float c = sum * 0.25;
+
+	if(osgSlug_stemDarken) c = c + c * (1.0 - c) * 0.5;
+
+	return pow(c, osgSlug_gamma);
+}
+#endif
+
 #ifdef OSGSLUG_DEBUG
 uniform int osgSlug_debugMode;
 
@@ -105,7 +136,11 @@ void main() {
 	// which is the CPU renderer's isotropic scale under any rotation.
 	vec2 ppu = 1.0 / max(vec2(length(vec2(dFdx(v_local.x), dFdy(v_local.x))), length(vec2(dFdx(v_local.y), dFdy(v_local.y)))), vec2(1e-30));
 	uint iters;
+#ifdef OSGSLUG_TEXT
+	float coverage = slug_textCoverage(v_local, ppu, iters);
+#else
 	float coverage = slug_coverage(v_local, ppu, v_bandXform, v_shapeData, iters);
+#endif
 
 #ifdef OSGSLUG_GRADIENTS
 	vec4 color = v_gradientMeta.x > 0.0 ? slug_gradientColor(v_local) * v_color.a : vec4(v_color.rgb * v_color.a, v_color.a);

@@ -1,6 +1,7 @@
 #include "osgSlug/Atlas.hpp"
 
 #include <bit>
+#include <cmath>
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
@@ -131,6 +132,23 @@ void setLayerMask(osg::StateSet* stateSet, const std::vector<uint32_t>& words) {
 
 	stateSet->addUniform(mask.get());
 	stateSet->setDefine("OSGSLUG_LAYER_MASK", std::to_string(words.size()));
+}
+
+void setTextMode(osg::StateSet* stateSet, bool enabled, bool stemDarken, float gamma) {
+	if(!(gamma > 0.0f) || !std::isfinite(gamma)) throw std::invalid_argument("osgSlug::setTextMode: gamma " + std::to_string(gamma) + " must be > 0");
+
+	stateSet->removeUniform("osgSlug_stemDarken");
+	stateSet->removeUniform("osgSlug_gamma");
+
+	if(!enabled) {
+		stateSet->removeDefine("OSGSLUG_TEXT");
+
+		return;
+	}
+
+	stateSet->addUniform(new osg::Uniform("osgSlug_stemDarken", stemDarken));
+	stateSet->addUniform(new osg::Uniform("osgSlug_gamma", gamma));
+	stateSet->setDefine("OSGSLUG_TEXT");
 }
 
 void setDebugMode(osg::StateSet* stateSet, int mode) {

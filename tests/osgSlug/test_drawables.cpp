@@ -333,3 +333,56 @@ TEST(GlyphSwap, UniformDigitsSwapInPlace) {
 }
 
 } // namespace
+
+namespace {
+
+// Text mode: the GPU's four rotated-grid samples, stem darkening and gamma equal the same
+// arithmetic on the CPU renderer's samples.
+TEST(TextMode, MatchesTheCpuSupersampledCoverage) {
+	osgSlug::Atlas* atlas = fontAtlas();
+	const slughorn::render::Sampler sampler = slughorn::render::decode(*atlas, slughorn::Key('a'));
+	const slughorn::GridFrame frame{-0.05, 0.65, 24, 20, 20};
+	const double offsets[4][2] = {{0.125, 0.375}, {-0.375, 0.125}, {-0.125, -0.375}, {0.375, -0.125}};
+	const float gamma = 0.8f;
+
+	for(Path path : {Path::SSBO, Path::GL3}) {
+		osg::ref_ptr<osgSlug::ShapeDrawable> drawable = makeDrawable(path, atlas, single(slughorn::Key('a')));
+
+		osgSlug::setTextMode(drawable->getOrCreateStateSet(), true, true, gamma);
+
+		osg::ref_ptr<osg::Image> image = render(geodeOf(drawable.get()).get(), View::ortho(frame));
+		slughorn::render::Grid expected;
+
+		expected.width = frame.width;
+		expected.height = frame.height;
+		expected.pixels.resize(frame.width * frame.height);
+
+		for(uint32_t row = 0; row < frame.height; row++) {
+			for(uint32_t col = 0; col < frame.width; col++) {
+				double sum = 0;
+
+				// Sample offsets in pixels, +y up (the screen derivative of local y is positive).
+				for(const auto& o : offsets) {
+					const double x = frame.left + (col + 0.5 + o[0]) / frame.pixelsPerEm;
+					const double y = frame.top - (row + 0.5 - o[1]) / frame.pixelsPerEm;
+
+					sum += sampler.renderSampleBanded(slughorn::cv(x), slughorn::cv(y), slughorn::cv(frame.pixelsPerEm * 2)).fill;
+				}
+
+				double c = sum / 4;
+
+				c = c + c * (1 - c) * 0.5;
+				expected.at(row, col) = slughorn::cv(std::pow(c, double(gamma)));
+			}
+		}
+
+		const Difference d = compare(*image, expected);
+
+		EXPECT_GT(d.litPixels, 100);
+		EXPECT_LE(d.max, 2) << d.summary();
+	}
+
+	EXPECT_THROW(osgSlug::setTextMode(new osg::StateSet, true, false, 0.0f), std::invalid_argument);
+}
+
+} // namespace
