@@ -1,5 +1,10 @@
 #include "osgSlug/SSBOShapeDrawable.hpp"
 
+#include <atomic>
+
+#include <osg/GLExtensions>
+#include <osg/Notify>
+
 #include "ShaderLibrary.hpp"
 
 namespace osgSlug {
@@ -37,6 +42,21 @@ void SSBOShapeDrawable::writeLayer(std::size_t layer) {
 	data[1] = r.gradientMeta;
 	data[2] = r.gradientXform;
 	data[3] = r.effectData;
+}
+
+void SSBOShapeDrawable::drawImplementation(osg::RenderInfo& renderInfo) const {
+	const osg::GLExtensions* gl = renderInfo.getState()->get<osg::GLExtensions>();
+
+	if(gl->glVersion < 4.3f) {
+		static std::atomic<bool> warned{false};
+
+		if(!warned.exchange(true))
+			OSG_WARN << "osgSlug::SSBOShapeDrawable: the context has OpenGL " << gl->glVersion << "; shader storage buffers need 4.3. Use osgSlug::GL3ShapeDrawable on this context." << std::endl;
+
+		return;
+	}
+
+	ShapeDrawable::drawImplementation(renderInfo);
 }
 
 void SSBOShapeDrawable::dirtyLayers(std::size_t layer) {

@@ -31,6 +31,9 @@ public:
 	void dirtyLayers(std::size_t layer) override;
 	void dirtyLayers() override;
 
+	// Draws nothing on a context below GL 4.3, saying so once (use GL3ShapeDrawable there).
+	void drawImplementation(osg::RenderInfo& renderInfo) const override;
+
 	void resizeGLObjectBuffers(unsigned int maxSize) override;
 	void releaseGLObjects(osg::State* state = nullptr) const override;
 
