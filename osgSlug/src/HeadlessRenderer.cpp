@@ -1,27 +1,51 @@
 #include "osgSlug/HeadlessRenderer.hpp"
 
+#include <condition_variable>
+#include <mutex>
 #include <stdexcept>
 
 #include <osgDB/WriteFile>
 
 namespace osgSlug {
 
-namespace {
-
-// Reads the color buffer into an image after the camera has drawn.
-class ReadBack: public osg::Camera::DrawCallback {
+// Reads the color buffer into an image after the camera has drawn, on whichever thread draws,
+// and lets the caller wait for a given frame.
+class FrameReadBack: public osg::Camera::DrawCallback {
 public:
-	explicit ReadBack(osg::Image* image): _image(image) {}
-
 	void operator()(osg::RenderInfo& info) const override {
 		const osg::Viewport* viewport = info.getCurrentCamera()->getViewport();
+		osg::ref_ptr<osg::Image> image = new osg::Image;
 
-		_image->readPixels(int(viewport->x()), int(viewport->y()), int(viewport->width()), int(viewport->height()), GL_RGBA, GL_UNSIGNED_BYTE);
+		image->readPixels(int(viewport->x()), int(viewport->y()), int(viewport->width()), int(viewport->height()), GL_RGBA, GL_UNSIGNED_BYTE);
+
+		{
+			std::lock_guard<std::mutex> lock(_mutex);
+
+			_image = image;
+			_reads++;
+		}
+
+		_done.notify_all();
+	}
+
+	// The image of the `reads`-th frame drawn, once it is read back (one read per frame: frame
+	// numbers can't tell, as the draw thread may see the next frame's stamp).
+	osg::ref_ptr<osg::Image> wait(unsigned long reads) const {
+		std::unique_lock<std::mutex> lock(_mutex);
+
+		_done.wait(lock, [&] { return _reads >= reads; });
+
+		return _image;
 	}
 
 private:
-	osg::ref_ptr<osg::Image> _image;
+	mutable std::mutex _mutex;
+	mutable std::condition_variable _done;
+	mutable osg::ref_ptr<osg::Image> _image;
+	mutable unsigned long _reads = 0;
 };
+
+namespace {
 
 std::string versionText(double version) {
 	char text[16];
@@ -58,16 +82,22 @@ _height(height) {
 	cam->setProjectionMatrixAsOrtho(0, width, 0, height, -1, 1);
 	cam->setViewMatrix(osg::Matrix::identity());
 
-	_image = new osg::Image;
-	cam->setFinalDrawCallback(new ReadBack(_image.get()));
+	_readBack = new FrameReadBack;
+	cam->setFinalDrawCallback(_readBack.get());
 }
 
+HeadlessRenderer::~HeadlessRenderer() = default;
+
 osg::ref_ptr<osg::Image> HeadlessRenderer::render(unsigned frames, double simulationTime) {
+	if(frames == 0) throw std::invalid_argument("HeadlessRenderer::render: at least one frame");
+
 	if(!_viewer->isRealized()) _viewer->realize();
 
 	for(unsigned i = 0; i < frames; i++) _viewer->frame(simulationTime);
 
-	return new osg::Image(*_image, osg::CopyOp::DEEP_COPY_ALL);
+	_framesIssued += frames;
+
+	return _readBack->wait(_framesIssued);
 }
 
 void writePNG(const osg::Image& image, const std::string& path) {

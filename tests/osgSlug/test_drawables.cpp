@@ -386,3 +386,38 @@ TEST(TextMode, MatchesTheCpuSupersampledCoverage) {
 }
 
 } // namespace
+
+namespace {
+
+// Under DrawThreadPerContext the update phase of the next frame overlaps this frame's draw:
+// layer changes made between frames (a DYNAMIC drawable) still land whole, frame by frame.
+TEST(Threading, LayerChangesUnderDrawThreadPerContext) {
+	osgSlug::Atlas* atlas = fontAtlas();
+	const slughorn::GridFrame frame{-0.1, 0.9, 24, 24, 24};
+	osgSlug::HeadlessRenderer renderer(24, 24, 4.3);
+	osg::ref_ptr<osgSlug::ShapeDrawable> drawable = makeDrawable(Path::SSBO, atlas, single(slughorn::Key('o')));
+	const View view = View::ortho(frame);
+
+	renderer.viewer().setThreadingModel(osgViewer::Viewer::DrawThreadPerContext);
+	renderer.camera()->setProjectionMatrix(view.projection);
+	renderer.setSceneData(geodeOf(drawable.get()).get());
+
+	for(int i = 0; i < 12; i++) {
+		const float level = float(i % 4) / 3.0f;
+
+		drawable->setLayerColor(0, {level, 1.0f - level, 0.5f, 1.0f});
+		drawable->dirtyLayers(0);
+		renderer.render(1);
+	}
+
+	// The last change (i = 11: level 1, pure red + half blue) is what the final frames show.
+	osg::ref_ptr<osg::Image> image = renderer.render(2);
+	const slughorn::render::Grid coverage = slughorn::render::decode(*atlas, slughorn::Key('o')).renderFrame(frame);
+
+	EXPECT_LE(compare(*image, coverage, 0, 1.0f).max, 2);
+	EXPECT_LE(compare(*image, coverage, 1, 0.0f).max, 0);
+	EXPECT_LE(compare(*image, coverage, 2, 0.5f).max, 2);
+	EXPECT_EQ(drawable->getDataVariance(), osg::Object::DYNAMIC);
+}
+
+} // namespace

@@ -13,11 +13,14 @@
 
 namespace osgSlug {
 
+class FrameReadBack;
+
 class HeadlessRenderer {
 public:
 	// A width x height RGBA8 pbuffer with depth; throws std::runtime_error saying why when EGL,
 	// the pbuffer or a GL context of at least `minGLVersion` is not available.
 	HeadlessRenderer(int width, int height, double minGLVersion = 3.3);
+	~HeadlessRenderer();
 
 	// The viewer (one per context: its destructor closes it); its camera is the one to aim.
 	osgViewer::Viewer& viewer() { return *_viewer; }
@@ -27,7 +30,8 @@ public:
 	void setSceneData(osg::Node* scene) { _viewer->setSceneData(scene); }
 
 	// Renders `frames` frames (simulation time `simulationTime` for each) and returns the last
-	// one: RGBA8, row 0 at the bottom (GL convention).
+	// one: RGBA8, row 0 at the bottom (GL convention). Under any threading model it waits until
+	// that frame has been drawn and read back. Throws std::invalid_argument for 0 frames.
 	osg::ref_ptr<osg::Image> render(unsigned frames = 1, double simulationTime = 0.0);
 
 	int width() const { return _width; }
@@ -38,7 +42,8 @@ private:
 	int _height;
 	osg::ref_ptr<EGLGraphicsContext> _context;
 	osg::ref_ptr<osgViewer::Viewer> _viewer;
-	osg::ref_ptr<osg::Image> _image;
+	osg::ref_ptr<FrameReadBack> _readBack;
+	unsigned long _framesIssued = 0;
 };
 
 // Writes `image` as PNG through osgDB; throws std::runtime_error naming the path on failure.

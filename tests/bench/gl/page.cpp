@@ -4,7 +4,7 @@
 //
 //   slughorn_bench_gl_page [--frames N] [--size PIXELS]
 //
-// Each frame is timed from viewer.frame() to the end of the read-back of the color buffer
+// Each frame is timed from its start to the end of the read-back of the color buffer
 // (glReadPixels waits for the GPU), median of N frames after 3 warm-up frames.
 
 #include <algorithm>
@@ -45,7 +45,7 @@ double medianMs(osgSlug::HeadlessRenderer& renderer, osg::Node* scene, int frame
 	for(int i = 0; i < frames; i++) {
 		const auto start = std::chrono::steady_clock::now();
 
-		renderer.viewer().frame();
+		renderer.render(1);
 		times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
 	}
 
