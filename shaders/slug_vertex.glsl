@@ -5,6 +5,11 @@ uniform vec2 osgSlug_viewportSize;  // pixels; set by the drawable at draw time
 #ifdef OSGSLUG_EFFECTS
 uniform float osg_SimulationTime;
 #endif
+#ifdef OSGSLUG_SUBDIVIDED
+// A displaced mesh's object-space tangents: object units per shape-local unit along x and y.
+layout(location = 9) in vec3 a_tangentX;
+layout(location = 10) in vec3 a_tangentY;
+#endif
 
 flat out vec4 v_color;
 flat out vec4 v_bandXform;
@@ -36,10 +41,10 @@ float slug_dilation(vec3 p, vec3 e, float pixels) {
 	return c.w > 0.0 && denominator > 0.0 ? pixels * c.w * c.w / denominator : 0.0;
 }
 
-// position: object-space corner; local: its shape-local coordinate; uv: corner in [0, 1];
-// worldPerLocal: object units per local unit; effect = (effectId, param); frame = the shape's
-// (frameX, frameY, frameSize) in em; scale = em to object units.
-// A scale of 0 hides the layer.
+// position: object-space vertex; local: its shape-local coordinate; uv: where it lies in the
+// layer's mesh ([0, 1]^2; only the mesh's border dilates); worldPerLocal: object units per local
+// unit of a flat layer; effect = (effectId, param); frame = the shape's (frameX, frameY,
+// frameSize) in em; scale = em to object units, 0 hides the layer.
 void slug_emitVertex(vec3 position, vec2 local, vec2 uv, float worldPerLocal, vec2 effect, vec3 frame, float scale) {
 	if(scale == 0.0) {
 		gl_Position = vec4(2.0, 2.0, 2.0, 1.0);  // outside the clip volume
@@ -48,8 +53,13 @@ void slug_emitVertex(vec3 position, vec2 local, vec2 uv, float worldPerLocal, ve
 		return;
 	}
 
-	vec2 axisX = vec2(1.0, 0.0);
-	vec2 axisY = vec2(0.0, 1.0);
+#ifdef OSGSLUG_SUBDIVIDED
+	vec3 tangentX = a_tangentX;
+	vec3 tangentY = a_tangentY;
+#else
+	vec3 tangentX = vec3(worldPerLocal, 0.0, 0.0);
+	vec3 tangentY = vec3(0.0, worldPerLocal, 0.0);
+#endif
 
 #ifdef OSGSLUG_EFFECTS
 	uint effectId = uint(effect.x);
@@ -60,17 +70,21 @@ void slug_emitVertex(vec3 position, vec2 local, vec2 uv, float worldPerLocal, ve
 		mat2 r = mat2(cos(angle), sin(angle), -sin(angle), cos(angle));
 
 		position.xy = origin + r * (position.xy - origin);
-		axisX = r * axisX;
-		axisY = r * axisY;
+		tangentX.xy = r * tangentX.xy;
+		tangentY.xy = r * tangentY.xy;
 	}
 #endif
 
-	vec2 outward = uv * 2.0 - 1.0;
-	float kx = slug_dilation(position, vec3(axisX, 0.0), SLUG_DILATION_PIXELS);
-	float ky = slug_dilation(position, vec3(axisY, 0.0), SLUG_DILATION_PIXELS);
+	vec2 outward = vec2(uv.x == 0.0 ? -1.0 : (uv.x == 1.0 ? 1.0 : 0.0), uv.y == 0.0 ? -1.0 : (uv.y == 1.0 ? 1.0 : 0.0));
+	float lengthX = length(tangentX);
+	float lengthY = length(tangentY);
+	vec3 axisX = lengthX > 0.0 ? tangentX / lengthX : vec3(0.0);
+	vec3 axisY = lengthY > 0.0 ? tangentY / lengthY : vec3(0.0);
+	float kx = outward.x != 0.0 && lengthX > 0.0 ? slug_dilation(position, axisX, SLUG_DILATION_PIXELS) : 0.0;
+	float ky = outward.y != 0.0 && lengthY > 0.0 ? slug_dilation(position, axisY, SLUG_DILATION_PIXELS) : 0.0;
 
-	position.xy += axisX * (kx * outward.x) + axisY * (ky * outward.y);
-	v_local = local + vec2(kx * outward.x, ky * outward.y) / worldPerLocal;
+	position += axisX * (kx * outward.x) + axisY * (ky * outward.y);
+	v_local = local + vec2(lengthX > 0.0 ? kx * outward.x / lengthX : 0.0, lengthY > 0.0 ? ky * outward.y / lengthY : 0.0);
 	v_uv = uv;
 	gl_Position = osg_ModelViewProjectionMatrix * vec4(position, 1.0);
 }

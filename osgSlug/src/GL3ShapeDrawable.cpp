@@ -8,22 +8,23 @@ namespace osgSlug {
 namespace {
 
 template<class ArrayT>
-osg::ref_ptr<ArrayT> perVertex(std::size_t layers) {
-	return new ArrayT(unsigned(layers * 4));
+osg::ref_ptr<ArrayT> perVertex(std::size_t vertices) {
+	return new ArrayT(unsigned(vertices));
 }
 
 } // namespace
 
 void GL3ShapeDrawable::compilePath(osg::StateSet& stateSet) {
 	const std::size_t layers = getNumLayers();
+	const std::size_t vertices = layers * verticesPerLayer();
 
-	_colors = perVertex<osg::Vec4Array>(layers);
-	_bandXforms = perVertex<osg::Vec4Array>(layers);
-	_shapeData = perVertex<osg::Vec4uiArray>(layers);
-	_effectData = perVertex<osg::Vec4Array>(layers);
-	_gradientMeta = perVertex<osg::Vec4Array>(layers);
-	_gradientXforms = perVertex<osg::Vec4Array>(layers);
-	_frames = perVertex<osg::Vec4Array>(layers);
+	_colors = perVertex<osg::Vec4Array>(vertices);
+	_bandXforms = perVertex<osg::Vec4Array>(vertices);
+	_shapeData = perVertex<osg::Vec4uiArray>(vertices);
+	_effectData = perVertex<osg::Vec4Array>(vertices);
+	_gradientMeta = perVertex<osg::Vec4Array>(vertices);
+	_gradientXforms = perVertex<osg::Vec4Array>(vertices);
+	_frames = perVertex<osg::Vec4Array>(vertices);
 	// Integer attribute: glVertexAttribIPointer, not converted to float.
 	_shapeData->setPreserveDataType(true);
 
@@ -45,8 +46,10 @@ void GL3ShapeDrawable::writeLayer(std::size_t layer) {
 	const records::ShapeRecord s = shape ? records::shapeRecord(*shape, _atlas->getBandTextureData()) : records::ShapeRecord{};
 	const osg::Vec4 effect(r.effectData.x(), 0.0f, r.effectData.z(), r.effectData.w());
 
-	for(unsigned c = 0; c < 4; c++) {
-		const auto at = unsigned(layer * 4 + c);
+	const std::size_t perLayer = verticesPerLayer();
+
+	for(std::size_t c = 0; c < perLayer; c++) {
+		const auto at = unsigned(layer * perLayer + c);
 
 		(*_colors)[at] = r.color;
 		(*_bandXforms)[at] = s.bandXform;

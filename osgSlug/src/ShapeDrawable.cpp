@@ -15,11 +15,9 @@ namespace osgSlug {
 
 namespace {
 
-constexpr unsigned VERTICES_PER_LAYER = 4;
-
-// Corner order of every quad: uv (0,0), (1,0), (1,1), (0,1).
-constexpr float CORNER_U[VERTICES_PER_LAYER] = {0, 1, 1, 0};
-constexpr float CORNER_V[VERTICES_PER_LAYER] = {0, 0, 1, 1};
+// The step, in normalized mesh coordinates, of the central differences that give a displaced
+// mesh's tangents.
+constexpr double TANGENT_STEP = 1e-4;
 
 } // namespace
 
@@ -35,6 +33,9 @@ ShapeDrawable::ShapeDrawable(Atlas* atlas, const slughorn::CompositeShape& compo
 
 ShapeDrawable::ShapeDrawable(const ShapeDrawable& other, const osg::CopyOp& copyop):
 osg::Geometry(other, copyop),
+_stepsU(other._stepsU),
+_stepsV(other._stepsV),
+_positionCallback(other._positionCallback),
 _atlas(other._atlas),
 _composite(other._composite) {}
 
@@ -73,12 +74,17 @@ void ShapeDrawable::compile() {
 
 	_shapes.assign(layers, nullptr);
 	_records.assign(layers, LayerRecord{});
-	_positions = new osg::Vec4Array(unsigned(layers * VERTICES_PER_LAYER));
-	_emCoords = new osg::Vec4Array(unsigned(layers * VERTICES_PER_LAYER));
+	const std::size_t perLayer = verticesPerLayer();
+
+	_positions = new osg::Vec4Array(unsigned(layers * perLayer));
+	_emCoords = new osg::Vec4Array(unsigned(layers * perLayer));
+	_tangentsX = _positionCallback ? new osg::Vec3Array(unsigned(layers * perLayer)) : nullptr;
+	_tangentsY = _positionCallback ? new osg::Vec3Array(unsigned(layers * perLayer)) : nullptr;
+	_flatBox = flatBounds();
 
 	osg::ref_ptr<osg::DrawElementsUInt> triangles = new osg::DrawElementsUInt(GL_TRIANGLES);
 
-	triangles->reserve(layers * 6);
+	triangles->reserve(layers * _stepsU * _stepsV * 6);
 
 	for(std::size_t i = 0; i < layers; i++) {
 		const slughorn::Layer& layer = _composite.layers[i];
@@ -90,13 +96,26 @@ void ShapeDrawable::compile() {
 		updateRecord(i);
 		writeVertices(i);
 
-		const auto base = GLuint(i * VERTICES_PER_LAYER);
+		// Row-major grid of (stepsU + 1) x (stepsV + 1) vertices; two triangles per cell.
+		const auto base = GLuint(i * perLayer);
+		const GLuint row = _stepsU + 1;
 
-		for(GLuint corner: {0u, 1u, 2u, 0u, 2u, 3u}) triangles->push_back(base + corner);
+		for(GLuint v = 0; v < _stepsV; v++) {
+			for(GLuint u = 0; u < _stepsU; u++) {
+				const GLuint a = base + v * row + u;
+
+				for(GLuint corner: {a, a + 1, a + row + 1, a, a + row + 1, a + row}) triangles->push_back(corner);
+			}
+		}
 	}
 
 	setVertexAttribArray(0, _positions.get(), osg::Array::BIND_PER_VERTEX);
 	setVertexAttribArray(1, _emCoords.get(), osg::Array::BIND_PER_VERTEX);
+
+	if(_positionCallback) {
+		setVertexAttribArray(TANGENT_X_ATTRIBUTE, _tangentsX.get(), osg::Array::BIND_PER_VERTEX);
+		setVertexAttribArray(TANGENT_Y_ATTRIBUTE, _tangentsY.get(), osg::Array::BIND_PER_VERTEX);
+	}
 	removePrimitiveSet(0, getNumPrimitiveSets());
 	addPrimitiveSet(triangles.get());
 
@@ -107,6 +126,9 @@ void ShapeDrawable::compile() {
 	const bool effects = std::any_of(_composite.layers.begin(), _composite.layers.end(), [](const slughorn::Layer& l) { return l.effectId != EFFECT_NONE; });
 
 	if(effects) stateSet->setDefine("OSGSLUG_EFFECTS");
+
+	if(_positionCallback) stateSet->setDefine("OSGSLUG_SUBDIVIDED");
+	else stateSet->removeDefine("OSGSLUG_SUBDIVIDED");
 
 	_compiled = true;
 	dirtyBound();
@@ -124,40 +146,91 @@ void ShapeDrawable::updateRecord(std::size_t i) {
 	_records[i] = records::layerRecord(*_atlas, _composite.layers[i], *shape);
 }
 
+osg::BoundingBoxd ShapeDrawable::flatBounds() const {
+	osg::BoundingBoxd box;
+
+	for(const slughorn::Layer& layer : _composite.layers) {
+		const slughorn::Shape* shape = _atlas->getShape(layer.key);
+
+		if(!shape || shape->empty()) continue;
+
+		const slughorn::Quad q = shape->computeQuad(layer.transform, layer.scale, layer.expand);
+
+		box.expandBy(osg::Vec3d(q.x0, q.y0, layer.transform.z));
+		box.expandBy(osg::Vec3d(q.x1, q.y1, layer.transform.z));
+	}
+
+	return box;
+}
+
+osg::Vec3d ShapeDrawable::displace(double x, double y, double z) const {
+	if(!_positionCallback) return {x, y, z};
+
+	const double width = std::max(_flatBox.xMax() - _flatBox.xMin(), 1e-30);
+	const double height = std::max(_flatBox.yMax() - _flatBox.yMin(), 1e-30);
+
+	return osg::Vec3d(_positionCallback(slughorn::cv((x - _flatBox.xMin()) / width), slughorn::cv((y - _flatBox.yMin()) / height)));
+}
+
 void ShapeDrawable::writeVertices(std::size_t i) {
 	const slughorn::Layer& layer = _composite.layers[i];
 	const slughorn::Shape* shape = _shapes[i];
-	const auto at = unsigned(i * VERTICES_PER_LAYER);
+	const std::size_t perLayer = verticesPerLayer();
+	const auto at = unsigned(i * perLayer);
 	const auto layerId = float(i + 1);
 
-	// A missing or empty shape gets a degenerate quad: it keeps its place (and index) but
+	// A missing or empty shape gets a degenerate mesh: it keeps its place (and index) but
 	// covers no pixel.
 	if(!shape || shape->empty()) {
-		for(unsigned c = 0; c < VERTICES_PER_LAYER; c++) {
-			(*_positions)[at + c] = osg::Vec4(layer.transform.x, layer.transform.y, layer.transform.z, layerId);
-			(*_emCoords)[at + c] = osg::Vec4(0, 0, CORNER_U[c], CORNER_V[c]);
+		const osg::Vec3d p = displace(layer.transform.x, layer.transform.y, layer.transform.z);
+
+		for(unsigned c = 0; c < perLayer; c++) {
+			(*_positions)[at + c] = osg::Vec4(osg::Vec3(p), layerId);
+			(*_emCoords)[at + c] = osg::Vec4(0, 0, 0, 0);
+
+			if(_tangentsX) (*_tangentsX)[at + c] = (*_tangentsY)[at + c] = osg::Vec3(0, 0, 0);
 		}
 
 		return;
 	}
 
-	const slughorn::Quad quad = shape->computeQuad(layer.transform, layer.scale, layer.expand);
-	// The em box of the quad, grown by the same expand computeQuad used.
+	// The em box of the quad, grown by the same expand computeQuad uses, and its flat
+	// object-space box (computed in double as computeQuad does).
 	const double e = layer.expand;
-	const double emX[2] = {double(shape->bearingX) - e, double(shape->bearingX) + double(shape->width) + e};
-	const double emY[2] = {double(shape->bearingY) - double(shape->height) - e, double(shape->bearingY) + e};
-	const float worldX[2] = {quad.x0, quad.x1};
-	const float worldY[2] = {quad.y0, quad.y1};
+	const double s = layer.scale;
+	const double emX0 = double(shape->bearingX) - e;
+	const double emY0 = double(shape->bearingY) - double(shape->height) - e;
+	const double emX1 = double(shape->bearingX) + double(shape->width) + e;
+	const double emY1 = double(shape->bearingY) + e;
+	// Object units per shape-local unit of the flat layout.
+	const double worldPerLocal = s * double(shape->frameSize);
+	const double stepX = TANGENT_STEP * (_flatBox.xMax() - _flatBox.xMin());
+	const double stepY = TANGENT_STEP * (_flatBox.yMax() - _flatBox.yMin());
 
-	for(unsigned c = 0; c < VERTICES_PER_LAYER; c++) {
-		const auto u = std::size_t(CORNER_U[c]);
-		const auto v = std::size_t(CORNER_V[c]);
-		slughorn::slug_t localX = 0;
-		slughorn::slug_t localY = 0;
+	for(unsigned v = 0; v <= _stepsV; v++) {
+		for(unsigned u = 0; u <= _stepsU; u++) {
+			const unsigned c = at + v * (_stepsU + 1) + u;
+			const double fu = double(u) / _stepsU;
+			const double fv = double(v) / _stepsV;
+			const double emX = emX0 + (emX1 - emX0) * fu;
+			const double emY = emY0 + (emY1 - emY0) * fv;
+			const double x = double(layer.transform.x) + emX * s;
+			const double y = double(layer.transform.y) + emY * s;
+			slughorn::slug_t localX = 0;
+			slughorn::slug_t localY = 0;
 
-		shape->toLocal(emX[u], emY[v], localX, localY);
-		(*_positions)[at + c] = osg::Vec4(worldX[u], worldY[v], layer.transform.z, layerId);
-		(*_emCoords)[at + c] = osg::Vec4(localX, localY, CORNER_U[c], CORNER_V[c]);
+			shape->toLocal(emX, emY, localX, localY);
+			(*_positions)[c] = osg::Vec4(osg::Vec3(displace(x, y, layer.transform.z)), layerId);
+			(*_emCoords)[c] = osg::Vec4(localX, localY, slughorn::cv(fu), slughorn::cv(fv));
+
+			// Object units per local unit along each local axis, through the displacement.
+			if(_tangentsX) {
+				const double z = layer.transform.z;
+
+				(*_tangentsX)[c] = osg::Vec3((displace(x + stepX, y, z) - displace(x - stepX, y, z)) * (worldPerLocal / (2 * stepX)));
+				(*_tangentsY)[c] = osg::Vec3((displace(x, y + stepY, z) - displace(x, y - stepY, z)) * (worldPerLocal / (2 * stepY)));
+			}
+		}
 	}
 }
 
@@ -224,6 +297,12 @@ void ShapeDrawable::setLayerShape(std::size_t layer, const slughorn::Key& key) {
 	writeVertices(layer);
 	_positions->dirty();
 	_emCoords->dirty();
+
+	if(_tangentsX) {
+		_tangentsX->dirty();
+		_tangentsY->dirty();
+	}
+
 	markDynamic();
 	dirtyBound();
 }
@@ -241,6 +320,19 @@ osg::BoundingBox ShapeDrawable::computeBoundingBox() const {
 	osg::BoundingBox box;
 
 	if(!_atlas) return box;
+
+	// A displaced mesh is bounded by its vertices (its cells are small by construction).
+	if(_positionCallback && _positions) {
+		for(std::size_t i = 0; i < _positions->size(); i++) {
+			if(_records[i / verticesPerLayer()].effectData.z() != 0.0f) {
+				const osg::Vec4& p = (*_positions)[i];
+
+				box.expandBy(osg::Vec3(p.x(), p.y(), p.z()));
+			}
+		}
+
+		return box;
+	}
 
 	for(const slughorn::Layer& layer : _composite.layers) {
 		const slughorn::Shape* shape = _atlas->getShape(layer.key);
@@ -290,9 +382,9 @@ void ShapeDrawable::accept(osg::PrimitiveFunctor& functor) const {
 	for(std::size_t i = 0; i < corners.size(); i++) {
 		// A hidden layer's corners collapse onto one point: its triangles keep their indices
 		// (primitive index / 2 = layer) but nothing can hit them.
-		const std::size_t layer = i / VERTICES_PER_LAYER;
+		const std::size_t layer = i / verticesPerLayer();
 		const bool hidden = layer < _records.size() && _records[layer].effectData.z() == 0.0f;
-		const osg::Vec4& p = (*_positions)[hidden ? layer * VERTICES_PER_LAYER : i];
+		const osg::Vec4& p = (*_positions)[hidden ? layer * verticesPerLayer() : i];
 
 		corners[i] = osg::Vec3(p.x(), p.y(), p.z());
 	}

@@ -339,7 +339,7 @@ TEST_P(Features, PickingFindsTheLayerUnderTheRay) {
 
 		geode->accept(visitor);
 		ASSERT_TRUE(picker->containsIntersections());
-		EXPECT_EQ(osgSlug::ShapeDrawable::layerOfPrimitive(picker->getFirstIntersection().primitiveIndex), layer);
+		EXPECT_EQ(drawable->layerOfPrimitive(picker->getFirstIntersection().primitiveIndex), layer);
 	}
 
 	osg::ref_ptr<osgUtil::LineSegmentIntersector> miss = new osgUtil::LineSegmentIntersector(osg::Vec3d(2, 0.5, 10), osg::Vec3d(2, 0.5, -10));

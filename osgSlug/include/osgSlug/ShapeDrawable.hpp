@@ -14,6 +14,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 
 #include <osg/Geometry>
 #include <slughorn/composite_shape.hpp>
@@ -22,6 +23,11 @@
 #include "LayerRecord.hpp"
 
 namespace osgSlug {
+
+using Vec3 = osg::Vec3;
+
+// Where the point (u, v) in [0, 1]^2 of a drawable's flat layout goes in object space.
+using PositionCallback = std::function<Vec3(slughorn::slug_t u, slughorn::slug_t v)>;
 
 class ShapeDrawable: public osg::Geometry {
 public:
@@ -68,7 +74,10 @@ public:
 
 	// The layer a primitive (triangle) index of accept(PrimitiveFunctor) belongs to, e.g. from
 	// osgUtil::LineSegmentIntersector::Intersection::primitiveIndex.
-	static std::size_t layerOfPrimitive(unsigned int primitiveIndex) { return primitiveIndex / 2; }
+	std::size_t layerOfPrimitive(unsigned int primitiveIndex) const { return primitiveIndex / (2 * _stepsU * _stepsV); }
+
+	// Vertices of each layer's mesh: (stepsU + 1) x (stepsV + 1); 4 for a flat drawable.
+	std::size_t verticesPerLayer() const { return std::size_t(_stepsU + 1) * (_stepsV + 1); }
 
 	osg::BoundingBox computeBoundingBox() const override;
 	void drawImplementation(osg::RenderInfo& renderInfo) const override;
@@ -95,9 +104,21 @@ protected:
 	const LayerRecord& layerRecord(std::size_t layer) const { return _records[layer]; }
 	const slughorn::Shape* layerShape(std::size_t layer) const { return _shapes[layer]; }
 
-	// a_position (xyz corner, w = 1-based layer) and a_emCoord (xy shape-local, zw uv): 4 per layer.
+	// Vertex attribute locations of a displaced mesh's tangents (object units per local unit).
+	static constexpr unsigned int TANGENT_X_ATTRIBUTE = 9;
+	static constexpr unsigned int TANGENT_Y_ATTRIBUTE = 10;
+
+	// a_position (xyz, w = 1-based layer) and a_emCoord (xy shape-local, zw mesh uv), and for
+	// a displaced mesh a_tangentX / a_tangentY: verticesPerLayer() per layer.
 	osg::ref_ptr<osg::Vec4Array> _positions;
 	osg::ref_ptr<osg::Vec4Array> _emCoords;
+	osg::ref_ptr<osg::Vec3Array> _tangentsX;
+	osg::ref_ptr<osg::Vec3Array> _tangentsY;
+
+	// The subdivided drawables' mesh: cells per layer and the displacement (none = flat).
+	unsigned int _stepsU = 1;
+	unsigned int _stepsV = 1;
+	PositionCallback _positionCallback;
 
 	void requireCompiled(const char* what, std::size_t layer) const;
 	void markDynamic();
@@ -106,11 +127,15 @@ protected:
 	slughorn::CompositeShape _composite;
 
 private:
+	// The layers' flat object-space box, which the position callback's (u, v) spans.
+	osg::BoundingBoxd flatBounds() const;
+	osg::Vec3d displace(double x, double y, double z) const;
 	void writeVertices(std::size_t layer);
 	void updateRecord(std::size_t layer);
 
 	std::vector<const slughorn::Shape*> _shapes;
 	std::vector<LayerRecord> _records;
+	osg::BoundingBoxd _flatBox;
 	bool _compiled = false;
 };
 
