@@ -13,7 +13,7 @@ if(SLUGHORN_BUILD_TESTS)
   file(GLOB SLUGHORN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/slughorn/*.cpp)
   # Suites of optional parts go only where those parts are built.
   if(NOT SLUGHORN_FREETYPE)
-    list(FILTER SLUGHORN_TEST_SOURCES EXCLUDE REGEX "/test_freetype\\.cpp$")
+    list(FILTER SLUGHORN_TEST_SOURCES EXCLUDE REGEX "/test_(freetype|canvas_text)\\.cpp$")
   endif()
   if(NOT TARGET slughorn_cli)
     list(FILTER SLUGHORN_TEST_SOURCES EXCLUDE REGEX "/test_cli\\.cpp$")

@@ -1,0 +1,171 @@
+// Canvas text placement: UTF-8 runs of atlas glyphs, anchored and aligned in baked space.
+
+#include <cmath>
+#include <stdexcept>
+
+#include "slughorn/canvas.hpp"
+
+namespace slughorn::canvas {
+
+namespace {
+
+std::invalid_argument badUtf8(const char* verb, std::size_t at) {
+	return std::invalid_argument(std::string("Canvas::") + verb + ": invalid UTF-8 at byte " + std::to_string(at));
+}
+
+// The codepoints of a UTF-8 string (no overlong forms, surrogates or values above U+10FFFF).
+std::vector<uint32_t> decodeUtf8(std::string_view text, const char* verb) {
+	std::vector<uint32_t> codepoints;
+
+	for(std::size_t i = 0; i < text.size();) {
+		const auto lead = static_cast<unsigned char>(text[i]);
+		std::size_t extra = 0;
+		uint32_t value = 0;
+		uint32_t smallest = 0;
+
+		if(lead < 0x80) value = lead;
+		else if((lead & 0xE0) == 0xC0) extra = 1, value = lead & 0x1Fu, smallest = 0x80;
+		else if((lead & 0xF0) == 0xE0) extra = 2, value = lead & 0x0Fu, smallest = 0x800;
+		else if((lead & 0xF8) == 0xF0) extra = 3, value = lead & 0x07u, smallest = 0x10000;
+		else throw badUtf8(verb, i);
+
+		for(std::size_t k = 1; k <= extra; k++) {
+			if(i + k >= text.size()) throw badUtf8(verb, i);
+
+			const auto next = static_cast<unsigned char>(text[i + k]);
+
+			if((next & 0xC0) != 0x80) throw badUtf8(verb, i);
+
+			value = (value << 6) | (next & 0x3Fu);
+		}
+
+		if(value < smallest || value > 0x10FFFF || (value >= 0xD800 && value <= 0xDFFF)) throw badUtf8(verb, i);
+
+		codepoints.push_back(value);
+		i += extra + 1;
+	}
+
+	return codepoints;
+}
+
+} // namespace
+
+Canvas::GlyphRun Canvas::layoutText(std::string_view text, slug_t fontSize, slug_t x, slug_t y,
+	const FontMetrics& metrics, TextAnchorY anchorY, TextAlignX alignX, const char* verb) const {
+	if(!std::isfinite(fontSize) || !(fontSize > 0))
+		throw std::invalid_argument(std::string("Canvas::") + verb + ": the font size " + std::to_string(fontSize) + " must be finite and > 0");
+
+	if(!std::isfinite(x) || !std::isfinite(y))
+		throw std::invalid_argument(std::string("Canvas::") + verb + ": non-finite position");
+
+	const Path::Affine& ctm = _path._ctm;
+	const double unitScale = std::sqrt(std::fabs(ctm.xx * ctm.yy - ctm.xy * ctm.yx));
+
+	if(!(unitScale > 0)) throw std::invalid_argument(std::string("Canvas::") + verb + ": the current transform is singular");
+
+	GlyphRun run;
+	const PathPoint anchor = ctm.apply(x, y);
+	double total = 0;
+
+	run.size = double(fontSize) * unitScale;
+
+	for(uint32_t codepoint : decodeUtf8(text, verb)) {
+		const Shape* shape = _atlas.getShape(Key(codepoint));
+		const double advance = double(shape ? shape->advance : MISSING_GLYPH_ADVANCE) * run.size;
+
+		run.glyphs.emplace_back(codepoint, advance);
+		total += advance;
+	}
+
+	double rise = 0;
+
+	switch(anchorY) {
+	case TextAnchorY::Baseline: rise = 0; break;
+	case TextAnchorY::CapCenter: rise = 0.5 * double(metrics.capHeightRatio); break;
+	case TextAnchorY::CapTop: rise = double(metrics.capHeightRatio); break;
+	case TextAnchorY::XCenter: rise = 0.5 * double(metrics.xHeightRatio); break;
+	}
+
+	const double shift = alignX == TextAlignX::Center ? 0.5 * total : alignX == TextAlignX::Right ? total : 0.0;
+
+	run.penX = anchor.x - shift;
+	run.baselineY = anchor.y - rise * run.size;
+
+	return run;
+}
+
+Canvas& Canvas::text(std::string_view text, slug_t fontSize, slug_t x, slug_t y, Color color,
+	const FontMetrics& metrics, TextAnchorY anchorY, TextAlignX alignX) {
+	const GlyphRun run = layoutText(text, fontSize, x, y, metrics, anchorY, alignX, "text");
+	double pen = run.penX;
+
+	for(const auto& [codepoint, advance] : run.glyphs) {
+		const Shape* shape = _atlas.getShape(Key(codepoint));
+
+		if(shape && !shape->empty()) {
+			Layer layer;
+
+			layer.key = Key(codepoint);
+			layer.color = color;
+			layer.scale = cv(run.size);
+			layer.transform = {cv(pen + double(shape->originX) * run.size), cv(run.baselineY + double(shape->originY) * run.size), 0};
+			_composite.layers.push_back(layer);
+		}
+
+		pen += advance;
+	}
+
+	return *this;
+}
+
+Layer Canvas::strokeText(std::string_view text, slug_t fontSize, slug_t x, slug_t y, slug_t width, Color color,
+	const FontMetrics& metrics, TextAnchorY anchorY, TextAlignX alignX) {
+	const GlyphRun run = layoutText(text, fontSize, x, y, metrics, anchorY, alignX, "strokeText");
+	const double unitScale = run.size / double(fontSize);
+	Path outlines;
+	double pen = run.penX;
+
+	for(const auto& [codepoint, advance] : run.glyphs) {
+		const Shape* shape = _atlas.getShape(Key(codepoint));
+
+		if(shape) {
+			const auto place = [&](slug_t ex, slug_t ey) {
+				return PathPoint{pen + (double(shape->originX) + ex) * run.size, run.baselineY + (double(shape->originY) + ey) * run.size};
+			};
+
+			for(const Curves& contour : _atlas.getShapeContours(Key(codepoint))) {
+				SubPath sub;
+
+				sub.start = place(contour.front().x1, contour.front().y1);
+				sub.closed = true;
+
+				for(const Curve& c : contour) {
+					PathSegment s;
+
+					s.kind = PathSegment::Kind::Quadratic;
+					s.points[0] = sub.segments.empty() ? sub.start : sub.segments.back().end();
+					s.points[1] = place(c.x2, c.y2);
+					s.points[2] = place(c.x3, c.y3);
+					sub.segments.push_back(s);
+				}
+
+				outlines._subPaths.push_back(std::move(sub));
+			}
+		}
+
+		pen += advance;
+	}
+
+	if(outlines.empty()) throw std::logic_error("Canvas::strokeText: no glyph of the text has an outline in the atlas");
+
+	outlines._style = _path._style;
+
+	if(!std::isfinite(width) || !(width > 0))
+		throw std::invalid_argument("Canvas::strokeText: the width " + std::to_string(width) + " must be finite and > 0");
+
+	outlines.strokePath(cv(double(width) * unitScale));
+
+	return commitLayer(outlines, std::nullopt, 1, {}, FillRule::NonZero, "strokeText", color, 0);
+}
+
+} // namespace slughorn::canvas
