@@ -28,6 +28,12 @@ constexpr int MAX_OFFSET_DEPTH = 12;
 // Points of each offset piece compared with the exact offset (interior, evenly spaced in t).
 constexpr int OFFSET_ERROR_SAMPLES = 7;
 
+// Samples of a piece searched for where its offset becomes tighter than the curvature.
+constexpr int TIGHTNESS_SAMPLES = 64;
+
+// Central-difference step for tangents of the centers of curvature, relative to the interval.
+constexpr double TANGENT_STEP = 1e-6;
+
 // Newton steps of the closest-point search on a candidate quadratic.
 constexpr int CLOSEST_POINT_STEPS = 6;
 
@@ -72,6 +78,16 @@ struct Piece {
 		}
 
 		return ((p[1] - p[0]) * (s * s) + (p[2] - p[1]) * (2.0 * s * t) + (p[3] - p[2]) * (t * t)) * 3.0;
+	}
+
+	PathPoint secondDerivative(double t) const {
+		switch(kind) {
+		case PathSegment::Kind::Line: return {0, 0};
+		case PathSegment::Kind::Quadratic: return (p[0] - p[1] * 2.0 + p[2]) * 2.0;
+		case PathSegment::Kind::Cubic: break;
+		}
+
+		return ((p[2] - p[1] * 2.0 + p[0]) * (1.0 - t) + (p[3] - p[2] * 2.0 + p[1]) * t) * 6.0;
 	}
 
 	// Unit tangent; where the derivative vanishes (a control point on an end) the direction to
@@ -216,6 +232,8 @@ double distanceToQuadratic(PathPoint a, PathPoint c, PathPoint b, PathPoint x, d
 	return std::min({length(q - x), length(a - x), length(b - x)});
 }
 
+SubPath reversedContour(const SubPath& sub);
+
 class Stroker {
 public:
 	Stroker(double halfWidth, const StrokeStyle& style, double tolerance)
@@ -223,6 +241,7 @@ public:
 		  // Tangent changes below this are not joins: the offsets' gap is under the tolerance.
 		  _smoothAngle(0.5 * tolerance / halfWidth), _straightness(STRAIGHTNESS_RATIO * tolerance) {}
 
+	// Not reentrant: one Stroker per centerline.
 	std::vector<SubPath> run(const SubPath& centerline) {
 		std::vector<Piece> pieces = decompose(centerline);
 		std::vector<SubPath> out;
@@ -244,6 +263,7 @@ public:
 
 			inner.appendReversed(left.segments());
 			out.push_back(inner.close());
+			out.insert(out.end(), _swallowtails.begin(), _swallowtails.end());
 
 			return out;
 		}
@@ -259,6 +279,7 @@ public:
 		right.appendReversed(left.segments());
 		startCap(right, pieces.front());
 		out.push_back(right.close());
+		out.insert(out.end(), _swallowtails.begin(), _swallowtails.end());
 
 		return out;
 	}
@@ -413,11 +434,15 @@ private:
 		return piece.at(t) + leftNormal(piece.direction(t, _tiny)) * d;
 	}
 
-	// The offset of piece [t0, t1] at distance d, from the builder's current point.
-	void offset(ContourBuilder& b, const Piece& piece, double d, double t0, double t1, PathPoint from, PathPoint to,
-		int depth) const {
-		const PathPoint tangent0 = piece.direction(t0, _tiny);
-		const PathPoint tangent1 = piece.direction(t1, _tiny);
+	// Quadratics from `from` (the builder's current point) to `to` approximating point(t) over
+	// [t0, t1] within the tolerance: each candidate's control point is where the end tangents
+	// meet (the chord's midpoint when they do not), checked against point(t) at interior samples,
+	// bisected until it passes.
+	template<typename PointAt, typename TangentAt>
+	void approximate(ContourBuilder& b, const PointAt& point, const TangentAt& tangent, double t0, double t1,
+		PathPoint from, PathPoint to, int depth) const {
+		const PathPoint tangent0 = tangent(t0, t0, t1);
+		const PathPoint tangent1 = tangent(t1, t0, t1);
 		const PathPoint chord = to - from;
 		const double denominator = cross(tangent0, tangent1);
 		PathPoint control = (from + to) * 0.5;
@@ -433,9 +458,8 @@ private:
 
 		for(int k = 1; k <= OFFSET_ERROR_SAMPLES && error <= _tolerance; k++) {
 			const double f = double(k) / double(OFFSET_ERROR_SAMPLES + 1);
-			const PathPoint exact = offsetAt(piece, t0 + (t1 - t0) * f, d);
 
-			error = std::max(error, distanceToQuadratic(from, control, to, exact, f));
+			error = std::max(error, distanceToQuadratic(from, control, to, point(t0 + (t1 - t0) * f), f));
 		}
 
 		if(error <= _tolerance || depth >= MAX_OFFSET_DEPTH) {
@@ -444,17 +468,130 @@ private:
 		}
 
 		const double tm = 0.5 * (t0 + t1);
-		const PathPoint middle = offsetAt(piece, tm, d);
+		const PathPoint middle = point(tm);
 
-		offset(b, piece, d, t0, tm, from, middle, depth + 1);
-		offset(b, piece, d, tm, t1, middle, to, depth + 1);
+		approximate(b, point, tangent, t0, tm, from, middle, depth + 1);
+		approximate(b, point, tangent, tm, t1, middle, to, depth + 1);
 	}
 
-	void offsetPiece(ContourBuilder& b, const Piece& piece, double d) const {
+	// > 0 where the side at distance d is tighter than its offset: d * curvature > 1, i.e. the
+	// center of curvature lies between the centerline and the offset point.
+	static double tightness(const Piece& piece, double t, double d) {
+		const PathPoint d1 = piece.derivative(t);
+		const double speed = length(d1);
+
+		return d * cross(d1, piece.secondDerivative(t)) - speed * speed * speed;
+	}
+
+	// The center of curvature at t (only where tightness() > 0, so the curvature is not zero).
+	PathPoint evolute(const Piece& piece, double t) const {
+		const PathPoint d1 = piece.derivative(t);
+		const double speed = length(d1);
+		const double radius = speed * speed * speed / cross(d1, piece.secondDerivative(t));
+
+		return piece.at(t) + leftNormal(piece.direction(t, _tiny)) * radius;
+	}
+
+	// Parameters splitting [0, 1] where tightness() changes sign (sampled, then bisected).
+	static std::vector<double> tightnessBreaks(const Piece& piece, double d) {
+		std::vector<double> breaks{0.0};
+		double previous = tightness(piece, 0, d);
+
+		for(int i = 1; i <= TIGHTNESS_SAMPLES; i++) {
+			const double t = double(i) / TIGHTNESS_SAMPLES;
+			const double value = tightness(piece, t, d);
+
+			if((previous > 0) != (value > 0)) {
+				double lo = double(i - 1) / TIGHTNESS_SAMPLES;
+				double hi = t;
+
+				for(int k = 0; k < 60; k++) {
+					const double mid = 0.5 * (lo + hi);
+
+					((tightness(piece, mid, d) > 0) == (previous > 0) ? lo : hi) = mid;
+				}
+
+				breaks.push_back(0.5 * (lo + hi));
+			}
+
+			previous = value;
+		}
+
+		breaks.push_back(1.0);
+
+		return breaks;
+	}
+
+	// The signed area of a closed contour of lines and quadratics (Green's theorem, exact).
+	static double signedArea(const SubPath& contour) {
+		double area = 0;
+
+		for(const PathSegment& s : contour.segments) {
+			const PathPoint a = s.points[0];
+			const PathPoint e = s.end();
+			const PathPoint c = s.kind == PathSegment::Kind::Line ? (a + e) * 0.5 : s.points[1];
+
+			area += (cross(a, c) + cross(c, e)) / 3.0 + cross(a, e) / 6.0;
+		}
+
+		return 0.5 * area;
+	}
+
+	// The offset of a piece on the side at distance d, from the builder's current point (the
+	// piece's offset start) to its offset end. Where that side is tighter than d the offset runs
+	// backwards (a swallowtail whose winding would cancel the stroke's): the outline follows the
+	// centers of curvature instead, and the region between them and the true offset is added as a
+	// separate counter-clockwise contour.
+	void offsetPiece(ContourBuilder& b, const Piece& piece, double d) {
 		const PathPoint end = offsetEnd(piece, d);
 
-		if(piece.kind == PathSegment::Kind::Line) b.lineTo(end);
-		else offset(b, piece, d, 0.0, 1.0, b.current(), end, 0);
+		if(piece.kind == PathSegment::Kind::Line) {
+			b.lineTo(end);
+			return;
+		}
+
+		const auto offsetPoint = [&](double t) { return offsetAt(piece, t, d); };
+		const auto evolutePoint = [&](double t) { return evolute(piece, t); };
+		const auto forward = [&](double t, double, double) { return piece.direction(t, _tiny); };
+		const auto backward = [&](double t, double, double) { return piece.direction(t, _tiny) * -1.0; };
+		// The centers of curvature's tangent, by a central difference kept inside [lo, hi].
+		const auto evoluteTangent = [&](double t, double lo, double hi) {
+			const double step = TANGENT_STEP * (hi - lo);
+
+			return unit(evolute(piece, std::min(hi, t + step)) - evolute(piece, std::max(lo, t - step)));
+		};
+
+		const std::vector<double> breaks = tightnessBreaks(piece, d);
+
+		for(std::size_t i = 0; i + 1 < breaks.size(); i++) {
+			const double t0 = breaks[i];
+			const double t1 = breaks[i + 1];
+			const bool last = i + 2 == breaks.size();
+
+			if(!(tightness(piece, 0.5 * (t0 + t1), d) > 0)) {
+				approximate(b, offsetPoint, forward, t0, t1, b.current(), last ? end : offsetPoint(t1), 0);
+				continue;
+			}
+
+			const PathPoint e0 = evolutePoint(t0);
+			const PathPoint e1 = evolutePoint(t1);
+
+			b.lineTo(e0);
+			approximate(b, evolutePoint, evoluteTangent, t0, t1, e0, e1, 0);
+			b.lineTo(last ? end : offsetPoint(t1));
+
+			ContourBuilder swallowtail(e0);
+			ContourBuilder reversedOffset(offsetPoint(t0));
+
+			approximate(swallowtail, evolutePoint, evoluteTangent, t0, t1, e0, e1, 0);
+			swallowtail.lineTo(offsetPoint(t1));
+			approximate(reversedOffset, offsetPoint, backward, t0, t1, offsetPoint(t0), offsetPoint(t1), 0);
+			swallowtail.appendReversed(reversedOffset.segments());
+
+			SubPath contour = swallowtail.close();
+
+			_swallowtails.push_back(signedArea(contour) < 0 ? reversedContour(contour) : contour);
+		}
 	}
 
 	// Joins piece `a` to piece `next` on the side at distance d (the builder is at a's offset end).
@@ -499,7 +636,7 @@ private:
 		}
 	}
 
-	void chain(ContourBuilder& b, const std::vector<Piece>& pieces, double d) const {
+	void chain(ContourBuilder& b, const std::vector<Piece>& pieces, double d) {
 		for(std::size_t i = 0; i < pieces.size(); i++) {
 			offsetPiece(b, pieces[i], d);
 
@@ -507,12 +644,12 @@ private:
 		}
 	}
 
-	void closedChain(ContourBuilder& b, const std::vector<Piece>& pieces, double d) const {
+	void closedChain(ContourBuilder& b, const std::vector<Piece>& pieces, double d) {
 		chain(b, pieces, d);
 		join(b, pieces.back(), pieces.front(), d);
 	}
 
-	SubPath closedSide(const std::vector<Piece>& pieces, double d) const {
+	SubPath closedSide(const std::vector<Piece>& pieces, double d) {
 		ContourBuilder b(offsetStart(pieces.front(), d));
 
 		closedChain(b, pieces, d);
@@ -575,6 +712,8 @@ private:
 	double _tiny;
 	double _smoothAngle;
 	double _straightness;
+	// Contours filling the regions where an offset runs backwards (see offsetPiece()).
+	std::vector<SubPath> _swallowtails;
 };
 
 SubPath reversedContour(const SubPath& sub) {

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include <slughorn/canvas.hpp>
 #include <slughorn/render.hpp>
@@ -62,7 +63,7 @@ double distanceTo(const Curve_& curve, Point2 p, int coarse = 256) {
 	double lo = std::max(0.0, double(best - 1) / coarse);
 	double hi = std::min(1.0, double(best + 1) / coarse);
 
-	for(int i = 0; i < 100; i++) {
+	for(int i = 0; i < 60; i++) {
 		const double a = lo + (hi - lo) / 3;
 		const double b = hi - (hi - lo) / 3;
 
@@ -73,12 +74,33 @@ double distanceTo(const Curve_& curve, Point2 p, int coarse = 256) {
 	return std::min(bestDistance, d(0.5 * (lo + hi)));
 }
 
-// Distance from p to the nearest segment of all centerline sub-paths of a path.
+// Distance from p to the box of some control points: a lower bound of the distance to the curve
+// (which lies in their convex hull).
+template<typename Points>
+double boxDistance(const Points& points, Point2 p) {
+	double x0 = points[0].x, x1 = x0, y0 = points[0].y, y1 = y0;
+
+	for(const auto& q : points) {
+		x0 = std::min(x0, double(q.x));
+		x1 = std::max(x1, double(q.x));
+		y0 = std::min(y0, double(q.y));
+		y1 = std::max(y1, double(q.y));
+	}
+
+	return std::hypot(std::max({x0 - p.x, 0.0, p.x - x1}), std::max({y0 - p.y, 0.0, p.y - y1}));
+}
+
+// Distance from p to the nearest segment of all sub-paths of a path.
 inline double distanceToPath(const canvas::Path& path, Point2 p, int coarse = 256) {
 	double best = std::numeric_limits<double>::infinity();
 
-	for(const canvas::SubPath& sub : path.subPaths())
-		for(const canvas::PathSegment& s : sub.segments) best = std::min(best, distanceTo(s, p, coarse));
+	for(const canvas::SubPath& sub : path.subPaths()) {
+		for(const canvas::PathSegment& s : sub.segments) {
+			const std::vector<canvas::PathPoint> points(s.points, s.points + s.order() + 1);
+
+			if(boxDistance(points, p) < best) best = std::min(best, distanceTo(s, p, coarse));
+		}
+	}
 
 	return best;
 }
@@ -87,7 +109,11 @@ inline double distanceToPath(const canvas::Path& path, Point2 p, int coarse = 25
 inline double distanceToCurves(const Curves& curves, Point2 p, int coarse = 64) {
 	double best = std::numeric_limits<double>::infinity();
 
-	for(const Curve& c : curves) best = std::min(best, distanceTo(c, p, coarse));
+	for(const Curve& c : curves) {
+		const Point2 points[3] = {{c.x1, c.y1}, {c.x2, c.y2}, {c.x3, c.y3}};
+
+		if(boxDistance(points, p) < best) best = std::min(best, distanceTo(c, p, coarse));
+	}
 
 	return best;
 }

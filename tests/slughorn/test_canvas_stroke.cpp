@@ -8,6 +8,7 @@
 #include <cmath>
 #include <iostream>
 #include <numbers>
+#include <optional>
 
 #include <slughorn/canvas.hpp>
 #include <slughorn/exact_coverage.hpp>
@@ -140,12 +141,12 @@ Box boxOf(const Curves& curves, double margin) {
 	return {e.minX - margin, e.minY - margin, e.maxX + margin, e.maxY + margin};
 }
 
-// Compares the outline's filled region with an exact region on a grid of points, skipping points
-// within `band` of the region's boundary (inside(p, h - band) != inside(p, h + band)). Returns
-// the number of disagreeing points.
-template<typename Region>
-int regionMismatches(const Curves& outline, Region inside, double h, double band, int grid, int& tested) {
-	const Box box = boxOf(outline, 2 * band);
+// Compares the outline's filled region with an exact region on a grid of points. `classify(p)`
+// says whether p is inside, or nothing when p is too close to the region's boundary to tell.
+// Returns the number of disagreeing points.
+template<typename Classify>
+int regionMismatches(const Curves& outline, Classify classify, double margin, int grid, int& tested) {
+	const Box box = boxOf(outline, margin);
 	int mismatches = 0;
 
 	tested = 0;
@@ -153,18 +154,29 @@ int regionMismatches(const Curves& outline, Region inside, double h, double band
 	for(int i = 0; i < grid; i++) {
 		for(int j = 0; j < grid; j++) {
 			const Point2 p = {box.x0 + (box.x1 - box.x0) * (i + 0.5) / grid, box.y0 + (box.y1 - box.y0) * (j + 0.37) / grid};
+			const std::optional<bool> inside = classify(p);
 
-			if(inside(p, h - band) != inside(p, h + band)) continue;
+			if(!inside) continue;
 
 			tested++;
 
-			const bool filled = exact::windingNumber(outline, p.x, p.y) != 0;
-
-			if(filled != inside(p, h)) mismatches++;
+			if((exact::windingNumber(outline, p.x, p.y) != 0) != *inside) mismatches++;
 		}
 	}
 
 	return mismatches;
+}
+
+// The classifier of a polyline stroke: points within `band` of its boundary
+// (contains(p, h - band) != contains(p, h + band)) are left out.
+auto polylineClassifier(const PolylineStroke& stroke, double band) {
+	return [&stroke, band](Point2 p) -> std::optional<bool> {
+		const bool inner = stroke.contains(p, stroke.halfWidth - band);
+
+		if(inner != stroke.contains(p, stroke.halfWidth + band)) return std::nullopt;
+
+		return inner;
+	};
 }
 
 Path polylinePath(const std::vector<Point2>& points, bool closed) {
@@ -206,8 +218,7 @@ TEST(CanvasStroke, PolylineRegionForEveryCapAndJoin) {
 			const Curves outline = path.toCurves();
 			const PolylineStroke exact{zigzag, false, 0.5 * width, cap, join, 10};
 			int tested = 0;
-			const int mismatches = regionMismatches(
-				outline, [&](Point2 p, double h) { return exact.contains(p, h); }, 0.5 * width, 1e-3 * width, 160, tested);
+			const int mismatches = regionMismatches(outline, polylineClassifier(exact, 1e-3 * width), 2e-3 * width, 160, tested);
 
 			EXPECT_EQ(mismatches, 0) << name(cap) << "/" << name(join) << " of " << tested << " points";
 			EXPECT_GT(tested, 20000);
@@ -233,8 +244,8 @@ TEST(CanvasStroke, ClosedPolygonHasJoinsAndNoCaps) {
 		const PolylineStroke exact{triangle, true, 0.5 * width, LineCap::Butt, join, 10};
 		int tested = 0;
 
-		EXPECT_EQ(regionMismatches(outline, [&](Point2 p, double h) { return exact.contains(p, h); }, 0.5 * width,
-			1e-3 * width, 160, tested), 0) << name(join);
+		EXPECT_EQ(regionMismatches(outline, polylineClassifier(exact, 1e-3 * width), 2e-3 * width, 160, tested), 0)
+			<< name(join);
 	}
 }
 
@@ -252,8 +263,7 @@ TEST(CanvasStroke, MiterLimitSwitchesToBevel) {
 		const PolylineStroke exact{corner, false, 0.1, LineCap::Butt, LineJoin::Miter, limit};
 		int tested = 0;
 
-		EXPECT_EQ(regionMismatches(outline, [&](Point2 p, double h) { return exact.contains(p, h); }, 0.1, 1e-4, 160,
-			tested), 0) << "limit " << limit;
+		EXPECT_EQ(regionMismatches(outline, polylineClassifier(exact, 1e-4), 2e-4, 160, tested), 0) << "limit " << limit;
 
 		// The miter tip, 0.2 from the corner along the bisector, is filled only under the larger limit.
 		const bool tip = exact::windingNumber(outline, 1 + 0.17320508 * 0.95, -0.1 * 0.95) != 0;
@@ -270,6 +280,10 @@ TEST(CanvasStroke, RoundStrokeOfCurvesIsTheDistanceRegion) {
 	curves.moveTo(0.1_cv, 0.5_cv).quadTo(0.25_cv, 0.05_cv, 0.5_cv, 0.5_cv).quadTo(0.75_cv, 0.95_cv, 0.9_cv, 0.5_cv);
 	curves.moveTo(0.2_cv, 0.1_cv).quadTo(0.5_cv, 0.9_cv, 0.8_cv, 0.1_cv);
 	curves.moveTo(0.1_cv, 0.9_cv).bezierTo(0.9_cv, 1.2_cv, 0.1_cv, 0.2_cv, 0.9_cv, 0.8_cv);
+	// Curvature radius 0.05 at the apex, and a closed circle of radius 0.06: at width 0.2 both
+	// offsets run backwards, and the circle's stroke covers its whole inside.
+	curves.moveTo(1.2_cv, 0.1_cv).quadTo(1.5_cv, 1.9_cv, 1.8_cv, 0.1_cv);
+	curves.addPath(Path{}.circle(0.5_cv, 1.3_cv, 0.06_cv));
 
 	for(double width : {0.05, 0.2}) {
 		Path stroked = curves;
@@ -278,10 +292,19 @@ TEST(CanvasStroke, RoundStrokeOfCurvesIsTheDistanceRegion) {
 		stroked.strokePath(cv(width));
 
 		const Curves outline = stroked.toCurves();
-		const auto inside = [&](Point2 p, double h) { return test::distanceToPath(curves, p, 64) <= h; };
+		const double h = 0.5 * width;
+		const double band = 4e-3 * width;
+		const auto classify = [&](Point2 p) -> std::optional<bool> {
+			const double d = test::distanceToPath(curves, p, 64);
+
+			if(std::fabs(d - h) <= band) return std::nullopt;
+
+			return d < h;
+		};
 		int tested = 0;
 
-		EXPECT_EQ(regionMismatches(outline, inside, 0.5 * width, 4e-3 * width, 90, tested), 0) << "width " << width;
+		EXPECT_EQ(regionMismatches(outline, classify, 2 * band, 120, tested), 0) << "width " << width;
+		EXPECT_EQ(exact::windingNumber(outline, 0.5, 1.3) != 0, width > 0.12) << "width " << width;
 	}
 }
 
