@@ -2,7 +2,9 @@
 // cap, left side backward, start cap) or two per closed one. The inner side of every join runs
 // through the join's vertex: the loop is then the sum of one consistently oriented loop per
 // segment and per join, so its winding is nonzero exactly on the union of the swept pen, even
-// where the offsets cross (tight turns, curvature radius below half the width).
+// where the offsets of neighbouring segments cross. Within a curve tighter than half the width
+// the offset itself runs backwards; there the loop follows the centers of curvature, and the
+// region between them and the offset becomes a contour of its own (see offsetPiece()).
 
 #include "stroke_outline.hpp"
 

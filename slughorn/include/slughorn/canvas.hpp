@@ -174,7 +174,9 @@ public:
 	// caps, closed ones a join where they close; sub-paths are never connected. A sub-path of
 	// zero length draws a disk (round cap), an axis-aligned square (square cap) or nothing (butt).
 	// The outlines wind counter-clockwise (cw = true: clockwise, which subtracts coverage from a
-	// counter-clockwise fill under the nonzero rule). Offset curves are quadratics within
+	// counter-clockwise fill under the nonzero rule); they may overlap each other (inner sides of
+	// joins, curves tighter than half the width), always with the same sign, so the nonzero rule
+	// fills exactly the swept pen. Offset curves are quadratics within
 	// STROKE_TOLERANCE * width of the exact offset (checked at sample points of every piece, bisected
 	// until they pass), so the curve count depends on the shape, not its scale. Returns false when
 	// nothing was drawn. Throws std::invalid_argument for a non-finite or non-positive width or a
@@ -187,7 +189,7 @@ public:
 	// all sub-paths in order (the gaps between sub-paths count nothing). The length table is built
 	// on first use and kept until the geometry changes. A path of zero length gives its first
 	// point with angle 0. Throws std::logic_error for a path without points and
-	// std::invalid_argument for a NaN t.
+	// std::invalid_argument for a NaN t. The cache makes concurrent calls on one Path unsafe.
 	PathSample sample(double t) const;
 	// Total length of all segments (baked space).
 	slug_t arcLength() const;
