@@ -120,6 +120,9 @@ Canvas& Canvas::text(std::string_view text, slug_t fontSize, slug_t x, slug_t y,
 
 Layer Canvas::strokeText(std::string_view text, slug_t fontSize, slug_t x, slug_t y, slug_t width, Color color,
 	const FontMetrics& metrics, TextAnchorY anchorY, TextAlignX alignX) {
+	if(!std::isfinite(width) || !(width > 0))
+		throw std::invalid_argument("Canvas::strokeText: the width " + std::to_string(width) + " must be finite and > 0");
+
 	const GlyphRun run = layoutText(text, fontSize, x, y, metrics, anchorY, alignX, "strokeText");
 	const double unitScale = run.size / double(fontSize);
 	Path outlines;
@@ -159,9 +162,6 @@ Layer Canvas::strokeText(std::string_view text, slug_t fontSize, slug_t x, slug_
 	if(outlines.empty()) throw std::logic_error("Canvas::strokeText: no glyph of the text has an outline in the atlas");
 
 	outlines._style = _path._style;
-
-	if(!std::isfinite(width) || !(width > 0))
-		throw std::invalid_argument("Canvas::strokeText: the width " + std::to_string(width) + " must be finite and > 0");
 
 	outlines.strokePath(cv(double(width) * unitScale));
 

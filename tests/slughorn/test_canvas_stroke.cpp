@@ -308,6 +308,86 @@ TEST(CanvasStroke, RoundStrokeOfCurvesIsTheDistanceRegion) {
 	}
 }
 
+TEST(CanvasStroke, ButtAndSquareCapsOnTightCurvesAreTheSweptNormals) {
+	// A stroke of a curve is the set of points on its normals within half the width (butt caps;
+	// square caps extend the end normals' sweep by half the width along the end tangents). The
+	// curve turns back with a curvature radius of 0.05 at its apex, below the half-width 0.1.
+	Path centerline;
+
+	centerline.moveTo(0.2_cv, 0.1_cv).quadTo(0.5_cv, 1.9_cv, 0.8_cv, 0.1_cv);
+
+	const canvas::PathSegment segment = centerline.subPaths()[0].segments[0];
+	const double h = 0.1;
+	const double band = 4e-4;
+	const auto tangentAt = [&](double t) {
+		const Point2 a = test::evaluate(segment, std::max(0.0, t - 1e-7));
+		const Point2 b = test::evaluate(segment, std::min(1.0, t + 1e-7));
+		const double l = norm(sub(b, a));
+
+		return Point2{(b.x - a.x) / l, (b.y - a.y) / l};
+	};
+
+	for(LineCap cap : {LineCap::Butt, LineCap::Square}) {
+		Path stroked = centerline;
+
+		stroked.setLineCap(cap).setLineJoin(LineJoin::Miter);
+		stroked.strokePath(0.2_cv);
+
+		const double extend = cap == LineCap::Square ? h : 0;
+		const auto classify = [&](Point2 p) -> std::optional<bool> {
+			// Where the curve's tangent is perpendicular to p - B(t): the normals through p.
+			const auto foot = [&](double t) { return dot(sub(p, test::evaluate(segment, t)), tangentAt(t)); };
+			bool inside = false;
+			bool near = false;
+			constexpr int SAMPLES = 400;
+			double previous = foot(0);
+
+			for(int i = 1; i <= SAMPLES; i++) {
+				const double t = double(i) / SAMPLES;
+				const double value = foot(t);
+
+				if((previous > 0) != (value > 0)) {
+					double lo = double(i - 1) / SAMPLES, hi = t;
+
+					for(int k = 0; k < 50; k++) {
+						const double mid = 0.5 * (lo + hi);
+
+						((foot(mid) > 0) == (previous > 0) ? lo : hi) = mid;
+					}
+
+					const double d = norm(sub(p, test::evaluate(segment, 0.5 * (lo + hi))));
+
+					inside = inside || d < h - band;
+					near = near || std::fabs(d - h) <= band;
+				}
+
+				previous = value;
+			}
+
+			// The caps: the end normals' sweep, `extend` beyond the ends.
+			for(const double t : {0.0, 1.0}) {
+				const Point2 e = test::evaluate(segment, t);
+				const Point2 d = tangentAt(t);
+				const double along = dot(sub(p, e), d) * (t == 0 ? -1 : 1);
+				const double across = std::fabs(cross(d, sub(p, e)));
+
+				if(along >= -band && along <= extend + band && across <= h + band) {
+					if(along > band && along < extend - band && across < h - band) inside = true;
+					else near = true;
+				}
+			}
+
+			if(near && !inside) return std::nullopt;
+
+			return inside;
+		};
+		int tested = 0;
+
+		EXPECT_EQ(regionMismatches(stroked.toCurves(), classify, 2 * band, 90, tested), 0) << name(cap);
+		EXPECT_GT(tested, 6000);
+	}
+}
+
 TEST(CanvasStroke, OutlineStaysWithinToleranceOfTheExactOffset) {
 	// Smooth centerlines whose curvature radius exceeds half the width: with round caps the whole
 	// outline lies on the offset curves or the cap arcs, all at exactly half the width.
