@@ -478,8 +478,6 @@ Curves Path::toCurves(slug_t scale) const {
 	for(const SubPath& sub : _subPaths) {
 		if(sub.segments.empty()) continue;
 
-		const std::size_t first = curves.size();
-
 		const auto emit = [&](const PathSegment& segment) {
 			const PathPoint* p = segment.points;
 			const slug_t ax = em(p[0].x, s), ay = em(p[0].y, s);
@@ -517,19 +515,9 @@ Curves Path::toCurves(slug_t scale) const {
 
 		for(const PathSegment& segment : sub.segments) emit(segment);
 
+		// Each segment starts at the previous end's double, so rounding joins the curves exactly;
+		// only a segment whose points all round to one point is dropped, which leaves no gap.
 		if(sub.segments.back().end() != sub.start) emit(line(sub.segments.back().end(), sub.start));
-
-		// Dropped zero-length pieces may leave a rounding gap: each curve starts where the previous
-		// ends, and the contour ends where it starts.
-		for(std::size_t i = first + 1; i < curves.size(); i++) {
-			curves[i].x1 = curves[i - 1].x3;
-			curves[i].y1 = curves[i - 1].y3;
-		}
-
-		if(curves.size() > first) {
-			curves.back().x3 = curves[first].x1;
-			curves.back().y3 = curves[first].y1;
-		}
 	}
 
 	return curves;

@@ -461,6 +461,24 @@ TEST(CanvasPath, FillClosesOpenSubPathsWithoutConnectingThem) {
 
 	EXPECT_EQ(splitContours(curves).size(), 2u);
 	EXPECT_NEAR(exact::signedArea(curves), 1.0, 1e-6);
+
+	// Mixed segments at awkward commit scales: every contour is closed exactly (same floats).
+	Path mixed;
+
+	mixed.moveTo(0.1_cv, 0.1_cv).bezierTo(0.3_cv, 0.9_cv, 0.6_cv, -0.2_cv, 0.9_cv, 0.4_cv).arcTo(0.9_cv, 0.9_cv, 0.4_cv, 0.9_cv, 0.2_cv);
+	mixed.quadTo(0.2_cv, 0.8_cv, 0.15_cv, 0.5_cv);
+	mixed.addPath(Path{}.roundedRect(1, 0, 0.5_cv, 0.3_cv, 0.1_cv));
+
+	for(slug_t scale : {0.0137_cv, 3.7_cv, 1e4_cv}) {
+		const Contours contours = splitContours(mixed.toCurves(scale));
+
+		ASSERT_EQ(contours.size(), 2u) << scale;
+
+		for(const Curves& contour : contours) {
+			EXPECT_EQ(contour.back().x3, contour.front().x1) << scale;
+			EXPECT_EQ(contour.back().y3, contour.front().y1) << scale;
+		}
+	}
 }
 
 TEST(CanvasPath, TransformStack) {
