@@ -76,6 +76,19 @@ SubPath& Path::currentSubPath(const PathPoint& start) {
 	return _subPaths.back();
 }
 
+void Path::startSubPath(const PathPoint& start) {
+	// A sub-path that is only a point is replaced, not kept.
+	if(!_subPaths.empty() && _subPaths.back().segments.empty()) _subPaths.pop_back();
+
+	SubPath sub;
+
+	sub.start = start;
+	_subPaths.push_back(std::move(sub));
+	_startNewSubPath = false;
+	_current = start;
+	geometryChanged();
+}
+
 void Path::appendSegment(PathSegment segment) {
 	currentSubPath(segment.start()).segments.push_back(segment);
 	_current = segment.end();
@@ -85,18 +98,7 @@ void Path::appendSegment(PathSegment segment) {
 Path& Path::moveTo(slug_t x, slug_t y) {
 	requireFinite("moveTo", {x, y});
 
-	const PathPoint p = _ctm.apply(x, y);
-
-	// A sub-path that is only a point is replaced, not kept.
-	if(!_subPaths.empty() && _subPaths.back().segments.empty()) _subPaths.pop_back();
-
-	SubPath sub;
-
-	sub.start = p;
-	_subPaths.push_back(std::move(sub));
-	_startNewSubPath = false;
-	_current = p;
-	geometryChanged();
+	startSubPath(_ctm.apply(x, y));
 
 	return *this;
 }
@@ -165,19 +167,8 @@ void Path::appendArc(double cx, double cy, double rx, double ry, double startAng
 	const PathPoint first = arcPoint(cx, cy, rx, ry, startAngle);
 	const PathPoint start = _ctm.apply(first.x, first.y);
 
-	if(_current) {
-		if(*_current != start) appendSegment(line(*_current, start));
-	}
-
-	else {
-		SubPath sub;
-
-		sub.start = start;
-		_subPaths.push_back(std::move(sub));
-		_startNewSubPath = false;
-		_current = start;
-		geometryChanged();
-	}
+	if(!_current) startSubPath(start);
+	else if(*_current != start) appendSegment(line(*_current, start));
 
 	for(const ArcPiece& piece : arcQuadratics(cx, cy, rx, ry, startAngle, sweep)) {
 		PathSegment s;
@@ -216,15 +207,7 @@ Path& Path::roundedRect(slug_t x, slug_t y, slug_t w, slug_t h, slug_t r) {
 	const double right = left + width;
 	const double top = bottom + height;
 	const double quarter = 0.5 * std::numbers::pi;
-	const PathPoint start = _ctm.apply(left + radius, bottom);
-
-	SubPath sub;
-
-	sub.start = start;
-	_subPaths.push_back(std::move(sub));
-	_startNewSubPath = false;
-	_current = start;
-
+	startSubPath(_ctm.apply(left + radius, bottom));
 	appendArc(right - radius, bottom + radius, radius, radius, -quarter, quarter);
 	appendArc(right - radius, top - radius, radius, radius, 0, quarter);
 	appendArc(left + radius, top - radius, radius, radius, quarter, quarter);

@@ -233,9 +233,14 @@ private:
 		double cumulative;
 	};
 
+	// The sub-path a new segment from `start` goes into (a new one after closePath()).
 	SubPath& currentSubPath(const PathPoint& start);
+	// Starts a sub-path at a baked point (moveTo without the CTM).
+	void startSubPath(const PathPoint& start);
 	void appendSegment(PathSegment segment);
+	// An elliptical arc in user space (baked through the CTM), joined to the current point.
 	void appendArc(double cx, double cy, double rx, double ry, double startAngle, double sweep);
+	// Drops the cached length table.
 	void geometryChanged() noexcept { _lengthTable.clear(); _lengthTableBuilt = false; }
 	void buildLengthTable() const;
 
