@@ -13,7 +13,7 @@ if(SLUGHORN_BUILD_TESTS)
   file(GLOB SLUGHORN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/slughorn/*.cpp)
   # Suites of optional parts go only where those parts are built.
   if(NOT SLUGHORN_FREETYPE)
-    list(FILTER SLUGHORN_TEST_SOURCES EXCLUDE REGEX "/test_freetype\\.cpp$")
+    list(FILTER SLUGHORN_TEST_SOURCES EXCLUDE REGEX "/test_freetype[^/]*\\.cpp$")
   endif()
   if(NOT TARGET slughorn_cli)
     list(FILTER SLUGHORN_TEST_SOURCES EXCLUDE REGEX "/test_cli\\.cpp$")
@@ -37,6 +37,15 @@ if(SLUGHORN_BUILD_TESTS)
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
       DISCOVERY_TIMEOUT 60
       PROPERTIES LABELS unit TIMEOUT 300)
+  endif()
+
+  # The committed test fonts are exactly what data/make_test_fonts.py generates (it needs
+  # Debian's python3 with python3-fonttools).
+  find_program(SLUGHORN_FONTTOOLS_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  if(SLUGHORN_FONTTOOLS_PYTHON)
+    add_test(NAME test_fonts_reproducible
+      COMMAND ${SLUGHORN_FONTTOOLS_PYTHON} ${PROJECT_SOURCE_DIR}/data/make_test_fonts.py --check)
+    set_tests_properties(test_fonts_reproducible PROPERTIES LABELS unit TIMEOUT 60)
   endif()
 
   # Install the project into a scratch prefix and build a separate consumer

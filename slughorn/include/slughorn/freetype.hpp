@@ -1,6 +1,7 @@
 #pragma once
 
-// The FreeType backend: TrueType/OpenType glyph outlines and font metrics into an Atlas.
+// The FreeType backend: TrueType/OpenType glyph outlines and font metrics into an Atlas; color
+// glyphs (COLRv0/COLRv1) are in slughorn/freetype_color.hpp, which this header includes.
 //
 // Header-only with a gated implementation. Either link the slughorn library built with
 // SLUGHORN_FREETYPE (it compiles src/freetype.cpp), or, in exactly one of your own .cpp files,
@@ -105,6 +106,7 @@ std::size_t loadAllFontGlyphs(const std::string& path, Atlas& atlas, const LoadC
 #include FT_OUTLINE_H
 #include FT_TRUETYPE_TABLES_H
 
+#include "colr_table.hpp"
 #include "cubic_to_quadratic.hpp"
 #include "key.hpp"
 #include "scalar.hpp"
@@ -215,13 +217,17 @@ int recordCubic(const FT_Vector* control1, const FT_Vector* control2, const FT_V
 // No shift or delta: the points stay in font units.
 const FT_Outline_Funcs OUTLINE_RECORDER = {recordMove, recordLine, recordConic, recordCubic, 0, 0};
 
-// Font-unit commands -> em-space curves, the outline moved right by `shiftX` font units. Every
+// Font-unit commands -> em-space curves, each point p placed at placement(p) / unitsPerEm (the
+// placement maps font units to font units: a COLR paint's transforms, or a shift). Every
 // value is computed in double and rounded once; a point's float is recomputed from the same
 // double wherever it is used, so curves chain exactly. Zero-length segments are dropped and each
 // contour is closed with a line when it does not end at its start.
 class CurveBuilder {
 public:
-	CurveBuilder(double unitsPerEm, double shiftX): _unitsPerEm(unitsPerEm), _shiftX(shiftX) {}
+	CurveBuilder(double unitsPerEm, const colr::Affine& placement): _unitsPerEm(unitsPerEm), _placement(placement) {}
+
+	// The outline moved right by `shiftX` font units.
+	CurveBuilder(double unitsPerEm, double shiftX): CurveBuilder(unitsPerEm, colr::Affine{1, 0, shiftX, 0, 1, 0}) {}
 
 	Curves build(const OutlineCommands& commands) {
 		for(const OutlineCommand& command : commands) {
@@ -248,8 +254,15 @@ public:
 	}
 
 private:
-	double emX(const FT_Vector& v) const { return (static_cast<double>(v.x) + _shiftX) / _unitsPerEm; }
-	double emY(const FT_Vector& v) const { return static_cast<double>(v.y) / _unitsPerEm; }
+	double emX(const FT_Vector& v) const {
+		const colr::Affine& a = _placement;
+		return (a.xx * static_cast<double>(v.x) + a.xy * static_cast<double>(v.y) + a.dx) / _unitsPerEm;
+	}
+
+	double emY(const FT_Vector& v) const {
+		const colr::Affine& a = _placement;
+		return (a.yx * static_cast<double>(v.x) + a.yy * static_cast<double>(v.y) + a.dy) / _unitsPerEm;
+	}
 
 	bool atCurrent(double x, double y) const { return cv(x) == cv(_x) && cv(y) == cv(_y); }
 
@@ -284,7 +297,7 @@ private:
 	}
 
 	double _unitsPerEm;
-	double _shiftX;
+	colr::Affine _placement;
 	Curves _curves;
 	double _x = 0;
 	double _y = 0;
@@ -327,16 +340,9 @@ std::string fontName(FT_Face face) {
 	return face->family_name ? std::string("font '") + face->family_name + "'" : std::string("the font");
 }
 
-// Reads one glyph's outline and metrics; false (logged) when it is missing or fails to load.
-bool readGlyph(FT_Face face, uint32_t codepoint, const LoadConfig& config, std::vector<LoadedGlyph>& glyphs) {
-	const std::string label = Key(codepoint).str();
-	const FT_UInt index = FT_Get_Char_Index(face, codepoint);
-
-	if(index == 0) {
-		report(config, LOG_NOTICE, fontName(face) + " has no glyph for " + label + "; skipped");
-		return false;
-	}
-
+// Reads the outline and metrics of glyph `index` (named `label` in log lines) into `glyph`
+// (codepoint untouched); false (logged) when it fails to load or is not an outline.
+bool readOutline(FT_Face face, FT_UInt index, const std::string& label, const LoadConfig& config, LoadedGlyph& glyph) {
 	if(const FT_Error error = FT_Load_Glyph(face, index, OUTLINE_LOAD_FLAGS)) {
 		report(config, LOG_WARN, "cannot load " + label + ": " + errorMessage(error));
 		return false;
@@ -349,13 +355,32 @@ bool readGlyph(FT_Face face, uint32_t codepoint, const LoadConfig& config, std::
 		return false;
 	}
 
-	LoadedGlyph glyph{codepoint, {}, (slot->outline.flags & FT_OUTLINE_EVEN_ODD_FILL) != 0, GlyphBox(slot->metrics),
-		slot->metrics.horiAdvance};
+	glyph.commands.clear();
+	glyph.evenOdd = (slot->outline.flags & FT_OUTLINE_EVEN_ODD_FILL) != 0;
+	glyph.box = GlyphBox(slot->metrics);
+	glyph.advance = slot->metrics.horiAdvance;
 
 	if(const FT_Error error = FT_Outline_Decompose(&slot->outline, &OUTLINE_RECORDER, &glyph.commands)) {
 		report(config, LOG_WARN, "cannot decompose " + label + ": " + errorMessage(error));
 		return false;
 	}
+
+	return true;
+}
+
+// Reads one glyph's outline and metrics; false (logged) when it is missing or fails to load.
+bool readGlyph(FT_Face face, uint32_t codepoint, const LoadConfig& config, std::vector<LoadedGlyph>& glyphs) {
+	const std::string label = Key(codepoint).str();
+	const FT_UInt index = FT_Get_Char_Index(face, codepoint);
+
+	if(index == 0) {
+		report(config, LOG_NOTICE, fontName(face) + " has no glyph for " + label + "; skipped");
+		return false;
+	}
+
+	LoadedGlyph glyph{codepoint, {}, false, GlyphBox(FT_Glyph_Metrics{}), 0};
+
+	if(!readOutline(face, index, label, config, glyph)) return false;
 
 	glyphs.push_back(std::move(glyph));
 
@@ -544,3 +569,6 @@ std::size_t loadAllFontGlyphs(const std::string& path, Atlas& atlas, const LoadC
 } // namespace slughorn::freetype
 
 #endif // SLUGHORN_FREETYPE_IMPLEMENTATION
+
+// The color-glyph loaders (COLRv0/COLRv1); its implementation uses the helpers above.
+#include "freetype_color.hpp"
