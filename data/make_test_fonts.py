@@ -231,11 +231,11 @@ def colrv1_paints():
             "Format": ot.PaintFormat.PaintRadialGradient,
             "ColorLine": color_line("reflect", [(0.0, 0, 1.0), (1.0, 1, 1.0)]),
             "x0": 400, "y0": 400, "r0": 50, "x1": 400, "y1": 400, "r1": 200}),
-        # A quarter-turn sweep around the disc's center, repeated.
+        # A quarter-turn sweep around the disc's center from 30 degrees, repeated.
         "sweepRepeat": glyph("disc", {
             "Format": ot.PaintFormat.PaintSweepGradient,
             "ColorLine": color_line("repeat", [(0.0, 0, 1.0), (1.0, 2, 1.0)]),
-            "centerX": 500, "centerY": 400, "startAngle": 0.0, "endAngle": 90.0}),
+            "centerX": 500, "centerY": 400, "startAngle": 30.0, "endAngle": 120.0}),
         # Every transform paint around the bar; the last one transforms only the gradient.
         "transforms": {"Format": ot.PaintFormat.PaintColrLayers, "Layers": [
             {"Format": ot.PaintFormat.PaintTranslate, "dx": 200, "dy": -50, "Paint": glyph("bar", solid(0))},

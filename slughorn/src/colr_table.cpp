@@ -245,8 +245,9 @@ Paint Table::paint(uint32_t at) const {
 			p.r1 = r.u16(at + 14, "gradient radius1");
 		} else {
 			p.type = Paint::Type::SweepGradient;
-			p.startAngle = r.angle(at + 8, "sweep start angle");
-			p.endAngle = r.angle(at + 10, "sweep end angle");
+			// Sweep angles are stored with a bias of one half turn (so +360 degrees fits).
+			p.startAngle = r.angle(at + 8, "sweep start angle") + std::numbers::pi;
+			p.endAngle = r.angle(at + 10, "sweep end angle") + std::numbers::pi;
 		}
 		break;
 	}

@@ -19,12 +19,14 @@
 #include FT_OUTLINE_H
 
 #include "slughorn/atlas.hpp"
+#include "slughorn/colr_table.hpp"
 #include "slughorn/composite_render.hpp"
 #include "slughorn/cubic_to_quadratic.hpp"
 #include "slughorn/exact_coverage.hpp"
 #include "slughorn/freetype.hpp"
 
 #include "curve_distance.hpp"
+#include "sfnt_tables.hpp"
 #include "test_shapes.hpp"
 
 // Readable failure messages for colors.
@@ -403,8 +405,9 @@ TEST_F(ColrV1, GradientIdsTypesAndStops) {
 
 	// Reflect and repeat are unrolled: the ramp holds several periods of the two-stop line.
 	EXPECT_GT(atlas.gradients()[1].stops.size(), 3u);
-	// Four quarter turns of a two-stop line: the end points and the two sides of three hard edges.
-	EXPECT_EQ(atlas.gradients()[2].stops.size(), 8u);
+	// A full turn of a quarter-turn line starting at 30 degrees: both ends and the two sides of
+	// four hard edges.
+	EXPECT_EQ(atlas.gradients()[2].stops.size(), 10u);
 }
 
 // The font's transform paints, applied here to the bar's corners independently.
@@ -509,6 +512,55 @@ TEST_F(ColrV1, ClipBoxThatCutsALayerIsLogged) {
 	EXPECT_EQ(countLines(lines, ft::LOG_WARN, "U+E108: the clip box cuts layer 0"), 1u) << dump(lines);
 	ASSERT_EQ(glyph.size(), 1u);
 	EXPECT_EQ(glyph[0].color, GREEN);
+}
+
+// A copy of the COLRv1 font with COLR byte `at` (from the table start) set to the big-endian
+// `value` of `size` bytes, written to the test's temporary folder.
+std::string patchedColrFont(const std::string& name, uint32_t at, uint32_t value, int size) {
+	std::vector<uint8_t> font = slughorn::test::readFile(COLRV1_FONT);
+	const std::size_t table = slughorn::test::findTable(font, "COLR").offset;
+
+	for(int i = 0; i < size; i++) font.at(table + at + std::size_t(i)) = static_cast<uint8_t>(value >> (8 * (size - 1 - i)));
+
+	const std::string path = ::testing::TempDir() + name;
+	slughorn::test::writeFile(path, font);
+	return path;
+}
+
+// The glyph ids of make_test_fonts.py's glyph order.
+constexpr uint16_t SOLID_LAYERS_GLYPH = 4, COLR_GLYPHS_GLYPH = 9;
+
+TEST(TestFontCOLRv1Errors, ColrGlyphCycleIsSkippedWithAWarning) {
+	// Point colrGlyphs' first layer, PaintColrGlyph(solidLayers), at colrGlyphs itself.
+	const slughorn::colr::Table table(slughorn::test::tableBytes(slughorn::test::readFile(COLRV1_FONT), "COLR"));
+	const uint32_t first = table.layerPaint(table.paint(*table.rootPaint(COLR_GLYPHS_GLYPH)).firstLayer);
+	ASSERT_EQ(table.paint(first).glyph, SOLID_LAYERS_GLYPH);
+
+	const std::string path = patchedColrFont("slughorn_colr_cycle.ttf", first + 1, COLR_GLYPHS_GLYPH, 2);
+	Atlas atlas;
+	std::map<uint32_t, CompositeShape> glyphs;
+	std::vector<LogLine> lines;
+
+	EXPECT_EQ(ft::loadEmojiFont(path, {COLR_GLYPHS}, atlas, glyphs, recordingTo(lines)), 1u);
+	EXPECT_EQ(countLines(lines, ft::LOG_WARN, "U+E105: PaintColrGlyph of glyph 9 is a cycle; skipped"), 1u) << dump(lines);
+	// The other layer (the moved linear gradient) remains.
+	ASSERT_EQ(glyphs.at(COLR_GLYPHS).size(), 1u);
+	EXPECT_EQ(glyphs.at(COLR_GLYPHS)[0].gradientId, 1u);
+}
+
+TEST(TestFontCOLRv1Errors, MalformedPaintIsLoggedAndTheGlyphSkipped) {
+	const slughorn::colr::Table table(slughorn::test::tableBytes(slughorn::test::readFile(COLRV1_FONT), "COLR"));
+	const uint32_t rootOffset = *table.rootPaint(SOLID_LAYERS_GLYPH);
+	const std::string path = patchedColrFont("slughorn_colr_bad_format.ttf", rootOffset, 77, 1);
+	Atlas atlas;
+	std::map<uint32_t, CompositeShape> glyphs;
+	std::vector<LogLine> lines;
+
+	EXPECT_EQ(ft::loadEmojiFont(path, {SOLID_LAYERS, LINEAR_PAD}, atlas, glyphs, recordingTo(lines)), 1u);
+	EXPECT_EQ(countLines(lines, ft::LOG_WARN, "U+E100: COLR table: paint format 77 at byte " + std::to_string(rootOffset) +
+		" is unknown; skipped"), 1u) << dump(lines);
+	EXPECT_EQ(glyphs.count(SOLID_LAYERS), 0u);
+	EXPECT_EQ(glyphs.count(LINEAR_PAD), 1u);
 }
 
 // --- Rendering: the CPU renderer against a direct evaluation --------------------------------------
@@ -622,11 +674,12 @@ TEST(TestFontRender, ColrV1GradientsMatchTheirDirectEvaluation) {
 		return times(mix(RED, BLUE, f), squareCoverage[0][i]);
 	}), "COLRv1 radial reflect");
 
-	// Sweep: t = angle from +x around (500, 400) / 90 degrees, repeated: red -> green each quarter
-	// turn. The ramp spreads the hard edge at every quarter over one texel (1/255 turn): pixels
-	// whose centers lie that close to an edge, or within a pixel of the center, are left out.
+	// Sweep: t = (angle from +x around (500, 400) - 30 degrees) / 90 degrees, repeated: red ->
+	// green each quarter turn. The ramp spreads the hard edge at every quarter over one texel
+	// (1/255 turn): pixels whose centers lie that close to an edge, or within a pixel of the
+	// center, are left out.
 	const auto angle = [](double x, double y) {
-		const double a = std::atan2(y * UNITS_PER_EM - 400, x * UNITS_PER_EM - 500);
+		const double a = std::atan2(y * UNITS_PER_EM - 400, x * UNITS_PER_EM - 500) - std::numbers::pi / 6;
 		return a < 0 ? a + 2 * std::numbers::pi : a;
 	};
 	const double quarter = std::numbers::pi / 2, texel = 2 * std::numbers::pi / 255;

@@ -58,8 +58,10 @@ namespace slughorn::freetype {
 // Most repetitions of a repeat/reflect color line resampled into one gradient ramp.
 inline constexpr std::size_t MAX_EXTEND_PERIODS = 64;
 
-// Most nested paints followed (a guard against cyclic or absurd paint graphs).
+// Most nested paints followed, and most paint tables read for one color glyph: guards against
+// absurd paint graphs (a PaintColrGlyph cycle is detected and skipped on its own).
 inline constexpr int MAX_PAINT_DEPTH = 64;
+inline constexpr std::size_t MAX_PAINTS_PER_GLYPH = 65536;
 
 // Loads the color glyph for `codepoint` into the atlas and `composite`; true when it was added.
 // Throws std::invalid_argument for a null face.
@@ -216,6 +218,7 @@ public:
 				if(const auto clip = _font.table->clipBox(static_cast<uint16_t>(glyphIndex)))
 					_clip = EmBox{clip->xMin / _unitsPerEm, clip->yMin / _unitsPerEm, clip->xMax / _unitsPerEm, clip->yMax / _unitsPerEm};
 
+				_colrGlyphPath.push_back(static_cast<uint16_t>(glyphIndex));
 				walk(*root, colr::Affine{}, 0);
 				return true;
 			}
@@ -256,15 +259,21 @@ private:
 		return c;
 	}
 
-	bool tooDeep(int depth) const {
-		if(depth <= MAX_PAINT_DEPTH) return false;
+	// False (logged once) when reading one more paint at `depth` would exceed a limit.
+	bool mayRead(int depth) {
+		const bool deep = depth > MAX_PAINT_DEPTH, many = ++_paintsRead > MAX_PAINTS_PER_GLYPH;
 
-		warn("the paint graph nests deeper than " + std::to_string(MAX_PAINT_DEPTH) + " paints; the rest is skipped");
-		return true;
+		if((deep || many) && !_truncated)
+			warn(deep ? "the paint graph nests deeper than " + std::to_string(MAX_PAINT_DEPTH) + " paints; the rest is skipped"
+					  : "the paint graph has more than " + std::to_string(MAX_PAINTS_PER_GLYPH) + " paints; the rest is skipped");
+
+		_truncated = _truncated || deep || many;
+
+		return !deep && !many;
 	}
 
 	void walk(uint32_t offset, const colr::Affine& placement, int depth) {
-		if(tooDeep(depth)) return;
+		if(!mayRead(depth)) return;
 
 		const colr::Table& table = *_font.table;
 		const colr::Paint p = table.paint(offset);
@@ -275,10 +284,19 @@ private:
 			for(uint32_t i = 0; i < p.numLayers; i++) walk(table.layerPaint(p.firstLayer + i), placement, depth + 1);
 			break;
 		case colr::Paint::Type::Glyph: paintGlyph(p, placement, depth); break;
-		case colr::Paint::Type::ColrGlyph:
-			if(const auto root = table.rootPaint(p.glyph)) walk(*root, placement, depth + 1);
-			else warn("PaintColrGlyph refers to glyph " + std::to_string(p.glyph) + ", which has no paint graph; skipped");
+		case colr::Paint::Type::ColrGlyph: {
+			const auto root = table.rootPaint(p.glyph);
+
+			if(!root) warn("PaintColrGlyph refers to glyph " + std::to_string(p.glyph) + ", which has no paint graph; skipped");
+			else if(std::find(_colrGlyphPath.begin(), _colrGlyphPath.end(), p.glyph) != _colrGlyphPath.end())
+				warn("PaintColrGlyph of glyph " + std::to_string(p.glyph) + " is a cycle; skipped");
+			else {
+				_colrGlyphPath.push_back(p.glyph);
+				walk(*root, placement, depth + 1);
+				_colrGlyphPath.pop_back();
+			}
 			break;
+		}
 		case colr::Paint::Type::Composite: paintComposite(p, placement, depth); break;
 		case colr::Paint::Type::Solid:
 		case colr::Paint::Type::LinearGradient:
@@ -314,7 +332,7 @@ private:
 		colr::Affine fillPlacement = placement;
 		uint32_t fill = g.child;
 
-		for(int level = depth + 1; !tooDeep(level); level++) {
+		for(int level = depth + 1; mayRead(level); level++) {
 			const colr::Paint p = _font.table->paint(fill);
 
 			switch(p.type) {
@@ -558,6 +576,10 @@ private:
 	double _unitsPerEm;
 	std::optional<EmBox> _clip;
 	std::vector<ColorLayer> _layers;
+	// The color glyphs being expanded (root first), to detect PaintColrGlyph cycles.
+	std::vector<uint16_t> _colrGlyphPath;
+	std::size_t _paintsRead = 0;
+	bool _truncated = false;
 };
 
 bool loadColorGlyphOf(const ColorFont& font, uint32_t codepoint, Atlas& atlas, CompositeShape& composite, const LoadConfig& config) {
