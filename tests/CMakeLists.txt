@@ -39,6 +39,16 @@ if(SLUGHORN_BUILD_TESTS)
       PROPERTIES LABELS unit TIMEOUT 300)
   endif()
 
+  # The FreeType backend through the single-translation-unit pattern (user guide 6.1): its
+  # implementation compiled in the program; the static library's copy is then never linked.
+  if(SLUGHORN_FREETYPE AND NOT BUILD_SHARED_LIBS)
+    add_executable(slughorn_freetype_single_tu ${CMAKE_CURRENT_SOURCE_DIR}/single_tu/main.cpp)
+    target_link_libraries(slughorn_freetype_single_tu PRIVATE slughorn $<BUILD_INTERFACE:slughorn_warnings>)
+    target_compile_definitions(slughorn_freetype_single_tu PRIVATE SLUGHORN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+    add_test(NAME freetype_single_tu COMMAND slughorn_freetype_single_tu)
+    set_tests_properties(freetype_single_tu PROPERTIES LABELS unit TIMEOUT 60)
+  endif()
+
   # The committed test fonts are exactly what data/make_test_fonts.py generates (it needs
   # Debian's python3 with python3-fonttools).
   find_program(SLUGHORN_FONTTOOLS_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)

@@ -254,15 +254,12 @@ public:
 	}
 
 private:
-	double emX(const FT_Vector& v) const {
-		const colr::Affine& a = _placement;
-		return (a.xx * static_cast<double>(v.x) + a.xy * static_cast<double>(v.y) + a.dx) / _unitsPerEm;
+	colr::Affine::Point placed(const FT_Vector& v) const {
+		return _placement.apply({static_cast<double>(v.x), static_cast<double>(v.y)});
 	}
 
-	double emY(const FT_Vector& v) const {
-		const colr::Affine& a = _placement;
-		return (a.yx * static_cast<double>(v.x) + a.yy * static_cast<double>(v.y) + a.dy) / _unitsPerEm;
-	}
+	double emX(const FT_Vector& v) const { return placed(v).x / _unitsPerEm; }
+	double emY(const FT_Vector& v) const { return placed(v).y / _unitsPerEm; }
 
 	bool atCurrent(double x, double y) const { return cv(x) == cv(_x) && cv(y) == cv(_y); }
 

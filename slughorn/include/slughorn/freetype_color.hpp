@@ -34,6 +34,9 @@
 //    fill outside any PaintGlyph (skipped). Variable paints are read at the default instance.
 //  - Malformed COLR data is logged at LOG_WARN with the reader's message and the glyph skipped.
 //
+// LoadConfig: `strategy` places the bands of every layer shape; `uniform` does not apply to
+// color glyphs. loadColorGlyphs() reads the COLR table once for all its codepoints.
+//
 // Loaders return whether (or how many) color glyphs they added. A codepoint whose composite is
 // already in the atlas is skipped (LOG_INFO) and the existing composite is handed back; a
 // codepoint the font lacks, or one without a color glyph, is skipped at LOG_NOTICE.
