@@ -211,7 +211,7 @@ RED_GREEN_BLUE = [(0.0, 0, 1.0), (0.5, 2, 1.0), (1.0, 1, 1.0)]
 COLRV1_GLYPHS = [
     ("solidLayers", 0xE100), ("linearPad", 0xE101), ("radialReflect", 0xE102), ("sweepRepeat", 0xE103),
     ("transforms", 0xE104), ("colrGlyphs", 0xE105), ("compositeOver", 0xE106), ("compositeMultiply", 0xE107),
-    ("clipped", 0xE108),
+    ("clipped", 0xE108), ("radialFocal", 0xE109),
 ]
 
 
@@ -275,6 +275,11 @@ def colrv1_paints():
                               "SourcePaint": glyph("disc", solid(1)), "BackdropPaint": glyph("square", solid(0))},
         # A clip box that cuts the square (the other glyphs' boxes contain their layers).
         "clipped": glyph("square", solid(2)),
+        # Two-point-conical (focal) radial gradient: not representable, the loader must log it.
+        "radialFocal": glyph("square", {
+            "Format": ot.PaintFormat.PaintRadialGradient,
+            "ColorLine": color_line("pad", [(0.0, 0, 1.0), (1.0, 1, 1.0)]),
+            "x0": 300, "y0": 300, "r0": 0, "x1": 400, "y1": 400, "r1": 300}),
     }
 
 

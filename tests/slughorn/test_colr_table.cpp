@@ -24,7 +24,7 @@ const std::string COLRV1_FONT = SLUGHORN_DATA_DIR "/SlughornTestCOLRv1.ttf";
 // The generator's glyph order: .notdef, square, disc, bar, then the color glyphs.
 constexpr uint16_t SQUARE = 1, DISC = 2, BAR = 3;
 constexpr uint16_t SOLID_LAYERS = 4, LINEAR_PAD = 5, RADIAL_REFLECT = 6, SWEEP_REPEAT = 7, TRANSFORMS = 8, COLR_GLYPHS = 9,
-	COMPOSITE_OVER = 10, COMPOSITE_MULTIPLY = 11, CLIPPED = 12;
+	COMPOSITE_OVER = 10, COMPOSITE_MULTIPLY = 11, CLIPPED = 12, RADIAL_FOCAL = 13;
 
 std::vector<uint8_t> colrBytes() { return slughorn::test::tableBytes(slughorn::test::readFile(COLRV1_FONT), "COLR"); }
 
@@ -75,9 +75,9 @@ TEST(ColrTable, BaseGlyphsAndClipBoxes) {
 	EXPECT_EQ(table.version(), 1);
 
 	for(uint16_t glyph = 0; glyph < SOLID_LAYERS; glyph++) EXPECT_FALSE(table.rootPaint(glyph)) << glyph;
-	for(uint16_t glyph = SOLID_LAYERS; glyph <= CLIPPED; glyph++) EXPECT_TRUE(table.rootPaint(glyph)) << glyph;
+	for(uint16_t glyph = SOLID_LAYERS; glyph <= RADIAL_FOCAL; glyph++) EXPECT_TRUE(table.rootPaint(glyph)) << glyph;
 
-	EXPECT_FALSE(table.rootPaint(CLIPPED + 1));
+	EXPECT_FALSE(table.rootPaint(RADIAL_FOCAL + 1));
 
 	const auto solid = table.clipBox(SOLID_LAYERS);
 	ASSERT_TRUE(solid);

@@ -58,7 +58,8 @@ const Color CYAN{0, 1, 1, 1}, MAGENTA{1, 0, 1, 1}, BLACK{0, 0, 0, 1}, WHITE{1, 1
 
 // Its COLRv1 codepoints.
 constexpr uint32_t SOLID_LAYERS = 0xE100, LINEAR_PAD = 0xE101, RADIAL_REFLECT = 0xE102, SWEEP_REPEAT = 0xE103,
-	TRANSFORMS = 0xE104, COLR_GLYPHS = 0xE105, COMPOSITE_OVER = 0xE106, COMPOSITE_MULTIPLY = 0xE107, CLIPPED = 0xE108;
+	TRANSFORMS = 0xE104, COLR_GLYPHS = 0xE105, COMPOSITE_OVER = 0xE106, COMPOSITE_MULTIPLY = 0xE107, CLIPPED = 0xE108,
+	RADIAL_FOCAL = 0xE109;
 
 // Its layer glyphs in font units: the square, the bar, and the disc's four quadratics.
 constexpr double SQUARE[4] = {100, 100, 700, 700};
@@ -504,6 +505,24 @@ TEST_F(ColrV1, UnrepresentableCompositeModeIsLogged) {
 		<< dump(lines);
 	ASSERT_EQ(glyph.size(), 2u);
 	EXPECT_EQ(layerColors(glyph), (std::vector<Color>{RED, BLUE}));
+}
+
+TEST_F(ColrV1, FocalRadialGradientIsLoggedAndDrawnAroundTheEndCircle) {
+	const CompositeShape glyph = load(RADIAL_FOCAL);
+
+	EXPECT_EQ(countLines(lines, ft::LOG_WARN, "U+E109: a radial gradient's circles are not concentric, which cannot be represented; drawn around c1"), 1u)
+		<< dump(lines);
+	ASSERT_EQ(glyph.size(), 1u);
+	ASSERT_EQ(glyph[0].gradientId, 1u);
+
+	// Around c1 = (400, 400): red at the center, blue from distance r1 = 300 on.
+	const GradientInfo& g = atlas.gradients()[0];
+	const auto blue = std::find_if(g.stops.begin(), g.stops.end(), [](const slughorn::GradientStop& s) { return s.color == BLUE; });
+	ASSERT_NE(blue, g.stops.end());
+	EXPECT_EQ(g.stops.front(), (slughorn::GradientStop{0_cv, RED}));
+	EXPECT_NEAR(slughorn::render::gradientParameter(g, 0.4, 0.4), 0.0, 1e-6);
+	EXPECT_NEAR(slughorn::render::gradientParameter(g, 0.7, 0.4), double(blue->t), 1e-5);
+	EXPECT_NEAR(slughorn::render::gradientParameter(g, 0.4, 0.1), double(blue->t), 1e-5);
 }
 
 TEST_F(ColrV1, ClipBoxThatCutsALayerIsLogged) {
