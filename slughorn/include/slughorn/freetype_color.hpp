@@ -391,7 +391,11 @@ private:
 		}
 
 		if(gradient) {
-			layer.gradient = toGradient(*gradient, *gradientPlacement, domain);
+			try {
+				layer.gradient = toGradient(*gradient, *gradientPlacement, domain);
+			} catch(const std::invalid_argument& e) {
+				warn(std::string("a gradient cannot be built (") + e.what() + "); its layer is skipped");
+			}
 
 			if(!layer.gradient) return;
 		}
@@ -435,8 +439,10 @@ private:
 
 		const double lo = std::min(from, to), hi = std::max(from, to);
 
-		if(line.extend != colr::Extend::Pad && period > 0 &&
-			std::floor((hi - first) / period) - std::floor((lo - first) / period) >= static_cast<double>(MAX_EXTEND_PERIODS)) {
+		const double firstPeriod = period > 0 ? std::floor((lo - first) / period) : 0;
+		const double periods = period > 0 ? std::floor((hi - first) / period) - firstPeriod : 0;
+
+		if(line.extend != colr::Extend::Pad && !(periods < static_cast<double>(MAX_EXTEND_PERIODS))) {
 			warn("a gradient repeats more than " + std::to_string(MAX_EXTEND_PERIODS) + " times over its layer; padded instead");
 			line.extend = colr::Extend::Pad;
 		}
@@ -449,7 +455,8 @@ private:
 		} else {
 			const std::size_t n = line.stops.size();
 
-			for(double k = std::floor((lo - first) / period); k <= std::floor((hi - first) / period); k++) {
+			for(int j = 0; j <= static_cast<int>(periods); j++) {
+				const double k = firstPeriod + j;
 				const bool mirrored = line.extend == colr::Extend::Reflect && std::fmod(std::fabs(k), 2.0) == 1.0;
 
 				for(std::size_t i = 0; i < n; i++) {
@@ -522,6 +529,9 @@ private:
 				hi = std::max(hi, t);
 			}
 
+			// A layer without width along the gradient shows one color; any span will do.
+			if(!(hi > lo)) hi = lo + 1;
+
 			info.type = GradientInfo::Type::Linear;
 			info.stops = resample(*line, lo, hi);
 			info.transform = buildLinearGradientMatrix(cv(p.x0 + lo * d.x), cv(p.y0 + lo * d.y), cv(p.x0 + hi * d.x),
@@ -538,6 +548,8 @@ private:
 			double reach = 0;
 
 			for(const Point& c : corners) reach = std::max(reach, std::hypot(c.x - p.x1, c.y - p.y1));
+
+			if(!(reach > 0)) reach = 1;
 
 			// t' = distance / reach here, so the font's t = (distance - r0) / (r1 - r0) runs over:
 			info.stops = resample(*line, -p.r0 / (p.r1 - p.r0), (reach - p.r0) / (p.r1 - p.r0));
