@@ -16,6 +16,7 @@
 #include <ft2build.h>
 #include FT_FREETYPE_H
 #include FT_COLOR_H
+#include FT_FONT_FORMATS_H
 #include FT_OUTLINE_H
 
 #include "slughorn/atlas.hpp"
@@ -199,7 +200,7 @@ TEST(TestFontCFF, OutlinesAreCubicAndLoad) {
 	Face face(CFF_FONT);
 	Atlas atlas;
 
-	ASSERT_TRUE(FT_HAS_GLYPH_NAMES(face.get()) || face.get()->num_glyphs == 4);
+	ASSERT_STREQ(FT_Get_Font_Format(face.get()), "CFF");
 	EXPECT_EQ(ft::loadAllFontGlyphs(CFF_FONT, atlas), 3u);
 
 	for(const uint32_t c : {'O', 'S'}) {
