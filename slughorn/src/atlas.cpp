@@ -1,15 +1,16 @@
 #include "slughorn/atlas.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <map>
 #include <sstream>
 #include <stdexcept>
 
 #include "band_builder.hpp"
 #include "gradient_ramp.hpp"
+#include "shape_packer.hpp"
 #include "texture_layout.hpp"
 
 namespace slughorn {
@@ -65,29 +66,22 @@ void validateSplits(const Key& key, const char* axis, const std::vector<slug_t>&
 	}
 }
 
-// Appends a texel of four floats to a little-endian RGBA32F byte buffer.
-void putFloatTexel(std::vector<uint8_t>& bytes, slug_t a, slug_t b, slug_t c, slug_t d) {
-	const slug_t values[4] = {a, b, c, d};
-	const std::size_t at = bytes.size();
-
-	bytes.resize(at + sizeof(values));
-	std::memcpy(bytes.data() + at, values, sizeof(values));
-}
-
-// Converts u16 texel channels to RGBA16UI bytes (little-endian).
+// Converts u16 texel channels to RGBA16UI bytes (little-endian): a plain copy on little-endian hosts.
 std::vector<uint8_t> toBytes(const std::vector<uint16_t>& channels) {
 	std::vector<uint8_t> bytes(channels.size() * 2);
 
-	for(std::size_t i = 0; i < channels.size(); i++) {
-		bytes[2 * i] = static_cast<uint8_t>(channels[i] & 0xFF);
-		bytes[2 * i + 1] = static_cast<uint8_t>(channels[i] >> 8);
+	if constexpr(std::endian::native == std::endian::little) {
+		if(!channels.empty()) std::memcpy(bytes.data(), channels.data(), bytes.size());
+	}
+
+	else {
+		for(std::size_t i = 0; i < channels.size(); i++) {
+			bytes[2 * i] = static_cast<uint8_t>(channels[i] & 0xFF);
+			bytes[2 * i + 1] = static_cast<uint8_t>(channels[i] >> 8);
+		}
 	}
 
 	return bytes;
-}
-
-uint16_t u16(uint32_t v) {
-	return static_cast<uint16_t>(v);
 }
 
 } // namespace
@@ -250,160 +244,20 @@ const Atlas::Textures& Atlas::build() {
 	requireMutable("build");
 
 	const uint32_t shift = layout::widthShift(_width);
-	std::vector<uint8_t> curveBytes;
-	std::vector<uint16_t> bandChannels;
-	PackingStats stats;
+	PackedChunk packed;
+	ShapePacker packer;
+
+	for(std::size_t s = 0; s < _shapes.size(); s++)
+		packer.pack(_shapes[s], _bandRequests[s].numBandsX, _bandRequests[s].numBandsY, packed);
+
+	PackingStats stats = packed.stats;
 
 	stats.shapes = static_cast<uint32_t>(_shapes.size());
 	stats.composites = static_cast<uint32_t>(_composites.size());
 	stats.gradients = static_cast<uint32_t>(_gradients.size());
 	stats.textureWidth = _width;
-
-	// Packing results go to copies so that a failure leaves the atlas as it was.
-	std::vector<Shape> shapes = _shapes;
-
-	for(std::size_t s = 0; s < shapes.size(); s++) {
-		Shape& shape = shapes[s];
-		const std::string name = describe(shape.key);
-
-		// Local curves: what the textures store and the shader evaluates.
-		Curves local;
-
-		local.reserve(shape.curves.size());
-
-		for(const Curve& c : shape.curves) {
-			Curve l;
-
-			shape.toLocal(c.x1, c.y1, l.x1, l.y1);
-			shape.toLocal(c.x2, c.y2, l.x2, l.y2);
-			shape.toLocal(c.x3, c.y3, l.x3, l.y3);
-			local.push_back(l);
-		}
-
-		// Curve texture: runs of endpoint-sharing curves, one texel (p1, p2) per curve plus
-		// a closing texel (p3) per run.
-		const uint32_t curveBase = static_cast<uint32_t>(curveBytes.size() / 16);
-		std::vector<uint32_t> curveRef(local.size());
-
-		for(std::size_t i = 0; i < local.size(); i++) {
-			const Curve& c = local[i];
-			const bool continues = i > 0 && local[i - 1].x3 == c.x1 && local[i - 1].y3 == c.y1;
-
-			if(!continues) {
-				if(i > 0) putFloatTexel(curveBytes, local[i - 1].x3, local[i - 1].y3, 0, 0);
-
-				stats.contourRuns++;
-			}
-
-			curveRef[i] = static_cast<uint32_t>(curveBytes.size() / 16) - curveBase;
-			putFloatTexel(curveBytes, c.x1, c.y1, c.x2, c.y2);
-		}
-
-		if(!local.empty()) putFloatTexel(curveBytes, local.back().x3, local.back().y3, 0, 0);
-
-		const uint32_t curveSpan = static_cast<uint32_t>(curveBytes.size() / 16) - curveBase;
-
-		if(curveSpan > MAX_SHAPE_CURVE_TEXELS) {
-			throw std::length_error("Atlas::build: shape " + name + " needs " + std::to_string(curveSpan) +
-				" curve texels; a shape may use at most " + std::to_string(MAX_SHAPE_CURVE_TEXELS));
-		}
-
-		// Bands.
-		const BandRequest& request = _bandRequests[s];
-		const ShapeBands bands = buildBands(local, {shape.splitsX, request.numBandsX}, {shape.splitsY, request.numBandsY});
-		const uint32_t blockBase = static_cast<uint32_t>(bandChannels.size() / layout::CHANNELS);
-		const uint32_t bandCount = bands.y.count + bands.x.count;
-		const uint32_t headerBase = layout::headerStart(bands.x.indirect, bands.y.indirect);
-		std::vector<uint16_t> block((headerBase + layout::headerTexels(bandCount)) * layout::CHANNELS, 0);
-
-		uint32_t tableAt = 0;
-
-		for(const AxisBands* axis : {&bands.y, &bands.x}) {
-			if(!axis->indirect) continue;
-
-			for(uint32_t slot = 0; slot < layout::INDIRECTION_SLOTS; slot++) block[tableAt * layout::CHANNELS + slot] = axis->slotToBand[slot];
-
-			tableAt += layout::INDIRECTION_TEXELS;
-			stats.indirectionTables++;
-		}
-
-		// Lists, deduplicated within the shape; each starts on a texel boundary.
-		std::map<std::vector<uint16_t>, uint32_t> listOffsets;
-		uint32_t headerIndex = 0;
-
-		for(const auto* lists : {&bands.horizontal, &bands.vertical}) {
-			for(const std::vector<uint32_t>& list : *lists) {
-				std::vector<uint16_t> refs;
-
-				for(uint32_t curve : list) refs.push_back(u16(curveRef[curve]));
-
-				uint32_t offset = 0;
-
-				if(!refs.empty()) {
-					const auto found = listOffsets.find(refs);
-
-					if(found != listOffsets.end()) {
-						offset = found->second;
-						stats.sharedBandLists++;
-					}
-
-					else {
-						offset = static_cast<uint32_t>(block.size() / layout::CHANNELS);
-						listOffsets.emplace(refs, offset);
-						block.insert(block.end(), refs.begin(), refs.end());
-						block.resize((block.size() + layout::CHANNELS - 1) / layout::CHANNELS * layout::CHANNELS, 0);
-						stats.bandListEntries += static_cast<uint32_t>(refs.size());
-					}
-				}
-
-				if(refs.size() > 0xFFFF || offset > 0xFFFF) {
-					throw std::length_error("Atlas::build: shape " + name + " has a band list beyond the 16-bit count/offset limit (" +
-						std::to_string(refs.size()) + " curves at texel " + std::to_string(offset) + ")");
-				}
-
-				const std::size_t at = (headerBase + headerIndex / layout::HEADERS_PER_TEXEL) * layout::CHANNELS +
-					(headerIndex % layout::HEADERS_PER_TEXEL) * 2;
-
-				block[at] = u16(static_cast<uint32_t>(refs.size()));
-				block[at + 1] = u16(offset);
-				headerIndex++;
-			}
-		}
-
-		const uint32_t blockTexels = static_cast<uint32_t>(block.size() / layout::CHANNELS);
-
-		if(blockTexels > MAX_BAND_BLOCK_TEXELS) {
-			throw std::length_error("Atlas::build: shape " + name + " needs " + std::to_string(blockTexels) +
-				" band texels; a shape may use at most " + std::to_string(MAX_BAND_BLOCK_TEXELS));
-		}
-
-		bandChannels.insert(bandChannels.end(), block.begin(), block.end());
-
-		shape.curveTexX = curveBase & (_width - 1);
-		shape.curveTexY = curveBase >> shift;
-		shape.bandTexX = blockBase & (_width - 1);
-		shape.bandTexY = blockBase >> shift;
-		shape.bandMaxX = (bands.x.indirect ? layout::INDIRECTION_SLOTS : bands.x.count) - 1;
-		shape.bandMaxY = (bands.y.indirect ? layout::INDIRECTION_SLOTS : bands.y.count) - 1;
-		shape.bandScaleX = bands.x.scale;
-		shape.bandScaleY = bands.y.scale;
-		shape.bandOffsetX = bands.x.offset;
-		shape.bandOffsetY = bands.y.offset;
-		shape.bandIndirectX = bands.x.indirect;
-		shape.bandIndirectY = bands.y.indirect;
-		shape.splitsX = bands.x.splits;
-		shape.splitsY = bands.y.splits;
-
-		stats.curves += static_cast<uint32_t>(local.size());
-		stats.bands += bandCount;
-		stats.bandHeaderTexels += layout::headerTexels(bandCount);
-		stats.axisParallelDropped += bands.axisParallelDropped;
-
-		if(local.empty()) stats.emptyShapes++;
-	}
-
-	stats.curveTexels = static_cast<uint32_t>(curveBytes.size() / 16);
-	stats.bandTexels = static_cast<uint32_t>(bandChannels.size() / layout::CHANNELS);
+	stats.curveTexels = static_cast<uint32_t>(packed.curveBytes.size() / 16);
+	stats.bandTexels = static_cast<uint32_t>(packed.bandChannels.size() / layout::CHANNELS);
 
 	// Whole rows; at least one so every texture is valid to upload.
 	const auto rows = [&](uint32_t texels, const char* what) {
@@ -421,20 +275,40 @@ const Atlas::Textures& Atlas::build() {
 	stats.curveTextureHeight = rows(stats.curveTexels, "curve");
 	stats.bandTextureHeight = rows(stats.bandTexels, "band");
 
-	curveBytes.resize(std::size_t(_width) * stats.curveTextureHeight * 16, 0);
-	bandChannels.resize(std::size_t(_width) * stats.bandTextureHeight * layout::CHANNELS, 0);
+	packed.curveBytes.resize(std::size_t(_width) * stats.curveTextureHeight * 16, 0);
+	packed.bandChannels.resize(std::size_t(_width) * stats.bandTextureHeight * layout::CHANNELS, 0);
 
 	Textures textures;
 
-	textures.curveTexture = {_width, stats.curveTextureHeight, TextureFormat::RGBA32F, std::move(curveBytes)};
-	textures.bandTexture = {_width, stats.bandTextureHeight, TextureFormat::RGBA16UI, toBytes(bandChannels)};
+	textures.curveTexture = {_width, stats.curveTextureHeight, TextureFormat::RGBA32F, std::move(packed.curveBytes)};
+	textures.bandTexture = {_width, stats.bandTextureHeight, TextureFormat::RGBA16UI, toBytes(packed.bandChannels)};
 	textures.gradientTexture.width = GRADIENT_RAMP_WIDTH;
 	textures.gradientTexture.height = static_cast<uint32_t>(_gradients.size());
 	textures.gradientTexture.format = TextureFormat::RGBA8;
 
 	for(const GradientInfo& gradient : _gradients) appendGradientRamp(gradient, textures.gradientTexture.bytes);
 
-	_shapes = std::move(shapes);
+	// Everything is packed: only now do the shapes get their GPU fields.
+	for(std::size_t s = 0; s < _shapes.size(); s++) {
+		Shape& shape = _shapes[s];
+		ShapePlacement& placement = packed.placements[s];
+
+		shape.curveTexX = placement.curveStart & (_width - 1);
+		shape.curveTexY = placement.curveStart >> shift;
+		shape.bandTexX = placement.bandStart & (_width - 1);
+		shape.bandTexY = placement.bandStart >> shift;
+		shape.bandMaxX = placement.bandMaxX;
+		shape.bandMaxY = placement.bandMaxY;
+		shape.bandScaleX = placement.bandScaleX;
+		shape.bandScaleY = placement.bandScaleY;
+		shape.bandOffsetX = placement.bandOffsetX;
+		shape.bandOffsetY = placement.bandOffsetY;
+		shape.bandIndirectX = placement.bandIndirectX;
+		shape.bandIndirectY = placement.bandIndirectY;
+		shape.splitsX = std::move(placement.splitsX);
+		shape.splitsY = std::move(placement.splitsY);
+	}
+
 	_textures = std::move(textures);
 	_stats = stats;
 	_bandRequests.clear();

@@ -2,8 +2,11 @@
 
 #include <array>
 #include <cstdint>
+#include <span>
+#include <utility>
 #include <vector>
 
+#include "band_count.hpp"
 #include "slughorn/curve.hpp"
 #include "slughorn/scalar.hpp"
 
@@ -25,14 +28,27 @@ struct AxisBands {
 	std::vector<double> upper;
 };
 
+// The curve lists of one direction's bands, back to back (one buffer instead of one per band):
+// band b holds curves[begin[b] .. begin[b + 1]).
+struct BandLists {
+	std::vector<uint32_t> curves;
+	std::vector<uint32_t> begin;
+
+	uint32_t bandCount() const noexcept { return static_cast<uint32_t>(begin.size()) - 1; }
+
+	std::span<const uint32_t> band(uint32_t b) const noexcept {
+		return {curves.data() + begin[b], curves.data() + begin[b + 1]};
+	}
+};
+
 // Bands and their sorted curve lists for one shape.
 struct ShapeBands {
 	AxisBands x; // vertical bands (cut along x), used by the vertical ray
 	AxisBands y; // horizontal bands (cut along y), used by the horizontal ray
 	// Curve indices per horizontal band, by descending max control-point x.
-	std::vector<std::vector<uint32_t>> horizontal;
+	BandLists horizontal;
 	// Curve indices per vertical band, by descending max control-point y.
-	std::vector<std::vector<uint32_t>> vertical;
+	BandLists vertical;
 	// (curve, band) pairs skipped because the curve is a line parallel to the band.
 	uint32_t axisParallelDropped = 0;
 };
@@ -40,25 +56,35 @@ struct ShapeBands {
 // What the caller asked for on one axis: explicit splits (normalized, any order) or a count
 // (0 = automatic).
 struct AxisRequest {
-	std::vector<slug_t> splits;
+	const std::vector<slug_t>& splits;
 	uint32_t count = 0;
 };
-
-// Overlap added to each side of a band, in local units (the shape's largest side is 1):
-// covers the rounding of the band index computation and curves ending on a boundary.
-inline constexpr double BAND_OVERLAP = 1.0 / 1024.0;
-
-// Most bands per axis the automatic choice uses.
-inline constexpr uint32_t MAX_AUTO_BANDS = 32;
 
 // Slots of an indirection table (Atlas::INDIRECTION_SIZE).
 inline constexpr uint32_t INDIRECTION_SLOT_COUNT = 32;
 
-// Curve evaluations per pixel one more band must save to be worth its memory (automatic choice).
-inline constexpr double AUTO_BAND_PENALTY = 0.1;
+// Builds the bands of shape after shape. It keeps its buffers from one shape to the next, so a
+// build of thousands of glyphs allocates per shape only what grows; one builder per thread.
+class BandBuilder {
+public:
+	// The bands of a shape whose curves are in local units; valid until the next call.
+	const ShapeBands& build(const Curves& localCurves, const AxisRequest& requestX, const AxisRequest& requestY);
 
-// Builds the bands of a shape whose curves are in local units.
-ShapeBands buildBands(const Curves& localCurves, const AxisRequest& requestX, const AxisRequest& requestY);
+private:
+	void chooseBands(const AxisRequest& request, AxisRange span, const std::vector<AxisRange>& ranges, AxisBands& bands);
+	void fillLists(const Curves& curves, const AxisBands& bands, int bandAxis, BandLists& lists);
+
+	ShapeBands _bands;
+	std::vector<CurveExtent> _extents;
+	// Extents of the curves that can cross each axis's rays (the automatic count's input).
+	std::vector<AxisRange> _rangesX;
+	std::vector<AxisRange> _rangesY;
+	// fillLists() scratch: sort keys, curve order, each curve's (first, last) band, band cursors.
+	std::vector<slug_t> _reach;
+	std::vector<uint32_t> _order;
+	std::vector<std::pair<uint32_t, uint32_t>> _overlap;
+	std::vector<uint32_t> _cursor;
+};
 
 // Snaps normalized splits to indirection slots (1..31), sorted and without repeats.
 std::vector<uint32_t> snapSplits(const std::vector<slug_t>& splits);

@@ -1,0 +1,38 @@
+#pragma once
+
+// The automatic band count of one axis (FORMAT.md "Band counts"): the n in 1..MAX_AUTO_BANDS
+// minimizing (mean list length + AUTO_BAND_PENALTY * n) over n uniform bands.
+
+#include <cstdint>
+#include <vector>
+
+namespace slughorn {
+
+// A closed range [lo, hi] on one axis, in local units.
+struct AxisRange {
+	double lo = 0;
+	double hi = 0;
+};
+
+// Overlap added to each side of a band, in local units (the shape's largest side is 1):
+// covers the rounding of the band index computation and curves ending on a boundary.
+inline constexpr double BAND_OVERLAP = 1.0 / 1024.0;
+
+// Most bands per axis the automatic choice uses.
+inline constexpr uint32_t MAX_AUTO_BANDS = 32;
+
+// Curve evaluations per pixel one more band must save to be worth its memory (automatic choice).
+inline constexpr double AUTO_BAND_PENALTY = 0.1;
+
+// Boundary k of n equal parts of the span (k = 0 .. n); one expression for every user, so
+// the automatic choice counts exactly what the built bands hold.
+inline double uniformBoundary(AxisRange span, uint32_t n, uint32_t k) {
+	return span.lo + (span.hi - span.lo) * double(k) / double(n);
+}
+
+// The count with the lowest cost for curves with these exact ranges (`ranges` inside `span`,
+// span.hi > span.lo, at least one range). Each candidate's list lengths are the exact counts
+// the built bands will have.
+uint32_t autoBandCount(AxisRange span, const std::vector<AxisRange>& ranges);
+
+} // namespace slughorn
