@@ -29,6 +29,10 @@ set_target_properties(slughorn PROPERTIES
   VERSION ${PROJECT_VERSION}
   EXPORT_NAME slughorn)
 
+# --- Threads: Atlas::build() packs large atlases on several threads ---------------
+find_package(Threads REQUIRED)
+target_link_libraries(slughorn PUBLIC Threads::Threads)
+
 # --- GLM (header-only; public headers such as render.hpp may include it) ----
 find_package(glm CONFIG QUIET)
 if(TARGET glm::glm)

@@ -7,9 +7,11 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include "band_builder.hpp"
 #include "gradient_ramp.hpp"
+#include "parallel_chunks.hpp"
 #include "shape_packer.hpp"
 #include "texture_layout.hpp"
 
@@ -82,6 +84,33 @@ std::vector<uint8_t> toBytes(const std::vector<uint16_t>& channels) {
 	}
 
 	return bytes;
+}
+
+// Curves a packing thread should get at least: starting a thread costs about as much as
+// packing a few hundred curves, so small atlases stay on the calling thread.
+constexpr std::size_t MIN_CURVES_PER_THREAD = 16384;
+
+// Shape index bounds of contiguous chunks with about equal curve counts, one per hardware
+// thread the curve count justifies: chunk c is [bounds[c], bounds[c + 1]).
+std::vector<std::size_t> chunkBounds(const std::vector<Shape>& shapes) {
+	std::size_t curves = 0;
+
+	for(const Shape& shape : shapes) curves += shape.curves.size();
+
+	const std::size_t threads = std::max<std::size_t>(1,
+		std::min<std::size_t>(std::thread::hardware_concurrency(), curves / MIN_CURVES_PER_THREAD));
+	std::vector<std::size_t> bounds{0};
+	std::size_t done = 0;
+
+	for(std::size_t s = 0; s < shapes.size() && bounds.size() < threads; s++) {
+		done += shapes[s].curves.size();
+
+		if(done * threads >= curves * bounds.size()) bounds.push_back(s + 1);
+	}
+
+	bounds.push_back(shapes.size());
+
+	return bounds;
 }
 
 } // namespace
@@ -244,13 +273,35 @@ const Atlas::Textures& Atlas::build() {
 	requireMutable("build");
 
 	const uint32_t shift = layout::widthShift(_width);
-	PackedChunk packed;
-	ShapePacker packer;
+	const std::vector<std::size_t> bounds = chunkBounds(_shapes);
+	std::vector<PackedChunk> chunks(bounds.size() - 1);
 
-	for(std::size_t s = 0; s < _shapes.size(); s++)
-		packer.pack(_shapes[s], _bandRequests[s].numBandsX, _bandRequests[s].numBandsY, packed);
+	runChunks(chunks.size(), [&](std::size_t c) {
+		ShapePacker packer;
 
+		for(std::size_t s = bounds[c]; s < bounds[c + 1]; s++)
+			packer.pack(_shapes[s], _bandRequests[s].numBandsX, _bandRequests[s].numBandsY, chunks[c]);
+	});
+
+	// The chunks in order: each chunk's texels follow the previous one's.
+	PackedChunk packed = std::move(chunks.front());
 	PackingStats stats = packed.stats;
+
+	for(std::size_t c = 1; c < chunks.size(); c++) {
+		PackedChunk& chunk = chunks[c];
+		const auto curveBase = static_cast<uint32_t>(packed.curveBytes.size() / 16);
+		const auto bandBase = static_cast<uint32_t>(packed.bandChannels.size() / layout::CHANNELS);
+
+		for(ShapePlacement& placement : chunk.placements) {
+			placement.curveStart += curveBase;
+			placement.bandStart += bandBase;
+			packed.placements.push_back(std::move(placement));
+		}
+
+		packed.curveBytes.insert(packed.curveBytes.end(), chunk.curveBytes.begin(), chunk.curveBytes.end());
+		packed.bandChannels.insert(packed.bandChannels.end(), chunk.bandChannels.begin(), chunk.bandChannels.end());
+		addShapeCounters(stats, chunk.stats);
+	}
 
 	stats.shapes = static_cast<uint32_t>(_shapes.size());
 	stats.composites = static_cast<uint32_t>(_composites.size());

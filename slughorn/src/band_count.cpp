@@ -13,26 +13,41 @@ namespace {
 // range's first band among n is floor(n u) and one past its last is floor(n v) + 1 with
 // v = (hi + BAND_OVERLAP - span.lo) / size (both clamped to [0, n]), except where n u or n v is
 // so close to an integer that the rounding of the boundary values decides. Such a candidate is
-// counted again against the exact boundaries.
+// counted again against the exact boundaries. u and v are held in 32-bit fixed point, so the
+// loop over all candidates is plain integer arithmetic that the compiler vectorizes.
 
-// Scaled ends closer than this to an integer make a candidate uncertain.
-constexpr double ESTIMATE_GUARD = 1e-6;
+// Fraction bits of the fixed-point u and v: n u and n v stay below 2^31 for n <= 32, u in
+// [-1, 1] and v in (0, 2] (guaranteed by ESTIMATE_MIN_SPAN >= BAND_OVERLAP).
+constexpr int32_t FRACTION_BITS = 24;
+constexpr int32_t ONE = int32_t(1) << FRACTION_BITS;
+
+// A scaled end closer than this to an integer (2^-16 of a band, in fixed point) makes the
+// candidate uncertain. Truncation to fixed point moves n u by less than 32 * 2^-24 = 2^-19.
+constexpr int32_t ESTIMATE_GUARD = ONE >> 16;
 
 // Estimates are used only on spans at least this long whose coordinates are at most
-// ESTIMATE_MAX_COORD in magnitude (local units lie in [0, 1]): there the boundaries and the
-// estimates are off by a few ulps of ESTIMATE_MAX_COORD times n / size <= 32768, below 1e-10,
-// far inside ESTIMATE_GUARD.
+// ESTIMATE_MAX_COORD in magnitude (local units lie in [0, 1]): there the boundary values and
+// u, v are off by a few ulps of ESTIMATE_MAX_COORD times n / size <= 32768, below 1e-10.
 constexpr double ESTIMATE_MIN_SPAN = 1.0 / 1024;
 constexpr double ESTIMATE_MAX_COORD = 4;
 
-// A range's ends in units of the span (see above).
+// A range's ends in units of the span, fixed point (see above).
 struct ScaledRange {
-	double u = 0;
-	double v = 0;
+	int32_t u = 0;
+	int32_t v = 0;
 };
 
-bool nearInteger(double fraction) {
-	return fraction < ESTIMATE_GUARD || fraction > 1 - ESTIMATE_GUARD;
+// Truncated, not rounded: cheaper, and the guard allows for either.
+int32_t toFixed(double value) {
+	return static_cast<int32_t>(value * double(ONE));
+}
+
+// 1 when a fixed-point value lies within ESTIMATE_GUARD of an integer; branch-free (| rather
+// than ||) so that the candidate loop vectorizes.
+int32_t nearInteger(int32_t value) {
+	const int32_t fraction = value & (ONE - 1);
+
+	return int32_t(fraction < ESTIMATE_GUARD) | int32_t(fraction > ONE - ESTIMATE_GUARD);
 }
 
 // Curve references of n uniform bands, counted against the boundary values that
@@ -76,27 +91,26 @@ std::size_t exactEntries(uint32_t n, AxisRange span, const std::vector<AxisRange
 	return entries;
 }
 
-// Estimated curve references of n uniform bands; `certain` is false when a scaled end lies
-// within ESTIMATE_GUARD of an integer where the count can change.
-std::size_t estimatedEntries(uint32_t n, const std::vector<ScaledRange>& scaled, bool& certain) {
-	const double bands = double(n);
-	std::size_t entries = 0;
-	bool uncertain = false;
+// Estimated curve references for every candidate n (entries[n - 1]) and whether each estimate
+// is uncertain (a scaled end within ESTIMATE_GUARD of an integer where the count can change).
+void estimateEntries(const std::vector<ScaledRange>& scaled, std::array<int32_t, MAX_AUTO_BANDS>& entries,
+	std::array<int32_t, MAX_AUTO_BANDS>& uncertain) {
+	entries.fill(0);
+	uncertain.fill(0);
 
 	for(const ScaledRange& r : scaled) {
-		// The first band is 0 for any n u below 1, whatever the rounding: 0.5 stands for all of them.
-		const double a = std::max(r.u * bands, 0.5);
-		const double b = r.v * bands; // > 0: hi + BAND_OVERLAP lies above span.lo
-		const auto first = static_cast<uint32_t>(a);
-		const auto last = static_cast<uint32_t>(b);
+		for(int32_t k = 0; k < int32_t(MAX_AUTO_BANDS); k++) {
+			const int32_t n = k + 1;
+			// The first band is 0 for any n u below 1, whatever the rounding: 1/2 stands for all of them.
+			const int32_t a = std::max(r.u * n, ONE / 2);
+			const int32_t b = r.v * n; // > 0: hi + BAND_OVERLAP lies above span.lo
+			const int32_t first = a >> FRACTION_BITS;
+			const int32_t last = b >> FRACTION_BITS;
 
-		uncertain |= nearInteger(a - double(first)) | nearInteger(b - double(last));
-		entries += std::min(last + 1, n) - std::min(first, n);
+			uncertain[k] |= nearInteger(a) | nearInteger(b);
+			entries[k] += std::min(last + 1, n) - std::min(first, n);
+		}
 	}
-
-	certain = !uncertain;
-
-	return entries;
 }
 
 } // namespace
@@ -105,35 +119,30 @@ uint32_t autoBandCount(AxisRange span, const std::vector<AxisRange>& ranges) {
 	const double size = span.hi - span.lo;
 	const bool estimable = size >= ESTIMATE_MIN_SPAN && std::fabs(span.lo) <= ESTIMATE_MAX_COORD &&
 		std::fabs(span.hi) <= ESTIMATE_MAX_COORD;
-	std::vector<ScaledRange> scaled;
-	// Mean list length can never drop below the ranges' summed fraction of the span (less the
-	// guard): once the penalty alone lifts a candidate above the best cost, no larger n can win.
-	double meanFloor = 0;
+	std::array<int32_t, MAX_AUTO_BANDS> estimates{};
+	std::array<int32_t, MAX_AUTO_BANDS> uncertain;
+
+	uncertain.fill(1);
 
 	if(estimable) {
+		std::vector<ScaledRange> scaled;
+
 		scaled.reserve(ranges.size());
 
-		for(const AxisRange& r : ranges) {
-			const ScaledRange s{(r.lo - BAND_OVERLAP - span.lo) / size, (r.hi + BAND_OVERLAP - span.lo) / size};
+		for(const AxisRange& r : ranges)
+			scaled.push_back({toFixed((r.lo - BAND_OVERLAP - span.lo) / size), toFixed((r.hi + BAND_OVERLAP - span.lo) / size)});
 
-			scaled.push_back(s);
-			meanFloor += std::min(s.v, 1.0) - std::max(s.u, 0.0) - ESTIMATE_GUARD;
-		}
+		estimateEntries(scaled, estimates, uncertain);
 	}
 
 	const auto entries = [&](uint32_t n) {
-		bool certain = false;
-		const std::size_t estimate = estimable ? estimatedEntries(n, scaled, certain) : 0;
-
-		return certain ? estimate : exactEntries(n, span, ranges);
+		return uncertain[n - 1] ? exactEntries(n, span, ranges) : std::size_t(estimates[n - 1]);
 	};
 
 	uint32_t best = 1;
 	double bestCost = double(entries(1)) + AUTO_BAND_PENALTY;
 
 	for(uint32_t n = 2; n <= MAX_AUTO_BANDS; n++) {
-		if(estimable && meanFloor + AUTO_BAND_PENALTY * double(n) > bestCost) break;
-
 		const double cost = double(entries(n)) / double(n) + AUTO_BAND_PENALTY * double(n);
 
 		if(cost < bestCost) {

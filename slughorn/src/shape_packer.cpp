@@ -181,6 +181,18 @@ void ShapePacker::packBandBlock(const Shape& shape, const ShapeBands& bands, Pac
 	chunk.stats.axisParallelDropped += bands.axisParallelDropped;
 }
 
+void addShapeCounters(Atlas::PackingStats& total, const Atlas::PackingStats& chunk) {
+	total.emptyShapes += chunk.emptyShapes;
+	total.curves += chunk.curves;
+	total.contourRuns += chunk.contourRuns;
+	total.bands += chunk.bands;
+	total.indirectionTables += chunk.indirectionTables;
+	total.bandHeaderTexels += chunk.bandHeaderTexels;
+	total.bandListEntries += chunk.bandListEntries;
+	total.sharedBandLists += chunk.sharedBandLists;
+	total.axisParallelDropped += chunk.axisParallelDropped;
+}
+
 void ShapePacker::pack(const Shape& shape, uint32_t numBandsX, uint32_t numBandsY, PackedChunk& chunk) {
 	ShapePlacement placement;
 

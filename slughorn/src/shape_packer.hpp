@@ -38,6 +38,9 @@ struct PackedChunk {
 	Atlas::PackingStats stats;
 };
 
+// Adds a chunk's per-shape counters to `total`.
+void addShapeCounters(Atlas::PackingStats& total, const Atlas::PackingStats& chunk);
+
 // Packs shape after shape, keeping its buffers between shapes; one packer per thread.
 class ShapePacker {
 public:

@@ -1,0 +1,14 @@
+#pragma once
+
+#include <cstddef>
+#include <functional>
+
+namespace slughorn {
+
+// Runs task(c) for every chunk c in [0, count): chunk 0 on the calling thread, the others each
+// on a thread of their own (or on the calling thread when a thread cannot be started). Waits
+// for all, then rethrows the exception of the lowest failing chunk, so that results and errors
+// never depend on scheduling as long as each task writes only its own chunk.
+void runChunks(std::size_t count, const std::function<void(std::size_t)>& task);
+
+} // namespace slughorn
