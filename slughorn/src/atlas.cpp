@@ -68,19 +68,41 @@ void validateSplits(const Key& key, const char* axis, const std::vector<slug_t>&
 	}
 }
 
-// Converts u16 texel channels to RGBA16UI bytes (little-endian): a plain copy on little-endian hosts.
-std::vector<uint8_t> toBytes(const std::vector<uint16_t>& channels) {
-	std::vector<uint8_t> bytes(channels.size() * 2);
+// The chunks' curve texels back to back, padded with zeros to `size` bytes.
+std::vector<uint8_t> curveTextureBytes(std::vector<PackedChunk>& chunks, std::size_t size) {
+	std::vector<uint8_t> bytes = std::move(chunks.front().curveBytes);
 
-	if constexpr(std::endian::native == std::endian::little) {
-		if(!channels.empty()) std::memcpy(bytes.data(), channels.data(), bytes.size());
-	}
+	bytes.reserve(size);
 
-	else {
-		for(std::size_t i = 0; i < channels.size(); i++) {
-			bytes[2 * i] = static_cast<uint8_t>(channels[i] & 0xFF);
-			bytes[2 * i + 1] = static_cast<uint8_t>(channels[i] >> 8);
+	for(std::size_t c = 1; c < chunks.size(); c++)
+		bytes.insert(bytes.end(), chunks[c].curveBytes.begin(), chunks[c].curveBytes.end());
+
+	bytes.resize(size, 0);
+
+	return bytes;
+}
+
+// The chunks' u16 band channels back to back as RGBA16UI bytes (little-endian: a plain copy on
+// little-endian hosts), padded with zeros to `size` bytes.
+std::vector<uint8_t> bandTextureBytes(const std::vector<PackedChunk>& chunks, std::size_t size) {
+	std::vector<uint8_t> bytes(size, 0);
+	uint8_t* out = bytes.data();
+
+	for(const PackedChunk& chunk : chunks) {
+		const std::vector<uint16_t>& channels = chunk.bandChannels;
+
+		if constexpr(std::endian::native == std::endian::little) {
+			if(!channels.empty()) std::memcpy(out, channels.data(), channels.size() * 2);
 		}
+
+		else {
+			for(std::size_t i = 0; i < channels.size(); i++) {
+				out[2 * i] = static_cast<uint8_t>(channels[i] & 0xFF);
+				out[2 * i + 1] = static_cast<uint8_t>(channels[i] >> 8);
+			}
+		}
+
+		out += channels.size() * 2;
 	}
 
 	return bytes;
@@ -161,20 +183,20 @@ std::optional<Transform> Atlas::addShape(const Key& key, ShapeInfo info) {
 
 	Shape shape;
 	Transform transform;
-	const CurveExtent given = exactExtent(info.curves);
+	CurveExtent stored = exactExtent(info.curves);
 
 	shape.key = key;
 	shape.advance = info.advance;
 	shape.fillRule = info.fillRule;
 
 	if(info.autoMetrics) {
-		transform = info.origin.resolve(given);
+		transform = info.origin.resolve(stored);
 		shape.curves = shifted(info.curves, double(transform.x), double(transform.y));
+		stored = exactExtent(shape.curves);
 	}
 
 	else shape.curves = std::move(info.curves);
 
-	const CurveExtent stored = exactExtent(shape.curves);
 	const bool givenMetrics = !info.autoMetrics && (info.width != 0 || info.height != 0);
 
 	if(givenMetrics) {
@@ -284,22 +306,18 @@ const Atlas::Textures& Atlas::build() {
 	});
 
 	// The chunks in order: each chunk's texels follow the previous one's.
-	PackedChunk packed = std::move(chunks.front());
-	PackingStats stats = packed.stats;
+	PackingStats stats;
+	std::size_t curveTexels = 0;
+	std::size_t bandTexels = 0;
 
-	for(std::size_t c = 1; c < chunks.size(); c++) {
-		PackedChunk& chunk = chunks[c];
-		const auto curveBase = static_cast<uint32_t>(packed.curveBytes.size() / 16);
-		const auto bandBase = static_cast<uint32_t>(packed.bandChannels.size() / layout::CHANNELS);
-
+	for(PackedChunk& chunk : chunks) {
 		for(ShapePlacement& placement : chunk.placements) {
-			placement.curveStart += curveBase;
-			placement.bandStart += bandBase;
-			packed.placements.push_back(std::move(placement));
+			placement.curveStart += static_cast<uint32_t>(curveTexels);
+			placement.bandStart += static_cast<uint32_t>(bandTexels);
 		}
 
-		packed.curveBytes.insert(packed.curveBytes.end(), chunk.curveBytes.begin(), chunk.curveBytes.end());
-		packed.bandChannels.insert(packed.bandChannels.end(), chunk.bandChannels.begin(), chunk.bandChannels.end());
+		curveTexels += chunk.curveBytes.size() / 16;
+		bandTexels += chunk.bandChannels.size() / layout::CHANNELS;
 		addShapeCounters(stats, chunk.stats);
 	}
 
@@ -307,8 +325,8 @@ const Atlas::Textures& Atlas::build() {
 	stats.composites = static_cast<uint32_t>(_composites.size());
 	stats.gradients = static_cast<uint32_t>(_gradients.size());
 	stats.textureWidth = _width;
-	stats.curveTexels = static_cast<uint32_t>(packed.curveBytes.size() / 16);
-	stats.bandTexels = static_cast<uint32_t>(packed.bandChannels.size() / layout::CHANNELS);
+	stats.curveTexels = static_cast<uint32_t>(curveTexels);
+	stats.bandTexels = static_cast<uint32_t>(bandTexels);
 
 	// Whole rows; at least one so every texture is valid to upload.
 	const auto rows = [&](uint32_t texels, const char* what) {
@@ -326,13 +344,12 @@ const Atlas::Textures& Atlas::build() {
 	stats.curveTextureHeight = rows(stats.curveTexels, "curve");
 	stats.bandTextureHeight = rows(stats.bandTexels, "band");
 
-	packed.curveBytes.resize(std::size_t(_width) * stats.curveTextureHeight * 16, 0);
-	packed.bandChannels.resize(std::size_t(_width) * stats.bandTextureHeight * layout::CHANNELS, 0);
-
 	Textures textures;
 
-	textures.curveTexture = {_width, stats.curveTextureHeight, TextureFormat::RGBA32F, std::move(packed.curveBytes)};
-	textures.bandTexture = {_width, stats.bandTextureHeight, TextureFormat::RGBA16UI, toBytes(packed.bandChannels)};
+	textures.curveTexture = {_width, stats.curveTextureHeight, TextureFormat::RGBA32F,
+		curveTextureBytes(chunks, std::size_t(_width) * stats.curveTextureHeight * 16)};
+	textures.bandTexture = {_width, stats.bandTextureHeight, TextureFormat::RGBA16UI,
+		bandTextureBytes(chunks, std::size_t(_width) * stats.bandTextureHeight * layout::CHANNELS * 2)};
 	textures.gradientTexture.width = GRADIENT_RAMP_WIDTH;
 	textures.gradientTexture.height = static_cast<uint32_t>(_gradients.size());
 	textures.gradientTexture.format = TextureFormat::RGBA8;
@@ -340,24 +357,26 @@ const Atlas::Textures& Atlas::build() {
 	for(const GradientInfo& gradient : _gradients) appendGradientRamp(gradient, textures.gradientTexture.bytes);
 
 	// Everything is packed: only now do the shapes get their GPU fields.
-	for(std::size_t s = 0; s < _shapes.size(); s++) {
-		Shape& shape = _shapes[s];
-		ShapePlacement& placement = packed.placements[s];
+	for(std::size_t c = 0; c < chunks.size(); c++) {
+		for(std::size_t s = bounds[c]; s < bounds[c + 1]; s++) {
+			Shape& shape = _shapes[s];
+			ShapePlacement& placement = chunks[c].placements[s - bounds[c]];
 
-		shape.curveTexX = placement.curveStart & (_width - 1);
-		shape.curveTexY = placement.curveStart >> shift;
-		shape.bandTexX = placement.bandStart & (_width - 1);
-		shape.bandTexY = placement.bandStart >> shift;
-		shape.bandMaxX = placement.bandMaxX;
-		shape.bandMaxY = placement.bandMaxY;
-		shape.bandScaleX = placement.bandScaleX;
-		shape.bandScaleY = placement.bandScaleY;
-		shape.bandOffsetX = placement.bandOffsetX;
-		shape.bandOffsetY = placement.bandOffsetY;
-		shape.bandIndirectX = placement.bandIndirectX;
-		shape.bandIndirectY = placement.bandIndirectY;
-		shape.splitsX = std::move(placement.splitsX);
-		shape.splitsY = std::move(placement.splitsY);
+			shape.curveTexX = placement.curveStart & (_width - 1);
+			shape.curveTexY = placement.curveStart >> shift;
+			shape.bandTexX = placement.bandStart & (_width - 1);
+			shape.bandTexY = placement.bandStart >> shift;
+			shape.bandMaxX = placement.bandMaxX;
+			shape.bandMaxY = placement.bandMaxY;
+			shape.bandScaleX = placement.bandScaleX;
+			shape.bandScaleY = placement.bandScaleY;
+			shape.bandOffsetX = placement.bandOffsetX;
+			shape.bandOffsetY = placement.bandOffsetY;
+			shape.bandIndirectX = placement.bandIndirectX;
+			shape.bandIndirectY = placement.bandIndirectY;
+			shape.splitsX = std::move(placement.splitsX);
+			shape.splitsY = std::move(placement.splitsY);
+		}
 	}
 
 	_textures = std::move(textures);

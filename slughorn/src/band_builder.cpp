@@ -1,6 +1,7 @@
 #include "band_builder.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 namespace slughorn {
@@ -104,6 +105,16 @@ slug_t maxControl(const Curve& c, AxisView axis) {
 	return std::max({axis.p1(c), axis.p2(c), axis.p3(c)});
 }
 
+// A key whose ascending order is descending `reach`, ties by ascending curve index: the float's
+// bits made monotonic (negative values flipped), inverted, above the index. -0 sorts as +0, as
+// the float comparison has it.
+uint64_t listOrderKey(slug_t reach, uint32_t curve) {
+	const uint32_t bits = std::bit_cast<uint32_t>(reach == 0 ? 0.0f : reach);
+	const uint32_t monotonic = (bits & 0x80000000u) ? ~bits : bits | 0x80000000u;
+
+	return (uint64_t(~monotonic) << 32) | curve;
+}
+
 } // namespace
 
 // Explicit splits, an explicit count, or the automatic count.
@@ -128,7 +139,6 @@ void BandBuilder::fillLists(const Curves& curves, const AxisBands& bands, int ba
 
 	lists.begin.assign(bands.count + 1, 0);
 	_overlap.resize(curveCount);
-	_reach.resize(curveCount);
 	_order.clear();
 
 	for(uint32_t i = 0; i < curveCount; i++) {
@@ -145,20 +155,19 @@ void BandBuilder::fillLists(const Curves& curves, const AxisBands& bands, int ba
 
 		for(uint32_t j = first; j <= last; j++) lists.begin[j + 1]++;
 
-		_reach[i] = maxControl(curves[i], ray);
-		_order.push_back(i);
+		_order.push_back(listOrderKey(maxControl(curves[i], ray), i));
 	}
 
-	std::sort(_order.begin(), _order.end(), [&](uint32_t a, uint32_t b) {
-		return _reach[a] > _reach[b] || (_reach[a] == _reach[b] && a < b);
-	});
+	std::sort(_order.begin(), _order.end());
 
 	for(uint32_t j = 0; j < bands.count; j++) lists.begin[j + 1] += lists.begin[j];
 
 	lists.curves.resize(lists.begin[bands.count]);
 	_cursor.assign(lists.begin.begin(), lists.begin.end() - 1);
 
-	for(const uint32_t i : _order) {
+	for(const uint64_t key : _order) {
+		const auto i = static_cast<uint32_t>(key);
+
 		for(uint32_t j = _overlap[i].first; j <= _overlap[i].second; j++) lists.curves[_cursor[j]++] = i;
 	}
 }

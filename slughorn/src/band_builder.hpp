@@ -79,9 +79,9 @@ private:
 	// Extents of the curves that can cross each axis's rays (the automatic count's input).
 	std::vector<AxisRange> _rangesX;
 	std::vector<AxisRange> _rangesY;
-	// fillLists() scratch: sort keys, curve order, each curve's (first, last) band, band cursors.
-	std::vector<slug_t> _reach;
-	std::vector<uint32_t> _order;
+	// fillLists() scratch: curves in list order (sort keys), each curve's (first, last) band,
+	// band cursors.
+	std::vector<uint64_t> _order;
 	std::vector<std::pair<uint32_t, uint32_t>> _overlap;
 	std::vector<uint32_t> _cursor;
 };

@@ -31,6 +31,10 @@ constexpr int32_t ESTIMATE_GUARD = ONE >> 16;
 constexpr double ESTIMATE_MIN_SPAN = 1.0 / 1024;
 constexpr double ESTIMATE_MAX_COORD = 4;
 
+// Scaled starts below this give first band 0 for every n <= 32 (n u < 1/2 < 1, whatever the
+// rounding), so they are raised to it: n u then never goes negative nor near an integer there.
+constexpr double LOWEST_SCALED_START = 1.0 / (2 * MAX_AUTO_BANDS);
+
 // A range's ends in units of the span, fixed point (see above).
 struct ScaledRange {
 	int32_t u = 0;
@@ -91,6 +95,11 @@ std::size_t exactEntries(uint32_t n, AxisRange span, const std::vector<AxisRange
 	return entries;
 }
 
+// Candidates handled side by side: n u for n, n + 1, n + 2, n + 3 advance by 4 u per step, so
+// the loop needs only additions (SSE2 has no 32-bit multiply) and vectorizes.
+constexpr int32_t LANES = 4;
+static_assert(MAX_AUTO_BANDS % LANES == 0);
+
 // Estimated curve references for every candidate n (entries[n - 1]) and whether each estimate
 // is uncertain (a scaled end within ESTIMATE_GUARD of an integer where the count can change).
 void estimateEntries(const std::vector<ScaledRange>& scaled, std::array<int32_t, MAX_AUTO_BANDS>& entries,
@@ -99,16 +108,27 @@ void estimateEntries(const std::vector<ScaledRange>& scaled, std::array<int32_t,
 	uncertain.fill(0);
 
 	for(const ScaledRange& r : scaled) {
-		for(int32_t k = 0; k < int32_t(MAX_AUTO_BANDS); k++) {
-			const int32_t n = k + 1;
-			// The first band is 0 for any n u below 1, whatever the rounding: 1/2 stands for all of them.
-			const int32_t a = std::max(r.u * n, ONE / 2);
-			const int32_t b = r.v * n; // > 0: hi + BAND_OVERLAP lies above span.lo
-			const int32_t first = a >> FRACTION_BITS;
-			const int32_t last = b >> FRACTION_BITS;
+		// n u and n v of the lanes' current candidates.
+		std::array<int32_t, LANES> nu;
+		std::array<int32_t, LANES> nv;
 
-			uncertain[k] |= nearInteger(a) | nearInteger(b);
-			entries[k] += std::min(last + 1, n) - std::min(first, n);
+		for(int32_t l = 0; l < LANES; l++) {
+			nu[l] = r.u * (l + 1);
+			nv[l] = r.v * (l + 1);
+		}
+
+		for(int32_t base = 0; base < int32_t(MAX_AUTO_BANDS); base += LANES) {
+			for(int32_t l = 0; l < LANES; l++) {
+				const int32_t n = base + l + 1;
+				// first < n: u < 1 since lo <= span.hi. last + 1 may pass n: v > 1 near span.hi.
+				const int32_t first = nu[l] >> FRACTION_BITS;
+				const int32_t last = nv[l] >> FRACTION_BITS;
+
+				uncertain[base + l] |= nearInteger(nu[l]) | nearInteger(nv[l]);
+				entries[base + l] += std::min(last + 1, n) - first;
+				nu[l] += LANES * r.u;
+				nv[l] += LANES * r.v;
+			}
 		}
 	}
 }
@@ -130,7 +150,8 @@ uint32_t autoBandCount(AxisRange span, const std::vector<AxisRange>& ranges) {
 		scaled.reserve(ranges.size());
 
 		for(const AxisRange& r : ranges)
-			scaled.push_back({toFixed((r.lo - BAND_OVERLAP - span.lo) / size), toFixed((r.hi + BAND_OVERLAP - span.lo) / size)});
+			scaled.push_back({toFixed(std::max((r.lo - BAND_OVERLAP - span.lo) / size, LOWEST_SCALED_START)),
+				toFixed((r.hi + BAND_OVERLAP - span.lo) / size)});
 
 		estimateEntries(scaled, estimates, uncertain);
 	}

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstddef>
+
 #include "cubic_to_quadratic.hpp"
 #include "curve.hpp"
 
@@ -21,6 +23,9 @@ public:
 	void quadTo(double cx, double cy, double x, double y);
 	void cubicTo(double c1x, double c1y, double c2x, double c2y, double x, double y,
 		double tolerance = DEFAULT_CUBIC_TOLERANCE);
+
+	// Makes room for `curves` curves in total (one allocation for a whole outline).
+	void reserve(std::size_t curves) { _curves.reserve(curves); }
 
 	// Closes the open contour (a line back to its start when needed).
 	void close();

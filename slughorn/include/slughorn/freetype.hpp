@@ -222,6 +222,9 @@ public:
 	CurveBuilder(double unitsPerEm, double shiftX): _unitsPerEm(unitsPerEm), _shiftX(shiftX) {}
 
 	Curves build(const OutlineCommands& commands) {
+		// One curve per line or conic command at most, closing lines included (cubics may add more).
+		_contours.reserve(commands.size());
+
 		for(const OutlineCommand& command : commands) {
 			const FT_Vector* p = command.points;
 
@@ -283,23 +286,24 @@ std::string fontName(FT_Face face) {
 
 // Reads one glyph's outline and metrics; false (logged) when it is missing or fails to load.
 bool readGlyph(FT_Face face, uint32_t codepoint, const LoadConfig& config, std::vector<LoadedGlyph>& glyphs) {
-	const std::string label = Key(codepoint).str();
+	// Formatted only for a log line (a few percent of the load time if done for every glyph).
+	const auto label = [codepoint] { return Key(codepoint).str(); };
 	const FT_UInt index = FT_Get_Char_Index(face, codepoint);
 
 	if(index == 0) {
-		report(config, LOG_NOTICE, fontName(face) + " has no glyph for " + label + "; skipped");
+		report(config, LOG_NOTICE, fontName(face) + " has no glyph for " + label() + "; skipped");
 		return false;
 	}
 
 	if(const FT_Error error = FT_Load_Glyph(face, index, OUTLINE_LOAD_FLAGS)) {
-		report(config, LOG_WARN, "cannot load " + label + ": " + errorMessage(error));
+		report(config, LOG_WARN, "cannot load " + label() + ": " + errorMessage(error));
 		return false;
 	}
 
 	const FT_GlyphSlot slot = face->glyph;
 
 	if(slot->format != FT_GLYPH_FORMAT_OUTLINE) {
-		report(config, LOG_WARN, label + " has no outline (bitmap-only glyph); skipped");
+		report(config, LOG_WARN, label() + " has no outline (bitmap-only glyph); skipped");
 		return false;
 	}
 
@@ -307,7 +311,7 @@ bool readGlyph(FT_Face face, uint32_t codepoint, const LoadConfig& config, std::
 		slot->metrics.horiAdvance};
 
 	if(const FT_Error error = FT_Outline_Decompose(&slot->outline, &OUTLINE_RECORDER, &glyph.commands)) {
-		report(config, LOG_WARN, "cannot decompose " + label + ": " + errorMessage(error));
+		report(config, LOG_WARN, "cannot decompose " + label() + ": " + errorMessage(error));
 		return false;
 	}
 
