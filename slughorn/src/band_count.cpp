@@ -95,17 +95,29 @@ std::size_t exactEntries(uint32_t n, AxisRange span, const std::vector<AxisRange
 	return entries;
 }
 
-// Candidates handled side by side: n u for n, n + 1, n + 2, n + 3 advance by 4 u per step, so
-// the loop needs only additions (SSE2 has no 32-bit multiply) and vectorizes.
-constexpr int32_t LANES = 4;
+// Candidates handled side by side: n u for n .. n + 7 advance by 8 u per step, so the loop needs
+// only additions (SSE2 has no 32-bit multiply) and vectorizes (one AVX2 register per array).
+constexpr int32_t LANES = 8;
 static_assert(MAX_AUTO_BANDS % LANES == 0);
 
-// Estimated curve references for every candidate n (entries[n - 1]) and whether each estimate
-// is uncertain (a scaled end within ESTIMATE_GUARD of an integer where the count can change).
-void estimateEntries(const std::vector<ScaledRange>& scaled, std::array<int32_t, MAX_AUTO_BANDS>& entries,
-	std::array<int32_t, MAX_AUTO_BANDS>& uncertain) {
-	entries.fill(0);
-	uncertain.fill(0);
+// Estimates for every candidate: entries[n - 1] curve references, uncertain[n - 1] nonzero when
+// a scaled end lies within ESTIMATE_GUARD of an integer where the count can change.
+struct Estimates {
+	std::array<int32_t, MAX_AUTO_BANDS> entries{};
+	std::array<int32_t, MAX_AUTO_BANDS> uncertain{};
+};
+
+// On x86-64 GNU/Linux (ifunc) GCC and Clang also compile the candidate loop for AVX2 (8 lanes,
+// native 32-bit multiply and min), chosen at load time where the CPU has it: about 3x fewer
+// instructions than SSE2. Integer math either way, so the counts are the same.
+#if defined(__x86_64__) && defined(__GNUC__) && defined(__gnu_linux__)
+#define SLUGHORN_AVX2_CLONE __attribute__((target_clones("avx2", "default")))
+#else
+#define SLUGHORN_AVX2_CLONE
+#endif
+
+SLUGHORN_AVX2_CLONE Estimates estimateEntries(const std::vector<ScaledRange>& scaled) {
+	Estimates estimates;
 
 	for(const ScaledRange& r : scaled) {
 		// n u and n v of the lanes' current candidates.
@@ -124,13 +136,15 @@ void estimateEntries(const std::vector<ScaledRange>& scaled, std::array<int32_t,
 				const int32_t first = nu[l] >> FRACTION_BITS;
 				const int32_t last = nv[l] >> FRACTION_BITS;
 
-				uncertain[base + l] |= nearInteger(nu[l]) | nearInteger(nv[l]);
-				entries[base + l] += std::min(last + 1, n) - first;
+				estimates.uncertain[base + l] |= nearInteger(nu[l]) | nearInteger(nv[l]);
+				estimates.entries[base + l] += std::min(last + 1, n) - first;
 				nu[l] += LANES * r.u;
 				nv[l] += LANES * r.v;
 			}
 		}
 	}
+
+	return estimates;
 }
 
 } // namespace
@@ -139,10 +153,9 @@ uint32_t autoBandCount(AxisRange span, const std::vector<AxisRange>& ranges) {
 	const double size = span.hi - span.lo;
 	const bool estimable = size >= ESTIMATE_MIN_SPAN && std::fabs(span.lo) <= ESTIMATE_MAX_COORD &&
 		std::fabs(span.hi) <= ESTIMATE_MAX_COORD;
-	std::array<int32_t, MAX_AUTO_BANDS> estimates{};
-	std::array<int32_t, MAX_AUTO_BANDS> uncertain;
+	Estimates estimates;
 
-	uncertain.fill(1);
+	estimates.uncertain.fill(1);
 
 	if(estimable) {
 		std::vector<ScaledRange> scaled;
@@ -153,11 +166,11 @@ uint32_t autoBandCount(AxisRange span, const std::vector<AxisRange>& ranges) {
 			scaled.push_back({toFixed(std::max((r.lo - BAND_OVERLAP - span.lo) / size, LOWEST_SCALED_START)),
 				toFixed((r.hi + BAND_OVERLAP - span.lo) / size)});
 
-		estimateEntries(scaled, estimates, uncertain);
+		estimates = estimateEntries(scaled);
 	}
 
 	const auto entries = [&](uint32_t n) {
-		return uncertain[n - 1] ? exactEntries(n, span, ranges) : std::size_t(estimates[n - 1]);
+		return estimates.uncertain[n - 1] ? exactEntries(n, span, ranges) : std::size_t(estimates.entries[n - 1]);
 	};
 
 	uint32_t best = 1;
