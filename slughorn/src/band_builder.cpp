@@ -86,19 +86,39 @@ void slotBands(const std::vector<uint32_t>& slots, AxisRange span, AxisBands& ba
 	for(uint32_t slot : slots) bands.splits.push_back(cv(double(slot) / double(INDIRECTION_SLOT_COUNT)));
 }
 
+// Bands per local unit for estimating which bands a range overlaps: exact for uniform bands,
+// a starting point for the search otherwise; 0 (search from the ends) on a degenerate span.
+double bandsPerUnit(const AxisBands& bands) {
+	const double size = bands.upper.back() - bands.lower.front();
+	const double perUnit = size > 0 ? double(bands.count) / size : 0;
+
+	return std::isfinite(perUnit) ? perUnit : 0;
+}
+
 // The bands (first, last) of `bands` that the range [lo, hi] overlaps, margin included
-// (first > last when none). Band ranges are sorted, so two binary searches find them.
-std::pair<uint32_t, uint32_t> overlappedBands(const AxisBands& bands, double lo, double hi) {
-	const auto firstIt = std::lower_bound(bands.upper.begin(), bands.upper.end(), lo,
-		[](double upper, double value) { return upper + BAND_OVERLAP < value; });
-	const auto lastIt = std::upper_bound(bands.lower.begin(), bands.lower.end(), hi,
-		[](double value, double lower) { return value < lower - BAND_OVERLAP; });
-	const auto first = static_cast<uint32_t>(firstIt - bands.upper.begin());
-	const auto last = static_cast<uint32_t>(lastIt - bands.lower.begin());
+// (first > last when none): estimated from the band size, then moved to the exact boundary
+// comparisons (the band ranges are sorted).
+std::pair<uint32_t, uint32_t> overlappedBands(const AxisBands& bands, double perUnit, double lo, double hi) {
+	const uint32_t n = bands.count;
+	const double origin = bands.lower.front();
+	const auto clampedIndex = [n](double estimate) {
+		return estimate >= double(n) ? n : static_cast<uint32_t>(std::max(estimate, 0.0));
+	};
+	// first: the lowest band whose upper edge (plus margin) reaches lo.
+	uint32_t first = clampedIndex((lo - origin) * perUnit);
 
-	if(last == 0) return {1, 0};
+	while(first > 0 && !(bands.upper[first - 1] + BAND_OVERLAP < lo)) first--;
+	while(first < n && bands.upper[first] + BAND_OVERLAP < lo) first++;
 
-	return {first, last - 1};
+	// end: one past the highest band whose lower edge (minus margin) is at or below hi.
+	uint32_t end = clampedIndex((hi - origin) * perUnit + 1);
+
+	while(end > 0 && hi < bands.lower[end - 1] - BAND_OVERLAP) end--;
+	while(end < n && !(hi < bands.lower[end] - BAND_OVERLAP)) end++;
+
+	if(end == 0) return {1, 0};
+
+	return {first, end - 1};
 }
 
 slug_t maxControl(const Curve& c, AxisView axis) {
@@ -141,8 +161,10 @@ void BandBuilder::fillLists(const Curves& curves, const AxisBands& bands, int ba
 	_overlap.resize(curveCount);
 	_order.clear();
 
+	const double perUnit = bandsPerUnit(bands);
+
 	for(uint32_t i = 0; i < curveCount; i++) {
-		const auto [first, last] = overlappedBands(bands, along.lo(_extents[i]), along.hi(_extents[i]));
+		const auto [first, last] = overlappedBands(bands, perUnit, along.lo(_extents[i]), along.hi(_extents[i]));
 
 		_overlap[i] = {first, last};
 

@@ -96,9 +96,10 @@ void ShapePacker::packCurves(const Shape& shape, PackedChunk& chunk) {
 	chunk.stats.curves += static_cast<uint32_t>(count);
 }
 
-// Stores a band's list in the current block (texel-aligned) unless an identical one is there;
-// returns its offset from the block start (0 for an empty list).
-uint32_t ShapePacker::storeList(const Shape& shape, std::span<const uint32_t> list, uint32_t blockStart, PackedChunk& chunk) {
+// Gives a band's list its place in the current block (texel-aligned, after the lists placed
+// before it) unless an identical list has one; returns its offset from the block start (0 for
+// an empty list).
+uint32_t ShapePacker::placeList(const Shape& shape, std::span<const uint32_t> list, PackedChunk& chunk) {
 	if(list.empty()) return 0;
 
 	const uint64_t hash = listHash(list);
@@ -110,9 +111,7 @@ uint32_t ShapePacker::storeList(const Shape& shape, std::span<const uint32_t> li
 		}
 	}
 
-	std::vector<uint16_t>& channels = chunk.bandChannels;
-	const auto offset = static_cast<uint32_t>(channels.size() / layout::CHANNELS) - blockStart;
-	const std::size_t at = channels.size();
+	const uint32_t offset = _blockTexels;
 
 	if(list.size() > MAX_HEADER_VALUE || offset > MAX_HEADER_VALUE) {
 		throw std::length_error("Atlas::build: shape " + describe(shape.key) +
@@ -120,60 +119,66 @@ uint32_t ShapePacker::storeList(const Shape& shape, std::span<const uint32_t> li
 			" curves at texel " + std::to_string(offset) + ")");
 	}
 
-	channels.resize(at + (list.size() + layout::CHANNELS - 1) / layout::CHANNELS * layout::CHANNELS, 0);
-
-	for(std::size_t k = 0; k < list.size(); k++) channels[at + k] = u16(_curveRef[list[k]]);
-
+	_blockTexels += static_cast<uint32_t>((list.size() + layout::REFS_PER_TEXEL - 1) / layout::REFS_PER_TEXEL);
 	chunk.stats.bandListEntries += static_cast<uint32_t>(list.size());
 	_stored.push_back({hash, list, offset});
 
 	return offset;
 }
 
-// The band block: indirection tables, headers, then the lists (FORMAT.md).
+// The band block: indirection tables, headers, then the lists (FORMAT.md). The lists are placed
+// first, so the block is sized once and written in one go.
 void ShapePacker::packBandBlock(const Shape& shape, const ShapeBands& bands, PackedChunk& chunk) {
-	std::vector<uint16_t>& channels = chunk.bandChannels;
-	const auto blockStart = static_cast<uint32_t>(channels.size() / layout::CHANNELS);
 	const uint32_t bandCount = bands.y.count + bands.x.count;
 	const uint32_t headerBase = layout::headerStart(bands.x.indirect, bands.y.indirect);
+
+	_stored.clear();
+	_headers.clear();
+	_blockTexels = headerBase + layout::headerTexels(bandCount);
+
+	for(const BandLists* lists : {&bands.horizontal, &bands.vertical}) {
+		for(uint32_t band = 0; band < lists->bandCount(); band++) {
+			const std::span<const uint32_t> list = lists->band(band);
+
+			_headers.push_back({static_cast<uint32_t>(list.size()), placeList(shape, list, chunk)});
+		}
+	}
+
+	if(_blockTexels > Atlas::MAX_BAND_BLOCK_TEXELS) {
+		throw std::length_error("Atlas::build: shape " + describe(shape.key) + " needs " + std::to_string(_blockTexels) +
+			" band texels; a shape may use at most " + std::to_string(Atlas::MAX_BAND_BLOCK_TEXELS));
+	}
+
+	std::vector<uint16_t>& channels = chunk.bandChannels;
 	const std::size_t base = channels.size();
 
-	channels.resize(base + (headerBase + layout::headerTexels(bandCount)) * layout::CHANNELS, 0);
+	channels.resize(base + std::size_t(_blockTexels) * layout::CHANNELS, 0);
 
+	uint16_t* block = channels.data() + base;
 	uint32_t tableAt = 0;
 
 	for(const AxisBands* axis : {&bands.y, &bands.x}) {
 		if(!axis->indirect) continue;
 
 		for(uint32_t slot = 0; slot < layout::INDIRECTION_SLOTS; slot++)
-			channels[base + tableAt * layout::CHANNELS + slot] = axis->slotToBand[slot];
+			block[tableAt * layout::CHANNELS + slot] = axis->slotToBand[slot];
 
 		tableAt += layout::INDIRECTION_TEXELS;
 		chunk.stats.indirectionTables++;
 	}
 
-	_stored.clear();
+	for(std::size_t h = 0; h < _headers.size(); h++) {
+		uint16_t* header = block + (headerBase + h / layout::HEADERS_PER_TEXEL) * layout::CHANNELS +
+			(h % layout::HEADERS_PER_TEXEL) * 2;
 
-	uint32_t headerIndex = 0;
-
-	for(const BandLists* lists : {&bands.horizontal, &bands.vertical}) {
-		for(uint32_t band = 0; band < lists->bandCount(); band++) {
-			const std::span<const uint32_t> list = lists->band(band);
-			const uint32_t offset = storeList(shape, list, blockStart, chunk);
-			const std::size_t at = base + (headerBase + headerIndex / layout::HEADERS_PER_TEXEL) * layout::CHANNELS +
-				(headerIndex % layout::HEADERS_PER_TEXEL) * 2;
-
-			channels[at] = u16(static_cast<uint32_t>(list.size()));
-			channels[at + 1] = u16(offset);
-			headerIndex++;
-		}
+		header[0] = u16(_headers[h].count);
+		header[1] = u16(_headers[h].offset);
 	}
 
-	const std::size_t blockTexels = channels.size() / layout::CHANNELS - blockStart;
+	for(const StoredList& stored : _stored) {
+		uint16_t* refs = block + std::size_t(stored.offset) * layout::CHANNELS;
 
-	if(blockTexels > Atlas::MAX_BAND_BLOCK_TEXELS) {
-		throw std::length_error("Atlas::build: shape " + describe(shape.key) + " needs " + std::to_string(blockTexels) +
-			" band texels; a shape may use at most " + std::to_string(Atlas::MAX_BAND_BLOCK_TEXELS));
+		for(std::size_t k = 0; k < stored.curves.size(); k++) refs[k] = u16(_curveRef[stored.curves[k]]);
 	}
 
 	chunk.stats.bands += bandCount;

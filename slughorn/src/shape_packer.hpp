@@ -51,7 +51,7 @@ public:
 private:
 	void packCurves(const Shape& shape, PackedChunk& chunk);
 	void packBandBlock(const Shape& shape, const ShapeBands& bands, PackedChunk& chunk);
-	uint32_t storeList(const Shape& shape, std::span<const uint32_t> list, uint32_t blockStart, PackedChunk& chunk);
+	uint32_t placeList(const Shape& shape, std::span<const uint32_t> list, PackedChunk& chunk);
 
 	// A list stored in the current band block, found again by hash for sharing.
 	struct StoredList {
@@ -60,10 +60,19 @@ private:
 		uint32_t offset;
 	};
 
+	// One band header of the current block: list length and offset.
+	struct BandHeader {
+		uint32_t count;
+		uint32_t offset;
+	};
+
 	Curves _local;
 	std::vector<uint32_t> _curveRef;
 	BandBuilder _bandBuilder;
 	std::vector<StoredList> _stored;
+	std::vector<BandHeader> _headers;
+	// Texels of the current block laid out so far.
+	uint32_t _blockTexels = 0;
 };
 
 } // namespace slughorn
