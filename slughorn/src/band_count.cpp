@@ -16,8 +16,8 @@ namespace {
 // counted again against the exact boundaries. u and v are held in 32-bit fixed point, so the
 // loop over all candidates is plain integer arithmetic that the compiler vectorizes.
 
-// Fraction bits of the fixed-point u and v: n u and n v stay below 2^31 for n <= 32, u in
-// [-1, 1] and v in (0, 2] (guaranteed by ESTIMATE_MIN_SPAN >= BAND_OVERLAP).
+// Fraction bits of the fixed-point u and v: n u and n v stay below 2^31 for n <= 40 (the lanes
+// below step once past 32), u in [0, 1) and v in (0, 2] (ESTIMATE_MIN_SPAN >= BAND_OVERLAP).
 constexpr int32_t FRACTION_BITS = 24;
 constexpr int32_t ONE = int32_t(1) << FRACTION_BITS;
 
@@ -108,8 +108,8 @@ struct Estimates {
 };
 
 // On x86-64 GNU/Linux (ifunc) GCC and Clang also compile the candidate loop for AVX2 (8 lanes,
-// native 32-bit multiply and min), chosen at load time where the CPU has it: about 3x fewer
-// instructions than SSE2. Integer math either way, so the counts are the same.
+// native 32-bit multiply and min), chosen at load time where the CPU has it: less than half
+// the instructions of the SSE2 loop. Integer math either way, so the counts are the same.
 #if defined(__x86_64__) && defined(__GNUC__) && defined(__gnu_linux__)
 #define SLUGHORN_AVX2_CLONE __attribute__((target_clones("avx2", "default")))
 #else

@@ -139,4 +139,51 @@ TEST(BuildOutput, ExplicitBandCountsAndCenteredOrigins) {
 	EXPECT_EQ(hashOf(atlas), "5d55e47eb63fa3e3");
 }
 
+// A closed polygon of lines (quadratics with the control point at the midpoint).
+Curves polygon(const std::vector<std::pair<double, double>>& points) {
+	Curves curves;
+
+	for(std::size_t i = 0; i < points.size(); i++) {
+		const auto [x1, y1] = points[i];
+		const auto [x2, y2] = points[(i + 1) % points.size()];
+
+		curves.push_back({cv(x1), cv(y1), cv((x1 + x2) * 0.5), cv((y1 + y2) * 0.5), cv(x2), cv(y2)});
+	}
+
+	return curves;
+}
+
+// Curve ends exactly one margin (1/1024) beside the boundaries of many band counts, where the
+// automatic count must compare against the exact boundary values, and a shape too thin for
+// estimates on one axis.
+TEST(BuildOutput, CurveEndsOnBandBoundariesAndThinShapes) {
+	Atlas atlas;
+	uint32_t key = 0;
+
+	for(const uint32_t n : {3u, 5u, 7u, 12u, 24u, 31u, 32u}) {
+		std::vector<std::pair<double, double>> points{{0.0, 0.0}, {1.0, 0.0}, {1.0, 1.0}};
+
+		for(uint32_t k = n; k-- > 0;) {
+			const double side = k % 2 ? 1.0 : -1.0;
+
+			points.push_back({double(k) / double(n) + side / 1024.0, 0.3 + 0.4 * double(k % 3) / 2.0});
+		}
+
+		Atlas::ShapeInfo info;
+
+		info.curves = polygon(points);
+		atlas.addShape(Key(key++), std::move(info));
+	}
+
+	for(const double height : {1e-5, 1e-3}) {
+		Atlas::ShapeInfo info;
+
+		info.curves = polygon({{0.0, 0.0}, {0.5, height}, {1.0, 0.0}, {0.75, height * 0.5}, {0.25, height * 0.5}});
+		atlas.addShape(Key(key++), std::move(info));
+	}
+
+	atlas.build();
+	EXPECT_EQ(hashOf(atlas), "3f6a138d02f71fd4");
+}
+
 } // namespace
