@@ -1,7 +1,6 @@
 #include "parallel_chunks.hpp"
 
 #include <exception>
-#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -19,10 +18,15 @@ void runChunks(std::size_t count, const std::function<void(std::size_t)>& task) 
 	std::vector<std::thread> threads;
 	std::vector<std::size_t> unstarted;
 
+	// Reserved up front, so that only the thread start itself can fail (std::system_error, or
+	// std::bad_alloc for its state); such a chunk runs on the calling thread instead.
+	threads.reserve(count);
+	unstarted.reserve(count);
+
 	for(std::size_t c = 1; c < count; c++) {
 		try {
 			threads.emplace_back(guarded, c);
-		} catch(const std::system_error&) {
+		} catch(...) {
 			unstarted.push_back(c);
 		}
 	}
