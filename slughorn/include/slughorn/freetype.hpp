@@ -310,6 +310,9 @@ bool readGlyph(FT_Face face, uint32_t codepoint, const LoadConfig& config, std::
 	LoadedGlyph glyph{codepoint, {}, (slot->outline.flags & FT_OUTLINE_EVEN_ODD_FILL) != 0, GlyphBox(slot->metrics),
 		slot->metrics.horiAdvance};
 
+	// At most one command per point plus one move per contour: one allocation per glyph.
+	glyph.commands.reserve(std::size_t(slot->outline.n_points) + std::size_t(slot->outline.n_contours));
+
 	if(const FT_Error error = FT_Outline_Decompose(&slot->outline, &OUTLINE_RECORDER, &glyph.commands)) {
 		report(config, LOG_WARN, "cannot decompose " + label() + ": " + errorMessage(error));
 		return false;
@@ -332,6 +335,8 @@ std::size_t loadBatch(FT_Face face, const std::vector<uint32_t>& codepoints, Atl
 
 	std::vector<LoadedGlyph> glyphs;
 	std::unordered_set<uint32_t> seen;
+
+	glyphs.reserve(codepoints.size());
 
 	for(const uint32_t codepoint : codepoints) {
 		if(atlas.getShape(Key(codepoint)) || !seen.insert(codepoint).second) {
