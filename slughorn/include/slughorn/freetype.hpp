@@ -228,6 +228,9 @@ public:
 	CurveBuilder(double unitsPerEm, double shiftX): CurveBuilder(unitsPerEm, colr::Affine{1, 0, shiftX, 0, 1, 0}) {}
 
 	Curves build(const OutlineCommands& commands) {
+		// One curve per line or conic command at most, closing lines included (cubics may add more).
+		_contours.reserve(commands.size());
+
 		for(const OutlineCommand& command : commands) {
 			const FT_Vector* p = command.points;
 
@@ -291,18 +294,20 @@ std::string fontName(FT_Face face) {
 	return face->family_name ? std::string("font '") + face->family_name + "'" : std::string("the font");
 }
 
-// Reads the outline and metrics of glyph `index` (named `label` in log lines) into `glyph`
-// (codepoint untouched); false (logged) when it fails to load or is not an outline.
-bool readOutline(FT_Face face, FT_UInt index, const std::string& label, const LoadConfig& config, LoadedGlyph& glyph) {
+// Reads the outline and metrics of glyph `index` into `glyph` (codepoint untouched); false
+// (logged) when it fails to load or is not an outline. `label()` names the glyph in log lines
+// (called only for one: formatting it for every glyph costs a few percent of the load time).
+template<class Label>
+bool readOutline(FT_Face face, FT_UInt index, const Label& label, const LoadConfig& config, LoadedGlyph& glyph) {
 	if(const FT_Error error = FT_Load_Glyph(face, index, OUTLINE_LOAD_FLAGS)) {
-		report(config, LOG_WARN, "cannot load " + label + ": " + errorMessage(error));
+		report(config, LOG_WARN, "cannot load " + label() + ": " + errorMessage(error));
 		return false;
 	}
 
 	const FT_GlyphSlot slot = face->glyph;
 
 	if(slot->format != FT_GLYPH_FORMAT_OUTLINE) {
-		report(config, LOG_WARN, label + " has no outline (bitmap-only glyph); skipped");
+		report(config, LOG_WARN, label() + " has no outline (bitmap-only glyph); skipped");
 		return false;
 	}
 
@@ -311,8 +316,11 @@ bool readOutline(FT_Face face, FT_UInt index, const std::string& label, const Lo
 	glyph.box = GlyphBox(slot->metrics);
 	glyph.advance = slot->metrics.horiAdvance;
 
+	// At most one command per point plus one move per contour: one allocation per glyph.
+	glyph.commands.reserve(std::size_t(slot->outline.n_points) + std::size_t(slot->outline.n_contours));
+
 	if(const FT_Error error = FT_Outline_Decompose(&slot->outline, &OUTLINE_RECORDER, &glyph.commands)) {
-		report(config, LOG_WARN, "cannot decompose " + label + ": " + errorMessage(error));
+		report(config, LOG_WARN, "cannot decompose " + label() + ": " + errorMessage(error));
 		return false;
 	}
 
@@ -321,11 +329,11 @@ bool readOutline(FT_Face face, FT_UInt index, const std::string& label, const Lo
 
 // Reads one glyph's outline and metrics; false (logged) when it is missing or fails to load.
 bool readGlyph(FT_Face face, uint32_t codepoint, const LoadConfig& config, std::vector<LoadedGlyph>& glyphs) {
-	const std::string label = Key(codepoint).str();
+	const auto label = [codepoint] { return Key(codepoint).str(); };
 	const FT_UInt index = FT_Get_Char_Index(face, codepoint);
 
 	if(index == 0) {
-		report(config, LOG_NOTICE, fontName(face) + " has no glyph for " + label + "; skipped");
+		report(config, LOG_NOTICE, fontName(face) + " has no glyph for " + label() + "; skipped");
 		return false;
 	}
 
@@ -350,6 +358,8 @@ std::size_t loadBatch(FT_Face face, const std::vector<uint32_t>& codepoints, Atl
 
 	std::vector<LoadedGlyph> glyphs;
 	std::unordered_set<uint32_t> seen;
+
+	glyphs.reserve(codepoints.size());
 
 	for(const uint32_t codepoint : codepoints) {
 		if(atlas.getShape(Key(codepoint)) || !seen.insert(codepoint).second) {

@@ -360,7 +360,7 @@ private:
 		const std::string label = _label + " layer glyph " + std::to_string(glyphIndex);
 		LoadedGlyph glyph{0, {}, false, GlyphBox(FT_Glyph_Metrics{}), 0};
 
-		if(!readOutline(_font.face, glyphIndex, label, _config, glyph)) return;
+		if(!readOutline(_font.face, glyphIndex, [&label] { return label; }, _config, glyph)) return;
 
 		ColorLayer layer;
 		layer.curves = CurveBuilder(_unitsPerEm, placement).build(glyph.commands);
