@@ -100,10 +100,29 @@ endif()
 # GL tests: osgSlug rendered headless through EGL (llvmpipe in CI), compared with the CPU renderer.
 if(SLUGHORN_BUILD_TESTS AND TARGET osgSlug)
   file(GLOB OSGSLUG_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/osgSlug/*.cpp)
+  if(NOT TARGET osgdb_slug)
+    list(FILTER OSGSLUG_TEST_SOURCES EXCLUDE REGEX "/test_plugin\\.cpp$")
+  endif()
   add_executable(osgSlug_tests ${OSGSLUG_TEST_SOURCES})
   target_link_libraries(osgSlug_tests PRIVATE
     osgSlug GTest::gtest_main $<BUILD_INTERFACE:slughorn_warnings>)
   target_compile_definitions(osgSlug_tests PRIVATE SLUGHORN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  if(TARGET osgdb_slug)
+    # test_plugin.cpp: the built plugin through osgDB, and the osgviewer / osgconv programs on it.
+    find_program(OSGVIEWER_PROGRAM osgviewer)
+    find_program(OSGCONV_PROGRAM osgconv)
+    find_program(XVFB_RUN_PROGRAM xvfb-run)
+    add_dependencies(osgSlug_tests osgdb_slug)
+    target_compile_definitions(osgSlug_tests PRIVATE
+      OSGDB_SLUG_LIBRARY_PATH="$<TARGET_FILE_DIR:osgdb_slug>/.."
+      OSGVIEWER_PROGRAM="${OSGVIEWER_PROGRAM}"
+      OSGCONV_PROGRAM="${OSGCONV_PROGRAM}"
+      XVFB_RUN_PROGRAM="${XVFB_RUN_PROGRAM}"
+      OSGVIEWER_CAPTURE_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/osgSlug/osgviewer_capture.sh"
+      CMAKE_COMMAND_PATH="${CMAKE_COMMAND}"
+      SLUGHORN_BUILD_DIR="${CMAKE_BINARY_DIR}"
+      SLUGHORN_INSTALL_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
+  endif()
   gtest_discover_tests(osgSlug_tests
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     DISCOVERY_TIMEOUT 60

@@ -261,6 +261,17 @@ osg::BoundingBox ShapeDrawable::computeBoundingBox() const {
 void ShapeDrawable::drawImplementation(osg::RenderInfo& renderInfo) const {
 	osg::State& state = *renderInfo.getState();
 
+	// The shaders read osg_ModelViewProjectionMatrix, which OSG's GL2 build supplies only when
+	// asked: the headless context asks, an ordinary window (osgviewer's) does not. Ask from now
+	// on, and hand this first draw the matrices it was given before the flag was on.
+	if(!state.getUseModelViewAndProjectionUniforms()) {
+		state.setUseModelViewAndProjectionUniforms(true);
+		state.getModelViewMatrixUniform()->set(state.getModelViewMatrix());
+		state.getProjectionMatrixUniform()->set(state.getProjectionMatrix());
+		state.updateModelViewAndProjectionMatrixUniforms();
+		state.applyModelViewAndProjectionUniformsIfRequired();
+	}
+
 	// Dilation works in pixels: hand the shaders the viewport of whichever camera draws now.
 	if(const osg::Program::PerContextProgram* program = state.getLastAppliedProgramObject()) {
 		const GLint location = program->getUniformLocation(osg::Uniform::getNameID("osgSlug_viewportSize"));

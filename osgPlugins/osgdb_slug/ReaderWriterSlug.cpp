@@ -1,0 +1,209 @@
+// osgdb_slug: slughorn atlas files (.slug JSON, .slugb binary) as OpenSceneGraph scenes, and
+// scenes holding an osgSlug atlas back into atlas files. Loaded by osgDB as osgdb_slug.so for
+// .slug and as osgdb_slugb.so (a second name of the same file) for .slugb.
+//
+// The scene read: a MatrixTransform that stands the z = 0 plane up into the x-z plane (OSG's
+// models are z-up, and osgviewer's home view looks along +y), over one Geode holding the atlas's
+// StateSet and one osgSlug drawable per composite placed by SceneLayout.
+
+#include <algorithm>
+#include <functional>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include <osg/Geode>
+#include <osg/MatrixTransform>
+#include <osgDB/FileNameUtils>
+#include <osgDB/FileUtils>
+#include <osgDB/Registry>
+#include <osgDB/fstream>
+#include <osgSlug/GL3ShapeDrawable.hpp>
+#include <osgSlug/SSBOShapeDrawable.hpp>
+#include <slughorn/serial.hpp>
+
+#include "PluginOptions.hpp"
+#include "SceneLayout.hpp"
+
+namespace osgSlugPlugin {
+
+namespace {
+
+std::string optionString(const osgDB::Options* options) {
+	return options ? options->getOptionString() : std::string();
+}
+
+osg::ref_ptr<osgSlug::ShapeDrawable> makeDrawable(osgSlug::Atlas* atlas, const PlacedComposite& placed, DrawPath path) {
+	osg::ref_ptr<osgSlug::ShapeDrawable> drawable;
+
+	if(path == DrawPath::GL3) drawable = new osgSlug::GL3ShapeDrawable(atlas, placed.composite);
+	else drawable = new osgSlug::SSBOShapeDrawable(atlas, placed.composite);
+
+	drawable->setName(placed.name);
+	drawable->compile();
+
+	return drawable;
+}
+
+osg::ref_ptr<osg::Node> buildScene(osgSlug::Atlas* atlas, const PluginOptions& options) {
+	const std::vector<PlacedComposite> layout = layoutScene(*atlas, options);
+
+	atlas->packTextures();
+
+	osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+
+	geode->setName("slughorn atlas");
+	geode->setStateSet(atlas->createDefaultStateSet());
+
+	for(const PlacedComposite& placed : layout) geode->addDrawable(makeDrawable(atlas, placed, options.path));
+
+	osg::ref_ptr<osg::MatrixTransform> upright = new osg::MatrixTransform(osg::Matrix::rotate(osg::PI_2, osg::X_AXIS));
+
+	upright->setName("slughorn atlas, x-z plane");
+	upright->addChild(geode);
+
+	return upright;
+}
+
+// The one osgSlug atlas every osgSlug drawable of a scene draws from.
+class AtlasFinder: public osg::NodeVisitor {
+public:
+	AtlasFinder(): osg::NodeVisitor(TRAVERSE_ALL_CHILDREN) {}
+
+	void apply(osg::Drawable& drawable) override {
+		const auto* shapeDrawable = dynamic_cast<const osgSlug::ShapeDrawable*>(&drawable);
+		const osgSlug::Atlas* atlas = shapeDrawable ? shapeDrawable->getAtlas() : nullptr;
+
+		if(atlas && std::find(atlases.begin(), atlases.end(), atlas) == atlases.end()) atlases.push_back(atlas);
+	}
+
+	std::vector<const osgSlug::Atlas*> atlases;
+};
+
+// Throws std::invalid_argument when the scene holds no osgSlug atlas or more than one.
+const osgSlug::Atlas& atlasOf(const osg::Node& node) {
+	AtlasFinder finder;
+
+	// NodeVisitors take non-const nodes; this one only reads.
+	const_cast<osg::Node&>(node).accept(finder);
+
+	if(finder.atlases.empty()) throw std::invalid_argument("the scene holds no osgSlug atlas (no osgSlug::ShapeDrawable with an atlas)");
+	if(finder.atlases.size() > 1)
+		throw std::invalid_argument("the scene holds " + std::to_string(finder.atlases.size()) + " osgSlug atlases; an atlas file holds one");
+
+	return *finder.atlases.front();
+}
+
+// The atlas encoded in the format chosen; encoding first means a failure writes nothing.
+std::string encode(const slughorn::Atlas& atlas, StreamFormat format) {
+	std::ostringstream buffer;
+
+	if(format == StreamFormat::JSON) slughorn::serial::writeJSON(atlas, buffer);
+	else slughorn::serial::writeBinary(atlas, buffer);
+
+	return std::move(buffer).str();
+}
+
+} // namespace
+
+class ReaderWriterSlug: public osgDB::ReaderWriter {
+public:
+	ReaderWriterSlug() {
+		supportsExtension("slug", "slughorn atlas (JSON, buffers in base64)");
+		supportsExtension("slugb", "slughorn atlas (binary container)");
+		supportsOption("composite=<key>", "Read: show only this composite, or this shape (U+XXXX, one character, or a name)");
+		supportsOption("text=<utf8>", "Read: lay out this text from the atlas's glyphs; double quotes keep spaces, \\n starts a line (1.2 em down)");
+		supportsOption("path=ssbo|gl3", "Read: SSBOShapeDrawable (GL 4.3, the default) or GL3ShapeDrawable (GL 3.3)");
+		supportsOption("grid=<columns>", "Read: columns of the grid of composites or shapes (default: about as many as rows)");
+		supportsOption("size=<units>", "Read: world units per em (default 1)");
+		supportsOption("format=slug|slugb", "Write to a stream: JSON (slug) or binary (slugb, the default)");
+	}
+
+	const char* className() const override { return "slughorn atlas reader/writer (osgSlug)"; }
+
+	ReadResult readObject(const std::string& file, const Options* options) const override { return readNode(file, options); }
+	ReadResult readObject(std::istream& in, const Options* options) const override { return readNode(in, options); }
+
+	ReadResult readNode(const std::string& file, const Options* options) const override {
+		if(!acceptsExtension(osgDB::getLowerCaseFileExtension(file))) return ReadResult::FILE_NOT_HANDLED;
+
+		const std::string path = osgDB::findDataFile(file, options);
+
+		if(path.empty()) return ReadResult::FILE_NOT_FOUND;
+
+		return readScene([&] { return slughorn::serial::read(path); }, path, options);
+	}
+
+	ReadResult readNode(std::istream& in, const Options* options) const override {
+		return readScene([&] { return slughorn::serial::read(in, "<stream>"); }, "<stream>", options);
+	}
+
+	WriteResult writeObject(const osg::Object& object, const std::string& file, const Options* options) const override {
+		const osg::Node* node = dynamic_cast<const osg::Node*>(&object);
+
+		return node ? writeNode(*node, file, options) : WriteResult(WriteResult::FILE_NOT_HANDLED);
+	}
+
+	WriteResult writeObject(const osg::Object& object, std::ostream& out, const Options* options) const override {
+		const osg::Node* node = dynamic_cast<const osg::Node*>(&object);
+
+		return node ? writeNode(*node, out, options) : WriteResult(WriteResult::FILE_NOT_HANDLED);
+	}
+
+	WriteResult writeNode(const osg::Node& node, const std::string& file, const Options*) const override {
+		const std::string extension = osgDB::getLowerCaseFileExtension(file);
+
+		if(!acceptsExtension(extension)) return WriteResult::FILE_NOT_HANDLED;
+
+		try {
+			const std::string bytes = encode(atlasOf(node), extension == "slug" ? StreamFormat::JSON : StreamFormat::Binary);
+			osgDB::ofstream out(file.c_str(), std::ios::binary | std::ios::trunc);
+
+			out.write(bytes.data(), std::streamsize(bytes.size()));
+			out.close();
+
+			if(!out) return WriteResult("osgdb_slug: cannot write '" + file + "'");
+		} catch(const std::exception& e) {
+			return WriteResult("osgdb_slug: '" + file + "': " + e.what());
+		}
+
+		return WriteResult::FILE_SAVED;
+	}
+
+	WriteResult writeNode(const osg::Node& node, std::ostream& out, const Options* options) const override {
+		try {
+			const std::string bytes = encode(atlasOf(node), parseOptions(optionString(options)).streamFormat);
+
+			out.write(bytes.data(), std::streamsize(bytes.size()));
+
+			if(!out) return WriteResult("osgdb_slug: <stream>: cannot write");
+		} catch(const std::exception& e) {
+			return WriteResult("osgdb_slug: <stream>: " + std::string(e.what()));
+		}
+
+		return WriteResult::FILE_SAVED;
+	}
+
+private:
+	// Reads the atlas and builds the scene; every failure becomes an error with a message
+	// (serial::ReadError messages already name the file and the field).
+	static ReadResult readScene(const std::function<slughorn::Atlas()>& read, const std::string& source, const Options* options) {
+		try {
+			const PluginOptions parsed = parseOptions(optionString(options));
+			osg::ref_ptr<osgSlug::Atlas> atlas = new osgSlug::Atlas(read());
+
+			return ReadResult(buildScene(atlas.get(), parsed).get());
+		} catch(const slughorn::serial::ReadError& e) {
+			return ReadResult(std::string(e.what()));
+		} catch(const std::exception& e) {
+			return ReadResult("osgdb_slug: '" + source + "': " + e.what());
+		}
+	}
+};
+
+} // namespace osgSlugPlugin
+
+// The macro pastes the class name into identifiers: it wants it unqualified.
+using osgSlugPlugin::ReaderWriterSlug;
+
+REGISTER_OSGPLUGIN(slug, ReaderWriterSlug)

@@ -1,0 +1,898 @@
+// osgdb_slug, the osgDB plugin: atlas files read through osgDB into scenes (structure, layout,
+// bounds, pixels against the CPU renderer), its options, its errors, scenes written back, and the
+// real osgconv and osgviewer programs loading it.
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <bit>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include <osg/MatrixTransform>
+#include <osgDB/ReadFile>
+#include <osgDB/Registry>
+#include <osgDB/WriteFile>
+#include <osg/Version>
+#include <osgSlug/GL3ShapeDrawable.hpp>
+#include <osgSlug/SSBOShapeDrawable.hpp>
+#include <slughorn/freetype.hpp>
+#include <slughorn/serial.hpp>
+
+#include "gl_harness.hpp"
+
+namespace {
+
+using namespace osgSlug::test;
+using ReadStatus = osgDB::ReaderWriter::ReadResult::ReadStatus;
+
+const std::string UPSTREAM_JSON = SLUGHORN_DATA_DIR "/slughorn1/dejavu-ascii.slug";
+const std::string UPSTREAM_BINARY = SLUGHORN_DATA_DIR "/slughorn1/dejavu-ascii.slugb";
+
+// What the plugin's scene turns the atlas's z = 0 plane into: the x-z plane (osgviewer's home view).
+const osg::Matrixd UPRIGHT = osg::Matrixd::rotate(osg::PI_2, osg::X_AXIS);
+
+std::string fileBytes(const std::string& path) {
+	std::ifstream in(path, std::ios::binary);
+	std::ostringstream bytes;
+
+	bytes << in.rdbuf();
+
+	return bytes.str();
+}
+
+void writeBytes(const std::string& path, const std::string& bytes) {
+	std::ofstream(path, std::ios::binary) << bytes;
+}
+
+// This process's scratch directory, removed when its tests end: test runs of other checkouts
+// share the temporary directory.
+const std::string& scratchDirectory() {
+	static const std::string dir = [] {
+		const std::string d = testing::TempDir() + "osgdb_slug_" + std::to_string(getpid()) + "/";
+
+		std::filesystem::create_directories(d);
+
+		return d;
+	}();
+
+	return dir;
+}
+
+class ScratchCleanup: public testing::Environment {
+public:
+	void TearDown() override { std::filesystem::remove_all(scratchDirectory()); }
+};
+
+testing::Environment* const scratchCleanup = testing::AddGlobalTestEnvironment(new ScratchCleanup);
+
+std::string tempPath(const std::string& name) {
+	return scratchDirectory() + name;
+}
+
+// The built plugin directory on osgDB's library path, as OSG_LIBRARY_PATH puts it for programs.
+osgDB::ReaderWriter* plugin(const std::string& extension = "slugb") {
+	static const bool onPath = [] {
+		osgDB::Registry::instance()->getLibraryFilePathList().push_front(OSGDB_SLUG_LIBRARY_PATH);
+
+		return true;
+	}();
+
+	(void)onPath;
+
+	return osgDB::Registry::instance()->getReaderWriterForExtension(extension);
+}
+
+osgDB::ReaderWriter::ReadResult readResult(const std::string& file, const std::string& options = "") {
+	osg::ref_ptr<osgDB::Options> o = new osgDB::Options(options);
+
+	return plugin()->readNode(file, o.get());
+}
+
+// DejaVu Sans ASCII plus two composites (colored, one half transparent, one scaled), written by
+// this library as .slug and .slugb.
+struct ProjectFiles {
+	std::string json = tempPath("project.slug");
+	std::string binary = tempPath("project.slugb");
+};
+
+slughorn::Layer layer(uint32_t codepoint, slughorn::Color color, slughorn::Transform at = {}, slughorn::slug_t scale = 1) {
+	slughorn::Layer l;
+
+	l.key = codepoint;
+	l.color = color;
+	l.transform = at;
+	l.scale = scale;
+
+	return l;
+}
+
+const ProjectFiles& projectFiles() {
+	static const ProjectFiles files = [] {
+		ProjectFiles f;
+		slughorn::Atlas atlas(512);
+		slughorn::CompositeShape ok;
+		slughorn::CompositeShape big;
+
+		slughorn::freetype::loadAsciiFont(SLUGHORN_DATA_DIR "/DejaVuSans.ttf", atlas);
+		ok.layers = {layer('O', {1, 0, 0, 1}), layer('K', {0, 0, 1, 0.5f}, {0.6f, 0, 0})};
+		big.layers = {layer('g', {0, 1, 0, 1}, {0, 0, 0}, 2)};
+		atlas.addComposite("OK", ok);
+		atlas.addComposite("big-g", big);
+		atlas.build();
+		slughorn::serial::write(atlas, f.json);
+		slughorn::serial::write(atlas, f.binary);
+
+		return f;
+	}();
+
+	return files;
+}
+
+// A scene as the plugin builds it: the upright transform over one Geode of osgSlug drawables.
+struct Scene {
+	osg::ref_ptr<osg::Node> root;
+	osg::MatrixTransform* upright = nullptr;
+	osg::Geode* geode = nullptr;
+	std::vector<osgSlug::ShapeDrawable*> drawables;
+};
+
+Scene readScene(const std::string& file, const std::string& options = "") {
+	Scene s;
+
+	plugin();
+
+	osg::ref_ptr<osgDB::Options> o = new osgDB::Options(options);
+
+	s.root = osgDB::readRefNodeFile(file, o.get());
+	s.upright = s.root ? dynamic_cast<osg::MatrixTransform*>(s.root.get()) : nullptr;
+
+	if(s.upright && s.upright->getNumChildren() == 1) s.geode = s.upright->getChild(0)->asGeode();
+
+	for(unsigned i = 0; s.geode && i < s.geode->getNumDrawables(); i++) {
+		if(auto* d = dynamic_cast<osgSlug::ShapeDrawable*>(s.geode->getDrawable(i))) s.drawables.push_back(d);
+	}
+
+	return s;
+}
+
+// Layer boxes in the atlas plane (no expand), in draw order.
+std::vector<slughorn::Quad> layerBoxes(const osgSlug::ShapeDrawable& drawable) {
+	std::vector<slughorn::Quad> boxes;
+
+	for(const slughorn::Layer& l : drawable.getComposite().layers) {
+		const slughorn::Shape* shape = drawable.getAtlas()->getShape(l.key);
+
+		if(shape) boxes.push_back(shape->computeQuad(l.transform, l.scale, 0));
+	}
+
+	return boxes;
+}
+
+bool overlap(const slughorn::Quad& a, const slughorn::Quad& b) {
+	return a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1;
+}
+
+// The CPU renderer's picture of the drawables in `view` (object space = the atlas plane): each
+// layer's coverage times its alpha, composited in draw order the way the GPU blends
+// (premultiplied over). Only the pixels of each layer's box are sampled.
+slughorn::render::Grid expectedAlpha(const std::vector<osgSlug::ShapeDrawable*>& drawables, const View& view) {
+	slughorn::render::Grid grid;
+	std::map<std::pair<const osgSlug::Atlas*, slughorn::Key>, slughorn::render::Sampler> samplers;
+	const osg::Matrixd toWindow = view.view * view.projection * osg::Matrixd::translate(1.0, 1.0, 1.0) * osg::Matrixd::scale(0.5 * view.width, 0.5 * view.height, 0.5);
+
+	grid.width = uint32_t(view.width);
+	grid.height = uint32_t(view.height);
+	grid.pixels.assign(std::size_t(grid.width) * grid.height, 0);
+
+	for(const osgSlug::ShapeDrawable* drawable : drawables) {
+		const osgSlug::Atlas* atlas = drawable->getAtlas();
+
+		for(const slughorn::Layer& l : drawable->getComposite().layers) {
+			const slughorn::Shape* shape = atlas->getShape(l.key);
+
+			if(!l.visible || !shape || shape->empty()) continue;
+
+			auto found = samplers.find({atlas, l.key});
+
+			if(found == samplers.end()) found = samplers.emplace(std::make_pair(atlas, l.key), slughorn::render::decode(*atlas, l.key)).first;
+
+			const slughorn::render::Sampler& sampler = found->second;
+			const slughorn::Quad q = shape->computeQuad(l.transform, l.scale, 0);
+			double x0 = std::numeric_limits<double>::max(), x1 = -x0, y0 = x0, y1 = -x0;
+
+			for(const osg::Vec3d corner : {osg::Vec3d(q.x0, q.y0, 0), osg::Vec3d(q.x1, q.y0, 0), osg::Vec3d(q.x0, q.y1, 0), osg::Vec3d(q.x1, q.y1, 0)}) {
+				const osg::Vec3d w = corner * toWindow;
+
+				x0 = std::min(x0, w.x()), x1 = std::max(x1, w.x()), y0 = std::min(y0, w.y()), y1 = std::max(y1, w.y());
+			}
+
+			const int col0 = std::max(0, int(std::floor(x0)) - 1), col1 = std::min(view.width - 1, int(std::ceil(x1)) + 1);
+			const int row0 = std::max(0, int(std::floor(view.height - y1)) - 1), row1 = std::min(view.height - 1, int(std::ceil(view.height - y0)) + 1);
+			const double scale = l.scale;
+
+			for(int row = row0; row <= row1; row++) {
+				for(int col = col0; col <= col1; col++) {
+					const osg::Vec3d p = unproject(view, row, col);
+					const osg::Vec3d px = unproject(view, row, col + 1);
+					const osg::Vec3d py = unproject(view, row + 1, col);
+					const double emPerPixel = std::sqrt((px - p).length() * (py - p).length()) / scale;
+					const double emX = (p.x() - l.transform.x) / scale;
+					const double emY = (p.y() - l.transform.y) / scale;
+					const double a = sampler.renderSampleBanded(slughorn::cv(emX), slughorn::cv(emY), slughorn::cv(1.0 / emPerPixel)).fill * l.color.a;
+					slughorn::slug_t& dst = grid.at(uint32_t(row), uint32_t(col));
+
+					dst = slughorn::cv(a + dst * (1.0 - a));
+				}
+			}
+		}
+	}
+
+	return grid;
+}
+
+// An orthographic view of the atlas plane: the box with a margin at `pixelsPerUnit`.
+slughorn::GridFrame frameAround(const osg::BoundingBox& box, double pixelsPerUnit) {
+	const double margin = 0.2;
+
+	return {box.xMin() - margin, box.yMax() + margin, pixelsPerUnit, uint32_t(std::ceil((box.xMax() - box.xMin() + 2 * margin) * pixelsPerUnit)), uint32_t(std::ceil((box.yMax() - box.yMin() + 2 * margin) * pixelsPerUnit))};
+}
+
+// Renders the whole scene (root included) looking at the atlas plane and compares its alpha
+// with the CPU renderer's.
+void expectPixelsMatchCpu(const Scene& scene, const slughorn::GridFrame& frame) {
+	View expected = View::ortho(frame);
+	View camera = expected;
+
+	// The camera sees the x-z plane the way `expected` sees the atlas plane.
+	camera.view = osg::Matrixd::inverse(UPRIGHT);
+
+	osg::ref_ptr<osg::Image> image = render(scene.root.get(), camera);
+	const Difference d = compare(*image, expectedAlpha(scene.drawables, expected));
+
+	std::printf("    %dx%d: %s (%d lit pixels)\n", camera.width, camera.height, d.summary().c_str(), d.litPixels);
+
+	EXPECT_GT(d.litPixels, 200);
+	EXPECT_LE(d.max, 2) << d.summary();
+}
+
+// ---------------------------------------------------------------------------------------------
+// The plugin as osgDB sees it
+
+TEST(PluginRegistration, BothExtensionsFindTheSamePlugin) {
+	osgDB::ReaderWriter* binary = plugin("slugb");
+	osgDB::ReaderWriter* json = plugin("slug");
+
+	ASSERT_NE(binary, nullptr) << "osgdb_slugb.so not found under " << OSGDB_SLUG_LIBRARY_PATH;
+	ASSERT_NE(json, nullptr);
+	EXPECT_EQ(binary, json);
+	EXPECT_STREQ(binary->className(), "slughorn atlas reader/writer (osgSlug)");
+
+	EXPECT_EQ(binary->supportedOptions().size(), 6u);
+
+	for(const char* option : {"composite=<key>", "text=<utf8>", "path=ssbo|gl3", "grid=<columns>", "size=<units>", "format=slug|slugb"})
+		EXPECT_EQ(binary->supportedOptions().count(option), 1u) << option;
+
+	const std::filesystem::path dir = std::filesystem::path(OSGDB_SLUG_LIBRARY_PATH) / ("osgPlugins-" + std::string(osgGetVersion()));
+
+	EXPECT_TRUE(std::filesystem::is_regular_file(dir / "osgdb_slug.so"));
+	ASSERT_TRUE(std::filesystem::is_symlink(dir / "osgdb_slugb.so"));
+	EXPECT_EQ(std::filesystem::read_symlink(dir / "osgdb_slugb.so"), "osgdb_slug.so");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Atlas files read into scenes
+
+// The four atlas files: written by this library and by slughorn 1.x, each as .slug and .slugb.
+std::string atlasFile(const std::string& kind) {
+	if(kind == "ProjectJson") return projectFiles().json;
+	if(kind == "ProjectBinary") return projectFiles().binary;
+
+	return kind == "Slughorn1Json" ? UPSTREAM_JSON : UPSTREAM_BINARY;
+}
+
+class AtlasFile: public testing::TestWithParam<std::string> {};
+
+// Every file kind: the upright transform over a Geode with the atlas StateSet and osgSlug
+// drawables; bounds exact; the pixels of the whole scene those of the CPU renderer.
+TEST_P(AtlasFile, ReadsIntoASceneThatRendersAsTheCpuRenderer) {
+	const Scene scene = readScene(atlasFile(GetParam()));
+
+	ASSERT_NE(scene.root, nullptr);
+	ASSERT_NE(scene.upright, nullptr) << scene.root->className();
+	ASSERT_NE(scene.geode, nullptr);
+	ASSERT_EQ(scene.drawables.size(), scene.geode->getNumDrawables());
+	ASSERT_FALSE(scene.drawables.empty());
+	EXPECT_TRUE(scene.upright->getMatrix() == UPRIGHT);
+	ASSERT_NE(scene.geode->getStateSet(), nullptr);
+	EXPECT_NE(scene.geode->getStateSet()->getTextureAttribute(osgSlug::Atlas::CURVE_TEXTURE_UNIT, osg::StateAttribute::TEXTURE), nullptr);
+
+	const osgSlug::Atlas* atlas = scene.drawables.front()->getAtlas();
+
+	for(const osgSlug::ShapeDrawable* d : scene.drawables) {
+		EXPECT_NE(dynamic_cast<const osgSlug::SSBOShapeDrawable*>(d), nullptr);
+		EXPECT_EQ(d->getAtlas(), atlas);
+		EXPECT_TRUE(d->isCompiled());
+	}
+
+	// What is shown: every composite, in atlas order; an atlas without composites: one grid of
+	// its shapes with curves.
+	if(atlas->compositeKeys().empty()) {
+		std::size_t drawn = 0;
+
+		for(const slughorn::Shape& shape : atlas->shapes()) drawn += !shape.empty();
+
+		ASSERT_EQ(scene.drawables.size(), 1u);
+		EXPECT_EQ(scene.drawables[0]->getName(), "shapes");
+		EXPECT_EQ(scene.drawables[0]->getNumLayers(), drawn);
+	} else {
+		ASSERT_EQ(scene.drawables.size(), atlas->compositeKeys().size());
+
+		for(std::size_t i = 0; i < scene.drawables.size(); i++) EXPECT_EQ(scene.drawables[i]->getName(), atlas->compositeKeys()[i].str());
+	}
+
+	// Bounds: the Geode's box is that of the layers' shape boxes; the root's lies in the x-z plane.
+	osg::BoundingBox layers;
+	std::vector<slughorn::Quad> boxes;
+
+	for(const osgSlug::ShapeDrawable* d : scene.drawables) {
+		const std::vector<slughorn::Quad> b = layerBoxes(*d);
+
+		for(const slughorn::Quad& q : b) layers.expandBy(osg::BoundingBox(q.x0, q.y0, 0, q.x1, q.y1, 0));
+
+		boxes.insert(boxes.end(), b.begin(), b.end());
+	}
+
+	osg::BoundingBox drawn;
+
+	for(const osgSlug::ShapeDrawable* d : scene.drawables) drawn.expandBy(d->getBoundingBox());
+
+	EXPECT_NEAR(drawn.xMin(), layers.xMin(), 0.05);
+	EXPECT_NEAR(drawn.xMax(), layers.xMax(), 0.05);
+	EXPECT_NEAR(drawn.yMin(), layers.yMin(), 0.05);
+	EXPECT_NEAR(drawn.yMax(), layers.yMax(), 0.05);
+
+	const osg::BoundingSphere root = scene.root->getBound();
+
+	EXPECT_NEAR(root.center().x(), layers.center().x(), 0.05);
+	EXPECT_NEAR(root.center().y(), 0.0, 1e-5);
+	EXPECT_NEAR(root.center().z(), layers.center().y(), 0.05);
+
+	// Grid cells never overlap: every composite's box, or every glyph's, stands alone.
+	for(const osgSlug::ShapeDrawable* a : scene.drawables) {
+		for(const osgSlug::ShapeDrawable* b : scene.drawables) {
+			if(a != b) {
+				EXPECT_FALSE(a->getBoundingBox().intersects(b->getBoundingBox())) << a->getName() << " / " << b->getName();
+			}
+		}
+	}
+
+	if(atlas->compositeKeys().empty()) {
+		for(std::size_t i = 0; i < boxes.size(); i++) {
+			for(std::size_t j = i + 1; j < boxes.size(); j++) EXPECT_FALSE(overlap(boxes[i], boxes[j])) << i << " / " << j;
+		}
+	}
+
+	expectPixelsMatchCpu(scene, frameAround(drawn, 24));
+}
+
+INSTANTIATE_TEST_SUITE_P(Kinds, AtlasFile, testing::Values("ProjectJson", "ProjectBinary", "Slughorn1Json", "Slughorn1Binary"),
+	[](const testing::TestParamInfo<std::string>& info) { return info.param; });
+
+// A font atlas shows its glyphs in key (codepoint) order: rows left to right, top row first, each
+// row on one baseline, about as many columns as rows.
+TEST(ShapeGrid, ReadsInKeyOrderOnSharedBaselines) {
+	const Scene scene = readScene(UPSTREAM_BINARY);
+
+	ASSERT_EQ(scene.drawables.size(), 1u);
+
+	const std::vector<slughorn::Layer>& layers = scene.drawables[0]->getComposite().layers;
+
+	ASSERT_EQ(layers.size(), 94u); // 95 printable ASCII shapes less the empty space
+
+	for(std::size_t i = 0; i < layers.size(); i++) {
+		EXPECT_EQ(layers[i].key, slughorn::Key(uint32_t('!' + i))) << i;
+		EXPECT_EQ(layers[i].scale, 1.0f) << i;
+	}
+
+	// 94 glyphs: 10 columns (the smallest square that holds them).
+	for(std::size_t i = 0; i < layers.size(); i++) {
+		const std::size_t row = i / 10;
+		const std::size_t col = i % 10;
+
+		EXPECT_EQ(layers[i].transform.y, layers[row * 10].transform.y) << i;
+		EXPECT_EQ(layers[i].transform.x, layers[col].transform.x) << i;
+
+		if(col > 0) {
+			EXPECT_GT(layers[i].transform.x, layers[i - 1].transform.x) << i;
+		}
+		if(row > 0) {
+			EXPECT_LT(layers[i].transform.y, layers[i - 10].transform.y) << i;
+		}
+	}
+}
+
+TEST(ShapeGrid, GridSetsTheColumnsAndSizeScalesEverything) {
+	const Scene three = readScene(UPSTREAM_BINARY, "grid=3");
+	const Scene one = readScene(UPSTREAM_BINARY);
+	const Scene twice = readScene(UPSTREAM_BINARY, "size=2");
+
+	ASSERT_EQ(three.drawables.size(), 1u);
+	ASSERT_EQ(one.drawables.size(), 1u);
+	ASSERT_EQ(twice.drawables.size(), 1u);
+
+	const std::vector<slughorn::Layer>& l3 = three.drawables[0]->getComposite().layers;
+	const std::vector<slughorn::Layer>& l1 = one.drawables[0]->getComposite().layers;
+	const std::vector<slughorn::Layer>& l2 = twice.drawables[0]->getComposite().layers;
+
+	ASSERT_EQ(l3.size(), 94u);
+	EXPECT_EQ(l3[2].transform.y, l3[0].transform.y);
+	EXPECT_LT(l3[3].transform.y, l3[0].transform.y);
+	EXPECT_EQ(l3[3].transform.x, l3[0].transform.x);
+	EXPECT_EQ(l3[93].transform.x, l3[0].transform.x); // 93 = 31 * 3: the first column of the last row
+
+	// Scaling by a power of two is exact: the layout at size 2 is the one at size 1, doubled.
+	ASSERT_EQ(l2.size(), l1.size());
+
+	for(std::size_t i = 0; i < l1.size(); i++) {
+		EXPECT_EQ(l2[i].transform.x, 2 * l1[i].transform.x) << i;
+		EXPECT_EQ(l2[i].transform.y, 2 * l1[i].transform.y) << i;
+		EXPECT_EQ(l2[i].scale, 2.0f) << i;
+	}
+}
+
+// ---------------------------------------------------------------------------------------------
+// Options
+
+TEST(PluginOptions, CompositeShowsOnlyThatOneOrThatShape) {
+	const Scene ok = readScene(projectFiles().binary, "composite=OK");
+
+	ASSERT_EQ(ok.drawables.size(), 1u);
+	EXPECT_EQ(ok.drawables[0]->getName(), "OK");
+	EXPECT_EQ(ok.drawables[0]->getComposite(), *ok.drawables[0]->getAtlas()->getComposite("OK"));
+
+	// A shape key: one white layer at the origin; U+XXXX and the character are the same key.
+	for(const char* key : {"composite=g", "composite=U+0067"}) {
+		const Scene g = readScene(projectFiles().binary, key);
+
+		ASSERT_EQ(g.drawables.size(), 1u) << key;
+		ASSERT_EQ(g.drawables[0]->getNumLayers(), 1u) << key;
+
+		const slughorn::Layer& l = g.drawables[0]->getComposite().layers[0];
+
+		EXPECT_EQ(l.key, slughorn::Key('g'));
+		EXPECT_EQ(l.transform, slughorn::Transform{});
+		EXPECT_EQ(l.color, (slughorn::Color{1, 1, 1, 1}));
+	}
+
+	const Scene big = readScene(projectFiles().binary, "composite=big-g size=3");
+
+	ASSERT_EQ(big.drawables.size(), 1u);
+	EXPECT_EQ(big.drawables[0]->getComposite().layers[0].scale, 6.0f);
+
+	expectPixelsMatchCpu(ok, frameAround(ok.drawables[0]->getBoundingBox(), 40));
+}
+
+// text=: glyphs along a baseline by their advances, '\n' (as typed: backslash n) 1.2 em down,
+// spaces advance without a quad, characters the atlas lacks skipped.
+TEST(PluginOptions, TextLaysOutGlyphsByTheirAdvances) {
+	const Scene scene = readScene(UPSTREAM_BINARY, "text=\"AV A\\nlo\" size=2");
+
+	ASSERT_EQ(scene.drawables.size(), 1u);
+	EXPECT_EQ(scene.drawables[0]->getName(), "text");
+
+	const osgSlug::Atlas& atlas = *scene.drawables[0]->getAtlas();
+	const std::vector<slughorn::Layer>& layers = scene.drawables[0]->getComposite().layers;
+	const auto advance = [&](char c) { return 2.0 * atlas.getShape(slughorn::Key(uint32_t(c)))->advance; };
+
+	ASSERT_EQ(layers.size(), 5u);
+
+	const std::vector<std::tuple<char, double, double>> expected = {
+		{'A', 0.0, 0.0},
+		{'V', advance('A'), 0.0},
+		{'A', advance('A') + advance('V') + advance(' '), 0.0},
+		{'l', 0.0, -2.4},
+		{'o', advance('l'), -2.4}};
+
+	for(std::size_t i = 0; i < expected.size(); i++) {
+		const auto& [c, x, y] = expected[i];
+
+		EXPECT_EQ(layers[i].key, slughorn::Key(uint32_t(c))) << i;
+		EXPECT_FLOAT_EQ(layers[i].transform.x, float(x)) << i;
+		EXPECT_FLOAT_EQ(layers[i].transform.y, float(y)) << i;
+		EXPECT_EQ(layers[i].scale, 2.0f) << i;
+	}
+
+	const Scene missing = readScene(UPSTREAM_BINARY, "text=A\xE2\x82\xAC"); // 'A' and the euro sign, which ASCII lacks
+
+	ASSERT_EQ(missing.drawables.size(), 1u);
+	EXPECT_EQ(missing.drawables[0]->getNumLayers(), 1u);
+
+	expectPixelsMatchCpu(scene, frameAround(scene.drawables[0]->getBoundingBox(), 20));
+}
+
+TEST(PluginOptions, PathGl3MakesGl3Drawables) {
+	const Scene scene = readScene(projectFiles().json, "path=gl3");
+
+	ASSERT_EQ(scene.drawables.size(), 2u);
+
+	for(const osgSlug::ShapeDrawable* d : scene.drawables) EXPECT_NE(dynamic_cast<const osgSlug::GL3ShapeDrawable*>(d), nullptr);
+
+	osg::BoundingBox all;
+
+	for(const osgSlug::ShapeDrawable* d : scene.drawables) all.expandBy(d->getBoundingBox());
+
+	expectPixelsMatchCpu(scene, frameAround(all, 24));
+}
+
+// Words of other plugins are left alone; a bad value of this plugin's options is an error naming
+// the option.
+TEST(PluginOptions, BadValuesAreErrorsNamingTheOption) {
+	EXPECT_NE(readScene(UPSTREAM_BINARY, "noTriStripPolygons other=3 size=1").root, nullptr);
+
+	const std::vector<std::pair<std::string, std::string>> cases = {
+		{"size=0", "option size=0: wants a positive number"},
+		{"size=abc", "option size=abc: wants a positive number"},
+		{"size=inf", "option size=inf: wants a positive number"},
+		{"grid=0", "option grid=0: wants a whole number of columns"},
+		{"grid=2.5", "option grid=2.5: wants a whole number of columns"},
+		{"path=gl2", "option path=gl2: wants ssbo (GL 4.3) or gl3 (GL 3.3)"},
+		{"format=svg", "option format=svg: wants slug (JSON) or slugb (binary)"},
+		{"composite=U+D800", "option composite=U+D800: "},
+		{"text=", "option text=: the text is empty"},
+		{"text=\xFF", "option text=\xFF: "},
+		{"text=\"open", "a double quote is not closed"},
+		{"composite=OK text=x", "options composite= and text= exclude each other"},
+		{"composite=ring", "'ring'"},
+		{"text=\xE2\x82\xAC", "text=: no character of the text has a glyph with curves in the atlas"},
+	};
+
+	for(const auto& [options, message] : cases) {
+		const osgDB::ReaderWriter::ReadResult result = readResult(UPSTREAM_BINARY, options);
+
+		EXPECT_EQ(result.status(), ReadStatus::ERROR_IN_READING_FILE) << options;
+		EXPECT_NE(result.message().find(message), std::string::npos) << options << ": " << result.message();
+		EXPECT_NE(result.message().find("dejavu-ascii.slugb"), std::string::npos) << options << ": " << result.message();
+	}
+}
+
+// ---------------------------------------------------------------------------------------------
+// Bad files
+
+TEST(PluginErrors, BadFilesGiveTheRightReadResult) {
+	EXPECT_EQ(readResult(tempPath("missing.slugb")).status(), ReadStatus::FILE_NOT_FOUND);
+	EXPECT_EQ(plugin()->readNode(UPSTREAM_BINARY + ".osgt", nullptr).status(), ReadStatus::FILE_NOT_HANDLED);
+
+	const std::string upstream = fileBytes(UPSTREAM_BINARY);
+	const std::vector<std::tuple<std::string, std::string, std::string>> cases = {
+		{"empty.slugb", "", "is empty"},
+		{"text.slug", "not an atlas", "starts with neither '{' (.slug) nor 'S' (.slugb)"},
+		{"truncated.slugb", upstream.substr(0, upstream.size() / 3), ""},
+		{"header.slugb", upstream.substr(0, 20), ""},
+		{"json.slug", "{\"asset\": {\"version\": \"9\"}}", "bufferViews: is missing"},
+	};
+
+	for(const auto& [name, bytes, message] : cases) {
+		const std::string path = tempPath(name);
+
+		writeBytes(path, bytes);
+
+		const osgDB::ReaderWriter::ReadResult result = readResult(path);
+
+		EXPECT_EQ(result.status(), ReadStatus::ERROR_IN_READING_FILE) << name;
+		EXPECT_NE(result.message().find(path), std::string::npos) << name << ": " << result.message();
+		EXPECT_NE(result.message().find(message), std::string::npos) << name << ": " << result.message();
+		EXPECT_EQ(osgDB::readRefNodeFile(path), nullptr) << name;
+	}
+}
+
+TEST(PluginStreams, ReadsFromAStream) {
+	std::ifstream in(UPSTREAM_BINARY, std::ios::binary);
+	osgDB::ReaderWriter::ReadResult good = plugin()->readNode(in, nullptr);
+
+	ASSERT_TRUE(good.validNode()) << good.message();
+
+	std::istringstream garbage("SLUG but not really");
+	const osgDB::ReaderWriter::ReadResult bad = plugin()->readNode(garbage, nullptr);
+
+	EXPECT_EQ(bad.status(), ReadStatus::ERROR_IN_READING_FILE);
+	EXPECT_NE(bad.message().find("<stream>"), std::string::npos) << bad.message();
+	std::istringstream json(fileBytes(UPSTREAM_JSON));
+
+	EXPECT_TRUE(plugin()->readObject(json, nullptr).validObject());
+}
+
+// ---------------------------------------------------------------------------------------------
+// Writing
+
+// The bytes this library writes for the atlas in `file`.
+std::string canonicalBinary(const std::string& file) {
+	std::ostringstream out;
+
+	slughorn::serial::writeBinary(slughorn::serial::read(file), out);
+
+	return out.str();
+}
+
+TEST(PluginWrite, WritesTheSceneAtlasInEitherFormat) {
+	for(const std::string& source : {projectFiles().binary, UPSTREAM_JSON}) {
+		const Scene scene = readScene(source, "text=Hi");
+
+		ASSERT_NE(scene.root, nullptr);
+
+		const std::string json = tempPath("written.slug");
+		const std::string binary = tempPath("written.slugb");
+
+		ASSERT_TRUE(osgDB::writeNodeFile(*scene.root, json));
+		ASSERT_TRUE(osgDB::writeNodeFile(*scene.root, binary));
+
+		EXPECT_EQ(fileBytes(json).front(), '{');
+		EXPECT_EQ(fileBytes(binary), canonicalBinary(source)) << source;
+		EXPECT_EQ(canonicalBinary(json), canonicalBinary(source)) << source;
+	}
+
+	// To a stream: binary unless format=slug.
+	const Scene scene = readScene(projectFiles().json);
+	std::ostringstream binary;
+	std::ostringstream json;
+
+	ASSERT_TRUE(plugin()->writeNode(*scene.root, binary, nullptr).success());
+	ASSERT_TRUE(plugin()->writeNode(*scene.root, json, new osgDB::Options("format=slug")).success());
+	EXPECT_EQ(binary.str(), canonicalBinary(projectFiles().json));
+	EXPECT_EQ(json.str().front(), '{');
+}
+
+TEST(PluginWrite, ScenesWithoutOneAtlasAreErrors) {
+	osg::ref_ptr<osg::Group> empty = new osg::Group;
+	const osgDB::ReaderWriter::WriteResult none = plugin()->writeNode(*empty, tempPath("none.slugb"), nullptr);
+
+	EXPECT_EQ(none.status(), osgDB::ReaderWriter::WriteResult::ERROR_IN_WRITING_FILE);
+	EXPECT_NE(none.message().find("no osgSlug atlas"), std::string::npos) << none.message();
+	EXPECT_FALSE(std::filesystem::exists(tempPath("none.slugb")));
+
+	osg::ref_ptr<osg::Group> two = new osg::Group;
+
+	two->addChild(readScene(UPSTREAM_BINARY).root);
+	two->addChild(readScene(UPSTREAM_BINARY).root);
+
+	const osgDB::ReaderWriter::WriteResult many = plugin()->writeNode(*two, tempPath("two.slugb"), nullptr);
+
+	EXPECT_NE(many.message().find("2 osgSlug atlases"), std::string::npos) << many.message();
+
+	const osgDB::ReaderWriter::WriteResult nowhere = plugin()->writeNode(*readScene(UPSTREAM_BINARY).root, "/nonexistent-dir/x.slugb", nullptr);
+
+	EXPECT_EQ(nowhere.status(), osgDB::ReaderWriter::WriteResult::ERROR_IN_WRITING_FILE);
+	EXPECT_NE(nowhere.message().find("/nonexistent-dir/x.slugb"), std::string::npos) << nowhere.message();
+	EXPECT_EQ(plugin()->writeNode(*empty, tempPath("x.osgt"), nullptr).status(), osgDB::ReaderWriter::WriteResult::FILE_NOT_HANDLED);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The real programs: osgconv and osgviewer load the plugin through OSG_LIBRARY_PATH
+
+struct RunResult {
+	int status = -1;
+	std::string output;
+};
+
+RunResult runCommand(const std::string& command) {
+	const std::string log = tempPath("command.log");
+	const int raw = std::system((command + " >'" + log + "' 2>&1").c_str());
+
+	return {raw != -1 && WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, fileBytes(log)};
+}
+
+std::string quoted(const std::string& text) {
+	return "'" + text + "'";
+}
+
+std::string withPlugins(const std::string& libraryPath, const std::string& command) {
+	return "env OSG_LIBRARY_PATH=" + quoted(libraryPath) + " " + command;
+}
+
+// osgconv reads through readObject; .osgt keeps the scene graph, .slug goes back through writeNode.
+TEST(Osgconv, ConvertsASlugbToOsgtAndToSlug) {
+	const std::string osgt = tempPath("converted.osgt");
+	const std::string slug = tempPath("converted.slug");
+
+	std::filesystem::remove(osgt);
+	std::filesystem::remove(slug);
+
+	const RunResult toOsgt = runCommand(withPlugins(OSGDB_SLUG_LIBRARY_PATH, quoted(OSGCONV_PROGRAM) + " " + quoted(UPSTREAM_BINARY) + " " + quoted(osgt)));
+
+	ASSERT_EQ(toOsgt.status, 0) << toOsgt.output;
+
+	const std::string text = fileBytes(osgt);
+
+	EXPECT_NE(text.find("osg::MatrixTransform"), std::string::npos);
+	EXPECT_NE(text.find("osg::Geode"), std::string::npos);
+
+	const RunResult toSlug = runCommand(withPlugins(OSGDB_SLUG_LIBRARY_PATH, quoted(OSGCONV_PROGRAM) + " " + quoted(projectFiles().binary) + " " + quoted(slug)));
+
+	ASSERT_EQ(toSlug.status, 0) << toSlug.output;
+	EXPECT_EQ(canonicalBinary(slug), canonicalBinary(projectFiles().binary));
+
+	const std::string bad = tempPath("bad.slugb");
+
+	writeBytes(bad, "neither JSON nor binary");
+
+	const RunResult failed = runCommand(withPlugins(OSGDB_SLUG_LIBRARY_PATH, quoted(OSGCONV_PROGRAM) + " " + quoted(bad) + " " + quoted(osgt)));
+
+	EXPECT_NE(failed.status, 0);
+	EXPECT_NE(failed.output.find("starts with neither"), std::string::npos) << failed.output;
+}
+
+// `cmake --install` puts osgdb_slug.so and its second name under <prefix>/<libdir>/osgPlugins-*,
+// where osgDB finds them with OSG_LIBRARY_PATH=<prefix>/<libdir> (and the plugin finds libosgSlug).
+TEST(PluginInstall, OsgDBFindsTheInstalledPluginByBothNames) {
+	const std::string prefix = tempPath("prefix");
+
+	std::filesystem::remove_all(prefix);
+
+	const RunResult install = runCommand(quoted(CMAKE_COMMAND_PATH) + " --install " + quoted(SLUGHORN_BUILD_DIR) + " --prefix " + quoted(prefix));
+
+	ASSERT_EQ(install.status, 0) << install.output;
+
+	const std::string libraryPath = prefix + "/" SLUGHORN_INSTALL_LIBDIR;
+	const std::filesystem::path dir = libraryPath + "/osgPlugins-" + osgGetVersion();
+
+	EXPECT_TRUE(std::filesystem::is_regular_file(dir / "osgdb_slug.so"));
+	EXPECT_TRUE(std::filesystem::is_symlink(dir / "osgdb_slugb.so"));
+
+	for(const std::string& source : {UPSTREAM_BINARY, UPSTREAM_JSON}) {
+		const std::string out = tempPath("installed.slugb");
+
+		std::filesystem::remove(out);
+
+		const RunResult convert = runCommand(withPlugins(libraryPath, quoted(OSGCONV_PROGRAM) + " " + quoted(source) + " " + quoted(out)));
+
+		ASSERT_EQ(convert.status, 0) << source << ": " << convert.output;
+		EXPECT_EQ(fileBytes(out), canonicalBinary(source));
+	}
+}
+
+// Xvfb's screen as its -fbdir file holds it (XWD): 24-bit TrueColor, 32 bits per pixel.
+struct Screen {
+	int width = 0;
+	int height = 0;
+	std::vector<uint8_t> rgb; // rows top to bottom
+
+	float channel(int row, int col, int c) const { return float(rgb[(std::size_t(row) * std::size_t(width) + std::size_t(col)) * 3 + std::size_t(c)]) / 255.0f; }
+};
+
+// An empty screen and a reason when the file is not such an XWD image.
+Screen readXwd(const std::string& path, std::string& why) {
+	const std::string bytes = fileBytes(path);
+	const auto field = [&](std::size_t i) {
+		const auto* b = reinterpret_cast<const unsigned char*>(bytes.data()) + i * 4;
+
+		return uint32_t(b[0]) << 24 | uint32_t(b[1]) << 16 | uint32_t(b[2]) << 8 | uint32_t(b[3]);
+	};
+
+	if(bytes.size() < 100) return why = "shorter than an XWD header", Screen{};
+
+	const uint32_t headerSize = field(0), width = field(4), height = field(5), byteOrder = field(7), bitsPerPixel = field(11), bytesPerLine = field(12), colors = field(19);
+	const uint32_t masks[3] = {field(14), field(15), field(16)};
+	const std::size_t pixels = std::size_t(headerSize) + std::size_t(colors) * 12;
+
+	if(field(1) != 7 || bitsPerPixel != 32 || byteOrder != 0 || bytes.size() < pixels + std::size_t(bytesPerLine) * height)
+		return why = "not a 32-bit LSB-first XWD image", Screen{};
+
+	Screen screen{int(width), int(height), std::vector<uint8_t>(std::size_t(width) * height * 3)};
+
+	for(uint32_t row = 0; row < height; row++) {
+		for(uint32_t col = 0; col < width; col++) {
+			const auto* p = reinterpret_cast<const unsigned char*>(bytes.data()) + pixels + std::size_t(row) * bytesPerLine + std::size_t(col) * 4;
+			const uint32_t value = uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24;
+
+			for(int c = 0; c < 3; c++) screen.rgb[(std::size_t(row) * width + col) * 3 + std::size_t(c)] = uint8_t((value & masks[c]) >> std::countr_zero(masks[c]));
+		}
+	}
+
+	return screen;
+}
+
+void writeScreenPNG(const Screen& screen, const std::string& path) {
+	osg::ref_ptr<osg::Image> image = new osg::Image;
+
+	image->allocateImage(screen.width, screen.height, 1, GL_RGB, GL_UNSIGNED_BYTE);
+
+	// osg::Image rows run bottom to top.
+	for(int row = 0; row < screen.height; row++) std::copy_n(&screen.rgb[std::size_t(row) * std::size_t(screen.width) * 3], screen.width * 3, image->data(0, screen.height - 1 - row));
+
+	osgSlug::writePNG(*image, path);
+}
+
+// The real osgviewer on a .slugb under Xvfb, the camera on a path file straight in front of the
+// glyph grid: it exits 0, and its window shows the glyphs where the CPU renderer puts them.
+TEST(Osgviewer, ShowsTheGlyphsOfASlugbWhereTheCpuRendererDoes) {
+	const Scene scene = readScene(UPSTREAM_BINARY);
+
+	ASSERT_EQ(scene.drawables.size(), 1u);
+
+	const int width = 320;
+	const int height = 240;
+	const osg::BoundingBox box = scene.drawables[0]->getBoundingBox();
+	// osgViewer's default projection: a 0.26 m high screen seen from 0.5 m, at the window's aspect.
+	const double fovy = osg::RadiansToDegrees(2.0 * std::atan2(0.26 / 2.0, 0.5));
+	const double aspect = double(width) / height;
+	const double halfHeight = 0.55 * std::max(double(box.yMax() - box.yMin()), (box.xMax() - box.xMin()) / aspect);
+	const double distance = halfHeight / std::tan(osg::DegreesToRadians(fovy / 2.0));
+	// The camera's view direction (-z) along +y and its up (+y) along +z, facing the x-z plane.
+	const osg::Quat facing(osg::PI_2, osg::X_AXIS);
+	const osg::Vec3d eye = osg::Vec3d(box.center().x(), 0.0, box.center().y()) - osg::Vec3d(0.0, distance, 0.0);
+	const std::string path = tempPath("camera.path");
+
+	std::ofstream(path) << std::setprecision(17) << "0 " << eye.x() << ' ' << eye.y() << ' ' << eye.z() << ' ' << facing.x() << ' ' << facing.y() << ' ' << facing.z() << ' ' << facing.w() << '\n';
+
+	View view;
+
+	view.width = width;
+	view.height = height;
+	view.view = UPRIGHT * osg::Matrixd::inverse(osg::Matrixd::rotate(facing) * osg::Matrixd::translate(eye));
+	view.projection = osg::Matrixd::perspective(fovy, aspect, distance * 0.5, distance * 2.0);
+
+	const std::string dir = tempPath("xvfb");
+	const std::string shot = tempPath("osgviewer.xwd");
+
+	std::filesystem::remove_all(dir);
+	std::filesystem::create_directories(dir);
+	std::filesystem::remove(shot);
+
+	const std::string viewer = "OSG_WINDOW='0 0 " + std::to_string(width) + " " + std::to_string(height) + "' OSG_RUN_FRAME_COUNT=40 OSG_RUN_MAX_FRAME_RATE=20 OSG_SCREEN_HEIGHT=0.26 OSG_SCREEN_DISTANCE=0.5 " +
+		quoted(OSGVIEWER_PROGRAM) + " -p " + quoted(path) + " " + quoted(UPSTREAM_BINARY);
+	const RunResult run = runCommand(quoted(XVFB_RUN_PROGRAM) + " -a -s '-screen 0 " + std::to_string(width) + "x" + std::to_string(height) + "x24 -fbdir " + dir + "' sh " +
+		quoted(OSGVIEWER_CAPTURE_SCRIPT) + " " + quoted(dir + "/Xvfb_screen0") + " " + quoted(shot) + " " + withPlugins(OSGDB_SLUG_LIBRARY_PATH, viewer));
+
+	ASSERT_EQ(run.status, 0) << run.output;
+
+	std::string why;
+	const Screen screen = readXwd(shot, why);
+
+	ASSERT_EQ(screen.width, width) << why;
+	ASSERT_EQ(screen.height, height) << why;
+
+	// Kept in the build tree for people to look at.
+	const std::string png = SLUGHORN_BUILD_DIR "/test-output/osgviewer-dejavu-ascii.png";
+
+	std::filesystem::create_directories(SLUGHORN_BUILD_DIR "/test-output");
+	writeScreenPNG(screen, png);
+	std::printf("    osgviewer's window: %s\n", png.c_str());
+
+	// White glyphs blended (premultiplied) over osgViewer's clear color (0.2, 0.2, 0.4): the green
+	// channel is 0.2 + 0.8 * coverage.
+	const slughorn::render::Grid expected = expectedAlpha(scene.drawables, view);
+	int covered = 0, coveredLit = 0, empty = 0, emptyDark = 0;
+	double sum = 0;
+
+	for(int row = 0; row < height; row++) {
+		for(int col = 0; col < width; col++) {
+			const double want = expected.at(uint32_t(row), uint32_t(col));
+			const double got = (screen.channel(row, col, 1) - 0.2) / 0.8;
+
+			sum += std::abs(want - got);
+
+			if(want >= 0.9) covered++, coveredLit += got >= 0.75;
+			if(want == 0.0) empty++, emptyDark += got <= 0.05;
+		}
+	}
+
+	const double mean = sum / (width * height);
+
+	std::printf("    %d fully covered pixels, %d lit; %d empty, %d dark; mean |difference| %.4f\n", covered, coveredLit, empty, emptyDark, mean);
+
+	EXPECT_GT(covered, 500);
+	EXPECT_EQ(coveredLit, covered);
+	EXPECT_EQ(emptyDark, empty);
+	EXPECT_LT(mean, 0.01);
+}
+
+} // namespace
