@@ -388,6 +388,19 @@ TEST_P(AtlasFile, ReadsIntoASceneThatRendersAsTheCpuRenderer) {
 INSTANTIATE_TEST_SUITE_P(Kinds, AtlasFile, testing::Values("ProjectJson", "ProjectBinary", "Slughorn1Json", "Slughorn1Binary"),
 	[](const testing::TestParamInfo<std::string>& info) { return info.param; });
 
+// An ordinary window's osg::State (osgviewer's) does not supply osg_ModelViewProjectionMatrix
+// unless asked; the drawables ask on their first draw, and that first frame is already right.
+TEST(PluginScene, DrawsInAContextThatDidNotAskForMatrixUniforms) {
+	const Scene scene = readScene(UPSTREAM_BINARY, "text=Slug");
+
+	ASSERT_EQ(scene.drawables.size(), 1u);
+
+	const slughorn::GridFrame frame = frameAround(scene.drawables[0]->getBoundingBox(), 24);
+
+	renderer(int(frame.width), int(frame.height)).context()->getState()->setUseModelViewAndProjectionUniforms(false);
+	expectPixelsMatchCpu(scene, frame);
+}
+
 // A font atlas shows its glyphs in key (codepoint) order: rows left to right, top row first, each
 // row on one baseline, about as many columns as rows.
 TEST(ShapeGrid, ReadsInKeyOrderOnSharedBaselines) {
