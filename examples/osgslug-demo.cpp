@@ -1,5 +1,5 @@
-// The main demo: a headless osgSlug scene (DejaVu text and a Cairo-drawn star with gradients)
-// rendered through EGL into a PNG.
+// The main demo: a headless osgSlug scene, a Canvas card (gradient fills, round-joined strokes,
+// a star) with DejaVu text placed by Canvas::text, rendered through EGL into a PNG.
 //
 //   osgslug-demo [out.png] [--gl3] [--size N]
 
@@ -9,43 +9,37 @@
 #include <numbers>
 #include <string>
 
-#include <cairo.h>
 #include <osg/Geode>
 #include <osgSlug/GL3ShapeDrawable.hpp>
 #include <osgSlug/SSBOShapeDrawable.hpp>
-#include <slughorn/cairo.hpp>
+#include <slughorn/canvas.hpp>
 #include <slughorn/freetype.hpp>
 
 #include "headless_view.hpp"
 
 namespace {
 
+using namespace slughorn::literals;
 using slughorn::slug_t;
 
-// A five-pointed star in a ring, centered on its local origin (Origin::Centered).
-void addStar(slughorn::Atlas& atlas) {
-	cairo_surface_t* surface = cairo_recording_surface_create(CAIRO_CONTENT_ALPHA, nullptr);
-	cairo_t* cr = cairo_create(surface);
+constexpr slug_t CARD_W = 1000_cv;
+constexpr slug_t CARD_H = 250_cv;
+
+// A five-pointed star of outer radius r around (cx, cy).
+void starPath(slughorn::canvas::Canvas& canvas, slug_t cx, slug_t cy, slug_t r) {
+	canvas.beginPath();
 
 	for(int i = 0; i < 10; i++) {
 		const double angle = std::numbers::pi / 2 + i * std::numbers::pi / 5;
-		const double r = i % 2 == 0 ? 1.0 : 0.45;
+		const double radius = i % 2 == 0 ? r : r * 0.45;
+		const slug_t x = slughorn::cv(cx + radius * std::cos(angle));
+		const slug_t y = slughorn::cv(cy + radius * std::sin(angle));
 
-		if(i == 0) cairo_move_to(cr, r * std::cos(angle), r * std::sin(angle));
-		else cairo_line_to(cr, r * std::cos(angle), r * std::sin(angle));
+		if(i == 0) canvas.moveTo(x, y);
+		else canvas.lineTo(x, y);
 	}
 
-	cairo_close_path(cr);
-	// A ring around it: two opposite arcs (nonzero winding leaves the hole).
-	cairo_new_sub_path(cr);
-	cairo_arc(cr, 0, 0, 1.25, 0, 2 * std::numbers::pi);
-	cairo_new_sub_path(cr);
-	cairo_arc_negative(cr, 0, 0, 1.1, 2 * std::numbers::pi, 0);
-
-	slughorn::cairo::loadShape(cr, atlas, slughorn::Key("star"), 1.0f, true, slughorn::Origin(slughorn::Origin::Type::Centered));
-
-	cairo_destroy(cr);
-	cairo_surface_destroy(surface);
+	canvas.closePath();
 }
 
 } // namespace
@@ -67,52 +61,46 @@ int main(int argc, char** argv) {
 
 	try {
 		osg::ref_ptr<osgSlug::Atlas> atlas = new osgSlug::Atlas(512);
-		const std::string text = "slughorn + osgSlug";
+		const std::string font = SLUGHORN_DATA_DIR "/DejaVuSans.ttf";
 
-		slughorn::freetype::loadAsciiFont(SLUGHORN_DATA_DIR "/DejaVuSans.ttf", *atlas);
+		// Glyphs first: Canvas::text needs their advances.
+		slughorn::freetype::loadAsciiFont(font, *atlas);
 
-		addStar(*atlas);
-		const std::vector<slughorn::GradientStop> warm = {{0.0f, {1.0f, 0.95f, 0.4f, 1}}, {0.6f, {1.0f, 0.45f, 0.1f, 1}}, {1.0f, {0.7f, 0.05f, 0.3f, 1}}};
-		const uint32_t radial = atlas->addGradient({slughorn::GradientInfo::Type::Radial, warm, slughorn::buildRadialGradientMatrix(0, 0, 1.25f), 0});
+		const slughorn::FontMetrics metrics = slughorn::freetype::loadFontMetrics(font);
+		slughorn::canvas::Canvas canvas(*atlas);
+		const slughorn::Color ink{0.95f, 0.96f, 1.0f, 1.0f};
+
+		// The card: a rounded rectangle with a diagonal gradient and a round-joined border.
+		canvas.roundedRect(0, 0, CARD_W, CARD_H, 36_cv);
+		canvas.fillGradient(canvas.createLinearGradient(0, 0, CARD_W, CARD_H,
+			{{0.0f, {0.10f, 0.16f, 0.34f, 1}}, {1.0f, {0.36f, 0.10f, 0.38f, 1}}}));
+		canvas.roundedRect(0, 0, CARD_W, CARD_H, 36_cv);
+		canvas.setLineJoin(slughorn::canvas::LineJoin::Round);
+		canvas.stroke(6_cv, {0.95f, 0.75f, 0.35f, 1});
+
+		// Stars with a radial fill inside sweep-gradient rings.
+		for(const slug_t cx : {125_cv, CARD_W - 125_cv}) {
+			starPath(canvas, cx, CARD_H * 0.5f, 70_cv);
+			canvas.fillGradient(canvas.createRadialGradient(cx, CARD_H * 0.5f, 0, 70_cv,
+				{{0.0f, {1.0f, 0.96f, 0.5f, 1}}, {0.6f, {1.0f, 0.5f, 0.1f, 1}}, {1.0f, {0.8f, 0.1f, 0.3f, 1}}}));
+			canvas.beginPath();
+			canvas.circle(cx, CARD_H * 0.5f, 90_cv);
+			canvas.strokeGradient(8_cv, canvas.createSweepGradient(cx, CARD_H * 0.5f, 0.0, 2 * std::numbers::pi,
+				{{0.0f, {0.3f, 0.8f, 1.0f, 1}}, {0.5f, {1.0f, 0.4f, 0.8f, 1}}, {1.0f, {0.3f, 0.8f, 1.0f, 1}}}));
+		}
+
+		canvas.text("slughorn + osgSlug", 52_cv, CARD_W * 0.5f, CARD_H * 0.5f, ink, metrics,
+			slughorn::canvas::TextAnchorY::CapCenter, slughorn::canvas::TextAlignX::Center);
+
+		const slughorn::CompositeShape card = canvas.finalize(slughorn::Key("card"));
 
 		atlas->build();
 		atlas->packTextures();
 
-		// One composite: the text along a baseline, then two stars with gradient fills.
-		slughorn::CompositeShape scene;
-		const slug_t fontSize = 1.0f;
-		double penX = 0;
-
-		for(char ch : text) {
-			const slughorn::Shape* glyph = atlas->getShape(slughorn::Key(uint32_t(ch)));
-
-			if(!glyph) continue;
-
-			slughorn::Layer layer;
-
-			layer.key = glyph->key;
-			layer.scale = fontSize;
-			layer.transform = {slughorn::cv(penX), 0, 0};
-			layer.color = {0.92f, 0.94f, 1.0f, 1.0f};
-			scene.layers.push_back(layer);
-			penX += double(glyph->advance) * fontSize;
-		}
-
-		for(int i = 0; i < 2; i++) {
-			slughorn::Layer star;
-
-			star.key = slughorn::Key("star");
-			star.gradientId = radial;
-			star.scale = 0.55f;
-			star.transform = {slughorn::cv(i == 0 ? -0.9 : penX + 0.9), 0.35f, 0};
-			star.color.a = i == 0 ? 1.0f : 0.8f;
-			scene.layers.push_back(star);
-		}
-
 		osg::ref_ptr<osgSlug::ShapeDrawable> drawable;
 
-		if(gl3) drawable = new osgSlug::GL3ShapeDrawable(atlas.get(), scene);
-		else drawable = new osgSlug::SSBOShapeDrawable(atlas.get(), scene);
+		if(gl3) drawable = new osgSlug::GL3ShapeDrawable(atlas.get(), card);
+		else drawable = new osgSlug::SSBOShapeDrawable(atlas.get(), card);
 
 		drawable->compile();
 		drawable->getOrCreateStateSet()->merge(*atlas->createDefaultStateSet());
@@ -124,9 +112,10 @@ int main(int argc, char** argv) {
 		example::ViewOptions view;
 
 		view.width = size;
-		view.height = size / 4;
+		view.height = size * 3 / 10;
 		example::renderToPNG(geode.get(), view, out);
-		std::printf("wrote %s (%dx%d, %s path, %zu layers)\n", out.c_str(), view.width, view.height, gl3 ? "GL3" : "SSBO", scene.layers.size());
+		std::printf("wrote %s (%dx%d, %s path, %zu layers, %zu gradients)\n", out.c_str(), view.width, view.height,
+			gl3 ? "GL3" : "SSBO", card.layers.size(), atlas->gradients().size());
 	} catch(const std::exception& e) {
 		std::fprintf(stderr, "osgslug-demo: %s\n", e.what());
 		return 1;

@@ -133,7 +133,7 @@ std::optional<std::pair<Key, Transform>> Canvas::commitShape(const Path& path, s
 }
 
 Layer Canvas::commitLayer(const Path& path, std::optional<Key> key, slug_t scale, const Origin& origin, FillRule rule,
-	const char* verb, Color color, uint32_t gradientId) {
+	const char* verb, Color color, const GradientHandle* gradient) {
 	const auto shape = commitShape(path, key, scale, origin, rule, verb);
 
 	if(!shape) {
@@ -146,86 +146,84 @@ Layer Canvas::commitLayer(const Path& path, std::optional<Key> key, slug_t scale
 	layer.key = shape->first;
 	layer.transform = shape->second;
 	layer.color = color;
-	layer.gradientId = gradientId;
+	// The gradient follows the curves into the shape's em space (scaled, shifted to its origin).
+	layer.gradientId = gradient ? gradientFor(*gradient, scale, shape->second) : 0;
 	_composite.layers.push_back(layer);
 
 	return layer;
 }
 
 Layer Canvas::fill(Color color, slug_t scale, Origin origin) {
-	return commitLayer(_path, std::nullopt, scale, origin, _fillRule, "fill", color, 0);
+	return commitLayer(_path, std::nullopt, scale, origin, _fillRule, "fill", color, nullptr);
 }
 
 Layer Canvas::fill(Color color, slug_t scale, Key key, Origin origin) {
-	return commitLayer(_path, std::move(key), scale, origin, _fillRule, "fill", color, 0);
+	return commitLayer(_path, std::move(key), scale, origin, _fillRule, "fill", color, nullptr);
 }
 
 Layer Canvas::fill(const Path& path, Color color, slug_t scale, Origin origin) {
-	return commitLayer(path, std::nullopt, scale, origin, _fillRule, "fill", color, 0);
+	return commitLayer(path, std::nullopt, scale, origin, _fillRule, "fill", color, nullptr);
 }
 
 Layer Canvas::fill(const Path& path, Color color, slug_t scale, Key key, Origin origin) {
-	return commitLayer(path, std::move(key), scale, origin, _fillRule, "fill", color, 0);
+	return commitLayer(path, std::move(key), scale, origin, _fillRule, "fill", color, nullptr);
 }
 
 Layer Canvas::stroke(slug_t width, Color color, slug_t scale, Origin origin) {
 	_path.strokePath(width);
-	return commitLayer(_path, std::nullopt, scale, origin, FillRule::NonZero, "stroke", color, 0);
+	return commitLayer(_path, std::nullopt, scale, origin, FillRule::NonZero, "stroke", color, nullptr);
 }
 
 Layer Canvas::stroke(slug_t width, Color color, slug_t scale, Key key, Origin origin) {
 	_path.strokePath(width);
-	return commitLayer(_path, std::move(key), scale, origin, FillRule::NonZero, "stroke", color, 0);
+	return commitLayer(_path, std::move(key), scale, origin, FillRule::NonZero, "stroke", color, nullptr);
 }
 
 Layer Canvas::stroke(const Path& path, slug_t width, Color color, slug_t scale, Origin origin) {
 	Path outline = path;
 
 	outline.strokePath(width);
-	return commitLayer(outline, std::nullopt, scale, origin, FillRule::NonZero, "stroke", color, 0);
+	return commitLayer(outline, std::nullopt, scale, origin, FillRule::NonZero, "stroke", color, nullptr);
 }
 
 Layer Canvas::stroke(const Path& path, slug_t width, Color color, slug_t scale, Key key, Origin origin) {
 	Path outline = path;
 
 	outline.strokePath(width);
-	return commitLayer(outline, std::move(key), scale, origin, FillRule::NonZero, "stroke", color, 0);
+	return commitLayer(outline, std::move(key), scale, origin, FillRule::NonZero, "stroke", color, nullptr);
 }
 
 Layer Canvas::fillGradient(const GradientHandle& gradient, slug_t scale, Origin origin) {
-	return commitLayer(_path, std::nullopt, scale, origin, _fillRule, "fillGradient", {1, 1, 1, 1}, gradientFor(gradient, scale));
+	return commitLayer(_path, std::nullopt, scale, origin, _fillRule, "fillGradient", {1, 1, 1, 1}, &gradient);
 }
 
 Layer Canvas::fillGradient(const GradientHandle& gradient, slug_t scale, Key key, Origin origin) {
-	return commitLayer(_path, std::move(key), scale, origin, _fillRule, "fillGradient", {1, 1, 1, 1}, gradientFor(gradient, scale));
+	return commitLayer(_path, std::move(key), scale, origin, _fillRule, "fillGradient", {1, 1, 1, 1}, &gradient);
 }
 
 Layer Canvas::fillGradient(const Path& path, const GradientHandle& gradient, slug_t scale, Origin origin) {
-	return commitLayer(path, std::nullopt, scale, origin, _fillRule, "fillGradient", {1, 1, 1, 1}, gradientFor(gradient, scale));
+	return commitLayer(path, std::nullopt, scale, origin, _fillRule, "fillGradient", {1, 1, 1, 1}, &gradient);
 }
 
 Layer Canvas::fillGradient(const Path& path, const GradientHandle& gradient, slug_t scale, Key key, Origin origin) {
-	return commitLayer(path, std::move(key), scale, origin, _fillRule, "fillGradient", {1, 1, 1, 1}, gradientFor(gradient, scale));
+	return commitLayer(path, std::move(key), scale, origin, _fillRule, "fillGradient", {1, 1, 1, 1}, &gradient);
 }
 
 Layer Canvas::strokeGradient(slug_t width, const GradientHandle& gradient, slug_t scale, Origin origin) {
 	_path.strokePath(width);
-	return commitLayer(_path, std::nullopt, scale, origin, FillRule::NonZero, "strokeGradient", {1, 1, 1, 1},
-		gradientFor(gradient, scale));
+	return commitLayer(_path, std::nullopt, scale, origin, FillRule::NonZero, "strokeGradient", {1, 1, 1, 1}, &gradient);
 }
 
 Layer Canvas::strokeGradient(slug_t width, const GradientHandle& gradient, slug_t scale, Key key, Origin origin) {
 	_path.strokePath(width);
-	return commitLayer(_path, std::move(key), scale, origin, FillRule::NonZero, "strokeGradient", {1, 1, 1, 1},
-		gradientFor(gradient, scale));
+	return commitLayer(_path, std::move(key), scale, origin, FillRule::NonZero, "strokeGradient", {1, 1, 1, 1}, &gradient);
 }
 
 Layer Canvas::strokeGradient(const Path& path, slug_t width, const GradientHandle& gradient, slug_t scale, Origin origin) {
 	Path outline = path;
 
 	outline.strokePath(width);
-	return commitLayer(outline, std::nullopt, scale, origin, FillRule::NonZero, "strokeGradient", {1, 1, 1, 1},
-		gradientFor(gradient, scale));
+	return commitLayer(outline, std::nullopt, scale, origin, FillRule::NonZero, "strokeGradient", {1, 1, 1, 1}, &gradient);
 }
 
 Layer Canvas::strokeGradient(const Path& path, slug_t width, const GradientHandle& gradient, slug_t scale, Key key,
@@ -233,8 +231,7 @@ Layer Canvas::strokeGradient(const Path& path, slug_t width, const GradientHandl
 	Path outline = path;
 
 	outline.strokePath(width);
-	return commitLayer(outline, std::move(key), scale, origin, FillRule::NonZero, "strokeGradient", {1, 1, 1, 1},
-		gradientFor(gradient, scale));
+	return commitLayer(outline, std::move(key), scale, origin, FillRule::NonZero, "strokeGradient", {1, 1, 1, 1}, &gradient);
 }
 
 bool Canvas::defineShape(Key key, slug_t scale, Origin origin) {

@@ -123,8 +123,8 @@ GradientHandle Canvas::createSweepGradient(slug_t cx, slug_t cy, double startAng
 	return handle;
 }
 
-uint32_t Canvas::gradientFor(const GradientHandle& gradient, slug_t scale) {
-	if(scale == 1 && gradient.id != 0) return gradient.id;
+uint32_t Canvas::gradientFor(const GradientHandle& gradient, slug_t scale, const Transform& origin) {
+	if(scale == 1 && origin.x == 0 && origin.y == 0 && gradient.id != 0) return gradient.id;
 
 	if(!std::isfinite(scale) || !(scale > 0))
 		throw std::invalid_argument("Canvas: the scale " + std::to_string(scale) + " must be finite and > 0");
@@ -137,6 +137,9 @@ uint32_t Canvas::gradientFor(const GradientHandle& gradient, slug_t scale) {
 	}
 
 	else info.transform = gradient.info.transform * Matrix::scaling(cv(1.0 / double(scale)), cv(1.0 / double(scale)));
+
+	// Baked em = authoring * scale - origin: undo the shift first.
+	info.transform = info.transform * Matrix::translation(origin.x, origin.y);
 
 	return _atlas.addGradient(std::move(info));
 }

@@ -165,7 +165,7 @@ Layer Canvas::strokeText(std::string_view text, slug_t fontSize, slug_t x, slug_
 
 	outlines.strokePath(cv(double(width) * unitScale));
 
-	return commitLayer(outlines, std::nullopt, 1, {}, FillRule::NonZero, "strokeText", color, 0);
+	return commitLayer(outlines, std::nullopt, 1, {}, FillRule::NonZero, "strokeText", color, nullptr);
 }
 
 } // namespace slughorn::canvas

@@ -7,6 +7,8 @@
 #include <osg/MatrixTransform>
 #include <osgSlug/GL3ShapeDrawable.hpp>
 #include <osgSlug/SSBOShapeDrawable.hpp>
+#include <slughorn/canvas.hpp>
+#include <slughorn/composite_render.hpp>
 #include <slughorn/freetype.hpp>
 
 #include "../slughorn/test_shapes.hpp"
@@ -418,6 +420,59 @@ TEST(Threading, LayerChangesUnderDrawThreadPerContext) {
 	EXPECT_LE(compare(*image, coverage, 1, 0.0f).max, 0);
 	EXPECT_LE(compare(*image, coverage, 2, 0.5f).max, 2);
 	EXPECT_EQ(drawable->getDataVariance(), osg::Object::DYNAMIC);
+}
+
+} // namespace
+
+namespace {
+
+// A Canvas composite (gradient fills of every type, strokes, text) drawn by both paths equals
+// the CPU composite renderer, channel by channel.
+TEST(CanvasComposite, MatchesTheCpuCompositeRenderer) {
+	osg::ref_ptr<osgSlug::Atlas> atlas = new osgSlug::Atlas(512);
+	const std::string font = SLUGHORN_DATA_DIR "/DejaVuSans.ttf";
+
+	slughorn::freetype::loadFontGlyphs(font, {'S', 'l', 'u', 'g'}, *atlas);
+
+	slughorn::canvas::Canvas canvas(*atlas);
+	const std::vector<slughorn::GradientStop> stops = {{0.0f, {1, 0.9f, 0.2f, 1}}, {0.5f, {0.2f, 0.6f, 1, 0.7f}}, {1.0f, {0.9f, 0.1f, 0.4f, 1}}};
+
+	canvas.roundedRect(0, 0, 200, 60, 12);
+	canvas.fillGradient(canvas.createLinearGradient(0, 0, 200, 60, stops));
+	canvas.beginPath();
+	canvas.circle(40, 30, 24);
+	canvas.fillGradient(canvas.createRadialGradient(40, 30, 4, 24, stops));
+	canvas.beginPath();
+	canvas.circle(160, 30, 22);
+	canvas.strokeGradient(5, canvas.createSweepGradient(160, 30, 0.4, 0.4 + 2 * 3.14159265358979, stops));
+	canvas.text("Slug", 30, 100, 30, {1, 1, 1, 0.9f}, slughorn::freetype::loadFontMetrics(font), slughorn::canvas::TextAnchorY::CapCenter,
+		slughorn::canvas::TextAlignX::Center);
+
+	const slughorn::CompositeShape card = canvas.finalize(slughorn::Key("card"));
+
+	atlas->build();
+	atlas->packTextures();
+
+	const slughorn::GridFrame frame{-4, 64, 1, 208, 68};
+	const slughorn::render::ColorGrid expected = slughorn::render::renderComposite(*atlas, card, frame);
+
+	for(Path path : {Path::SSBO, Path::GL3}) {
+		osg::ref_ptr<osg::Image> image = render(geodeOf(makeDrawable(path, atlas.get(), card).get()).get(), View::ortho(frame));
+		int worst = 0;
+
+		for(uint32_t row = 0; row < frame.height; row++) {
+			for(uint32_t col = 0; col < frame.width; col++) {
+				const slughorn::Color& want = expected.at(row, col);
+				const unsigned char* got = image->data(int(col), int(frame.height - 1 - row));
+				const float channels[4] = {want.r, want.g, want.b, want.a};
+
+				for(int c = 0; c < 4; c++) worst = std::max(worst, std::abs(int(std::lround(channels[c] * 255)) - int(got[c])));
+			}
+		}
+
+		std::printf("    %s canvas composite (%zu layers): max %d/255\n", path == Path::SSBO ? "SSBO" : "GL3", card.layers.size(), worst);
+		EXPECT_LE(worst, 3);
+	}
 }
 
 } // namespace

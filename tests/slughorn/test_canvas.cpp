@@ -697,11 +697,24 @@ TEST(CanvasGradient, LinearRadialSweepInAuthoringSpace) {
 	EXPECT_NEAR(gradientT(sweep.info, 1.0, 0.5), 0.5, 1e-6);
 	EXPECT_NEAR(gradientT(sweep.info, 0.5, 1.0), 0.75, 1e-6);
 
+	// The circle's curves are shifted to its box corner (0.1, 0.1): the layer's gradient is the
+	// same gradient in that shifted em space.
 	const Layer layer = canvas.circle(0.5_cv, 0.5_cv, 0.4_cv).fillGradient(radial, 1_cv, "named_gradient");
+	const GradientInfo& shifted = atlas.gradients()[layer.gradientId - 1];
 
-	EXPECT_EQ(layer.gradientId, radial.id);
 	EXPECT_EQ(layer.key, Key("named_gradient"));
-	EXPECT_EQ(canvas.beginPath().moveTo(0, 0).lineTo(1, 1).strokeGradient(0.1_cv, linear).gradientId, linear.id);
+	EXPECT_FLOAT_EQ(layer.transform.x, 0.1f);
+	EXPECT_NEAR(gradientT(shifted, 0.6 - 0.1, 0.5 - 0.1), 0, 1e-6);
+	EXPECT_NEAR(gradientT(shifted, 0.5 - 0.1, 0.9 - 0.1), 1, 1e-6);
+
+	const Layer stroked = canvas.beginPath().moveTo(0, 0).lineTo(1, 1).strokeGradient(0.1_cv, linear);
+	const GradientInfo& strokeGradient = atlas.gradients()[stroked.gradientId - 1];
+
+	EXPECT_NEAR(gradientT(strokeGradient, 0.1 - stroked.transform.x, 0.5 - stroked.transform.y), 0, 1e-6);
+	EXPECT_NEAR(gradientT(strokeGradient, 0.9 - stroked.transform.x, 0.2 - stroked.transform.y), 1, 1e-6);
+
+	// A shape whose box starts at the origin, committed at scale 1, reuses the registered gradient.
+	EXPECT_EQ(canvas.beginPath().rect(0, 0, 1, 1).fillGradient(linear).gradientId, linear.id);
 }
 
 TEST(CanvasGradient, FollowsTheCtmAndTheCommitScale) {

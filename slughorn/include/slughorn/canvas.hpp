@@ -418,9 +418,10 @@ private:
 		const Origin& origin, FillRule rule, const char* verb);
 	// commitShape() plus a layer appended to the composite; a taken explicit key throws.
 	Layer commitLayer(const Path& path, std::optional<Key> key, slug_t scale, const Origin& origin, FillRule rule,
-		const char* verb, Color color, uint32_t gradientId);
-	// The atlas gradient id of `gradient` for commits at `scale` (registering a rescaled copy).
-	uint32_t gradientFor(const GradientHandle& gradient, slug_t scale);
+		const char* verb, Color color, const GradientHandle* gradient);
+	// The atlas gradient id of `gradient` for a shape committed at `scale` whose curves were
+	// shifted by `origin` (registering a transformed copy unless both are the identity).
+	uint32_t gradientFor(const GradientHandle& gradient, slug_t scale, const Transform& origin);
 	// The next auto key not yet in the atlas.
 	Key nextShapeKey();
 
