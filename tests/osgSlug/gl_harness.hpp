@@ -13,7 +13,9 @@
 #include <osg/Geode>
 #include <osg/Image>
 #include <osg/Matrixd>
+#include <osgSlug/GL3ShapeDrawable.hpp>
 #include <osgSlug/HeadlessRenderer.hpp>
+#include <osgSlug/SSBOShapeDrawable.hpp>
 #include <slughorn/render.hpp>
 
 namespace osgSlug::test {
@@ -26,6 +28,33 @@ inline HeadlessRenderer& renderer(int width, int height) {
 	if(!slot) slot = std::make_unique<HeadlessRenderer>(width, height, 4.3);
 
 	return *slot;
+}
+
+enum class Path { SSBO, GL3 };
+
+inline const char* pathName(Path path) {
+	return path == Path::SSBO ? "SSBO" : "GL3";
+}
+
+// A compiled drawable of either path with its atlas' state merged in.
+inline osg::ref_ptr<osgSlug::ShapeDrawable> makeDrawable(Path path, osgSlug::Atlas* atlas, const slughorn::CompositeShape& composite) {
+	osg::ref_ptr<osgSlug::ShapeDrawable> d;
+
+	if(path == Path::SSBO) d = new osgSlug::SSBOShapeDrawable(atlas, composite);
+	else d = new osgSlug::GL3ShapeDrawable(atlas, composite);
+
+	d->compile();
+	d->getOrCreateStateSet()->merge(*atlas->createDefaultStateSet());
+
+	return d;
+}
+
+inline osg::ref_ptr<osg::Geode> geodeOf(osg::Drawable* drawable) {
+	osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+
+	geode->addDrawable(drawable);
+
+	return geode;
 }
 
 // Where the camera looks: view and projection; the image is width x height.

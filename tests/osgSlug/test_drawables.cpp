@@ -34,20 +34,6 @@ osgSlug::Atlas* fontAtlas() {
 	return atlas.get();
 }
 
-enum class Path { SSBO, GL3 };
-
-osg::ref_ptr<osgSlug::ShapeDrawable> makeDrawable(Path path, osgSlug::Atlas* atlas, const slughorn::CompositeShape& composite) {
-	osg::ref_ptr<osgSlug::ShapeDrawable> d;
-
-	if(path == Path::SSBO) d = new osgSlug::SSBOShapeDrawable(atlas, composite);
-	else d = new osgSlug::GL3ShapeDrawable(atlas, composite);
-
-	d->compile();
-	d->getOrCreateStateSet()->merge(*atlas->createDefaultStateSet());
-
-	return d;
-}
-
 slughorn::CompositeShape single(const slughorn::Key& key, slug_t scale = 1, slughorn::Transform at = {}) {
 	slughorn::CompositeShape c;
 	slughorn::Layer layer;
@@ -60,14 +46,6 @@ slughorn::CompositeShape single(const slughorn::Key& key, slug_t scale = 1, slug
 	return c;
 }
 
-osg::ref_ptr<osg::Geode> geodeOf(osg::Drawable* drawable) {
-	osg::ref_ptr<osg::Geode> geode = new osg::Geode;
-
-	geode->addDrawable(drawable);
-
-	return geode;
-}
-
 struct GlyphCase {
 	Path path;
 	uint32_t codepoint;
@@ -75,7 +53,7 @@ struct GlyphCase {
 };
 
 std::string caseName(const testing::TestParamInfo<GlyphCase>& info) {
-	return std::string(info.param.path == Path::SSBO ? "SSBO" : "GL3") + "_U" + std::to_string(info.param.codepoint) + "_" + std::to_string(int(info.param.pixelsPerEm)) + "px";
+	return std::string(pathName(info.param.path)) + "_U" + std::to_string(info.param.codepoint) + "_" + std::to_string(int(info.param.pixelsPerEm)) + "px";
 }
 
 class GlyphPixels: public testing::TestWithParam<GlyphCase> {};
@@ -120,7 +98,7 @@ struct ViewCase {
 };
 
 std::string viewName(const testing::TestParamInfo<ViewCase>& info) {
-	return std::string(info.param.path == Path::SSBO ? "SSBO" : "GL3") + "_" + std::to_string(int(info.param.degrees)) + "deg" + (info.param.perspective ? "_perspective" : "");
+	return std::string(pathName(info.param.path)) + "_" + std::to_string(int(info.param.degrees)) + "deg" + (info.param.perspective ? "_perspective" : "");
 }
 
 class ViewPixels: public testing::TestWithParam<ViewCase> {};
@@ -470,7 +448,7 @@ TEST(CanvasComposite, MatchesTheCpuCompositeRenderer) {
 			}
 		}
 
-		std::printf("    %s canvas composite (%zu layers): max %d/255\n", path == Path::SSBO ? "SSBO" : "GL3", card.layers.size(), worst);
+		std::printf("    %s canvas composite (%zu layers): max %d/255\n", pathName(path), card.layers.size(), worst);
 		EXPECT_LE(worst, 3);
 	}
 }

@@ -48,24 +48,6 @@ osgSlug::Atlas* shapeAtlas() {
 
 const slughorn::GridFrame FRAME{-0.5, 1.5, PPEM, SIZE, SIZE};
 
-enum class Path { SSBO, GL3 };
-
-const char* pathName(Path p) {
-	return p == Path::SSBO ? "SSBO" : "GL3";
-}
-
-osg::ref_ptr<osgSlug::ShapeDrawable> makeDrawable(Path path, osgSlug::Atlas* atlas, const slughorn::CompositeShape& composite) {
-	osg::ref_ptr<osgSlug::ShapeDrawable> d;
-
-	if(path == Path::SSBO) d = new osgSlug::SSBOShapeDrawable(atlas, composite);
-	else d = new osgSlug::GL3ShapeDrawable(atlas, composite);
-
-	d->compile();
-	d->getOrCreateStateSet()->merge(*atlas->createDefaultStateSet());
-
-	return d;
-}
-
 slughorn::Layer layerOf(const char* key, slughorn::Color color, slug_t x = 0, slug_t y = 0, uint32_t gradient = 0) {
 	slughorn::Layer layer;
 
@@ -78,11 +60,7 @@ slughorn::Layer layerOf(const char* key, slughorn::Color color, slug_t x = 0, sl
 }
 
 osg::ref_ptr<osg::Image> draw(osg::Drawable* drawable, const View& view = View::ortho(FRAME)) {
-	osg::ref_ptr<osg::Geode> geode = new osg::Geode;
-
-	geode->addDrawable(drawable);
-
-	return render(geode.get(), view);
+	return render(geodeOf(drawable).get(), view);
 }
 
 // The em-space center of pixel (row from the top, col) of FRAME.
