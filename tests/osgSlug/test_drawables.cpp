@@ -148,6 +148,18 @@ INSTANTIATE_TEST_SUITE_P(Views, ViewPixels,
 
 namespace {
 
+// A context below the version asked for is a clear error, not a black image.
+TEST(HeadlessRenderer, NamesTheMissingGLVersion) {
+	try {
+		osgSlug::HeadlessRenderer renderer(8, 8, 9.9);
+		FAIL() << "no machine has OpenGL 9.9";
+	} catch(const std::runtime_error& e) {
+		EXPECT_NE(std::string(e.what()).find("found, 9.9 needed"), std::string::npos) << e.what();
+	}
+
+	EXPECT_THROW(osgSlug::HeadlessRenderer(0, 8), std::runtime_error);
+}
+
 // writePNG writes rows top-down: a shape in the upper half of the view is in the upper rows of
 // the file (read back with Cairo, which knows nothing of OSG's bottom-up images).
 TEST(HeadlessRenderer, WritesPngTopRowFirst) {
