@@ -139,6 +139,18 @@ void operator delete(void* p, std::size_t) noexcept {
 	std::free(p);
 }
 
+// The nothrow forms too (std::stable_sort's temporary buffer uses them): every allocation of
+// this program then pairs malloc with free, which sanitizers check.
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
+	if(trackAllocations) largestAllocation = std::max(largestAllocation.load(), size);
+
+	return std::malloc(size ? size : 1);
+}
+
+void operator delete(void* p, const std::nothrow_t&) noexcept {
+	std::free(p);
+}
+
 #pragma GCC diagnostic pop
 
 TEST(SerialFuzz, CorpusSeedsAreTheFeatureAtlasAsWritten) {
