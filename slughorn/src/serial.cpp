@@ -29,9 +29,9 @@ std::string message(const std::string& source, const std::string& field, const s
 
 // Serialization of values that JSON cannot hold (invalid UTF-8 in a key name) surfaces here.
 template<typename Write>
-void writeChecked(const Atlas& atlas, std::ostream& out, Write write) {
+void writeChecked(const Atlas& atlas, detail::ShapeForm shapes, std::ostream& out, Write write) {
 	try {
-		write(detail::encodeAtlas(atlas), out);
+		write(detail::encodeAtlas(atlas, shapes), out);
 	} catch(const detail::Json::exception& error) {
 		throw std::invalid_argument(std::string("slughorn::serial::write: ") + error.what());
 	}
@@ -45,11 +45,11 @@ ReadError::ReadError(std::string source, std::string field, const std::string& p
 	: std::runtime_error(message(source, field, problem)), _source(std::move(source)), _field(std::move(field)) {}
 
 void writeJSON(const Atlas& atlas, std::ostream& out) {
-	writeChecked(atlas, out, detail::writeJsonForm);
+	writeChecked(atlas, detail::ShapeForm::Json, out, detail::writeJsonForm);
 }
 
 void writeBinary(const Atlas& atlas, std::ostream& out) {
-	writeChecked(atlas, out, detail::writeContainer);
+	writeChecked(atlas, detail::ShapeForm::Table, out, detail::writeContainer);
 }
 
 void write(const Atlas& atlas, const std::string& path) {

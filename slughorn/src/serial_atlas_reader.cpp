@@ -1,13 +1,15 @@
 // A document of this library's layout back into a built atlas (FORMAT.md, "Atlas files").
-// Every count, index and offset is checked before use; Atlas::restore() and render::decode()
-// then check what the parts must agree on, down to every band list and curve reference.
+// Every count, index and offset is checked before use; checkShape() and Atlas::restore() then
+// check what the parts must agree on, down to every band list and curve reference.
 
-#include <cstring>
 #include <stdexcept>
 
+#include "serial_curve_runs.hpp"
 #include "serial_document.hpp"
 #include "serial_names.hpp"
-#include "slughorn/render.hpp"
+#include "serial_shape_check.hpp"
+#include "serial_shape_table.hpp"
+#include "serial_splits.hpp"
 #include "slughorn/serial.hpp"
 
 namespace slughorn::serial::detail {
@@ -34,21 +36,20 @@ Color colorOf(const Field& field) {
 	return {field.at(0).f32(), field.at(1).f32(), field.at(2).f32(), field.at(3).f32()};
 }
 
-std::vector<slug_t> splitsOf(const Field& field) {
+// Splits as stored, or (left out) the uniform splits of the axis's bands.
+std::vector<slug_t> splitsOf(const Field& f, const char* key, uint32_t bandMax) {
+	if(!f.has(key)) return uniformSplits(bandMax);
+
+	const Field field = f[key];
 	std::vector<slug_t> splits;
-	const std::size_t n = field.size(Atlas::INDIRECTION_SIZE);
+	const std::size_t n = field.size(Atlas::MAX_BANDS - 1);
 
-	for(std::size_t i = 0; i < n; i++) {
-		const slug_t s = field.at(i).f32();
-
-		if(!(s > 0 && s < 1)) field.at(i).fail("is " + std::to_string(s) + ", outside (0, 1)");
-
-		splits.push_back(s);
-	}
+	for(std::size_t i = 0; i < n; i++) splits.push_back(field.at(i).f32());
 
 	return splits;
 }
 
+// A shape of the JSON form (curves come from the curve runs; checkShape() checks the rest).
 Shape shapeOf(const Field& f, uint32_t index) {
 	Shape s;
 
@@ -77,12 +78,35 @@ Shape shapeOf(const Field& f, uint32_t index) {
 	s.bandOffsetY = f["band_offset_y"].f32();
 	s.bandIndirectX = f["band_indirect_x"].boolean();
 	s.bandIndirectY = f["band_indirect_y"].boolean();
-	s.splitsX = splitsOf(f["splits_x"]);
-	s.splitsY = splitsOf(f["splits_y"]);
-
-	if(!(s.frameSize > 0)) f["frame_size"].fail("is " + std::to_string(s.frameSize) + ", not > 0");
+	s.splitsX = splitsOf(f, "splits_x", s.bandMaxX);
+	s.splitsY = splitsOf(f, "splits_y", s.bandMaxY);
 
 	return s;
+}
+
+// The shapes: a binary table (.slugb) or JSON objects (.slug).
+std::vector<Shape> shapesOf(const Document& document, const Field& root) {
+	const Field shapes = root["shapes"];
+
+	if(shapes.json().is_array()) {
+		const std::size_t count = shapes.size();
+		std::vector<Shape> out;
+
+		out.reserve(count);
+
+		for(std::size_t i = 0; i < count; i++) out.push_back(shapeOf(shapes.at(i), static_cast<uint32_t>(i)));
+
+		return out;
+	}
+
+	const uint32_t index = viewIndex(document, shapes);
+	const Field views = root["bufferViews"];
+	const Field view = views.at(index);
+	const std::string& format = view["format"].str();
+
+	if(format != SHAPE_TABLE_FORMAT) view["format"].fail("is '" + format + "', not '" + SHAPE_TABLE_FORMAT + "'");
+
+	return decodeShapeTable(document.views.at(index), view["count"].u32(), view, root.source());
 }
 
 CompositeShape compositeOf(const Field& f, std::size_t gradientCount) {
@@ -183,20 +207,6 @@ Atlas decodeAtlas(const Document& document, const std::string& source) {
 	parts.textures.bandTexture = textureOf(document, root["band_texture"], BAND_TEXTURE_FORMAT, Atlas::TextureFormat::RGBA16UI, 8, parts.width);
 	parts.textures.gradientTexture = textureOf(document, root["gradient_texture"], GRADIENT_TEXTURE_FORMAT, Atlas::TextureFormat::RGBA8, 4, 0);
 
-	// The em-space curves, handed out to the shapes in order.
-	const Field curvesIndex = root["curves"];
-	const uint32_t curvesView = viewIndex(document, curvesIndex);
-	const Field views = root["bufferViews"];
-	const Field curvesMeta = views.at(curvesView);
-
-	if(curvesMeta["format"].str() != CURVES_FORMAT) curvesMeta["format"].fail("is '" + curvesMeta["format"].str() + "', not '" + CURVES_FORMAT + "'");
-
-	const std::span<const uint8_t> curveBytes = document.views.at(curvesView);
-	const std::size_t curveTotal = curveBytes.size() / CURVE_BYTES;
-
-	if(curveBytes.size() % CURVE_BYTES != 0 || curvesMeta["count"].u32() != curveTotal)
-		curvesMeta["count"].fail("does not match byteLength " + std::to_string(curveBytes.size()) + " (" + std::to_string(CURVE_BYTES) + " bytes per curve)");
-
 	const Field stats = root["packing_stats"];
 
 	for(const auto& [name, member] : PACKING_STATS) parts.stats.*member = stats[name].u32();
@@ -206,37 +216,22 @@ Atlas decodeAtlas(const Document& document, const std::string& source) {
 
 	for(std::size_t i = 0; i < gradientCount; i++) parts.gradients.push_back(gradientOf(gradients.at(i)));
 
-	const Field shapes = root["shapes"];
-	const std::size_t shapeCount = shapes.size();
-	std::size_t curveAt = 0;
+	parts.shapes = shapesOf(document, root);
 
-	parts.shapes.reserve(shapeCount);
+	const Field curvesIndex = root["curves"];
+	const uint32_t curvesView = viewIndex(document, curvesIndex);
+	const Field views = root["bufferViews"];
+	const Field curvesMeta = views.at(curvesView);
+	const std::string& curvesFormat = curvesMeta["format"].str();
 
-	for(std::size_t i = 0; i < shapeCount; i++) {
-		const Field f = shapes.at(i);
-		Shape shape = shapeOf(f, static_cast<uint32_t>(i));
-		const uint32_t count = f["curve_count"].u32();
+	if(curvesFormat != CURVE_RUNS_FORMAT) curvesMeta["format"].fail("is '" + curvesFormat + "', not '" + CURVE_RUNS_FORMAT + "'");
 
-		if(count > curveTotal - curveAt)
-			f["curve_count"].fail("is " + std::to_string(count) + ", but only " + std::to_string(curveTotal - curveAt) + " curves are left in the curves buffer");
+	std::vector<Curves> curves = decodeCurveRuns(document.views.at(curvesView), parts.shapes.size(), curvesMeta);
 
-		shape.curves.resize(count);
-
-		if(count) std::memcpy(shape.curves.data(), curveBytes.data() + curveAt * CURVE_BYTES, std::size_t(count) * CURVE_BYTES);
-
-		curveAt += count;
-
-		try {
-			// Checks every offset of the band block and every curve reference against the textures.
-			render::decode(shape, parts.textures.curveTexture, parts.textures.bandTexture);
-		} catch(const std::runtime_error& error) {
-			f.fail(error.what());
-		}
-
-		parts.shapes.push_back(std::move(shape));
+	for(std::size_t i = 0; i < parts.shapes.size(); i++) {
+		parts.shapes[i].curves = std::move(curves[i]);
+		checkShape(parts.shapes[i], parts.textures, i, source);
 	}
-
-	if(curveAt != curveTotal) curvesMeta["count"].fail("is " + std::to_string(curveTotal) + ", but the shapes use " + std::to_string(curveAt));
 
 	const Field composites = root["composites"];
 	const std::size_t compositeCount = composites.size();

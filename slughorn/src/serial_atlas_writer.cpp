@@ -1,19 +1,18 @@
 // A built atlas as a document of this library's layout (FORMAT.md, "Atlas files").
 
-#include <bit>
 #include <cmath>
-#include <cstring>
 #include <stdexcept>
 
+#include "serial_curve_runs.hpp"
 #include "serial_document.hpp"
 #include "serial_names.hpp"
+#include "serial_shape_table.hpp"
+#include "serial_splits.hpp"
 #include "slughorn/serial.hpp"
 
 namespace slughorn::serial::detail {
 
 namespace {
-
-static_assert(std::endian::native == std::endian::little, "atlas files store little-endian floats as they are in memory");
 
 // A float as JSON (its exact double value, which reads back to the same float).
 Json number(slug_t value, const Key& owner, const char* field) {
@@ -55,18 +54,22 @@ const char* nameOf(const std::array<std::pair<const char*, Enum>, N>& names, Enu
 
 Json shapeJson(const Shape& s) {
 	const Key& k = s.key;
-
-	return {{"key", keyJson(k)}, {"advance", number(s.advance, k, "advance")}, {"bearing_x", number(s.bearingX, k, "bearing_x")},
+	Json shape = {{"key", keyJson(k)}, {"advance", number(s.advance, k, "advance")}, {"bearing_x", number(s.bearingX, k, "bearing_x")},
 		{"bearing_y", number(s.bearingY, k, "bearing_y")}, {"width", number(s.width, k, "width")},
 		{"height", number(s.height, k, "height")}, {"origin_x", number(s.originX, k, "origin_x")},
 		{"origin_y", number(s.originY, k, "origin_y")}, {"fill_rule", nameOf(FILL_RULES, s.fillRule)},
-		{"curve_count", s.curves.size()}, {"frame_x", number(s.frameX, k, "frame_x")}, {"frame_y", number(s.frameY, k, "frame_y")},
+		{"frame_x", number(s.frameX, k, "frame_x")}, {"frame_y", number(s.frameY, k, "frame_y")},
 		{"frame_size", number(s.frameSize, k, "frame_size")}, {"curve_tex_x", s.curveTexX}, {"curve_tex_y", s.curveTexY},
 		{"band_tex_x", s.bandTexX}, {"band_tex_y", s.bandTexY}, {"band_max_x", s.bandMaxX}, {"band_max_y", s.bandMaxY},
 		{"band_scale_x", number(s.bandScaleX, k, "band_scale_x")}, {"band_scale_y", number(s.bandScaleY, k, "band_scale_y")},
 		{"band_offset_x", number(s.bandOffsetX, k, "band_offset_x")}, {"band_offset_y", number(s.bandOffsetY, k, "band_offset_y")},
-		{"band_indirect_x", s.bandIndirectX}, {"band_indirect_y", s.bandIndirectY}, {"splits_x", splitsJson(s.splitsX, k)},
-		{"splits_y", splitsJson(s.splitsY, k)}};
+		{"band_indirect_x", s.bandIndirectX}, {"band_indirect_y", s.bandIndirectY}};
+
+	// Uniform splits are left out: the reader rebuilds them from the band count.
+	if(!hasUniformSplits(s.splitsX, s.bandMaxX)) shape["splits_x"] = splitsJson(s.splitsX, k);
+	if(!hasUniformSplits(s.splitsY, s.bandMaxY)) shape["splits_y"] = splitsJson(s.splitsY, k);
+
+	return shape;
 }
 
 Json compositeJson(const Key& key, const CompositeShape& composite) {
@@ -98,49 +101,51 @@ Json gradientJson(std::size_t index, const GradientInfo& g) {
 		{"inner_radius", number(g.innerRadius, owner, "inner_radius")}, {"stops", std::move(stops)}};
 }
 
+// A bufferView of bytes built for the file.
+Json builtView(Encoded& encoded, std::vector<uint8_t> bytes, Json meta) {
+	meta["byteLength"] = bytes.size();
+	encoded.buffers.push_back(std::move(bytes));
+	encoded.views.emplace_back(encoded.buffers.back());
+
+	return meta;
+}
+
 } // namespace
 
-Encoded encodeAtlas(const Atlas& atlas) {
+Encoded encodeAtlas(const Atlas& atlas, ShapeForm shapeForm) {
 	if(!atlas.is_built()) throw std::logic_error("slughorn::serial::write: the atlas is not built; call build() first");
 
 	Encoded encoded;
 	Json& json = encoded.json;
-	std::size_t curveCount = 0;
+	const std::vector<Shape>& shapes = atlas.shapes();
 
-	for(const Shape& shape : atlas.shapes()) curveCount += shape.curves.size();
-
-	encoded.curveBytes.resize(curveCount * CURVE_BYTES);
-
-	uint8_t* at = encoded.curveBytes.data();
-
-	static_assert(sizeof(Curve) == CURVE_BYTES, "Curve is six packed floats");
-
-	for(const Shape& shape : atlas.shapes()) {
-		if(shape.curves.empty()) continue;
-
-		std::memcpy(at, shape.curves.data(), shape.curves.size() * CURVE_BYTES);
-		at += shape.curves.size() * CURVE_BYTES;
-	}
-
+	// Views point into the buffers: no reallocation may move them.
+	encoded.buffers.reserve(2);
 	json["asset"] = {{"generator", "slughorn"}, {"version", ASSET_VERSION}, {"format_version", FORMAT_VERSION}};
 	json["width"] = atlas.width();
 	json["bufferViews"] = Json::array({textureView(atlas.getCurveTextureData(), CURVE_TEXTURE_FORMAT),
-		textureView(atlas.getBandTextureData(), BAND_TEXTURE_FORMAT), textureView(atlas.getGradientTextureData(), GRADIENT_TEXTURE_FORMAT),
-		{{"byteLength", encoded.curveBytes.size()}, {"format", CURVES_FORMAT}, {"count", curveCount}}});
-	encoded.views = {atlas.getCurveTextureData().bytes, atlas.getBandTextureData().bytes, atlas.getGradientTextureData().bytes,
-		encoded.curveBytes};
+		textureView(atlas.getBandTextureData(), BAND_TEXTURE_FORMAT), textureView(atlas.getGradientTextureData(), GRADIENT_TEXTURE_FORMAT)});
+	encoded.views = {atlas.getCurveTextureData().bytes, atlas.getBandTextureData().bytes, atlas.getGradientTextureData().bytes};
 	json["curve_texture"] = 0;
 	json["band_texture"] = 1;
 	json["gradient_texture"] = 2;
 	json["curves"] = 3;
+	json["bufferViews"].push_back(builtView(encoded, encodeCurveRuns(shapes), {{"format", CURVE_RUNS_FORMAT}}));
+
+	if(shapeForm == ShapeForm::Table) {
+		json["shapes"] = 4;
+		json["bufferViews"].push_back(builtView(encoded, encodeShapeTable(shapes), {{"format", SHAPE_TABLE_FORMAT}, {"count", shapes.size()}}));
+	}
+
+	else {
+		Json& objects = json["shapes"] = Json::array();
+
+		for(const Shape& shape : shapes) objects.push_back(shapeJson(shape));
+	}
 
 	Json& stats = json["packing_stats"] = Json::object();
 
 	for(const auto& [name, member] : PACKING_STATS) stats[name] = atlas.getPackingStats().*member;
-
-	Json& shapes = json["shapes"] = Json::array();
-
-	for(const Shape& shape : atlas.shapes()) shapes.push_back(shapeJson(shape));
 
 	Json& composites = json["composites"] = Json::array();
 

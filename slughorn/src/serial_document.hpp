@@ -23,16 +23,19 @@ struct Document {
 	std::vector<std::vector<uint8_t>> decoded;
 };
 
+// Where a document keeps its shapes: a binary table (.slugb) or JSON objects (.slug, readable).
+enum class ShapeForm { Table, Json };
+
 // A document to write: JSON whose bufferViews lack byteOffset/data, and their bytes.
 struct Encoded {
 	Json json;
 	std::vector<std::span<const uint8_t>> views;
-	// Bytes built for the file (the curves), which views may point into.
-	std::vector<uint8_t> curveBytes;
+	// Buffers built for the file (curve runs, shape table), which views point into.
+	std::vector<std::vector<uint8_t>> buffers;
 };
 
 // The document of a built atlas (throws as serial::write does).
-Encoded encodeAtlas(const Atlas& atlas);
+Encoded encodeAtlas(const Atlas& atlas, ShapeForm shapes);
 
 // The .slug form: bufferViews with byteOffset 0 and base64 data.
 void writeJsonForm(Encoded encoded, std::ostream& out);

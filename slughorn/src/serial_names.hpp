@@ -14,9 +14,10 @@ namespace slughorn::serial::detail {
 inline constexpr const char* CURVE_TEXTURE_FORMAT = "RGBA32F";
 inline constexpr const char* BAND_TEXTURE_FORMAT = "RGBA16UI";
 inline constexpr const char* GRADIENT_TEXTURE_FORMAT = "RGBA8";
-// Em-space curves: six little-endian float32 per curve (x1 y1 x2 y2 x3 y3).
-inline constexpr const char* CURVES_FORMAT = "CURVES32F";
-inline constexpr uint32_t CURVE_BYTES = 24;
+// Em-space curves of all shapes (serial_curve_runs.hpp).
+inline constexpr const char* CURVE_RUNS_FORMAT = "CURVE_RUNS";
+// The binary shape table of .slugb files (serial_shape_table.hpp).
+inline constexpr const char* SHAPE_TABLE_FORMAT = "SHAPES";
 
 // asset.version of this library's layout; "1.0" is slughorn 1.x.
 inline constexpr const char* ASSET_VERSION = "2.0";

@@ -164,10 +164,6 @@ TEST(Serial, ErrorsNameTheFileTheFieldAndTheValue) {
 
 	EXPECT_TRUE(contains(negative, "shapes[0].band_max_y: is -7, not an integer in [0, 255]")) << negative;
 
-	const std::string lyingCount = readError(replaced(json, "\"curve_count\": 4", "\"curve_count\": 4000000000"));
-
-	EXPECT_TRUE(contains(lyingCount, "shapes[0].curve_count: is 4000000000, but only")) << lyingCount;
-
 	EXPECT_TRUE(contains(readError(replaced(json, "\"fill_rule\": \"nonzero\"", "\"fill_rule\": \"winding\"")),
 		"shapes[0].fill_rule: is 'winding', not one of nonzero, evenodd"));
 	EXPECT_TRUE(contains(readError(replaced(json, "\"gradient_id\": 2", "\"gradient_id\": 9")), "composites[0].layers[0].gradient_id: is 9"));
@@ -179,9 +175,9 @@ TEST(Serial, ErrorsNameTheFileTheFieldAndTheValue) {
 
 TEST(Serial, NewerVersionsSaySo) {
 	const std::string json = toJSON(test::featureAtlas());
-	const std::string format = readError(replaced(json, "\"format_version\": 1", "\"format_version\": 2"));
+	const std::string format = readError(replaced(json, "\"format_version\": 2", "\"format_version\": 3"));
 
-	EXPECT_TRUE(contains(format, "asset.format_version: 2 is newer than this reader (1)")) << format;
+	EXPECT_TRUE(contains(format, "asset.format_version: 3 is newer than this reader (2)")) << format;
 	EXPECT_TRUE(contains(readError(replaced(json, "\"version\": \"2.0\"", "\"version\": \"3.0\"")), "asset.version: is '3.0'"));
 
 	std::string binary = toBinary(test::featureAtlas());

@@ -18,7 +18,7 @@
 namespace slughorn::serial {
 
 // Version of the JSON layout this library writes and the newest it reads.
-inline constexpr uint32_t FORMAT_VERSION = 1;
+inline constexpr uint32_t FORMAT_VERSION = 2;
 // Version of the .slugb container (header and chunks), shared with slughorn 1.x.
 inline constexpr uint32_t CONTAINER_VERSION = 1;
 
