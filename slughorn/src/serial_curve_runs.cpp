@@ -48,37 +48,52 @@ int fractionalBits(slug_t v) {
 // The exponent that stores every coordinate of `curves` as an exact int16, or FLOAT_CODING.
 uint32_t codingOf(const Curves& curves) {
 	int exponent = 0;
+	slug_t largest = 0;
 
 	for(const Curve& c : curves)
 		for(slug_t v : {c.x1, c.y1, c.x2, c.y2, c.x3, c.y3}) {
 			if(std::signbit(v) && v == 0) return FLOAT_CODING;
 
 			exponent = std::max(exponent, fractionalBits(v));
+			largest = std::max(largest, std::fabs(v));
 		}
 
-	if(exponent > MAX_EXPONENT) return FLOAT_CODING;
-
-	for(const Curve& c : curves)
-		for(slug_t v : {c.x1, c.y1, c.x2, c.y2, c.x3, c.y3}) {
-			const double scaled = std::ldexp(double(v), exponent);
-
-			if(scaled < INT16_MIN || scaled > INT16_MAX) return FLOAT_CODING;
-		}
+	// |v| * 2^e <= 32767 for all v (the scaled values are integers, so -32768 is never needed).
+	if(exponent > MAX_EXPONENT || std::ldexp(double(largest), exponent) > INT16_MAX) return FLOAT_CODING;
 
 	return static_cast<uint32_t>(exponent);
 }
 
-void appendPoint(std::vector<uint8_t>& out, slug_t x, slug_t y, uint32_t coding) {
-	if(coding == FLOAT_CODING) {
-		append(out, x);
-		append(out, y);
+// Appends the points of one shape in its coding.
+class PointWriter {
+public:
+	PointWriter(uint8_t* out, uint32_t coding): _out(out), _float(coding == FLOAT_CODING), _scale(_float ? 1 : std::ldexp(1.0, int(coding))) {}
+
+	void put(slug_t x, slug_t y) {
+		if(_float) {
+			store(x);
+			store(y);
+		}
+
+		else {
+			store(static_cast<int16_t>(double(x) * _scale));
+			store(static_cast<int16_t>(double(y) * _scale));
+		}
 	}
 
-	else {
-		append(out, static_cast<int16_t>(std::ldexp(double(x), int(coding))));
-		append(out, static_cast<int16_t>(std::ldexp(double(y), int(coding))));
+	uint8_t* end() const noexcept { return _out; }
+
+private:
+	template<typename T>
+	void store(T value) {
+		std::memcpy(_out, &value, sizeof(T));
+		_out += sizeof(T);
 	}
-}
+
+	uint8_t* _out;
+	bool _float;
+	double _scale;
+};
 
 // Reads the points of one shape; `scale` is 2^-coding for the integer coding.
 class PointReader {
@@ -114,14 +129,18 @@ private:
 } // namespace
 
 std::vector<uint8_t> encodeCurveRuns(const std::vector<Shape>& shapes) {
-	std::vector<uint8_t> out;
+	// First the coding and runs of every shape, to size the buffer once.
+	std::vector<uint32_t> codings;
 	std::vector<uint32_t> runs;
+	std::vector<std::size_t> runCounts;
+	std::size_t total = 0;
+
+	codings.reserve(shapes.size());
+	runCounts.reserve(shapes.size());
 
 	for(const Shape& shape : shapes) {
 		const Curves& curves = shape.curves;
-		const uint32_t coding = codingOf(curves);
-
-		runs.clear();
+		const std::size_t first = runs.size();
 
 		for(std::size_t i = 0; i < curves.size(); i++) {
 			if(i == 0 || !continues(curves[i - 1], curves[i])) runs.push_back(0);
@@ -129,22 +148,42 @@ std::vector<uint8_t> encodeCurveRuns(const std::vector<Shape>& shapes) {
 			runs.back()++;
 		}
 
-		append(out, static_cast<uint32_t>(curves.size()));
-		append(out, static_cast<uint32_t>(runs.size()));
-		append(out, coding);
+		const std::size_t runCount = runs.size() - first;
+		const std::size_t points = runCount + 2 * curves.size();
 
-		for(uint32_t length : runs) append(out, length);
+		codings.push_back(codingOf(curves));
+		runCounts.push_back(runCount);
+		total += SEGMENT_HEADER_BYTES + 4 * runCount + points * (codings.back() == FLOAT_CODING ? 2 * sizeof(slug_t) : 2 * sizeof(int16_t));
+	}
 
-		std::size_t at = 0;
+	std::vector<uint8_t> out(total);
+	uint8_t* at = out.data();
+	const uint32_t* run = runs.data();
 
-		for(uint32_t length : runs) {
-			appendPoint(out, curves[at].x1, curves[at].y1, coding);
+	for(std::size_t s = 0; s < shapes.size(); s++) {
+		const Curves& curves = shapes[s].curves;
+		const uint32_t header[] = {static_cast<uint32_t>(curves.size()), static_cast<uint32_t>(runCounts[s]), codings[s]};
 
-			for(uint32_t k = 0; k < length; k++, at++) {
-				appendPoint(out, curves[at].x2, curves[at].y2, coding);
-				appendPoint(out, curves[at].x3, curves[at].y3, coding);
+		std::memcpy(at, header, sizeof(header));
+		at += sizeof(header);
+
+		if(runCounts[s]) std::memcpy(at, run, 4 * runCounts[s]);
+
+		at += 4 * runCounts[s];
+
+		PointWriter points(at, codings[s]);
+		std::size_t c = 0;
+
+		for(const uint32_t* end = run + runCounts[s]; run != end; run++) {
+			points.put(curves[c].x1, curves[c].y1);
+
+			for(uint32_t k = 0; k < *run; k++, c++) {
+				points.put(curves[c].x2, curves[c].y2);
+				points.put(curves[c].x3, curves[c].y3);
 			}
 		}
+
+		at = points.end();
 	}
 
 	return out;

@@ -23,7 +23,7 @@ inline constexpr uint32_t FORMAT_VERSION = 2;
 inline constexpr uint32_t CONTAINER_VERSION = 1;
 
 // A file that cannot be read: what() is "slughorn::serial: '<source>': <field>: <problem>",
-// e.g. "slughorn::serial: 'font.slugb': shapes[3].band_tex_x: 600 is outside the band texture
+// e.g. "slughorn::serial: 'font.slugb': shapes[3].band_tex_x: is 600: the band block is outside the band texture
 // (width 512)". `field` is empty for problems of the file as a whole.
 class ReadError : public std::runtime_error {
 public:

@@ -1,0 +1,261 @@
+// The compact parts of atlas files: curve runs (exact int16 or float32 coordinates), uniform
+// splits left out, the .slugb shape table, and the per-shape checks against the textures.
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include <slughorn/serial.hpp>
+
+#include "atlas_equality.hpp"
+#include "feature_atlas.hpp"
+#include "test_shapes.hpp"
+
+using namespace slughorn;
+namespace serial = slughorn::serial;
+
+namespace {
+
+std::string toJSON(const Atlas& atlas) {
+	std::ostringstream out;
+
+	serial::writeJSON(atlas, out);
+
+	return out.str();
+}
+
+std::string toBinary(const Atlas& atlas) {
+	std::ostringstream out;
+
+	serial::writeBinary(atlas, out);
+
+	return out.str();
+}
+
+Atlas fromString(const std::string& bytes, const std::string& source = "test") {
+	return serial::read(std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()), source);
+}
+
+std::string readError(const std::string& bytes) {
+	try {
+		fromString(bytes, "bad.slugb");
+	} catch(const serial::ReadError& error) {
+		return error.what();
+	}
+
+	ADD_FAILURE() << "no ReadError";
+
+	return {};
+}
+
+bool contains(const std::string& text, const std::string& fragment) {
+	return text.find(fragment) != std::string::npos;
+}
+
+// A .slugb file with its JSON chunk parsed, to edit bytes of one bufferView.
+struct BinaryFile {
+	std::string bytes;
+	nlohmann::json json;
+	std::size_t bin = 0;
+
+	explicit BinaryFile(const Atlas& atlas): bytes(toBinary(atlas)) {
+		uint32_t jsonLength = 0;
+
+		std::memcpy(&jsonLength, bytes.data() + 12, 4);
+		json = nlohmann::json::parse(bytes.substr(20, jsonLength));
+		bin = 20 + jsonLength + 8;
+	}
+
+	// The file offset of byte `at` of the bufferView the root field `view` refers to.
+	std::size_t offset(const char* view, std::size_t at = 0) const {
+		return bin + json["bufferViews"][json[view].get<std::size_t>()]["byteOffset"].get<std::size_t>() + at;
+	}
+
+	template<typename T>
+	std::string with(std::size_t at, T value) const {
+		std::string edited = bytes;
+
+		std::memcpy(edited.data() + at, &value, sizeof(T));
+
+		return edited;
+	}
+
+	template<typename T>
+	T get(std::size_t at) const {
+		T value;
+
+		std::memcpy(&value, bytes.data() + at, sizeof(T));
+
+		return value;
+	}
+};
+
+// Every coordinate bit of every shape, compared as bits (so -0 and +0 differ).
+void expectSameCurveBits(const Atlas& a, const Atlas& b) {
+	ASSERT_EQ(a.shapes().size(), b.shapes().size());
+
+	for(std::size_t i = 0; i < a.shapes().size(); i++) {
+		const Curves& x = a.shapes()[i].curves;
+		const Curves& y = b.shapes()[i].curves;
+
+		ASSERT_EQ(x.size(), y.size()) << a.shapes()[i].key;
+		EXPECT_EQ(std::memcmp(x.data(), y.data(), x.size() * sizeof(Curve)), 0) << a.shapes()[i].key;
+	}
+}
+
+Atlas::ShapeInfo given(Curves curves) {
+	Atlas::ShapeInfo info;
+
+	info.curves = std::move(curves);
+	info.autoMetrics = false;
+
+	return info;
+}
+
+} // namespace
+
+TEST(SerialBinary, CurveRunsKeepEveryBitOfEveryCoding) {
+	Atlas atlas(64);
+
+	// Font units / 2048 (the int16 coding), two contours (two runs).
+	atlas.addShape("dyadic", given(test::joined(test::rectangle(0.125, 0, 0.5, 0.75), test::rectangle(0.25, 0.25, 0.375, 0.5))));
+	// Decimal fractions need float32.
+	atlas.addShape("decimal", given(test::circle(0.5, 0.5, 0.3, 7)));
+
+	// A negative zero would come back as +0 from an integer: float32.
+	Curves signedZero = test::rectangle(0, 0, 1, 1);
+
+	signedZero[0].x1 = -0.0f;
+	signedZero.back().x3 = -0.0f;
+	atlas.addShape("signed zero", given(signedZero));
+	// Too large for int16, and too fine for 2^-63.
+	atlas.addShape("large", given(test::rectangle(20000.5, 0, 20001, 1)));
+	atlas.addShape("tiny", given(test::rectangle(0, 0, 1e-30, 1e-30)));
+	// Curves that do not share endpoints: one run each.
+	atlas.addShape("loose", given({test::line(0, 0, 1, 0), test::line(1, 0.5, 0, 0.5), test::line(0, 1, 1, 1)}));
+	atlas.build();
+
+	// Segment header (curves, runs, coding): "dyadic" has 8 curves in 2 runs, 18 int16 points.
+	const BinaryFile binary(atlas);
+	const std::size_t segment1 = binary.offset("curves", 12 + 2 * 4 + 18 * 4);
+
+	EXPECT_EQ(binary.get<uint32_t>(binary.offset("curves", 4)), 2u);
+	EXPECT_EQ(binary.get<uint32_t>(binary.offset("curves", 8)), 4u);
+	EXPECT_EQ(binary.get<uint32_t>(segment1 + 8), 0xFFFFFFFFu);
+
+	for(const std::string& file : {toBinary(atlas), toJSON(atlas)}) {
+		const Atlas read = fromString(file);
+
+		test::expectSameAtlas(atlas, read);
+		expectSameCurveBits(atlas, read);
+		EXPECT_EQ(file.front() == '{' ? toJSON(read) : toBinary(read), file);
+	}
+}
+
+TEST(SerialBinary, ManyUniformBandsRoundTrip) {
+	Atlas atlas(256);
+	Atlas::ShapeInfo info = given(test::circle(0.5, 0.5, 0.45, 64));
+
+	info.numBandsX = 100;
+	info.numBandsY = Atlas::MAX_BANDS;
+	atlas.addShape('O', info);
+	atlas.build();
+	ASSERT_EQ(atlas.shapes()[0].splitsY.size(), Atlas::MAX_BANDS - 1);
+
+	for(const std::string& file : {toBinary(atlas), toJSON(atlas)}) test::expectSameAtlas(atlas, fromString(file));
+
+	// Uniform splits are rebuilt, not stored; explicit ones (the feature atlas's "ring") are kept.
+	EXPECT_FALSE(contains(toJSON(atlas), "splits_y"));
+	EXPECT_TRUE(contains(toJSON(test::featureAtlas()), "splits_x"));
+}
+
+TEST(SerialBinary, ShapeTableErrorsNameTheShapeTheFieldAndTheValue) {
+	const BinaryFile file(test::featureAtlas());
+	const std::size_t record0 = file.offset("shapes");
+	// Record layout (FORMAT.md): band_tex_x at 8, flags at 16, advance at 20; 76 bytes each.
+	const std::string position = readError(file.with<uint16_t>(record0 + 8, 600));
+
+	EXPECT_TRUE(contains(position, "'bad.slugb': shapes[0].band_tex_x: is 600: the band block is outside the band texture (width 64)")) << position;
+
+	const std::string flags = readError(file.with<uint8_t>(record0 + 76 + 16, 0x80));
+
+	EXPECT_TRUE(contains(flags, "shapes[1].flags: is 128, which sets bits with no meaning")) << flags;
+
+	const std::string advance = readError(file.with<float>(record0 + 2 * 76 + 20, std::numeric_limits<float>::infinity()));
+
+	EXPECT_TRUE(contains(advance, "shapes[2].advance: is inf, not a finite single-precision number")) << advance;
+
+	const std::string frame = readError(file.with<float>(record0 + 56, -1.0f));
+
+	EXPECT_TRUE(contains(frame, "shapes[0].frame_size: is -1.000000, not > 0")) << frame;
+
+	// A name longer than the bytes left: "ring" is shapes[1].
+	const std::string name = readError(file.with<uint32_t>(record0 + 76, 1000));
+
+	EXPECT_TRUE(contains(name, "bufferViews[4]: a name needs 1000 bytes")) << name;
+}
+
+TEST(SerialBinary, CurveRunErrorsSayWhichShapeAndWhatIsWrong) {
+	const BinaryFile file(test::featureAtlas());
+	const std::size_t segment0 = file.offset("curves");
+	const std::string lyingCount = readError(file.with<uint32_t>(segment0, 4000000000u));
+
+	EXPECT_TRUE(contains(lyingCount, "'bad.slugb': bufferViews[3]: shape 0: 4000000000 curves cannot fit")) << lyingCount;
+
+	const std::string coding = readError(file.with<uint32_t>(segment0 + 8, 64));
+
+	EXPECT_TRUE(contains(coding, "shape 0: coding 64 is neither an exponent in [0, 63]")) << coding;
+
+	const std::string runs = readError(file.with<uint32_t>(segment0 + 12, 3));
+
+	EXPECT_TRUE(contains(runs, "shape 0: the run lengths add up to 3, not its 4 curves")) << runs;
+}
+
+TEST(SerialBinary, BandBlocksAndCurveReferencesAreCheckedAgainstTheTextures) {
+	const Atlas atlas = test::featureAtlas();
+	const BinaryFile file(atlas);
+	const Shape& square = atlas.shapes()[0];
+	const Shape& ring = atlas.shapes()[1];
+	const std::size_t band = file.offset("band_texture");
+	const auto texel = [&](const Shape& s) { return band + 8 * (std::size_t(s.bandTexY) * atlas.width() + s.bandTexX); };
+
+	ASSERT_FALSE(square.bandIndirectX || square.bandIndirectY);
+	ASSERT_TRUE(ring.bandIndirectX);
+
+	// Header 0 of the square: (count, offset) in the first two channels of its first texel.
+	const std::string list = readError(file.with<uint16_t>(texel(square) + 2, 65535));
+
+	EXPECT_TRUE(contains(list, "shapes[0]: band header 0 lists")) << list;
+	EXPECT_TRUE(contains(list, "at block texel 65535, past the band texture or the block limit")) << list;
+
+	const uint16_t listTexel = file.get<uint16_t>(texel(square) + 2);
+	const std::string reference = readError(file.with<uint16_t>(texel(square) + 8 * listTexel, 60000));
+
+	EXPECT_TRUE(contains(reference, "shapes[0]: band header 0 references curve 60000, which reads past the curve texture")) << reference;
+
+	// The ring's X table follows its Y table when it has one.
+	const std::size_t tableX = texel(ring) + (ring.bandIndirectY ? 64 : 0);
+	const std::string table = readError(file.with<uint16_t>(tableX, 5));
+
+	EXPECT_TRUE(contains(table, "shapes[1]: the X indirection table is not a run of consecutive bands from 0 (slot 0 holds 5)")) << table;
+}
+
+TEST(SerialBinary, IndirectAxesMustAddressAllSlots) {
+	const std::string json = toJSON(test::featureAtlas());
+	const std::size_t at = json.find("\"band_indirect_x\": false");
+
+	ASSERT_NE(at, std::string::npos);
+
+	std::string edited = json;
+
+	edited.replace(at, 24, "\"band_indirect_x\": true ");
+
+	const std::string message = readError(edited);
+
+	EXPECT_TRUE(contains(message, "shapes[0].band_max_x: is ")) << message;
+	EXPECT_TRUE(contains(message, "but an indirect axis addresses 32 slots (31)")) << message;
+}
