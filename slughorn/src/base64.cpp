@@ -7,12 +7,13 @@ namespace slughorn {
 namespace {
 
 constexpr char ALPHABET[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-constexpr uint8_t INVALID = 0xFF;
+// Set in the decode table for characters outside the alphabet (digits are 0..63).
+constexpr uint8_t INVALID_BIT = 0x80;
 
 constexpr std::array<uint8_t, 256> decodeTable() {
 	std::array<uint8_t, 256> table{};
 
-	table.fill(INVALID);
+	table.fill(INVALID_BIT);
 
 	for(uint8_t i = 0; i < 64; i++) table[static_cast<unsigned char>(ALPHABET[i])] = i;
 
@@ -24,28 +25,27 @@ constexpr std::array<uint8_t, 256> DECODE = decodeTable();
 } // namespace
 
 std::string base64Encode(std::span<const uint8_t> bytes) {
-	std::string text;
-
-	text.reserve((bytes.size() + 2) / 3 * 4);
-
+	std::string text((bytes.size() + 2) / 3 * 4, '=');
+	char* out = text.data();
 	std::size_t i = 0;
 
-	for(; i + 3 <= bytes.size(); i += 3) {
+	for(; i + 3 <= bytes.size(); i += 3, out += 4) {
 		const uint32_t v = uint32_t(bytes[i]) << 16 | uint32_t(bytes[i + 1]) << 8 | bytes[i + 2];
 
-		text += ALPHABET[v >> 18];
-		text += ALPHABET[(v >> 12) & 63];
-		text += ALPHABET[(v >> 6) & 63];
-		text += ALPHABET[v & 63];
+		out[0] = ALPHABET[v >> 18];
+		out[1] = ALPHABET[(v >> 12) & 63];
+		out[2] = ALPHABET[(v >> 6) & 63];
+		out[3] = ALPHABET[v & 63];
 	}
 
+	// The last group: one or two bytes, the rest '=' (already there).
 	if(const std::size_t rest = bytes.size() - i; rest > 0) {
 		const uint32_t v = uint32_t(bytes[i]) << 16 | (rest == 2 ? uint32_t(bytes[i + 1]) << 8 : 0u);
 
-		text += ALPHABET[v >> 18];
-		text += ALPHABET[(v >> 12) & 63];
-		text += rest == 2 ? ALPHABET[(v >> 6) & 63] : '=';
-		text += '=';
+		out[0] = ALPHABET[v >> 18];
+		out[1] = ALPHABET[(v >> 12) & 63];
+
+		if(rest == 2) out[2] = ALPHABET[(v >> 6) & 63];
 	}
 
 	return text;
@@ -58,26 +58,27 @@ std::optional<std::vector<uint8_t>> base64Decode(std::string_view text) {
 
 	if(!text.empty() && text.back() == '=') padding = text[text.size() - 2] == '=' ? 2 : 1;
 
-	std::vector<uint8_t> bytes;
-
-	bytes.reserve(text.size() / 4 * 3);
+	std::vector<uint8_t> bytes(text.size() / 4 * 3 - padding);
+	uint8_t* out = bytes.data();
 
 	for(std::size_t i = 0; i < text.size(); i += 4) {
 		const bool last = i + 4 == text.size();
 		const std::size_t digits = last ? 4 - padding : 4;
 		uint32_t v = 0;
+		uint8_t invalid = 0;
 
 		for(std::size_t k = 0; k < 4; k++) {
 			const uint8_t d = k < digits ? DECODE[static_cast<unsigned char>(text[i + k])] : 0;
 
-			if(d == INVALID) return std::nullopt;
-
-			v = v << 6 | d;
+			invalid |= d & INVALID_BIT;
+			v = v << 6 | (d & 63);
 		}
 
-		bytes.push_back(static_cast<uint8_t>(v >> 16));
-		if(digits > 2) bytes.push_back(static_cast<uint8_t>(v >> 8));
-		if(digits > 3) bytes.push_back(static_cast<uint8_t>(v));
+		if(invalid) return std::nullopt;
+
+		*out++ = static_cast<uint8_t>(v >> 16);
+		if(digits > 2) *out++ = static_cast<uint8_t>(v >> 8);
+		if(digits > 3) *out++ = static_cast<uint8_t>(v);
 	}
 
 	return bytes;

@@ -2,9 +2,11 @@
 // Every count, index and offset is checked before use; checkShape() and Atlas::restore() then
 // check what the parts must agree on, down to every band list and curve reference.
 
+#include <bit>
 #include <stdexcept>
 
 #include "serial_curve_runs.hpp"
+#include "serial_curve_texture.hpp"
 #include "serial_document.hpp"
 #include "serial_names.hpp"
 #include "serial_shape_check.hpp"
@@ -66,8 +68,6 @@ Shape shapeOf(const Field& f, uint32_t index) {
 	s.frameY = f["frame_y"].f32();
 	s.frameSize = f["frame_size"].f32();
 	s.index = index;
-	s.curveTexX = f["curve_tex_x"].u32();
-	s.curveTexY = f["curve_tex_y"].u32();
 	s.bandTexX = f["band_tex_x"].u32();
 	s.bandTexY = f["band_tex_y"].u32();
 	s.bandMaxX = f["band_max_x"].u32(Atlas::MAX_BANDS - 1);
@@ -203,7 +203,6 @@ Atlas decodeAtlas(const Document& document, const std::string& source) {
 	if(parts.width < 16 || (parts.width & (parts.width - 1)) != 0)
 		root["width"].fail("is " + std::to_string(parts.width) + ", not a power of two in [16, " + std::to_string(Atlas::MAX_TEXTURE_WIDTH) + "]");
 
-	parts.textures.curveTexture = textureOf(document, root["curve_texture"], CURVE_TEXTURE_FORMAT, Atlas::TextureFormat::RGBA32F, 16, parts.width);
 	parts.textures.bandTexture = textureOf(document, root["band_texture"], BAND_TEXTURE_FORMAT, Atlas::TextureFormat::RGBA16UI, 8, parts.width);
 	parts.textures.gradientTexture = textureOf(document, root["gradient_texture"], GRADIENT_TEXTURE_FORMAT, Atlas::TextureFormat::RGBA8, 4, 0);
 
@@ -228,9 +227,25 @@ Atlas decodeAtlas(const Document& document, const std::string& source) {
 
 	std::vector<Curves> curves = decodeCurveRuns(document.views.at(curvesView), parts.shapes.size(), curvesMeta);
 
+	for(std::size_t i = 0; i < parts.shapes.size(); i++) parts.shapes[i].curves = std::move(curves[i]);
+
+	// The curve texture and each shape's place in it are rebuilt from the curves.
+	std::vector<std::size_t> bases;
+
+	parts.textures.curveTexture = packCurveTexture(parts.shapes, parts.width, bases);
+
+	if(parts.textures.curveTexture.height > Atlas::MAX_TEXTURE_HEIGHT)
+		curvesMeta.fail("the curves need " + std::to_string(parts.textures.curveTexture.height) + " rows of curve texture at width " +
+			std::to_string(parts.width) + ", more than " + std::to_string(Atlas::MAX_TEXTURE_HEIGHT));
+
+	const uint32_t shift = std::countr_zero(parts.width);
+
 	for(std::size_t i = 0; i < parts.shapes.size(); i++) {
-		parts.shapes[i].curves = std::move(curves[i]);
-		checkShape(parts.shapes[i], parts.textures, i, source);
+		Shape& shape = parts.shapes[i];
+
+		shape.curveTexX = static_cast<uint32_t>(bases[i] & (parts.width - 1));
+		shape.curveTexY = static_cast<uint32_t>(bases[i] >> shift);
+		checkShape(shape, parts.textures, i, source);
 	}
 
 	const Field composites = root["composites"];

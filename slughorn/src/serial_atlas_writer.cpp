@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "serial_curve_runs.hpp"
+#include "serial_curve_texture.hpp"
 #include "serial_document.hpp"
 #include "serial_names.hpp"
 #include "serial_shape_table.hpp"
@@ -59,8 +60,7 @@ Json shapeJson(const Shape& s) {
 		{"height", number(s.height, k, "height")}, {"origin_x", number(s.originX, k, "origin_x")},
 		{"origin_y", number(s.originY, k, "origin_y")}, {"fill_rule", nameOf(FILL_RULES, s.fillRule)},
 		{"frame_x", number(s.frameX, k, "frame_x")}, {"frame_y", number(s.frameY, k, "frame_y")},
-		{"frame_size", number(s.frameSize, k, "frame_size")}, {"curve_tex_x", s.curveTexX}, {"curve_tex_y", s.curveTexY},
-		{"band_tex_x", s.bandTexX}, {"band_tex_y", s.bandTexY}, {"band_max_x", s.bandMaxX}, {"band_max_y", s.bandMaxY},
+		{"frame_size", number(s.frameSize, k, "frame_size")}, {"band_tex_x", s.bandTexX}, {"band_tex_y", s.bandTexY}, {"band_max_x", s.bandMaxX}, {"band_max_y", s.bandMaxY},
 		{"band_scale_x", number(s.bandScaleX, k, "band_scale_x")}, {"band_scale_y", number(s.bandScaleY, k, "band_scale_y")},
 		{"band_offset_x", number(s.bandOffsetX, k, "band_offset_x")}, {"band_offset_y", number(s.bandOffsetY, k, "band_offset_y")},
 		{"band_indirect_x", s.bandIndirectX}, {"band_indirect_y", s.bandIndirectY}};
@@ -101,6 +101,24 @@ Json gradientJson(std::size_t index, const GradientInfo& g) {
 		{"inner_radius", number(g.innerRadius, owner, "inner_radius")}, {"stops", std::move(stops)}};
 }
 
+// The reader rebuilds the curve texture from the curves; an atlas whose texture is not what that
+// gives (a packer that no longer follows FORMAT.md) cannot be written.
+void requireRebuildableCurveTexture(const Atlas& atlas) {
+	std::vector<std::size_t> bases;
+	const Atlas::TextureData rebuilt = packCurveTexture(atlas.shapes(), atlas.width(), bases);
+	bool same = rebuilt == atlas.getCurveTextureData();
+
+	for(std::size_t i = 0; same && i < bases.size(); i++) {
+		const Shape& s = atlas.shapes()[i];
+
+		same = std::size_t(s.curveTexY) * atlas.width() + s.curveTexX == bases[i];
+	}
+
+	if(!same)
+		throw std::logic_error("slughorn::serial::write: the atlas's curve texture is not the packing FORMAT.md describes "
+			"(serial_curve_texture.cpp and Atlas::build disagree)");
+}
+
 // A bufferView of bytes built for the file.
 Json builtView(Encoded& encoded, std::vector<uint8_t> bytes, Json meta) {
 	meta["byteLength"] = bytes.size();
@@ -123,17 +141,17 @@ Encoded encodeAtlas(const Atlas& atlas, ShapeForm shapeForm) {
 	encoded.buffers.reserve(2);
 	json["asset"] = {{"generator", "slughorn"}, {"version", ASSET_VERSION}, {"format_version", FORMAT_VERSION}};
 	json["width"] = atlas.width();
-	json["bufferViews"] = Json::array({textureView(atlas.getCurveTextureData(), CURVE_TEXTURE_FORMAT),
-		textureView(atlas.getBandTextureData(), BAND_TEXTURE_FORMAT), textureView(atlas.getGradientTextureData(), GRADIENT_TEXTURE_FORMAT)});
-	encoded.views = {atlas.getCurveTextureData().bytes, atlas.getBandTextureData().bytes, atlas.getGradientTextureData().bytes};
-	json["curve_texture"] = 0;
-	json["band_texture"] = 1;
-	json["gradient_texture"] = 2;
-	json["curves"] = 3;
+	json["bufferViews"] = Json::array({textureView(atlas.getBandTextureData(), BAND_TEXTURE_FORMAT),
+		textureView(atlas.getGradientTextureData(), GRADIENT_TEXTURE_FORMAT)});
+	encoded.views = {atlas.getBandTextureData().bytes, atlas.getGradientTextureData().bytes};
+	json["band_texture"] = 0;
+	json["gradient_texture"] = 1;
+	json["curves"] = 2;
 	json["bufferViews"].push_back(builtView(encoded, encodeCurveRuns(shapes), {{"format", CURVE_RUNS_FORMAT}}));
+	requireRebuildableCurveTexture(atlas);
 
 	if(shapeForm == ShapeForm::Table) {
-		json["shapes"] = 4;
+		json["shapes"] = 3;
 		json["bufferViews"].push_back(builtView(encoded, encodeShapeTable(shapes), {{"format", SHAPE_TABLE_FORMAT}, {"count", shapes.size()}}));
 	}
 

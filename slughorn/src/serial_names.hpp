@@ -11,7 +11,6 @@
 namespace slughorn::serial::detail {
 
 // The format string of each texture, as in glTF-like bufferViews.
-inline constexpr const char* CURVE_TEXTURE_FORMAT = "RGBA32F";
 inline constexpr const char* BAND_TEXTURE_FORMAT = "RGBA16UI";
 inline constexpr const char* GRADIENT_TEXTURE_FORMAT = "RGBA8";
 // Em-space curves of all shapes (serial_curve_runs.hpp).

@@ -15,7 +15,7 @@ namespace slughorn::serial::detail {
 
 namespace {
 
-constexpr std::size_t RECORD_BYTES = 76;
+constexpr std::size_t RECORD_BYTES = 72;
 
 enum Flag : uint8_t {
 	NAME_KEY = 1,          // key holds the byte length of a name, not a codepoint
@@ -34,7 +34,7 @@ constexpr std::pair<const char*, FloatField> FLOAT_FIELDS[] = {{"advance", &Shap
 	{"origin_y", &Shape::originY}, {"frame_x", &Shape::frameX}, {"frame_y", &Shape::frameY}, {"frame_size", &Shape::frameSize},
 	{"band_scale_x", &Shape::bandScaleX}, {"band_scale_y", &Shape::bandScaleY}, {"band_offset_x", &Shape::bandOffsetX},
 	{"band_offset_y", &Shape::bandOffsetY}};
-constexpr std::size_t FLOATS_AT = 20;
+constexpr std::size_t FLOATS_AT = 16;
 
 static_assert(FLOATS_AT + std::size(FLOAT_FIELDS) * sizeof(slug_t) == RECORD_BYTES);
 
@@ -78,8 +78,6 @@ std::vector<uint8_t> encodeShapeTable(const std::vector<Shape>& shapes) {
 			(uniformY ? UNIFORM_SPLITS_Y : 0));
 
 		append(out, s.key.isName() ? static_cast<uint32_t>(s.key.name().size()) : s.key.codepoint());
-		append(out, position(s.curveTexX));
-		append(out, position(s.curveTexY));
 		append(out, position(s.bandTexX));
 		append(out, position(s.bandTexY));
 		append(out, small(s.bandMaxX, s, "X bands"));
@@ -123,7 +121,7 @@ std::vector<Shape> decodeShapeTable(std::span<const uint8_t> bytes, uint32_t cou
 	for(uint32_t i = 0; i < count; i++) {
 		const uint8_t* record = bytes.data() + std::size_t(i) * RECORD_BYTES;
 
-		splitBytes += (std::size_t(record[14]) + record[15]) * sizeof(slug_t);
+		splitBytes += (std::size_t(record[10]) + record[11]) * sizeof(slug_t);
 	}
 
 	const std::size_t recordBytes = std::size_t(count) * RECORD_BYTES;
@@ -141,11 +139,11 @@ std::vector<Shape> decodeShapeTable(std::span<const uint8_t> bytes, uint32_t cou
 		const auto fail = [&](const char* name, const std::string& problem) {
 			throw ReadError(source, "shapes[" + std::to_string(i) + "]." + name, problem);
 		};
-		const uint8_t flags = record[16];
+		const uint8_t flags = record[12];
 		Shape& s = shapes[i];
 
 		if(flags & ~KNOWN_FLAGS) fail("flags", "is " + std::to_string(flags) + ", which sets bits with no meaning");
-		if(record[17] || record[18] || record[19]) fail("flags", "is followed by non-zero reserved bytes");
+		if(record[13] || record[14] || record[15]) fail("flags", "is followed by non-zero reserved bytes");
 
 		const uint32_t key = field<uint32_t>(record, 0);
 
@@ -159,12 +157,10 @@ std::vector<Shape> decodeShapeTable(std::span<const uint8_t> bytes, uint32_t cou
 
 		s.index = i;
 		s.fillRule = flags & EVEN_ODD ? FillRule::EvenOdd : FillRule::NonZero;
-		s.curveTexX = field<uint16_t>(record, 4);
-		s.curveTexY = field<uint16_t>(record, 6);
-		s.bandTexX = field<uint16_t>(record, 8);
-		s.bandTexY = field<uint16_t>(record, 10);
-		s.bandMaxX = record[12];
-		s.bandMaxY = record[13];
+		s.bandTexX = field<uint16_t>(record, 4);
+		s.bandTexY = field<uint16_t>(record, 6);
+		s.bandMaxX = record[8];
+		s.bandMaxY = record[9];
 		s.bandIndirectX = flags & INDIRECT_X;
 		s.bandIndirectY = flags & INDIRECT_Y;
 
@@ -186,8 +182,8 @@ std::vector<Shape> decodeShapeTable(std::span<const uint8_t> bytes, uint32_t cou
 			}
 		};
 
-		readSplits(s.splitsX, record[14], flags & UNIFORM_SPLITS_X, s.bandMaxX, "splits_x");
-		readSplits(s.splitsY, record[15], flags & UNIFORM_SPLITS_Y, s.bandMaxY, "splits_y");
+		readSplits(s.splitsX, record[10], flags & UNIFORM_SPLITS_X, s.bandMaxX, "splits_x");
+		readSplits(s.splitsY, record[11], flags & UNIFORM_SPLITS_Y, s.bandMaxY, "splits_y");
 	}
 
 	if(names.left() != 0) view.fail(std::to_string(names.left()) + " bytes are left after the names of the " + std::to_string(count) + " records");

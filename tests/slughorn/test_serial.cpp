@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <tuple>
 
 #include <slughorn/render.hpp>
 #include <slughorn/serial.hpp>
@@ -211,16 +212,24 @@ TEST(Serial, BinaryContainerErrorsSayWhatIsWrong) {
 
 TEST(Serial, LyingBufferViewsAreRejectedBeforeUse) {
 	std::string binary = toBinary(test::featureAtlas());
-	const std::string offset = "\"byteLength\":";
-	// The curve texture's byteLength is the first in the compact JSON chunk: make it huge
+	const std::string key = "\"byteLength\":";
+	// The longest byteLength in the compact JSON chunk becomes all nines: far past the BIN chunk,
 	// without changing the JSON's length.
-	const std::size_t at = binary.find(offset) + offset.size();
-	const std::size_t digits = binary.find_first_not_of("0123456789", at) - at;
+	std::size_t at = 0;
+	std::size_t digits = 0;
+	std::size_t view = 0;
+
+	for(std::size_t i = 0, from = binary.find(key); from != std::string::npos; i++, from = binary.find(key, from + 1)) {
+		const std::size_t start = from + key.size();
+		const std::size_t n = binary.find_first_not_of("0123456789", start) - start;
+
+		if(n > digits) std::tie(at, digits, view) = std::tuple(start, n, i);
+	}
 
 	binary.replace(at, digits, std::string(digits, '9'));
 
 	const std::string message = readError(binary);
 
-	EXPECT_TRUE(contains(message, "bufferViews[0].byteLength")) << message;
-	EXPECT_TRUE(contains(message, "run past the BIN chunk") || contains(message, "not an integer")) << message;
+	EXPECT_TRUE(contains(message, "bufferViews[" + std::to_string(view) + "].byteLength")) << message;
+	EXPECT_TRUE(contains(message, "run past the BIN chunk")) << message;
 }

@@ -176,27 +176,27 @@ TEST(SerialBinary, ManyUniformBandsRoundTrip) {
 TEST(SerialBinary, ShapeTableErrorsNameTheShapeTheFieldAndTheValue) {
 	const BinaryFile file(test::featureAtlas());
 	const std::size_t record0 = file.offset("shapes");
-	// Record layout (FORMAT.md): band_tex_x at 8, flags at 16, advance at 20; 76 bytes each.
-	const std::string position = readError(file.with<uint16_t>(record0 + 8, 600));
+	// Record layout (FORMAT.md): band_tex_x at 4, flags at 12, advance at 16; 72 bytes each.
+	const std::string position = readError(file.with<uint16_t>(record0 + 4, 600));
 
 	EXPECT_TRUE(contains(position, "'bad.slugb': shapes[0].band_tex_x: is 600: the band block is outside the band texture (width 64)")) << position;
 
-	const std::string flags = readError(file.with<uint8_t>(record0 + 76 + 16, 0x80));
+	const std::string flags = readError(file.with<uint8_t>(record0 + 72 + 12, 0x80));
 
 	EXPECT_TRUE(contains(flags, "shapes[1].flags: is 128, which sets bits with no meaning")) << flags;
 
-	const std::string advance = readError(file.with<float>(record0 + 2 * 76 + 20, std::numeric_limits<float>::infinity()));
+	const std::string advance = readError(file.with<float>(record0 + 2 * 72 + 16, std::numeric_limits<float>::infinity()));
 
 	EXPECT_TRUE(contains(advance, "shapes[2].advance: is inf, not a finite single-precision number")) << advance;
 
-	const std::string frame = readError(file.with<float>(record0 + 56, -1.0f));
+	const std::string frame = readError(file.with<float>(record0 + 52, -1.0f));
 
 	EXPECT_TRUE(contains(frame, "shapes[0].frame_size: is -1.000000, not > 0")) << frame;
 
 	// A name longer than the bytes left: "ring" is shapes[1].
-	const std::string name = readError(file.with<uint32_t>(record0 + 76, 1000));
+	const std::string name = readError(file.with<uint32_t>(record0 + 72, 1000));
 
-	EXPECT_TRUE(contains(name, "bufferViews[4]: a name needs 1000 bytes")) << name;
+	EXPECT_TRUE(contains(name, "bufferViews[3]: a name needs 1000 bytes")) << name;
 }
 
 TEST(SerialBinary, CurveRunErrorsSayWhichShapeAndWhatIsWrong) {
@@ -204,7 +204,7 @@ TEST(SerialBinary, CurveRunErrorsSayWhichShapeAndWhatIsWrong) {
 	const std::size_t segment0 = file.offset("curves");
 	const std::string lyingCount = readError(file.with<uint32_t>(segment0, 4000000000u));
 
-	EXPECT_TRUE(contains(lyingCount, "'bad.slugb': bufferViews[3]: shape 0: 4000000000 curves cannot fit")) << lyingCount;
+	EXPECT_TRUE(contains(lyingCount, "'bad.slugb': bufferViews[2]: shape 0: 4000000000 curves cannot fit")) << lyingCount;
 
 	const std::string coding = readError(file.with<uint32_t>(segment0 + 8, 64));
 
@@ -258,4 +258,30 @@ TEST(SerialBinary, IndirectAxesMustAddressAllSlots) {
 
 	EXPECT_TRUE(contains(message, "shapes[0].band_max_x: is ")) << message;
 	EXPECT_TRUE(contains(message, "but an indirect axis addresses 32 slots (31)")) << message;
+}
+
+TEST(SerialBinary, TheCurveTextureIsRebuiltFromTheCurves) {
+	const Atlas atlas = test::featureAtlas();
+	const std::string binary = toBinary(atlas);
+
+	EXPECT_FALSE(contains(binary, "RGBA32F"));
+	EXPECT_EQ(fromString(binary).getCurveTextureData(), atlas.getCurveTextureData());
+
+	// An atlas whose curve texture is not the documented packing of its curves cannot be written.
+	Atlas::BuiltParts parts;
+
+	parts.width = atlas.width();
+	parts.shapes = atlas.shapes();
+	parts.gradients = atlas.gradients();
+	parts.textures = atlas.textures();
+	parts.stats = atlas.getPackingStats();
+
+	for(const Key& key : atlas.compositeKeys()) parts.composites.emplace_back(key, *atlas.getComposite(key));
+
+	parts.textures.curveTexture.bytes[0] ^= 1;
+
+	const Atlas altered = Atlas::restore(std::move(parts));
+
+	EXPECT_THROW(toBinary(altered), std::logic_error);
+	EXPECT_THROW(toJSON(altered), std::logic_error);
 }
