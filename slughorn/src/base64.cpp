@@ -24,9 +24,12 @@ constexpr std::array<uint8_t, 256> DECODE = decodeTable();
 
 } // namespace
 
-std::string base64Encode(std::span<const uint8_t> bytes) {
-	std::string text((bytes.size() + 2) / 3 * 4, '=');
-	char* out = text.data();
+void base64Append(std::span<const uint8_t> bytes, std::string& text) {
+	const std::size_t start = text.size();
+
+	text.resize(start + (bytes.size() + 2) / 3 * 4, '=');
+
+	char* out = text.data() + start;
 	std::size_t i = 0;
 
 	for(; i + 3 <= bytes.size(); i += 3, out += 4) {
@@ -47,8 +50,6 @@ std::string base64Encode(std::span<const uint8_t> bytes) {
 
 		if(rest == 2) out[2] = ALPHABET[(v >> 6) & 63];
 	}
-
-	return text;
 }
 
 std::optional<std::vector<uint8_t>> base64Decode(std::string_view text) {

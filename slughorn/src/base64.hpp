@@ -11,7 +11,8 @@
 
 namespace slughorn {
 
-std::string base64Encode(std::span<const uint8_t> bytes);
+// Appends the base64 of `bytes` to `text`.
+void base64Append(std::span<const uint8_t> bytes, std::string& text);
 
 // The decoded bytes, or nothing when `text` is not canonical padded base64 (wrong length,
 // a character outside the alphabet, misplaced padding).

@@ -16,15 +16,37 @@ constexpr std::size_t MAX_VIEWS = 64;
 } // namespace
 
 void writeJsonForm(Encoded encoded, std::ostream& out) {
+	// The base64 goes straight into the text: the JSON serializer would copy and escape-check
+	// megabytes of it one character at a time. Each view gets an empty "data" placeholder; they
+	// are the first "data" members after "bufferViews", which only "asset" and "band_texture"
+	// (no user strings) precede in the sorted dump.
+	std::size_t base64Bytes = 0;
+
 	for(std::size_t i = 0; i < encoded.views.size(); i++) {
 		Json& view = encoded.json["bufferViews"][i];
 
 		view["byteOffset"] = 0;
-		view["data"] = base64Encode(encoded.views.at(i));
+		view["data"] = "";
+		base64Bytes += (encoded.views.at(i).size() + 2) / 3 * 4;
 	}
 
-	const std::string text = encoded.json.dump(1, '\t') + "\n";
+	const std::string json = encoded.json.dump(1, '\t');
+	const std::string placeholder = "\"data\": \"";
+	std::string text;
+	std::size_t from = 0;
+	std::size_t at = json.find("\"bufferViews\"");
 
+	text.reserve(json.size() + base64Bytes + 1);
+
+	for(const std::span<const uint8_t> view : encoded.views) {
+		at = json.find(placeholder + "\"", at) + placeholder.size();
+		text.append(json, from, at - from);
+		base64Append(view, text);
+		from = at;
+	}
+
+	text.append(json, from, std::string::npos);
+	text += '\n';
 	out.write(text.data(), static_cast<std::streamsize>(text.size()));
 }
 
