@@ -233,3 +233,14 @@ TEST(Serial, LyingBufferViewsAreRejectedBeforeUse) {
 	EXPECT_TRUE(contains(message, "bufferViews[" + std::to_string(view) + "].byteLength")) << message;
 	EXPECT_TRUE(contains(message, "run past the BIN chunk")) << message;
 }
+
+TEST(Serial, JsonBuffersReadWhateverTheirSpelling) {
+	const Atlas atlas = test::featureAtlas();
+	const std::string json = toJSON(atlas);
+
+	// Base64 is moved out of the text before parsing: other spacing and an escaped key (left to
+	// the parser) read the same, and moved data is still checked against its byteLength.
+	test::expectSameAtlas(atlas, fromString(replaced(json, "\"data\": \"", "\"data\" \n:\t \"")));
+	test::expectSameAtlas(atlas, fromString(replaced(json, "\"data\": \"", "\"d\\u0061ta\": \"")));
+	EXPECT_TRUE(contains(readError(replaced(json, "\"data\": \"", "\"data\": \"1234")), "bufferViews[0].data: decodes to"));
+}
