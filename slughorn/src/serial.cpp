@@ -95,7 +95,10 @@ Atlas read(std::span<const uint8_t> bytes, const std::string& source) {
 	if(format > FORMAT_VERSION)
 		asset["format_version"].fail(std::to_string(format) + " is newer than this reader (" + std::to_string(FORMAT_VERSION) +
 			"); the file was written by a newer slughorn");
-	if(format == 0) asset["format_version"].fail("is 0");
+	// Format 1 was never released: no reader of it is kept.
+	if(format < FORMAT_VERSION)
+		asset["format_version"].fail(std::to_string(format) + " is an earlier layout than this reader's (" + std::to_string(FORMAT_VERSION) +
+			"), which it does not read; write the atlas again from its source");
 
 	return detail::decodeAtlas(document, source);
 }

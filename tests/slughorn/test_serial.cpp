@@ -179,6 +179,8 @@ TEST(Serial, NewerVersionsSaySo) {
 	const std::string format = readError(replaced(json, "\"format_version\": 2", "\"format_version\": 3"));
 
 	EXPECT_TRUE(contains(format, "asset.format_version: 3 is newer than this reader (2)")) << format;
+	EXPECT_TRUE(contains(readError(replaced(json, "\"format_version\": 2", "\"format_version\": 1")),
+		"asset.format_version: 1 is an earlier layout than this reader's (2)"));
 	EXPECT_TRUE(contains(readError(replaced(json, "\"version\": \"2.0\"", "\"version\": \"3.0\"")), "asset.version: is '3.0'"));
 
 	std::string binary = toBinary(test::featureAtlas());
