@@ -2,7 +2,6 @@
 // Every count, index and offset is checked before use; checkShape() and Atlas::restore() then
 // check what the parts must agree on, down to every band list and curve reference.
 
-#include <bit>
 #include <stdexcept>
 
 #include "serial_curve_runs.hpp"
@@ -13,6 +12,7 @@
 #include "serial_shape_table.hpp"
 #include "serial_splits.hpp"
 #include "slughorn/serial.hpp"
+#include "texture_layout.hpp"
 
 namespace slughorn::serial::detail {
 
@@ -238,7 +238,7 @@ Atlas decodeAtlas(const Document& document, const std::string& source) {
 		curvesMeta.fail("the curves need " + std::to_string(parts.textures.curveTexture.height) + " rows of curve texture at width " +
 			std::to_string(parts.width) + ", more than " + std::to_string(Atlas::MAX_TEXTURE_HEIGHT));
 
-	const uint32_t shift = std::countr_zero(parts.width);
+	const uint32_t shift = layout::widthShift(parts.width);
 
 	for(std::size_t i = 0; i < parts.shapes.size(); i++) {
 		Shape& shape = parts.shapes[i];
