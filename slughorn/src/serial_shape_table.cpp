@@ -34,6 +34,12 @@ constexpr std::pair<const char*, FloatField> FLOAT_FIELDS[] = {{"advance", &Shap
 	{"origin_y", &Shape::originY}, {"frame_x", &Shape::frameX}, {"frame_y", &Shape::frameY}, {"frame_size", &Shape::frameSize},
 	{"band_scale_x", &Shape::bandScaleX}, {"band_scale_y", &Shape::bandScaleY}, {"band_offset_x", &Shape::bandOffsetX},
 	{"band_offset_y", &Shape::bandOffsetY}};
+// Byte offsets in a record (FORMAT.md, "Shape table"); the writer appends them in this order.
+constexpr std::size_t KEY_AT = 0;
+constexpr std::size_t BAND_TEX_AT = 4;     // u16 x, u16 y
+constexpr std::size_t BAND_MAX_AT = 8;     // u8 x, u8 y
+constexpr std::size_t SPLIT_COUNTS_AT = 10; // u8 x, u8 y
+constexpr std::size_t FLAGS_AT = 12;       // then three zero bytes
 constexpr std::size_t FLOATS_AT = 16;
 
 static_assert(FLOATS_AT + std::size(FLOAT_FIELDS) * sizeof(slug_t) == RECORD_BYTES);
@@ -121,7 +127,7 @@ std::vector<Shape> decodeShapeTable(std::span<const uint8_t> bytes, uint32_t cou
 	for(uint32_t i = 0; i < count; i++) {
 		const uint8_t* record = bytes.data() + std::size_t(i) * RECORD_BYTES;
 
-		splitBytes += (std::size_t(record[10]) + record[11]) * sizeof(slug_t);
+		splitBytes += (std::size_t(record[SPLIT_COUNTS_AT]) + record[SPLIT_COUNTS_AT + 1]) * sizeof(slug_t);
 	}
 
 	const std::size_t recordBytes = std::size_t(count) * RECORD_BYTES;
@@ -139,13 +145,13 @@ std::vector<Shape> decodeShapeTable(std::span<const uint8_t> bytes, uint32_t cou
 		const auto fail = [&](const char* name, const std::string& problem) {
 			throw ReadError(source, "shapes[" + std::to_string(i) + "]." + name, problem);
 		};
-		const uint8_t flags = record[12];
+		const uint8_t flags = record[FLAGS_AT];
 		Shape& s = shapes[i];
 
 		if(flags & ~KNOWN_FLAGS) fail("flags", "is " + std::to_string(flags) + ", which sets bits with no meaning");
-		if(record[13] || record[14] || record[15]) fail("flags", "is followed by non-zero reserved bytes");
+		if(record[FLAGS_AT + 1] || record[FLAGS_AT + 2] || record[FLAGS_AT + 3]) fail("flags", "is followed by non-zero reserved bytes");
 
-		const uint32_t key = field<uint32_t>(record, 0);
+		const uint32_t key = field<uint32_t>(record, KEY_AT);
 
 		if(flags & NAME_KEY) {
 			const std::span<const uint8_t> name = names.take(key, "a name");
@@ -157,10 +163,10 @@ std::vector<Shape> decodeShapeTable(std::span<const uint8_t> bytes, uint32_t cou
 
 		s.index = i;
 		s.fillRule = flags & EVEN_ODD ? FillRule::EvenOdd : FillRule::NonZero;
-		s.bandTexX = field<uint16_t>(record, 4);
-		s.bandTexY = field<uint16_t>(record, 6);
-		s.bandMaxX = record[8];
-		s.bandMaxY = record[9];
+		s.bandTexX = field<uint16_t>(record, BAND_TEX_AT);
+		s.bandTexY = field<uint16_t>(record, BAND_TEX_AT + 2);
+		s.bandMaxX = record[BAND_MAX_AT];
+		s.bandMaxY = record[BAND_MAX_AT + 1];
 		s.bandIndirectX = flags & INDIRECT_X;
 		s.bandIndirectY = flags & INDIRECT_Y;
 
@@ -182,8 +188,8 @@ std::vector<Shape> decodeShapeTable(std::span<const uint8_t> bytes, uint32_t cou
 			}
 		};
 
-		readSplits(s.splitsX, record[10], flags & UNIFORM_SPLITS_X, s.bandMaxX, "splits_x");
-		readSplits(s.splitsY, record[11], flags & UNIFORM_SPLITS_Y, s.bandMaxY, "splits_y");
+		readSplits(s.splitsX, record[SPLIT_COUNTS_AT], flags & UNIFORM_SPLITS_X, s.bandMaxX, "splits_x");
+		readSplits(s.splitsY, record[SPLIT_COUNTS_AT + 1], flags & UNIFORM_SPLITS_Y, s.bandMaxY, "splits_y");
 	}
 
 	if(names.left() != 0) view.fail(std::to_string(names.left()) + " bytes are left after the names of the " + std::to_string(count) + " records");
