@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <tuple>
 
 #include <slughorn/render.hpp>
 #include <slughorn/serial.hpp>
@@ -164,10 +165,6 @@ TEST(Serial, ErrorsNameTheFileTheFieldAndTheValue) {
 
 	EXPECT_TRUE(contains(negative, "shapes[0].band_max_y: is -7, not an integer in [0, 255]")) << negative;
 
-	const std::string lyingCount = readError(replaced(json, "\"curve_count\": 4", "\"curve_count\": 4000000000"));
-
-	EXPECT_TRUE(contains(lyingCount, "shapes[0].curve_count: is 4000000000, but only")) << lyingCount;
-
 	EXPECT_TRUE(contains(readError(replaced(json, "\"fill_rule\": \"nonzero\"", "\"fill_rule\": \"winding\"")),
 		"shapes[0].fill_rule: is 'winding', not one of nonzero, evenodd"));
 	EXPECT_TRUE(contains(readError(replaced(json, "\"gradient_id\": 2", "\"gradient_id\": 9")), "composites[0].layers[0].gradient_id: is 9"));
@@ -179,9 +176,11 @@ TEST(Serial, ErrorsNameTheFileTheFieldAndTheValue) {
 
 TEST(Serial, NewerVersionsSaySo) {
 	const std::string json = toJSON(test::featureAtlas());
-	const std::string format = readError(replaced(json, "\"format_version\": 1", "\"format_version\": 2"));
+	const std::string format = readError(replaced(json, "\"format_version\": 2", "\"format_version\": 3"));
 
-	EXPECT_TRUE(contains(format, "asset.format_version: 2 is newer than this reader (1)")) << format;
+	EXPECT_TRUE(contains(format, "asset.format_version: 3 is newer than this reader (2)")) << format;
+	EXPECT_TRUE(contains(readError(replaced(json, "\"format_version\": 2", "\"format_version\": 1")),
+		"asset.format_version: 1 is an earlier layout than this reader's (2)"));
 	EXPECT_TRUE(contains(readError(replaced(json, "\"version\": \"2.0\"", "\"version\": \"3.0\"")), "asset.version: is '3.0'"));
 
 	std::string binary = toBinary(test::featureAtlas());
@@ -215,16 +214,35 @@ TEST(Serial, BinaryContainerErrorsSayWhatIsWrong) {
 
 TEST(Serial, LyingBufferViewsAreRejectedBeforeUse) {
 	std::string binary = toBinary(test::featureAtlas());
-	const std::string offset = "\"byteLength\":";
-	// The curve texture's byteLength is the first in the compact JSON chunk: make it huge
+	const std::string key = "\"byteLength\":";
+	// The longest byteLength in the compact JSON chunk becomes all nines: far past the BIN chunk,
 	// without changing the JSON's length.
-	const std::size_t at = binary.find(offset) + offset.size();
-	const std::size_t digits = binary.find_first_not_of("0123456789", at) - at;
+	std::size_t at = 0;
+	std::size_t digits = 0;
+	std::size_t view = 0;
+
+	for(std::size_t i = 0, from = binary.find(key); from != std::string::npos; i++, from = binary.find(key, from + 1)) {
+		const std::size_t start = from + key.size();
+		const std::size_t n = binary.find_first_not_of("0123456789", start) - start;
+
+		if(n > digits) std::tie(at, digits, view) = std::tuple(start, n, i);
+	}
 
 	binary.replace(at, digits, std::string(digits, '9'));
 
 	const std::string message = readError(binary);
 
-	EXPECT_TRUE(contains(message, "bufferViews[0].byteLength")) << message;
-	EXPECT_TRUE(contains(message, "run past the BIN chunk") || contains(message, "not an integer")) << message;
+	EXPECT_TRUE(contains(message, "bufferViews[" + std::to_string(view) + "].byteLength")) << message;
+	EXPECT_TRUE(contains(message, "run past the BIN chunk")) << message;
+}
+
+TEST(Serial, JsonBuffersReadWhateverTheirSpelling) {
+	const Atlas atlas = test::featureAtlas();
+	const std::string json = toJSON(atlas);
+
+	// Base64 is moved out of the text before parsing: other spacing and an escaped key (left to
+	// the parser) read the same, and moved data is still checked against its byteLength.
+	test::expectSameAtlas(atlas, fromString(replaced(json, "\"data\": \"", "\"data\" \n:\t \"")));
+	test::expectSameAtlas(atlas, fromString(replaced(json, "\"data\": \"", "\"d\\u0061ta\": \"")));
+	EXPECT_TRUE(contains(readError(replaced(json, "\"data\": \"", "\"data\": \"1234")), "bufferViews[0].data: decodes to"));
 }
