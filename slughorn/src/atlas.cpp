@@ -417,9 +417,14 @@ Atlas Atlas::restore(BuiltParts parts) {
 
 		if(shape.index != i) fail(name + " has index " + std::to_string(shape.index) + " at position " + std::to_string(i));
 		if(!atlas._shapeIndex.emplace(shape.key, i).second) fail(name + " appears twice");
-		if(shape.curveTexX >= parts.width || shape.curveTexY >= parts.textures.curveTexture.height)
+		// An empty shape reads nothing: build() may leave it just past the last texel.
+		const auto outside = [&](uint32_t x, uint32_t y, uint32_t height) {
+			return x >= parts.width || (y >= height && !(shape.empty() && x == 0 && y == height));
+		};
+
+		if(outside(shape.curveTexX, shape.curveTexY, parts.textures.curveTexture.height))
 			fail(name + " has its curves outside the curve texture");
-		if(shape.bandTexX >= parts.width || shape.bandTexY >= parts.textures.bandTexture.height)
+		if(outside(shape.bandTexX, shape.bandTexY, parts.textures.bandTexture.height))
 			fail(name + " has its band block outside the band texture");
 		if(!(shape.frameSize > 0) || !std::isfinite(shape.frameSize) || !std::isfinite(shape.frameX) || !std::isfinite(shape.frameY))
 			fail(name + " has an invalid local frame");

@@ -55,6 +55,15 @@ Sampler decode(const Shape& shape, const Atlas::TextureData& curveTexture, const
 	const std::size_t bandTexels = std::size_t(bandTexture.width) * bandTexture.height;
 	const std::size_t curveTexels = std::size_t(curveTexture.width) * curveTexture.height;
 
+	// An empty shape reads nothing: Atlas::build() may leave it just past the last texel.
+	if(shape.empty()) {
+		Sampler sampler;
+
+		sampler._shape = shape;
+
+		return sampler;
+	}
+
 	if(shape.bandTexX >= bandTexture.width || shape.bandTexY >= bandTexture.height) fail(shape, "band block position is outside the band texture");
 	if(shape.curveTexX >= curveTexture.width || shape.curveTexY >= curveTexture.height) fail(shape, "curve position is outside the curve texture");
 	if(shape.bandMaxX >= Atlas::MAX_BANDS || shape.bandMaxY >= Atlas::MAX_BANDS) fail(shape, "band count exceeds " + std::to_string(Atlas::MAX_BANDS));
@@ -171,6 +180,8 @@ Sample Sampler::renderLocal(slug_t localX, slug_t localY, slug_t pixelsPerUnit) 
 }
 
 Sample Sampler::renderLocalBanded(slug_t localX, slug_t localY, slug_t pixelsPerUnit) const {
+	if(_shape.empty()) return {};
+
 	coverage::RayState state;
 	const vec2 at(localX, localY);
 	const uint32_t bandY = bandIndex(localY, _shape.bandScaleY, _shape.bandOffsetY, _shape.bandMaxY, _shape.bandIndirectY, 0);

@@ -95,11 +95,13 @@ void checkPositions(const Shape& s, const Atlas::Textures& textures, const Shape
 	const auto outside = [&](const char* field, uint32_t value, uint32_t limit, const char* what, const char* side) {
 		if(value >= limit) errors.fail(field, "is " + std::to_string(value) + ": " + what + " (" + side + " " + std::to_string(limit) + ")");
 	};
+	// An empty shape reads nothing: Atlas::build() may leave it just past the last texel.
+	const auto rowLimit = [&](uint32_t x, uint32_t height) { return s.empty() && x == 0 ? height + 1 : height; };
 
 	outside("band_tex_x", s.bandTexX, band.width, "the band block is outside the band texture", "width");
-	outside("band_tex_y", s.bandTexY, band.height, "the band block is outside the band texture", "height");
+	outside("band_tex_y", s.bandTexY, rowLimit(s.bandTexX, band.height), "the band block is outside the band texture", "height");
 	outside("curve_tex_x", s.curveTexX, curve.width, "the curves are outside the curve texture", "width");
-	outside("curve_tex_y", s.curveTexY, curve.height, "the curves are outside the curve texture", "height");
+	outside("curve_tex_y", s.curveTexY, rowLimit(s.curveTexX, curve.height), "the curves are outside the curve texture", "height");
 }
 
 } // namespace

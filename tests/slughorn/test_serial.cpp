@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -94,6 +95,37 @@ TEST(Serial, BinaryRoundTripKeepsEveryFieldAndRewritesIdentically) {
 	EXPECT_EQ(toBinary(read), first);
 	// Each form converts to the other without loss.
 	EXPECT_EQ(toJSON(read), toJSON(atlas));
+}
+
+// An empty shape packed after a curve texture that ends exactly on a row boundary sits just
+// past the last texel; the atlas still reads back (it once could not).
+TEST(Serial, EmptyShapeAtTheEndOfAFullRowRoundTrips) {
+	Atlas atlas(16);
+	Atlas::ShapeInfo fifteen;
+	Atlas::ShapeInfo space;
+
+	// One closed run of 15 curves: 16 texels, exactly one row of a 16-wide texture.
+	for(int i = 0; i < 15; i++) {
+		const double a0 = 2 * 3.14159265358979 * i / 15;
+		const double a1 = 2 * 3.14159265358979 * (i + 1) / 15;
+
+		fifteen.curves.push_back({cv(std::cos(a0)), cv(std::sin(a0)), cv(0.5 * (std::cos(a0) + std::cos(a1))), cv(0.5 * (std::sin(a0) + std::sin(a1))), cv(std::cos(a1)), cv(std::sin(a1))});
+	}
+
+	for(int i = 0; i < 15; i++) fifteen.curves[std::size_t(i)].x1 = fifteen.curves[std::size_t((i + 14) % 15)].x3, fifteen.curves[std::size_t(i)].y1 = fifteen.curves[std::size_t((i + 14) % 15)].y3;
+
+	space.advance = 0.3f;
+	ASSERT_TRUE(atlas.addShape(Key("ring"), fifteen));
+	ASSERT_TRUE(atlas.addShape(Key(' '), space));
+	atlas.build();
+
+	const Atlas read = fromString(toBinary(atlas));
+
+	test::expectSameAtlas(atlas, read);
+	EXPECT_EQ(toBinary(read), toBinary(atlas));
+	EXPECT_EQ(fromString(toJSON(atlas)).shapes().size(), 2u);
+	// The CPU renderer reads nothing for it.
+	EXPECT_EQ(render::decode(read, Key(' ')).renderSampleBanded(0.1f, 0.1f).fill, 0.0f);
 }
 
 TEST(Serial, ReadAtlasRendersWithoutABackend) {
