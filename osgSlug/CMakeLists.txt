@@ -3,6 +3,8 @@
 find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osg osgDB osgUtil osgGA osgViewer)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+# Text shaping (Font, Text); private: the public headers do not include hb.h.
+pkg_check_modules(HARFBUZZ REQUIRED IMPORTED_TARGET harfbuzz)
 
 # Shaders are embedded: shaders/*.glsl become one generated source (OSGSLUG_SHADER_PATH
 # overrides them at run time).
@@ -29,7 +31,7 @@ target_include_directories(osgSlug PUBLIC
 target_include_directories(osgSlug PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(osgSlug
   PUBLIC slughorn ${OPENSCENEGRAPH_LIBRARIES}
-  PRIVATE PkgConfig::EGL $<BUILD_INTERFACE:slughorn_warnings>)
+  PRIVATE PkgConfig::EGL PkgConfig::HARFBUZZ $<BUILD_INTERFACE:slughorn_warnings>)
 # OSG's headers are not -Wconversion clean; they are system headers here.
 set_target_properties(osgSlug PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 

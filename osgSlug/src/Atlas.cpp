@@ -52,6 +52,8 @@ Atlas::~Atlas() = default;
 void Atlas::packTextures() {
 	if(!is_built()) throw std::logic_error("osgSlug::Atlas::packTextures: build() the atlas first");
 
+	_sharedStateSet = nullptr;
+
 	_curveTexture = makeTexture(getCurveTextureData(), GL_RGBA32F_ARB, GL_RGBA, GL_FLOAT, false, "osgSlug curves");
 	_bandTexture = makeTexture(getBandTextureData(), GL_RGBA16UI_EXT, GL_RGBA_INTEGER_EXT, GL_UNSIGNED_SHORT, false, "osgSlug bands");
 	_gradientTexture = getGradientTextureData().height > 0
@@ -74,6 +76,12 @@ void Atlas::packTextures() {
 
 	_shapeBuffer->setBufferObject(buffer.get());
 	_shapeBinding = new osg::ShaderStorageBufferBinding(SHAPE_BUFFER_BINDING, _shapeBuffer.get(), 0, GLsizeiptr(_shapeBuffer->size() * sizeof(GLuint)));
+}
+
+osg::StateSet* Atlas::getSharedStateSet() const {
+	if(!_sharedStateSet) _sharedStateSet = createDefaultStateSet();
+
+	return _sharedStateSet.get();
 }
 
 osg::ref_ptr<osg::StateSet> Atlas::createDefaultStateSet() const {

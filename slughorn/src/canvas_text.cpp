@@ -50,6 +50,27 @@ std::vector<uint32_t> decodeUtf8(std::string_view text, const char* verb) {
 
 } // namespace
 
+double textAnchorRise(const FontMetrics& metrics, TextAnchorY anchorY) {
+	switch(anchorY) {
+	case TextAnchorY::Baseline: return 0;
+	case TextAnchorY::CapCenter: return 0.5 * double(metrics.capHeightRatio);
+	case TextAnchorY::CapTop: return double(metrics.capHeightRatio);
+	case TextAnchorY::XCenter: return 0.5 * double(metrics.xHeightRatio);
+	}
+
+	return 0;
+}
+
+double textAlignShift(double advance, TextAlignX alignX) {
+	switch(alignX) {
+	case TextAlignX::Left: return 0;
+	case TextAlignX::Center: return 0.5 * advance;
+	case TextAlignX::Right: return advance;
+	}
+
+	return 0;
+}
+
 Canvas::GlyphRun Canvas::layoutText(std::string_view text, slug_t fontSize, slug_t x, slug_t y,
 	const FontMetrics& metrics, TextAnchorY anchorY, TextAlignX alignX, const char* verb) const {
 	if(!std::isfinite(fontSize) || !(fontSize > 0))
@@ -77,19 +98,8 @@ Canvas::GlyphRun Canvas::layoutText(std::string_view text, slug_t fontSize, slug
 		total += advance;
 	}
 
-	double rise = 0;
-
-	switch(anchorY) {
-	case TextAnchorY::Baseline: rise = 0; break;
-	case TextAnchorY::CapCenter: rise = 0.5 * double(metrics.capHeightRatio); break;
-	case TextAnchorY::CapTop: rise = double(metrics.capHeightRatio); break;
-	case TextAnchorY::XCenter: rise = 0.5 * double(metrics.xHeightRatio); break;
-	}
-
-	const double shift = alignX == TextAlignX::Center ? 0.5 * total : alignX == TextAlignX::Right ? total : 0.0;
-
-	run.penX = anchor.x - shift;
-	run.baselineY = anchor.y - rise * run.size;
+	run.penX = anchor.x - textAlignShift(total, alignX);
+	run.baselineY = anchor.y - textAnchorRise(metrics, anchorY) * run.size;
 
 	return run;
 }

@@ -45,6 +45,11 @@ public:
 	// on a parent node). Throws std::logic_error before packTextures().
 	osg::ref_ptr<osg::StateSet> createDefaultStateSet() const;
 
+	// One createDefaultStateSet(), made on first use and kept: every osgSlug::Text of this atlas
+	// merges this one's attributes (the same objects), so Texts add no textures, uniforms or
+	// programs of their own. Throws std::logic_error before packTextures().
+	osg::StateSet* getSharedStateSet() const;
+
 	osg::Texture2D* getCurveTexture() const { return _curveTexture.get(); }
 	osg::Texture2D* getBandTexture() const { return _bandTexture.get(); }
 	// Null when the atlas has no gradients.
@@ -64,6 +69,7 @@ private:
 	osg::ref_ptr<osg::Texture2D> _gradientTexture;
 	osg::ref_ptr<osg::UIntArray> _shapeBuffer;
 	osg::ref_ptr<osg::ShaderStorageBufferBinding> _shapeBinding;
+	mutable osg::ref_ptr<osg::StateSet> _sharedStateSet;
 	bool _usesEvenOdd = false;
 };
 

@@ -270,6 +270,12 @@ enum class TextAnchorY : uint8_t {
 // Where text()'s x refers to: the start, middle or end of the run's total advance.
 enum class TextAlignX : uint8_t { Left, Center, Right };
 
+// text()'s placement arithmetic, shared by every layout over FontMetrics (osgSlug::Text): how
+// far the baseline lies below the anchor, in ems, and how far the run starts left of the anchor
+// for a run `advance` long.
+double textAnchorRise(const FontMetrics& metrics, TextAnchorY anchorY);
+double textAlignShift(double advance, TextAlignX alignX);
+
 // A gradient authored on a Canvas. `info` is in the canvas's baked space (authoring space with the
 // CTM of creation applied) and registered as atlas gradient `id` for commits with scale 1; other
 // scales register a rescaled copy.

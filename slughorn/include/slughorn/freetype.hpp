@@ -78,6 +78,18 @@ std::size_t loadGlyphs(FT_Face face, const std::vector<uint32_t>& codepoints, At
 // Adds every glyph of the face's charmap.
 std::size_t loadAllGlyphs(FT_Face face, Atlas& atlas, const LoadConfig& config = {});
 
+// A glyph of the face by glyph index and the key it is stored under: shaped text reaches glyphs
+// no codepoint maps to (ligatures, contextual forms), and a font can keep its glyphs in its own
+// key range of a shared atlas.
+struct IndexedGlyph {
+	uint32_t glyphIndex;
+	Key key;
+};
+
+// Adds the glyphs of an explicit list by index (keys already in the atlas or repeated are
+// skipped, as above).
+std::size_t loadGlyphIndices(FT_Face face, const std::vector<IndexedGlyph>& glyphs, Atlas& atlas, const LoadConfig& config = {});
+
 // File-based loaders: they open and close FreeType themselves and throw std::runtime_error
 // naming the path and FreeType's error when the font file is missing or corrupt.
 
@@ -283,7 +295,7 @@ struct GlyphBox {
 
 // A glyph read from the face, not yet converted.
 struct LoadedGlyph {
-	uint32_t codepoint;
+	Key key;
 	OutlineCommands commands;
 	bool evenOdd;
 	GlyphBox box;
@@ -327,47 +339,48 @@ bool readOutline(FT_Face face, FT_UInt index, const Label& label, const LoadConf
 	return true;
 }
 
-// Reads one glyph's outline and metrics; false (logged) when it is missing or fails to load.
-bool readGlyph(FT_Face face, uint32_t codepoint, const LoadConfig& config, std::vector<LoadedGlyph>& glyphs) {
-	const auto label = [codepoint] { return Key(codepoint).str(); };
-	const FT_UInt index = FT_Get_Char_Index(face, codepoint);
-
-	if(index == 0) {
-		report(config, LOG_NOTICE, fontName(face) + " has no glyph for " + label() + "; skipped");
-		return false;
-	}
-
-	LoadedGlyph glyph{codepoint, {}, false, GlyphBox(FT_Glyph_Metrics{}), 0};
-
-	if(!readOutline(face, index, label, config, glyph)) return false;
-
-	glyphs.push_back(std::move(glyph));
-
-	return true;
-}
-
-// Loads one batch (one loader call): reads every new glyph, applies the uniform box, then adds
-// them in order.
-std::size_t loadBatch(FT_Face face, const std::vector<uint32_t>& codepoints, Atlas& atlas, const LoadConfig& config) {
+bool hasScalableOutlines(FT_Face face, const LoadConfig& config) {
 	requireFace(face);
 
 	if(!FT_IS_SCALABLE(face) || face->units_per_EM == 0) {
 		report(config, LOG_WARN, fontName(face) + " has no scalable outlines; nothing loaded");
-		return 0;
+		return false;
 	}
 
-	std::vector<LoadedGlyph> glyphs;
-	std::unordered_set<uint32_t> seen;
+	return true;
+}
 
-	glyphs.reserve(codepoints.size());
+// The glyphs of `requested` whose keys are neither in the atlas nor repeated (skips logged).
+std::vector<IndexedGlyph> newGlyphs(const std::vector<IndexedGlyph>& requested, const Atlas& atlas, const LoadConfig& config) {
+	std::vector<IndexedGlyph> glyphs;
+	std::unordered_set<Key> seen;
 
-	for(const uint32_t codepoint : codepoints) {
-		if(atlas.getShape(Key(codepoint)) || !seen.insert(codepoint).second) {
-			report(config, LOG_INFO, Key(codepoint).str() + " is already loaded; skipped");
+	glyphs.reserve(requested.size());
+
+	for(const IndexedGlyph& glyph : requested) {
+		if(atlas.getShape(glyph.key) || !seen.insert(glyph.key).second) {
+			report(config, LOG_INFO, glyph.key.str() + " is already loaded; skipped");
 			continue;
 		}
 
-		readGlyph(face, codepoint, config, glyphs);
+		glyphs.push_back(glyph);
+	}
+
+	return glyphs;
+}
+
+// Loads one batch (one loader call) of new glyphs: reads each, applies the uniform box, then
+// adds them in order.
+std::size_t loadBatch(FT_Face face, const std::vector<IndexedGlyph>& requested, Atlas& atlas, const LoadConfig& config) {
+	std::vector<LoadedGlyph> glyphs;
+
+	glyphs.reserve(requested.size());
+
+	for(const IndexedGlyph& request : requested) {
+		const auto label = [&request] { return request.key.str(); };
+		LoadedGlyph glyph{request.key, {}, false, GlyphBox(FT_Glyph_Metrics{}), 0};
+
+		if(readOutline(face, FT_UInt(request.glyphIndex), label, config, glyph)) glyphs.push_back(std::move(glyph));
 	}
 
 	// Uniform mode: the union of the outlined glyphs' boxes, and whether advances are tabular.
@@ -410,7 +423,7 @@ std::size_t loadBatch(FT_Face face, const std::vector<uint32_t>& codepoints, Atl
 
 		if(config.strategy && !info.curves.empty()) std::tie(info.splitsX, info.splitsY) = config.strategy(info.curves);
 
-		if(atlas.addShape(Key(glyph.codepoint), std::move(info))) added++;
+		if(atlas.addShape(glyph.key, std::move(info))) added++;
 	}
 
 	return added;
@@ -480,8 +493,41 @@ FontMetrics loadFontMetrics(const std::string& path) {
 	return readFontMetrics(font.face());
 }
 
+namespace {
+
+// The codepoint loaders' batch: each new codepoint by its charmap glyph (missing ones logged).
+std::size_t loadCodepoints(FT_Face face, const std::vector<uint32_t>& codepoints, Atlas& atlas, const LoadConfig& config) {
+	if(!hasScalableOutlines(face, config)) return 0;
+
+	std::vector<IndexedGlyph> requested;
+
+	requested.reserve(codepoints.size());
+
+	for(const uint32_t codepoint : codepoints) requested.push_back({0, Key(codepoint)});
+
+	std::vector<IndexedGlyph> glyphs = newGlyphs(requested, atlas, config);
+
+	std::erase_if(glyphs, [&](IndexedGlyph& glyph) {
+		glyph.glyphIndex = FT_Get_Char_Index(face, glyph.key.codepoint());
+
+		if(glyph.glyphIndex == 0) report(config, LOG_NOTICE, fontName(face) + " has no glyph for " + glyph.key.str() + "; skipped");
+
+		return glyph.glyphIndex == 0;
+	});
+
+	return loadBatch(face, glyphs, atlas, config);
+}
+
+} // namespace
+
+std::size_t loadGlyphIndices(FT_Face face, const std::vector<IndexedGlyph>& glyphs, Atlas& atlas, const LoadConfig& config) {
+	if(!hasScalableOutlines(face, config)) return 0;
+
+	return loadBatch(face, newGlyphs(glyphs, atlas, config), atlas, config);
+}
+
 bool loadGlyph(FT_Face face, uint32_t codepoint, Atlas& atlas, const LoadConfig& config) {
-	return loadBatch(face, {codepoint}, atlas, config) == 1;
+	return loadCodepoints(face, {codepoint}, atlas, config) == 1;
 }
 
 std::size_t loadGlyphRange(FT_Face face, uint32_t first, uint32_t last, Atlas& atlas, const LoadConfig& config) {
@@ -489,11 +535,11 @@ std::size_t loadGlyphRange(FT_Face face, uint32_t first, uint32_t last, Atlas& a
 
 	for(uint64_t codepoint = first; codepoint <= last; codepoint++) codepoints.push_back(static_cast<uint32_t>(codepoint));
 
-	return loadBatch(face, codepoints, atlas, config);
+	return loadCodepoints(face, codepoints, atlas, config);
 }
 
 std::size_t loadGlyphs(FT_Face face, const std::vector<uint32_t>& codepoints, Atlas& atlas, const LoadConfig& config) {
-	return loadBatch(face, codepoints, atlas, config);
+	return loadCodepoints(face, codepoints, atlas, config);
 }
 
 std::size_t loadAllGlyphs(FT_Face face, Atlas& atlas, const LoadConfig& config) {
@@ -505,7 +551,7 @@ std::size_t loadAllGlyphs(FT_Face face, Atlas& atlas, const LoadConfig& config) 
 	for(FT_ULong codepoint = FT_Get_First_Char(face, &index); index != 0; codepoint = FT_Get_Next_Char(face, codepoint, &index))
 		codepoints.push_back(static_cast<uint32_t>(codepoint));
 
-	return loadBatch(face, codepoints, atlas, config);
+	return loadCodepoints(face, codepoints, atlas, config);
 }
 
 std::size_t loadAsciiFont(const std::string& path, Atlas& atlas, const LoadConfig& config) {
@@ -518,7 +564,7 @@ std::size_t loadFontGlyphs(
 	const std::string& path, const std::vector<uint32_t>& codepoints, Atlas& atlas, const LoadConfig& config) {
 	const FontFile font(path);
 
-	return loadBatch(font.face(), codepoints, atlas, config);
+	return loadCodepoints(font.face(), codepoints, atlas, config);
 }
 
 std::size_t loadAllFontGlyphs(const std::string& path, Atlas& atlas, const LoadConfig& config) {

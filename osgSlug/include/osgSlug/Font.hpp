@@ -1,0 +1,96 @@
+#pragma once
+
+// A font file whose glyphs live in an osgSlug::Atlas, with HarfBuzz shaping over the same
+// FreeType face (unhinted, font units) for osgSlug::Text.
+//
+// Keys: the glyph of codepoint c is stored at Key(keyOffset + c), so with keyOffset 0 the atlas
+// holds plain codepoint keys (what Canvas::text looks up). Two fonts share one atlas through
+// different offsets: 0x110000 * n keeps every Unicode codepoint apart; 0x10000 * n is enough for
+// fonts used only within the Basic Multilingual Plane. A glyph no codepoint maps to (ligatures,
+// Arabic contextual forms) is stored under the name "gid:<keyOffset>:<glyph index>".
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <osg/Referenced>
+#include <osg/ref_ptr>
+#include <slughorn/font_metrics.hpp>
+#include <slughorn/freetype.hpp>
+
+#include "Atlas.hpp"
+
+namespace osgSlug {
+
+class Font: public osg::Referenced {
+public:
+	// Direction of a shaped run; Auto takes it from the text's script (Arabic, Hebrew: right
+	// to left). A run is one script and one direction, guessed from its first strong
+	// character: mixed runs are neither itemized nor reordered (no bidi).
+	enum class Direction : uint8_t { Auto, LeftToRight, RightToLeft };
+
+	// One glyph of a shaped run; advances and offsets in ems, `cluster` the byte offset of its
+	// first character in the shaped UTF-8 text.
+	struct ShapedGlyph {
+		uint32_t glyphIndex;
+		uint32_t cluster;
+		double xAdvance;
+		double yAdvance;
+		double xOffset;
+		double yOffset;
+	};
+
+	// Opens the font; throws std::runtime_error naming the path and FreeType's error when it is
+	// missing or not a font, std::invalid_argument for a null atlas.
+	Font(const std::string& path, Atlas* atlas, uint32_t keyOffset = 0);
+
+	Font(const Font&) = delete;
+	Font& operator=(const Font&) = delete;
+
+	// Load glyphs into the atlas (before its build()); each returns how many it added.
+	// Printable ASCII, 32..126.
+	std::size_t load();
+	// Any codepoint set.
+	std::size_t load(const std::vector<uint32_t>& codepoints);
+	// Exactly the glyphs shaping `utf8` needs, line by line as Text shapes it (ligatures and
+	// contextual forms included).
+	std::size_t loadText(std::string_view utf8, Direction direction = Direction::Auto);
+	// Color glyphs (COLRv0/v1) with the font's first palette, stored as atlas composites at the
+	// codepoint keys; osgSlug::Text draws their layers. Throws std::logic_error for a font with
+	// a key offset (the color loader keys by codepoint).
+	std::size_t loadColor(const std::vector<uint32_t>& codepoints);
+
+	// The load options (band strategy, log callback) every loader above uses.
+	slughorn::freetype::LoadConfig& loadConfig() { return _config; }
+
+	const slughorn::FontMetrics& metrics() const { return _metrics; }
+	uint32_t keyOffset() const { return _keyOffset; }
+	const std::string& path() const { return _path; }
+	Atlas* getAtlas() const { return _atlas.get(); }
+
+	// The key of codepoint `codepoint` (throws std::overflow_error past 32 bits) and of glyph
+	// `glyphIndex` (its lowest codepoint's key, else the "gid:" name).
+	slughorn::Key codepointKey(uint32_t codepoint) const;
+	slughorn::Key glyphKey(uint32_t glyphIndex) const;
+
+	// Shapes one line of UTF-8 text (no '\n' handling); `kerning = false` turns the kern feature
+	// off. Throws std::invalid_argument for invalid UTF-8.
+	std::vector<ShapedGlyph> shape(std::string_view utf8, bool kerning = true, Direction direction = Direction::Auto) const;
+
+protected:
+	~Font() override;
+
+private:
+	struct Face;
+
+	std::string _path;
+	osg::ref_ptr<Atlas> _atlas;
+	uint32_t _keyOffset;
+	std::unique_ptr<Face> _face;
+	slughorn::FontMetrics _metrics;
+	slughorn::freetype::LoadConfig _config;
+};
+
+} // namespace osgSlug

@@ -1,0 +1,351 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <osg/Program>
+#include <osgSlug/Text.hpp>
+#include <slughorn/composite_render.hpp>
+
+#include "gl_harness.hpp"
+
+namespace {
+
+using namespace osgSlug::test;
+using slughorn::canvas::TextAlignX;
+using slughorn::canvas::TextAnchorY;
+
+const std::string SANS = SLUGHORN_DATA_DIR "/DejaVuSans.ttf";
+const std::string MONO = SLUGHORN_DATA_DIR "/DejaVuSansMono.ttf";
+
+// DejaVu Sans: printable ASCII plus what the tests shape, built and packed once.
+osgSlug::Font* sansFont() {
+	static osg::ref_ptr<osgSlug::Font> font = [] {
+		osg::ref_ptr<osgSlug::Atlas> atlas = new osgSlug::Atlas(512);
+		osg::ref_ptr<osgSlug::Font> f = new osgSlug::Font(SANS, atlas.get());
+
+		f->load();
+		f->load({0xE9, 0x3A9});
+		f->loadText("fi");
+		f->loadText("\xD9\xAE\xD9\xAE\xD9\xAE");
+		atlas->build();
+		atlas->packTextures();
+
+		return f;
+	}();
+
+	return font.get();
+}
+
+double advanceSum(const std::vector<osgSlug::Font::ShapedGlyph>& glyphs) {
+	double sum = 0;
+
+	for(const auto& g : glyphs) sum += g.xAdvance;
+
+	return sum;
+}
+
+TEST(Font, KerningMakesAVShorterThanItsAdvances) {
+	osgSlug::Font* font = sansFont();
+	const slughorn::Atlas& atlas = *font->getAtlas();
+	const double plain = double(atlas.getShape(slughorn::Key('A'))->advance) + double(atlas.getShape(slughorn::Key('V'))->advance);
+	const double kerned = advanceSum(font->shape("AV"));
+
+	EXPECT_NEAR(advanceSum(font->shape("AV", false)), plain, 1e-6);
+	EXPECT_LT(kerned, plain - 0.01);
+
+	osg::ref_ptr<osgSlug::Text> text = new osgSlug::Text(font);
+
+	text->setFontSize(40);
+	text->setText("AV");
+	EXPECT_NEAR(text->getLineAdvances().at(0), kerned * 40, 1e-4);
+	text->setKerning(false);
+	EXPECT_NEAR(text->getLineAdvances().at(0), plain * 40, 1e-4);
+}
+
+TEST(Font, FiShapesToTheLigatureGlyph) {
+	osgSlug::Font* font = sansFont();
+	const auto glyphs = font->shape("fi");
+
+	ASSERT_EQ(glyphs.size(), 1u);
+	EXPECT_EQ(font->glyphKey(glyphs[0].glyphIndex), slughorn::Key(0xFB01u));
+	EXPECT_NE(font->getAtlas()->getShape(slughorn::Key(0xFB01u)), nullptr);
+}
+
+TEST(Font, ArabicJoinsIntoGlyphsWithoutCodepoints) {
+	osgSlug::Font* font = sansFont();
+	// U+066E three times: DejaVu's init, medi and fina forms have no codepoint.
+	const auto glyphs = font->shape("\xD9\xAE\xD9\xAE\xD9\xAE");
+
+	ASSERT_EQ(glyphs.size(), 3u);
+
+	// Right to left: the visual first glyph is the last character.
+	EXPECT_EQ(glyphs[0].cluster, 4u);
+	EXPECT_EQ(glyphs[2].cluster, 0u);
+
+	for(const auto& g : glyphs) {
+		const slughorn::Key key = font->glyphKey(g.glyphIndex);
+
+		ASSERT_TRUE(key.isName()) << key.str();
+		EXPECT_EQ(key.name().rfind("gid:0:", 0), 0u);
+		EXPECT_NE(font->getAtlas()->getShape(key), nullptr) << key.str();
+	}
+}
+
+TEST(Font, KeyOffsetKeepsTwoFontsApartInOneAtlas) {
+	osg::ref_ptr<osgSlug::Atlas> atlas = new osgSlug::Atlas(512);
+	osg::ref_ptr<osgSlug::Font> sans = new osgSlug::Font(SANS, atlas.get());
+	osg::ref_ptr<osgSlug::Font> mono = new osgSlug::Font(MONO, atlas.get(), 0x110000);
+
+	EXPECT_EQ(sans->load({'i'}), 1u);
+	EXPECT_EQ(mono->load({'i'}), 1u);
+	EXPECT_EQ(mono->codepointKey('i'), slughorn::Key(0x110000u + 'i'));
+
+	const slughorn::Shape* a = atlas->getShape(slughorn::Key('i'));
+	const slughorn::Shape* b = atlas->getShape(mono->codepointKey('i'));
+
+	ASSERT_TRUE(a && b);
+	EXPECT_NE(a->advance, b->advance);
+	EXPECT_THROW(mono->loadColor({'i'}), std::logic_error);
+
+	osg::ref_ptr<osgSlug::Text> text = new osgSlug::Text(mono.get());
+
+	text->setText("i");
+	ASSERT_EQ(text->getComposite().layers.size(), 1u);
+	EXPECT_EQ(text->getComposite().layers[0].key, slughorn::Key(0x110000u + 'i'));
+}
+
+TEST(Font, MissingFileIsNamed) {
+	osg::ref_ptr<osgSlug::Atlas> atlas = new osgSlug::Atlas(512);
+
+	try {
+		osg::ref_ptr<osgSlug::Font> f = new osgSlug::Font("/no/such.ttf", atlas.get());
+		FAIL();
+	} catch(const std::runtime_error& e) {
+		EXPECT_NE(std::string(e.what()).find("/no/such.ttf"), std::string::npos);
+	}
+}
+
+TEST(Text, Utf8MultiByteCharactersDrawTheirGlyphs) {
+	osg::ref_ptr<osgSlug::Text> text = new osgSlug::Text(sansFont());
+
+	text->setText("\xC3\xA9\xCE\xA9");
+
+	const auto& layers = text->getComposite().layers;
+
+	ASSERT_EQ(layers.size(), 2u);
+	EXPECT_EQ(layers[0].key, slughorn::Key(0xE9u));
+	EXPECT_EQ(layers[1].key, slughorn::Key(0x3A9u));
+	EXPECT_THROW(text->setText("\xC3"), std::invalid_argument);
+}
+
+TEST(Text, AlignmentAndAnchorsFollowTheMetrics) {
+	osgSlug::Font* font = sansFont();
+	const slughorn::FontMetrics& m = font->metrics();
+	osg::ref_ptr<osgSlug::Text> text = new osgSlug::Text(font);
+	constexpr double SIZE = 20;
+
+	text->setFontSize(slughorn::slug_t(SIZE));
+	text->setText("H\nHH");
+
+	for(TextAlignX align : {TextAlignX::Left, TextAlignX::Center, TextAlignX::Right}) {
+		for(TextAnchorY anchor : {TextAnchorY::Baseline, TextAnchorY::CapCenter, TextAnchorY::CapTop, TextAnchorY::XCenter}) {
+			text->setAlignment(align);
+			text->setAnchor(anchor);
+
+			const auto& layers = text->getComposite().layers;
+			const auto& advances = text->getLineAdvances();
+			const double rise = slughorn::canvas::textAnchorRise(m, anchor) * SIZE;
+
+			ASSERT_EQ(layers.size(), 3u);
+			EXPECT_NEAR(layers[0].transform.x, -slughorn::canvas::textAlignShift(advances[0], align), 1e-4);
+			EXPECT_NEAR(layers[1].transform.x, -slughorn::canvas::textAlignShift(advances[1], align), 1e-4);
+			EXPECT_NEAR(layers[0].transform.y, -rise, 1e-4);
+			EXPECT_NEAR(layers[1].transform.y, -rise - double(m.lineHeightRatio()) * SIZE, 1e-4);
+		}
+	}
+
+	EXPECT_NEAR(slughorn::canvas::textAnchorRise(m, TextAnchorY::CapTop), double(m.capHeightRatio), 1e-9);
+	EXPECT_NEAR(slughorn::canvas::textAlignShift(10, TextAlignX::Center), 5, 1e-12);
+}
+
+TEST(Text, ColorsPerTextAndPerRange) {
+	osg::ref_ptr<osgSlug::Text> text = new osgSlug::Text(sansFont());
+	const slughorn::Color red{1, 0, 0, 1};
+	const slughorn::Color blue{0, 0, 1, 1};
+
+	text->setColor(red);
+	text->setText("ab\ncd");
+	text->addColorRange(1, 4, blue);
+
+	const auto& layers = text->getComposite().layers;
+
+	ASSERT_EQ(layers.size(), 4u);
+	EXPECT_EQ(layers[0].color, red);
+	EXPECT_EQ(layers[1].color, blue);
+	EXPECT_EQ(layers[2].color, blue);
+	EXPECT_EQ(layers[3].color, red);
+}
+
+TEST(Text, PixelAlignSnapsThePen) {
+	osg::ref_ptr<osgSlug::Text> text = new osgSlug::Text(sansFont());
+
+	text->setFontSize(13);
+	text->setText("iiii");
+
+	for(auto mode : {osgSlug::Text::PixelAlign::Round, osgSlug::Text::PixelAlign::HalfPixel}) {
+		text->setPixelAlign(mode);
+
+		for(const auto& layer : text->getComposite().layers) {
+			const double frac = double(layer.transform.x) - std::floor(double(layer.transform.x));
+
+			EXPECT_NEAR(frac, mode == osgSlug::Text::PixelAlign::Round ? 0.0 : 0.5, 1e-5);
+		}
+	}
+}
+
+TEST(Text, SetTextRewritesOnlyTheLayersThatChanged) {
+	osg::ref_ptr<osgSlug::Text> text = new osgSlug::Text(sansFont());
+
+	text->setText("abc");
+
+	const std::vector<osg::ref_ptr<osg::Vec4Array>> buffers = text->getLayerBuffer();
+	std::vector<unsigned int> modified;
+
+	for(const auto& b : buffers) modified.push_back(b->getModifiedCount());
+
+	text->setText("abd");
+
+	// Same layer count: the same buffers, only the third layer uploaded again.
+	ASSERT_EQ(text->getLayerBuffer().size(), 3u);
+
+	for(std::size_t i = 0; i < 3; i++) {
+		EXPECT_EQ(text->getLayerBuffer()[i].get(), buffers[i].get());
+		EXPECT_EQ(text->getLayerBuffer()[i]->getModifiedCount() > modified[i], i == 2) << "layer " << i;
+	}
+
+	EXPECT_EQ(text->getComposite().layers[2].key, slughorn::Key('d'));
+}
+
+std::size_t residentBytes() {
+	std::ifstream statm("/proc/self/statm");
+	std::size_t pages = 0;
+	std::size_t resident = 0;
+
+	statm >> pages >> resident;
+
+	return resident * std::size_t(sysconf(_SC_PAGESIZE));
+}
+
+TEST(Text, TenThousandUpdatesKeepMemoryFlat) {
+	osgSlug::Font* font = sansFont();
+	osg::ref_ptr<osgSlug::Text> text = new osgSlug::Text(font);
+	osg::ref_ptr<osgSlug::Text> other = new osgSlug::Text(font);
+
+	text->setText("warm-up");
+
+	std::size_t before = 0;
+
+	for(int i = 0; i < 10000; i++) {
+		// Lengths vary: both the in-place path and the recompile path run.
+		text->setText("frame " + std::to_string(i) + std::string(std::size_t(i % 7), 'x'));
+
+		if(i == 1000) before = residentBytes();
+	}
+
+	const std::size_t after = residentBytes();
+
+	std::printf("    RSS after 1000 updates %zu KiB, after 10000 %zu KiB\n", before / 1024, after / 1024);
+	EXPECT_LT(after, before + 1024 * 1024);
+
+	// All Texts of the atlas share its program and atlas state objects.
+	other->setText("x");
+	EXPECT_EQ(text->getStateSet()->getAttribute(osg::StateAttribute::PROGRAM), other->getStateSet()->getAttribute(osg::StateAttribute::PROGRAM));
+	EXPECT_EQ(text->getStateSet()->getTextureAttribute(osgSlug::Atlas::CURVE_TEXTURE_UNIT, osg::StateAttribute::TEXTURE),
+		other->getStateSet()->getTextureAttribute(osgSlug::Atlas::CURVE_TEXTURE_UNIT, osg::StateAttribute::TEXTURE));
+	EXPECT_EQ(text->getStateSet()->getTextureAttribute(osgSlug::Atlas::CURVE_TEXTURE_UNIT, osg::StateAttribute::TEXTURE),
+		font->getAtlas()->getSharedStateSet()->getTextureAttribute(osgSlug::Atlas::CURVE_TEXTURE_UNIT, osg::StateAttribute::TEXTURE));
+}
+
+// The paragraph of the PNGs, through the GPU and through the CPU composite renderer.
+TEST(Text, ParagraphMatchesTheCpuRendererWithKerningOnAndOff) {
+	osgSlug::Font* font = sansFont();
+	const slughorn::GridFrame frame{-4, 40, 1, 320, 120};
+
+	for(bool kerning : {true, false}) {
+		osg::ref_ptr<osgSlug::Text> text = new osgSlug::Text(font);
+
+		text->setFontSize(24);
+		text->setKerning(kerning);
+		text->setText("AVATAR Wave To\nfinal \xC3\xA9t\xC3\xA9 \xCE\xA9\nYou LTAV");
+		text->addColorRange(0, 6, {1, 0.6f, 0.1f, 1});
+
+		osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+
+		geode->addDrawable(text.get());
+
+		osg::ref_ptr<osg::Image> image = render(geode.get(), View::ortho(frame));
+		const slughorn::render::ColorGrid expected = slughorn::render::renderComposite(*font->getAtlas(), text->getComposite(), frame);
+		int worst = 0;
+
+		for(uint32_t row = 0; row < frame.height; row++) {
+			for(uint32_t col = 0; col < frame.width; col++) {
+				const slughorn::Color& want = expected.at(row, col);
+				const unsigned char* got = image->data(int(col), int(frame.height - 1 - row));
+				const float channels[4] = {want.r, want.g, want.b, want.a};
+
+				for(int c = 0; c < 4; c++) worst = std::max(worst, std::abs(int(std::lround(channels[c] * 255)) - int(got[c])));
+			}
+		}
+
+		const std::string png = (std::filesystem::temp_directory_path() / (std::string("osgSlug_text_kerning_") + (kerning ? "on" : "off") + ".png")).string();
+
+		osgSlug::writePNG(*image, png);
+		std::printf("    kerning %s: max %d/255 vs the CPU renderer; %s\n", kerning ? "on" : "off", worst, png.c_str());
+		EXPECT_LE(worst, 3);
+	}
+}
+
+TEST(Text, ColorEmojiDrawsItsLayersAsTheCpuRendererDoes) {
+	osg::ref_ptr<osgSlug::Atlas> atlas = new osgSlug::Atlas(512);
+	osg::ref_ptr<osgSlug::Font> emoji = new osgSlug::Font(SLUGHORN_DATA_DIR "/SlughornTestCOLRv0.ttf", atlas.get());
+
+	ASSERT_EQ(emoji->loadColor({0xE000, 0xE001}), 2u);
+	atlas->build();
+	atlas->packTextures();
+
+	osg::ref_ptr<osgSlug::Text> text = new osgSlug::Text(emoji.get());
+
+	text->setFontSize(32);
+	text->setText("\xEE\x80\x80\xEE\x80\x81");
+
+	// U+E000: square + disc; U+E001: square, bar, disc.
+	ASSERT_EQ(text->getComposite().layers.size(), 5u);
+
+	const slughorn::GridFrame frame{-2, 36, 1, 72, 44};
+	osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+
+	geode->addDrawable(text.get());
+
+	osg::ref_ptr<osg::Image> image = render(geode.get(), View::ortho(frame));
+	const slughorn::render::ColorGrid expected = slughorn::render::renderComposite(*atlas, text->getComposite(), frame);
+	int worst = 0;
+	int lit = 0;
+
+	for(uint32_t row = 0; row < frame.height; row++) {
+		for(uint32_t col = 0; col < frame.width; col++) {
+			const slughorn::Color& want = expected.at(row, col);
+			const unsigned char* got = image->data(int(col), int(frame.height - 1 - row));
+			const float channels[4] = {want.r, want.g, want.b, want.a};
+
+			lit += want.a > 0.5f;
+
+			for(int c = 0; c < 4; c++) worst = std::max(worst, std::abs(int(std::lround(channels[c] * 255)) - int(got[c])));
+		}
+	}
+
+	EXPECT_GT(lit, 300);
+	EXPECT_LE(worst, 3);
+}
+
+} // namespace
