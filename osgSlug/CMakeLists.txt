@@ -3,8 +3,9 @@
 find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osg osgDB osgUtil osgGA osgViewer)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
-# Text shaping (Font, Text); private: the public headers do not include hb.h.
-pkg_check_modules(HARFBUZZ REQUIRED IMPORTED_TARGET harfbuzz)
+# Text shaping (Font, Text); private: the public headers do not include hb.h. GLOBAL: the
+# tests check the shaping against HarfBuzz's own OpenType functions.
+pkg_check_modules(HARFBUZZ REQUIRED IMPORTED_TARGET GLOBAL harfbuzz)
 
 # Shaders are embedded: shaders/*.glsl become one generated source (OSGSLUG_SHADER_PATH
 # overrides them at run time).

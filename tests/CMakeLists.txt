@@ -124,7 +124,7 @@ if(SLUGHORN_BUILD_TESTS AND TARGET osgSlug)
   endif()
   add_executable(osgSlug_tests ${OSGSLUG_TEST_SOURCES})
   target_link_libraries(osgSlug_tests PRIVATE
-    osgSlug GTest::gtest_main $<BUILD_INTERFACE:slughorn_warnings>)
+    osgSlug PkgConfig::HARFBUZZ GTest::gtest_main $<BUILD_INTERFACE:slughorn_warnings>)
   target_compile_definitions(osgSlug_tests PRIVATE SLUGHORN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   if(TARGET osgdb_slug)
     # test_plugin.cpp: the built plugin through osgDB, and the osgviewer / osgconv programs on it.

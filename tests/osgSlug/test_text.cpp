@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include <hb.h>
 #include <osg/Program>
 #include <osgSlug/Text.hpp>
 #include <slughorn/composite_render.hpp>
@@ -61,6 +62,53 @@ TEST(Font, KerningMakesAVShorterThanItsAdvances) {
 	EXPECT_NEAR(text->getLineAdvances().at(0), kerned * 40, 1e-4);
 	text->setKerning(false);
 	EXPECT_NEAR(text->getLineAdvances().at(0), plain * 40, 1e-4);
+}
+
+// HarfBuzz's own OpenType functions (hmtx, GPOS) at scale = units per em: font units.
+std::vector<hb_position_t> otAdvances(const std::string& path, const char* text) {
+	hb_blob_t* blob = hb_blob_create_from_file(path.c_str());
+	hb_face_t* face = hb_face_create(blob, 0);
+	hb_font_t* font = hb_font_create(face);
+	hb_buffer_t* buffer = hb_buffer_create();
+	const auto upem = int(hb_face_get_upem(face));
+
+	hb_font_set_scale(font, upem, upem);
+	hb_buffer_add_utf8(buffer, text, -1, 0, -1);
+	hb_buffer_guess_segment_properties(buffer);
+	hb_shape(font, buffer, nullptr, 0);
+
+	unsigned int count = 0;
+	const hb_glyph_position_t* positions = hb_buffer_get_glyph_positions(buffer, &count);
+	std::vector<hb_position_t> advances;
+
+	for(unsigned int i = 0; i < count; i++) advances.push_back(positions[i].x_advance);
+
+	hb_buffer_destroy(buffer);
+	hb_font_destroy(font);
+	hb_face_destroy(face);
+	hb_blob_destroy(blob);
+
+	return advances;
+}
+
+TEST(Font, ShapedAdvancesAreHarfBuzzOpenTypeAdvancesInFontUnits) {
+	const auto glyphs = sansFont()->shape("AVAT Wo");
+	const std::vector<hb_position_t> expected = otAdvances(SANS, "AVAT Wo");
+	const double upem = double(sansFont()->metrics().unitsPerEM);
+
+	ASSERT_EQ(glyphs.size(), expected.size());
+
+	for(std::size_t i = 0; i < glyphs.size(); i++) EXPECT_NEAR(glyphs[i].xAdvance * upem, double(expected[i]), 1e-9) << "glyph " << i;
+}
+
+TEST(Font, HebrewShapesRightToLeft) {
+	// U+05E9 U+05DC U+05D5 U+05DD: the buffer runs right to left, so the last letter comes first.
+	const auto glyphs = sansFont()->shape("\xD7\xA9\xD7\x9C\xD7\x95\xD7\x9D");
+
+	ASSERT_EQ(glyphs.size(), 4u);
+	EXPECT_EQ(glyphs[0].cluster, 6u);
+	EXPECT_EQ(glyphs[3].cluster, 0u);
+	EXPECT_EQ(sansFont()->glyphKey(glyphs[0].glyphIndex), slughorn::Key(0x5DDu));
 }
 
 TEST(Font, FiShapesToTheLigatureGlyph) {
@@ -225,6 +273,27 @@ TEST(Text, SetTextRewritesOnlyTheLayersThatChanged) {
 	}
 
 	EXPECT_EQ(text->getComposite().layers[2].key, slughorn::Key('d'));
+
+	// The rewritten layer reaches the GPU.
+	osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+	const slughorn::GridFrame frame{-1, 24, 1, 48, 32};
+
+	text->setFontSize(16);
+	text->setText("abc");
+	geode->addDrawable(text.get());
+	render(geode.get(), View::ortho(frame));
+	text->setText("abd");
+
+	osg::ref_ptr<osg::Image> image = render(geode.get(), View::ortho(frame));
+	const slughorn::render::ColorGrid expected = slughorn::render::renderComposite(*text->getAtlas(), text->getComposite(), frame);
+	int worst = 0;
+
+	for(uint32_t row = 0; row < frame.height; row++) {
+		for(uint32_t col = 0; col < frame.width; col++)
+			worst = std::max(worst, std::abs(int(std::lround(expected.at(row, col).a * 255)) - int(image->data(int(col), int(frame.height - 1 - row))[3])));
+	}
+
+	EXPECT_LE(worst, 3);
 }
 
 std::size_t residentBytes() {
@@ -242,14 +311,20 @@ TEST(Text, TenThousandUpdatesKeepMemoryFlat) {
 	osg::ref_ptr<osgSlug::Text> text = new osgSlug::Text(font);
 	osg::ref_ptr<osgSlug::Text> other = new osgSlug::Text(font);
 
+	osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+	const slughorn::GridFrame frame{-1, 2, 8, 96, 24};
+
 	text->setText("warm-up");
+	geode->addDrawable(text.get());
 
 	std::size_t before = 0;
 
 	for(int i = 0; i < 10000; i++) {
-		// Lengths vary: both the in-place path and the recompile path run.
+		// Lengths vary: both the in-place path and the recompile path run; every 50th update
+		// is drawn, so GL buffers are created and released too.
 		text->setText("frame " + std::to_string(i) + std::string(std::size_t(i % 7), 'x'));
 
+		if(i % 50 == 0) render(geode.get(), View::ortho(frame));
 		if(i == 1000) before = residentBytes();
 	}
 
