@@ -12,7 +12,9 @@
 // color glyph (Font::loadColor) expands into its composite's layers. setText() and the setters
 // rebuild the layout; when the layer count is unchanged only the layers that differ are
 // rewritten and uploaded, otherwise the drawable recompiles into buffers of the new size. The
-// atlas state is Atlas::getSharedStateSet()'s, merged by reference.
+// atlas state is Atlas::getSharedStateSet()'s, merged by reference at each (re)compile: flags
+// such as setTextMode() go on a parent or on the Text's own StateSet. Before the atlas is packed
+// only the layout is built; the first setter call after packTextures() compiles.
 
 #include <string>
 #include <vector>
