@@ -132,7 +132,16 @@ if(SLUGHORN_BUILD_TESTS AND TARGET osgSlug)
     find_program(OSGCONV_PROGRAM osgconv)
     find_program(XVFB_RUN_PROGRAM xvfb-run)
     add_dependencies(osgSlug_tests osgdb_slug)
+    # Programs not built with sanitizers load the sanitized plugin only with the ASan runtime
+    # preloaded (and their own leaks are not ours to report).
+    set(OSGDB_SLUG_PROGRAM_ENV "")
+    if(SLUGHORN_SANITIZE)
+      execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+        OUTPUT_VARIABLE _asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+      set(OSGDB_SLUG_PROGRAM_ENV "LD_PRELOAD=${_asan_runtime} ASAN_OPTIONS=detect_leaks=0")
+    endif()
     target_compile_definitions(osgSlug_tests PRIVATE
+      OSGDB_SLUG_PROGRAM_ENV="${OSGDB_SLUG_PROGRAM_ENV}"
       OSGDB_SLUG_LIBRARY_PATH="$<TARGET_FILE_DIR:osgdb_slug>/.."
       OSGVIEWER_PROGRAM="${OSGVIEWER_PROGRAM}"
       OSGCONV_PROGRAM="${OSGCONV_PROGRAM}"

@@ -374,7 +374,9 @@ TEST(TextMode, MatchesTheCpuSupersampledCoverage) {
 		EXPECT_LE(d.max, 2) << d.summary();
 	}
 
-	EXPECT_THROW(osgSlug::setTextMode(new osg::StateSet, true, false, 0.0f), std::invalid_argument);
+	osg::ref_ptr<osg::StateSet> stateSet = new osg::StateSet;
+
+	EXPECT_THROW(osgSlug::setTextMode(stateSet.get(), true, false, 0.0f), std::invalid_argument);
 }
 
 } // namespace

@@ -659,7 +659,9 @@ TEST(PluginWrite, WritesTheSceneAtlasInEitherFormat) {
 	std::ostringstream json;
 
 	ASSERT_TRUE(plugin()->writeNode(*scene.root, binary, nullptr).success());
-	ASSERT_TRUE(plugin()->writeNode(*scene.root, json, new osgDB::Options("format=slug")).success());
+	osg::ref_ptr<osgDB::Options> asJson = new osgDB::Options("format=slug");
+
+	ASSERT_TRUE(plugin()->writeNode(*scene.root, json, asJson.get()).success());
 	EXPECT_EQ(binary.str(), canonicalBinary(projectFiles().json));
 	EXPECT_EQ(json.str().front(), '{');
 }
@@ -708,7 +710,7 @@ std::string quoted(const std::string& text) {
 }
 
 std::string withPlugins(const std::string& libraryPath, const std::string& command) {
-	return "env OSG_LIBRARY_PATH=" + quoted(libraryPath) + " " + command;
+	return std::string("env ") + OSGDB_SLUG_PROGRAM_ENV + " OSG_LIBRARY_PATH=" + quoted(libraryPath) + " " + command;
 }
 
 // osgconv reads through readObject; .osgt keeps the scene graph, .slug goes back through writeNode.
