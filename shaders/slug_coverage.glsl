@@ -48,13 +48,52 @@ uvec2 slug_bandHeader(uint base, uint headerBase, uint index) {
 	return (index & 1u) == 0u ? texel.xy : texel.zw;
 }
 
+// Crossings of one ray kept inside the sample's pixel (|r| < 0.5 pixel) to apply the fill rule
+// there (coverage_math.hpp says why).
+const uint SLUG_PIXEL_CROSSINGS = 8u;
+
+// One ray: the winding of the crossings beyond the pixel, the crossings inside it (position in
+// pixels, winding change), and the closeness weight of the nearest.
+struct SlugRay {
+	float beyond;
+	float pos[SLUG_PIXEL_CROSSINGS];
+	float side[SLUG_PIXEL_CROSSINGS];
+	uint count;
+	float wgt;
+};
+
+// A ray with no crossings (pos and side are read only below count).
+SlugRay slug_emptyRay() {
+	SlugRay ray;
+
+	ray.beyond = 0.0;
+	ray.count = 0u;
+	ray.wgt = 0.0;
+
+	return ray;
+}
+
 struct SlugRays {
-	float xcov;
-	float ycov;
-	float xwgt;
-	float ywgt;
+	SlugRay x;
+	SlugRay y;
 	uint iters;
 };
+
+void slug_addCrossing(inout SlugRay ray, float r, float side) {
+	if(r >= 0.5) ray.beyond += side;
+
+	else if(r > -0.5) {
+		if(ray.count < SLUG_PIXEL_CROSSINGS) {
+			ray.pos[int(ray.count)] = r;
+			ray.side[int(ray.count)] = side;
+			ray.count++;
+		}
+
+		else if(r >= 0.0) ray.beyond += side;
+	}
+
+	ray.wgt = max(ray.wgt, clamp(1.0 - abs(r) * 2.0, 0.0, 1.0));
+}
 
 uint slug_calcRootCode(float y1, float y2, float y3) {
 	uint i1 = floatBitsToUint(y1) >> 31u;
@@ -99,15 +138,8 @@ void slug_addHorizontal(inout SlugRays s, vec4 p12, vec2 p3, float ppu) {
 	float bx = p12.x - p12.z;
 	vec2 r = vec2((ax * t.x - bx * 2.0) * t.x + p12.x, (ax * t.y - bx * 2.0) * t.y + p12.x) * ppu;
 
-	if((code & 1u) != 0u) {
-		s.xcov += clamp(r.x + 0.5, 0.0, 1.0);
-		s.xwgt = max(s.xwgt, clamp(1.0 - abs(r.x) * 2.0, 0.0, 1.0));
-	}
-
-	if(code > 1u) {
-		s.xcov -= clamp(r.y + 0.5, 0.0, 1.0);
-		s.xwgt = max(s.xwgt, clamp(1.0 - abs(r.y) * 2.0, 0.0, 1.0));
-	}
+	if((code & 1u) != 0u) slug_addCrossing(s.x, r.x, 1.0);
+	if(code > 1u) slug_addCrossing(s.x, r.y, -1.0);
 }
 
 void slug_addVertical(inout SlugRays s, vec4 p12, vec2 p3, float ppu) {
@@ -125,25 +157,45 @@ void slug_addVertical(inout SlugRays s, vec4 p12, vec2 p3, float ppu) {
 	float by = p12.y - p12.w;
 	vec2 r = vec2((ay * t.x - by * 2.0) * t.x + p12.y, (ay * t.y - by * 2.0) * t.y + p12.y) * ppu;
 
-	if((code & 1u) != 0u) {
-		s.ycov -= clamp(r.x + 0.5, 0.0, 1.0);
-		s.ywgt = max(s.ywgt, clamp(1.0 - abs(r.x) * 2.0, 0.0, 1.0));
+	if((code & 1u) != 0u) slug_addCrossing(s.y, r.x, -1.0);
+	if(code > 1u) slug_addCrossing(s.y, r.y, 1.0);
+}
+
+float slug_filled(float winding, bool evenOdd) {
+	return evenOdd ? mod(abs(winding), 2.0) : min(abs(winding), 1.0);
+}
+
+float slug_rayCoverage(SlugRay ray, bool evenOdd) {
+	for(uint i = 1u; i < ray.count; i++) {
+		for(uint j = i; j > 0u && ray.pos[int(j - 1u)] < ray.pos[int(j)]; j--) {
+			float p = ray.pos[int(j)];
+			float w = ray.side[int(j)];
+
+			ray.pos[int(j)] = ray.pos[int(j - 1u)];
+			ray.side[int(j)] = ray.side[int(j - 1u)];
+			ray.pos[int(j - 1u)] = p;
+			ray.side[int(j - 1u)] = w;
+		}
 	}
 
-	if(code > 1u) {
-		s.ycov += clamp(r.y + 0.5, 0.0, 1.0);
-		s.ywgt = max(s.ywgt, clamp(1.0 - abs(r.y) * 2.0, 0.0, 1.0));
+	float winding = ray.beyond;
+	float edge = 0.5;
+	float coverage = 0.0;
+
+	for(uint i = 0u; i < ray.count; i++) {
+		coverage += (edge - ray.pos[int(i)]) * slug_filled(winding, evenOdd);
+		winding += ray.side[int(i)];
+		edge = ray.pos[int(i)];
 	}
+
+	return coverage + (edge + 0.5) * slug_filled(winding, evenOdd);
 }
 
 float slug_combine(SlugRays s, bool evenOdd) {
-	float coverage = max(
-		abs(s.xcov * s.xwgt + s.ycov * s.ywgt) / max(s.xwgt + s.ywgt, 1.0 / 65536.0),
-		min(abs(s.xcov), abs(s.ycov)));
+	float xcov = slug_rayCoverage(s.x, evenOdd);
+	float ycov = slug_rayCoverage(s.y, evenOdd);
 
-	if(evenOdd) coverage = 1.0 - abs(1.0 - fract(coverage * 0.5) * 2.0);
-
-	return clamp(coverage, 0.0, 1.0);
+	return clamp(max((xcov * s.x.wgt + ycov * s.y.wgt) / max(s.x.wgt + s.y.wgt, 1.0 / 65536.0), min(xcov, ycov)), 0.0, 1.0);
 }
 
 // Where a sample's bands are: the header texel base and both band indices.
@@ -172,7 +224,7 @@ SlugBands slug_findBands(vec2 local, vec4 bandXform, uvec4 data) {
 // Coverage at a shape-local point; ppu = pixels per local unit along x (horizontal ray) and y.
 float slug_coverage(vec2 local, vec2 ppu, vec4 bandXform, uvec4 data, out uint iters) {
 	SlugBands b = slug_findBands(local, bandXform, data);
-	SlugRays s = SlugRays(0.0, 0.0, 0.0, 0.0, 0u);
+	SlugRays s = SlugRays(slug_emptyRay(), slug_emptyRay(), 0u);
 	uint base = data.x;
 	uint curveBase = data.y;
 

@@ -3,8 +3,11 @@
 #   install_consumer  installs the build and compiles tests/consumer against it
 #   tests/bench       benchmarks (SLUGHORN_BUILD_BENCHMARKS)
 #
+#   slughorn_stress   numerical stability stress families, CPU (tests/stress/*.cpp)
+#   osgSlug_stress    the same through the GPU shader (tests/stress/gl/*.cpp)
+#
 # Labels: tests labelled "stress" or "bench" are excluded from `./build.sh test`;
-# `./build.sh stress` runs the "stress" label.
+# `./build.sh stress` runs the "stress" label (quick subsets run in the default suites).
 
 if(SLUGHORN_BUILD_TESTS)
   find_package(GTest REQUIRED)
@@ -41,6 +44,19 @@ if(SLUGHORN_BUILD_TESTS)
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
       DISCOVERY_TIMEOUT 60
       PROPERTIES LABELS unit TIMEOUT 300)
+  endif()
+
+  # Stress families (issue 9): long runs, label "stress".
+  file(GLOB SLUGHORN_STRESS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stress/*.cpp)
+  if(SLUGHORN_STRESS_SOURCES)
+    add_executable(slughorn_stress ${SLUGHORN_STRESS_SOURCES})
+    target_link_libraries(slughorn_stress PRIVATE
+      slughorn GTest::gtest_main $<BUILD_INTERFACE:slughorn_warnings>)
+    target_compile_definitions(slughorn_stress PRIVATE SLUGHORN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+    gtest_discover_tests(slughorn_stress
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+      DISCOVERY_TIMEOUT 60
+      PROPERTIES LABELS stress TIMEOUT 3600)
   endif()
 
   # Install the project into a scratch prefix and build a separate consumer
@@ -80,6 +96,23 @@ if(SLUGHORN_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench)
         SLUGHORN_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
         SLUGHORN_BUILD_TYPE="$<IF:$<BOOL:$<CONFIG>>,$<CONFIG>,unspecified>")
     endforeach()
+    # Table benchmarks: tests/bench/table/<name>.cpp -> bin/slughorn_bench_<name>, programs with
+    # their own main() that print a table (and may write files); they also get osgSlug and
+    # osgText (SLUGHORN_BENCH_GL=1) when osgSlug is built, to put the GPU path beside the others.
+    file(GLOB SLUGHORN_TABLE_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/table/*.cpp)
+    foreach(_bench IN LISTS SLUGHORN_TABLE_BENCH_SOURCES)
+      get_filename_component(_name ${_bench} NAME_WE)
+      add_executable(slughorn_bench_${_name} ${_bench})
+      target_link_libraries(slughorn_bench_${_name} PRIVATE slughorn $<BUILD_INTERFACE:slughorn_warnings>)
+      target_compile_definitions(slughorn_bench_${_name} PRIVATE
+        SLUGHORN_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+        SLUGHORN_BUILD_TYPE="$<IF:$<BOOL:$<CONFIG>>,$<CONFIG>,unspecified>")
+      if(TARGET osgSlug)
+        find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgText)
+        target_link_libraries(slughorn_bench_${_name} PRIVATE osgSlug ${OPENSCENEGRAPH_LIBRARIES})
+        target_compile_definitions(slughorn_bench_${_name} PRIVATE SLUGHORN_BENCH_GL=1)
+      endif()
+    endforeach()
     # GL benchmarks: tests/bench/gl/<name>.cpp -> bin/slughorn_bench_gl_<name>, programs that
     # print a table (frame times need a GL context, not Google Benchmark's loop).
     if(TARGET osgSlug)
@@ -109,4 +142,16 @@ if(SLUGHORN_BUILD_TESTS AND TARGET osgSlug)
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS gl TIMEOUT 300 RESOURCE_LOCK gl)
+
+  file(GLOB OSGSLUG_STRESS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stress/gl/*.cpp)
+  if(OSGSLUG_STRESS_SOURCES)
+    add_executable(osgSlug_stress ${OSGSLUG_STRESS_SOURCES})
+    target_link_libraries(osgSlug_stress PRIVATE
+      osgSlug GTest::gtest_main $<BUILD_INTERFACE:slughorn_warnings>)
+    target_compile_definitions(osgSlug_stress PRIVATE SLUGHORN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+    gtest_discover_tests(osgSlug_stress
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+      DISCOVERY_TIMEOUT 60
+      PROPERTIES LABELS stress TIMEOUT 3600 RESOURCE_LOCK gl)
+  endif()
 endif()

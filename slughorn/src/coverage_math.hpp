@@ -11,12 +11,26 @@ using glm::uint;
 using glm::vec2;
 using glm::vec4;
 
+// Crossings of one ray kept inside the sample's pixel (|r| < 0.5 pixel) to apply the fill rule
+// there: a filtered winding number is not a covered fraction once edges overlap inside a
+// pixel (two coincident edges give winding 2 over half the pixel: filtered 1, covered 0.5; thin
+// even-odd rings average to fractional windings).
+inline constexpr uint PIXEL_CROSSINGS = 8u;
+
+// One ray's accumulated state: the winding of the crossings beyond the pixel, the crossings
+// inside it (position in pixels, winding change), and the closeness weight of the nearest.
+struct Ray {
+	float beyond = 0.0f;
+	float pos[PIXEL_CROSSINGS] = {};
+	float side[PIXEL_CROSSINGS] = {};
+	uint count = 0u;
+	float wgt = 0.0f;
+};
+
 // Both rays' accumulated state at one sample.
 struct RayState {
-	float xcov = 0.0f;
-	float ycov = 0.0f;
-	float xwgt = 0.0f;
-	float ywgt = 0.0f;
+	Ray x; // horizontal ray (toward +x)
+	Ray y; // vertical ray (toward +y)
 	uint iters = 0u;
 };
 
@@ -37,6 +51,25 @@ inline uint calcRootCode(float y1, float y2, float y3) {
 	shift = (i3 & 4u) | (shift & ~4u);
 
 	return (0x2E74u >> shift) & 0x0101u;
+}
+
+// A crossing at r pixels along the ray (from the sample) changing the winding by `side`:
+// past the pixel it counts whole, inside it is kept (beyond PIXEL_CROSSINGS kept, the nearer
+// pixel side takes it), behind the sample's pixel it does not count.
+inline void addCrossing(Ray& ray, float r, float side) {
+	if(r >= 0.5f) ray.beyond += side;
+
+	else if(r > -0.5f) {
+		if(ray.count < PIXEL_CROSSINGS) {
+			ray.pos[int(ray.count)] = r;
+			ray.side[int(ray.count)] = side;
+			ray.count++;
+		}
+
+		else if(r >= 0.0f) ray.beyond += side;
+	}
+
+	ray.wgt = glm::max(ray.wgt, saturate(1.0f - glm::abs(r) * 2.0f));
 }
 
 // Roots t1 = (b - d) / a and t2 = (b + d) / a of y(t) = a t^2 - 2 b t + c for the crossings
@@ -77,15 +110,8 @@ inline void addHorizontal(RayState& s, vec4 p12, vec2 p3, float ppu) {
 	const float bx = p12.x - p12.z;
 	const vec2 r = vec2((ax * t.x - bx * 2.0f) * t.x + p12.x, (ax * t.y - bx * 2.0f) * t.y + p12.x) * ppu;
 
-	if((code & 1u) != 0u) {
-		s.xcov += saturate(r.x + 0.5f);
-		s.xwgt = glm::max(s.xwgt, saturate(1.0f - glm::abs(r.x) * 2.0f));
-	}
-
-	if(code > 1u) {
-		s.xcov -= saturate(r.y + 0.5f);
-		s.xwgt = glm::max(s.xwgt, saturate(1.0f - glm::abs(r.y) * 2.0f));
-	}
+	if((code & 1u) != 0u) addCrossing(s.x, r.x, 1.0f);
+	if(code > 1u) addCrossing(s.x, r.y, -1.0f);
 }
 
 // The vertical ray (toward +y): the same with the axes swapped and the opposite sign, so both
@@ -105,15 +131,8 @@ inline void addVertical(RayState& s, vec4 p12, vec2 p3, float ppu) {
 	const float by = p12.y - p12.w;
 	const vec2 r = vec2((ay * t.x - by * 2.0f) * t.x + p12.y, (ay * t.y - by * 2.0f) * t.y + p12.y) * ppu;
 
-	if((code & 1u) != 0u) {
-		s.ycov -= saturate(r.x + 0.5f);
-		s.ywgt = glm::max(s.ywgt, saturate(1.0f - glm::abs(r.x) * 2.0f));
-	}
-
-	if(code > 1u) {
-		s.ycov += saturate(r.y + 0.5f);
-		s.ywgt = glm::max(s.ywgt, saturate(1.0f - glm::abs(r.y) * 2.0f));
-	}
+	if((code & 1u) != 0u) addCrossing(s.y, r.x, -1.0f);
+	if(code > 1u) addCrossing(s.y, r.y, 1.0f);
 }
 
 // True when a curve (relative to the sample) lies entirely more than half a pixel behind the
@@ -122,16 +141,43 @@ inline bool behindRay(float maxAlong, float ppu) {
 	return maxAlong * ppu < -0.5f;
 }
 
-// Combines both rays: the weighted mean where either ray is near an edge, and the smaller
-// winding where neither is (interior and exterior), then the fill rule.
-inline float combine(const RayState& s, bool evenOdd) {
-	float coverage = glm::max(
-		glm::abs(s.xcov * s.xwgt + s.ycov * s.ywgt) / glm::max(s.xwgt + s.ywgt, 1.0f / 65536.0f),
-		glm::min(glm::abs(s.xcov), glm::abs(s.ycov)));
+// Whether a winding number (a whole number) is inside under the fill rule: 1 or 0.
+inline float filled(float winding, bool evenOdd) {
+	return evenOdd ? glm::mod(glm::abs(winding), 2.0f) : glm::min(glm::abs(winding), 1.0f);
+}
 
-	if(evenOdd) coverage = 1.0f - glm::abs(1.0f - glm::fract(coverage * 0.5f) * 2.0f);
+// The covered fraction of the pixel's span along the ray under the fill rule: the crossings
+// inside it sorted from the far side, the winding walked back from the far side's.
+inline float rayCoverage(Ray ray, bool evenOdd) {
+	for(uint i = 1u; i < ray.count; i++) {
+		for(uint j = i; j > 0u && ray.pos[int(j - 1u)] < ray.pos[int(j)]; j--) {
+			const float p = ray.pos[int(j)];
+			const float w = ray.side[int(j)];
 
-	return saturate(coverage);
+			ray.pos[int(j)] = ray.pos[int(j - 1u)];
+			ray.side[int(j)] = ray.side[int(j - 1u)];
+			ray.pos[int(j - 1u)] = p;
+			ray.side[int(j - 1u)] = w;
+		}
+	}
+
+	float winding = ray.beyond;
+	float edge = 0.5f;
+	float coverage = 0.0f;
+
+	for(uint i = 0u; i < ray.count; i++) {
+		coverage += (edge - ray.pos[int(i)]) * filled(winding, evenOdd);
+		winding += ray.side[int(i)];
+		edge = ray.pos[int(i)];
+	}
+
+	return coverage + (edge + 0.5f) * filled(winding, evenOdd);
+}
+
+// Combines both rays' coverage: the weighted mean where either ray is near an edge, and the
+// smaller where neither is (interior and exterior).
+inline float combine(float xcov, float ycov, const RayState& s) {
+	return saturate(glm::max((xcov * s.x.wgt + ycov * s.y.wgt) / glm::max(s.x.wgt + s.y.wgt, 1.0f / 65536.0f), glm::min(xcov, ycov)));
 }
 
 } // namespace slughorn::coverage

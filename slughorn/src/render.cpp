@@ -32,6 +32,14 @@ void checkTexture(const Shape& shape, const Atlas::TextureData& texture, Atlas::
 		fail(shape, what + "holds " + std::to_string(texture.bytes.size()) + " bytes, not " + std::to_string(texture.width) + " x " + std::to_string(texture.height) + " texels");
 }
 
+// Both rays' coverage under the fill rule, combined.
+Sample finish(const coverage::RayState& state, bool evenOdd) {
+	const float xcov = coverage::rayCoverage(state.x, evenOdd);
+	const float ycov = coverage::rayCoverage(state.y, evenOdd);
+
+	return {coverage::combine(xcov, ycov, state), xcov, ycov, state.x.wgt, state.y.wgt, state.iters};
+}
+
 uint16_t readU16(const std::vector<uint8_t>& bytes, std::size_t channel) {
 	return static_cast<uint16_t>(bytes[2 * channel] | (bytes[2 * channel + 1] << 8));
 }
@@ -167,7 +175,7 @@ Sample Sampler::renderLocal(slug_t localX, slug_t localY, slug_t pixelsPerUnit) 
 		state.iters += 2;
 	}
 
-	return {coverage::combine(state, _shape.fillRule == FillRule::EvenOdd), state.xcov, state.ycov, state.xwgt, state.ywgt, state.iters};
+	return finish(state, _shape.fillRule == FillRule::EvenOdd);
 }
 
 Sample Sampler::renderLocalBanded(slug_t localX, slug_t localY, slug_t pixelsPerUnit) const {
@@ -207,7 +215,7 @@ Sample Sampler::renderLocalBanded(slug_t localX, slug_t localY, slug_t pixelsPer
 		state.iters++;
 	}
 
-	return {coverage::combine(state, _shape.fillRule == FillRule::EvenOdd), state.xcov, state.ycov, state.xwgt, state.ywgt, state.iters};
+	return finish(state, _shape.fillRule == FillRule::EvenOdd);
 }
 
 Sample Sampler::renderSample(slug_t x, slug_t y, slug_t pixelsPerEm) const {

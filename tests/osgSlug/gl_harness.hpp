@@ -68,17 +68,20 @@ inline float channel(const osg::Image& image, int rowFromTop, int col, int c) {
 	return float(image.data(col, image.t() - 1 - rowFromTop)[c]) / 255.0f;
 }
 
-// The object-space point on z = 0 seen at the center of pixel (row from the top, col).
-inline osg::Vec3d unproject(const View& view, int rowFromTop, int col) {
+// The object-space point on z = 0 seen at window position (wx, wy) (pixels, y up from the bottom).
+inline osg::Vec3d unprojectWindow(const View& view, double wx, double wy) {
 	const osg::Matrixd toWindow = view.view * view.projection * osg::Matrixd::translate(1.0, 1.0, 1.0) * osg::Matrixd::scale(0.5 * view.width, 0.5 * view.height, 0.5);
 	const osg::Matrixd inverse = osg::Matrixd::inverse(toWindow);
-	const double wx = col + 0.5;
-	const double wy = view.height - rowFromTop - 0.5;
 	const osg::Vec3d nearPoint = osg::Vec3d(wx, wy, 0.0) * inverse;
 	const osg::Vec3d farPoint = osg::Vec3d(wx, wy, 1.0) * inverse;
 	const double t = nearPoint.z() / (nearPoint.z() - farPoint.z());
 
 	return nearPoint + (farPoint - nearPoint) * t;
+}
+
+// The object-space point on z = 0 seen at the center of pixel (row from the top, col).
+inline osg::Vec3d unproject(const View& view, int rowFromTop, int col) {
+	return unprojectWindow(view, col + 0.5, view.height - rowFromTop - 0.5);
 }
 
 // The CPU renderer's banded coverage of a shape placed at `origin` with `scale`, at every pixel

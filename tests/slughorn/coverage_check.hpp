@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstddef>
 #include <iostream>
+#include <string>
 #include <vector>
 
 #include <slughorn/render.hpp>
@@ -15,32 +16,55 @@ namespace slughorn::test {
 // Errors of a rendered grid against exact coverage.
 struct ErrorStats {
 	double meanAbs = 0;
+	double rms = 0;
 	double max = 0;
-	std::size_t streaks = 0; // pixels off by more than 0.5
+	std::size_t streaks = 0; // pixels off by more than 0.5 (DESIGN.md)
 	std::size_t pixels = 0;
+	std::size_t cases = 0;   // grids compared
 };
 
-inline ErrorStats compare(const render::Grid& grid, const std::vector<double>& exact) {
+// Streak threshold for 8-bit renderings (the GPU's): 0.5 plus the channel's rounding.
+inline constexpr double STREAK_8BIT = 0.5 + 0.5 / 255;
+
+inline ErrorStats compare(const render::Grid& grid, const std::vector<double>& exact, double streakAbove = 0.5) {
 	ErrorStats stats;
 
 	for(std::size_t i = 0; i < exact.size(); i++) {
 		const double e = std::fabs(double(grid.pixels[i]) - exact[i]);
 
 		stats.meanAbs += e;
+		stats.rms += e * e;
 		stats.max = std::max(stats.max, e);
-		stats.streaks += e > 0.5 ? 1 : 0;
+		stats.streaks += e > streakAbove ? 1 : 0;
 	}
 
 	stats.pixels = exact.size();
+	stats.cases = 1;
 	stats.meanAbs /= double(std::max<std::size_t>(1, exact.size()));
+	stats.rms = std::sqrt(stats.rms / double(std::max<std::size_t>(1, exact.size())));
 
 	return stats;
 }
 
+// Adds one comparison (or a total) to a running total; the mean is weighted by pixels.
+inline void accumulate(ErrorStats& total, const ErrorStats& s) {
+	const std::size_t pixels = total.pixels + s.pixels;
+
+	if(pixels > 0) {
+		total.meanAbs = (total.meanAbs * double(total.pixels) + s.meanAbs * double(s.pixels)) / double(pixels);
+		total.rms = std::sqrt((total.rms * total.rms * double(total.pixels) + s.rms * s.rms * double(s.pixels)) / double(pixels));
+	}
+
+	total.max = std::max(total.max, s.max);
+	total.streaks += s.streaks;
+	total.pixels = pixels;
+	total.cases += s.cases;
+}
+
 // One line of the accuracy report that the tests print.
 inline void report(const char* name, const ErrorStats& s) {
-	std::cout << "[coverage] " << name << ": pixels " << s.pixels << ", mean abs error " << s.meanAbs
-		<< ", max " << s.max << ", streaks " << s.streaks << "\n";
+	std::cout << "[coverage] " << name << ": " << (s.cases > 1 ? std::to_string(s.cases) + " cases, " : std::string()) << "pixels " << s.pixels << ", mean abs error " << s.meanAbs
+		<< ", rms " << s.rms << ", max " << s.max << ", streaks " << s.streaks << "\n";
 }
 
 } // namespace slughorn::test

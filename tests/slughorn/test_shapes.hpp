@@ -2,6 +2,7 @@
 
 // Shape generators shared by the core tests: lines, polygons, circles, random contours.
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -76,6 +77,61 @@ inline Curves circle(double cx, double cy, double r, int segments = 16, bool clo
 inline Curves joined(Curves a, const Curves& b) {
 	a.insert(a.end(), b.begin(), b.end());
 	return a;
+}
+
+// An axis-aligned rectangle with corners rounded to radius r, each quarter arc from `arcSegments`
+// quadratics (control points on the tangents' intersections), counter-clockwise unless asked.
+inline Curves roundedRectangle(double x0, double y0, double x1, double y1, double r, int arcSegments = 2, bool clockwise = false) {
+	Curves curves;
+	const double step = 0.5 * std::numbers::pi / arcSegments;
+	const double reach = r / std::cos(0.5 * step);
+	// Corner centers counter-clockwise from the bottom right, each arc starting at angle -90 + 90 k.
+	const double cx[4] = {x1 - r, x1 - r, x0 + r, x0 + r};
+	const double cy[4] = {y0 + r, y1 - r, y1 - r, y0 + r};
+
+	for(int k = 0; k < 4; k++) {
+		const double start = std::numbers::pi * (0.5 * k - 0.5);
+
+		for(int i = 0; i < arcSegments; i++) {
+			const double a0 = start + step * i;
+			const double a1 = a0 + step;
+			const double am = 0.5 * (a0 + a1);
+
+			curves.push_back({cv(cx[k] + r * std::cos(a0)), cv(cy[k] + r * std::sin(a0)), cv(cx[k] + reach * std::cos(am)),
+				cv(cy[k] + reach * std::sin(am)), cv(cx[k] + r * std::cos(a1)), cv(cy[k] + r * std::sin(a1))});
+		}
+
+		// The straight side to the next corner's arc.
+		const int next = (k + 1) % 4;
+		const double side = start + 0.5 * std::numbers::pi;
+
+		curves.push_back(line(cx[k] + r * std::cos(side), cy[k] + r * std::sin(side), cx[next] + r * std::cos(side), cy[next] + r * std::sin(side)));
+	}
+
+	if(clockwise) {
+		std::reverse(curves.begin(), curves.end());
+
+		for(Curve& c : curves) {
+			std::swap(c.x1, c.x3);
+			std::swap(c.y1, c.y3);
+		}
+	}
+
+	// Bit-exact closure: each curve starts where the previous ends.
+	for(std::size_t i = 0; i < curves.size(); i++) {
+		const Curve& prev = curves[(i + curves.size() - 1) % curves.size()];
+
+		curves[i].x1 = prev.x3;
+		curves[i].y1 = prev.y3;
+	}
+
+	return curves;
+}
+
+// The user guide's 10.5.1 shape: roundedRect(0.1, 0.1, 0.9, 0.9, 0.05) stroked 0.05 wide, as
+// its analytic outline: the outer offset (radius 0.075) and the inner one (0.025, reversed).
+inline Curves strokedRoundedRect() {
+	return joined(roundedRectangle(0.075, 0.075, 0.925, 0.925, 0.075), roundedRectangle(0.125, 0.125, 0.875, 0.875, 0.025, 2, true));
 }
 
 // A random closed star-shaped contour of quadratics around (cx, cy): radii in [0.3, 1] * r,

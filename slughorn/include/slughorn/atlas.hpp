@@ -200,6 +200,13 @@ public:
 	static std::pair<std::vector<slug_t>, std::vector<slug_t>> computeAdaptiveSplits(
 		const Curves& curves, uint32_t numBandsX, uint32_t numBandsY);
 
+	// At most numBandsX x numBandsY bands (at most INDIRECTION_SIZE per axis) placed on the
+	// indirection slots to minimize the expected curves a fragment evaluates, averaged over the
+	// shape's box (both rays, the shader's early exit modeled); bands that would not lower that
+	// cost are left out.
+	static std::pair<std::vector<slug_t>, std::vector<slug_t>> computeCostSplits(
+		const Curves& curves, uint32_t numBandsX, uint32_t numBandsY);
+
 private:
 	void requireMutable(const char* what) const;
 	void log(int level, const std::string& message) const;

@@ -20,7 +20,7 @@ inline constexpr slug_t DEFAULT_PIXELS_PER_EM = 64;
 // Coverage at one point, with the intermediate values of both rays.
 struct Sample {
 	slug_t fill = 0; // final coverage in [0, 1]
-	slug_t xcov = 0; // horizontal ray: signed crossing coverage
+	slug_t xcov = 0; // horizontal ray: covered fraction of the pixel's span under the fill rule
 	slug_t ycov = 0; // vertical ray
 	slug_t xwgt = 0; // horizontal ray: closeness weight of the nearest crossing
 	slug_t ywgt = 0;

@@ -1,0 +1,28 @@
+// A quick subset of the stress families through the GPU shader (full runs: tests/stress/gl/).
+
+#include <gtest/gtest.h>
+
+#include "../stress/gl/stress_gl_check.hpp"
+
+using namespace slughorn::stress;
+
+#if SLUGHORN_HAS_FREETYPE
+TEST(StressQuickGpu, DejaVuAscii) {
+	checkGpu("glyphs (quick)", subset(glyphFamily(), 97, 11), GpuPath::SSBO);
+}
+#endif
+
+TEST(StressQuickGpu, CanvasAndDegenerate) {
+	checkGpu("canvas shapes (quick)", subset(canvasFamily(), 11, 4), GpuPath::GL3);
+	checkGpu("degenerate (quick)", subset(degenerateFamily(), 9, 2), GpuPath::SSBO);
+}
+
+TEST(StressQuickGpu, AlignmentAndTopology) {
+	checkGpu("alignment (quick)", subset(alignmentFamily(), 7, 3), GpuPath::GL3);
+}
+
+TEST(StressQuickGpu, SteepPerspective) {
+	const PerspectiveErrors e = perspectiveErrors("perspective (quick)", subset(canvasFamily(), 1000, 2 * 20 + 5), 80.0, GpuPath::SSBO);
+
+	EXPECT_EQ(e.exact.streaks, 0u) << e.streaking;
+}
