@@ -191,10 +191,7 @@ float slug_rayCoverage(SlugRay ray, bool evenOdd) {
 	return coverage + (edge + 0.5) * slug_filled(winding, evenOdd);
 }
 
-float slug_combine(SlugRays s, bool evenOdd) {
-	float xcov = slug_rayCoverage(s.x, evenOdd);
-	float ycov = slug_rayCoverage(s.y, evenOdd);
-
+float slug_combine(float xcov, float ycov, SlugRays s) {
 	return clamp(max((xcov * s.x.wgt + ycov * s.y.wgt) / max(s.x.wgt + s.y.wgt, 1.0 / 65536.0), min(xcov, ycov)), 0.0, 1.0);
 }
 
@@ -274,8 +271,10 @@ float slug_coverage(vec2 local, vec2 ppu, vec4 bandXform, uvec4 data, out uint i
 	iters = s.iters;
 
 #ifdef OSGSLUG_EVEN_ODD
-	return slug_combine(s, (data.w & SLUG_EVEN_ODD) != 0u);
+	bool evenOdd = (data.w & SLUG_EVEN_ODD) != 0u;
 #else
-	return slug_combine(s, false);
+	bool evenOdd = false;
 #endif
+
+	return slug_combine(slug_rayCoverage(s.x, evenOdd), slug_rayCoverage(s.y, evenOdd), s);
 }

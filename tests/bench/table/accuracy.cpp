@@ -12,8 +12,9 @@
 // (llvmpipe here) through both drawables with text mode off and on, and osgText (texture
 // glyphs at a font resolution of 1x and 1/8 of the pixel size, that is 8x magnified), whose
 // layout differs from ours, so its error is taken after aligning each glyph by its ink
-// centroid and ink area. CPU times: best of 3 runs, one thread; GPU: median frame (read-back
-// included) over the pixels of the glyph cells.
+// centroid and ink area. CPU times: best of 3 runs, one thread; GPU: ns/pixel from the median
+// frame less an empty frame's clear and read-back, over the pixels of the glyph cells, and
+// ms/frame as measured (all pages of the set).
 
 #include <algorithm>
 #include <chrono>
@@ -330,65 +331,59 @@ Point cairoPoint(const Set& set, cairo_antialias_t antialias, const std::string&
 #if SLUGHORN_BENCH_GL
 // ---- GPU: pages of cells, one cell per item --------------------------------------------------
 
-struct Page {
-	int width = 0;
-	int height = 0;
-	std::vector<std::pair<int, int>> cells; // top-left pixel (x, row from the top) of each item
+// The items' grids packed on pages of PAGE x PAGE pixels (shelves, row 0 at the top), all drawn
+// by one renderer: one GL context for the whole run.
+constexpr int PAGE = 2048;
+
+struct Cell {
+	std::size_t page = 0;
+	int x = 0;
+	int y = 0; // row from the top
 };
 
-// Shelf packing of the items' grids into rows at most 2048 pixels wide.
-Page layout(const Set& set) {
-	Page page;
-	int x = 0;
-	int y = 0;
+std::vector<Cell> layout(const Set& set) {
+	std::vector<Cell> cells;
+	Cell at;
 	int shelf = 0;
 
 	for(const Item& item : set.items) {
 		const int w = int(item.frame.width);
 		const int h = int(item.frame.height);
 
-		if(x + w > 2048) {
-			x = 0;
-			y += shelf;
+		if(at.x + w > PAGE) {
+			at.x = 0;
+			at.y += shelf;
 			shelf = 0;
 		}
 
-		page.cells.emplace_back(x, y);
-		x += w;
-		shelf = std::max(shelf, h);
-		page.width = std::max(page.width, x);
-	}
-
-	page.height = y + shelf;
-
-	return page;
-}
-
-// Where em-space (0, 0) of an item goes on the page (pixels, y up).
-osg::Vec2d originOnPage(const Page& page, const Item& item, std::size_t i) {
-	const GridFrame& f = item.frame;
-
-	return {page.cells[i].first - f.left * f.pixelsPerEm, (page.height - page.cells[i].second) - f.top * f.pixelsPerEm};
-}
-
-std::vector<render::Grid> cellsOf(const osg::Image& image, const Set& set, const Page& page) {
-	std::vector<render::Grid> grids;
-
-	for(std::size_t i = 0; i < set.items.size(); i++) {
-		render::Grid g = emptyGrid(set.items[i].frame);
-
-		for(uint32_t row = 0; row < g.height; row++) {
-			for(uint32_t col = 0; col < g.width; col++) {
-				const int pageRow = page.cells[i].second + int(row);
-
-				g.at(row, col) = slug_t(image.data(page.cells[i].first + int(col), page.height - 1 - pageRow)[3]) / 255;
-			}
+		if(at.y + h > PAGE) {
+			at = {at.page + 1, 0, 0};
+			shelf = 0;
 		}
 
-		grids.push_back(std::move(g));
+		cells.push_back(at);
+		at.x += w;
+		shelf = std::max(shelf, h);
 	}
 
-	return grids;
+	return cells;
+}
+
+// Where em-space (0, 0) of an item goes on its page (pixels, y up).
+osg::Vec2d originOnPage(const Cell& cell, const Item& item) {
+	const GridFrame& f = item.frame;
+
+	return {cell.x - f.left * f.pixelsPerEm, (PAGE - cell.y) - f.top * f.pixelsPerEm};
+}
+
+render::Grid cellOf(const osg::Image& image, const Item& item, const Cell& cell) {
+	render::Grid g = emptyGrid(item.frame);
+
+	for(uint32_t row = 0; row < g.height; row++) {
+		for(uint32_t col = 0; col < g.width; col++) g.at(row, col) = slug_t(image.data(cell.x + int(col), PAGE - 1 - (cell.y + int(row)))[3]) / 255;
+	}
+
+	return g;
 }
 
 double medianFrameMs(osgSlug::HeadlessRenderer& renderer, osg::Node* scene, int frames, osg::ref_ptr<osg::Image>& last) {
@@ -410,16 +405,43 @@ double medianFrameMs(osgSlug::HeadlessRenderer& renderer, osg::Node* scene, int 
 	return times[times.size() / 2];
 }
 
-struct GpuSetup {
-	osg::ref_ptr<osgSlug::Atlas> atlas;
-	Page page;
-	std::unique_ptr<osgSlug::HeadlessRenderer> renderer;
+// The summed median frame times of the pages: as measured, and less an empty page's (clear and
+// read-back) each.
+struct PageTimes {
+	double ms = 0;
+	double drawMs = 0;
 };
 
-GpuSetup gpuSetup(const Set& set) {
-	GpuSetup s;
+// Draws each page of the set's cells (`pageScene` builds the scene of the items on one page):
+// the times, and every item's grid.
+PageTimes renderPages(const Set& set, const std::vector<Cell>& cells, osgSlug::HeadlessRenderer& renderer, int frames, double emptyPageMs,
+	const std::function<osg::ref_ptr<osg::Node>(const std::vector<std::size_t>&)>& pageScene, std::vector<render::Grid>& grids) {
+	PageTimes times;
 
-	s.atlas = new osgSlug::Atlas(1024);
+	grids.assign(set.items.size(), {});
+
+	for(std::size_t page = 0; page <= cells.back().page; page++) {
+		std::vector<std::size_t> items;
+
+		for(std::size_t i = 0; i < cells.size(); i++) {
+			if(cells[i].page == page) items.push_back(i);
+		}
+
+		osg::ref_ptr<osg::Image> image;
+
+		const double ms = medianFrameMs(renderer, pageScene(items).get(), frames, image);
+
+		times.ms += ms;
+		times.drawMs += std::max(0.0, ms - emptyPageMs);
+
+		for(std::size_t i : items) grids[i] = cellOf(*image, set.items[i], cells[i]);
+	}
+
+	return times;
+}
+
+osg::ref_ptr<osgSlug::Atlas> gpuAtlas(const Set& set) {
+	osg::ref_ptr<osgSlug::Atlas> atlas = new osgSlug::Atlas(1024);
 
 	for(const Item& item : set.items) {
 		Atlas::ShapeInfo info;
@@ -427,49 +449,49 @@ GpuSetup gpuSetup(const Set& set) {
 		info.curves = item.curves;
 		info.autoMetrics = false;
 		info.fillRule = item.rule;
-		s.atlas->addShape(item.key, info);
+		atlas->addShape(item.key, info);
 	}
 
-	s.atlas->build();
-	s.atlas->packTextures();
-	s.page = layout(set);
-	s.renderer = std::make_unique<osgSlug::HeadlessRenderer>(s.page.width, s.page.height, 4.3);
-	s.renderer->camera()->setProjectionMatrixAsOrtho(0, s.page.width, 0, s.page.height, -1, 1);
+	atlas->build();
+	atlas->packTextures();
 
-	return s;
+	return atlas;
 }
 
-Point gpuPoint(const Set& set, GpuSetup& s, bool gl3, bool textMode, int frames) {
-	CompositeShape composite;
+Point gpuPoint(const Set& set, osgSlug::Atlas* atlas, osgSlug::HeadlessRenderer& renderer, double emptyPageMs, bool gl3, bool textMode, int frames) {
+	const std::vector<Cell> cells = layout(set);
+	std::vector<render::Grid> grids;
+	const PageTimes times = renderPages(set, cells, renderer, frames, emptyPageMs, [&](const std::vector<std::size_t>& items) {
+		CompositeShape composite;
 
-	for(std::size_t i = 0; i < set.items.size(); i++) {
-		Layer layer;
-		const osg::Vec2d origin = originOnPage(s.page, set.items[i], i);
+		for(std::size_t i : items) {
+			Layer layer;
+			const osg::Vec2d origin = originOnPage(cells[i], set.items[i]);
 
-		layer.key = set.items[i].key;
-		layer.scale = slug_t(set.items[i].frame.pixelsPerEm);
-		layer.transform = {slug_t(origin.x()), slug_t(origin.y()), 0};
-		composite.layers.push_back(layer);
-	}
+			layer.key = set.items[i].key;
+			layer.scale = slug_t(set.items[i].frame.pixelsPerEm);
+			layer.transform = {slug_t(origin.x()), slug_t(origin.y()), 0};
+			composite.layers.push_back(layer);
+		}
 
-	osg::ref_ptr<osgSlug::ShapeDrawable> drawable;
+		osg::ref_ptr<osgSlug::ShapeDrawable> drawable;
 
-	if(gl3) drawable = new osgSlug::GL3ShapeDrawable(s.atlas.get(), composite);
-	else drawable = new osgSlug::SSBOShapeDrawable(s.atlas.get(), composite);
+		if(gl3) drawable = new osgSlug::GL3ShapeDrawable(atlas, composite);
+		else drawable = new osgSlug::SSBOShapeDrawable(atlas, composite);
 
-	drawable->compile();
-	drawable->getOrCreateStateSet()->merge(*s.atlas->createDefaultStateSet());
-	osgSlug::setTextMode(drawable->getOrCreateStateSet(), textMode);
+		drawable->compile();
+		drawable->getOrCreateStateSet()->merge(*atlas->createDefaultStateSet());
+		osgSlug::setTextMode(drawable->getOrCreateStateSet(), textMode);
 
-	osg::ref_ptr<osg::Geode> geode = new osg::Geode;
-	osg::ref_ptr<osg::Image> image;
+		osg::ref_ptr<osg::Geode> geode = new osg::Geode;
 
-	geode->addDrawable(drawable.get());
+		geode->addDrawable(drawable.get());
 
-	const double ms = medianFrameMs(*s.renderer, geode.get(), frames, image);
+		return osg::ref_ptr<osg::Node>(geode);
+	}, grids);
 	const std::string name = std::string("GPU ") + (gl3 ? "GL3" : "SSBO") + (textMode ? " text mode" : "");
 
-	return {set.name, name, set.items[0].frame.pixelsPerEm, ms * 1e6 / double(set.pixels), ms, errorOf(set, cellsOf(*image, set, s.page))};
+	return {set.name, name, set.items[0].frame.pixelsPerEm, times.drawMs * 1e6 / double(set.pixels), times.ms, errorOf(set, grids)};
 }
 
 // Error of a rendering whose glyph placement is not ours: the exact coverage is recomputed on
@@ -502,31 +524,33 @@ test::ErrorStats alignedError(const Item& item, const render::Grid& rendered) {
 	return test::compare(rendered, exact::coverage(item.curves, matched, item.rule));
 }
 
-Point osgTextPoint(const Set& set, GpuSetup& s, const std::string& fontPath, int resolution, const std::string& name, int frames) {
-	osg::ref_ptr<osg::Geode> geode = new osg::Geode;
-	osg::ref_ptr<osgText::Font> font = osgText::readRefFontFile(fontPath);
+Point osgTextPoint(const Set& set, osgSlug::HeadlessRenderer& renderer, double emptyPageMs, osgText::Font* font, int resolution,
+	const std::string& name, int frames) {
+	const std::vector<Cell> cells = layout(set);
+	std::vector<render::Grid> grids;
+	const PageTimes times = renderPages(set, cells, renderer, frames, emptyPageMs, [&](const std::vector<std::size_t>& items) {
+		osg::ref_ptr<osg::Geode> geode = new osg::Geode;
 
-	for(std::size_t i = 0; i < set.items.size(); i++) {
-		osg::ref_ptr<osgText::Text> text = new osgText::Text;
-		const osg::Vec2d origin = originOnPage(s.page, set.items[i], i);
+		for(std::size_t i : items) {
+			osg::ref_ptr<osgText::Text> text = new osgText::Text;
+			const osg::Vec2d origin = originOnPage(cells[i], set.items[i]);
 
-		text->setFont(font.get());
-		text->setFontResolution(unsigned(resolution), unsigned(resolution));
-		text->setCharacterSize(float(set.items[i].frame.pixelsPerEm));
-		text->setAlignment(osgText::Text::LEFT_BASE_LINE);
-		text->setPosition(osg::Vec3(float(origin.x()), float(origin.y()), 0));
-		text->setText(std::string(1, char(set.items[i].key.codepoint())));
-		geode->addDrawable(text.get());
-	}
+			text->setFont(font);
+			text->setFontResolution(unsigned(resolution), unsigned(resolution));
+			text->setCharacterSize(float(set.items[i].frame.pixelsPerEm));
+			text->setAlignment(osgText::Text::LEFT_BASE_LINE);
+			text->setPosition(osg::Vec3(float(origin.x()), float(origin.y()), 0));
+			text->setText(std::string(1, char(set.items[i].key.codepoint())));
+			geode->addDrawable(text.get());
+		}
 
-	osg::ref_ptr<osg::Image> image;
-	const double ms = medianFrameMs(*s.renderer, geode.get(), frames, image);
-	const std::vector<render::Grid> grids = cellsOf(*image, set, s.page);
+		return osg::ref_ptr<osg::Node>(geode);
+	}, grids);
 	test::ErrorStats total;
 
 	for(std::size_t i = 0; i < set.items.size(); i++) test::accumulate(total, alignedError(set.items[i], grids[i]));
 
-	return {set.name, name, set.items[0].frame.pixelsPerEm, ms * 1e6 / double(set.pixels), ms, total};
+	return {set.name, name, set.items[0].frame.pixelsPerEm, times.drawMs * 1e6 / double(set.pixels), times.ms, total};
 }
 #endif
 
@@ -554,7 +578,14 @@ void writePlot(const std::string& path, const std::vector<Point>& points) {
 	constexpr int W = 1100, H = 760, LEFT = 80, RIGHT = 300, TOP = 40, BOTTOM = 60;
 	double x0 = 1e30, x1 = 0, y0 = 1e30, y1 = 0;
 
+	std::vector<Point> plotted;
+
+	// A GPU page that drew no slower than an empty one has no time to plot.
 	for(const Point& p : points) {
+		if(p.nsPerPixel > 0) plotted.push_back(p);
+	}
+
+	for(const Point& p : plotted) {
 		x0 = std::min(x0, p.nsPerPixel);
 		x1 = std::max(x1, p.nsPerPixel);
 		y0 = std::min(y0, std::max(p.error.meanAbs, 1e-6));
@@ -606,7 +637,7 @@ void writePlot(const std::string& path, const std::vector<Point>& points) {
 
 	std::vector<std::string> renderers;
 
-	for(const Point& p : points) {
+	for(const Point& p : plotted) {
 		if(std::find(renderers.begin(), renderers.end(), p.renderer) == renderers.end()) renderers.push_back(p.renderer);
 	}
 
@@ -620,7 +651,7 @@ void writePlot(const std::string& path, const std::vector<Point>& points) {
 		for(const char* set : {"DejaVu ASCII", "Canvas set"}) {
 			std::vector<const Point*> line;
 
-			for(const Point& p : points) {
+			for(const Point& p : plotted) {
 				if(p.renderer == renderers[r] && p.set == set) line.push_back(&p);
 			}
 
@@ -717,6 +748,18 @@ int main(int argc, char** argv) {
 		{"CPU banded adaptive 8", [](const Curves& c) { return Atlas::computeAdaptiveSplits(c, 8, 8); }},
 		{"CPU banded cost 8", [](const Curves& c) { return Atlas::computeCostSplits(c, 8, 8); }}};
 	std::vector<Point> points;
+#if SLUGHORN_BENCH_GL
+	const auto renderer = std::make_unique<osgSlug::HeadlessRenderer>(PAGE, PAGE, 4.3);
+	const osg::ref_ptr<osgText::Font> osgTextFont = osgText::readRefFontFile(fontPath);
+
+	renderer->camera()->setProjectionMatrixAsOrtho(0, PAGE, 0, PAGE, -1, 1);
+
+	osg::ref_ptr<osg::Image> emptyImage;
+	const double emptyPageMs = medianFrameMs(*renderer, new osg::Geode, std::max(frames, 5), emptyImage);
+
+	std::printf("GPU: %dx%d pages; an empty page (clear + read-back) takes %.2f ms and is subtracted from every GPU and osgText time\n", PAGE, PAGE,
+		emptyPageMs);
+#endif
 
 	std::printf("  %-12s %5s  %-26s %10s %9s %9s %9s %7s %8s\n", "set", "px/em", "renderer", "ns/pixel", "ms/frame", "MAE", "RMS", "max", "streaks");
 
@@ -736,15 +779,15 @@ int main(int argc, char** argv) {
 			add(cairoPoint(set, CAIRO_ANTIALIAS_DEFAULT, "Cairo (default AA)"));
 			add(cairoPoint(set, CAIRO_ANTIALIAS_BEST, "Cairo (best AA)"));
 #if SLUGHORN_BENCH_GL
-			GpuSetup gpu = gpuSetup(set);
+			const osg::ref_ptr<osgSlug::Atlas> atlas = gpuAtlas(set);
 
 			for(bool gl3 : {false, true}) {
-				for(bool textMode : {false, true}) add(gpuPoint(set, gpu, gl3, textMode, frames));
+				for(bool textMode : {false, true}) add(gpuPoint(set, atlas.get(), *renderer, emptyPageMs, gl3, textMode, frames));
 			}
 
 			if(setName == "DejaVu ASCII") {
-				add(osgTextPoint(set, gpu, fontPath, int(ppem), "osgText 1x", frames));
-				add(osgTextPoint(set, gpu, fontPath, std::max(2, int(ppem / 8)), "osgText 8x magnified", frames));
+				add(osgTextPoint(set, *renderer, emptyPageMs, osgTextFont.get(), int(ppem), "osgText 1x", frames));
+				add(osgTextPoint(set, *renderer, emptyPageMs, osgTextFont.get(), std::max(2, int(ppem / 8)), "osgText 8x magnified", frames));
 			}
 #endif
 		}
