@@ -48,30 +48,17 @@ uvec2 slug_bandHeader(uint base, uint headerBase, uint index) {
 	return (index & 1u) == 0u ? texel.xy : texel.zw;
 }
 
-// Crossings of one ray kept inside the sample's pixel (|r| < 0.5 pixel) to apply the fill rule
-// there (coverage_math.hpp says why).
-const uint SLUG_PIXEL_CROSSINGS = 8u;
-
-// One ray: the winding of the crossings beyond the pixel, the crossings inside it (position in
-// pixels, winding change), and the closeness weight of the nearest.
+// Up to 4 crossings of one ray are kept inside the sample's pixel (|r| < 0.5 pixel) to apply
+// the fill rule there (coverage_math.hpp says why; beyond 4, the one nearest a pixel side goes to
+// that side); free slots hold position -0.5 and no winding change, so they sort last and add
+// nothing.
 struct SlugRay {
 	float beyond;
-	float pos[SLUG_PIXEL_CROSSINGS];
-	float side[SLUG_PIXEL_CROSSINGS];
+	vec4 pos;
+	vec4 side;
 	uint count;
 	float wgt;
 };
-
-// A ray with no crossings (pos and side are read only below count).
-SlugRay slug_emptyRay() {
-	SlugRay ray;
-
-	ray.beyond = 0.0;
-	ray.count = 0u;
-	ray.wgt = 0.0;
-
-	return ray;
-}
 
 struct SlugRays {
 	SlugRay x;
@@ -79,17 +66,35 @@ struct SlugRays {
 	uint iters;
 };
 
+SlugRay slug_emptyRay() {
+	return SlugRay(0.0, vec4(-0.5), vec4(0.0), 0u, 0.0);
+}
+
 void slug_addCrossing(inout SlugRay ray, float r, float side) {
 	if(r >= 0.5) ray.beyond += side;
 
 	else if(r > -0.5) {
-		if(ray.count < SLUG_PIXEL_CROSSINGS) {
-			ray.pos[int(ray.count)] = r;
-			ray.side[int(ray.count)] = side;
+		if(ray.count < 4u) {
+			ray.pos[ray.count] = r;
+			ray.side[ray.count] = side;
 			ray.count++;
 		}
 
-		else if(r >= 0.0) ray.beyond += side;
+		else {
+			vec4 reach = abs(ray.pos);
+			int farthest = reach.x >= max(reach.y, max(reach.z, reach.w)) ? 0 : (reach.y >= max(reach.z, reach.w) ? 1 : (reach.z >= reach.w ? 2 : 3));
+			float p = r;
+			float w = side;
+
+			if(reach[farthest] > abs(r)) {
+				p = ray.pos[farthest];
+				w = ray.side[farthest];
+				ray.pos[farthest] = r;
+				ray.side[farthest] = side;
+			}
+
+			if(p >= 0.0) ray.beyond += w;
+		}
 	}
 
 	ray.wgt = max(ray.wgt, clamp(1.0 - abs(r) * 2.0, 0.0, 1.0));
@@ -165,27 +170,40 @@ float slug_filled(float winding, bool evenOdd) {
 	return evenOdd ? mod(abs(winding), 2.0) : min(abs(winding), 1.0);
 }
 
-float slug_rayCoverage(SlugRay ray, bool evenOdd) {
-	for(uint i = 1u; i < ray.count; i++) {
-		for(uint j = i; j > 0u && ray.pos[int(j - 1u)] < ray.pos[int(j)]; j--) {
-			float p = ray.pos[int(j)];
-			float w = ray.side[int(j)];
+// Orders two kept crossings by descending position.
+void slug_order(inout float pa, inout float sa, inout float pb, inout float sb) {
+	if(pa < pb) {
+		float p = pa;
+		float w = sa;
 
-			ray.pos[int(j)] = ray.pos[int(j - 1u)];
-			ray.side[int(j)] = ray.side[int(j - 1u)];
-			ray.pos[int(j - 1u)] = p;
-			ray.side[int(j - 1u)] = w;
-		}
+		pa = pb;
+		sa = sb;
+		pb = p;
+		sb = w;
 	}
+}
 
+float slug_rayCoverage(SlugRay ray, bool evenOdd) {
+	if(ray.count == 0u) return slug_filled(ray.beyond, evenOdd);
+
+	if(ray.count == 1u) return (0.5 - ray.pos.x) * slug_filled(ray.beyond, evenOdd) + (ray.pos.x + 0.5) * slug_filled(ray.beyond + ray.side.x, evenOdd);
+
+	// A sorting network of the 4 slots (5 comparators).
+	slug_order(ray.pos.x, ray.side.x, ray.pos.y, ray.side.y);
+	slug_order(ray.pos.z, ray.side.z, ray.pos.w, ray.side.w);
+	slug_order(ray.pos.x, ray.side.x, ray.pos.z, ray.side.z);
+	slug_order(ray.pos.y, ray.side.y, ray.pos.w, ray.side.w);
+	slug_order(ray.pos.y, ray.side.y, ray.pos.z, ray.side.z);
+
+	// Walk from the far side of the pixel back to the near one.
 	float winding = ray.beyond;
 	float edge = 0.5;
 	float coverage = 0.0;
 
-	for(uint i = 0u; i < ray.count; i++) {
-		coverage += (edge - ray.pos[int(i)]) * slug_filled(winding, evenOdd);
-		winding += ray.side[int(i)];
-		edge = ray.pos[int(i)];
+	for(int i = 0; i < 4; i++) {
+		coverage += (edge - ray.pos[i]) * slug_filled(winding, evenOdd);
+		winding += ray.side[i];
+		edge = ray.pos[i];
 	}
 
 	return coverage + (edge + 0.5) * slug_filled(winding, evenOdd);

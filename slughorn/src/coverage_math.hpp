@@ -11,18 +11,19 @@ using glm::uint;
 using glm::vec2;
 using glm::vec4;
 
-// Crossings of one ray kept inside the sample's pixel (|r| < 0.5 pixel) to apply the fill rule
-// there: a filtered winding number is not a covered fraction once edges overlap inside a
-// pixel (two coincident edges give winding 2 over half the pixel: filtered 1, covered 0.5; thin
-// even-odd rings average to fractional windings).
-inline constexpr uint PIXEL_CROSSINGS = 8u;
+// Up to 4 crossings of one ray are kept inside the sample's pixel (|r| < 0.5 pixel) to apply
+// the fill rule there: a filtered winding number is not a covered fraction once edges overlap
+// inside a pixel (two coincident edges give winding 2 over half the pixel: filtered 1, covered
+// 0.5; thin even-odd rings average to fractional windings). Free slots hold position -0.5 and
+// no winding change, so they sort last and add nothing.
+inline constexpr uint PIXEL_CROSSINGS = 4u;
 
 // One ray's accumulated state: the winding of the crossings beyond the pixel, the crossings
 // inside it (position in pixels, winding change), and the closeness weight of the nearest.
 struct Ray {
 	float beyond = 0.0f;
-	float pos[PIXEL_CROSSINGS] = {};
-	float side[PIXEL_CROSSINGS] = {};
+	vec4 pos = vec4(-0.5f);
+	vec4 side = vec4(0.0f);
 	uint count = 0u;
 	float wgt = 0.0f;
 };
@@ -53,9 +54,10 @@ inline uint calcRootCode(float y1, float y2, float y3) {
 	return (0x2E74u >> shift) & 0x0101u;
 }
 
-// A crossing at r pixels along the ray (from the sample) changing the winding by `side`:
-// past the pixel it counts whole, inside it is kept (beyond PIXEL_CROSSINGS kept, the nearer
-// pixel side takes it), behind the sample's pixel it does not count.
+// A crossing at r pixels along the ray (from the sample) changing the winding by `side`: past
+// the pixel it counts whole, inside it is kept, behind the sample's pixel it does not count.
+// Once 4 are kept, the one nearest a pixel side (of those and the new one) goes to that side,
+// so the result depends only on the set of crossings, not on their order.
 inline void addCrossing(Ray& ray, float r, float side) {
 	if(r >= 0.5f) ray.beyond += side;
 
@@ -66,7 +68,22 @@ inline void addCrossing(Ray& ray, float r, float side) {
 			ray.count++;
 		}
 
-		else if(r >= 0.0f) ray.beyond += side;
+		else {
+			const vec4 reach = glm::abs(ray.pos);
+			const int farthest = reach.x >= glm::max(reach.y, glm::max(reach.z, reach.w)) ? 0 :
+				(reach.y >= glm::max(reach.z, reach.w) ? 1 : (reach.z >= reach.w ? 2 : 3));
+			float p = r;
+			float w = side;
+
+			if(reach[farthest] > glm::abs(r)) {
+				p = ray.pos[farthest];
+				w = ray.side[farthest];
+				ray.pos[farthest] = r;
+				ray.side[farthest] = side;
+			}
+
+			if(p >= 0.0f) ray.beyond += w;
+		}
 	}
 
 	ray.wgt = glm::max(ray.wgt, saturate(1.0f - glm::abs(r) * 2.0f));
@@ -146,29 +163,41 @@ inline float filled(float winding, bool evenOdd) {
 	return evenOdd ? glm::mod(glm::abs(winding), 2.0f) : glm::min(glm::abs(winding), 1.0f);
 }
 
+// Orders two kept crossings by descending position.
+inline void order(float& pa, float& sa, float& pb, float& sb) {
+	if(pa < pb) {
+		const float p = pa;
+		const float w = sa;
+
+		pa = pb;
+		sa = sb;
+		pb = p;
+		sb = w;
+	}
+}
+
 // The covered fraction of the pixel's span along the ray under the fill rule: the crossings
 // inside it sorted from the far side, the winding walked back from the far side's.
 inline float rayCoverage(Ray ray, bool evenOdd) {
-	for(uint i = 1u; i < ray.count; i++) {
-		for(uint j = i; j > 0u && ray.pos[int(j - 1u)] < ray.pos[int(j)]; j--) {
-			const float p = ray.pos[int(j)];
-			const float w = ray.side[int(j)];
+	if(ray.count == 0u) return filled(ray.beyond, evenOdd);
 
-			ray.pos[int(j)] = ray.pos[int(j - 1u)];
-			ray.side[int(j)] = ray.side[int(j - 1u)];
-			ray.pos[int(j - 1u)] = p;
-			ray.side[int(j - 1u)] = w;
-		}
-	}
+	if(ray.count == 1u) return (0.5f - ray.pos.x) * filled(ray.beyond, evenOdd) + (ray.pos.x + 0.5f) * filled(ray.beyond + ray.side.x, evenOdd);
+
+	// A sorting network of the 4 slots (5 comparators).
+	order(ray.pos.x, ray.side.x, ray.pos.y, ray.side.y);
+	order(ray.pos.z, ray.side.z, ray.pos.w, ray.side.w);
+	order(ray.pos.x, ray.side.x, ray.pos.z, ray.side.z);
+	order(ray.pos.y, ray.side.y, ray.pos.w, ray.side.w);
+	order(ray.pos.y, ray.side.y, ray.pos.z, ray.side.z);
 
 	float winding = ray.beyond;
 	float edge = 0.5f;
 	float coverage = 0.0f;
 
-	for(uint i = 0u; i < ray.count; i++) {
-		coverage += (edge - ray.pos[int(i)]) * filled(winding, evenOdd);
-		winding += ray.side[int(i)];
-		edge = ray.pos[int(i)];
+	for(int i = 0; i < 4; i++) {
+		coverage += (edge - ray.pos[i]) * filled(winding, evenOdd);
+		winding += ray.side[i];
+		edge = ray.pos[i];
 	}
 
 	return coverage + (edge + 0.5f) * filled(winding, evenOdd);
