@@ -99,7 +99,11 @@ if(SLUGHORN_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench)
     # Table benchmarks: tests/bench/table/<name>.cpp -> bin/slughorn_bench_<name>, programs with
     # their own main() that print a table (and may write files); they also get osgSlug and
     # osgText (SLUGHORN_BENCH_GL=1) when osgSlug is built, to put the GPU path beside the others.
+    # They compare against FreeType and Cairo, so they need both backends.
     file(GLOB SLUGHORN_TABLE_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/table/*.cpp)
+    if(NOT SLUGHORN_FREETYPE OR NOT SLUGHORN_CAIRO)
+      set(SLUGHORN_TABLE_BENCH_SOURCES)
+    endif()
     foreach(_bench IN LISTS SLUGHORN_TABLE_BENCH_SOURCES)
       get_filename_component(_name ${_bench} NAME_WE)
       add_executable(slughorn_bench_${_name} ${_bench})

@@ -143,8 +143,8 @@ int main(int argc, char** argv) {
 		}
 	}
 
-	std::printf("slughorn_bench_splits: build %s, %u threads, %u pixels on each shape's longer side\n", SLUGHORN_BUILD_TYPE,
-		std::thread::hardware_concurrency(), pixels);
+	std::printf("slughorn_bench_splits: build %s, %u threads, %u pixels on each shape's longer side, GPU median of %d frames\n",
+		SLUGHORN_BUILD_TYPE, std::thread::hardware_concurrency(), pixels, frames);
 	std::printf("curves evaluated per pixel (both rays, banded, early exit), mean and worst\n");
 
 	// DejaVu Sans printable ASCII.
