@@ -48,13 +48,57 @@ uvec2 slug_bandHeader(uint base, uint headerBase, uint index) {
 	return (index & 1u) == 0u ? texel.xy : texel.zw;
 }
 
+// Up to 4 crossings of one ray are kept inside the sample's pixel (|r| < 0.5 pixel) to apply
+// the fill rule there (coverage_math.hpp says why; beyond 4, the one nearest a pixel side goes to
+// that side); free slots hold position -0.5 and no winding change, so they sort last and add
+// nothing.
+struct SlugRay {
+	float beyond;
+	vec4 pos;
+	vec4 side;
+	uint count;
+	float wgt;
+};
+
 struct SlugRays {
-	float xcov;
-	float ycov;
-	float xwgt;
-	float ywgt;
+	SlugRay x;
+	SlugRay y;
 	uint iters;
 };
+
+SlugRay slug_emptyRay() {
+	return SlugRay(0.0, vec4(-0.5), vec4(0.0), 0u, 0.0);
+}
+
+void slug_addCrossing(inout SlugRay ray, float r, float side) {
+	if(r >= 0.5) ray.beyond += side;
+
+	else if(r > -0.5) {
+		if(ray.count < 4u) {
+			ray.pos[ray.count] = r;
+			ray.side[ray.count] = side;
+			ray.count++;
+		}
+
+		else {
+			vec4 reach = abs(ray.pos);
+			int farthest = reach.x >= max(reach.y, max(reach.z, reach.w)) ? 0 : (reach.y >= max(reach.z, reach.w) ? 1 : (reach.z >= reach.w ? 2 : 3));
+			float p = r;
+			float w = side;
+
+			if(reach[farthest] > abs(r)) {
+				p = ray.pos[farthest];
+				w = ray.side[farthest];
+				ray.pos[farthest] = r;
+				ray.side[farthest] = side;
+			}
+
+			if(p >= 0.0) ray.beyond += w;
+		}
+	}
+
+	ray.wgt = max(ray.wgt, clamp(1.0 - abs(r) * 2.0, 0.0, 1.0));
+}
 
 uint slug_calcRootCode(float y1, float y2, float y3) {
 	uint i1 = floatBitsToUint(y1) >> 31u;
@@ -99,15 +143,8 @@ void slug_addHorizontal(inout SlugRays s, vec4 p12, vec2 p3, float ppu) {
 	float bx = p12.x - p12.z;
 	vec2 r = vec2((ax * t.x - bx * 2.0) * t.x + p12.x, (ax * t.y - bx * 2.0) * t.y + p12.x) * ppu;
 
-	if((code & 1u) != 0u) {
-		s.xcov += clamp(r.x + 0.5, 0.0, 1.0);
-		s.xwgt = max(s.xwgt, clamp(1.0 - abs(r.x) * 2.0, 0.0, 1.0));
-	}
-
-	if(code > 1u) {
-		s.xcov -= clamp(r.y + 0.5, 0.0, 1.0);
-		s.xwgt = max(s.xwgt, clamp(1.0 - abs(r.y) * 2.0, 0.0, 1.0));
-	}
+	if((code & 1u) != 0u) slug_addCrossing(s.x, r.x, 1.0);
+	if(code > 1u) slug_addCrossing(s.x, r.y, -1.0);
 }
 
 void slug_addVertical(inout SlugRays s, vec4 p12, vec2 p3, float ppu) {
@@ -125,25 +162,55 @@ void slug_addVertical(inout SlugRays s, vec4 p12, vec2 p3, float ppu) {
 	float by = p12.y - p12.w;
 	vec2 r = vec2((ay * t.x - by * 2.0) * t.x + p12.y, (ay * t.y - by * 2.0) * t.y + p12.y) * ppu;
 
-	if((code & 1u) != 0u) {
-		s.ycov -= clamp(r.x + 0.5, 0.0, 1.0);
-		s.ywgt = max(s.ywgt, clamp(1.0 - abs(r.x) * 2.0, 0.0, 1.0));
-	}
+	if((code & 1u) != 0u) slug_addCrossing(s.y, r.x, -1.0);
+	if(code > 1u) slug_addCrossing(s.y, r.y, 1.0);
+}
 
-	if(code > 1u) {
-		s.ycov += clamp(r.y + 0.5, 0.0, 1.0);
-		s.ywgt = max(s.ywgt, clamp(1.0 - abs(r.y) * 2.0, 0.0, 1.0));
+float slug_filled(float winding, bool evenOdd) {
+	return evenOdd ? mod(abs(winding), 2.0) : min(abs(winding), 1.0);
+}
+
+// Orders two kept crossings by descending position.
+void slug_order(inout float pa, inout float sa, inout float pb, inout float sb) {
+	if(pa < pb) {
+		float p = pa;
+		float w = sa;
+
+		pa = pb;
+		sa = sb;
+		pb = p;
+		sb = w;
 	}
 }
 
-float slug_combine(SlugRays s, bool evenOdd) {
-	float coverage = max(
-		abs(s.xcov * s.xwgt + s.ycov * s.ywgt) / max(s.xwgt + s.ywgt, 1.0 / 65536.0),
-		min(abs(s.xcov), abs(s.ycov)));
+float slug_rayCoverage(SlugRay ray, bool evenOdd) {
+	if(ray.count == 0u) return slug_filled(ray.beyond, evenOdd);
 
-	if(evenOdd) coverage = 1.0 - abs(1.0 - fract(coverage * 0.5) * 2.0);
+	if(ray.count == 1u) return (0.5 - ray.pos.x) * slug_filled(ray.beyond, evenOdd) + (ray.pos.x + 0.5) * slug_filled(ray.beyond + ray.side.x, evenOdd);
 
-	return clamp(coverage, 0.0, 1.0);
+	// A sorting network of the 4 slots (5 comparators).
+	slug_order(ray.pos.x, ray.side.x, ray.pos.y, ray.side.y);
+	slug_order(ray.pos.z, ray.side.z, ray.pos.w, ray.side.w);
+	slug_order(ray.pos.x, ray.side.x, ray.pos.z, ray.side.z);
+	slug_order(ray.pos.y, ray.side.y, ray.pos.w, ray.side.w);
+	slug_order(ray.pos.y, ray.side.y, ray.pos.z, ray.side.z);
+
+	// Walk from the far side of the pixel back to the near one.
+	float winding = ray.beyond;
+	float edge = 0.5;
+	float coverage = 0.0;
+
+	for(int i = 0; i < 4; i++) {
+		coverage += (edge - ray.pos[i]) * slug_filled(winding, evenOdd);
+		winding += ray.side[i];
+		edge = ray.pos[i];
+	}
+
+	return coverage + (edge + 0.5) * slug_filled(winding, evenOdd);
+}
+
+float slug_combine(float xcov, float ycov, SlugRays s) {
+	return clamp(max((xcov * s.x.wgt + ycov * s.y.wgt) / max(s.x.wgt + s.y.wgt, 1.0 / 65536.0), min(xcov, ycov)), 0.0, 1.0);
 }
 
 // Where a sample's bands are: the header texel base and both band indices.
@@ -172,7 +239,7 @@ SlugBands slug_findBands(vec2 local, vec4 bandXform, uvec4 data) {
 // Coverage at a shape-local point; ppu = pixels per local unit along x (horizontal ray) and y.
 float slug_coverage(vec2 local, vec2 ppu, vec4 bandXform, uvec4 data, out uint iters) {
 	SlugBands b = slug_findBands(local, bandXform, data);
-	SlugRays s = SlugRays(0.0, 0.0, 0.0, 0.0, 0u);
+	SlugRays s = SlugRays(slug_emptyRay(), slug_emptyRay(), 0u);
 	uint base = data.x;
 	uint curveBase = data.y;
 
@@ -222,8 +289,10 @@ float slug_coverage(vec2 local, vec2 ppu, vec4 bandXform, uvec4 data, out uint i
 	iters = s.iters;
 
 #ifdef OSGSLUG_EVEN_ODD
-	return slug_combine(s, (data.w & SLUG_EVEN_ODD) != 0u);
+	bool evenOdd = (data.w & SLUG_EVEN_ODD) != 0u;
 #else
-	return slug_combine(s, false);
+	bool evenOdd = false;
 #endif
+
+	return slug_combine(slug_rayCoverage(s.x, evenOdd), slug_rayCoverage(s.y, evenOdd), s);
 }
