@@ -9,6 +9,8 @@
 #include <osg/Notify>
 #include <osg/State>
 
+#include "ShaderLibrary.hpp"
+
 namespace osgSlug {
 
 namespace {
@@ -204,6 +206,9 @@ bool EGLGraphicsContext::realizeImplementation() {
 
 void EGLGraphicsContext::closeImplementation() {
 	auto display = static_cast<EGLDisplay>(_display);
+
+	// The shared programs outlive this context; its id may be handed to the next one.
+	if(_realized && getState()) shaders::releaseGLObjects(getState());
 
 	if(display != EGL_NO_DISPLAY && display) {
 		eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);

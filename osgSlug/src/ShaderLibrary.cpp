@@ -47,11 +47,15 @@ std::string source(const std::string& name) {
 	throw std::runtime_error("osgSlug: no shader file '" + name + "' (embedded or in OSGSLUG_SHADER_PATH)");
 }
 
-osg::Program* program(Path path) {
-	static std::mutex mutex;
-	static osg::ref_ptr<osg::Program> programs[2];
+namespace {
 
-	std::lock_guard<std::mutex> lock(mutex);
+std::mutex programsMutex;
+osg::ref_ptr<osg::Program> programs[2];
+
+} // namespace
+
+osg::Program* program(Path path) {
+	std::lock_guard<std::mutex> lock(programsMutex);
 	osg::ref_ptr<osg::Program>& slot = programs[path == Path::SSBO ? 0 : 1];
 
 	if(!slot) {
@@ -65,6 +69,14 @@ osg::Program* program(Path path) {
 	}
 
 	return slot.get();
+}
+
+void releaseGLObjects(osg::State* state) {
+	std::lock_guard<std::mutex> lock(programsMutex);
+
+	for(const osg::ref_ptr<osg::Program>& p : programs) {
+		if(p) p->releaseGLObjects(state);
+	}
 }
 
 } // namespace osgSlug::shaders

@@ -17,4 +17,8 @@ std::string source(const std::string& name);
 // The program of a path, shared by every drawable of that path (built once per process).
 osg::Program* program(Path path);
 
+// Forgets both programs' objects in the context of `state`, which is closing: a later context
+// that reuses its context id must link them anew, not use handles of a destroyed context.
+void releaseGLObjects(osg::State* state);
+
 } // namespace osgSlug::shaders

@@ -468,3 +468,32 @@ TEST(CanvasComposite, MatchesTheCpuCompositeRenderer) {
 }
 
 } // namespace
+
+namespace {
+
+// One renderer after another in the same process (the second may get the first's context id):
+// both draw correctly, the second does not reuse the first context's program handles.
+TEST(HeadlessRenderer, SuccessiveRenderersDrawCorrectly) {
+	osgSlug::Atlas* atlas = fontAtlas();
+	const slughorn::GridFrame frame{-0.1, 0.9, 20, 20, 20};
+	const slughorn::render::Grid expected = slughorn::render::decode(*atlas, slughorn::Key('k')).renderFrame(frame);
+
+	for(int i = 0; i < 2; i++) {
+		for(Path path : {Path::SSBO, Path::GL3}) {
+			osgSlug::HeadlessRenderer renderer(20, 20, 4.3);
+			const View view = View::ortho(frame);
+
+			renderer.camera()->setProjectionMatrix(view.projection);
+			renderer.setSceneData(geodeOf(makeDrawable(path, atlas, single(slughorn::Key('k'))).get()).get());
+
+			const Difference d = compare(*renderer.render(), expected);
+
+			// Detached before the viewer closes, so only the context's own close can release.
+			renderer.setSceneData(nullptr);
+			EXPECT_GT(d.litPixels, 30);
+			EXPECT_LE(d.max, 2) << "renderer " << i << " " << pathName(path) << ": " << d.summary();
+		}
+	}
+}
+
+} // namespace
