@@ -12,43 +12,19 @@
 
 #include "atlas_equality.hpp"
 #include "feature_atlas.hpp"
+#include "serial_strings.hpp"
 
 using namespace slughorn;
 namespace serial = slughorn::serial;
 
 namespace {
 
-std::string toJSON(const Atlas& atlas) {
-	std::ostringstream out;
+using test::fromString;
+using test::toBinary;
+using test::toJSON;
 
-	serial::writeJSON(atlas, out);
-
-	return out.str();
-}
-
-std::string toBinary(const Atlas& atlas) {
-	std::ostringstream out;
-
-	serial::writeBinary(atlas, out);
-
-	return out.str();
-}
-
-Atlas fromString(const std::string& bytes, const std::string& source = "test") {
-	return serial::read(std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()), source);
-}
-
-// The message of the ReadError that reading `bytes` throws (fails the test if none).
 std::string readError(const std::string& bytes) {
-	try {
-		fromString(bytes, "bad.file");
-	} catch(const serial::ReadError& error) {
-		return error.what();
-	}
-
-	ADD_FAILURE() << "no ReadError";
-
-	return {};
+	return test::readError(bytes, "bad.file");
 }
 
 void putU32(std::string& bytes, std::size_t at, uint32_t value) {

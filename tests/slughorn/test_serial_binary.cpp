@@ -13,6 +13,7 @@
 
 #include "atlas_equality.hpp"
 #include "feature_atlas.hpp"
+#include "serial_strings.hpp"
 #include "test_shapes.hpp"
 
 using namespace slughorn;
@@ -20,36 +21,12 @@ namespace serial = slughorn::serial;
 
 namespace {
 
-std::string toJSON(const Atlas& atlas) {
-	std::ostringstream out;
-
-	serial::writeJSON(atlas, out);
-
-	return out.str();
-}
-
-std::string toBinary(const Atlas& atlas) {
-	std::ostringstream out;
-
-	serial::writeBinary(atlas, out);
-
-	return out.str();
-}
-
-Atlas fromString(const std::string& bytes, const std::string& source = "test") {
-	return serial::read(std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()), source);
-}
+using test::fromString;
+using test::toBinary;
+using test::toJSON;
 
 std::string readError(const std::string& bytes) {
-	try {
-		fromString(bytes, "bad.slugb");
-	} catch(const serial::ReadError& error) {
-		return error.what();
-	}
-
-	ADD_FAILURE() << "no ReadError";
-
-	return {};
+	return test::readError(bytes, "bad.slugb");
 }
 
 bool contains(const std::string& text, const std::string& fragment) {
