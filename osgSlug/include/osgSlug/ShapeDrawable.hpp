@@ -1,9 +1,9 @@
 #pragma once
 
-// The drawables of osgSlug: one quad per layer of a slughorn::CompositeShape, covered by the
-// Slug fragment shader. ShapeDrawable owns the geometry loop; SSBOShapeDrawable (GL 4.3, the
-// default) keeps per-layer data in a shader storage buffer, GL3ShapeDrawable (GL 3.3) in vertex
-// attributes. Both draw the same pixels.
+// The drawables of osgSlug: one quad (a mesh, for the Subdivided drawables) per layer of a
+// slughorn::CompositeShape, covered by the Slug fragment shader. ShapeDrawable owns the geometry
+// loop; SSBOShapeDrawable (GL 4.3, the default) keeps per-layer data in a shader storage buffer,
+// GL3ShapeDrawable (GL 3.3) in vertex attributes. Both draw the same pixels.
 //
 // Effect ids (Layer::effectId, setLayerEffectId):
 //   0  plain fill
@@ -64,7 +64,7 @@ public:
 	void setLayerEffectId(std::size_t layer, uint32_t effectId);
 	void setLayerVisible(std::size_t layer, bool visible);
 	// Draws another shape of the atlas in this layer's place (glyph-swap cycling: load the
-	// glyphs with LoadConfig::uniform so they share one box). Updates the layer's 4 vertices.
+	// glyphs with LoadConfig::uniform so they share one box). Rewrites the layer's vertices.
 	void setLayerShape(std::size_t layer, const slughorn::Key& key);
 	void setLayerShapeIndex(std::size_t layer, uint32_t shapeIndex);
 
@@ -81,7 +81,7 @@ public:
 
 	osg::BoundingBox computeBoundingBox() const override;
 	void drawImplementation(osg::RenderInfo& renderInfo) const override;
-	// Triangles of every layer at its object-space quad, for picking and intersection.
+	// Triangles of every layer's quad or mesh in object space, for picking and intersection.
 	void accept(osg::PrimitiveFunctor& functor) const override;
 	using osg::Geometry::accept;
 
