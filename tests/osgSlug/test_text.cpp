@@ -307,6 +307,9 @@ std::size_t residentBytes() {
 }
 
 TEST(Text, TenThousandUpdatesKeepMemoryFlat) {
+#if defined(__SANITIZE_ADDRESS__)
+	GTEST_SKIP() << "AddressSanitizer keeps freed memory in quarantine: RSS says nothing about leaks there (LeakSanitizer checks them)";
+#endif
 	osgSlug::Font* font = sansFont();
 	osg::ref_ptr<osgSlug::Text> text = new osgSlug::Text(font);
 	osg::ref_ptr<osgSlug::Text> other = new osgSlug::Text(font);
