@@ -128,7 +128,9 @@ mode_demo() {
 }
 
 mode_test() {
-  mode_build
+  # Benchmarks too: the suite runs a smoke of each.
+  configure "$BUILD_DIR" -DSLUGHORN_BUILD_BENCHMARKS=ON
+  compile "$BUILD_DIR"
   run_ctest "$BUILD_DIR" -j"$JOBS" -LE "$EXCLUDED_LABELS"
 }
 
