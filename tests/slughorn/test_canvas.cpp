@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "expect_error.hpp"
+
 #include <cmath>
 #include <iostream>
 #include <numbers>
@@ -77,15 +79,7 @@ double chordLength(const Path& path) {
 	return length;
 }
 
-template<typename F>
-void expectThrowsWith(F&& f, const std::string& fragment) {
-	try {
-		f();
-		ADD_FAILURE() << "no exception; expected one mentioning '" << fragment << "'";
-	} catch(const std::exception& e) {
-		EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-	}
-}
+using slughorn::test::expectThrowsWith;
 
 } // namespace
 

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "expect_error.hpp"
+
 #include <cmath>
 
 #include <slughorn/canvas.hpp>
@@ -32,15 +34,7 @@ struct Font {
 	double advance(uint32_t c) const { return atlas.getShape(Key(c))->advance; }
 };
 
-template<typename F>
-void expectThrowsWith(F&& f, const std::string& fragment) {
-	try {
-		f();
-		ADD_FAILURE() << "no exception; expected one mentioning '" << fragment << "'";
-	} catch(const std::exception& e) {
-		EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-	}
-}
+using slughorn::test::expectThrowsWith;
 
 } // namespace
 

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "test_face.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -38,39 +40,7 @@ constexpr std::size_t ASCII_COUNT = 126 - 32 + 1;
 // Slack for comparing a curve extent (double math on floats) with a box edge rounded to float.
 constexpr double BOX_SLACK = 1e-6;
 
-// A face opened independently of the backend, to read FreeType's own answers.
-class Face {
-public:
-	explicit Face(const std::string& path) {
-		EXPECT_EQ(FT_Init_FreeType(&_library), 0);
-		EXPECT_EQ(FT_New_Face(_library, path.c_str(), 0, &_face), 0) << path;
-	}
-
-	~Face() {
-		FT_Done_Face(_face);
-		FT_Done_FreeType(_library);
-	}
-
-	Face(const Face&) = delete;
-	Face& operator=(const Face&) = delete;
-
-	FT_Face get() const { return _face; }
-
-	double unitsPerEm() const { return static_cast<double>(_face->units_per_EM); }
-
-	// The glyph's metrics in font units.
-	FT_Glyph_Metrics metrics(uint32_t codepoint) const {
-		EXPECT_EQ(FT_Load_Glyph(_face, FT_Get_Char_Index(_face, codepoint), FT_LOAD_NO_SCALE), 0);
-		return _face->glyph->metrics;
-	}
-
-	// A font-unit value as the backend stores it.
-	slug_t em(FT_Pos value) const { return cv(static_cast<double>(value) / unitsPerEm()); }
-
-private:
-	FT_Library _library = nullptr;
-	FT_Face _face = nullptr;
-};
+using slughorn::test::Face;
 
 struct LogLine {
 	int level;

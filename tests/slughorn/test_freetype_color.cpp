@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_face.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -106,35 +108,7 @@ std::string dump(const std::vector<LogLine>& lines) {
 	return all;
 }
 
-// A face opened independently of the backend.
-class Face {
-public:
-	explicit Face(const std::string& path) {
-		EXPECT_EQ(FT_Init_FreeType(&_library), 0);
-		EXPECT_EQ(FT_New_Face(_library, path.c_str(), 0, &_face), 0) << path;
-	}
-
-	~Face() {
-		FT_Done_Face(_face);
-		FT_Done_FreeType(_library);
-	}
-
-	Face(const Face&) = delete;
-	Face& operator=(const Face&) = delete;
-
-	FT_Face get() const { return _face; }
-
-	// Palette `index` as FT_Palette_Select gives it.
-	FT_Color* palette(FT_UShort index) const {
-		FT_Color* colors = nullptr;
-		EXPECT_EQ(FT_Palette_Select(_face, index, &colors), 0);
-		return colors;
-	}
-
-private:
-	FT_Library _library = nullptr;
-	FT_Face _face = nullptr;
-};
+using slughorn::test::Face;
 
 std::vector<Color> layerColors(const CompositeShape& composite) {
 	std::vector<Color> colors;
