@@ -42,6 +42,26 @@ constexpr double BOX_SLACK = 1e-6;
 
 using slughorn::test::Face;
 
+// Every loader that opens a font file throws, naming the path and FreeType's reason.
+void expectEveryFileLoaderFails(const std::string& path, Atlas& atlas, const std::string& reason) {
+	const std::vector<std::function<void()>> loaders = {
+		[&] { ft::loadFontMetrics(path); },
+		[&] { ft::loadAsciiFont(path, atlas); },
+		[&] { ft::loadFontGlyphs(path, {'A'}, atlas); },
+		[&] { ft::loadAllFontGlyphs(path, atlas); },
+	};
+
+	for(const auto& load : loaders) {
+		try {
+			load();
+			ADD_FAILURE() << "no exception";
+		} catch(const std::runtime_error& error) {
+			EXPECT_EQ(std::string(error.what()), "slughorn::freetype: cannot open font '" + path + "': " + reason);
+		}
+	}
+}
+
+
 struct LogLine {
 	int level;
 	std::string message;
@@ -116,21 +136,8 @@ TEST(FreeType, MetricsOfDejaVuSans) {
 TEST(FreeType, MissingFontFileNamesThePathAndFreeTypesError) {
 	const std::string path = "/nonexistent/slughorn/font.ttf";
 	Atlas atlas;
-	const std::vector<std::function<void()>> loaders = {
-		[&] { ft::loadFontMetrics(path); },
-		[&] { ft::loadAsciiFont(path, atlas); },
-		[&] { ft::loadFontGlyphs(path, {'A'}, atlas); },
-		[&] { ft::loadAllFontGlyphs(path, atlas); },
-	};
 
-	for(const auto& load : loaders) {
-		try {
-			load();
-			ADD_FAILURE() << "no exception";
-		} catch(const std::runtime_error& error) {
-			EXPECT_EQ(std::string(error.what()), "slughorn::freetype: cannot open font '" + path + "': cannot open resource");
-		}
-	}
+	expectEveryFileLoaderFails(path, atlas, "cannot open resource");
 }
 
 TEST(FreeType, CorruptFontFileNamesThePath) {
@@ -139,21 +146,8 @@ TEST(FreeType, CorruptFontFileNamesThePath) {
 	std::ofstream(path) << "this is not a font";
 
 	Atlas atlas;
-	const std::vector<std::function<void()>> loaders = {
-		[&] { ft::loadFontMetrics(path); },
-		[&] { ft::loadAsciiFont(path, atlas); },
-		[&] { ft::loadFontGlyphs(path, {'A'}, atlas); },
-		[&] { ft::loadAllFontGlyphs(path, atlas); },
-	};
 
-	for(const auto& load : loaders) {
-		try {
-			load();
-			ADD_FAILURE() << "no exception";
-		} catch(const std::runtime_error& error) {
-			EXPECT_EQ(std::string(error.what()), "slughorn::freetype: cannot open font '" + path + "': unknown file format");
-		}
-	}
+	expectEveryFileLoaderFails(path, atlas, "unknown file format");
 
 	EXPECT_TRUE(atlas.shapes().empty());
 }
