@@ -9,7 +9,8 @@ uniform int osgSlug_textureWidthShift;   // log2 of the atlas width (both textur
 // One shape of the atlas shape buffer (binding 0), or the GL3 path's flat attributes:
 //   bandXform = (bandScaleX, bandScaleY, bandOffsetX, bandOffsetY)
 //   data.x = band block base (linear texel), data.y = curve base (linear texel),
-//   data.z = bandMaxX | bandMaxY << 16, data.w = flags | horizontal band count << 8
+//   data.z = bandMaxX | bandMaxY << 8 | cell table texel << 16 (0: none),
+//   data.w = flags | horizontal band count << 8
 //   (flag bit 0: X indirect, bit 1: Y indirect, bit 2: even-odd fill)
 const uint SLUG_INDIRECT_X = 1u;
 const uint SLUG_INDIRECT_Y = 2u;
@@ -32,13 +33,16 @@ uint slug_component(uvec4 texel, uint i) {
 	return i == 0u ? texel.x : (i == 1u ? texel.y : (i == 2u ? texel.z : texel.w));
 }
 
+// The band of an indirection slot, from the axis' 32-slot table.
+uint slug_slotBand(uint slot, uint base, uint tableTexel) {
+	return slug_component(slug_bandTexel(base, tableTexel + slot / 4u), slot & 3u);
+}
+
 // The band of a local coordinate on one axis: direct, or through the axis' 32-slot table.
 uint slug_bandIndex(float local, float scale, float offset, uint maxBand, bool indirect, uint base, uint tableTexel) {
 	uint index = uint(clamp(local * scale + offset, 0.0, float(maxBand)));
 
-	if(indirect) index = slug_component(slug_bandTexel(base, tableTexel + index / 4u), index & 3u);
-
-	return index;
+	return indirect ? slug_slotBand(index, base, tableTexel) : index;
 }
 
 // Band header `index`: (curve count, list texel from the block start).
@@ -219,6 +223,7 @@ struct SlugBands {
 	uint bandX;
 	uint bandY;
 	uint bandsY;
+	uint tableX;
 };
 
 SlugBands slug_findBands(vec2 local, vec4 bandXform, uvec4 data) {
@@ -230,15 +235,49 @@ SlugBands slug_findBands(vec2 local, vec4 bandXform, uvec4 data) {
 
 	b.headerBase = tableX + (indirectX ? SLUG_INDIRECTION_TEXELS : 0u);
 	b.bandsY = data.w >> 8u;
-	b.bandY = slug_bandIndex(local.y, bandXform.y, bandXform.w, data.z >> 16u, indirectY, data.x, 0u);
-	b.bandX = slug_bandIndex(local.x, bandXform.x, bandXform.z, data.z & 0xFFFFu, indirectX, data.x, tableX);
+	b.bandY = slug_bandIndex(local.y, bandXform.y, bandXform.w, (data.z >> 8u) & 0xFFu, indirectY, data.x, 0u);
+	b.bandX = slug_bandIndex(local.x, bandXform.x, bandXform.z, data.z & 0xFFu, indirectX, data.x, tableX);
+	b.tableX = tableX;
 
 	return b;
+}
+
+// The coverage of the sample's cell when the cell is constant (no curve reaches it) and the
+// filter window, half a pixel each way on both rays, stays inside it: no curve can cross the
+// window, so both rays would find the cell's winding. Else -1. (The window's ends are compared
+// by band index or slot; slots are looked up only when they differ.)
+float slug_constantCell(vec2 local, vec2 ppu, vec4 bandXform, uvec4 data, SlugBands b) {
+	uint cellBase = data.z >> 16u;
+
+	if(cellBase == 0u) return -1.0;
+
+	vec2 index = local * bandXform.xy + bandXform.zw;
+	vec2 reach = 0.5 * bandXform.xy / ppu;
+	vec2 maxIndex = vec2(float(data.z & 0xFFu), float((data.z >> 8u) & 0xFFu));
+	uvec2 lo = uvec2(clamp(index - reach, vec2(0.0), maxIndex));
+	uvec2 hi = uvec2(clamp(index + reach, vec2(0.0), maxIndex));
+	uint flags = data.w & 0xFFu;
+	bool inX = lo.x == hi.x || ((flags & SLUG_INDIRECT_X) != 0u && slug_slotBand(lo.x, data.x, b.tableX) == slug_slotBand(hi.x, data.x, b.tableX));
+	bool inY = lo.y == hi.y || ((flags & SLUG_INDIRECT_Y) != 0u && slug_slotBand(lo.y, data.x, 0u) == slug_slotBand(hi.y, data.x, 0u));
+
+	if(!(inX && inY)) return -1.0;
+
+	uint cell = b.bandX * b.bandsY + b.bandY;
+	uint state = (slug_component(slug_bandTexel(data.x, cellBase + cell / 32u), (cell / 8u) & 3u) >> ((cell & 7u) * 2u)) & 3u;
+
+	return state == 0u ? -1.0 : float(state >> 1u);
 }
 
 // Coverage at a shape-local point; ppu = pixels per local unit along x (horizontal ray) and y.
 float slug_coverage(vec2 local, vec2 ppu, vec4 bandXform, uvec4 data, out uint iters) {
 	SlugBands b = slug_findBands(local, bandXform, data);
+	float cellCoverage = slug_constantCell(local, ppu, bandXform, data, b);
+
+	if(cellCoverage >= 0.0) {
+		iters = 0u;
+		return cellCoverage;
+	}
+
 	SlugRays s = SlugRays(slug_emptyRay(), slug_emptyRay(), 0u);
 	uint base = data.x;
 	uint curveBase = data.y;

@@ -21,14 +21,19 @@ uint32_t bandValue(const slughorn::Atlas::TextureData& bands, std::size_t texel,
 
 ShapeRecord shapeRecord(const slughorn::Shape& shape, const slughorn::Atlas::TextureData& bandTexture) {
 	const uint32_t bandBase = shape.bandTexY * bandTexture.width + shape.bandTexX;
-	// An indirect Y axis' band count is its table's last slot + 1 (slot 31 = texel 7, channel 3).
+	// An indirect axis' band count is its table's last slot + 1 (slot 31 = texel 7, channel 3);
+	// the Y table comes first (FORMAT.md, band texture).
+	const uint32_t tableX = shape.bandIndirectY ? TABLE_TEXELS : 0u;
 	const uint32_t bandsY = shape.bandIndirectY && !shape.empty() ? bandValue(bandTexture, bandBase + 7, 3) + 1 : shape.bandMaxY + 1;
+	const uint32_t bandsX = shape.bandIndirectX && !shape.empty() ? bandValue(bandTexture, bandBase + tableX + 7, 3) + 1 : shape.bandMaxX + 1;
+	// The cell table follows the headers (two per texel); 0 = none.
+	const uint32_t cellBase = shape.bandCells ? tableX + (shape.bandIndirectX ? TABLE_TEXELS : 0u) + (bandsX + bandsY + 1) / 2 : 0u;
 	const uint32_t flags = (shape.bandIndirectX ? FLAG_INDIRECT_X : 0u) | (shape.bandIndirectY ? FLAG_INDIRECT_Y : 0u) |
 		(shape.fillRule == slughorn::FillRule::EvenOdd ? FLAG_EVEN_ODD : 0u);
 
 	return {
 		osg::Vec4(shape.bandScaleX, shape.bandScaleY, shape.bandOffsetX, shape.bandOffsetY),
-		osg::Vec4ui(bandBase, shape.curveTexY * bandTexture.width + shape.curveTexX, shape.bandMaxX | shape.bandMaxY << 16, flags | bandsY << 8),
+		osg::Vec4ui(bandBase, shape.curveTexY * bandTexture.width + shape.curveTexX, shape.bandMaxX | shape.bandMaxY << 8 | cellBase << 16, flags | bandsY << 8),
 		osg::Vec4(shape.frameX, shape.frameY, shape.frameSize, 0.0f)};
 }
 

@@ -374,6 +374,7 @@ const Atlas::Textures& Atlas::build() {
 			shape.bandOffsetY = placement.bandOffsetY;
 			shape.bandIndirectX = placement.bandIndirectX;
 			shape.bandIndirectY = placement.bandIndirectY;
+			shape.bandCells = placement.bandCells;
 			shape.splitsX = std::move(placement.splitsX);
 			shape.splitsY = std::move(placement.splitsY);
 		}

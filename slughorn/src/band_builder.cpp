@@ -158,7 +158,7 @@ void BandBuilder::fillLists(const Curves& curves, const AxisBands& bands, int ba
 	const auto curveCount = static_cast<uint32_t>(curves.size());
 
 	lists.begin.assign(bands.count + 1, 0);
-	_overlap.resize(curveCount);
+	lists.reach.resize(curveCount);
 	_order.clear();
 
 	const double perUnit = bandsPerUnit(bands);
@@ -166,7 +166,7 @@ void BandBuilder::fillLists(const Curves& curves, const AxisBands& bands, int ba
 	for(uint32_t i = 0; i < curveCount; i++) {
 		const auto [first, last] = overlappedBands(bands, perUnit, along.lo(_extents[i]), along.hi(_extents[i]));
 
-		_overlap[i] = {first, last};
+		lists.reach[i] = {first, last};
 
 		if(first > last) continue;
 
@@ -190,7 +190,7 @@ void BandBuilder::fillLists(const Curves& curves, const AxisBands& bands, int ba
 	for(const uint64_t key : _order) {
 		const auto i = static_cast<uint32_t>(key);
 
-		for(uint32_t j = _overlap[i].first; j <= _overlap[i].second; j++) lists.curves[_cursor[j]++] = i;
+		for(uint32_t j = lists.reach[i].first; j <= lists.reach[i].second; j++) lists.curves[_cursor[j]++] = i;
 	}
 }
 

@@ -33,6 +33,9 @@ struct AxisBands {
 struct BandLists {
 	std::vector<uint32_t> curves;
 	std::vector<uint32_t> begin;
+	// Per curve, the bands (first, last) its extent reaches, margin included, whether or not it
+	// is in their lists (first > last: none).
+	std::vector<std::pair<uint32_t, uint32_t>> reach;
 
 	uint32_t bandCount() const noexcept { return static_cast<uint32_t>(begin.size()) - 1; }
 
@@ -79,10 +82,8 @@ private:
 	// Extents of the curves that can cross each axis's rays (the automatic count's input).
 	std::vector<AxisRange> _rangesX;
 	std::vector<AxisRange> _rangesY;
-	// fillLists() scratch: curves in list order (sort keys), each curve's (first, last) band,
-	// band cursors.
+	// fillLists() scratch: curves in list order (sort keys), band cursors.
 	std::vector<uint64_t> _order;
-	std::vector<std::pair<uint32_t, uint32_t>> _overlap;
 	std::vector<uint32_t> _cursor;
 };
 

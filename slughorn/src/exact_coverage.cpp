@@ -838,6 +838,21 @@ int windingNumber(const Curves& curves, double x, double y) {
 	return winding;
 }
 
+void appendCrossings(const Curve& curve, double y, std::vector<Crossing>& out) {
+	if(!isFinite(curve)) return;
+
+	MonotonePart parts[2];
+	const int count = monotoneParts(toEm(curve), parts);
+
+	for(int i = 0; i < count; i++) {
+		Crossing c;
+
+		c.direction = crossing(parts[i], y, c.x);
+
+		if(c.direction != 0) out.push_back(c);
+	}
+}
+
 double signedArea(const Curves& curves) {
 	const Curves bounding = boundingCurves(curves);
 

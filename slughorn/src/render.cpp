@@ -132,6 +132,20 @@ Sampler decode(const Shape& shape, const Atlas::TextureData& curveTexture, const
 		blockEnd = std::max(blockEnd, listEnd);
 	}
 
+	if(shape.bandCells) {
+		const uint32_t cells = bandsX * sampler._bandsY;
+
+		sampler._cellBase = sampler._headerBase + layout::headerTexels(headers);
+
+		for(uint32_t c = 0; c < cells; c++) {
+			const uint32_t state = channel(sampler._cellBase + c / layout::CELLS_PER_TEXEL, c / layout::CELLS_PER_CHANNEL % layout::CHANNELS) >> (c % layout::CELLS_PER_CHANNEL * 2) & 3u;
+
+			if(state == 2) fail(shape, "cell " + std::to_string(c) + " of the cell table has the unknown state 2");
+		}
+
+		blockEnd = std::max(blockEnd, std::size_t(sampler._cellBase) + layout::cellTexels(cells));
+	}
+
 	sampler._bands.resize(blockEnd * layout::CHANNELS);
 
 	for(std::size_t i = 0; i < sampler._bands.size(); i++) sampler._bands[i] = readU16(bandTexture.bytes, blockBase * layout::CHANNELS + i);
@@ -158,13 +172,24 @@ Sampler decode(const Shape& shape, const Atlas::TextureData& curveTexture, const
 uint32_t Sampler::bandIndex(slug_t local, slug_t scale, slug_t offset, uint32_t max, bool indirect, uint32_t tableTexel) const {
 	const uint32_t index = static_cast<uint32_t>(glm::clamp(local * scale + offset, 0.0f, cv(max)));
 
-	return indirect ? _bands[tableTexel * layout::CHANNELS + index] : index;
+	return indirect ? slotBand(index, tableTexel) : index;
+}
+
+uint32_t Sampler::slotBand(uint32_t slot, uint32_t tableTexel) const {
+	return _bands[tableTexel * layout::CHANNELS + slot];
 }
 
 Sampler::BandHeader Sampler::header(uint32_t index) const {
 	const std::size_t at = (_headerBase + index / layout::HEADERS_PER_TEXEL) * layout::CHANNELS + (index % layout::HEADERS_PER_TEXEL) * 2;
 
 	return {_bands[at], _bands[at + 1]};
+}
+
+slug_t Sampler::constantCell(uint32_t bandX, uint32_t bandY) const {
+	const uint32_t cell = bandX * _bandsY + bandY;
+	const uint32_t state = uint32_t(_bands[_cellBase * layout::CHANNELS + cell / layout::CELLS_PER_CHANNEL]) >> (cell % layout::CELLS_PER_CHANNEL * 2) & 3u;
+
+	return state == 0 ? -1.0f : cv(state >> 1);
 }
 
 uint32_t Sampler::curveRef(uint32_t listTexel, uint32_t i) const {
@@ -194,6 +219,26 @@ Sample Sampler::renderLocalBanded(slug_t localX, slug_t localY, slug_t pixelsPer
 	const vec2 at(localX, localY);
 	const uint32_t bandY = bandIndex(localY, _shape.bandScaleY, _shape.bandOffsetY, _shape.bandMaxY, _shape.bandIndirectY, 0);
 	const uint32_t bandX = bandIndex(localX, _shape.bandScaleX, _shape.bandOffsetX, _shape.bandMaxX, _shape.bandIndirectX, _tableX);
+
+	// A constant cell: when the filter window (half a pixel each way on both rays) stays in it, no
+	// curve can cross the window and both rays would find the cell's winding. The window's ends
+	// are compared by band index or slot; slots are looked up only when they differ.
+	if(_cellBase != 0) {
+		const auto inCell = [&](slug_t local, slug_t scale, slug_t offset, uint32_t max, bool indirect, uint32_t tableTexel) {
+			const slug_t index = local * scale + offset;
+			const slug_t reach = 0.5f * scale / pixelsPerUnit;
+			const auto lo = uint32_t(glm::clamp(index - reach, 0.0f, cv(max)));
+			const auto hi = uint32_t(glm::clamp(index + reach, 0.0f, cv(max)));
+
+			return lo == hi || (indirect && slotBand(lo, tableTexel) == slotBand(hi, tableTexel));
+		};
+		const bool inX = inCell(localX, _shape.bandScaleX, _shape.bandOffsetX, _shape.bandMaxX, _shape.bandIndirectX, _tableX);
+		const bool inY = inCell(localY, _shape.bandScaleY, _shape.bandOffsetY, _shape.bandMaxY, _shape.bandIndirectY, 0);
+		const slug_t fill = inX && inY ? constantCell(bandX, bandY) : -1.0f;
+
+		if(fill >= 0) return {fill, fill, fill, 0, 0, 0};
+	}
+
 	const auto curveTexel = [&](uint32_t ref) {
 		const float* t = &_curveTexels[std::size_t(ref) * layout::CHANNELS];
 

@@ -78,6 +78,7 @@ Shape shapeOf(const Field& f, uint32_t index) {
 	s.bandOffsetY = f["band_offset_y"].f32();
 	s.bandIndirectX = f["band_indirect_x"].boolean();
 	s.bandIndirectY = f["band_indirect_y"].boolean();
+	s.bandCells = f["band_cells"].boolean();
 	s.splitsX = splitsOf(f, "splits_x", s.bandMaxX);
 	s.splitsY = splitsOf(f, "splits_y", s.bandMaxY);
 

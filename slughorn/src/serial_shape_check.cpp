@@ -143,6 +143,16 @@ void checkShape(const Shape& s, const Atlas::Textures& textures, std::size_t ind
 			errors.fail("", "band header " + std::to_string(h) + " references curve " + std::to_string(largest) +
 				", which reads past the curve texture (" + std::to_string(curveTexels) + " texels from curve_tex_x/y)");
 	}
+
+	if(!s.bandCells) return;
+
+	const std::size_t cellBase = headerBase + layout::headerTexels(bandsY + bandsX);
+
+	for(uint32_t c = 0; c < bandsX * bandsY; c++) {
+		const uint32_t state = uint32_t(block.channel(cellBase + c / layout::CELLS_PER_TEXEL, c / layout::CELLS_PER_CHANNEL % layout::CHANNELS)) >> (c % layout::CELLS_PER_CHANNEL * 2) & 3u;
+
+		if(state == 2) errors.fail("band_cells", "cell " + std::to_string(c) + " of the cell table holds the unknown state 2");
+	}
 }
 
 } // namespace slughorn::serial::detail

@@ -24,7 +24,8 @@ enum Flag : uint8_t {
 	INDIRECT_Y = 8,
 	UNIFORM_SPLITS_X = 16, // splits_x are uniformSplits(band_max_x); none stored
 	UNIFORM_SPLITS_Y = 32,
-	KNOWN_FLAGS = 63
+	BAND_CELLS = 64,       // the band block has a cell table
+	KNOWN_FLAGS = 127
 };
 
 // The float fields of a record, in file order.
@@ -81,7 +82,7 @@ std::vector<uint8_t> encodeShapeTable(const std::vector<Shape>& shapes) {
 		const bool uniformY = hasUniformSplits(s.splitsY, s.bandMaxY);
 		const uint8_t flags = static_cast<uint8_t>((s.key.isName() ? NAME_KEY : 0) | (s.fillRule == FillRule::EvenOdd ? EVEN_ODD : 0) |
 			(s.bandIndirectX ? INDIRECT_X : 0) | (s.bandIndirectY ? INDIRECT_Y : 0) | (uniformX ? UNIFORM_SPLITS_X : 0) |
-			(uniformY ? UNIFORM_SPLITS_Y : 0));
+			(uniformY ? UNIFORM_SPLITS_Y : 0) | (s.bandCells ? BAND_CELLS : 0));
 
 		append(out, s.key.isName() ? static_cast<uint32_t>(s.key.name().size()) : s.key.codepoint());
 		append(out, position(s.bandTexX));
@@ -169,6 +170,7 @@ std::vector<Shape> decodeShapeTable(std::span<const uint8_t> bytes, uint32_t cou
 		s.bandMaxY = record[BAND_MAX_AT + 1];
 		s.bandIndirectX = flags & INDIRECT_X;
 		s.bandIndirectY = flags & INDIRECT_Y;
+		s.bandCells = flags & BAND_CELLS;
 
 		for(std::size_t f = 0; f < std::size(FLOAT_FIELDS); f++) {
 			const slug_t value = field<slug_t>(record, FLOATS_AT + f * sizeof(slug_t));

@@ -126,15 +126,19 @@ uint32_t ShapePacker::placeList(const Shape& shape, std::span<const uint32_t> li
 	return offset;
 }
 
-// The band block: indirection tables, headers, then the lists (FORMAT.md). The lists are placed
-// first, so the block is sized once and written in one go.
-void ShapePacker::packBandBlock(const Shape& shape, const ShapeBands& bands, PackedChunk& chunk) {
+// The band block: indirection tables, headers, the cell table when some cell is constant, then
+// the lists (FORMAT.md). The lists are placed first, so the block is sized once and written in
+// one go.
+bool ShapePacker::packBandBlock(const Shape& shape, const ShapeBands& bands, PackedChunk& chunk) {
 	const uint32_t bandCount = bands.y.count + bands.x.count;
 	const uint32_t headerBase = layout::headerStart(bands.x.indirect, bands.y.indirect);
+	const uint32_t cellBase = headerBase + layout::headerTexels(bandCount);
+	const uint32_t constantCells = _cellClassifier.classify(_local, bands, shape.fillRule, _cells);
+	const uint32_t cellTexels = constantCells > 0 ? layout::cellTexels(static_cast<uint32_t>(_cells.size())) : 0;
 
 	_stored.clear();
 	_headers.clear();
-	_blockTexels = headerBase + layout::headerTexels(bandCount);
+	_blockTexels = cellBase + cellTexels;
 
 	for(const BandLists* lists : {&bands.horizontal, &bands.vertical}) {
 		for(uint32_t band = 0; band < lists->bandCount(); band++) {
@@ -175,6 +179,13 @@ void ShapePacker::packBandBlock(const Shape& shape, const ShapeBands& bands, Pac
 		header[1] = u16(_headers[h].offset);
 	}
 
+	if(cellTexels > 0) {
+		uint16_t* table = block + std::size_t(cellBase) * layout::CHANNELS;
+
+		for(std::size_t c = 0; c < _cells.size(); c++)
+			table[c / layout::CELLS_PER_CHANNEL] |= u16(uint32_t(_cells[c]) << (c % layout::CELLS_PER_CHANNEL * 2));
+	}
+
 	for(const StoredList& stored : _stored) {
 		uint16_t* refs = block + std::size_t(stored.offset) * layout::CHANNELS;
 
@@ -184,6 +195,8 @@ void ShapePacker::packBandBlock(const Shape& shape, const ShapeBands& bands, Pac
 	chunk.stats.bands += bandCount;
 	chunk.stats.bandHeaderTexels += layout::headerTexels(bandCount);
 	chunk.stats.axisParallelDropped += bands.axisParallelDropped;
+
+	return cellTexels > 0;
 }
 
 void addShapeCounters(Atlas::PackingStats& total, const Atlas::PackingStats& chunk) {
@@ -208,7 +221,7 @@ void ShapePacker::pack(const Shape& shape, uint32_t numBandsX, uint32_t numBands
 
 	const ShapeBands& bands = _bandBuilder.build(_local, {shape.splitsX, numBandsX}, {shape.splitsY, numBandsY});
 
-	packBandBlock(shape, bands, chunk);
+	placement.bandCells = packBandBlock(shape, bands, chunk);
 
 	placement.bandMaxX = (bands.x.indirect ? layout::INDIRECTION_SLOTS : bands.x.count) - 1;
 	placement.bandMaxY = (bands.y.indirect ? layout::INDIRECTION_SLOTS : bands.y.count) - 1;

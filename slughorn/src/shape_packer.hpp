@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "band_builder.hpp"
+#include "band_cells.hpp"
 #include "slughorn/atlas.hpp"
 
 namespace slughorn {
@@ -25,6 +26,7 @@ struct ShapePlacement {
 	slug_t bandOffsetY = 0;
 	bool bandIndirectX = false;
 	bool bandIndirectY = false;
+	bool bandCells = false;
 	std::vector<slug_t> splitsX;
 	std::vector<slug_t> splitsY;
 };
@@ -50,7 +52,8 @@ public:
 
 private:
 	void packCurves(const Shape& shape, PackedChunk& chunk);
-	void packBandBlock(const Shape& shape, const ShapeBands& bands, PackedChunk& chunk);
+	// Returns whether the block has a cell table.
+	bool packBandBlock(const Shape& shape, const ShapeBands& bands, PackedChunk& chunk);
 	uint32_t placeList(const Shape& shape, std::span<const uint32_t> list, PackedChunk& chunk);
 
 	// A list stored in the current band block, found again by hash for sharing.
@@ -69,6 +72,8 @@ private:
 	Curves _local;
 	std::vector<uint32_t> _curveRef;
 	BandBuilder _bandBuilder;
+	CellClassifier _cellClassifier;
+	std::vector<CellState> _cells;
 	std::vector<StoredList> _stored;
 	std::vector<BandHeader> _headers;
 	// Texels of the current block laid out so far.

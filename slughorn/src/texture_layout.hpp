@@ -30,6 +30,15 @@ constexpr uint32_t headerTexels(uint32_t bandCount) {
 	return (bandCount + HEADERS_PER_TEXEL - 1) / HEADERS_PER_TEXEL;
 }
 
+// Band texture: the cell table's 2-bit states, 8 per channel, 32 per texel.
+inline constexpr uint32_t CELLS_PER_CHANNEL = 8;
+inline constexpr uint32_t CELLS_PER_TEXEL = CELLS_PER_CHANNEL * CHANNELS;
+
+// Texels holding the states of `cellCount` cells.
+constexpr uint32_t cellTexels(uint32_t cellCount) {
+	return (cellCount + CELLS_PER_TEXEL - 1) / CELLS_PER_TEXEL;
+}
+
 // log2 of a power-of-two texture width.
 constexpr uint32_t widthShift(uint32_t width) {
 	uint32_t shift = 0;

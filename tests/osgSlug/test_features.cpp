@@ -255,6 +255,45 @@ TEST_P(Features, LayerMaskHidesExactlyTheMaskedLayers) {
 	EXPECT_EQ(image->data(int((0.1 - FRAME.left) * PPEM), SIZE - 1 - int((FRAME.top + 0.4) * PPEM))[3], 255) << "no mask shows every layer";
 }
 
+// The shader takes the constant-cell exit where the CPU renderer does: in the heat mode a pixel
+// whose window stays inside a curve-free cell is heat(0), pure blue, and one whose window crosses
+// a side of that cell is not (it evaluates the curves of its bands).
+TEST_P(Features, ConstantCellsEvaluateNoCurvesOnTheGpu) {
+	osg::ref_ptr<osgSlug::Atlas> atlas = new osgSlug::Atlas(256);
+	slughorn::Atlas::ShapeInfo frame;
+
+	// A square with a square hole [0.3, 0.7]^2; of 7 bands per axis only band 3, [3/7, 4/7] em
+	// (pixels 13.7 to 18.3 from em 0), lies inside the hole.
+	frame.curves = slughorn::test::joined(slughorn::test::rectangle(0, 0, 1, 1), slughorn::test::rectangle(0.3, 0.3, 0.7, 0.7));
+	frame.fillRule = slughorn::FillRule::EvenOdd;
+	frame.numBandsX = frame.numBandsY = 7;
+	atlas->addShape(slughorn::Key("frame"), frame);
+	atlas->build();
+	atlas->packTextures();
+	ASSERT_TRUE(atlas->getShape(slughorn::Key("frame"))->bandCells);
+
+	slughorn::CompositeShape c;
+
+	c.layers.push_back(layerOf("frame", {1, 1, 1, 1}));
+
+	osg::ref_ptr<osgSlug::ShapeDrawable> drawable = makeDrawable(GetParam(), atlas.get(), c);
+
+	drawable->getOrCreateStateSet()->merge(*atlas->createDefaultStateSet());
+	osgSlug::setDebugMode(drawable->getOrCreateStateSet(), 4);
+
+	const osg::ref_ptr<osg::Image> image = draw(drawable.get());
+	const auto rgb = [&](int row, int col) {
+		const unsigned char* p = image->data(col, SIZE - 1 - row);
+
+		return osg::Vec3i(p[0], p[1], p[2]);
+	};
+
+	// Em 0 is pixel 16 and row 48 (from the top). Row 32 and column 31 are 15.5 pixels from em 0,
+	// column 29 is 13.5 pixels: its window [13, 14] crosses the cell's side.
+	EXPECT_EQ(rgb(32, 31), osg::Vec3i(0, 0, 255)) << "constant cell: no curve evaluated";
+	EXPECT_NE(rgb(32, 29), osg::Vec3i(0, 0, 255)) << "window across the cell's side: curves evaluated";
+}
+
 // Each debug mode draws what the user guide says, checked on a few pixels of one square.
 TEST_P(Features, DebugModesDrawTheirDiagnostics) {
 	osgSlug::Atlas* atlas = shapeAtlas();

@@ -76,6 +76,7 @@ std::string hashOf(const Atlas& atlas) {
 
 		h.value(s.bandIndirectX);
 		h.value(s.bandIndirectY);
+		h.value(s.bandCells);
 		h.vector(s.splitsX);
 		h.vector(s.splitsY);
 	}
@@ -90,7 +91,7 @@ TEST(BuildOutput, AsciiWithAutomaticBands) {
 
 	freetype::loadAsciiFont(FONT, atlas);
 	atlas.build();
-	EXPECT_EQ(hashOf(atlas), "f3f0700c1f5e9115");
+	EXPECT_EQ(hashOf(atlas), "899153a687e52ef1");
 }
 
 // 141k curves: large enough to be packed in several chunks on a multi-core machine.
@@ -100,7 +101,7 @@ TEST(BuildOutput, FullCharmapWithAutomaticBands) {
 	freetype::loadAllFontGlyphs(FONT, atlas);
 	atlas.build();
 	EXPECT_EQ(atlas.getPackingStats().curves, 141435u);
-	EXPECT_EQ(hashOf(atlas), "da3594f79225245d");
+	EXPECT_EQ(hashOf(atlas), "2e297d09a3329f96");
 }
 
 // Indirect (non-uniform) axes from the adaptive strategy, and the uniform-box loader path.
@@ -112,7 +113,7 @@ TEST(BuildOutput, AsciiWithAdaptiveSplitsAndUniformBox) {
 	config.strategy = [](const Curves& curves) { return Atlas::computeAdaptiveSplits(curves, 5, 7); };
 	freetype::loadAsciiFont(FONT, atlas, config);
 	atlas.build();
-	EXPECT_EQ(hashOf(atlas), "ab03e2f47e58d11c");
+	EXPECT_EQ(hashOf(atlas), "a47ec56f3b141b2a");
 }
 
 // Explicit band counts (0 = automatic) and centered local origins (autoMetrics).
@@ -136,7 +137,7 @@ TEST(BuildOutput, ExplicitBandCountsAndCenteredOrigins) {
 	}
 
 	atlas.build();
-	EXPECT_EQ(hashOf(atlas), "5d55e47eb63fa3e3");
+	EXPECT_EQ(hashOf(atlas), "1b57e7de6a9c1ced");
 }
 
 // A closed polygon of lines (quadratics with the control point at the midpoint).
@@ -183,7 +184,7 @@ TEST(BuildOutput, CurveEndsOnBandBoundariesAndThinShapes) {
 	}
 
 	atlas.build();
-	EXPECT_EQ(hashOf(atlas), "3f6a138d02f71fd4");
+	EXPECT_EQ(hashOf(atlas), "501ef6ef4baeb490");
 }
 
 } // namespace

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <iostream>
 #include <random>
+#include <tuple>
 
 #include <slughorn/exact_coverage.hpp>
 #include <slughorn/render.hpp>
@@ -186,6 +187,43 @@ TEST(Render, BandedEqualsAllCurves) {
 	std::cout << "[banded] " << samples << " samples, curves evaluated per pixel: banded "
 		<< double(bandedIters) / double(samples) << ", all " << double(allIters) / double(samples) << "\n";
 	EXPECT_LT(bandedIters * 3, allIters);
+}
+
+// A cell of the band grid that no curve reaches has one coverage, stored at build time: a sample
+// whose filter window stays inside it evaluates no curve and returns exactly what evaluating every
+// curve returns, under both fill rules.
+TEST(Render, ConstantCellsNeedNoCurves) {
+	// Two squares of the same orientation: winding 2 in the inner one.
+	const Curves nested = test::joined(test::rectangle(0, 0, 1, 1), test::rectangle(0.3, 0.3, 0.7, 0.7));
+	Atlas::ShapeInfo info;
+
+	info.numBandsX = info.numBandsY = 8;
+
+	for(const FillRule rule : {FillRule::NonZero, FillRule::EvenOdd}) {
+		const render::Sampler s = sampler(nested, rule, info);
+		const slug_t inner = rule == FillRule::NonZero ? 1.0f : 0.0f;
+
+		ASSERT_TRUE(s.shape().bandCells);
+
+		// (x, y, coverage) at 64 pixels per em: cells are 8 pixels wide, the window 1 pixel. (The
+		// outer cells hold the outer edges, so samples outside the shape are not among them.)
+		for(const auto& [x, y, fill] : {std::tuple{0.43_cv, 0.44_cv, inner}, std::tuple{0.56_cv, 0.6_cv, inner}, std::tuple{0.19_cv, 0.56_cv, 1.0_cv},
+				std::tuple{0.19_cv, 0.19_cv, 1.0_cv}}) {
+			const render::Sample banded = s.renderSampleBanded(x, y, 64);
+
+			EXPECT_EQ(banded.iters, 0u) << x << ", " << y;
+			EXPECT_EQ(banded.fill, fill) << x << ", " << y;
+			EXPECT_EQ(s.renderSample(x, y, 64).fill, fill) << x << ", " << y;
+		}
+
+		// Half a pixel from a cell side the window leaves the cell: the curves are evaluated.
+		EXPECT_GT(s.renderSampleBanded(0.5_cv + 0.5_cv / 128, 0.44_cv, 64).iters, 0u);
+		// At 4 pixels per em a pixel is wider than a cell.
+		EXPECT_GT(s.renderSampleBanded(0.43_cv, 0.44_cv, 4).iters, 0u);
+	}
+
+	// A lone triangle in one band: its only cell is crossed, so no table is stored.
+	EXPECT_FALSE(sampler(test::polygon({0, 0, 1, 0, 0.5, 1})).shape().bandCells);
 }
 
 // Authoring scale and position never reach the coverage math: the same shape scaled from 1e-5

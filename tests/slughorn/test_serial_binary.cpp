@@ -219,6 +219,14 @@ TEST(SerialBinary, BandBlocksAndCurveReferencesAreCheckedAgainstTheTextures) {
 	const std::string table = readError(file.with<uint16_t>(tableX, 5));
 
 	EXPECT_TRUE(contains(table, "shapes[1]: the X indirection table is not a run of consecutive bands from 0 (slot 0 holds 5)")) << table;
+
+	// The ring's cell table follows its 4 + 3 band headers (4 texels); 2 bits per cell, and
+	// 0b10 means nothing.
+	ASSERT_TRUE(ring.bandCells);
+
+	const std::string cells = readError(file.with<uint16_t>(tableX + 8 * (8 + 4), 0xAAAA));
+
+	EXPECT_TRUE(contains(cells, "shapes[1].band_cells: cell 0 of the cell table holds the unknown state 2")) << cells;
 }
 
 TEST(SerialBinary, IndirectAxesMustAddressAllSlots) {

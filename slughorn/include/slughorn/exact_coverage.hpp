@@ -39,6 +39,17 @@ std::vector<double> coverage(const Curves& curves, const GridFrame& frame, FillR
 // A scanline through a vertex is counted once (half-open rule on y-monotone parts).
 int windingNumber(const Curves& curves, double x, double y);
 
+// Where a curve crosses a horizontal line, and which way: +1 rising, -1 falling.
+struct Crossing {
+	double x = 0;
+	int direction = 0;
+};
+
+// Appends the crossings of the horizontal line at height y by `curve` (non-finite: none),
+// counted as windingNumber() counts them: the winding number of (x, y) is the sum of the
+// directions of the crossings right of x.
+void appendCrossings(const Curve& curve, double y, std::vector<Crossing>& out);
+
 // The signed area the curves enclose (Green's theorem, exact for quadratics), positive for
 // counter-clockwise contours in y-up space. Non-finite curves are ignored.
 double signedArea(const Curves& curves);

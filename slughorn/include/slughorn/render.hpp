@@ -76,7 +76,11 @@ private:
 
 	// The band of a local coordinate on one axis, as the shader finds it.
 	uint32_t bandIndex(slug_t local, slug_t scale, slug_t offset, uint32_t max, bool indirect, uint32_t tableTexel) const;
+	// The band of an indirection slot, from the table at `tableTexel`.
+	uint32_t slotBand(uint32_t slot, uint32_t tableTexel) const;
 	BandHeader header(uint32_t index) const;
+	// The coverage of cell (bandX, bandY) when it is constant, else -1.
+	slug_t constantCell(uint32_t bandX, uint32_t bandY) const;
 	uint32_t curveRef(uint32_t listTexel, uint32_t i) const;
 
 	Shape _shape;
@@ -86,6 +90,7 @@ private:
 	uint32_t _headerBase = 0;        // first header texel in the block
 	uint32_t _bandsY = 1;            // horizontal bands
 	uint32_t _tableX = 0;            // texel of the X indirection table
+	uint32_t _cellBase = 0;          // texel of the cell table, 0 when there is none
 };
 
 // The sampler for `key` of a built atlas; throws std::out_of_range for an unknown key and

@@ -91,6 +91,10 @@ struct Shape {
 	bool bandIndirectX = false;
 	bool bandIndirectY = false;
 
+	// True when the band block has a cell table: the coverage of each cell of the band grid
+	// that no curve reaches (0 or 1), so a pixel inside one evaluates no curve.
+	bool bandCells = false;
+
 	// The band boundaries in use, normalized to [0, 1] of the extent (empty = one band).
 	std::vector<slug_t> splitsX;
 	std::vector<slug_t> splitsY;
