@@ -11,10 +11,11 @@ uniform int osgSlug_textureWidthShift;   // log2 of the atlas width (both textur
 //   data.x = band block base (linear texel), data.y = curve base (linear texel),
 //   data.z = bandMaxX | bandMaxY << 8 | cell table texel << 16 (0: none),
 //   data.w = flags | horizontal band count << 8
-//   (flag bit 0: X indirect, bit 1: Y indirect, bit 2: even-odd fill)
+//   (flag bit 0: X indirect, bit 1: Y indirect, bit 2: even-odd fill, bit 3: windings overlap)
 const uint SLUG_INDIRECT_X = 1u;
 const uint SLUG_INDIRECT_Y = 2u;
 const uint SLUG_EVEN_ODD = 4u;
+const uint SLUG_OVERLAPS = 8u;
 const uint SLUG_INDIRECTION_TEXELS = 8u;
 
 ivec2 slug_texel(uint linear) {
@@ -64,18 +65,25 @@ struct SlugRay {
 	float wgt;
 };
 
+// keep: false for a shape whose every region has winding 0 or one common +-1 (flag bit 3
+// clear), and for every shape when OSGSLUG_OVERLAPS is not defined (no shape of the atlas has
+// overlapping windings): each crossing then just adds its filtered part to `beyond`, and the
+// compiler drops the slots.
 struct SlugRays {
 	SlugRay x;
 	SlugRay y;
 	uint iters;
+	bool keep;
 };
 
 SlugRay slug_emptyRay() {
 	return SlugRay(0.0, vec4(-0.5), vec4(0.0), 0u, 0.0);
 }
 
-void slug_addCrossing(inout SlugRay ray, float r, float side) {
-	if(r >= 0.5) ray.beyond += side;
+void slug_addCrossing(inout SlugRay ray, float r, float side, bool keep) {
+	if(!keep) ray.beyond += side * clamp(r + 0.5, 0.0, 1.0);
+
+	else if(r >= 0.5) ray.beyond += side;
 
 	else if(r > -0.5) {
 		if(ray.count < 4u) {
@@ -147,8 +155,8 @@ void slug_addHorizontal(inout SlugRays s, vec4 p12, vec2 p3, float ppu) {
 	float bx = p12.x - p12.z;
 	vec2 r = vec2((ax * t.x - bx * 2.0) * t.x + p12.x, (ax * t.y - bx * 2.0) * t.y + p12.x) * ppu;
 
-	if((code & 1u) != 0u) slug_addCrossing(s.x, r.x, 1.0);
-	if(code > 1u) slug_addCrossing(s.x, r.y, -1.0);
+	if((code & 1u) != 0u) slug_addCrossing(s.x, r.x, 1.0, s.keep);
+	if(code > 1u) slug_addCrossing(s.x, r.y, -1.0, s.keep);
 }
 
 void slug_addVertical(inout SlugRays s, vec4 p12, vec2 p3, float ppu) {
@@ -166,8 +174,8 @@ void slug_addVertical(inout SlugRays s, vec4 p12, vec2 p3, float ppu) {
 	float by = p12.y - p12.w;
 	vec2 r = vec2((ay * t.x - by * 2.0) * t.x + p12.y, (ay * t.y - by * 2.0) * t.y + p12.y) * ppu;
 
-	if((code & 1u) != 0u) slug_addCrossing(s.y, r.x, -1.0);
-	if(code > 1u) slug_addCrossing(s.y, r.y, 1.0);
+	if((code & 1u) != 0u) slug_addCrossing(s.y, r.x, -1.0, s.keep);
+	if(code > 1u) slug_addCrossing(s.y, r.y, 1.0, s.keep);
 }
 
 float slug_filled(float winding, bool evenOdd) {
@@ -253,6 +261,9 @@ float slug_constantCell(vec2 local, vec2 ppu, vec4 bandXform, uvec4 data, SlugBa
 
 	vec2 index = local * bandXform.xy + bandXform.zw;
 	vec2 reach = 0.5 * bandXform.xy / ppu;
+
+	// A window wider than half a band (or slot) seldom fits: not worth the lookups.
+	if(max(reach.x, reach.y) > 0.25) return -1.0;
 	vec2 maxIndex = vec2(float(data.z & 0xFFu), float((data.z >> 8u) & 0xFFu));
 	uvec2 lo = uvec2(clamp(index - reach, vec2(0.0), maxIndex));
 	uvec2 hi = uvec2(clamp(index + reach, vec2(0.0), maxIndex));
@@ -278,7 +289,11 @@ float slug_coverage(vec2 local, vec2 ppu, vec4 bandXform, uvec4 data, out uint i
 		return cellCoverage;
 	}
 
-	SlugRays s = SlugRays(slug_emptyRay(), slug_emptyRay(), 0u);
+#ifdef OSGSLUG_OVERLAPS
+	SlugRays s = SlugRays(slug_emptyRay(), slug_emptyRay(), 0u, (data.w & SLUG_OVERLAPS) != 0u);
+#else
+	SlugRays s = SlugRays(slug_emptyRay(), slug_emptyRay(), 0u, false);
+#endif
 	uint base = data.x;
 	uint curveBase = data.y;
 

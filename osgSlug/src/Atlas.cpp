@@ -63,10 +63,12 @@ void Atlas::packTextures() {
 	_shapeBuffer = new osg::UIntArray;
 	_shapeBuffer->reserve(shapes().size() * records::SHAPE_UINTS);
 	_usesEvenOdd = false;
+	_usesWindingOverlaps = false;
 
 	for(const slughorn::Shape& shape : shapes()) {
 		records::appendShape(*_shapeBuffer, shape, getBandTextureData());
 		_usesEvenOdd = _usesEvenOdd || shape.fillRule == slughorn::FillRule::EvenOdd;
+		_usesWindingOverlaps = _usesWindingOverlaps || shape.windingOverlaps;
 	}
 
 	// An atlas without shapes still binds a valid (one-record) buffer.
@@ -104,6 +106,7 @@ osg::ref_ptr<osg::StateSet> Atlas::createDefaultStateSet() const {
 	}
 
 	if(_usesEvenOdd) stateSet->setDefine("OSGSLUG_EVEN_ODD");
+	if(_usesWindingOverlaps) stateSet->setDefine("OSGSLUG_OVERLAPS");
 
 	// Premultiplied output over what is behind; depth tested but not written, so 3D scenes keep
 	// occlusion while overlapping layers blend in draw order.

@@ -29,7 +29,7 @@ ShapeRecord shapeRecord(const slughorn::Shape& shape, const slughorn::Atlas::Tex
 	// The cell table follows the headers (two per texel); 0 = none.
 	const uint32_t cellBase = shape.bandCells ? tableX + (shape.bandIndirectX ? TABLE_TEXELS : 0u) + (bandsX + bandsY + 1) / 2 : 0u;
 	const uint32_t flags = (shape.bandIndirectX ? FLAG_INDIRECT_X : 0u) | (shape.bandIndirectY ? FLAG_INDIRECT_Y : 0u) |
-		(shape.fillRule == slughorn::FillRule::EvenOdd ? FLAG_EVEN_ODD : 0u);
+		(shape.fillRule == slughorn::FillRule::EvenOdd ? FLAG_EVEN_ODD : 0u) | (shape.windingOverlaps ? FLAG_OVERLAPS : 0u);
 
 	return {
 		osg::Vec4(shape.bandScaleX, shape.bandScaleY, shape.bandOffsetX, shape.bandOffsetY),

@@ -375,6 +375,7 @@ const Atlas::Textures& Atlas::build() {
 			shape.bandIndirectX = placement.bandIndirectX;
 			shape.bandIndirectY = placement.bandIndirectY;
 			shape.bandCells = placement.bandCells;
+			shape.windingOverlaps = placement.windingOverlaps;
 			shape.splitsX = std::move(placement.splitsX);
 			shape.splitsY = std::move(placement.splitsY);
 		}

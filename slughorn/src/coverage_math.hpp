@@ -28,11 +28,15 @@ struct Ray {
 	float wgt = 0.0f;
 };
 
-// Both rays' accumulated state at one sample.
+// Both rays' accumulated state at one sample. `keep` is false for a shape whose every region
+// has winding 0 or one common +-1 (Shape::windingOverlaps false): there the filtered winding is
+// the covered fraction, so each crossing just adds its filtered part to `beyond` (1.x's single
+// sum, and no slots to keep or sort).
 struct RayState {
 	Ray x; // horizontal ray (toward +x)
 	Ray y; // vertical ray (toward +y)
 	uint iters = 0u;
+	bool keep = true;
 };
 
 inline float saturate(float v) {
@@ -57,9 +61,12 @@ inline uint calcRootCode(float y1, float y2, float y3) {
 // A crossing at r pixels along the ray (from the sample) changing the winding by `side`: past
 // the pixel it counts whole, inside it is kept, behind the sample's pixel it does not count.
 // Once 4 are kept, the one nearest a pixel side (of those and the new one) goes to that side,
-// so the result depends only on the set of crossings, not on their order.
-inline void addCrossing(Ray& ray, float r, float side) {
-	if(r >= 0.5f) ray.beyond += side;
+// so the result depends only on the set of crossings, not on their order. Not kept: the part
+// of the pixel beyond the crossing counts.
+inline void addCrossing(Ray& ray, float r, float side, bool keep) {
+	if(!keep) ray.beyond += side * saturate(r + 0.5f);
+
+	else if(r >= 0.5f) ray.beyond += side;
 
 	else if(r > -0.5f) {
 		if(ray.count < PIXEL_CROSSINGS) {
@@ -127,8 +134,8 @@ inline void addHorizontal(RayState& s, vec4 p12, vec2 p3, float ppu) {
 	const float bx = p12.x - p12.z;
 	const vec2 r = vec2((ax * t.x - bx * 2.0f) * t.x + p12.x, (ax * t.y - bx * 2.0f) * t.y + p12.x) * ppu;
 
-	if((code & 1u) != 0u) addCrossing(s.x, r.x, 1.0f);
-	if(code > 1u) addCrossing(s.x, r.y, -1.0f);
+	if((code & 1u) != 0u) addCrossing(s.x, r.x, 1.0f, s.keep);
+	if(code > 1u) addCrossing(s.x, r.y, -1.0f, s.keep);
 }
 
 // The vertical ray (toward +y): the same with the axes swapped and the opposite sign, so both
@@ -148,8 +155,8 @@ inline void addVertical(RayState& s, vec4 p12, vec2 p3, float ppu) {
 	const float by = p12.y - p12.w;
 	const vec2 r = vec2((ay * t.x - by * 2.0f) * t.x + p12.y, (ay * t.y - by * 2.0f) * t.y + p12.y) * ppu;
 
-	if((code & 1u) != 0u) addCrossing(s.y, r.x, -1.0f);
-	if(code > 1u) addCrossing(s.y, r.y, 1.0f);
+	if((code & 1u) != 0u) addCrossing(s.y, r.x, -1.0f, s.keep);
+	if(code > 1u) addCrossing(s.y, r.y, 1.0f, s.keep);
 }
 
 // True when a curve (relative to the sample) lies entirely more than half a pixel behind the
@@ -158,7 +165,8 @@ inline bool behindRay(float maxAlong, float ppu) {
 	return maxAlong * ppu < -0.5f;
 }
 
-// Whether a winding number (a whole number) is inside under the fill rule: 1 or 0.
+// Whether a winding number (a whole number) is inside under the fill rule: 1 or 0; a filtered
+// winding in [-1, 1] (crossings not kept) is its own coverage under both rules.
 inline float filled(float winding, bool evenOdd) {
 	return evenOdd ? glm::mod(glm::abs(winding), 2.0f) : glm::min(glm::abs(winding), 1.0f);
 }

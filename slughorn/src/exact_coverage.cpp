@@ -644,15 +644,17 @@ bool regionWindingsUniform(const ContourSet& set) {
 	return true;
 }
 
-// Whether |accumulated area| is the exact coverage: no two curves meet except neighbours at their
-// joint, and every region's winding number is 0 or one common s = +-1.
-bool isSimple(const Curves& curves) {
+} // namespace
+
+bool hasSimpleWinding(const Curves& curves) {
 	const ContourSet set = buildContours(curves);
 	const CurveExtent extent = exactExtent(curves);
 	const double tolerance = MEETING_TOLERANCE * std::max(extent.maxX - extent.minX, extent.maxY - extent.minY);
 
 	return !anyCurvesMeet(set, tolerance) && regionWindingsUniform(set);
 }
+
+namespace {
 
 // ---------------------------------------------------------------------------------------------
 // Supersampled edge pixels of shapes whose contours meet.
@@ -815,7 +817,8 @@ std::vector<double> coverage(const Curves& curves, const GridFrame& frame, FillR
 
 	const std::vector<double> integrals = accumulator.integrals();
 
-	if(isSimple(bounding)) {
+	// |accumulated area| is then the exact coverage.
+	if(hasSimpleWinding(bounding)) {
 		for(std::size_t i = 0; i < result.size(); i++) result[i] = std::min(1.0, std::abs(integrals[i]));
 
 		return result;

@@ -198,6 +198,8 @@ uint32_t Sampler::curveRef(uint32_t listTexel, uint32_t i) const {
 
 Sample Sampler::renderLocal(slug_t localX, slug_t localY, slug_t pixelsPerUnit) const {
 	coverage::RayState state;
+
+	state.keep = _shape.windingOverlaps;
 	const vec4 at(localX, localY, localX, localY);
 
 	for(const Curve& c : _curves) {
@@ -216,6 +218,8 @@ Sample Sampler::renderLocalBanded(slug_t localX, slug_t localY, slug_t pixelsPer
 	if(_shape.empty()) return {};
 
 	coverage::RayState state;
+
+	state.keep = _shape.windingOverlaps;
 	const vec2 at(localX, localY);
 	const uint32_t bandY = bandIndex(localY, _shape.bandScaleY, _shape.bandOffsetY, _shape.bandMaxY, _shape.bandIndirectY, 0);
 	const uint32_t bandX = bandIndex(localX, _shape.bandScaleX, _shape.bandOffsetX, _shape.bandMaxX, _shape.bandIndirectX, _tableX);
@@ -227,6 +231,10 @@ Sample Sampler::renderLocalBanded(slug_t localX, slug_t localY, slug_t pixelsPer
 		const auto inCell = [&](slug_t local, slug_t scale, slug_t offset, uint32_t max, bool indirect, uint32_t tableTexel) {
 			const slug_t index = local * scale + offset;
 			const slug_t reach = 0.5f * scale / pixelsPerUnit;
+
+			// A window wider than half a band (or slot) seldom fits: not worth the lookups.
+			if(reach > 0.25f) return false;
+
 			const auto lo = uint32_t(glm::clamp(index - reach, 0.0f, cv(max)));
 			const auto hi = uint32_t(glm::clamp(index + reach, 0.0f, cv(max)));
 

@@ -79,6 +79,7 @@ Shape shapeOf(const Field& f, uint32_t index) {
 	s.bandIndirectX = f["band_indirect_x"].boolean();
 	s.bandIndirectY = f["band_indirect_y"].boolean();
 	s.bandCells = f["band_cells"].boolean();
+	s.windingOverlaps = f["winding_overlaps"].boolean();
 	s.splitsX = splitsOf(f, "splits_x", s.bandMaxX);
 	s.splitsY = splitsOf(f, "splits_y", s.bandMaxY);
 

@@ -63,7 +63,7 @@ Json shapeJson(const Shape& s) {
 		{"frame_size", number(s.frameSize, k, "frame_size")}, {"band_tex_x", s.bandTexX}, {"band_tex_y", s.bandTexY}, {"band_max_x", s.bandMaxX}, {"band_max_y", s.bandMaxY},
 		{"band_scale_x", number(s.bandScaleX, k, "band_scale_x")}, {"band_scale_y", number(s.bandScaleY, k, "band_scale_y")},
 		{"band_offset_x", number(s.bandOffsetX, k, "band_offset_x")}, {"band_offset_y", number(s.bandOffsetY, k, "band_offset_y")},
-		{"band_indirect_x", s.bandIndirectX}, {"band_indirect_y", s.bandIndirectY}, {"band_cells", s.bandCells}};
+		{"band_indirect_x", s.bandIndirectX}, {"band_indirect_y", s.bandIndirectY}, {"band_cells", s.bandCells}, {"winding_overlaps", s.windingOverlaps}};
 
 	// Uniform splits are left out: the reader rebuilds them from the band count.
 	if(!hasUniformSplits(s.splitsX, s.bandMaxX)) shape["splits_x"] = splitsJson(s.splitsX, k);

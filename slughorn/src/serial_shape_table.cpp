@@ -25,7 +25,7 @@ enum Flag : uint8_t {
 	UNIFORM_SPLITS_X = 16, // splits_x are uniformSplits(band_max_x); none stored
 	UNIFORM_SPLITS_Y = 32,
 	BAND_CELLS = 64,       // the band block has a cell table
-	KNOWN_FLAGS = 127
+	WINDING_OVERLAPS = 128
 };
 
 // The float fields of a record, in file order.
@@ -82,7 +82,8 @@ std::vector<uint8_t> encodeShapeTable(const std::vector<Shape>& shapes) {
 		const bool uniformY = hasUniformSplits(s.splitsY, s.bandMaxY);
 		const uint8_t flags = static_cast<uint8_t>((s.key.isName() ? NAME_KEY : 0) | (s.fillRule == FillRule::EvenOdd ? EVEN_ODD : 0) |
 			(s.bandIndirectX ? INDIRECT_X : 0) | (s.bandIndirectY ? INDIRECT_Y : 0) | (uniformX ? UNIFORM_SPLITS_X : 0) |
-			(uniformY ? UNIFORM_SPLITS_Y : 0) | (s.bandCells ? BAND_CELLS : 0));
+			(uniformY ? UNIFORM_SPLITS_Y : 0) | (s.bandCells ? BAND_CELLS : 0) |
+			(s.windingOverlaps ? WINDING_OVERLAPS : 0));
 
 		append(out, s.key.isName() ? static_cast<uint32_t>(s.key.name().size()) : s.key.codepoint());
 		append(out, position(s.bandTexX));
@@ -149,7 +150,6 @@ std::vector<Shape> decodeShapeTable(std::span<const uint8_t> bytes, uint32_t cou
 		const uint8_t flags = record[FLAGS_AT];
 		Shape& s = shapes[i];
 
-		if(flags & ~KNOWN_FLAGS) fail("flags", "is " + std::to_string(flags) + ", which sets bits with no meaning");
 		if(record[FLAGS_AT + 1] || record[FLAGS_AT + 2] || record[FLAGS_AT + 3]) fail("flags", "is followed by non-zero reserved bytes");
 
 		const uint32_t key = field<uint32_t>(record, KEY_AT);
@@ -171,6 +171,7 @@ std::vector<Shape> decodeShapeTable(std::span<const uint8_t> bytes, uint32_t cou
 		s.bandIndirectX = flags & INDIRECT_X;
 		s.bandIndirectY = flags & INDIRECT_Y;
 		s.bandCells = flags & BAND_CELLS;
+		s.windingOverlaps = flags & WINDING_OVERLAPS;
 
 		for(std::size_t f = 0; f < std::size(FLOAT_FIELDS); f++) {
 			const slug_t value = field<slug_t>(record, FLOATS_AT + f * sizeof(slug_t));

@@ -1,5 +1,7 @@
 #include "slughorn/shape.hpp"
 
+#include "slughorn/exact_coverage.hpp"
+
 namespace slughorn {
 
 Transform Origin::resolve(const CurveExtent& extent) const {
@@ -27,6 +29,23 @@ Quad Shape::computeQuad(const Transform& transform, slug_t scale, slug_t expand)
 void Shape::toLocal(double emX, double emY, slug_t& localX, slug_t& localY) const {
 	localX = cv((emX - double(frameX)) / double(frameSize));
 	localY = cv((emY - double(frameY)) / double(frameSize));
+}
+
+void Shape::toLocal(Curves& localCurves) const {
+	localCurves.resize(curves.size());
+
+	for(std::size_t i = 0; i < curves.size(); i++) {
+		const Curve& c = curves[i];
+		Curve& l = localCurves[i];
+
+		toLocal(c.x1, c.y1, l.x1, l.y1);
+		toLocal(c.x2, c.y2, l.x2, l.y2);
+		toLocal(c.x3, c.y3, l.x3, l.y3);
+	}
+}
+
+bool windingOverlaps(const Curves& localCurves) {
+	return !localCurves.empty() && !exact::hasSimpleWinding(localCurves);
 }
 
 } // namespace slughorn

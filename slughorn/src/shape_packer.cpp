@@ -47,17 +47,8 @@ void ShapePacker::packCurves(const Shape& shape, PackedChunk& chunk) {
 	const std::size_t count = shape.curves.size();
 	uint32_t runs = 0;
 
-	_local.resize(count);
+	shape.toLocal(_local);
 	_curveRef.resize(count);
-
-	for(std::size_t i = 0; i < count; i++) {
-		const Curve& c = shape.curves[i];
-		Curve& l = _local[i];
-
-		shape.toLocal(c.x1, c.y1, l.x1, l.y1);
-		shape.toLocal(c.x2, c.y2, l.x2, l.y2);
-		shape.toLocal(c.x3, c.y3, l.x3, l.y3);
-	}
 
 	for(std::size_t i = 0; i < count; i++) runs += continues(_local, i) ? 0 : 1;
 
@@ -218,6 +209,7 @@ void ShapePacker::pack(const Shape& shape, uint32_t numBandsX, uint32_t numBands
 	placement.bandStart = static_cast<uint32_t>(chunk.bandChannels.size() / layout::CHANNELS);
 
 	packCurves(shape, chunk);
+	placement.windingOverlaps = windingOverlaps(_local);
 
 	const ShapeBands& bands = _bandBuilder.build(_local, {shape.splitsX, numBandsX}, {shape.splitsY, numBandsY});
 

@@ -27,6 +27,7 @@ struct ShapePlacement {
 	bool bandIndirectX = false;
 	bool bandIndirectY = false;
 	bool bandCells = false;
+	bool windingOverlaps = false;
 	std::vector<slug_t> splitsX;
 	std::vector<slug_t> splitsY;
 };

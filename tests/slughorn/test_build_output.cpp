@@ -77,6 +77,7 @@ std::string hashOf(const Atlas& atlas) {
 		h.value(s.bandIndirectX);
 		h.value(s.bandIndirectY);
 		h.value(s.bandCells);
+		h.value(s.windingOverlaps);
 		h.vector(s.splitsX);
 		h.vector(s.splitsY);
 	}
@@ -91,7 +92,7 @@ TEST(BuildOutput, AsciiWithAutomaticBands) {
 
 	freetype::loadAsciiFont(FONT, atlas);
 	atlas.build();
-	EXPECT_EQ(hashOf(atlas), "899153a687e52ef1");
+	EXPECT_EQ(hashOf(atlas), "00d1a5b1ed4922a3");
 }
 
 // 141k curves: large enough to be packed in several chunks on a multi-core machine.
@@ -101,7 +102,7 @@ TEST(BuildOutput, FullCharmapWithAutomaticBands) {
 	freetype::loadAllFontGlyphs(FONT, atlas);
 	atlas.build();
 	EXPECT_EQ(atlas.getPackingStats().curves, 141435u);
-	EXPECT_EQ(hashOf(atlas), "2e297d09a3329f96");
+	EXPECT_EQ(hashOf(atlas), "47ae5979425fc775");
 }
 
 // Indirect (non-uniform) axes from the adaptive strategy, and the uniform-box loader path.
@@ -113,7 +114,7 @@ TEST(BuildOutput, AsciiWithAdaptiveSplitsAndUniformBox) {
 	config.strategy = [](const Curves& curves) { return Atlas::computeAdaptiveSplits(curves, 5, 7); };
 	freetype::loadAsciiFont(FONT, atlas, config);
 	atlas.build();
-	EXPECT_EQ(hashOf(atlas), "a47ec56f3b141b2a");
+	EXPECT_EQ(hashOf(atlas), "9b23c8760556964e");
 }
 
 // Explicit band counts (0 = automatic) and centered local origins (autoMetrics).
@@ -137,7 +138,7 @@ TEST(BuildOutput, ExplicitBandCountsAndCenteredOrigins) {
 	}
 
 	atlas.build();
-	EXPECT_EQ(hashOf(atlas), "1b57e7de6a9c1ced");
+	EXPECT_EQ(hashOf(atlas), "5a2cc336359611fb");
 }
 
 // A closed polygon of lines (quadratics with the control point at the midpoint).
@@ -184,7 +185,7 @@ TEST(BuildOutput, CurveEndsOnBandBoundariesAndThinShapes) {
 	}
 
 	atlas.build();
-	EXPECT_EQ(hashOf(atlas), "501ef6ef4baeb490");
+	EXPECT_EQ(hashOf(atlas), "081a8ec0279f77e8");
 }
 
 } // namespace

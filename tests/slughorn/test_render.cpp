@@ -138,6 +138,12 @@ TEST(Render, OverlapsUnderBothFillRules) {
 	report("overlap nonzero", checkAgainstExact(overlap, frame, FillRule::NonZero));
 	report("overlap even-odd", checkAgainstExact(overlap, frame, FillRule::EvenOdd));
 
+	// Only shapes with windings beyond 0 and one common +-1 keep crossings inside the pixel.
+	EXPECT_TRUE(sampler(overlap).shape().windingOverlaps);
+	EXPECT_TRUE(sampler(test::joined(test::rectangle(0, 0, 1, 1), test::rectangle(0.3, 0.3, 0.7, 0.7)), FillRule::EvenOdd).shape().windingOverlaps);
+	EXPECT_FALSE(sampler(test::joined(test::circle(0.5, 0.5, 0.4), test::circle(0.5, 0.5, 0.2, 8, true))).shape().windingOverlaps);
+	EXPECT_FALSE(sampler(test::joined(test::rectangle(0, 0, 0.4, 1), test::rectangle(0.6, 0, 1, 1))).shape().windingOverlaps);
+
 	// The overlap region itself: covered under nonzero, empty under even-odd.
 	EXPECT_EQ(sampler(overlap).renderSample(0.5_cv, 0.5_cv).fill, 1);
 	EXPECT_EQ(sampler(overlap, FillRule::EvenOdd).renderSample(0.5_cv, 0.5_cv).fill, 0);

@@ -158,9 +158,9 @@ TEST(SerialBinary, ShapeTableErrorsNameTheShapeTheFieldAndTheValue) {
 
 	EXPECT_TRUE(contains(position, "'bad.slugb': shapes[0].band_tex_x: is 600: the band block is outside the band texture (width 64)")) << position;
 
-	const std::string flags = readError(file.with<uint8_t>(record0 + 72 + 12, 0x80));
+	const std::string flags = readError(file.with<uint8_t>(record0 + 72 + 13, 1));
 
-	EXPECT_TRUE(contains(flags, "shapes[1].flags: is 128, which sets bits with no meaning")) << flags;
+	EXPECT_TRUE(contains(flags, "shapes[1].flags: is followed by non-zero reserved bytes")) << flags;
 
 	const std::string advance = readError(file.with<float>(record0 + 2 * 72 + 16, std::numeric_limits<float>::infinity()));
 

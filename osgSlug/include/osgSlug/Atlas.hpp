@@ -60,6 +60,11 @@ public:
 	// True when some shape fills by the even-odd rule.
 	bool usesEvenOdd() const { return _usesEvenOdd; }
 
+	// True when some shape has overlapping windings (slughorn::Shape::windingOverlaps): only then
+	// does the default state set compile the shaders' per-crossing fill rule (OSGSLUG_OVERLAPS),
+	// which costs about 1.5x per curve.
+	bool usesWindingOverlaps() const { return _usesWindingOverlaps; }
+
 protected:
 	~Atlas() override;
 
@@ -71,6 +76,7 @@ private:
 	osg::ref_ptr<osg::ShaderStorageBufferBinding> _shapeBinding;
 	mutable osg::ref_ptr<osg::StateSet> _sharedStateSet;
 	bool _usesEvenOdd = false;
+	bool _usesWindingOverlaps = false;
 };
 
 // Shows only some layers of every drawable under `stateSet`: bit (layer index + 1) of the

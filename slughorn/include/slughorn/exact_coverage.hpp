@@ -39,6 +39,11 @@ std::vector<double> coverage(const Curves& curves, const GridFrame& frame, FillR
 // A scanline through a vertex is counted once (half-open rule on y-monotone parts).
 int windingNumber(const Curves& curves, double x, double y);
 
+// True when no two curves meet (closer than 1e-9 of the extent) except neighbours at their
+// joint, and every region's winding number is 0 or one common +-1: then the coverage of any
+// region is |its integral of the winding number| under both fill rules.
+bool hasSimpleWinding(const Curves& curves);
+
 // Where a curve crosses a horizontal line, and which way: +1 rising, -1 falling.
 struct Crossing {
 	double x = 0;

@@ -91,6 +91,12 @@ struct Shape {
 	bool bandIndirectX = false;
 	bool bandIndirectY = false;
 
+	// True when some region of the shape has a winding number other than 0 and one common +-1
+	// (contours that cross or overlap, or nested same-direction contours): coverage then applies
+	// the fill rule to each crossing inside the pixel, which costs more per curve. Set by
+	// build() (and by the file readers) from the shape-local curves.
+	bool windingOverlaps = false;
+
 	// True when the band block has a cell table: the coverage of each cell of the band grid
 	// that no curve reaches (0 or 1), so a pixel inside one evaluates no curve.
 	bool bandCells = false;
@@ -109,7 +115,13 @@ struct Shape {
 	// Em-space -> shape-local coordinates (computed in double, rounded once).
 	void toLocal(double emX, double emY, slug_t& localX, slug_t& localY) const;
 
+	// `curves` in shape-local units, every point through toLocal (what the curve texture holds).
+	void toLocal(Curves& localCurves) const;
+
 	friend bool operator==(const Shape&, const Shape&) = default;
 };
+
+// Shape::windingOverlaps of shape-local curves (false for none).
+bool windingOverlaps(const Curves& localCurves);
 
 } // namespace slughorn
