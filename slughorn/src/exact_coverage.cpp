@@ -635,8 +635,16 @@ bool regionWindingsUniform(const ContourSet& set) {
 
 		int outside = 0;
 
-		for(std::size_t i = 0; i < set.curves.size(); i++)
-			if(i < begin || i >= end) outside += windingContribution(set.curves[i], origin.x, origin.y);
+		for(std::size_t i = 0; i < set.curves.size(); i++) {
+			if(i >= begin && i < end) continue;
+
+			// A curve whose control box the ray towards +x misses adds nothing.
+			const Box box = controlBox(set.curves[i]);
+
+			if(origin.y < box.minY || origin.y > box.maxY || origin.x > box.maxX) continue;
+
+			outside += windingContribution(set.curves[i], origin.x, origin.y);
+		}
 
 		if(!admit(outside) || !admit(outside + (area > 0.0 ? 1 : -1))) return false;
 	}
