@@ -264,6 +264,7 @@ float slug_constantCell(vec2 local, vec2 ppu, vec4 bandXform, uvec4 data, SlugBa
 
 	// A window wider than half a band (or slot) seldom fits: not worth the lookups.
 	if(max(reach.x, reach.y) > 0.25) return -1.0;
+
 	vec2 maxIndex = vec2(float(data.z & 0xFFu), float((data.z >> 8u) & 0xFFu));
 	uvec2 lo = uvec2(clamp(index - reach, vec2(0.0), maxIndex));
 	uvec2 hi = uvec2(clamp(index + reach, vec2(0.0), maxIndex));

@@ -71,14 +71,13 @@ bool slug_layerVisible(uint layer) {
 uniform bool osgSlug_stemDarken;
 uniform float osgSlug_gamma;
 
-// Text mode: four samples on a rotated grid inside the pixel, each filtered over half a pixel
-// (so together they integrate the pixel box more closely than one sample), then stem darkening
-// (thickens partially covered edges: c + c (1 - c) / 2) and the gamma exponent.
+// Text mode: four samples on a rotated grid inside the footprint spanned by stepX and stepY
+// (a pixel, or a piece of one), each filtered over half of it (so together they integrate the
+// box more closely than one sample), then stem darkening (thickens partially covered edges:
+// c + c (1 - c) / 2) and the gamma exponent.
 const vec2 SLUG_TEXT_SAMPLES[4] = vec2[4](vec2(0.125, 0.375), vec2(-0.375, 0.125), vec2(-0.125, -0.375), vec2(0.375, -0.125));
 
-float slug_textCoverage(vec2 local, vec2 ppu, out uint iters) {
-	vec2 pixelX = vec2(dFdx(local.x), dFdx(local.y));
-	vec2 pixelY = vec2(dFdy(local.x), dFdy(local.y));
+float slug_textCoverage(vec2 local, vec2 stepX, vec2 stepY, vec2 ppu, out uint iters) {
 	float sum = 0.0;
 
 	iters = 0u;
@@ -86,7 +85,7 @@ float slug_textCoverage(vec2 local, vec2 ppu, out uint iters) {
 	for(int i = 0; i < 4; i++) {
 		uint n;
 
-		sum += slug_coverage(local + pixelX * SLUG_TEXT_SAMPLES[i].x + pixelY * SLUG_TEXT_SAMPLES[i].y, ppu * 2.0, v_bandXform, v_shapeData, n);
+		sum += slug_coverage(local + stepX * SLUG_TEXT_SAMPLES[i].x + stepY * SLUG_TEXT_SAMPLES[i].y, ppu * 2.0, v_bandXform, v_shapeData, n);
 		iters += n;
 	}
 
@@ -97,6 +96,49 @@ float slug_textCoverage(vec2 local, vec2 ppu, out uint iters) {
 	return pow(c, osgSlug_gamma);
 }
 #endif
+
+// Pixels per local unit along each axis of a footprint spanned by stepX and stepY (the local
+// steps of one pixel along screen x and y): the length of the coordinate's screen gradient,
+// which is the CPU renderer's isotropic scale under any rotation.
+vec2 slug_pixelsPerUnit(vec2 stepX, vec2 stepY) {
+	return 1.0 / max(vec2(length(vec2(stepX.x, stepY.x)), length(vec2(stepX.y, stepY.y))), vec2(1e-30));
+}
+
+// Most pieces a footprint is cut into, and how much longer than wide a piece may be.
+const float SLUG_MAX_PIECES = 8.0;
+const float SLUG_PIECE_ELONGATION = 4.0;
+
+// Coverage of the pixel whose footprint in local units is the parallelogram spanned by stepX
+// and stepY around `local`. The two axis-aligned ray filters describe a footprint up to a few
+// times longer than wide; a longer one (steep perspective: 11 times at 85 degrees) lying
+// diagonally in the shape would blur edges along it, so it is cut along its long side into
+// pieces at most SLUG_PIECE_ELONGATION times longer than wide, each covered on its own, and
+// averaged. Footprints in flat and moderately tilted views are one piece: the plain sample.
+float slug_footprintCoverage(vec2 local, vec2 stepX, vec2 stepY, out uint iters) {
+	bool xLonger = dot(stepX, stepX) >= dot(stepY, stepY);
+	vec2 major = xLonger ? stepX : stepY;
+	float area = abs(stepX.x * stepY.y - stepX.y * stepY.x);
+	float pieces = clamp(ceil(dot(major, major) / max(area, 1e-30) / SLUG_PIECE_ELONGATION), 1.0, SLUG_MAX_PIECES);
+	vec2 pieceX = xLonger ? stepX / pieces : stepX;
+	vec2 pieceY = xLonger ? stepY : stepY / pieces;
+	vec2 ppu = slug_pixelsPerUnit(pieceX, pieceY);
+	float sum = 0.0;
+
+	iters = 0u;
+
+	for(float i = 0.0; i < pieces; i += 1.0) {
+		vec2 at = local + major * ((i + 0.5) / pieces - 0.5);
+		uint n;
+#ifdef OSGSLUG_TEXT
+		sum += slug_textCoverage(at, pieceX, pieceY, ppu, n);
+#else
+		sum += slug_coverage(at, ppu, v_bandXform, v_shapeData, n);
+#endif
+		iters += n;
+	}
+
+	return sum / pieces;
+}
 
 #ifdef OSGSLUG_DEBUG
 uniform int osgSlug_debugMode;
@@ -132,15 +174,12 @@ void main() {
 	if(!slug_layerVisible(v_layer)) discard;
 #endif
 
-	// Pixels per local unit along each axis: the length of the coordinate's screen gradient,
-	// which is the CPU renderer's isotropic scale under any rotation.
-	vec2 ppu = 1.0 / max(vec2(length(vec2(dFdx(v_local.x), dFdy(v_local.x))), length(vec2(dFdx(v_local.y), dFdy(v_local.y)))), vec2(1e-30));
+	// The pixel's footprint in local units (derivatives taken here, in uniform control flow).
+	vec2 stepX = dFdx(v_local);
+	vec2 stepY = dFdy(v_local);
+	vec2 ppu = slug_pixelsPerUnit(stepX, stepY);
 	uint iters;
-#ifdef OSGSLUG_TEXT
-	float coverage = slug_textCoverage(v_local, ppu, iters);
-#else
-	float coverage = slug_coverage(v_local, ppu, v_bandXform, v_shapeData, iters);
-#endif
+	float coverage = slug_footprintCoverage(v_local, stepX, stepY, iters);
 
 #ifdef OSGSLUG_GRADIENTS
 	vec4 color = v_gradientMeta.x > 0.0 ? slug_gradientColor(v_local) * v_color.a : vec4(v_color.rgb * v_color.a, v_color.a);
