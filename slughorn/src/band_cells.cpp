@@ -24,10 +24,16 @@ uint32_t CellClassifier::classify(const Curves& localCurves, const ShapeBands& b
 
 	uint32_t constant = 0;
 
-	// The winding of the other cells, row by row: a horizontal line through the row crosses only
-	// curves of that row's list (a curve along the line adds nothing), and the winding at a cell
-	// is the sum of the crossings to its right.
+	// The winding of the other cells, row by row (skipping rows whose cells are all crossed): a
+	// horizontal line through the row crosses only curves of that row's list (a curve along the
+	// line adds nothing), and the winding at a cell is the sum of the crossings to its right.
 	for(uint32_t by = 0; by < bandsY; by++) {
+		bool open = false;
+
+		for(uint32_t bx = 0; bx < bandsX && !open; bx++) open = cells[std::size_t(bx) * bandsY + by] != CellState::Crossed;
+
+		if(!open) continue;
+
 		const double y = 0.5 * (bands.y.lower[by] + bands.y.upper[by]);
 
 		_crossings.clear();
