@@ -200,6 +200,7 @@ Sample Sampler::renderLocal(slug_t localX, slug_t localY, slug_t pixelsPerUnit) 
 	coverage::RayState state;
 
 	state.keep = _shape.windingOverlaps;
+
 	const vec4 at(localX, localY, localX, localY);
 
 	for(const Curve& c : _curves) {
@@ -220,6 +221,7 @@ Sample Sampler::renderLocalBanded(slug_t localX, slug_t localY, slug_t pixelsPer
 	coverage::RayState state;
 
 	state.keep = _shape.windingOverlaps;
+
 	const vec2 at(localX, localY);
 	const uint32_t bandY = bandIndex(localY, _shape.bandScaleY, _shape.bandOffsetY, _shape.bandMaxY, _shape.bandIndirectY, 0);
 	const uint32_t bandX = bandIndex(localX, _shape.bandScaleX, _shape.bandOffsetX, _shape.bandMaxX, _shape.bandIndirectX, _tableX);
