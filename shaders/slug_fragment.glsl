@@ -104,21 +104,24 @@ vec2 slug_pixelsPerUnit(vec2 stepX, vec2 stepY) {
 	return 1.0 / max(vec2(length(vec2(stepX.x, stepY.x)), length(vec2(stepX.y, stepY.y))), vec2(1e-30));
 }
 
-// Most pieces a footprint is cut into, and how much longer than wide a piece may be.
-const float SLUG_MAX_PIECES = 8.0;
+#ifdef OSGSLUG_FOOTPRINT
+uniform int osgSlug_maxPieces;
+
+// How much longer than wide a piece of a footprint may be.
 const float SLUG_PIECE_ELONGATION = 4.0;
 
 // Coverage of the pixel whose footprint in local units is the parallelogram spanned by stepX
 // and stepY around `local`. The two axis-aligned ray filters describe a footprint up to a few
 // times longer than wide; a longer one (steep perspective: 11 times at 85 degrees) lying
-// diagonally in the shape would blur edges along it, so it is cut along its long side into
-// pieces at most SLUG_PIECE_ELONGATION times longer than wide, each covered on its own, and
-// averaged. Footprints in flat and moderately tilted views are one piece: the plain sample.
+// diagonally in the shape blurs edges along it, so it is cut along its long side into pieces at
+// most SLUG_PIECE_ELONGATION times longer than wide (up to osgSlug_maxPieces), each covered on
+// its own, and averaged. Footprints in flat and moderately tilted views are one piece: the
+// plain sample.
 float slug_footprintCoverage(vec2 local, vec2 stepX, vec2 stepY, out uint iters) {
 	bool xLonger = dot(stepX, stepX) >= dot(stepY, stepY);
 	vec2 major = xLonger ? stepX : stepY;
 	float area = abs(stepX.x * stepY.y - stepX.y * stepY.x);
-	float pieces = clamp(ceil(dot(major, major) / max(area, 1e-30) / SLUG_PIECE_ELONGATION), 1.0, SLUG_MAX_PIECES);
+	float pieces = clamp(ceil(dot(major, major) / max(area, 1e-30) / SLUG_PIECE_ELONGATION), 1.0, float(osgSlug_maxPieces));
 	vec2 pieceX = xLonger ? stepX / pieces : stepX;
 	vec2 pieceY = xLonger ? stepY : stepY / pieces;
 	vec2 ppu = slug_pixelsPerUnit(pieceX, pieceY);
@@ -139,6 +142,7 @@ float slug_footprintCoverage(vec2 local, vec2 stepX, vec2 stepY, out uint iters)
 
 	return sum / pieces;
 }
+#endif
 
 #ifdef OSGSLUG_DEBUG
 uniform int osgSlug_debugMode;
@@ -179,7 +183,13 @@ void main() {
 	vec2 stepY = dFdy(v_local);
 	vec2 ppu = slug_pixelsPerUnit(stepX, stepY);
 	uint iters;
+#if defined(OSGSLUG_FOOTPRINT)
 	float coverage = slug_footprintCoverage(v_local, stepX, stepY, iters);
+#elif defined(OSGSLUG_TEXT)
+	float coverage = slug_textCoverage(v_local, stepX, stepY, ppu, iters);
+#else
+	float coverage = slug_coverage(v_local, ppu, v_bandXform, v_shapeData, iters);
+#endif
 
 #ifdef OSGSLUG_GRADIENTS
 	vec4 color = v_gradientMeta.x > 0.0 ? slug_gradientColor(v_local) * v_color.a : vec4(v_color.rgb * v_color.a, v_color.a);

@@ -162,6 +162,21 @@ void setTextMode(osg::StateSet* stateSet, bool enabled, bool stemDarken, float g
 	stateSet->setDefine("OSGSLUG_TEXT");
 }
 
+void setFootprintPieces(osg::StateSet* stateSet, int maxPieces) {
+	if(maxPieces < 1 || maxPieces > 16) throw std::invalid_argument("osgSlug::setFootprintPieces: " + std::to_string(maxPieces) + " pieces is not 1..16");
+
+	stateSet->removeUniform("osgSlug_maxPieces");
+
+	if(maxPieces == 1) {
+		stateSet->removeDefine("OSGSLUG_FOOTPRINT");
+
+		return;
+	}
+
+	stateSet->addUniform(new osg::Uniform("osgSlug_maxPieces", maxPieces));
+	stateSet->setDefine("OSGSLUG_FOOTPRINT");
+}
+
 void setDebugMode(osg::StateSet* stateSet, int mode) {
 	if(mode < 0 || mode > 6) throw std::invalid_argument("osgSlug::setDebugMode: mode " + std::to_string(mode) + " is not 0..6");
 

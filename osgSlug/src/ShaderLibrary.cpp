@@ -15,7 +15,7 @@ namespace osgSlug::shaders {
 namespace {
 
 // The features a drawable's or atlas' StateSet may switch on with setDefine().
-const char* const FEATURE_DEFINES = "#pragma import_defines(OSGSLUG_GRADIENTS, OSGSLUG_EVEN_ODD, OSGSLUG_OVERLAPS, OSGSLUG_EFFECTS, OSGSLUG_DEBUG, OSGSLUG_LAYER_MASK, OSGSLUG_TEXT, OSGSLUG_SUBDIVIDED)\n";
+const char* const FEATURE_DEFINES = "#pragma import_defines(OSGSLUG_GRADIENTS, OSGSLUG_EVEN_ODD, OSGSLUG_OVERLAPS, OSGSLUG_EFFECTS, OSGSLUG_DEBUG, OSGSLUG_LAYER_MASK, OSGSLUG_TEXT, OSGSLUG_FOOTPRINT, OSGSLUG_SUBDIVIDED)\n";
 
 std::string assemble(const char* version, std::initializer_list<const char*> files) {
 	std::string text = std::string("#version ") + version + "\n" + FEATURE_DEFINES;

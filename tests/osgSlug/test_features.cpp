@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <numbers>
 
 #include <osgSlug/GL3ShapeDrawable.hpp>
@@ -292,6 +293,38 @@ TEST_P(Features, ConstantCellsEvaluateNoCurvesOnTheGpu) {
 	// column 29 is 13.5 pixels: its window [13, 14] crosses the cell's side.
 	EXPECT_EQ(rgb(32, 31), osg::Vec3i(0, 0, 255)) << "constant cell: no curve evaluated";
 	EXPECT_NE(rgb(32, 29), osg::Vec3i(0, 0, 255)) << "window across the cell's side: curves evaluated";
+}
+
+// Footprint pieces are opt-in and checked; a flat view's footprints are one piece each, so the
+// picture is exactly the plain one (steep views: tests/stress/gl).
+TEST_P(Features, FootprintPiecesLeaveFlatViewsAlone) {
+	slughorn::CompositeShape c;
+
+	c.layers.push_back(layerOf("disc", {1, 1, 1, 1}));
+
+	osg::ref_ptr<osgSlug::ShapeDrawable> drawable = makeDrawable(GetParam(), shapeAtlas(), c);
+	osg::StateSet* ss = drawable->getOrCreateStateSet();
+	const osg::ref_ptr<osg::Image> plain = draw(drawable.get());
+
+	osgSlug::setFootprintPieces(ss, 8);
+	ASSERT_NE(ss->getDefinePair("OSGSLUG_FOOTPRINT"), nullptr);
+
+	const osg::ref_ptr<osg::Image> pieces = draw(drawable.get());
+
+	EXPECT_EQ(std::memcmp(plain->data(), pieces->data(), plain->getTotalSizeInBytes()), 0);
+
+	osgSlug::setFootprintPieces(ss, 1);
+	EXPECT_EQ(ss->getDefinePair("OSGSLUG_FOOTPRINT"), nullptr);
+	EXPECT_EQ(ss->getUniform("osgSlug_maxPieces"), nullptr);
+
+	for(int bad : {0, 17}) {
+		try {
+			osgSlug::setFootprintPieces(ss, bad);
+			ADD_FAILURE() << bad << " pieces accepted";
+		} catch(const std::invalid_argument& e) {
+			EXPECT_EQ(std::string(e.what()), "osgSlug::setFootprintPieces: " + std::to_string(bad) + " pieces is not 1..16");
+		}
+	}
 }
 
 // Each debug mode draws what the user guide says, checked on a few pixels of one square.

@@ -22,7 +22,7 @@ TEST(StressQuickGpu, AlignmentAndTopology) {
 }
 
 TEST(StressQuickGpu, SteepPerspective) {
-	const PerspectiveErrors e = perspectiveErrors("perspective (quick)", subset(canvasFamily(), 1000, 2 * 20 + 5), 85.0, GpuPath::SSBO);
+	const PerspectiveErrors e = perspectiveErrors("perspective (quick)", subset(canvasFamily(), 1000, 2 * 20 + 5), 85.0, GpuPath::SSBO, 8);
 
 	EXPECT_EQ(e.exact.streaks, 0u) << e.streaking;
 }

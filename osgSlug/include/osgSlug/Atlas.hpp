@@ -95,4 +95,13 @@ void setDebugMode(osg::StateSet* stateSet, int mode);
 // only while on; `enabled = false` removes it. Throws std::invalid_argument unless gamma > 0.
 void setTextMode(osg::StateSet* stateSet, bool enabled, bool stemDarken = false, float gamma = 1.0f);
 
+// Anisotropic footprints for every drawable under `stateSet`, like a texture's maximum
+// anisotropy: a pixel whose footprint on the shape is more than 4 times longer than wide (steep
+// perspective, past about 75 degrees) is cut along its long side into up to `maxPieces` pieces,
+// each covered on its own, and averaged; without it such footprints blur edges that run along
+// them (1 pixel at 85 degrees off by just over half). Compiled in (OSGSLUG_FOOTPRINT) only for
+// maxPieces > 1; 1 removes it. On a GPU only the steep pixels pay; llvmpipe runs the branch for
+// every pixel (about 1.6x). Throws std::invalid_argument outside 1..16.
+void setFootprintPieces(osg::StateSet* stateSet, int maxPieces);
+
 } // namespace osgSlug

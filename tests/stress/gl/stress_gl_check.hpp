@@ -123,9 +123,10 @@ struct PerspectiveErrors {
 };
 
 // Shapes on a plane tilted away from the camera by `tilt` degrees (and turned about the view
-// axis), through a perspective camera: GPU against the supersampled footprint coverage and
+// axis), through a perspective camera, with footprints cut into up to `maxPieces` pieces
+// (osgSlug::setFootprintPieces; 1 = off): GPU against the supersampled footprint coverage and
 // against the CPU renderer at the unprojected pixel centers; prints both totals.
-inline PerspectiveErrors perspectiveErrors(const std::string& name, const Family& shapes, double tilt, GpuPath path) {
+inline PerspectiveErrors perspectiveErrors(const std::string& name, const Family& shapes, double tilt, GpuPath path, int maxPieces = 1) {
 	osg::ref_ptr<osgSlug::Atlas> atlas = new osgSlug::Atlas(1024);
 
 	addCases(*atlas, shapes);
@@ -152,7 +153,11 @@ inline PerspectiveErrors perspectiveErrors(const std::string& name, const Family
 		composite.layers[0].scale = slug_t(scale);
 		composite.layers[0].transform = {slug_t(origin.x()), slug_t(origin.y()), 0};
 
-		const osg::ref_ptr<osg::Image> image = osgSlug::test::render(sceneOf(path, atlas.get(), composite).get(), view);
+		const osg::ref_ptr<osg::Geode> scene = sceneOf(path, atlas.get(), composite);
+
+		osgSlug::setFootprintPieces(scene->getOrCreateStateSet(), maxPieces);
+
+		const osg::ref_ptr<osg::Image> image = osgSlug::test::render(scene.get(), view);
 		const render::Grid gpu = alphaGrid(*image, uint32_t(view.width), uint32_t(view.height));
 		const render::Sampler sampler = render::decode(*atlas, key);
 		const render::Grid cpu = osgSlug::test::cpuCoverage(sampler, view, origin, scale);
@@ -168,7 +173,8 @@ inline PerspectiveErrors perspectiveErrors(const std::string& name, const Family
 		}
 	}
 
-	const std::string label = std::string("GPU ") + pathName(path) + " " + name + " tilted " + std::to_string(int(tilt)) + " deg";
+	const std::string label = std::string("GPU ") + pathName(path) + " " + name + " tilted " + std::to_string(int(tilt)) + " deg" +
+		(maxPieces > 1 ? ", up to " + std::to_string(maxPieces) + " pieces" : "");
 
 	test::report(label.c_str(), errors.exact);
 	test::report((label + " vs CPU").c_str(), errors.cpu);
