@@ -26,6 +26,9 @@ public:
 
 private:
 	std::vector<exact::Crossing> _crossings;
+	// Per cell: open (1) until its winding is known; the cells of the group being filled.
+	std::vector<uint8_t> _open;
+	std::vector<std::size_t> _group;
 };
 
 } // namespace slughorn
