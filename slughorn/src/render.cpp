@@ -137,10 +137,10 @@ Sampler decode(const Shape& shape, const Atlas::TextureData& curveTexture, const
 
 		sampler._cellBase = sampler._headerBase + layout::headerTexels(headers);
 
-		for(uint32_t c = 0; c < cells; c++) {
-			const uint32_t state = channel(sampler._cellBase + c / layout::CELLS_PER_TEXEL, c / layout::CELLS_PER_CHANNEL % layout::CHANNELS) >> (c % layout::CELLS_PER_CHANNEL * 2) & 3u;
+		for(uint32_t k = 0; k * layout::CELLS_PER_CHANNEL < cells; k++) {
+			const int bad = layout::invalidCell(channel(sampler._cellBase + k / layout::CHANNELS, k % layout::CHANNELS));
 
-			if(state == 2) fail(shape, "cell " + std::to_string(c) + " of the cell table has the unknown state 2");
+			if(bad >= 0) fail(shape, "cell " + std::to_string(k * layout::CELLS_PER_CHANNEL + uint32_t(bad)) + " of the cell table has the unknown state 2");
 		}
 
 		blockEnd = std::max(blockEnd, std::size_t(sampler._cellBase) + layout::cellTexels(cells));

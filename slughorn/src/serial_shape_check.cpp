@@ -148,10 +148,11 @@ void checkShape(const Shape& s, const Atlas::Textures& textures, std::size_t ind
 
 	const std::size_t cellBase = headerBase + layout::headerTexels(bandsY + bandsX);
 
-	for(uint32_t c = 0; c < bandsX * bandsY; c++) {
-		const uint32_t state = uint32_t(block.channel(cellBase + c / layout::CELLS_PER_TEXEL, c / layout::CELLS_PER_CHANNEL % layout::CHANNELS)) >> (c % layout::CELLS_PER_CHANNEL * 2) & 3u;
+	for(uint32_t k = 0; k * layout::CELLS_PER_CHANNEL < bandsX * bandsY; k++) {
+		const int bad = layout::invalidCell(block.channel(cellBase + k / layout::CHANNELS, k % layout::CHANNELS));
 
-		if(state == 2) errors.fail("band_cells", "cell " + std::to_string(c) + " of the cell table holds the unknown state 2");
+		if(bad >= 0)
+			errors.fail("band_cells", "cell " + std::to_string(k * layout::CELLS_PER_CHANNEL + uint32_t(bad)) + " of the cell table holds the unknown state 2");
 	}
 }
 

@@ -312,4 +312,21 @@ TEST(Render, DecodeValidatesTextures) {
 
 	wrongFormat.format = Atlas::TextureFormat::RGBA8;
 	expectError(shape, wrongFormat, bands, "curve texture has the wrong format");
+
+	// A cell-table entry in the state 2, which means nothing: cells 8..15 of a framed square with
+	// 8 x 8 direct bands (the table follows 8 header texels).
+	Atlas framed(64);
+
+	info.curves = test::joined(test::rectangle(0, 0, 1, 1), test::rectangle(0.3, 0.3, 0.7, 0.7));
+	info.numBandsX = info.numBandsY = 8;
+	framed.addShape("sq", info);
+	framed.build();
+
+	const Shape& cells = *framed.getShape("sq");
+	Atlas::TextureData badCell = framed.getBandTextureData();
+	const uint16_t state2 = 0x0080; // cell 11: 0b10
+
+	ASSERT_TRUE(cells.bandCells);
+	std::memcpy(badCell.bytes.data() + ((std::size_t(cells.bandTexY) * 64 + cells.bandTexX + 8) * 4 + 1) * 2, &state2, 2);
+	expectError(cells, framed.getCurveTextureData(), badCell, "cell 11 of the cell table has the unknown state 2");
 }
