@@ -578,29 +578,48 @@ ContourSet buildContours(const Curves& curves) {
 }
 
 // Whether any two curves meet other than neighbours at their shared joint (a sweep over the
-// control boxes sorted by left edge, then the pair subdivision).
+// control boxes sorted along the axis on which they are narrower in total, so fewer pairs
+// overlap in the sweep, then the pair subdivision).
 bool anyCurvesMeet(const ContourSet& set, double tolerance) {
+	struct Entry {
+		double lo;
+		double hi;
+		Box box;
+		std::size_t curve;
+	};
+
 	const std::size_t count = set.curves.size();
-	std::vector<Box> boxes(count);
-	std::vector<std::size_t> order(count);
+	std::vector<Entry> entries(count);
+	double widths = 0;
+	double heights = 0;
 
 	for(std::size_t i = 0; i < count; i++) {
-		boxes[i] = controlBox(set.curves[i]);
-		order[i] = i;
+		const Box box = controlBox(set.curves[i]);
+
+		entries[i] = {box.minX, box.maxX, box, i};
+		widths += box.maxX - box.minX;
+		heights += box.maxY - box.minY;
 	}
 
-	std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return boxes[a].minX < boxes[b].minX; });
+	if(heights < widths) {
+		for(Entry& e : entries) {
+			e.lo = e.box.minY;
+			e.hi = e.box.maxY;
+		}
+	}
+
+	std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return a.lo < b.lo; });
 
 	MeetingTest test(tolerance);
 
 	for(std::size_t i = 0; i < count; i++) {
-		const std::size_t a = order[i];
+		const Entry& a = entries[i];
 
-		for(std::size_t j = i + 1; j < count && boxes[order[j]].minX <= boxes[a].maxX + tolerance; j++) {
-			const std::size_t b = order[j];
+		for(std::size_t j = i + 1; j < count && entries[j].lo <= a.hi + tolerance; j++) {
+			const Entry& b = entries[j];
 
-			if(!boxesOverlap(boxes[a], boxes[b], tolerance)) continue;
-			if(test.meet({set.curves[a]}, {set.curves[b]}, set.next[a] == b, set.next[b] == a)) return true;
+			if(!boxesOverlap(a.box, b.box, tolerance)) continue;
+			if(test.meet({set.curves[a.curve]}, {set.curves[b.curve]}, set.next[a.curve] == b.curve, set.next[b.curve] == a.curve)) return true;
 		}
 	}
 
