@@ -94,7 +94,7 @@ struct Shape {
 	// True when some region of the shape has a winding number other than 0 and one common +-1
 	// (contours that cross or overlap, or nested same-direction contours): coverage then applies
 	// the fill rule to each crossing inside the pixel, which costs more per curve. Set by
-	// build() (and by the file readers) from the shape-local curves.
+	// build() from the shape-local curves; atlas files store it.
 	bool windingOverlaps = false;
 
 	// True when the band block has a cell table: the coverage of each cell of the band grid
