@@ -4,13 +4,15 @@
 #include <stdexcept>
 #include <string>
 
+#include <slughorn/texture_layout.hpp>
+
 namespace osgSlug::records {
 
 namespace {
 
 // The u16 at `texel`, channel `channel` of the band texture.
 uint32_t bandValue(const slughorn::Atlas::TextureData& bands, std::size_t texel, std::size_t channel) {
-	const std::size_t at = (texel * 4 + channel) * 2;
+	const std::size_t at = (texel * slughorn::layout::CHANNELS + channel) * 2;
 
 	if(at + 1 >= bands.bytes.size()) throw std::out_of_range("osgSlug: band texel " + std::to_string(texel) + " is outside the band texture");
 
@@ -21,13 +23,18 @@ uint32_t bandValue(const slughorn::Atlas::TextureData& bands, std::size_t texel,
 
 ShapeRecord shapeRecord(const slughorn::Shape& shape, const slughorn::Atlas::TextureData& bandTexture) {
 	const uint32_t bandBase = shape.bandTexY * bandTexture.width + shape.bandTexX;
-	// An indirect axis' band count is its table's last slot + 1 (slot 31 = texel 7, channel 3);
-	// the Y table comes first (FORMAT.md, band texture).
-	const uint32_t tableX = shape.bandIndirectY ? TABLE_TEXELS : 0u;
-	const uint32_t bandsY = shape.bandIndirectY && !shape.empty() ? bandValue(bandTexture, bandBase + 7, 3) + 1 : shape.bandMaxY + 1;
-	const uint32_t bandsX = shape.bandIndirectX && !shape.empty() ? bandValue(bandTexture, bandBase + tableX + 7, 3) + 1 : shape.bandMaxX + 1;
-	// The cell table follows the headers (two per texel); 0 = none.
-	const uint32_t cellBase = shape.bandCells ? tableX + (shape.bandIndirectX ? TABLE_TEXELS : 0u) + (bandsX + bandsY + 1) / 2 : 0u;
+	// An indirect axis' band count is its table's last slot + 1; the Y table comes first.
+	const uint32_t tableX = shape.bandIndirectY ? slughorn::layout::INDIRECTION_TEXELS : 0u;
+	const auto bands = [&](bool indirect, uint32_t bandMax, uint32_t table) {
+		if(!indirect || shape.empty()) return bandMax + 1;
+
+		return bandValue(bandTexture, bandBase + table + slughorn::layout::INDIRECTION_TEXELS - 1, slughorn::layout::CHANNELS - 1) + 1;
+	};
+	const uint32_t bandsY = bands(shape.bandIndirectY, shape.bandMaxY, 0);
+	// The cell table follows the headers; 0 = none.
+	const uint32_t cellBase = shape.bandCells
+		? slughorn::layout::headerStart(shape.bandIndirectX, shape.bandIndirectY) + slughorn::layout::headerTexels(bandsY + bands(shape.bandIndirectX, shape.bandMaxX, tableX))
+		: 0u;
 	const uint32_t flags = (shape.bandIndirectX ? FLAG_INDIRECT_X : 0u) | (shape.bandIndirectY ? FLAG_INDIRECT_Y : 0u) |
 		(shape.fillRule == slughorn::FillRule::EvenOdd ? FLAG_EVEN_ODD : 0u) | (shape.windingOverlaps ? FLAG_OVERLAPS : 0u);
 

@@ -23,8 +23,6 @@ inline constexpr uint32_t FLAG_INDIRECT_X = 1;
 inline constexpr uint32_t FLAG_INDIRECT_Y = 2;
 inline constexpr uint32_t FLAG_EVEN_ODD = 4;
 inline constexpr uint32_t FLAG_OVERLAPS = 8;
-// Texels of one 32-slot indirection table in the band texture.
-inline constexpr uint32_t TABLE_TEXELS = 8;
 inline constexpr float GRADIENT_LINEAR = -1.0f;
 inline constexpr float GRADIENT_SWEEP = -2.0f;
 

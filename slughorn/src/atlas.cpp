@@ -13,7 +13,7 @@
 #include "gradient_ramp.hpp"
 #include "parallel_chunks.hpp"
 #include "shape_packer.hpp"
-#include "texture_layout.hpp"
+#include "slughorn/texture_layout.hpp"
 
 namespace slughorn {
 

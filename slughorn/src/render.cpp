@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "coverage_math.hpp"
-#include "texture_layout.hpp"
+#include "slughorn/texture_layout.hpp"
 
 namespace slughorn::render {
 

@@ -12,7 +12,7 @@
 #include "serial_shape_table.hpp"
 #include "serial_splits.hpp"
 #include "slughorn/serial.hpp"
-#include "texture_layout.hpp"
+#include "slughorn/texture_layout.hpp"
 
 namespace slughorn::serial::detail {
 

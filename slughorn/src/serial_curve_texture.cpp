@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
-#include "texture_layout.hpp"
+#include "slughorn/texture_layout.hpp"
 
 namespace slughorn::serial::detail {
 

@@ -4,7 +4,7 @@
 #include <cstring>
 
 #include "slughorn/serial.hpp"
-#include "texture_layout.hpp"
+#include "slughorn/texture_layout.hpp"
 
 namespace slughorn::serial::detail {
 

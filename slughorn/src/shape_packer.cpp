@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "texture_layout.hpp"
+#include "slughorn/texture_layout.hpp"
 
 namespace slughorn {
 

@@ -1,7 +1,8 @@
 #pragma once
 
-// The atlas texture layout shared by the packer (Atlas::build) and the decoder (render.cpp);
-// slughorn/FORMAT.md describes it in full and shaders/ mirror it.
+// The atlas texture layout shared by the packer (Atlas::build), the decoders (render.cpp, the
+// file readers) and osgSlug's shader records; slughorn/FORMAT.md describes it in full and
+// shaders/ mirror it.
 
 #include <bit>
 #include <cstdint>
