@@ -5,8 +5,8 @@ project(slughorn VERSION 0.1.0 LANGUAGES C CXX)
 # ---------------------------------------------------------------------------
 # Options
 # ---------------------------------------------------------------------------
-option(SLUGHORN_FREETYPE          "Build the FreeType backend (src/freetype.cpp)" ON)
-option(SLUGHORN_CAIRO             "Build the Cairo backend (src/cairo.cpp)" ON)
+option(SLUGHORN_FREETYPE          "Build the FreeType backend (src/backends/freetype.cpp)" ON)
+option(SLUGHORN_CAIRO             "Build the Cairo backend (src/backends/cairo.cpp)" ON)
 option(SLUGHORN_BUILD_OSGSLUG     "Build the osgSlug node-kit and osgdb_slug plugin (if present)" ON)
 option(SLUGHORN_BUILD_TOOLS       "Build the slughorn command-line tool" ON)
 option(SLUGHORN_BUILD_TESTS       "Build the GoogleTest suites and the install-consumer test" ON)

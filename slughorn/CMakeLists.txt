@@ -1,20 +1,64 @@
 # slughorn: the core library (no GL).
 
-file(GLOB SLUGHORN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-# Backend sources are only compiled when their option is on.
-list(REMOVE_ITEM SLUGHORN_SOURCES
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/freetype.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/cairo.cpp)
+# Sources by part (src/<part>/), listed explicitly. Backend sources are added below, each only
+# when its option is on.
+set(SLUGHORN_CORE_SOURCES
+  src/core/composite_shape.cpp
+  src/core/contour_builder.cpp
+  src/core/cubic_to_quadratic.cpp
+  src/core/curve.cpp
+  src/core/gradient.cpp
+  src/core/key.cpp
+  src/core/key_text.cpp
+  src/core/matrix.cpp
+  src/core/shape.cpp
+  src/core/utf8.cpp)
+set(SLUGHORN_ATLAS_SOURCES
+  src/atlas/atlas.cpp
+  src/atlas/gradient_ramp.cpp
+  src/atlas/parallel_chunks.cpp
+  src/atlas/shape_packer.cpp)
+set(SLUGHORN_BANDS_SOURCES
+  src/bands/band_builder.cpp
+  src/bands/band_cells.cpp
+  src/bands/band_count.cpp
+  src/bands/band_splits.cpp)
+set(SLUGHORN_RENDER_SOURCES
+  src/render/composite_render.cpp
+  src/render/exact_coverage.cpp
+  src/render/render.cpp)
+set(SLUGHORN_SERIAL_SOURCES
+  src/serial/atlas_reader.cpp
+  src/serial/atlas_writer.cpp
+  src/serial/base64.cpp
+  src/serial/container.cpp
+  src/serial/curve_runs.cpp
+  src/serial/curve_texture.cpp
+  src/serial/field.cpp
+  src/serial/json_form.cpp
+  src/serial/serial.cpp
+  src/serial/shape_check.cpp
+  src/serial/shape_table.cpp
+  src/serial/upstream.cpp)
+set(SLUGHORN_CANVAS_SOURCES
+  src/canvas/arc_quadratics.cpp
+  src/canvas/canvas.cpp
+  src/canvas/canvas_gradient.cpp
+  src/canvas/canvas_text.cpp
+  src/canvas/path.cpp
+  src/canvas/path_sampler.cpp
+  src/canvas/stroke_outline.cpp)
+set(SLUGHORN_SOURCES
+  ${SLUGHORN_CORE_SOURCES} ${SLUGHORN_ATLAS_SOURCES} ${SLUGHORN_BANDS_SOURCES}
+  ${SLUGHORN_RENDER_SOURCES} ${SLUGHORN_SERIAL_SOURCES} ${SLUGHORN_CANVAS_SOURCES}
+  src/backends/colr_table.cpp)
 
+# Public headers: declarations in include/slughorn/, internal headers that installed headers need
+# in detail/, the single-translation-unit implementations in impl/.
 file(GLOB SLUGHORN_PUBLIC_HEADERS CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/include/slughorn/*.hpp)
-
-if(NOT SLUGHORN_SOURCES)
-  # Keeps the library target valid while the tree is still being filled in.
-  set(SLUGHORN_EMPTY_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/slughorn_empty.cpp)
-  file(WRITE ${SLUGHORN_EMPTY_SOURCE} "// generated: slughorn has no sources yet\n")
-  list(APPEND SLUGHORN_SOURCES ${SLUGHORN_EMPTY_SOURCE})
-endif()
+  ${CMAKE_CURRENT_SOURCE_DIR}/include/slughorn/*.hpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/include/slughorn/detail/*.hpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/include/slughorn/impl/*.hpp)
 
 add_library(slughorn STATIC ${SLUGHORN_SOURCES} ${SLUGHORN_PUBLIC_HEADERS})
 add_library(slughorn::slughorn ALIAS slughorn)
@@ -53,9 +97,7 @@ target_link_libraries(slughorn PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann
 # PUBLIC: slughorn/freetype.hpp takes FT_Face in its API.
 if(SLUGHORN_FREETYPE)
   find_package(Freetype REQUIRED)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/freetype.cpp)
-    target_sources(slughorn PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/freetype.cpp)
-  endif()
+  target_sources(slughorn PRIVATE src/backends/freetype.cpp)
   target_link_libraries(slughorn PUBLIC Freetype::Freetype)
   target_compile_definitions(slughorn PUBLIC SLUGHORN_HAS_FREETYPE=1)
 endif()
@@ -65,9 +107,7 @@ endif()
 if(SLUGHORN_CAIRO)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/cairo.cpp)
-    target_sources(slughorn PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/cairo.cpp)
-  endif()
+  target_sources(slughorn PRIVATE src/backends/cairo.cpp)
   target_link_libraries(slughorn PUBLIC PkgConfig::CAIRO)
   target_compile_definitions(slughorn PUBLIC SLUGHORN_HAS_CAIRO=1)
 endif()
@@ -78,15 +118,11 @@ endif()
 # These files rely on values rounded to float, so compile them without it.
 # Extend this list (paths relative to slughorn/) when another unit needs it.
 set(SLUGHORN_FLOAT_EXACT_SOURCES
-  src/atlas.cpp
-  src/shape.cpp
-  src/exact_coverage.cpp)
-foreach(_src IN LISTS SLUGHORN_FLOAT_EXACT_SOURCES)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_src})
-    set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/${_src}
-      APPEND PROPERTY COMPILE_OPTIONS $<$<CXX_COMPILER_ID:GNU>:-fno-tree-slp-vectorize>)
-  endif()
-endforeach()
+  src/atlas/atlas.cpp
+  src/core/shape.cpp
+  src/render/exact_coverage.cpp)
+set_property(SOURCE ${SLUGHORN_FLOAT_EXACT_SOURCES}
+  APPEND PROPERTY COMPILE_OPTIONS $<$<CXX_COMPILER_ID:GNU>:-fno-tree-slp-vectorize>)
 
 # ---------------------------------------------------------------------------
 # Tools

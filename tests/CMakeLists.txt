@@ -1,6 +1,7 @@
 # Tests and benchmarks.
 #   slughorn_tests    GoogleTest suite from tests/slughorn/*.cpp
 #   install_consumer  installs the build and compiles tests/consumer against it
+#   public_headers_standalone  compiles each public header alone (tests/headers)
 #   tests/bench       benchmarks (SLUGHORN_BUILD_BENCHMARKS)
 #
 #   slughorn_stress   numerical stability stress families, CPU (tests/stress/*.cpp)
@@ -54,6 +55,8 @@ if(SLUGHORN_BUILD_TESTS)
     add_test(NAME freetype_single_tu COMMAND slughorn_freetype_single_tu)
     set_tests_properties(freetype_single_tu PROPERTIES LABELS unit TIMEOUT 60)
   endif()
+
+  add_subdirectory(headers)
 
   # The committed test fonts are exactly what data/make_test_fonts.py generates (it needs
   # Debian's python3 with python3-fonttools).

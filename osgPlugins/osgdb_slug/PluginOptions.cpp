@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include <slughorn/key_text.hpp>
+#include <slughorn/utf8.hpp>
 
 namespace osgSlugPlugin {
 

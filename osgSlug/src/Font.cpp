@@ -6,7 +6,8 @@
 
 #include <hb-ft.h>
 #include <hb.h>
-#include <slughorn/key_text.hpp>
+#include <slughorn/freetype.hpp>
+#include <slughorn/utf8.hpp>
 
 namespace osgSlug {
 

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include <slughorn/texture_layout.hpp>
+#include <slughorn/detail/texture_layout.hpp>
 
 namespace osgSlug::records {
 

@@ -11,6 +11,7 @@
 #include "key_argument.hpp"
 #include "slughorn/freetype.hpp"
 #include "slughorn/key_text.hpp"
+#include "slughorn/utf8.hpp"
 #include "slughorn/serial.hpp"
 #include "usage_error.hpp"
 

@@ -9,7 +9,7 @@
 #include <cairo.h>
 
 #include <slughorn/cairo.hpp>
-#include <slughorn/cubic_to_quadratic.hpp>
+#include <slughorn/detail/cubic_to_quadratic.hpp>
 #include <slughorn/exact_coverage.hpp>
 #include <slughorn/render.hpp>
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "slughorn/colr_table.hpp"
+#include "slughorn/detail/colr_table.hpp"
 
 #include "sfnt_tables.hpp"
 

@@ -5,7 +5,7 @@
 #include <random>
 #include <vector>
 
-#include "slughorn/cubic_to_quadratic.hpp"
+#include "slughorn/detail/cubic_to_quadratic.hpp"
 
 #include "curve_distance.hpp"
 

@@ -22,9 +22,9 @@
 #include FT_OUTLINE_H
 
 #include "slughorn/atlas.hpp"
-#include "slughorn/colr_table.hpp"
+#include "slughorn/detail/colr_table.hpp"
 #include "slughorn/composite_render.hpp"
-#include "slughorn/cubic_to_quadratic.hpp"
+#include "slughorn/detail/cubic_to_quadratic.hpp"
 #include "slughorn/exact_coverage.hpp"
 #include "slughorn/freetype.hpp"
 

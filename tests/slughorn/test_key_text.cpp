@@ -4,6 +4,7 @@
 #include <string>
 
 #include <slughorn/key_text.hpp>
+#include <slughorn/utf8.hpp>
 
 using slughorn::Key;
 using slughorn::parseKeyText;

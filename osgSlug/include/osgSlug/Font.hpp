@@ -18,7 +18,7 @@
 #include <osg/Referenced>
 #include <osg/ref_ptr>
 #include <slughorn/font_metrics.hpp>
-#include <slughorn/freetype.hpp>
+#include <slughorn/freetype_load_config.hpp>
 
 #include "Atlas.hpp"
 

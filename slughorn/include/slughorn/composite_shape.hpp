@@ -7,7 +7,7 @@
 #include "key.hpp"
 #include "layer.hpp"
 #include "scalar.hpp"
-#include "transform.hpp"
+#include "quad.hpp"
 
 namespace slughorn {
 

@@ -7,6 +7,7 @@
 #include "key.hpp"
 #include "layer.hpp"
 #include "scalar.hpp"
+#include "quad.hpp"
 #include "transform.hpp"
 
 namespace slughorn {

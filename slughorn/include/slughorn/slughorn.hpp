@@ -13,6 +13,7 @@
 #include "layer.hpp"
 #include "log.hpp"
 #include "matrix.hpp"
+#include "quad.hpp"
 #include "scalar.hpp"
 #include "shape.hpp"
 #include "transform.hpp"

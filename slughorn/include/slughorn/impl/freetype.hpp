@@ -1,0 +1,472 @@
+#pragma once
+
+// The implementation of slughorn/freetype.hpp: compiled into the library, or into one translation
+// unit of a program that defines SLUGHORN_FREETYPE_IMPLEMENTATION before including slughorn/freetype.hpp.
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+#include <tuple>
+#include <unordered_set>
+#include <utility>
+
+#include FT_OUTLINE_H
+#include FT_TRUETYPE_TABLES_H
+
+#include "../detail/colr_table.hpp"
+#include "../detail/contour_builder.hpp"
+#include "../key.hpp"
+#include "../scalar.hpp"
+#include "../shape.hpp"
+
+namespace slughorn::freetype {
+
+namespace {
+
+// Unhinted outlines in font units: the conversion to em-space is ours, with a single rounding.
+constexpr FT_Int32 OUTLINE_LOAD_FLAGS = FT_LOAD_NO_SCALE | FT_LOAD_NO_HINTING | FT_LOAD_NO_BITMAP;
+
+// The OS/2 version FreeType reports for a font without an OS/2 table.
+constexpr FT_UShort OS2_ABSENT = 0xFFFF;
+
+// The first OS/2 version with sCapHeight and sxHeight.
+constexpr FT_UShort OS2_VERSION_WITH_HEIGHTS = 2;
+
+// Printable ASCII.
+constexpr uint32_t ASCII_FIRST = 32;
+constexpr uint32_t ASCII_LAST = 126;
+
+// Glyphs whose boxes give the cap height and x-height when OS/2 lacks them.
+constexpr uint32_t CAP_HEIGHT_GLYPH = 'H';
+constexpr uint32_t X_HEIGHT_GLYPH = 'x';
+
+// FreeType's message for an error code, from its own error list (FT_Error_String needs a
+// FreeType built with FT_CONFIG_OPTION_ERROR_STRINGS, which distributions usually are not).
+const char* errorMessage(FT_Error error) {
+#undef FTERRORS_H_
+#define FT_ERROR_START_LIST switch(error) {
+#define FT_ERRORDEF(e, v, s) \
+	case v: return s;
+#define FT_ERROR_END_LIST }
+#include FT_ERRORS_H
+
+	return "unknown FreeType error";
+}
+
+void report(const LoadConfig& config, int level, const std::string& message) {
+	if(config.log) config.log(level, "slughorn::freetype: " + message);
+}
+
+void requireFace(FT_Face face) {
+	if(!face) throw std::invalid_argument("slughorn::freetype: null FT_Face");
+}
+
+// An FT_Library with one face, released together.
+class FontFile {
+public:
+	explicit FontFile(const std::string& path) {
+		if(const FT_Error error = FT_Init_FreeType(&_library))
+			throw std::runtime_error(std::string("slughorn::freetype: cannot initialize FreeType: ") + errorMessage(error));
+
+		if(const FT_Error error = FT_New_Face(_library, path.c_str(), 0, &_face)) {
+			FT_Done_FreeType(_library);
+
+			throw std::runtime_error("slughorn::freetype: cannot open font '" + path + "': " + errorMessage(error));
+		}
+	}
+
+	~FontFile() {
+		FT_Done_Face(_face);
+		FT_Done_FreeType(_library);
+	}
+
+	FontFile(const FontFile&) = delete;
+	FontFile& operator=(const FontFile&) = delete;
+
+	FT_Face face() const noexcept { return _face; }
+
+private:
+	FT_Library _library = nullptr;
+	FT_Face _face = nullptr;
+};
+
+// One outline command in font units as FT_Outline_Decompose reports it: `points` holds the
+// control points (none, one or two) followed by the end point.
+struct OutlineCommand {
+	enum class Kind : uint8_t { Move, Line, Conic, Cubic };
+
+	Kind kind;
+	FT_Vector points[3];
+};
+
+using OutlineCommands = std::vector<OutlineCommand>;
+
+int recordMove(const FT_Vector* to, void* user) {
+	static_cast<OutlineCommands*>(user)->push_back({OutlineCommand::Kind::Move, {*to, {}, {}}});
+	return 0;
+}
+
+int recordLine(const FT_Vector* to, void* user) {
+	static_cast<OutlineCommands*>(user)->push_back({OutlineCommand::Kind::Line, {*to, {}, {}}});
+	return 0;
+}
+
+int recordConic(const FT_Vector* control, const FT_Vector* to, void* user) {
+	static_cast<OutlineCommands*>(user)->push_back({OutlineCommand::Kind::Conic, {*control, *to, {}}});
+	return 0;
+}
+
+int recordCubic(const FT_Vector* control1, const FT_Vector* control2, const FT_Vector* to, void* user) {
+	static_cast<OutlineCommands*>(user)->push_back({OutlineCommand::Kind::Cubic, {*control1, *control2, *to}});
+	return 0;
+}
+
+// No shift or delta: the points stay in font units.
+const FT_Outline_Funcs OUTLINE_RECORDER = {recordMove, recordLine, recordConic, recordCubic, 0, 0};
+
+// Font-unit commands -> em-space curves (see ContourBuilder), each point p placed at
+// placement(p) / unitsPerEm (the placement maps font units to font units: a COLR paint's
+// transforms, or a shift).
+class CurveBuilder {
+public:
+	CurveBuilder(double unitsPerEm, const colr::Affine& placement): _unitsPerEm(unitsPerEm), _placement(placement) {}
+
+	// The outline moved right by `shiftX` font units.
+	CurveBuilder(double unitsPerEm, double shiftX): CurveBuilder(unitsPerEm, colr::Affine{1, 0, shiftX, 0, 1, 0}) {}
+
+	Curves build(const OutlineCommands& commands) {
+		// One curve per line or conic command at most, closing lines included (cubics may add more).
+		_contours.reserve(commands.size());
+
+		for(const OutlineCommand& command : commands) {
+			const FT_Vector* p = command.points;
+
+			switch(command.kind) {
+			case OutlineCommand::Kind::Move: _contours.moveTo(emX(p[0]), emY(p[0])); break;
+			case OutlineCommand::Kind::Line: _contours.lineTo(emX(p[0]), emY(p[0])); break;
+			case OutlineCommand::Kind::Conic: _contours.quadTo(emX(p[0]), emY(p[0]), emX(p[1]), emY(p[1])); break;
+			case OutlineCommand::Kind::Cubic:
+				_contours.cubicTo(emX(p[0]), emY(p[0]), emX(p[1]), emY(p[1]), emX(p[2]), emY(p[2]));
+				break;
+			}
+		}
+
+		return _contours.finish();
+	}
+
+private:
+	colr::Affine::Point placed(const FT_Vector& v) const {
+		return _placement.apply({static_cast<double>(v.x), static_cast<double>(v.y)});
+	}
+
+	double emX(const FT_Vector& v) const { return placed(v).x / _unitsPerEm; }
+	double emY(const FT_Vector& v) const { return placed(v).y / _unitsPerEm; }
+
+	double _unitsPerEm;
+	colr::Affine _placement;
+	ContourBuilder _contours;
+};
+
+// A glyph's box in font units.
+struct GlyphBox {
+	FT_Pos minX = 0;
+	FT_Pos minY = 0;
+	FT_Pos maxX = 0;
+	FT_Pos maxY = 0;
+
+	explicit GlyphBox(const FT_Glyph_Metrics& m):
+		minX(m.horiBearingX), minY(m.horiBearingY - m.height), maxX(m.horiBearingX + m.width), maxY(m.horiBearingY) {}
+
+	bool empty() const noexcept { return maxX <= minX && maxY <= minY; }
+	double centerX() const noexcept { return (static_cast<double>(minX) + static_cast<double>(maxX)) * 0.5; }
+
+	void unite(const GlyphBox& other) {
+		minX = std::min(minX, other.minX);
+		minY = std::min(minY, other.minY);
+		maxX = std::max(maxX, other.maxX);
+		maxY = std::max(maxY, other.maxY);
+	}
+};
+
+// A glyph read from the face, not yet converted.
+struct LoadedGlyph {
+	Key key;
+	OutlineCommands commands;
+	bool evenOdd;
+	GlyphBox box;
+	FT_Pos advance;
+};
+
+std::string fontName(FT_Face face) {
+	return face->family_name ? std::string("font '") + face->family_name + "'" : std::string("the font");
+}
+
+// Reads the outline and metrics of glyph `index` into `glyph` (codepoint untouched); false
+// (logged) when it fails to load or is not an outline. `label()` names the glyph in log lines
+// (called only for one: formatting it for every glyph costs a few percent of the load time).
+template<class Label>
+bool readOutline(FT_Face face, FT_UInt index, const Label& label, const LoadConfig& config, LoadedGlyph& glyph) {
+	if(const FT_Error error = FT_Load_Glyph(face, index, OUTLINE_LOAD_FLAGS)) {
+		report(config, LOG_WARN, "cannot load " + label() + ": " + errorMessage(error));
+		return false;
+	}
+
+	const FT_GlyphSlot slot = face->glyph;
+
+	if(slot->format != FT_GLYPH_FORMAT_OUTLINE) {
+		report(config, LOG_WARN, label() + " has no outline (bitmap-only glyph); skipped");
+		return false;
+	}
+
+	glyph.commands.clear();
+	glyph.evenOdd = (slot->outline.flags & FT_OUTLINE_EVEN_ODD_FILL) != 0;
+	glyph.box = GlyphBox(slot->metrics);
+	glyph.advance = slot->metrics.horiAdvance;
+
+	// At most one command per point plus one move per contour: one allocation per glyph.
+	glyph.commands.reserve(std::size_t(slot->outline.n_points) + std::size_t(slot->outline.n_contours));
+
+	if(const FT_Error error = FT_Outline_Decompose(&slot->outline, &OUTLINE_RECORDER, &glyph.commands)) {
+		report(config, LOG_WARN, "cannot decompose " + label() + ": " + errorMessage(error));
+		return false;
+	}
+
+	return true;
+}
+
+bool hasScalableOutlines(FT_Face face, const LoadConfig& config) {
+	requireFace(face);
+
+	if(!FT_IS_SCALABLE(face) || face->units_per_EM == 0) {
+		report(config, LOG_WARN, fontName(face) + " has no scalable outlines; nothing loaded");
+		return false;
+	}
+
+	return true;
+}
+
+// The glyphs of `requested` whose keys are neither in the atlas nor repeated (skips logged).
+std::vector<IndexedGlyph> newGlyphs(const std::vector<IndexedGlyph>& requested, const Atlas& atlas, const LoadConfig& config) {
+	std::vector<IndexedGlyph> glyphs;
+	std::unordered_set<Key> seen;
+
+	glyphs.reserve(requested.size());
+
+	for(const IndexedGlyph& glyph : requested) {
+		if(atlas.getShape(glyph.key) || !seen.insert(glyph.key).second) {
+			report(config, LOG_INFO, glyph.key.str() + " is already loaded; skipped");
+			continue;
+		}
+
+		glyphs.push_back(glyph);
+	}
+
+	return glyphs;
+}
+
+// Loads one batch (one loader call) of new glyphs: reads each, applies the uniform box, then
+// adds them in order.
+std::size_t loadBatch(FT_Face face, const std::vector<IndexedGlyph>& requested, Atlas& atlas, const LoadConfig& config) {
+	std::vector<LoadedGlyph> glyphs;
+
+	glyphs.reserve(requested.size());
+
+	for(const IndexedGlyph& request : requested) {
+		const auto label = [&request] { return request.key.str(); };
+		LoadedGlyph glyph{request.key, {}, false, GlyphBox(FT_Glyph_Metrics{}), 0};
+
+		if(readOutline(face, FT_UInt(request.glyphIndex), label, config, glyph)) glyphs.push_back(std::move(glyph));
+	}
+
+	// Uniform mode: the union of the outlined glyphs' boxes, and whether advances are tabular.
+	std::optional<GlyphBox> shared;
+	bool centered = false;
+
+	if(config.uniform) {
+		for(const LoadedGlyph& glyph : glyphs) {
+			if(glyph.box.empty()) continue;
+
+			if(shared) shared->unite(glyph.box);
+			else shared = glyph.box;
+		}
+
+		centered = shared && std::any_of(glyphs.begin(), glyphs.end(),
+			[&](const LoadedGlyph& glyph) { return glyph.advance != glyphs.front().advance; });
+
+		if(centered)
+			report(config, LOG_INFO, "uniform: advances differ; centering " + std::to_string(glyphs.size()) +
+				" glyphs horizontally in the shared box");
+	}
+
+	const double unitsPerEm = static_cast<double>(face->units_per_EM);
+	const auto em = [unitsPerEm](FT_Pos value) { return cv(static_cast<double>(value) / unitsPerEm); };
+	std::size_t added = 0;
+
+	for(const LoadedGlyph& glyph : glyphs) {
+		const GlyphBox& box = shared ? *shared : glyph.box;
+		const double shiftX = centered && !glyph.box.empty() ? box.centerX() - glyph.box.centerX() : 0.0;
+
+		Atlas::ShapeInfo info;
+		info.curves = CurveBuilder(unitsPerEm, shiftX).build(glyph.commands);
+		info.autoMetrics = false;
+		info.fillRule = glyph.evenOdd ? FillRule::EvenOdd : FillRule::NonZero;
+		info.bearingX = em(box.minX);
+		info.bearingY = em(box.maxY);
+		info.width = em(box.maxX - box.minX);
+		info.height = em(box.maxY - box.minY);
+		info.advance = em(glyph.advance);
+
+		if(config.strategy && !info.curves.empty()) std::tie(info.splitsX, info.splitsY) = config.strategy(info.curves);
+
+		if(atlas.addShape(glyph.key, std::move(info))) added++;
+	}
+
+	return added;
+}
+
+// Top of a glyph's box in font units (0 when the font lacks the glyph).
+FT_Pos glyphTop(FT_Face face, uint32_t codepoint) {
+	const FT_UInt index = FT_Get_Char_Index(face, codepoint);
+
+	if(index == 0 || FT_Load_Glyph(face, index, OUTLINE_LOAD_FLAGS) != 0) return 0;
+
+	return face->glyph->metrics.horiBearingY;
+}
+
+} // namespace
+
+FontMetrics readFontMetrics(FT_Face face) {
+	requireFace(face);
+
+	FontMetrics metrics;
+	metrics.unitsPerEM = face->units_per_EM;
+
+	if(face->units_per_EM == 0) return metrics;
+
+	const double unitsPerEm = static_cast<double>(face->units_per_EM);
+	const auto ratio = [unitsPerEm](double value) { return cv(value / unitsPerEm); };
+
+	const auto* os2 = static_cast<const TT_OS2*>(FT_Get_Sfnt_Table(face, FT_SFNT_OS2));
+	const auto* hhea = static_cast<const TT_HoriHeader*>(FT_Get_Sfnt_Table(face, FT_SFNT_HHEA));
+	const auto* post = static_cast<const TT_Postscript*>(FT_Get_Sfnt_Table(face, FT_SFNT_POST));
+	const bool hasOs2 = os2 && os2->version != OS2_ABSENT;
+
+	double ascender = face->ascender;
+	double descender = face->descender;
+	double lineGap = static_cast<double>(face->height) - (ascender - descender);
+
+	if(hasOs2 && (os2->sTypoAscender != 0 || os2->sTypoDescender != 0)) {
+		ascender = os2->sTypoAscender;
+		descender = os2->sTypoDescender;
+		lineGap = os2->sTypoLineGap;
+	} else if(hhea) {
+		ascender = hhea->Ascender;
+		descender = hhea->Descender;
+		lineGap = hhea->Line_Gap;
+	}
+
+	metrics.ascenderRatio = ratio(ascender);
+	metrics.descenderRatio = ratio(std::abs(descender));
+	metrics.lineGapRatio = ratio(lineGap);
+
+	const bool hasHeights = hasOs2 && os2->version >= OS2_VERSION_WITH_HEIGHTS;
+
+	metrics.capHeightRatio = ratio(static_cast<double>(
+		hasHeights && os2->sCapHeight > 0 ? os2->sCapHeight : glyphTop(face, CAP_HEIGHT_GLYPH)));
+	metrics.xHeightRatio = ratio(static_cast<double>(
+		hasHeights && os2->sxHeight > 0 ? os2->sxHeight : glyphTop(face, X_HEIGHT_GLYPH)));
+
+	metrics.underlinePositionRatio = ratio(post ? post->underlinePosition : face->underline_position);
+	metrics.underlineThicknessRatio = ratio(post ? post->underlineThickness : face->underline_thickness);
+
+	return metrics;
+}
+
+FontMetrics loadFontMetrics(const std::string& path) {
+	const FontFile font(path);
+
+	return readFontMetrics(font.face());
+}
+
+namespace {
+
+// The codepoint loaders' batch: each new codepoint by its charmap glyph (missing ones logged).
+std::size_t loadCodepoints(FT_Face face, const std::vector<uint32_t>& codepoints, Atlas& atlas, const LoadConfig& config) {
+	if(!hasScalableOutlines(face, config)) return 0;
+
+	std::vector<IndexedGlyph> requested;
+
+	requested.reserve(codepoints.size());
+
+	for(const uint32_t codepoint : codepoints) requested.push_back({0, Key(codepoint)});
+
+	std::vector<IndexedGlyph> glyphs = newGlyphs(requested, atlas, config);
+
+	std::erase_if(glyphs, [&](IndexedGlyph& glyph) {
+		glyph.glyphIndex = FT_Get_Char_Index(face, glyph.key.codepoint());
+
+		if(glyph.glyphIndex == 0) report(config, LOG_NOTICE, fontName(face) + " has no glyph for " + glyph.key.str() + "; skipped");
+
+		return glyph.glyphIndex == 0;
+	});
+
+	return loadBatch(face, glyphs, atlas, config);
+}
+
+} // namespace
+
+std::size_t loadGlyphIndices(FT_Face face, const std::vector<IndexedGlyph>& glyphs, Atlas& atlas, const LoadConfig& config) {
+	if(!hasScalableOutlines(face, config)) return 0;
+
+	return loadBatch(face, newGlyphs(glyphs, atlas, config), atlas, config);
+}
+
+bool loadGlyph(FT_Face face, uint32_t codepoint, Atlas& atlas, const LoadConfig& config) {
+	return loadCodepoints(face, {codepoint}, atlas, config) == 1;
+}
+
+std::size_t loadGlyphRange(FT_Face face, uint32_t first, uint32_t last, Atlas& atlas, const LoadConfig& config) {
+	std::vector<uint32_t> codepoints;
+
+	for(uint64_t codepoint = first; codepoint <= last; codepoint++) codepoints.push_back(static_cast<uint32_t>(codepoint));
+
+	return loadCodepoints(face, codepoints, atlas, config);
+}
+
+std::size_t loadGlyphs(FT_Face face, const std::vector<uint32_t>& codepoints, Atlas& atlas, const LoadConfig& config) {
+	return loadCodepoints(face, codepoints, atlas, config);
+}
+
+std::size_t loadAllGlyphs(FT_Face face, Atlas& atlas, const LoadConfig& config) {
+	requireFace(face);
+
+	std::vector<uint32_t> codepoints;
+	FT_UInt index = 0;
+
+	for(FT_ULong codepoint = FT_Get_First_Char(face, &index); index != 0; codepoint = FT_Get_Next_Char(face, codepoint, &index))
+		codepoints.push_back(static_cast<uint32_t>(codepoint));
+
+	return loadCodepoints(face, codepoints, atlas, config);
+}
+
+std::size_t loadAsciiFont(const std::string& path, Atlas& atlas, const LoadConfig& config) {
+	const FontFile font(path);
+
+	return loadGlyphRange(font.face(), ASCII_FIRST, ASCII_LAST, atlas, config);
+}
+
+std::size_t loadFontGlyphs(
+	const std::string& path, const std::vector<uint32_t>& codepoints, Atlas& atlas, const LoadConfig& config) {
+	const FontFile font(path);
+
+	return loadCodepoints(font.face(), codepoints, atlas, config);
+}
+
+std::size_t loadAllFontGlyphs(const std::string& path, Atlas& atlas, const LoadConfig& config) {
+	const FontFile font(path);
+
+	return loadAllGlyphs(font.face(), atlas, config);
+}
+
+} // namespace slughorn::freetype

@@ -1,0 +1,31 @@
+#pragma once
+
+// UTF-8 decoding: one decoder for keys, Canvas text, osgSlug text and plugin options.
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+namespace slughorn {
+
+// The largest Unicode scalar value.
+inline constexpr uint32_t MAX_UNICODE = 0x10FFFF;
+
+// True for a Unicode scalar value: at most U+10FFFF and not a UTF-16 surrogate.
+bool isUnicodeScalarValue(uint32_t codepoint);
+
+// The codepoints of UTF-8 text up to its first malformed sequence (overlong forms, surrogates,
+// values above U+10FFFF, truncated sequences), and that sequence's byte offset when there is one.
+struct Utf8Decoding {
+	std::vector<uint32_t> codepoints;
+	std::optional<std::size_t> malformedAt;
+};
+Utf8Decoding tryDecodeUtf8(std::string_view text);
+
+// The codepoints of UTF-8 text; throws std::invalid_argument at the first malformed sequence,
+// naming its byte offset and quoting the text.
+std::vector<uint32_t> decodeUtf8(std::string_view text);
+
+} // namespace slughorn

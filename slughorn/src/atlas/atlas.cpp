@@ -1,0 +1,460 @@
+#include "slughorn/atlas.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "bands/band_builder.hpp"
+#include "atlas/gradient_ramp.hpp"
+#include "atlas/parallel_chunks.hpp"
+#include "atlas/shape_packer.hpp"
+#include "slughorn/detail/texture_layout.hpp"
+
+namespace slughorn {
+
+namespace {
+
+// The largest float <= v (and the smallest >= v): boxes rounded outward never cut a curve.
+slug_t floatBelow(double v) {
+	slug_t f = cv(v);
+
+	if(double(f) > v) f = std::nextafter(f, -std::numeric_limits<slug_t>::infinity());
+
+	return f;
+}
+
+slug_t floatAbove(double v) {
+	slug_t f = cv(v);
+
+	if(double(f) < v) f = std::nextafter(f, std::numeric_limits<slug_t>::infinity());
+
+	return f;
+}
+
+// Subtracts (dx, dy) from every curve point, rounding each result once.
+Curves shifted(const Curves& curves, double dx, double dy) {
+	Curves out;
+
+	out.reserve(curves.size());
+
+	for(const Curve& c : curves) {
+		out.push_back({cv(double(c.x1) - dx), cv(double(c.y1) - dy), cv(double(c.x2) - dx),
+			cv(double(c.y2) - dy), cv(double(c.x3) - dx), cv(double(c.y3) - dy)});
+	}
+
+	return out;
+}
+
+std::string describe(const Key& key) {
+	return "'" + key.str() + "'";
+}
+
+// Checks splits for one axis: finite values strictly inside (0, 1).
+void validateSplits(const Key& key, const char* axis, const std::vector<slug_t>& splits) {
+	for(slug_t s : splits) {
+		if(!std::isfinite(s) || s <= 0 || s >= 1) {
+			std::ostringstream why;
+
+			why << "Atlas::addShape: shape " << describe(key) << " has split" << axis << " " << s
+				<< ", outside (0, 1)";
+
+			throw std::invalid_argument(why.str());
+		}
+	}
+}
+
+// The chunks' curve texels back to back, padded with zeros to `size` bytes.
+std::vector<uint8_t> curveTextureBytes(std::vector<PackedChunk>& chunks, std::size_t size) {
+	std::vector<uint8_t> bytes = std::move(chunks.front().curveBytes);
+
+	bytes.reserve(size);
+
+	for(std::size_t c = 1; c < chunks.size(); c++)
+		bytes.insert(bytes.end(), chunks[c].curveBytes.begin(), chunks[c].curveBytes.end());
+
+	bytes.resize(size, 0);
+
+	return bytes;
+}
+
+// The chunks' u16 band channels back to back as RGBA16UI bytes (little-endian: a plain copy on
+// little-endian hosts), padded with zeros to `size` bytes.
+std::vector<uint8_t> bandTextureBytes(const std::vector<PackedChunk>& chunks, std::size_t size) {
+	std::vector<uint8_t> bytes(size, 0);
+	uint8_t* out = bytes.data();
+
+	for(const PackedChunk& chunk : chunks) {
+		const std::vector<uint16_t>& channels = chunk.bandChannels;
+
+		if constexpr(std::endian::native == std::endian::little) {
+			if(!channels.empty()) std::memcpy(out, channels.data(), channels.size() * 2);
+		}
+
+		else {
+			for(std::size_t i = 0; i < channels.size(); i++) {
+				out[2 * i] = static_cast<uint8_t>(channels[i] & 0xFF);
+				out[2 * i + 1] = static_cast<uint8_t>(channels[i] >> 8);
+			}
+		}
+
+		out += channels.size() * 2;
+	}
+
+	return bytes;
+}
+
+// Curves a packing thread should get at least: starting a thread costs about as much as
+// packing a few hundred curves, so small atlases stay on the calling thread.
+constexpr std::size_t MIN_CURVES_PER_THREAD = 16384;
+
+// Shape index bounds of contiguous chunks with about equal curve counts, one per hardware
+// thread the curve count justifies: chunk c is [bounds[c], bounds[c + 1]).
+std::vector<std::size_t> chunkBounds(const std::vector<Shape>& shapes) {
+	std::size_t curves = 0;
+
+	for(const Shape& shape : shapes) curves += shape.curves.size();
+
+	const std::size_t threads = std::max<std::size_t>(1,
+		std::min<std::size_t>(std::thread::hardware_concurrency(), curves / MIN_CURVES_PER_THREAD));
+	std::vector<std::size_t> bounds{0};
+	std::size_t done = 0;
+
+	for(std::size_t s = 0; s < shapes.size() && bounds.size() < threads; s++) {
+		done += shapes[s].curves.size();
+
+		if(done * threads >= curves * bounds.size()) bounds.push_back(s + 1);
+	}
+
+	bounds.push_back(shapes.size());
+
+	return bounds;
+}
+
+} // namespace
+
+Atlas::Atlas(uint32_t width): _width(width) {
+	if(width < 16 || width > MAX_TEXTURE_WIDTH || (width & (width - 1)) != 0) {
+		throw std::invalid_argument("slughorn::Atlas: width " + std::to_string(width) +
+			" must be a power of two in [16, " + std::to_string(MAX_TEXTURE_WIDTH) + "]");
+	}
+}
+
+void Atlas::requireMutable(const char* what) const {
+	if(_built) throw std::logic_error(std::string("Atlas::") + what + ": the atlas is built and immutable; start a new Atlas");
+}
+
+void Atlas::log(int level, const std::string& message) const {
+	if(_log) _log(level, message);
+}
+
+std::optional<Transform> Atlas::addShape(const Key& key, ShapeInfo info) {
+	requireMutable("addShape");
+
+	if(_shapeIndex.count(key)) {
+		log(LOG_NOTICE, "Atlas::addShape: shape " + describe(key) + " is already present; the new one is skipped");
+		return std::nullopt;
+	}
+
+	for(std::size_t i = 0; i < info.curves.size(); i++) {
+		if(!isFinite(info.curves[i])) {
+			throw std::invalid_argument("Atlas::addShape: shape " + describe(key) + " curve " + std::to_string(i) +
+				" has a non-finite coordinate");
+		}
+	}
+
+	validateSplits(key, "X", info.splitsX);
+	validateSplits(key, "Y", info.splitsY);
+
+	if(info.numBandsX > MAX_BANDS || info.numBandsY > MAX_BANDS) {
+		throw std::invalid_argument("Atlas::addShape: shape " + describe(key) + " asks for more than " +
+			std::to_string(MAX_BANDS) + " bands on an axis");
+	}
+
+	if(!std::isfinite(info.advance) || !std::isfinite(info.bearingX) || !std::isfinite(info.bearingY) ||
+		!std::isfinite(info.width) || !std::isfinite(info.height) || !std::isfinite(info.origin.x) ||
+		!std::isfinite(info.origin.y)) {
+		throw std::invalid_argument("Atlas::addShape: shape " + describe(key) + " has a non-finite metric or origin");
+	}
+
+	Shape shape;
+	Transform transform;
+	CurveExtent stored = exactExtent(info.curves);
+
+	shape.key = key;
+	shape.advance = info.advance;
+	shape.fillRule = info.fillRule;
+
+	if(info.autoMetrics) {
+		transform = info.origin.resolve(stored);
+		shape.curves = shifted(info.curves, double(transform.x), double(transform.y));
+		stored = exactExtent(shape.curves);
+	}
+
+	else shape.curves = std::move(info.curves);
+
+	const bool givenMetrics = !info.autoMetrics && (info.width != 0 || info.height != 0);
+
+	if(givenMetrics) {
+		shape.bearingX = info.bearingX;
+		shape.bearingY = info.bearingY;
+		shape.width = info.width;
+		shape.height = info.height;
+	}
+
+	else if(!shape.curves.empty()) {
+		shape.bearingX = floatBelow(stored.minX);
+		shape.bearingY = floatAbove(stored.maxY);
+		shape.width = floatAbove(stored.maxX - double(shape.bearingX));
+		shape.height = floatAbove(double(shape.bearingY) - stored.minY);
+	}
+
+	shape.originX = transform.x;
+	shape.originY = transform.y;
+
+	// The local frame: the exact extent, largest side 1.
+	if(!shape.curves.empty()) {
+		shape.frameX = floatBelow(stored.minX);
+		shape.frameY = floatBelow(stored.minY);
+
+		const double size = std::max(stored.maxX - double(shape.frameX), stored.maxY - double(shape.frameY));
+
+		shape.frameSize = size > 0 ? floatAbove(size) : 1;
+	}
+
+	shape.splitsX = info.splitsX;
+	shape.splitsY = info.splitsY;
+
+	for(const auto* splits : {&info.splitsX, &info.splitsY}) {
+		if(splits->size() != snapSplits(*splits).size()) {
+			log(LOG_NOTICE, "Atlas::addShape: shape " + describe(key) +
+				": splits that snap to an edge or to the same 1/32 slot are merged");
+		}
+	}
+
+	shape.index = static_cast<uint32_t>(_shapes.size());
+	_shapeIndex.emplace(key, _shapes.size());
+	_shapes.push_back(std::move(shape));
+	_bandRequests.push_back({info.numBandsX, info.numBandsY});
+
+	return transform;
+}
+
+bool Atlas::addComposite(const Key& key, CompositeShape composite) {
+	requireMutable("addComposite");
+
+	if(_composites.count(key)) {
+		log(LOG_NOTICE, "Atlas::addComposite: composite " + describe(key) + " is already present; the new one is skipped");
+		return false;
+	}
+
+	_compositeKeys.push_back(key);
+	_composites.emplace(key, std::move(composite));
+
+	return true;
+}
+
+uint32_t Atlas::addGradient(GradientInfo gradient) {
+	requireMutable("addGradient");
+
+	const std::string problem = validateGradient(gradient);
+
+	if(!problem.empty()) {
+		throw std::invalid_argument("Atlas::addGradient: gradient " + std::to_string(_gradients.size() + 1) +
+			" is unusable: " + problem);
+	}
+
+	_gradients.push_back(std::move(gradient));
+
+	return static_cast<uint32_t>(_gradients.size());
+}
+
+const Shape* Atlas::getShape(const Key& key) const {
+	const auto it = _shapeIndex.find(key);
+
+	return it == _shapeIndex.end() ? nullptr : &_shapes[it->second];
+}
+
+Atlas::Contours Atlas::getShapeContours(const Key& key) const {
+	const Shape* shape = getShape(key);
+
+	return shape ? splitContours(shape->curves) : Contours{};
+}
+
+const CompositeShape* Atlas::getComposite(const Key& key) const {
+	const auto it = _composites.find(key);
+
+	return it == _composites.end() ? nullptr : &it->second;
+}
+
+const Atlas::Textures& Atlas::build() {
+	requireMutable("build");
+
+	const uint32_t shift = layout::widthShift(_width);
+	const std::vector<std::size_t> bounds = chunkBounds(_shapes);
+	std::vector<PackedChunk> chunks(bounds.size() - 1);
+
+	runChunks(chunks.size(), [&](std::size_t c) {
+		ShapePacker packer;
+
+		for(std::size_t s = bounds[c]; s < bounds[c + 1]; s++)
+			packer.pack(_shapes[s], _bandRequests[s].numBandsX, _bandRequests[s].numBandsY, chunks[c]);
+	});
+
+	// The chunks in order: each chunk's texels follow the previous one's.
+	PackingStats stats;
+	std::size_t curveTexels = 0;
+	std::size_t bandTexels = 0;
+
+	for(PackedChunk& chunk : chunks) {
+		for(ShapePlacement& placement : chunk.placements) {
+			placement.curveStart += static_cast<uint32_t>(curveTexels);
+			placement.bandStart += static_cast<uint32_t>(bandTexels);
+		}
+
+		curveTexels += chunk.curveBytes.size() / 16;
+		bandTexels += chunk.bandChannels.size() / layout::CHANNELS;
+		addShapeCounters(stats, chunk.stats);
+	}
+
+	stats.shapes = static_cast<uint32_t>(_shapes.size());
+	stats.composites = static_cast<uint32_t>(_composites.size());
+	stats.gradients = static_cast<uint32_t>(_gradients.size());
+	stats.textureWidth = _width;
+	stats.curveTexels = static_cast<uint32_t>(curveTexels);
+	stats.bandTexels = static_cast<uint32_t>(bandTexels);
+
+	// Whole rows; at least one so every texture is valid to upload.
+	const auto rows = [&](uint32_t texels, const char* what) {
+		const uint32_t height = std::max(1u, (texels + _width - 1) >> shift);
+
+		if(height > MAX_TEXTURE_HEIGHT) {
+			throw std::length_error(std::string("Atlas::build: the ") + what + " texture needs " + std::to_string(height) +
+				" rows at width " + std::to_string(_width) + ", more than " + std::to_string(MAX_TEXTURE_HEIGHT) +
+				"; use a wider atlas");
+		}
+
+		return height;
+	};
+
+	stats.curveTextureHeight = rows(stats.curveTexels, "curve");
+	stats.bandTextureHeight = rows(stats.bandTexels, "band");
+
+	Textures textures;
+
+	textures.curveTexture = {_width, stats.curveTextureHeight, TextureFormat::RGBA32F,
+		curveTextureBytes(chunks, std::size_t(_width) * stats.curveTextureHeight * 16)};
+	textures.bandTexture = {_width, stats.bandTextureHeight, TextureFormat::RGBA16UI,
+		bandTextureBytes(chunks, std::size_t(_width) * stats.bandTextureHeight * layout::CHANNELS * 2)};
+	textures.gradientTexture.width = GRADIENT_RAMP_WIDTH;
+	textures.gradientTexture.height = static_cast<uint32_t>(_gradients.size());
+	textures.gradientTexture.format = TextureFormat::RGBA8;
+
+	for(const GradientInfo& gradient : _gradients) appendGradientRamp(gradient, textures.gradientTexture.bytes);
+
+	// Everything is packed: only now do the shapes get their GPU fields.
+	for(std::size_t c = 0; c < chunks.size(); c++) {
+		for(std::size_t s = bounds[c]; s < bounds[c + 1]; s++) {
+			Shape& shape = _shapes[s];
+			ShapePlacement& placement = chunks[c].placements[s - bounds[c]];
+
+			shape.curveTexX = placement.curveStart & (_width - 1);
+			shape.curveTexY = placement.curveStart >> shift;
+			shape.bandTexX = placement.bandStart & (_width - 1);
+			shape.bandTexY = placement.bandStart >> shift;
+			shape.bandMaxX = placement.bandMaxX;
+			shape.bandMaxY = placement.bandMaxY;
+			shape.bandScaleX = placement.bandScaleX;
+			shape.bandScaleY = placement.bandScaleY;
+			shape.bandOffsetX = placement.bandOffsetX;
+			shape.bandOffsetY = placement.bandOffsetY;
+			shape.bandIndirectX = placement.bandIndirectX;
+			shape.bandIndirectY = placement.bandIndirectY;
+			shape.bandCells = placement.bandCells;
+			shape.windingOverlaps = placement.windingOverlaps;
+			shape.splitsX = std::move(placement.splitsX);
+			shape.splitsY = std::move(placement.splitsY);
+		}
+	}
+
+	_textures = std::move(textures);
+	_stats = stats;
+	_bandRequests.clear();
+	_built = true;
+
+	return _textures;
+}
+
+Atlas Atlas::restore(BuiltParts parts) {
+	Atlas atlas(parts.width);
+	const auto fail = [](const std::string& what) { throw std::invalid_argument("Atlas::restore: " + what); };
+	const auto checkTexture = [&](const TextureData& t, TextureFormat format, uint32_t width, std::size_t texelBytes, const char* name) {
+		const std::string what = std::string("the ") + name + " texture ";
+
+		if(t.format != format) fail(what + "has the wrong format");
+		if(t.width != width) fail(what + "is " + std::to_string(t.width) + " wide, not " + std::to_string(width));
+		if(t.bytes.size() != std::size_t(t.width) * t.height * texelBytes)
+			fail(what + "holds " + std::to_string(t.bytes.size()) + " bytes for " + std::to_string(t.width) + " x " + std::to_string(t.height) + " texels");
+	};
+
+	checkTexture(parts.textures.curveTexture, TextureFormat::RGBA32F, parts.width, 16, "curve");
+	checkTexture(parts.textures.bandTexture, TextureFormat::RGBA16UI, parts.width, 8, "band");
+	checkTexture(parts.textures.gradientTexture, TextureFormat::RGBA8, GRADIENT_RAMP_WIDTH, 4, "gradient");
+
+	if(parts.textures.curveTexture.height == 0 || parts.textures.curveTexture.height > MAX_TEXTURE_HEIGHT ||
+		parts.textures.bandTexture.height == 0 || parts.textures.bandTexture.height > MAX_TEXTURE_HEIGHT)
+		fail("texture heights must be in [1, " + std::to_string(MAX_TEXTURE_HEIGHT) + "]");
+
+	if(parts.textures.gradientTexture.height != parts.gradients.size())
+		fail("the gradient texture has " + std::to_string(parts.textures.gradientTexture.height) + " rows for " +
+			std::to_string(parts.gradients.size()) + " gradients");
+
+	for(std::size_t i = 0; i < parts.shapes.size(); i++) {
+		const Shape& shape = parts.shapes[i];
+		const std::string name = "shape " + describe(shape.key);
+
+		if(shape.index != i) fail(name + " has index " + std::to_string(shape.index) + " at position " + std::to_string(i));
+		if(!atlas._shapeIndex.emplace(shape.key, i).second) fail(name + " appears twice");
+		// An empty shape reads nothing: build() may leave it just past the last texel.
+		const auto outside = [&](uint32_t x, uint32_t y, uint32_t height) {
+			return x >= parts.width || (y >= height && !(shape.empty() && x == 0 && y == height));
+		};
+
+		if(outside(shape.curveTexX, shape.curveTexY, parts.textures.curveTexture.height))
+			fail(name + " has its curves outside the curve texture");
+		if(outside(shape.bandTexX, shape.bandTexY, parts.textures.bandTexture.height))
+			fail(name + " has its band block outside the band texture");
+		if(!(shape.frameSize > 0) || !std::isfinite(shape.frameSize) || !std::isfinite(shape.frameX) || !std::isfinite(shape.frameY))
+			fail(name + " has an invalid local frame");
+
+		for(const Curve& c : shape.curves)
+			if(!isFinite(c)) fail(name + " has a non-finite curve");
+	}
+
+	for(std::size_t i = 0; i < parts.gradients.size(); i++) {
+		const std::string problem = validateGradient(parts.gradients[i]);
+
+		if(!problem.empty()) fail("gradient " + std::to_string(i + 1) + " is unusable: " + problem);
+	}
+
+	for(auto& [key, composite] : parts.composites) {
+		if(atlas._composites.count(key)) fail("composite " + describe(key) + " appears twice");
+
+		atlas._compositeKeys.push_back(key);
+		atlas._composites.emplace(key, std::move(composite));
+	}
+
+	atlas._shapes = std::move(parts.shapes);
+	atlas._gradients = std::move(parts.gradients);
+	atlas._textures = std::move(parts.textures);
+	atlas._stats = parts.stats;
+	atlas._built = true;
+
+	return atlas;
+}
+
+} // namespace slughorn

@@ -1,0 +1,43 @@
+#include "atlas/parallel_chunks.hpp"
+
+#include <exception>
+#include <thread>
+#include <vector>
+
+namespace slughorn {
+
+void runChunks(std::size_t count, const std::function<void(std::size_t)>& task) {
+	std::vector<std::exception_ptr> failures(count);
+	const auto guarded = [&](std::size_t c) {
+		try {
+			task(c);
+		} catch(...) {
+			failures[c] = std::current_exception();
+		}
+	};
+	std::vector<std::thread> threads;
+	std::vector<std::size_t> unstarted;
+
+	// Reserved up front, so that only the thread start itself can fail (std::system_error, or
+	// std::bad_alloc for its state); such a chunk runs on the calling thread instead.
+	threads.reserve(count);
+	unstarted.reserve(count);
+
+	for(std::size_t c = 1; c < count; c++) {
+		try {
+			threads.emplace_back(guarded, c);
+		} catch(...) {
+			unstarted.push_back(c);
+		}
+	}
+
+	guarded(0);
+
+	for(const std::size_t c : unstarted) guarded(c);
+	for(std::thread& thread : threads) thread.join();
+
+	for(const std::exception_ptr& failure : failures)
+		if(failure) std::rethrow_exception(failure);
+}
+
+} // namespace slughorn

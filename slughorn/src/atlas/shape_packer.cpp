@@ -1,0 +1,233 @@
+#include "atlas/shape_packer.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+#include "slughorn/detail/texture_layout.hpp"
+
+namespace slughorn {
+
+namespace {
+
+// Bytes of one RGBA32F curve texel.
+constexpr std::size_t CURVE_TEXEL_BYTES = 4 * sizeof(slug_t);
+
+// Largest count or offset a 16-bit band header holds.
+constexpr std::size_t MAX_HEADER_VALUE = 0xFFFF;
+
+std::string describe(const Key& key) {
+	return "'" + key.str() + "'";
+}
+
+uint16_t u16(uint32_t v) {
+	return static_cast<uint16_t>(v);
+}
+
+// FNV-1a over the curve indices: identical lists of a shape are found by hash first.
+uint64_t listHash(std::span<const uint32_t> list) {
+	uint64_t hash = 0xcbf29ce484222325ull;
+
+	for(const uint32_t curve : list) hash = (hash ^ curve) * 0x100000001b3ull;
+
+	return hash;
+}
+
+// True when curve i starts where curve i - 1 ends: it shares that texel.
+bool continues(const Curves& curves, std::size_t i) {
+	return i > 0 && curves[i - 1].x3 == curves[i].x1 && curves[i - 1].y3 == curves[i].y1;
+}
+
+} // namespace
+
+// Curve texture: runs of endpoint-sharing curves, one texel (p1, p2) per curve plus a closing
+// texel (p3) per run.
+void ShapePacker::packCurves(const Shape& shape, PackedChunk& chunk) {
+	const std::size_t count = shape.curves.size();
+	uint32_t runs = 0;
+
+	shape.toLocal(_local);
+	_curveRef.resize(count);
+
+	for(std::size_t i = 0; i < count; i++) runs += continues(_local, i) ? 0 : 1;
+
+	const std::size_t texels = count + runs;
+
+	if(texels > Atlas::MAX_SHAPE_CURVE_TEXELS) {
+		throw std::length_error("Atlas::build: shape " + describe(shape.key) + " needs " + std::to_string(texels) +
+			" curve texels; a shape may use at most " + std::to_string(Atlas::MAX_SHAPE_CURVE_TEXELS));
+	}
+
+	const std::size_t start = chunk.curveBytes.size();
+
+	chunk.curveBytes.resize(start + texels * CURVE_TEXEL_BYTES);
+
+	uint8_t* out = chunk.curveBytes.data() + start;
+	uint32_t texel = 0;
+	const auto put = [&](slug_t a, slug_t b, slug_t c, slug_t d) {
+		const slug_t values[4] = {a, b, c, d};
+
+		std::memcpy(out + std::size_t(texel) * CURVE_TEXEL_BYTES, values, CURVE_TEXEL_BYTES);
+		texel++;
+	};
+
+	for(std::size_t i = 0; i < count; i++) {
+		const Curve& c = _local[i];
+
+		if(i > 0 && !continues(_local, i)) put(_local[i - 1].x3, _local[i - 1].y3, 0, 0);
+
+		_curveRef[i] = texel;
+		put(c.x1, c.y1, c.x2, c.y2);
+	}
+
+	if(count > 0) put(_local.back().x3, _local.back().y3, 0, 0);
+
+	chunk.stats.contourRuns += runs;
+	chunk.stats.curves += static_cast<uint32_t>(count);
+}
+
+// Gives a band's list its place in the current block (texel-aligned, after the lists placed
+// before it) unless an identical list has one; returns its offset from the block start (0 for
+// an empty list).
+uint32_t ShapePacker::placeList(const Shape& shape, std::span<const uint32_t> list, PackedChunk& chunk) {
+	if(list.empty()) return 0;
+
+	const uint64_t hash = listHash(list);
+
+	for(const StoredList& stored : _stored) {
+		if(stored.hash == hash && std::equal(list.begin(), list.end(), stored.curves.begin(), stored.curves.end())) {
+			chunk.stats.sharedBandLists++;
+			return stored.offset;
+		}
+	}
+
+	const uint32_t offset = _blockTexels;
+
+	if(list.size() > MAX_HEADER_VALUE || offset > MAX_HEADER_VALUE) {
+		throw std::length_error("Atlas::build: shape " + describe(shape.key) +
+			" has a band list beyond the 16-bit count/offset limit (" + std::to_string(list.size()) +
+			" curves at texel " + std::to_string(offset) + ")");
+	}
+
+	_blockTexels += static_cast<uint32_t>((list.size() + layout::REFS_PER_TEXEL - 1) / layout::REFS_PER_TEXEL);
+	chunk.stats.bandListEntries += static_cast<uint32_t>(list.size());
+	_stored.push_back({hash, list, offset});
+
+	return offset;
+}
+
+// The band block: indirection tables, headers, the cell table when some cell is constant, then
+// the lists (FORMAT.md). The lists are placed first, so the block is sized once and written in
+// one go.
+bool ShapePacker::packBandBlock(const Shape& shape, const ShapeBands& bands, PackedChunk& chunk) {
+	const uint32_t bandCount = bands.y.count + bands.x.count;
+	const uint32_t headerBase = layout::headerStart(bands.x.indirect, bands.y.indirect);
+	const uint32_t cellBase = headerBase + layout::headerTexels(bandCount);
+	const uint32_t constantCells = _cellClassifier.classify(_local, bands, shape.fillRule, _cells);
+	const uint32_t cellTexels = constantCells > 0 ? layout::cellTexels(static_cast<uint32_t>(_cells.size())) : 0;
+
+	_stored.clear();
+	_headers.clear();
+	_blockTexels = cellBase + cellTexels;
+
+	for(const BandLists* lists : {&bands.horizontal, &bands.vertical}) {
+		for(uint32_t band = 0; band < lists->bandCount(); band++) {
+			const std::span<const uint32_t> list = lists->band(band);
+
+			_headers.push_back({static_cast<uint32_t>(list.size()), placeList(shape, list, chunk)});
+		}
+	}
+
+	if(_blockTexels > Atlas::MAX_BAND_BLOCK_TEXELS) {
+		throw std::length_error("Atlas::build: shape " + describe(shape.key) + " needs " + std::to_string(_blockTexels) +
+			" band texels; a shape may use at most " + std::to_string(Atlas::MAX_BAND_BLOCK_TEXELS));
+	}
+
+	std::vector<uint16_t>& channels = chunk.bandChannels;
+	const std::size_t base = channels.size();
+
+	channels.resize(base + std::size_t(_blockTexels) * layout::CHANNELS, 0);
+
+	uint16_t* block = channels.data() + base;
+	uint32_t tableAt = 0;
+
+	for(const AxisBands* axis : {&bands.y, &bands.x}) {
+		if(!axis->indirect) continue;
+
+		for(uint32_t slot = 0; slot < layout::INDIRECTION_SLOTS; slot++)
+			block[tableAt * layout::CHANNELS + slot] = axis->slotToBand[slot];
+
+		tableAt += layout::INDIRECTION_TEXELS;
+		chunk.stats.indirectionTables++;
+	}
+
+	for(std::size_t h = 0; h < _headers.size(); h++) {
+		uint16_t* header = block + (headerBase + h / layout::HEADERS_PER_TEXEL) * layout::CHANNELS +
+			(h % layout::HEADERS_PER_TEXEL) * 2;
+
+		header[0] = u16(_headers[h].count);
+		header[1] = u16(_headers[h].offset);
+	}
+
+	if(cellTexels > 0) {
+		uint16_t* table = block + std::size_t(cellBase) * layout::CHANNELS;
+
+		for(std::size_t c = 0; c < _cells.size(); c++)
+			table[c / layout::CELLS_PER_CHANNEL] |= u16(uint32_t(_cells[c]) << (c % layout::CELLS_PER_CHANNEL * 2));
+	}
+
+	for(const StoredList& stored : _stored) {
+		uint16_t* refs = block + std::size_t(stored.offset) * layout::CHANNELS;
+
+		for(std::size_t k = 0; k < stored.curves.size(); k++) refs[k] = u16(_curveRef[stored.curves[k]]);
+	}
+
+	chunk.stats.bands += bandCount;
+	chunk.stats.bandHeaderTexels += layout::headerTexels(bandCount);
+	chunk.stats.axisParallelDropped += bands.axisParallelDropped;
+
+	return cellTexels > 0;
+}
+
+void addShapeCounters(Atlas::PackingStats& total, const Atlas::PackingStats& chunk) {
+	total.emptyShapes += chunk.emptyShapes;
+	total.curves += chunk.curves;
+	total.contourRuns += chunk.contourRuns;
+	total.bands += chunk.bands;
+	total.indirectionTables += chunk.indirectionTables;
+	total.bandHeaderTexels += chunk.bandHeaderTexels;
+	total.bandListEntries += chunk.bandListEntries;
+	total.sharedBandLists += chunk.sharedBandLists;
+	total.axisParallelDropped += chunk.axisParallelDropped;
+}
+
+void ShapePacker::pack(const Shape& shape, uint32_t numBandsX, uint32_t numBandsY, PackedChunk& chunk) {
+	ShapePlacement placement;
+
+	placement.curveStart = static_cast<uint32_t>(chunk.curveBytes.size() / CURVE_TEXEL_BYTES);
+	placement.bandStart = static_cast<uint32_t>(chunk.bandChannels.size() / layout::CHANNELS);
+
+	packCurves(shape, chunk);
+	placement.windingOverlaps = windingOverlaps(_local);
+
+	const ShapeBands& bands = _bandBuilder.build(_local, {shape.splitsX, numBandsX}, {shape.splitsY, numBandsY});
+
+	placement.bandCells = packBandBlock(shape, bands, chunk);
+
+	placement.bandMaxX = (bands.x.indirect ? layout::INDIRECTION_SLOTS : bands.x.count) - 1;
+	placement.bandMaxY = (bands.y.indirect ? layout::INDIRECTION_SLOTS : bands.y.count) - 1;
+	placement.bandScaleX = bands.x.scale;
+	placement.bandScaleY = bands.y.scale;
+	placement.bandOffsetX = bands.x.offset;
+	placement.bandOffsetY = bands.y.offset;
+	placement.bandIndirectX = bands.x.indirect;
+	placement.bandIndirectY = bands.y.indirect;
+	placement.splitsX = bands.x.splits;
+	placement.splitsY = bands.y.splits;
+	chunk.placements.push_back(std::move(placement));
+
+	if(shape.curves.empty()) chunk.stats.emptyShapes++;
+}
+
+} // namespace slughorn

@@ -1,0 +1,246 @@
+#include "bands/band_builder.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+
+namespace slughorn {
+
+namespace {
+
+// The coordinate of a curve along one axis (0 = x, 1 = y).
+struct AxisView {
+	int axis;
+
+	slug_t p1(const Curve& c) const { return axis == 0 ? c.x1 : c.y1; }
+	slug_t p2(const Curve& c) const { return axis == 0 ? c.x2 : c.y2; }
+	slug_t p3(const Curve& c) const { return axis == 0 ? c.x3 : c.y3; }
+	double lo(const CurveExtent& e) const { return axis == 0 ? e.minX : e.minY; }
+	double hi(const CurveExtent& e) const { return axis == 0 ? e.maxX : e.maxY; }
+};
+
+// A line along the other axis never crosses this axis's rays: y1 == y2 == y3 for horizontal
+// bands, x1 == x2 == x3 for vertical ones.
+bool parallelToBands(const Curve& c, AxisView bandAxis) {
+	return bandAxis.p1(c) == bandAxis.p2(c) && bandAxis.p2(c) == bandAxis.p3(c);
+}
+
+// Clears `bands` for reuse (keeping the buffers) and sets its count.
+void resetBands(AxisBands& bands, uint32_t n, bool indirect) {
+	bands.count = n;
+	bands.indirect = indirect;
+	bands.slotToBand = {};
+	bands.splits.clear();
+	bands.lower.clear();
+	bands.upper.clear();
+}
+
+// Uniform bands: n equal parts of the span, mapped directly.
+void uniformBands(uint32_t n, AxisRange span, AxisBands& bands) {
+	const double size = span.hi - span.lo;
+
+	resetBands(bands, n, false);
+	bands.scale = size > 0 ? cv(double(n) / size) : 0;
+	bands.offset = size > 0 ? cv(-span.lo * double(n) / size) : 0;
+
+	for(uint32_t j = 0; j < n; j++) {
+		bands.lower.push_back(uniformBoundary(span, n, j));
+		bands.upper.push_back(uniformBoundary(span, n, j + 1));
+
+		if(j > 0) bands.splits.push_back(cv(double(j) / double(n)));
+	}
+}
+
+// Bands at snapped split slots; direct when the slots happen to cut the span uniformly.
+void slotBands(const std::vector<uint32_t>& slots, AxisRange span, AxisBands& bands) {
+	const uint32_t n = static_cast<uint32_t>(slots.size()) + 1;
+	const uint32_t step = INDIRECTION_SLOT_COUNT / n;
+	bool uniform = INDIRECTION_SLOT_COUNT % n == 0;
+
+	for(uint32_t j = 0; uniform && j < slots.size(); j++) uniform = slots[j] == step * (j + 1);
+
+	if(uniform) return uniformBands(n, span, bands);
+
+	const double size = span.hi - span.lo;
+
+	resetBands(bands, n, true);
+	bands.scale = size > 0 ? cv(double(INDIRECTION_SLOT_COUNT) / size) : 0;
+	bands.offset = size > 0 ? cv(-span.lo * double(INDIRECTION_SLOT_COUNT) / size) : 0;
+
+	uint32_t band = 0;
+
+	for(uint32_t slot = 0; slot < INDIRECTION_SLOT_COUNT; slot++) {
+		if(band < slots.size() && slot == slots[band]) band++;
+
+		bands.slotToBand[slot] = static_cast<uint16_t>(band);
+	}
+
+	for(uint32_t j = 0; j < n; j++) {
+		const uint32_t first = j == 0 ? 0 : slots[j - 1];
+		const uint32_t last = j == n - 1 ? INDIRECTION_SLOT_COUNT : slots[j];
+
+		bands.lower.push_back(span.lo + size * double(first) / double(INDIRECTION_SLOT_COUNT));
+		bands.upper.push_back(span.lo + size * double(last) / double(INDIRECTION_SLOT_COUNT));
+	}
+
+	for(uint32_t slot : slots) bands.splits.push_back(cv(double(slot) / double(INDIRECTION_SLOT_COUNT)));
+}
+
+// Bands per local unit for estimating which bands a range overlaps: exact for uniform bands,
+// a starting point for the search otherwise; 0 (search from the ends) on a degenerate span.
+double bandsPerUnit(const AxisBands& bands) {
+	const double size = bands.upper.back() - bands.lower.front();
+	const double perUnit = size > 0 ? double(bands.count) / size : 0;
+
+	return std::isfinite(perUnit) ? perUnit : 0;
+}
+
+// The bands (first, last) of `bands` that the range [lo, hi] overlaps, margin included
+// (first > last when none): estimated from the band size, then moved to the exact boundary
+// comparisons (the band ranges are sorted).
+std::pair<uint32_t, uint32_t> overlappedBands(const AxisBands& bands, double perUnit, double lo, double hi) {
+	const uint32_t n = bands.count;
+	const double origin = bands.lower.front();
+	const auto clampedIndex = [n](double estimate) {
+		return estimate >= double(n) ? n : static_cast<uint32_t>(std::max(estimate, 0.0));
+	};
+	// first: the lowest band whose upper edge (plus margin) reaches lo.
+	uint32_t first = clampedIndex((lo - origin) * perUnit);
+
+	while(first > 0 && !(bands.upper[first - 1] + BAND_OVERLAP < lo)) first--;
+	while(first < n && bands.upper[first] + BAND_OVERLAP < lo) first++;
+
+	// end: one past the highest band whose lower edge (minus margin) is at or below hi.
+	uint32_t end = clampedIndex((hi - origin) * perUnit + 1);
+
+	while(end > 0 && hi < bands.lower[end - 1] - BAND_OVERLAP) end--;
+	while(end < n && !(hi < bands.lower[end] - BAND_OVERLAP)) end++;
+
+	if(end == 0) return {1, 0};
+
+	return {first, end - 1};
+}
+
+slug_t maxControl(const Curve& c, AxisView axis) {
+	return std::max({axis.p1(c), axis.p2(c), axis.p3(c)});
+}
+
+// A key whose ascending order is descending `reach`, ties by ascending curve index: the float's
+// bits made monotonic (negative values flipped), inverted, above the index. -0 sorts as +0, as
+// the float comparison has it.
+uint64_t listOrderKey(slug_t reach, uint32_t curve) {
+	const uint32_t bits = std::bit_cast<uint32_t>(reach == 0 ? 0.0f : reach);
+	const uint32_t monotonic = (bits & 0x80000000u) ? ~bits : bits | 0x80000000u;
+
+	return (uint64_t(~monotonic) << 32) | curve;
+}
+
+} // namespace
+
+// Explicit splits, an explicit count, or the automatic count.
+void BandBuilder::chooseBands(const AxisRequest& request, AxisRange span, const std::vector<AxisRange>& ranges, AxisBands& bands) {
+	if(!request.splits.empty()) return slotBands(snapSplits(request.splits), span, bands);
+
+	if(request.count > 0) return uniformBands(request.count, span, bands);
+
+	if(ranges.empty() || span.hi <= span.lo) return uniformBands(1, span, bands);
+
+	uniformBands(autoBandCount(span, ranges), span, bands);
+}
+
+// Fills each band's list with the curves whose exact range overlaps it, sorted for the
+// shader's early exit (descending max control coordinate along the ray, ties by curve index).
+// The curves are sorted once and dealt out to their bands in that order, so every list comes
+// out sorted.
+void BandBuilder::fillLists(const Curves& curves, const AxisBands& bands, int bandAxis, BandLists& lists) {
+	const AxisView along{bandAxis};
+	const AxisView ray{1 - bandAxis};
+	const auto curveCount = static_cast<uint32_t>(curves.size());
+
+	lists.begin.assign(bands.count + 1, 0);
+	lists.reach.resize(curveCount);
+	_order.clear();
+
+	const double perUnit = bandsPerUnit(bands);
+
+	for(uint32_t i = 0; i < curveCount; i++) {
+		const auto [first, last] = overlappedBands(bands, perUnit, along.lo(_extents[i]), along.hi(_extents[i]));
+
+		lists.reach[i] = {first, last};
+
+		if(first > last) continue;
+
+		if(parallelToBands(curves[i], along)) {
+			_bands.axisParallelDropped += last - first + 1;
+			continue;
+		}
+
+		for(uint32_t j = first; j <= last; j++) lists.begin[j + 1]++;
+
+		_order.push_back(listOrderKey(maxControl(curves[i], ray), i));
+	}
+
+	std::sort(_order.begin(), _order.end());
+
+	for(uint32_t j = 0; j < bands.count; j++) lists.begin[j + 1] += lists.begin[j];
+
+	lists.curves.resize(lists.begin[bands.count]);
+	_cursor.assign(lists.begin.begin(), lists.begin.end() - 1);
+
+	for(const uint64_t key : _order) {
+		const auto i = static_cast<uint32_t>(key);
+
+		for(uint32_t j = lists.reach[i].first; j <= lists.reach[i].second; j++) lists.curves[_cursor[j]++] = i;
+	}
+}
+
+std::vector<uint32_t> snapSplits(const std::vector<slug_t>& splits) {
+	std::vector<uint32_t> slots;
+
+	for(slug_t s : splits) {
+		const long slot = std::lround(double(s) * double(INDIRECTION_SLOT_COUNT));
+
+		if(slot > 0 && slot < long(INDIRECTION_SLOT_COUNT)) slots.push_back(static_cast<uint32_t>(slot));
+	}
+
+	std::sort(slots.begin(), slots.end());
+	slots.erase(std::unique(slots.begin(), slots.end()), slots.end());
+
+	return slots;
+}
+
+const ShapeBands& BandBuilder::build(const Curves& localCurves, const AxisRequest& requestX, const AxisRequest& requestY) {
+	const AxisView alongX{0};
+	const AxisView alongY{1};
+	CurveExtent total;
+
+	_extents.clear();
+	_rangesX.clear();
+	_rangesY.clear();
+
+	for(const Curve& c : localCurves) {
+		const CurveExtent e = exactExtent(c);
+
+		if(_extents.empty()) total = e;
+
+		total.minX = std::min(total.minX, e.minX);
+		total.minY = std::min(total.minY, e.minY);
+		total.maxX = std::max(total.maxX, e.maxX);
+		total.maxY = std::max(total.maxY, e.maxY);
+		_extents.push_back(e);
+
+		// Only curves that can cross a ray count toward the automatic band choice.
+		if(!parallelToBands(c, alongX)) _rangesX.push_back({e.minX, e.maxX});
+		if(!parallelToBands(c, alongY)) _rangesY.push_back({e.minY, e.maxY});
+	}
+
+	chooseBands(requestX, {total.minX, total.maxX}, _rangesX, _bands.x);
+	chooseBands(requestY, {total.minY, total.maxY}, _rangesY, _bands.y);
+	_bands.axisParallelDropped = 0;
+	fillLists(localCurves, _bands.y, 1, _bands.horizontal);
+	fillLists(localCurves, _bands.x, 0, _bands.vertical);
+
+	return _bands;
+}
+
+} // namespace slughorn

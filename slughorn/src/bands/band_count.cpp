@@ -1,0 +1,191 @@
+#include "bands/band_count.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+
+namespace slughorn {
+
+namespace {
+
+// Most candidates are counted from estimates: with u = (lo - BAND_OVERLAP - span.lo) / size, a
+// range's first band among n is floor(n u) and one past its last is floor(n v) + 1 with
+// v = (hi + BAND_OVERLAP - span.lo) / size (both clamped to [0, n]), except where n u or n v is
+// so close to an integer that the rounding of the boundary values decides. Such a candidate is
+// counted again against the exact boundaries. u and v are held in 32-bit fixed point, so the
+// loop over all candidates is plain integer arithmetic that the compiler vectorizes.
+
+// Fraction bits of the fixed-point u and v: n u and n v stay below 2^31 for n <= 40 (the lanes
+// below step once past 32), u in [0, 1) and v in (0, 2] (ESTIMATE_MIN_SPAN >= BAND_OVERLAP).
+constexpr int32_t FRACTION_BITS = 24;
+constexpr int32_t ONE = int32_t(1) << FRACTION_BITS;
+
+// A scaled end closer than this to an integer (2^-16 of a band, in fixed point) makes the
+// candidate uncertain. Truncation to fixed point moves n u by less than 32 * 2^-24 = 2^-19.
+constexpr int32_t ESTIMATE_GUARD = ONE >> 16;
+
+// Estimates are used only on spans at least this long whose coordinates are at most
+// ESTIMATE_MAX_COORD in magnitude (local units lie in [0, 1]): there the boundary values and
+// u, v are off by a few ulps of ESTIMATE_MAX_COORD times n / size <= 32768, below 1e-10.
+constexpr double ESTIMATE_MIN_SPAN = 1.0 / 1024;
+constexpr double ESTIMATE_MAX_COORD = 4;
+
+// Scaled starts below this give first band 0 for every n <= 32 (n u < 1/2 < 1, whatever the
+// rounding), so they are raised to it: n u then never goes negative nor near an integer there.
+constexpr double LOWEST_SCALED_START = 1.0 / (2 * MAX_AUTO_BANDS);
+
+// A range's ends in units of the span, fixed point (see above).
+struct ScaledRange {
+	int32_t u = 0;
+	int32_t v = 0;
+};
+
+// Truncated, not rounded: cheaper, and the guard allows for either.
+int32_t toFixed(double value) {
+	return static_cast<int32_t>(value * double(ONE));
+}
+
+// 1 when a fixed-point value lies within ESTIMATE_GUARD of an integer; branch-free (| rather
+// than ||) so that the candidate loop vectorizes.
+int32_t nearInteger(int32_t value) {
+	const int32_t fraction = value & (ONE - 1);
+
+	return int32_t(fraction < ESTIMATE_GUARD) | int32_t(fraction > ONE - ESTIMATE_GUARD);
+}
+
+// Curve references of n uniform bands, counted against the boundary values that
+// overlappedBands() searches in the built bands. Each range's first and last band are
+// estimated from the band size and then corrected against those values.
+std::size_t exactEntries(uint32_t n, AxisRange span, const std::vector<AxisRange>& ranges) {
+	// Band edges with the margin applied, as overlappedBands() compares them.
+	std::array<double, MAX_AUTO_BANDS> upper;
+	std::array<double, MAX_AUTO_BANDS> lower;
+
+	for(uint32_t j = 0; j < n; j++) {
+		upper[j] = uniformBoundary(span, n, j + 1) + BAND_OVERLAP;
+		lower[j] = uniformBoundary(span, n, j) - BAND_OVERLAP;
+	}
+
+	const double bandsPerUnit = double(n) / (span.hi - span.lo);
+	// Truncation of a non-negative estimate, clamped to [0, n] (the corrections below make it exact).
+	const auto clampedIndex = [n](double estimate) {
+		return estimate >= double(n) ? n : static_cast<uint32_t>(std::max(estimate, 0.0));
+	};
+	const double firstBias = (BAND_OVERLAP + span.lo) * bandsPerUnit;
+	const double endBias = 1 + (BAND_OVERLAP - span.lo) * bandsPerUnit;
+	std::size_t entries = 0;
+
+	for(const AxisRange& r : ranges) {
+		// first: the lowest band whose upper edge (plus margin) reaches r.lo.
+		uint32_t first = clampedIndex(r.lo * bandsPerUnit - firstBias);
+
+		while(first > 0 && !(upper[first - 1] < r.lo)) first--;
+		while(first < n && upper[first] < r.lo) first++;
+
+		// end: one past the highest band whose lower edge (minus margin) is at or below r.hi.
+		uint32_t end = clampedIndex(r.hi * bandsPerUnit + endBias);
+
+		while(end > 0 && r.hi < lower[end - 1]) end--;
+		while(end < n && !(r.hi < lower[end])) end++;
+
+		if(first < end) entries += end - first;
+	}
+
+	return entries;
+}
+
+// Candidates handled side by side: n u for n .. n + 7 advance by 8 u per step, so the loop needs
+// only additions (SSE2 has no 32-bit multiply) and vectorizes (one AVX2 register per array).
+constexpr int32_t LANES = 8;
+static_assert(MAX_AUTO_BANDS % LANES == 0);
+
+// Estimates for every candidate: entries[n - 1] curve references, uncertain[n - 1] nonzero when
+// a scaled end lies within ESTIMATE_GUARD of an integer where the count can change.
+struct Estimates {
+	std::array<int32_t, MAX_AUTO_BANDS> entries{};
+	std::array<int32_t, MAX_AUTO_BANDS> uncertain{};
+};
+
+// On x86-64 GNU/Linux (ifunc) GCC and Clang also compile the candidate loop for AVX2 (8 lanes,
+// native 32-bit multiply and min), chosen at load time where the CPU has it: less than half
+// the instructions of the SSE2 loop. Integer math either way, so the counts are the same.
+#if defined(__x86_64__) && defined(__GNUC__) && defined(__gnu_linux__)
+#define SLUGHORN_AVX2_CLONE __attribute__((target_clones("avx2", "default")))
+#else
+#define SLUGHORN_AVX2_CLONE
+#endif
+
+SLUGHORN_AVX2_CLONE Estimates estimateEntries(const std::vector<ScaledRange>& scaled) {
+	Estimates estimates;
+
+	for(const ScaledRange& r : scaled) {
+		// n u and n v of the lanes' current candidates.
+		std::array<int32_t, LANES> nu;
+		std::array<int32_t, LANES> nv;
+
+		for(int32_t l = 0; l < LANES; l++) {
+			nu[l] = r.u * (l + 1);
+			nv[l] = r.v * (l + 1);
+		}
+
+		for(int32_t base = 0; base < int32_t(MAX_AUTO_BANDS); base += LANES) {
+			for(int32_t l = 0; l < LANES; l++) {
+				const int32_t n = base + l + 1;
+				// first < n: u < 1 since lo <= span.hi. last + 1 may pass n: v > 1 near span.hi.
+				const int32_t first = nu[l] >> FRACTION_BITS;
+				const int32_t last = nv[l] >> FRACTION_BITS;
+
+				estimates.uncertain[base + l] |= nearInteger(nu[l]) | nearInteger(nv[l]);
+				estimates.entries[base + l] += std::min(last + 1, n) - first;
+				nu[l] += LANES * r.u;
+				nv[l] += LANES * r.v;
+			}
+		}
+	}
+
+	return estimates;
+}
+
+} // namespace
+
+uint32_t autoBandCount(AxisRange span, const std::vector<AxisRange>& ranges) {
+	const double size = span.hi - span.lo;
+	const bool estimable = size >= ESTIMATE_MIN_SPAN && std::fabs(span.lo) <= ESTIMATE_MAX_COORD &&
+		std::fabs(span.hi) <= ESTIMATE_MAX_COORD;
+	Estimates estimates;
+
+	estimates.uncertain.fill(1);
+
+	if(estimable) {
+		std::vector<ScaledRange> scaled;
+
+		scaled.reserve(ranges.size());
+
+		for(const AxisRange& r : ranges)
+			scaled.push_back({toFixed(std::max((r.lo - BAND_OVERLAP - span.lo) / size, LOWEST_SCALED_START)),
+				toFixed((r.hi + BAND_OVERLAP - span.lo) / size)});
+
+		estimates = estimateEntries(scaled);
+	}
+
+	const auto entries = [&](uint32_t n) {
+		return estimates.uncertain[n - 1] ? exactEntries(n, span, ranges) : std::size_t(estimates.entries[n - 1]);
+	};
+
+	uint32_t best = 1;
+	double bestCost = double(entries(1)) + AUTO_BAND_PENALTY;
+
+	for(uint32_t n = 2; n <= MAX_AUTO_BANDS; n++) {
+		const double cost = double(entries(n)) / double(n) + AUTO_BAND_PENALTY * double(n);
+
+		if(cost < bestCost) {
+			bestCost = cost;
+			best = n;
+		}
+	}
+
+	return best;
+}
+
+} // namespace slughorn

@@ -1,0 +1,92 @@
+#include "slughorn/utf8.hpp"
+
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace slughorn {
+
+namespace {
+
+// UTF-16 surrogates: code points, but never characters.
+constexpr uint32_t SURROGATE_FIRST = 0xD800;
+constexpr uint32_t SURROGATE_LAST = 0xDFFF;
+
+// Decodes the character at text[at], advancing `at`; nothing when it is malformed.
+std::optional<uint32_t> decodeOne(std::string_view text, std::size_t& at) {
+	const auto lead = static_cast<unsigned char>(text[at]);
+	std::size_t length = 0;
+	uint32_t codepoint = 0;
+	uint32_t smallest = 0;
+
+	if(lead < 0x80) {
+		length = 1;
+		codepoint = lead;
+	} else if((lead & 0xE0) == 0xC0) {
+		length = 2;
+		codepoint = lead & 0x1Fu;
+		smallest = 0x80;
+	} else if((lead & 0xF0) == 0xE0) {
+		length = 3;
+		codepoint = lead & 0x0Fu;
+		smallest = 0x800;
+	} else if((lead & 0xF8) == 0xF0) {
+		length = 4;
+		codepoint = lead & 0x07u;
+		smallest = 0x10000;
+	} else {
+		return std::nullopt;
+	}
+
+	if(text.size() - at < length) return std::nullopt;
+
+	for(std::size_t i = 1; i < length; i++) {
+		const auto next = static_cast<unsigned char>(text[at + i]);
+
+		if((next & 0xC0) != 0x80) return std::nullopt;
+
+		codepoint = (codepoint << 6) | (next & 0x3Fu);
+	}
+
+	// Overlong encodings spell a smaller value in more bytes.
+	if(codepoint < smallest || !isUnicodeScalarValue(codepoint)) return std::nullopt;
+
+	at += length;
+
+	return codepoint;
+}
+
+} // namespace
+
+bool isUnicodeScalarValue(uint32_t codepoint) {
+	return codepoint <= MAX_UNICODE && (codepoint < SURROGATE_FIRST || codepoint > SURROGATE_LAST);
+}
+
+Utf8Decoding tryDecodeUtf8(std::string_view text) {
+	Utf8Decoding decoding;
+
+	for(std::size_t at = 0; at < text.size();) {
+		const std::size_t start = at;
+		const std::optional<uint32_t> codepoint = decodeOne(text, at);
+
+		if(!codepoint) {
+			decoding.malformedAt = start;
+			break;
+		}
+
+		decoding.codepoints.push_back(*codepoint);
+	}
+
+	return decoding;
+}
+
+std::vector<uint32_t> decodeUtf8(std::string_view text) {
+	Utf8Decoding decoding = tryDecodeUtf8(text);
+
+	if(decoding.malformedAt)
+		throw std::invalid_argument("malformed UTF-8 at byte " + std::to_string(*decoding.malformedAt) + " of '" + std::string(text) + "'");
+
+	return std::move(decoding.codepoints);
+}
+
+} // namespace slughorn

@@ -1,0 +1,112 @@
+#include "slughorn/composite_render.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include "atlas/gradient_ramp.hpp"
+#include "slughorn/render.hpp"
+
+namespace slughorn::render {
+
+namespace {
+
+using namespace slughorn::literals;
+
+constexpr double BYTE_MAX = 255.0;
+
+Color premultiplied(const Color& c) { return {c.r * c.a, c.g * c.a, c.b * c.a, c.a}; }
+
+Color scaled(const Color& c, slug_t k) { return {c.r * k, c.g * k, c.b * k, c.a * k}; }
+
+// Source over, premultiplied.
+void blendOver(Color& dst, const Color& src) {
+	const slug_t keep = 1_cv - src.a;
+
+	dst = {src.r + dst.r * keep, src.g + dst.g * keep, src.b + dst.b * keep, src.a + dst.a * keep};
+}
+
+} // namespace
+
+double gradientParameter(const GradientInfo& gradient, double x, double y) {
+	const Matrix& m = gradient.transform;
+	const double qx = double(m.xx) * x + double(m.xy) * y + double(m.x0);
+	const double qy = double(m.yx) * x + double(m.yy) * y + double(m.y0);
+
+	switch(gradient.type) {
+	case GradientInfo::Type::Linear: return qx;
+	case GradientInfo::Type::Radial:
+	case GradientInfo::Type::AffineRadial: {
+		const double inner = gradient.innerRadius;
+		return (std::hypot(qx, qy) - inner) / (1.0 - inner);
+	}
+	case GradientInfo::Type::Sweep: {
+		double angle = std::atan2(qy, qx);
+
+		if(angle < 0) angle += 2.0 * std::numbers::pi;
+
+		return angle * std::sqrt(std::fabs(double(m.determinant()))) / (2.0 * std::numbers::pi);
+	}
+	}
+
+	return 0;
+}
+
+Color sampleGradient(const Atlas& atlas, uint32_t gradientId, double x, double y) {
+	if(!atlas.is_built()) throw std::logic_error("render::sampleGradient: the atlas is not built");
+
+	if(gradientId == 0 || gradientId > atlas.gradients().size())
+		throw std::out_of_range("render::sampleGradient: no gradient " + std::to_string(gradientId) + " in the atlas");
+
+	const double t = std::clamp(gradientParameter(atlas.gradients()[gradientId - 1], x, y), 0.0, 1.0);
+	// GL_LINEAR at u = (t * 255 + 0.5) / 256 lands on texel coordinate t * 255 exactly.
+	const double texel = t * double(GRADIENT_RAMP_WIDTH - 1);
+	const auto lo = static_cast<std::size_t>(std::floor(texel));
+	const std::size_t hi = std::min<std::size_t>(lo + 1, GRADIENT_RAMP_WIDTH - 1);
+	const double f = texel - double(lo);
+	const std::vector<uint8_t>& bytes = atlas.getGradientTextureData().bytes;
+	const std::size_t row = std::size_t(gradientId - 1) * GRADIENT_RAMP_WIDTH * 4;
+	const auto channel = [&](std::size_t c) {
+		const double a = bytes[row + lo * 4 + c], b = bytes[row + hi * 4 + c];
+		return cv((a + (b - a) * f) / BYTE_MAX);
+	};
+
+	return {channel(0), channel(1), channel(2), channel(3)};
+}
+
+ColorGrid renderComposite(const Atlas& atlas, const CompositeShape& composite, const GridFrame& frame) {
+	ColorGrid image{frame.width, frame.height, std::vector<Color>(std::size_t(frame.width) * frame.height, Color{0, 0, 0, 0})};
+
+	for(const Layer& layer : composite.layers) {
+		const Shape* shape = atlas.getShape(layer.key);
+
+		if(!layer.visible || (shape && shape->empty())) continue;
+
+		const Sampler sampler = decode(atlas, layer.key);
+		const double scale = layer.scale;
+		const slug_t pixelsPerEm = cv(frame.pixelsPerEm * scale);
+		const Color flat = premultiplied(layer.color);
+
+		for(uint32_t row = 0; row < frame.height; row++) {
+			for(uint32_t col = 0; col < frame.width; col++) {
+				const double worldX = frame.left + (col + 0.5) / frame.pixelsPerEm;
+				const double worldY = frame.top - (row + 0.5) / frame.pixelsPerEm;
+				const double emX = (worldX - double(layer.transform.x)) / scale;
+				const double emY = (worldY - double(layer.transform.y)) / scale;
+				const slug_t coverage = sampler.renderSampleBanded(cv(emX), cv(emY), pixelsPerEm).fill;
+
+				if(coverage <= 0) continue;
+
+				const Color paint = layer.gradientId ? scaled(sampleGradient(atlas, layer.gradientId, emX, emY), layer.color.a) : flat;
+
+				blendOver(image.at(row, col), scaled(paint, coverage));
+			}
+		}
+	}
+
+	return image;
+}
+
+} // namespace slughorn::render
