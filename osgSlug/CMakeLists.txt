@@ -21,7 +21,17 @@ add_custom_command(
   COMMENT "Embedding osgSlug shaders"
   VERBATIM)
 
-file(GLOB OSGSLUG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+set(OSGSLUG_SOURCES
+  src/Atlas.cpp
+  src/EGLGraphicsContext.cpp
+  src/Font.cpp
+  src/GL3ShapeDrawable.cpp
+  src/HeadlessRenderer.cpp
+  src/SSBOShapeDrawable.cpp
+  src/ShaderLibrary.cpp
+  src/ShaderRecords.cpp
+  src/ShapeDrawable.cpp
+  src/Text.cpp)
 add_library(osgSlug SHARED ${OSGSLUG_SOURCES} ${OSGSLUG_EMBEDDED_SHADERS})
 add_library(osgSlug::osgSlug ALIAS osgSlug)
 

@@ -1,5 +1,5 @@
 // The Slug coverage library: band decode and the two-ray coverage, line for line the same math
-// as slughorn/src/coverage_math.hpp and slughorn/src/render.cpp (see slughorn/FORMAT.md for the
+// as slughorn/src/render/coverage_math.hpp and slughorn/src/render/render.cpp (see slughorn/FORMAT.md for the
 // texture layout). Any change here is a change there.
 
 uniform sampler2D osgSlug_curveTexture;  // RGBA32F, texelFetch only

@@ -1,9 +1,20 @@
 # slughorn command-line tool: target slughorn_cli, installed as `slughorn`.
 
-file(GLOB SLUGHORN_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+set(SLUGHORN_CLI_SOURCES
+  arguments.cpp
+  atlas_source.cpp
+  convert_command.cpp
+  font_command.cpp
+  info_command.cpp
+  key_argument.cpp
+  list_command.cpp
+  main.cpp
+  png_writer.cpp
+  render_command.cpp
+  svg_command.cpp)
 
 # The CLI loads fonts (FreeType) and writes PNGs (Cairo).
-if(SLUGHORN_CLI_SOURCES AND SLUGHORN_FREETYPE AND SLUGHORN_CAIRO)
+if(SLUGHORN_FREETYPE AND SLUGHORN_CAIRO)
   add_executable(slughorn_cli ${SLUGHORN_CLI_SOURCES})
   set_target_properties(slughorn_cli PROPERTIES OUTPUT_NAME slughorn)
   target_link_libraries(slughorn_cli PRIVATE slughorn $<BUILD_INTERFACE:slughorn_warnings>)

@@ -116,7 +116,7 @@ void requireRebuildableCurveTexture(const Atlas& atlas) {
 
 	if(!same)
 		throw std::logic_error("slughorn::serial::write: the atlas's curve texture is not the packing FORMAT.md describes "
-			"(serial_curve_texture.cpp and Atlas::build disagree)");
+			"(serial/curve_texture.cpp and Atlas::build disagree)");
 }
 
 // A bufferView of bytes built for the file.

@@ -13,9 +13,9 @@ namespace slughorn::serial::detail {
 // The format string of each texture, as in glTF-like bufferViews.
 inline constexpr const char* BAND_TEXTURE_FORMAT = "RGBA16UI";
 inline constexpr const char* GRADIENT_TEXTURE_FORMAT = "RGBA8";
-// Em-space curves of all shapes (serial_curve_runs.hpp).
+// Em-space curves of all shapes (serial/curve_runs.hpp).
 inline constexpr const char* CURVE_RUNS_FORMAT = "CURVE_RUNS";
-// The binary shape table of .slugb files (serial_shape_table.hpp).
+// The binary shape table of .slugb files (serial/shape_table.hpp).
 inline constexpr const char* SHAPE_TABLE_FORMAT = "SHAPES";
 
 // asset.version of this library's layout; "1.0" is slughorn 1.x.
