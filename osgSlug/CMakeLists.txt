@@ -28,6 +28,7 @@ set(OSGSLUG_SOURCES
   src/GL3ShapeDrawable.cpp
   src/HeadlessRenderer.cpp
   src/SSBOShapeDrawable.cpp
+  src/ShaderFeatures.cpp
   src/ShaderLibrary.cpp
   src/ShaderRecords.cpp
   src/ShapeDrawable.cpp

@@ -4,14 +4,24 @@
 
 uniform sampler2D osgSlug_curveTexture;  // RGBA32F, texelFetch only
 uniform usampler2D osgSlug_bandTexture;  // RGBA16UI
-uniform int osgSlug_textureWidthShift;   // log2 of the atlas width (both textures share it)
+
+// log2 of the atlas width (both textures share it): the atlas StateSet's #define, so a texel's
+// address is a constant mask and shift. Without it (osgUtil::GLObjectsVisitor precompiles
+// programs without the StateSets' defines; a drawable without the atlas state has no textures
+// either) the variant compiles but reads nothing useful.
+#ifndef OSGSLUG_WIDTH_SHIFT
+#define OSGSLUG_WIDTH_SHIFT 0
+#endif
+const uint SLUG_WIDTH_SHIFT = uint(OSGSLUG_WIDTH_SHIFT);
 
 // One shape of the atlas shape buffer (binding 0), or the GL3 path's flat attributes:
 //   bandXform = (bandScaleX, bandScaleY, bandOffsetX, bandOffsetY)
 //   data.x = band block base (linear texel), data.y = curve base (linear texel),
 //   data.z = bandMaxX | bandMaxY << 8 | cell table texel << 16 (0: none),
-//   data.w = flags | horizontal band count << 8
+//   data.w = flags | first band header texel << 8 | horizontal band count << 16
 //   (flag bit 0: X indirect, bit 1: Y indirect, bit 2: even-odd fill, bit 3: windings overlap)
+// Code for a flag is compiled in only when some shape of the drawable has it (OSGSLUG_INDIRECT,
+// OSGSLUG_EVEN_ODD, OSGSLUG_OVERLAPS, and OSGSLUG_CELLS for cell tables).
 const uint SLUG_INDIRECT_X = 1u;
 const uint SLUG_INDIRECT_Y = 2u;
 const uint SLUG_EVEN_ODD = 4u;
@@ -19,7 +29,7 @@ const uint SLUG_OVERLAPS = 8u;
 const uint SLUG_INDIRECTION_TEXELS = 8u;
 
 ivec2 slug_texel(uint linear) {
-	return ivec2(int(linear & ((1u << uint(osgSlug_textureWidthShift)) - 1u)), int(linear >> uint(osgSlug_textureWidthShift)));
+	return ivec2(int(linear & ((1u << SLUG_WIDTH_SHIFT) - 1u)), int(linear >> SLUG_WIDTH_SHIFT));
 }
 
 uvec4 slug_bandTexel(uint base, uint texel) {
@@ -39,11 +49,16 @@ uint slug_slotBand(uint slot, uint base, uint tableTexel) {
 	return slug_component(slug_bandTexel(base, tableTexel + slot / 4u), slot & 3u);
 }
 
-// The band of a local coordinate on one axis: direct, or through the axis' 32-slot table.
-uint slug_bandIndex(float local, float scale, float offset, uint maxBand, bool indirect, uint base, uint tableTexel) {
+// The band of a local coordinate on one axis: direct, or through the axis' 32-slot table when
+// `data` has the axis' indirect flag.
+uint slug_bandIndex(float local, float scale, float offset, uint maxBand, uint indirectFlag, uvec4 data, uint tableTexel) {
 	uint index = uint(clamp(local * scale + offset, 0.0, float(maxBand)));
 
-	return indirect ? slug_slotBand(index, base, tableTexel) : index;
+#ifdef OSGSLUG_INDIRECT
+	if((data.w & indirectFlag) != 0u) index = slug_slotBand(index, data.x, tableTexel);
+#endif
+
+	return index;
 }
 
 // Band header `index`: (curve count, list texel from the block start).
@@ -235,17 +250,14 @@ struct SlugBands {
 };
 
 SlugBands slug_findBands(vec2 local, vec4 bandXform, uvec4 data) {
-	uint flags = data.w & 0xFFu;
-	bool indirectX = (flags & SLUG_INDIRECT_X) != 0u;
-	bool indirectY = (flags & SLUG_INDIRECT_Y) != 0u;
-	uint tableX = indirectY ? SLUG_INDIRECTION_TEXELS : 0u;
 	SlugBands b;
 
-	b.headerBase = tableX + (indirectX ? SLUG_INDIRECTION_TEXELS : 0u);
-	b.bandsY = data.w >> 8u;
-	b.bandY = slug_bandIndex(local.y, bandXform.y, bandXform.w, (data.z >> 8u) & 0xFFu, indirectY, data.x, 0u);
-	b.bandX = slug_bandIndex(local.x, bandXform.x, bandXform.z, data.z & 0xFFu, indirectX, data.x, tableX);
-	b.tableX = tableX;
+	// The X table follows the Y table when there is one.
+	b.tableX = (data.w & SLUG_INDIRECT_Y) != 0u ? SLUG_INDIRECTION_TEXELS : 0u;
+	b.headerBase = (data.w >> 8u) & 0xFFu;
+	b.bandsY = data.w >> 16u;
+	b.bandY = slug_bandIndex(local.y, bandXform.y, bandXform.w, (data.z >> 8u) & 0xFFu, SLUG_INDIRECT_Y, data, 0u);
+	b.bandX = slug_bandIndex(local.x, bandXform.x, bandXform.z, data.z & 0xFFu, SLUG_INDIRECT_X, data, b.tableX);
 
 	return b;
 }
@@ -254,6 +266,7 @@ SlugBands slug_findBands(vec2 local, vec4 bandXform, uvec4 data) {
 // filter window, half a pixel each way on both rays, stays inside it: no curve can cross the
 // window, so both rays would find the cell's winding. Else -1. (The window's ends are compared
 // by band index or slot; slots are looked up only when they differ.)
+#ifdef OSGSLUG_CELLS
 float slug_constantCell(vec2 local, vec2 ppu, vec4 bandXform, uvec4 data, SlugBands b) {
 	uint cellBase = data.z >> 16u;
 
@@ -268,9 +281,13 @@ float slug_constantCell(vec2 local, vec2 ppu, vec4 bandXform, uvec4 data, SlugBa
 	vec2 maxIndex = vec2(float(data.z & 0xFFu), float((data.z >> 8u) & 0xFFu));
 	uvec2 lo = uvec2(clamp(index - reach, vec2(0.0), maxIndex));
 	uvec2 hi = uvec2(clamp(index + reach, vec2(0.0), maxIndex));
-	uint flags = data.w & 0xFFu;
-	bool inX = lo.x == hi.x || ((flags & SLUG_INDIRECT_X) != 0u && slug_slotBand(lo.x, data.x, b.tableX) == slug_slotBand(hi.x, data.x, b.tableX));
-	bool inY = lo.y == hi.y || ((flags & SLUG_INDIRECT_Y) != 0u && slug_slotBand(lo.y, data.x, 0u) == slug_slotBand(hi.y, data.x, 0u));
+#ifdef OSGSLUG_INDIRECT
+	bool inX = lo.x == hi.x || ((data.w & SLUG_INDIRECT_X) != 0u && slug_slotBand(lo.x, data.x, b.tableX) == slug_slotBand(hi.x, data.x, b.tableX));
+	bool inY = lo.y == hi.y || ((data.w & SLUG_INDIRECT_Y) != 0u && slug_slotBand(lo.y, data.x, 0u) == slug_slotBand(hi.y, data.x, 0u));
+#else
+	bool inX = lo.x == hi.x;
+	bool inY = lo.y == hi.y;
+#endif
 
 	if(!(inX && inY)) return -1.0;
 
@@ -279,16 +296,20 @@ float slug_constantCell(vec2 local, vec2 ppu, vec4 bandXform, uvec4 data, SlugBa
 
 	return state == 0u ? -1.0 : float(state >> 1u);
 }
+#endif
 
 // Coverage at a shape-local point; ppu = pixels per local unit along x (horizontal ray) and y.
 float slug_coverage(vec2 local, vec2 ppu, vec4 bandXform, uvec4 data, out uint iters) {
 	SlugBands b = slug_findBands(local, bandXform, data);
+
+#ifdef OSGSLUG_CELLS
 	float cellCoverage = slug_constantCell(local, ppu, bandXform, data, b);
 
 	if(cellCoverage >= 0.0) {
 		iters = 0u;
 		return cellCoverage;
 	}
+#endif
 
 #ifdef OSGSLUG_OVERLAPS
 	SlugRays s = SlugRays(slug_emptyRay(), slug_emptyRay(), 0u, (data.w & SLUG_OVERLAPS) != 0u);

@@ -4,11 +4,14 @@
 flat in vec4 v_color;          // straight RGBA
 flat in vec4 v_bandXform;
 flat in uvec4 v_shapeData;
+in vec2 v_local;               // shape-local coordinate
+#ifdef OSGSLUG_GRADIENTS
 flat in vec4 v_gradientMeta;   // (gradientId, translation x, y, kind: see slug_gradientT)
 flat in vec4 v_gradientXform;  // column-major 2x2: shape-local -> gradient space
-flat in uint v_layer;          // 1-based layer index
-in vec2 v_local;               // shape-local coordinate
+#endif
+#ifdef OSGSLUG_DEBUG
 in vec2 v_uv;                  // [0, 1] across the layer's quad
+#endif
 
 out vec4 fragColor;
 
@@ -46,24 +49,6 @@ vec4 slug_gradientColor(vec2 local) {
 	vec2 uv = vec2((t * 255.0 + 0.5) / 256.0, (v_gradientMeta.x - 0.5) / float(osgSlug_gradientCount));
 
 	return texture(osgSlug_gradientTexture, uv);
-}
-#endif
-
-#ifdef OSGSLUG_LAYER_MASK
-// Bit (layer index) of word (layer index / 32) shows that layer (bit 0 of word 0 is unused, as
-// layers are 1-based); all words 0 shows every layer. OSGSLUG_LAYER_MASK = the word count.
-uniform int osgSlug_layerMask[OSGSLUG_LAYER_MASK];
-
-bool slug_layerVisible(uint layer) {
-	bool any = false;
-
-	for(int i = 0; i < OSGSLUG_LAYER_MASK; i++) any = any || osgSlug_layerMask[i] != 0;
-
-	uint word = layer / 32u;
-
-	if(!any || word >= uint(OSGSLUG_LAYER_MASK)) return !any;
-
-	return ((uint(osgSlug_layerMask[word]) >> (layer & 31u)) & 1u) != 0u;
 }
 #endif
 
@@ -174,10 +159,6 @@ vec3 slug_hashColor(vec4 v) {
 #endif
 
 void main() {
-#ifdef OSGSLUG_LAYER_MASK
-	if(!slug_layerVisible(v_layer)) discard;
-#endif
-
 	// The pixel's footprint in local units (derivatives taken here, in uniform control flow).
 	vec2 stepX = dFdx(v_local);
 	vec2 stepY = dFdy(v_local);

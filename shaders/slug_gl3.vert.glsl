@@ -13,11 +13,12 @@ layout(location = 8) in vec4 a_frame;          // (frameX, frameY, frameSize, 0)
 
 void main() {
 	v_color = a_color;
+#ifdef OSGSLUG_GRADIENTS
 	v_gradientMeta = a_gradientMeta;
 	v_gradientXform = a_gradientXform;
+#endif
 	v_bandXform = a_bandXform;
 	v_shapeData = a_shapeData;
-	v_layer = uint(a_position.w);
 
-	slug_emitVertex(a_position.xyz, a_emCoord.xy, a_emCoord.zw, a_effectData.z * a_frame.z, a_effectData.xw, a_frame.xyz, a_effectData.z);
+	slug_emitVertex(a_position.xyz, a_emCoord.xy, a_emCoord.zw, a_effectData.z * a_frame.z, a_effectData.xw, a_frame.xyz, a_effectData.z, uint(a_position.w));
 }

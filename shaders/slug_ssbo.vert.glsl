@@ -26,11 +26,12 @@ void main() {
 	SlugShape shape = osgSlug_shapes[uint(effectData.y)];
 
 	v_color = osgSlug_layers[at];
+#ifdef OSGSLUG_GRADIENTS
 	v_gradientMeta = osgSlug_layers[at + 1u];
 	v_gradientXform = osgSlug_layers[at + 2u];
+#endif
 	v_bandXform = shape.bandXform;
 	v_shapeData = shape.data;
-	v_layer = layer;
 
-	slug_emitVertex(a_position.xyz, a_emCoord.xy, a_emCoord.zw, effectData.z * shape.frame.z, effectData.xw, shape.frame.xyz, effectData.z);
+	slug_emitVertex(a_position.xyz, a_emCoord.xy, a_emCoord.zw, effectData.z * shape.frame.z, effectData.xw, shape.frame.xyz, effectData.z, layer);
 }

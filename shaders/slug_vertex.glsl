@@ -14,11 +14,33 @@ layout(location = 10) in vec3 a_tangentY;
 flat out vec4 v_color;
 flat out vec4 v_bandXform;
 flat out uvec4 v_shapeData;
+out vec2 v_local;
+#ifdef OSGSLUG_GRADIENTS
 flat out vec4 v_gradientMeta;
 flat out vec4 v_gradientXform;
-flat out uint v_layer;
-out vec2 v_local;
+#endif
+#ifdef OSGSLUG_DEBUG
 out vec2 v_uv;
+#endif
+
+#ifdef OSGSLUG_LAYER_MASK
+// Bit (layer index) of word (layer index / 32) shows that layer (bit 0 of word 0 is unused, as
+// layers are 1-based); all words 0 shows every layer. OSGSLUG_LAYER_MASK = the word count. A
+// hidden layer's quad collapses here, so its pixels cost nothing.
+uniform int osgSlug_layerMask[OSGSLUG_LAYER_MASK];
+
+bool slug_layerVisible(uint layer) {
+	bool any = false;
+
+	for(int i = 0; i < OSGSLUG_LAYER_MASK; i++) any = any || osgSlug_layerMask[i] != 0;
+
+	uint word = layer / 32u;
+
+	if(!any || word >= uint(OSGSLUG_LAYER_MASK)) return !any;
+
+	return ((uint(osgSlug_layerMask[word]) >> (layer & 31u)) & 1u) != 0u;
+}
+#endif
 
 // How far a half-pixel-and-a-quarter fringe reaches: coverage is nonzero up to half a pixel
 // outside an edge, and the quarter absorbs the rasterizer's rounding.
@@ -44,12 +66,18 @@ float slug_dilation(vec3 p, vec3 e, float pixels) {
 // position: object-space vertex; local: its shape-local coordinate; uv: where it lies in the
 // layer's mesh ([0, 1]^2; only the mesh's border dilates); worldPerLocal: object units per local
 // unit of a flat layer; effect = (effectId, param); frame = the shape's (frameX, frameY,
-// frameSize) in em; scale = em to object units, 0 hides the layer.
-void slug_emitVertex(vec3 position, vec2 local, vec2 uv, float worldPerLocal, vec2 effect, vec3 frame, float scale) {
+// frameSize) in em; scale = em to object units, 0 hides the layer; layer: 1-based index.
+void slug_emitVertex(vec3 position, vec2 local, vec2 uv, float worldPerLocal, vec2 effect, vec3 frame, float scale, uint layer) {
+#ifdef OSGSLUG_LAYER_MASK
+	if(!slug_layerVisible(layer)) scale = 0.0;
+#endif
+
 	if(scale == 0.0) {
 		gl_Position = vec4(2.0, 2.0, 2.0, 1.0);  // outside the clip volume
 		v_local = vec2(0.0);
+#ifdef OSGSLUG_DEBUG
 		v_uv = vec2(0.0);
+#endif
 		return;
 	}
 
@@ -85,6 +113,8 @@ void slug_emitVertex(vec3 position, vec2 local, vec2 uv, float worldPerLocal, ve
 
 	position += axisX * (kx * outward.x) + axisY * (ky * outward.y);
 	v_local = local + vec2(lengthX > 0.0 ? kx * outward.x / lengthX : 0.0, lengthY > 0.0 ? ky * outward.y / lengthY : 0.0);
+#ifdef OSGSLUG_DEBUG
 	v_uv = uv;
+#endif
 	gl_Position = osg_ModelViewProjectionMatrix * vec4(position, 1.0);
 }

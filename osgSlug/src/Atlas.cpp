@@ -95,18 +95,14 @@ osg::ref_ptr<osg::StateSet> Atlas::createDefaultStateSet() const {
 	stateSet->setTextureAttribute(BAND_TEXTURE_UNIT, _bandTexture.get());
 	stateSet->addUniform(new osg::Uniform("osgSlug_curveTexture", int(CURVE_TEXTURE_UNIT)));
 	stateSet->addUniform(new osg::Uniform("osgSlug_bandTexture", int(BAND_TEXTURE_UNIT)));
-	stateSet->addUniform(new osg::Uniform("osgSlug_textureWidthShift", int(std::countr_zero(width()))));
+	stateSet->setDefine("OSGSLUG_WIDTH_SHIFT", std::to_string(std::countr_zero(width())));
 	stateSet->setAttribute(_shapeBinding.get());
 
 	if(_gradientTexture) {
 		stateSet->setTextureAttribute(GRADIENT_TEXTURE_UNIT, _gradientTexture.get());
 		stateSet->addUniform(new osg::Uniform("osgSlug_gradientTexture", int(GRADIENT_TEXTURE_UNIT)));
 		stateSet->addUniform(new osg::Uniform("osgSlug_gradientCount", int(getGradientTextureData().height)));
-		stateSet->setDefine("OSGSLUG_GRADIENTS");
 	}
-
-	if(_usesEvenOdd) stateSet->setDefine("OSGSLUG_EVEN_ODD");
-	if(_usesWindingOverlaps) stateSet->setDefine("OSGSLUG_OVERLAPS");
 
 	// Premultiplied output over what is behind; depth tested but not written, so 3D scenes keep
 	// occlusion while overlapping layers blend in draw order.

@@ -31,16 +31,15 @@ ShapeRecord shapeRecord(const slughorn::Shape& shape, const slughorn::Atlas::Tex
 		return bandValue(bandTexture, bandBase + table + slughorn::layout::INDIRECTION_TEXELS - 1, slughorn::layout::CHANNELS - 1) + 1;
 	};
 	const uint32_t bandsY = bands(shape.bandIndirectY, shape.bandMaxY, 0);
+	const uint32_t headerBase = slughorn::layout::headerStart(shape.bandIndirectX, shape.bandIndirectY);
 	// The cell table follows the headers; 0 = none.
-	const uint32_t cellBase = shape.bandCells
-		? slughorn::layout::headerStart(shape.bandIndirectX, shape.bandIndirectY) + slughorn::layout::headerTexels(bandsY + bands(shape.bandIndirectX, shape.bandMaxX, tableX))
-		: 0u;
+	const uint32_t cellBase = shape.bandCells ? headerBase + slughorn::layout::headerTexels(bandsY + bands(shape.bandIndirectX, shape.bandMaxX, tableX)) : 0u;
 	const uint32_t flags = (shape.bandIndirectX ? FLAG_INDIRECT_X : 0u) | (shape.bandIndirectY ? FLAG_INDIRECT_Y : 0u) |
 		(shape.fillRule == slughorn::FillRule::EvenOdd ? FLAG_EVEN_ODD : 0u) | (shape.windingOverlaps ? FLAG_OVERLAPS : 0u);
 
 	return {
 		osg::Vec4(shape.bandScaleX, shape.bandScaleY, shape.bandOffsetX, shape.bandOffsetY),
-		osg::Vec4ui(bandBase, shape.curveTexY * bandTexture.width + shape.curveTexX, shape.bandMaxX | shape.bandMaxY << 8 | cellBase << 16, flags | bandsY << 8),
+		osg::Vec4ui(bandBase, shape.curveTexY * bandTexture.width + shape.curveTexX, shape.bandMaxX | shape.bandMaxY << 8 | cellBase << 16, flags | headerBase << 8 | bandsY << 16),
 		osg::Vec4(shape.frameX, shape.frameY, shape.frameSize, 0.0f)};
 }
 

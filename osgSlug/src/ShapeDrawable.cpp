@@ -9,6 +9,7 @@
 #include <osg/Notify>
 #include <osg/PrimitiveSet>
 
+#include "ShaderFeatures.hpp"
 #include "ShaderRecords.hpp"
 
 namespace osgSlug {
@@ -119,19 +120,19 @@ void ShapeDrawable::compile() {
 	removePrimitiveSet(0, getNumPrimitiveSets());
 	addPrimitiveSet(triangles.get());
 
-	osg::StateSet* stateSet = getOrCreateStateSet();
-
-	compilePath(*stateSet);
-
-	const bool effects = std::any_of(_composite.layers.begin(), _composite.layers.end(), [](const slughorn::Layer& l) { return l.effectId != EFFECT_NONE; });
-
-	if(effects) stateSet->setDefine("OSGSLUG_EFFECTS");
-
-	if(_positionCallback) stateSet->setDefine("OSGSLUG_SUBDIVIDED");
-	else stateSet->removeDefine("OSGSLUG_SUBDIVIDED");
+	compilePath(*getOrCreateStateSet());
+	updateFeatures();
 
 	_compiled = true;
 	dirtyBound();
+}
+
+void ShapeDrawable::updateFeatures() {
+	osg::StateSet& stateSet = *getOrCreateStateSet();
+
+	// A variant that changes after compile() changes the StateSet while frames are drawn.
+	if(shaders::applyFeatures(stateSet, shaders::featuresOf(_composite, _shapes, bool(_positionCallback))) && _compiled)
+		stateSet.setDataVariance(osg::Object::DYNAMIC);
 }
 
 void ShapeDrawable::updateRecord(std::size_t i) {
@@ -260,10 +261,7 @@ void ShapeDrawable::setLayerEffectId(std::size_t layer, uint32_t effectId, slugh
 	updateRecord(layer);
 	writeLayer(layer);
 
-	if(effectId != EFFECT_NONE) {
-		getOrCreateStateSet()->setDataVariance(osg::Object::DYNAMIC);
-		getOrCreateStateSet()->setDefine("OSGSLUG_EFFECTS");
-	}
+	updateFeatures();
 
 	markDynamic();
 	dirtyBound();
@@ -292,6 +290,7 @@ void ShapeDrawable::setLayerShape(std::size_t layer, const slughorn::Key& key) {
 
 	_composite.layers[layer].key = key;
 	_shapes[layer] = shape;
+	updateFeatures();
 	updateRecord(layer);
 	writeLayer(layer);
 	writeVertices(layer);
@@ -376,7 +375,9 @@ void ShapeDrawable::drawImplementation(osg::RenderInfo& renderInfo) const {
 
 	// Dilation works in pixels: hand the shaders the viewport of whichever camera draws now.
 	if(const osg::Program::PerContextProgram* program = state.getLastAppliedProgramObject()) {
-		const GLint location = program->getUniformLocation(osg::Uniform::getNameID("osgSlug_viewportSize"));
+		// The name's id once: getNameID(name) looks the string up in a locked global map.
+		static const unsigned int viewportSizeId = osg::Uniform::getNameID("osgSlug_viewportSize");
+		const GLint location = program->getUniformLocation(viewportSizeId);
 		const osg::Viewport* viewport = state.getCurrentViewport();
 
 		if(location >= 0 && viewport) state.get<osg::GLExtensions>()->glUniform2f(location, float(viewport->width()), float(viewport->height()));

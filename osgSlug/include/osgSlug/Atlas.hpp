@@ -41,8 +41,10 @@ public:
 
 	// The state every drawable of this atlas shares: textures, shape buffer, uniforms,
 	// premultiplied blending, TRANSPARENT_BIN, depth test on with depth writes off, and the
-	// #defines of the features this atlas uses. Merge it into a drawable's StateSet (or put it
-	// on a parent node). Throws std::logic_error before packTextures().
+	// texture width (#define OSGSLUG_WIDTH_SHIFT). The shape features a drawable's shaders compile
+	// (gradients, even-odd, overlapping windings, cell tables, indirection tables) are chosen by
+	// each drawable from its own layers, so they are not here. Merge it into a drawable's
+	// StateSet (or put it on a parent node). Throws std::logic_error before packTextures().
 	osg::ref_ptr<osg::StateSet> createDefaultStateSet() const;
 
 	// One createDefaultStateSet(), made on first use and kept: every osgSlug::Text of this atlas
@@ -60,9 +62,9 @@ public:
 	// True when some shape fills by the even-odd rule.
 	bool usesEvenOdd() const { return _usesEvenOdd; }
 
-	// True when some shape has overlapping windings (slughorn::Shape::windingOverlaps): only then
-	// does the default state set compile the shaders' per-crossing fill rule (OSGSLUG_OVERLAPS),
-	// which costs about 1.5x per curve.
+	// True when some shape has overlapping windings (slughorn::Shape::windingOverlaps): only the
+	// drawables that draw such a shape compile the shaders' per-crossing fill rule
+	// (OSGSLUG_OVERLAPS), which costs about 1.5x per curve.
 	bool usesWindingOverlaps() const { return _usesWindingOverlaps; }
 
 protected:

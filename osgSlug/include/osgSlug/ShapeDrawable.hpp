@@ -132,6 +132,8 @@ private:
 	osg::Vec3d displace(double x, double y, double z) const;
 	void writeVertices(std::size_t layer);
 	void updateRecord(std::size_t layer);
+	// Sets the StateSet's feature #defines from the layers as they are now (ShaderFeatures.hpp).
+	void updateFeatures();
 
 	std::vector<const slughorn::Shape*> _shapes;
 	std::vector<LayerRecord> _records;

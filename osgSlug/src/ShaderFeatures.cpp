@@ -1,0 +1,52 @@
+#include "ShaderFeatures.hpp"
+
+#include <cstddef>
+
+namespace osgSlug::shaders {
+
+Features featuresOf(const slughorn::CompositeShape& composite, const std::vector<const slughorn::Shape*>& shapes, bool subdivided) {
+	Features f;
+
+	f.subdivided = subdivided;
+
+	for(std::size_t i = 0; i < composite.layers.size(); i++) {
+		const slughorn::Layer& layer = composite.layers[i];
+		const slughorn::Shape* shape = i < shapes.size() ? shapes[i] : nullptr;
+
+		f.effects = f.effects || layer.effectId != 0;
+
+		if(!shape || shape->empty()) continue;
+
+		f.gradients = f.gradients || layer.gradientId != 0;
+		f.overlaps = f.overlaps || shape->windingOverlaps;
+		f.evenOdd = f.evenOdd || shape->fillRule == slughorn::FillRule::EvenOdd;
+		f.cells = f.cells || shape->bandCells;
+		f.indirect = f.indirect || shape->bandIndirectX || shape->bandIndirectY;
+	}
+
+	return f;
+}
+
+bool applyFeatures(osg::StateSet& stateSet, const Features& features) {
+	bool changed = false;
+	const auto apply = [&](const char* define, bool on) {
+		if(on == (stateSet.getDefinePair(define) != nullptr)) return;
+
+		if(on) stateSet.setDefine(define);
+		else stateSet.removeDefine(define);
+
+		changed = true;
+	};
+
+	apply("OSGSLUG_OVERLAPS", features.overlaps);
+	apply("OSGSLUG_EVEN_ODD", features.evenOdd);
+	apply("OSGSLUG_GRADIENTS", features.gradients);
+	apply("OSGSLUG_CELLS", features.cells);
+	apply("OSGSLUG_INDIRECT", features.indirect);
+	apply("OSGSLUG_EFFECTS", features.effects);
+	apply("OSGSLUG_SUBDIVIDED", features.subdivided);
+
+	return changed;
+}
+
+} // namespace osgSlug::shaders

@@ -1,0 +1,39 @@
+#pragma once
+
+// The shader variant of a drawable: which optional code its fragment and vertex stages compile,
+// chosen from the drawable's own layers and shapes (not the atlas'), so one glyph with
+// overlapping windings or a gradient elsewhere in a shared atlas costs other drawables nothing.
+// Per-StateSet modes (text mode, footprint pieces, debug, layer mask) are #defines that
+// osgSlug::setTextMode() and its siblings set; the atlas' StateSet defines the texture width
+// (OSGSLUG_WIDTH_SHIFT). Drawables whose features and modes are equal run one program.
+
+#include <cstdint>
+#include <vector>
+
+#include <osg/StateSet>
+#include <slughorn/composite_shape.hpp>
+#include <slughorn/shape.hpp>
+
+namespace osgSlug::shaders {
+
+struct Features {
+	bool overlaps = false;    // OSGSLUG_OVERLAPS: a shape with overlapping windings (per-crossing fill rule)
+	bool evenOdd = false;     // OSGSLUG_EVEN_ODD: a shape filled by the even-odd rule
+	bool gradients = false;   // OSGSLUG_GRADIENTS: a layer with a gradient
+	bool cells = false;       // OSGSLUG_CELLS: a shape with a cell table (constant cells)
+	bool indirect = false;    // OSGSLUG_INDIRECT: a shape with an indirection table on an axis
+	bool effects = false;     // OSGSLUG_EFFECTS: a layer with an effect id
+	bool subdivided = false;  // OSGSLUG_SUBDIVIDED: a displaced mesh (tangent attributes)
+
+	friend bool operator==(const Features&, const Features&) = default;
+};
+
+// The features of the layers of `composite`, where shapes[i] is what layer i draws (null: a
+// missing key, which draws nothing and needs nothing).
+Features featuresOf(const slughorn::CompositeShape& composite, const std::vector<const slughorn::Shape*>& shapes, bool subdivided);
+
+// Sets the #define of every feature that is on and removes those that are off; true when that
+// changed the StateSet.
+bool applyFeatures(osg::StateSet& stateSet, const Features& features);
+
+} // namespace osgSlug::shaders
