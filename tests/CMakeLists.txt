@@ -10,6 +10,11 @@
 # Labels: tests labelled "stress" or "bench" are excluded from `./build.sh test`;
 # `./build.sh stress` runs the "stress" label (quick subsets run in the default suites).
 
+# The benches' measuring tools (tests/bench/measure): the CPU model of the shader's texture
+# traffic, which the unit tests check too.
+add_library(slughorn_bench_measure STATIC ${CMAKE_CURRENT_SOURCE_DIR}/bench/measure/shader_traffic.cpp)
+target_link_libraries(slughorn_bench_measure PUBLIC slughorn PRIVATE $<BUILD_INTERFACE:slughorn_warnings>)
+
 if(SLUGHORN_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
@@ -28,7 +33,7 @@ if(SLUGHORN_BUILD_TESTS)
   if(SLUGHORN_TEST_SOURCES)
     add_executable(slughorn_tests ${SLUGHORN_TEST_SOURCES})
     target_link_libraries(slughorn_tests PRIVATE
-      slughorn GTest::gtest_main $<BUILD_INTERFACE:slughorn_warnings>)
+      slughorn slughorn_bench_measure GTest::gtest_main $<BUILD_INTERFACE:slughorn_warnings>)
     target_compile_definitions(slughorn_tests PRIVATE
       SLUGHORN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
     if(TARGET slughorn_cli)
@@ -147,7 +152,7 @@ if(SLUGHORN_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench)
         get_filename_component(_name ${_bench} NAME_WE)
         add_executable(slughorn_bench_gl_${_name} ${_bench})
         target_link_libraries(slughorn_bench_gl_${_name} PRIVATE
-          osgSlug ${OPENSCENEGRAPH_LIBRARIES} $<BUILD_INTERFACE:slughorn_warnings>)
+          osgSlug slughorn_bench_measure ${OPENSCENEGRAPH_LIBRARIES} $<BUILD_INTERFACE:slughorn_warnings>)
         target_compile_definitions(slughorn_bench_gl_${_name} PRIVATE
           SLUGHORN_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
           SLUGHORN_BUILD_TYPE="$<IF:$<BOOL:$<CONFIG>>,$<CONFIG>,unspecified>")

@@ -2,7 +2,9 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <mutex>
+#include <stdexcept>
 
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
@@ -15,32 +17,61 @@ namespace osgSlug {
 
 namespace {
 
-// A display on Mesa's surfaceless platform, else the first EGL device, else nothing.
-EGLDisplay openDisplay(std::string& tried) {
+// An initialized display on Mesa's surfaceless platform, or EGL_NO_DISPLAY.
+EGLDisplay openSurfaceless(std::string& platform) {
 	EGLDisplay display = eglGetPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
 
-	if(display != EGL_NO_DISPLAY && eglInitialize(display, nullptr, nullptr)) return display;
+	if(display == EGL_NO_DISPLAY || !eglInitialize(display, nullptr, nullptr)) return EGL_NO_DISPLAY;
 
-	tried = "surfaceless Mesa platform unavailable";
+	platform = "surfaceless (Mesa)";
 
+	return display;
+}
+
+// An initialized display on the device platform (EGL_EXT_platform_device, no window system: how
+// a GPU is reached without X), hardware devices before software ones (Mesa lists llvmpipe as a
+// device too), or EGL_NO_DISPLAY.
+EGLDisplay openDevice(std::string& platform) {
 	const auto queryDevices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
-
-	if(!queryDevices) return EGL_NO_DISPLAY;
-
-	EGLDeviceEXT device = nullptr;
+	const auto queryDeviceString = reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(eglGetProcAddress("eglQueryDeviceStringEXT"));
+	constexpr EGLint MAX_DEVICES = 16;
+	EGLDeviceEXT devices[MAX_DEVICES];
 	EGLint count = 0;
 
-	if(!queryDevices(1, &device, &count) || count < 1) {
-		tried += "; no EGL device";
+	if(!queryDevices || !queryDevices(MAX_DEVICES, devices, &count)) return EGL_NO_DISPLAY;
 
-		return EGL_NO_DISPLAY;
+	const auto software = [&](EGLDeviceEXT device) {
+		const char* extensions = queryDeviceString ? queryDeviceString(device, EGL_EXTENSIONS) : nullptr;
+
+		return extensions && std::strstr(extensions, "EGL_MESA_device_software");
+	};
+
+	for(const bool wantSoftware : {false, true}) {
+		for(EGLint i = 0; i < count; i++) {
+			if(software(devices[i]) != wantSoftware) continue;
+
+			EGLDisplay display = eglGetPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr);
+
+			if(display == EGL_NO_DISPLAY || !eglInitialize(display, nullptr, nullptr)) continue;
+
+			platform = "device " + std::to_string(i) + " of " + std::to_string(count) + (wantSoftware ? " (software)" : "");
+
+			return display;
+		}
 	}
 
-	display = eglGetPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, device, nullptr);
+	return EGL_NO_DISPLAY;
+}
 
-	if(display != EGL_NO_DISPLAY && eglInitialize(display, nullptr, nullptr)) return display;
+// The first platform of `order` that opens, and what it is; else EGL_NO_DISPLAY and what failed.
+EGLDisplay openDisplay(const std::vector<EGLPlatform>& order, std::string& platform, std::string& tried) {
+	for(const EGLPlatform p : order) {
+		const EGLDisplay display = p == EGLPlatform::Surfaceless ? openSurfaceless(platform) : openDevice(platform);
 
-	tried += "; EGL device platform unavailable";
+		if(display != EGL_NO_DISPLAY) return display;
+
+		tried += std::string(tried.empty() ? "" : "; ") + (p == EGLPlatform::Surfaceless ? "surfaceless Mesa platform unavailable" : "no EGL device opens");
+	}
 
 	return EGL_NO_DISPLAY;
 }
@@ -86,6 +117,16 @@ public:
 };
 
 } // namespace
+
+std::vector<EGLPlatform> eglPlatformOrder(const char* request) {
+	const std::string r = request ? request : "";
+
+	if(r.empty() || r == "auto") return {EGLPlatform::Surfaceless, EGLPlatform::Device};
+	if(r == "surfaceless") return {EGLPlatform::Surfaceless};
+	if(r == "device") return {EGLPlatform::Device};
+
+	throw std::invalid_argument("OSGSLUG_EGL_PLATFORM=" + r + ": expected surfaceless, device or auto");
+}
 
 EGLGraphicsContext::EGLGraphicsContext(osg::GraphicsContext::Traits* traits) {
 	_traits = traits;
@@ -147,12 +188,22 @@ bool EGLGraphicsContext::realizeImplementation() {
 	if(_realized) return true;
 	if(!_valid) return false;
 
+	std::vector<EGLPlatform> order;
+
+	try {
+		order = eglPlatformOrder(std::getenv("OSGSLUG_EGL_PLATFORM"));
+	} catch(const std::invalid_argument& e) {
+		return fail(e.what());
+	}
+
 	std::string tried;
-	EGLDisplay display = openDisplay(tried);
+	EGLDisplay display = openDisplay(order, _eglPlatform, tried);
 
 	if(display == EGL_NO_DISPLAY) return fail("no EGL display: " + tried);
 
 	_display = display;
+
+	if(const char* vendor = eglQueryString(display, EGL_VENDOR)) _eglVendor = vendor;
 
 	if(!eglBindAPI(EGL_OPENGL_API)) return fail("desktop OpenGL is not available through EGL");
 
@@ -195,7 +246,15 @@ bool EGLGraphicsContext::realizeImplementation() {
 	using GetString = const unsigned char* (*)(unsigned int);
 	const auto getString = reinterpret_cast<GetString>(eglGetProcAddress("glGetString"));
 
-	_glVersion = getString ? parseVersion(reinterpret_cast<const char*>(getString(0x1F02 /* GL_VERSION */))) : 0.0;
+	const auto text = [&](unsigned int name) {
+		const char* value = getString ? reinterpret_cast<const char*>(getString(name)) : nullptr;
+
+		return std::string(value ? value : "");
+	};
+
+	_glVersion = parseVersion(text(0x1F02 /* GL_VERSION */).c_str());
+	_glVendor = text(0x1F00 /* GL_VENDOR */);
+	_glRenderer = text(0x1F01 /* GL_RENDERER */);
 
 	eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
 

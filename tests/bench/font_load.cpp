@@ -1,13 +1,11 @@
-// Load + build of DejaVu Sans through the FreeType backend: time, glyphs, curves and atlas bytes,
-// beside what the slughorn 1.x library measured on this kind of machine for the same work
-// (docs/DESIGN.md). Prints numbers; never a pass/fail test.
+// Load + build of DejaVu Sans through the FreeType backend: time, glyphs, curves and atlas bytes.
+// Prints only what it measures (other libraries' figures, measured elsewhere, are not comparable
+// run for run); never a pass/fail test.
 //
 //   ./build.sh bench font_load
 //
-// Counters: glyphs and curves stored, atlas_bytes (curve + band + gradient texture bytes),
-// ms (mean wall time of one load + build), x_faster_than_1x (1.x time / ms) and
-// bytes_vs_1x (atlas_bytes / 1.x .slugb bytes; the 1.x figure is its file, so it also holds
-// per-shape records the textures do not).
+// Counters: glyphs and curves stored, atlas_bytes (curve + band + gradient texture bytes) and
+// ms (mean wall time of one load + build).
 
 #include <benchmark/benchmark.h>
 
@@ -22,11 +20,6 @@ namespace {
 
 const std::string FONT = SLUGHORN_DATA_DIR "/DejaVuSans.ttf";
 
-// The slughorn 1.x numbers (DejaVu Sans, g++ -O2, this kind of machine).
-constexpr double V1_ASCII_MS = 0.57;
-constexpr double V1_CHARMAP_MS = 51.0;
-constexpr double V1_CHARMAP_BYTES = 17.0e6;
-
 enum class GlyphSet { Ascii, Charmap };
 
 std::size_t load(GlyphSet set, slughorn::Atlas& atlas) {
@@ -40,8 +33,8 @@ std::size_t atlasBytes(const slughorn::Atlas& atlas) {
 	return t.curveTexture.bytes.size() + t.bandTexture.bytes.size() + t.gradientTexture.bytes.size();
 }
 
-// One load + build per iteration; the 1.x comparison from the measured mean.
-void loadAndBuild(benchmark::State& state, GlyphSet set, double v1Ms, double v1Bytes) {
+// One load + build per iteration.
+void loadAndBuild(benchmark::State& state, GlyphSet set) {
 	std::size_t glyphs = 0;
 	std::size_t curves = 0;
 	std::size_t bytes = 0;
@@ -66,9 +59,6 @@ void loadAndBuild(benchmark::State& state, GlyphSet set, double v1Ms, double v1B
 	state.counters["curves"] = static_cast<double>(curves);
 	state.counters["atlas_bytes"] = static_cast<double>(bytes);
 	state.counters["ms"] = ms;
-	state.counters["x_faster_than_1x"] = v1Ms / ms;
-
-	if(v1Bytes > 0) state.counters["bytes_vs_1x"] = static_cast<double>(bytes) / v1Bytes;
 }
 
 // The two halves apart, to see where the time goes.
@@ -94,17 +84,14 @@ void buildOnly(benchmark::State& state, GlyphSet set) {
 void printContext() {
 	benchmark::AddCustomContext("build_type", SLUGHORN_BUILD_TYPE);
 	benchmark::AddCustomContext("font", FONT);
-	benchmark::AddCustomContext("slughorn_1x",
-		"ascii 0.57 ms, charmap 51 ms for 5,918 glyphs / 141,545 curves, .slugb 17.0 MB");
 }
 
 const int CONTEXT = (printContext(), 0);
 
 } // namespace
 
-BENCHMARK_CAPTURE(loadAndBuild, ascii, GlyphSet::Ascii, V1_ASCII_MS, 0.0)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(loadAndBuild, charmap, GlyphSet::Charmap, V1_CHARMAP_MS, V1_CHARMAP_BYTES)
-	->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(loadAndBuild, ascii, GlyphSet::Ascii)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(loadAndBuild, charmap, GlyphSet::Charmap)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(loadOnly, ascii, GlyphSet::Ascii)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(loadOnly, charmap, GlyphSet::Charmap)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(buildOnly, ascii, GlyphSet::Ascii)->Unit(benchmark::kMillisecond);

@@ -1,15 +1,28 @@
 #pragma once
 
 // An osg::GraphicsContext over an EGL pbuffer: OpenSceneGraph renders with no window system
-// (Mesa's surfaceless platform, falling back to the device platform). Give a Viewer's camera
-// this context, or ask osg::GraphicsContext::createGraphicsContext for the "EGL" windowing
-// system after registerEGLWindowingSystem().
+// (Mesa's surfaceless platform, falling back to the device platform; OSGSLUG_EGL_PLATFORM picks
+// one). Give a Viewer's camera this context, or ask osg::GraphicsContext::createGraphicsContext
+// for the "EGL" windowing system after registerEGLWindowingSystem().
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include <osg/GraphicsContext>
 
 namespace osgSlug {
+
+// The EGL platforms a context can open a display on.
+enum class EGLPlatform : uint8_t {
+	Surfaceless, // EGL_PLATFORM_SURFACELESS_MESA: Mesa's drivers (llvmpipe without a GPU)
+	Device       // EGL_PLATFORM_DEVICE_EXT: an EGL device, hardware ones first (an NVIDIA GPU without X)
+};
+
+// The platforms realize() tries, in order, for a value of OSGSLUG_EGL_PLATFORM: "surfaceless" or
+// "device" only that one; unset, empty or "auto" surfaceless, then device. Throws
+// std::invalid_argument naming any other value.
+std::vector<EGLPlatform> eglPlatformOrder(const char* request);
 
 class EGLGraphicsContext: public osg::GraphicsContext {
 public:
@@ -27,6 +40,13 @@ public:
 
 	// The GL version of the realized context, e.g. 4.5 for "4.5 (Compatibility Profile)".
 	double glVersion() const { return _glVersion; }
+
+	// What the realized context runs on: the EGL platform opened ("surfaceless (Mesa)",
+	// "device 0 of 2"), EGL_VENDOR, GL_VENDOR and GL_RENDERER.
+	const std::string& eglPlatform() const { return _eglPlatform; }
+	const std::string& eglVendor() const { return _eglVendor; }
+	const std::string& glVendor() const { return _glVendor; }
+	const std::string& glRenderer() const { return _glRenderer; }
 
 	bool realizeImplementation() override;
 	bool isRealizedImplementation() const override { return _realized; }
@@ -52,6 +72,10 @@ private:
 	bool _valid = false;
 	bool _realized = false;
 	double _glVersion = 0.0;
+	std::string _eglPlatform;
+	std::string _eglVendor;
+	std::string _glVendor;
+	std::string _glRenderer;
 	std::string _error;
 };
 

@@ -14,7 +14,10 @@
 // layout differs from ours, so its error is taken after aligning each glyph by its ink
 // centroid and ink area. CPU times: best of 3 runs, one thread; GPU: ns/pixel from the median
 // frame less an empty frame's clear and read-back, over the pixels of the glyph cells, and
-// ms/frame as measured (all pages of the set).
+// ms/frame as measured (all pages of the set). A GPU draw time smaller than twice its standard
+// error (from the frames' spread) is measured again with more frames, up to 8 times as many,
+// and printed as "not resolved" if it stays below: it is then left out of the CSV's time column
+// and of the plot.
 
 #include <algorithm>
 #include <chrono>
@@ -41,6 +44,8 @@
 
 #include "../../slughorn/coverage_check.hpp"
 #include "../../slughorn/test_shapes.hpp"
+#include "../measure/machine.hpp"
+#include "../measure/timings.hpp"
 
 #if SLUGHORN_BENCH_GL
 #include <osg/Geode>
@@ -83,6 +88,7 @@ struct Point {
 	double nsPerPixel = 0;
 	double msPerFrame = 0; // GPU and osgText only
 	test::ErrorStats error;
+	bool timeResolved = true; // false: the GPU draw time was lost in the frame-time noise
 };
 
 GridFrame frameFor(const Curves& curves, double ppem) {
@@ -386,35 +392,31 @@ render::Grid cellOf(const osg::Image& image, const Item& item, const Cell& cell)
 	return g;
 }
 
-double medianFrameMs(osgSlug::HeadlessRenderer& renderer, osg::Node* scene, int frames, osg::ref_ptr<osg::Image>& last) {
+// How many times the requested frames a page may take to resolve its draw time.
+constexpr int MAX_FRAME_FACTOR = 8;
+
+// Frame times of `scene` (ms, each ending with the read-back), after 2 warm-up frames.
+bench::Timings frameTimes(osgSlug::HeadlessRenderer& renderer, osg::Node* scene, int frames, osg::ref_ptr<osg::Image>& last) {
 	renderer.setSceneData(scene);
 	renderer.render(2);
 
-	std::vector<double> times;
-
-	for(int i = 0; i < frames; i++) {
-		const auto start = Clock::now();
-
-		last = renderer.render(1);
-		times.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
-	}
+	const bench::Timings times = bench::timeMs(frames, [&] { last = renderer.render(1); });
 
 	renderer.setSceneData(nullptr);
-	std::sort(times.begin(), times.end());
 
-	return times[times.size() / 2];
+	return times;
 }
 
 // The summed median frame times of the pages: as measured, and less an empty page's (clear and
-// read-back) each.
+// read-back) each, with its error.
 struct PageTimes {
 	double ms = 0;
-	double drawMs = 0;
+	bench::Difference drawMs;
 };
 
 // Draws each page of the set's cells (`pageScene` builds the scene of the items on one page):
 // the times, and every item's grid.
-PageTimes renderPages(const Set& set, const std::vector<Cell>& cells, osgSlug::HeadlessRenderer& renderer, int frames, double emptyPageMs,
+PageTimes renderPages(const Set& set, const std::vector<Cell>& cells, osgSlug::HeadlessRenderer& renderer, int frames, const bench::Timings& emptyPage,
 	const std::function<osg::ref_ptr<osg::Node>(const std::vector<std::size_t>&)>& pageScene, std::vector<render::Grid>& grids) {
 	PageTimes times;
 
@@ -428,11 +430,16 @@ PageTimes renderPages(const Set& set, const std::vector<Cell>& cells, osgSlug::H
 		}
 
 		osg::ref_ptr<osg::Image> image;
+		const osg::ref_ptr<osg::Node> scene = pageScene(items);
+		bench::Timings frameMs = frameTimes(renderer, scene.get(), frames, image);
 
-		const double ms = medianFrameMs(renderer, pageScene(items).get(), frames, image);
+		// Too close to the empty page for the frames taken: take as many again, while allowed.
+		for(int taken = frames; !bench::medianDifference(frameMs, emptyPage).resolved() && frameMs.count() >= bench::Timings::MIN_SAMPLES_FOR_SPREAD &&
+			taken * 2 <= frames * MAX_FRAME_FACTOR; taken *= 2)
+			frameMs.add(frameTimes(renderer, scene.get(), taken, image));
 
-		times.ms += ms;
-		times.drawMs += std::max(0.0, ms - emptyPageMs);
+		times.ms += frameMs.median();
+		times.drawMs += bench::medianDifference(frameMs, emptyPage);
 
 		for(std::size_t i : items) grids[i] = cellOf(*image, set.items[i], cells[i]);
 	}
@@ -458,10 +465,18 @@ osg::ref_ptr<osgSlug::Atlas> gpuAtlas(const Set& set) {
 	return atlas;
 }
 
-Point gpuPoint(const Set& set, osgSlug::Atlas* atlas, osgSlug::HeadlessRenderer& renderer, double emptyPageMs, bool gl3, bool textMode, int frames) {
+// A point of a GPU or osgText renderer: ns/pixel only when its draw time was resolved.
+Point timedPoint(const Set& set, const std::string& name, const PageTimes& times, const test::ErrorStats& error) {
+	const bool resolved = times.drawMs.resolved();
+
+	return {set.name, name, set.items[0].frame.pixelsPerEm, resolved ? times.drawMs.value * 1e6 / double(set.pixels) : 0.0, times.ms, error, resolved};
+}
+
+Point gpuPoint(const Set& set, osgSlug::Atlas* atlas, osgSlug::HeadlessRenderer& renderer, const bench::Timings& emptyPage, bool gl3, bool textMode,
+	int frames) {
 	const std::vector<Cell> cells = layout(set);
 	std::vector<render::Grid> grids;
-	const PageTimes times = renderPages(set, cells, renderer, frames, emptyPageMs, [&](const std::vector<std::size_t>& items) {
+	const PageTimes times = renderPages(set, cells, renderer, frames, emptyPage, [&](const std::vector<std::size_t>& items) {
 		CompositeShape composite;
 
 		for(std::size_t i : items) {
@@ -491,7 +506,7 @@ Point gpuPoint(const Set& set, osgSlug::Atlas* atlas, osgSlug::HeadlessRenderer&
 	}, grids);
 	const std::string name = std::string("GPU ") + (gl3 ? "GL3" : "SSBO") + (textMode ? " text mode" : "");
 
-	return {set.name, name, set.items[0].frame.pixelsPerEm, times.drawMs * 1e6 / double(set.pixels), times.ms, errorOf(set, grids)};
+	return timedPoint(set, name, times, errorOf(set, grids));
 }
 
 // Error of a rendering whose glyph placement is not ours: the exact coverage is recomputed on
@@ -524,11 +539,11 @@ test::ErrorStats alignedError(const Item& item, const render::Grid& rendered) {
 	return test::compare(rendered, exact::coverage(item.curves, matched, item.rule));
 }
 
-Point osgTextPoint(const Set& set, osgSlug::HeadlessRenderer& renderer, double emptyPageMs, osgText::Font* font, int resolution,
+Point osgTextPoint(const Set& set, osgSlug::HeadlessRenderer& renderer, const bench::Timings& emptyPage, osgText::Font* font, int resolution,
 	const std::string& name, int frames) {
 	const std::vector<Cell> cells = layout(set);
 	std::vector<render::Grid> grids;
-	const PageTimes times = renderPages(set, cells, renderer, frames, emptyPageMs, [&](const std::vector<std::size_t>& items) {
+	const PageTimes times = renderPages(set, cells, renderer, frames, emptyPage, [&](const std::vector<std::size_t>& items) {
 		osg::ref_ptr<osg::Geode> geode = new osg::Geode;
 
 		for(std::size_t i : items) {
@@ -550,14 +565,18 @@ Point osgTextPoint(const Set& set, osgSlug::HeadlessRenderer& renderer, double e
 
 	for(std::size_t i = 0; i < set.items.size(); i++) test::accumulate(total, alignedError(set.items[i], grids[i]));
 
-	return {set.name, name, set.items[0].frame.pixelsPerEm, times.drawMs * 1e6 / double(set.pixels), times.ms, total};
+	return timedPoint(set, name, times, total);
 }
 #endif
 
 // ---- Output --------------------------------------------------------------------------------
 
 void printPoint(const Point& p) {
-	std::printf("  %-12s %5.0f  %-26s %10.2f %9s %9.5f %9.5f %7.4f %8zu\n", p.set.c_str(), p.pixelsPerEm, p.renderer.c_str(), p.nsPerPixel,
+	char time[32] = "not resolved";
+
+	if(p.timeResolved) std::snprintf(time, sizeof time, "%.2f", p.nsPerPixel);
+
+	std::printf("  %-12s %5.0f  %-26s %12s %9s %9.5f %9.5f %7.4f %8zu\n", p.set.c_str(), p.pixelsPerEm, p.renderer.c_str(), time,
 		p.msPerFrame > 0 ? std::to_string(p.msPerFrame).substr(0, 8).c_str() : "-", p.error.meanAbs, p.error.rms, p.error.max, p.error.streaks);
 }
 
@@ -567,7 +586,11 @@ void writeCsv(const std::string& path, const std::vector<Point>& points) {
 	out << "set,renderer,pixels_per_em,ns_per_pixel,ms_per_frame,mae,rms,max_error,streaks,pixels\n";
 
 	for(const Point& p : points) {
-		out << p.set << ',' << p.renderer << ',' << p.pixelsPerEm << ',' << p.nsPerPixel << ',' << p.msPerFrame << ',' << p.error.meanAbs << ','
+		out << p.set << ',' << p.renderer << ',' << p.pixelsPerEm << ',';
+
+		if(p.timeResolved) out << p.nsPerPixel;
+
+		out << ',' << p.msPerFrame << ',' << p.error.meanAbs << ','
 			<< p.error.rms << ',' << p.error.max << ',' << p.error.streaks << ',' << p.error.pixels << '\n';
 	}
 }
@@ -580,9 +603,9 @@ void writePlot(const std::string& path, const std::vector<Point>& points) {
 
 	std::vector<Point> plotted;
 
-	// A GPU page that drew no slower than an empty one has no time to plot.
+	// A GPU draw time lost in the noise has no place on the time axis.
 	for(const Point& p : points) {
-		if(p.nsPerPixel > 0) plotted.push_back(p);
+		if(p.timeResolved && p.nsPerPixel > 0) plotted.push_back(p);
 	}
 
 	for(const Point& p : plotted) {
@@ -718,15 +741,8 @@ int main(int argc, char** argv) {
 		}
 	}
 
-	double load[3] = {0, 0, 0};
-
-	if(std::FILE* f = std::fopen("/proc/loadavg", "r")) {
-		if(std::fscanf(f, "%lf %lf %lf", &load[0], &load[1], &load[2]) != 3) load[0] = load[1] = load[2] = -1;
-		std::fclose(f);
-	}
-
-	std::printf("slughorn_bench_accuracy: build %s, %u hardware threads, load average %.2f %.2f %.2f; CPU best of 3, GPU median of %d frames\n",
-		SLUGHORN_BUILD_TYPE, std::thread::hardware_concurrency(), load[0], load[1], load[2], frames);
+	std::printf("slughorn_bench_accuracy: %s; build %s; CPU best of 3, GPU median of %d frames (up to %d to resolve a draw time)\n",
+		bench::describeMachine().c_str(), SLUGHORN_BUILD_TYPE, frames, frames * MAX_FRAME_FACTOR);
 
 	const std::string fontPath = SLUGHORN_DATA_DIR "/DejaVuSans.ttf";
 	Atlas font;
@@ -754,14 +770,16 @@ int main(int argc, char** argv) {
 
 	renderer->camera()->setProjectionMatrixAsOrtho(0, PAGE, 0, PAGE, -1, 1);
 
+	// The empty page's median is subtracted from every page: measure it closely.
 	osg::ref_ptr<osg::Image> emptyImage;
-	const double emptyPageMs = medianFrameMs(*renderer, new osg::Geode, std::max(frames, 5), emptyImage);
+	const osg::ref_ptr<osg::Node> emptyScene = new osg::Geode;
+	const bench::Timings emptyPage = frameTimes(*renderer, emptyScene.get(), std::max(frames * MAX_FRAME_FACTOR, 20), emptyImage);
 
-	std::printf("GPU: %dx%d pages; an empty page (clear + read-back) takes %.2f ms and is subtracted from every GPU and osgText time\n", PAGE, PAGE,
-		emptyPageMs);
+	std::printf("GPU: %s on %s; %dx%d pages; an empty page (clear + read-back) takes %s ms (median [p10 .. p90] of %zu frames) and is subtracted from every GPU and osgText time\n",
+		renderer->context()->glRenderer().c_str(), renderer->context()->eglPlatform().c_str(), PAGE, PAGE, emptyPage.medianAndSpread().c_str(), emptyPage.count());
 #endif
 
-	std::printf("  %-12s %5s  %-26s %10s %9s %9s %9s %7s %8s\n", "set", "px/em", "renderer", "ns/pixel", "ms/frame", "MAE", "RMS", "max", "streaks");
+	std::printf("  %-12s %5s  %-26s %12s %9s %9s %9s %7s %8s\n", "set", "px/em", "renderer", "ns/pixel", "ms/frame", "MAE", "RMS", "max", "streaks");
 
 	for(double ppem : sizes) {
 		for(const auto& [setName, shapes] : {std::pair{std::string("DejaVu ASCII"), glyphs}, std::pair{std::string("Canvas set"), canvas}}) {
@@ -782,12 +800,12 @@ int main(int argc, char** argv) {
 			const osg::ref_ptr<osgSlug::Atlas> atlas = gpuAtlas(set);
 
 			for(bool gl3 : {false, true}) {
-				for(bool textMode : {false, true}) add(gpuPoint(set, atlas.get(), *renderer, emptyPageMs, gl3, textMode, frames));
+				for(bool textMode : {false, true}) add(gpuPoint(set, atlas.get(), *renderer, emptyPage, gl3, textMode, frames));
 			}
 
 			if(setName == "DejaVu ASCII") {
-				add(osgTextPoint(set, *renderer, emptyPageMs, osgTextFont.get(), int(ppem), "osgText 1x", frames));
-				add(osgTextPoint(set, *renderer, emptyPageMs, osgTextFont.get(), std::max(2, int(ppem / 8)), "osgText 8x magnified", frames));
+				add(osgTextPoint(set, *renderer, emptyPage, osgTextFont.get(), int(ppem), "osgText 1x", frames));
+				add(osgTextPoint(set, *renderer, emptyPage, osgTextFont.get(), std::max(2, int(ppem / 8)), "osgText 8x magnified", frames));
 			}
 #endif
 		}

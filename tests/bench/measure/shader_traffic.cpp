@@ -1,0 +1,272 @@
+#include "shader_traffic.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+#include <slughorn/detail/texture_layout.hpp>
+
+namespace slughorn::bench {
+
+namespace {
+
+// slug_fragment.glsl's SLUG_TEXT_SAMPLES, in pixels along screen x and y.
+constexpr float TEXT_SAMPLES[4][2] = {{0.125f, 0.375f}, {-0.375f, 0.125f}, {-0.125f, -0.375f}, {0.375f, -0.125f}};
+
+// slug_bandIndex's first step: the band (direct axis) or slot (indirect axis) of a coordinate.
+uint32_t indexOf(slug_t local, slug_t scale, slug_t offset, uint32_t max) {
+	return uint32_t(std::clamp(local * scale + offset, 0.0f, cv(max)));
+}
+
+} // namespace
+
+std::string_view fetchName(Fetch kind) {
+	switch(kind) {
+	case Fetch::IndirectionSlot: return "slot";
+	case Fetch::CellState: return "cell";
+	case Fetch::BandHeader: return "header";
+	case Fetch::CurveList: return "list";
+	case Fetch::CurveTexel: return "curve";
+	case Fetch::GradientRamp: return "ramp";
+	case Fetch::Count: break;
+	}
+
+	return "?";
+}
+
+uint32_t Traffic::totalFetches() const {
+	uint32_t total = 0;
+
+	for(uint32_t n : fetches) total += n;
+
+	return total;
+}
+
+void Traffic::addIndependent(const Traffic& other) {
+	for(std::size_t k = 0; k < FETCH_KINDS; k++) fetches[k] += other.fetches[k];
+
+	curves += other.curves;
+	chain = std::max(chain, other.chain);
+}
+
+void SceneTraffic::add(const Traffic& fragment) {
+	fragments++;
+
+	for(std::size_t k = 0; k < FETCH_KINDS; k++) fetches[k] += fragment.fetches[k];
+
+	curves += fragment.curves;
+	chainSum += fragment.chain;
+	longestChain = std::max(longestChain, fragment.chain);
+}
+
+uint64_t SceneTraffic::totalFetches() const {
+	uint64_t total = 0;
+
+	for(uint64_t n : fetches) total += n;
+
+	return total;
+}
+
+double SceneTraffic::fetchesPerFragment() const {
+	return fragments ? double(totalFetches()) / double(fragments) : 0.0;
+}
+
+double SceneTraffic::fetchesPerFragment(Fetch kind) const {
+	return fragments ? double(fetches[std::size_t(kind)]) / double(fragments) : 0.0;
+}
+
+double SceneTraffic::curvesPerFragment() const {
+	return fragments ? double(curves) / double(fragments) : 0.0;
+}
+
+double SceneTraffic::meanChain() const {
+	return fragments ? double(chainSum) / double(fragments) : 0.0;
+}
+
+ShaderTrafficModel::ShaderTrafficModel(const Atlas& atlas): _atlas(atlas) {
+	if(!atlas.is_built()) throw std::logic_error("ShaderTrafficModel: the atlas is not built");
+}
+
+uint32_t ShaderTrafficModel::bandChannel(std::size_t texel, uint32_t channel) const {
+	const std::vector<uint8_t>& bytes = _atlas.getBandTextureData().bytes;
+	const std::size_t at = (texel * layout::CHANNELS + channel) * 2;
+
+	if(at + 1 >= bytes.size()) throw std::out_of_range("ShaderTrafficModel: band texel " + std::to_string(texel) + " is outside the band texture");
+
+	return uint32_t(bytes[at]) | uint32_t(bytes[at + 1]) << 8;
+}
+
+float ShaderTrafficModel::curveChannel(std::size_t texel, uint32_t channel) const {
+	const std::vector<uint8_t>& bytes = _atlas.getCurveTextureData().bytes;
+	const std::size_t at = (texel * layout::CHANNELS + channel) * sizeof(float);
+	float value = 0;
+
+	if(at + sizeof(float) > bytes.size()) throw std::out_of_range("ShaderTrafficModel: curve texel " + std::to_string(texel) + " is outside the curve texture");
+
+	std::memcpy(&value, bytes.data() + at, sizeof value);
+
+	return value;
+}
+
+Traffic ShaderTrafficModel::coverage(const Shape& shape, slug_t localX, slug_t localY, slug_t ppuX, slug_t ppuY) const {
+	Traffic traffic;
+
+	if(shape.empty()) return traffic;
+
+	const std::size_t block = std::size_t(shape.bandTexY) * _atlas.getBandTextureData().width + shape.bandTexX;
+	const std::size_t curveBase = std::size_t(shape.curveTexY) * _atlas.getCurveTextureData().width + shape.curveTexX;
+	const uint32_t tableX = shape.bandIndirectY ? layout::INDIRECTION_TEXELS : 0u;
+	const uint32_t headerBase = layout::headerStart(shape.bandIndirectX, shape.bandIndirectY);
+	const auto slotBand = [&](uint32_t tableTexel, uint32_t slot) { return bandChannel(block + tableTexel + slot / layout::CHANNELS, slot % layout::CHANNELS); };
+
+	// Counts a fetch that waits for values of level `after` (0: none fetched) and returns its level.
+	const auto fetch = [&](Fetch kind, uint32_t after) {
+		traffic.fetches[std::size_t(kind)]++;
+		traffic.chain = std::max(traffic.chain, after + 1);
+
+		return after + 1;
+	};
+
+	// slug_findBands: each axis' band, through its table on an indirect axis.
+	const uint32_t slotY = indexOf(localY, shape.bandScaleY, shape.bandOffsetY, shape.bandMaxY);
+	const uint32_t slotX = indexOf(localX, shape.bandScaleX, shape.bandOffsetX, shape.bandMaxX);
+	const uint32_t bandY = shape.bandIndirectY ? slotBand(0, slotY) : slotY;
+	const uint32_t bandX = shape.bandIndirectX ? slotBand(tableX, slotX) : slotX;
+	const uint32_t levelY = shape.bandIndirectY ? fetch(Fetch::IndirectionSlot, 0) : 0u;
+	const uint32_t levelX = shape.bandIndirectX ? fetch(Fetch::IndirectionSlot, 0) : 0u;
+	// The level of the fetched values that decide whether the band lists are read at all.
+	uint32_t gate = 0;
+
+	// slug_constantCell. The shape record's band counts and cell base are per-vertex values.
+	if(shape.bandCells) {
+		const slug_t reachX = 0.5f * shape.bandScaleX / ppuX;
+		const slug_t reachY = 0.5f * shape.bandScaleY / ppuY;
+
+		if(!(std::max(reachX, reachY) > 0.25f)) {
+			const auto inCell = [&](slug_t local, slug_t scale, slug_t offset, slug_t reach, uint32_t max, bool indirect, uint32_t tableTexel) {
+				const slug_t index = local * scale + offset;
+				const auto lo = uint32_t(std::clamp(index - reach, 0.0f, cv(max)));
+				const auto hi = uint32_t(std::clamp(index + reach, 0.0f, cv(max)));
+
+				if(lo == hi) return true;
+				if(!indirect) return false;
+
+				gate = std::max(gate, fetch(Fetch::IndirectionSlot, 0));
+				fetch(Fetch::IndirectionSlot, 0);
+
+				return slotBand(tableTexel, lo) == slotBand(tableTexel, hi);
+			};
+			const bool inX = inCell(localX, shape.bandScaleX, shape.bandOffsetX, reachX, shape.bandMaxX, shape.bandIndirectX, tableX);
+			const bool inY = inCell(localY, shape.bandScaleY, shape.bandOffsetY, reachY, shape.bandMaxY, shape.bandIndirectY, 0);
+
+			if(inX && inY) {
+				const auto bands = [&](bool indirect, uint32_t max, uint32_t tableTexel) {
+					return indirect ? slotBand(tableTexel, layout::INDIRECTION_SLOTS - 1) + 1 : max + 1;
+				};
+				const uint32_t bandsY = bands(shape.bandIndirectY, shape.bandMaxY, 0);
+				const uint32_t cellBase = headerBase + layout::headerTexels(bandsY + bands(shape.bandIndirectX, shape.bandMaxX, tableX));
+				const uint32_t cell = bandX * bandsY + bandY;
+				const uint32_t state = (bandChannel(block + cellBase + cell / layout::CELLS_PER_TEXEL, cell / layout::CELLS_PER_CHANNEL % layout::CHANNELS) >>
+					(cell % layout::CELLS_PER_CHANNEL * 2)) & 3u;
+
+				gate = fetch(Fetch::CellState, std::max({levelX, levelY, gate}));
+
+				if(state != 0) return traffic;
+			}
+		}
+	}
+
+	const uint32_t bandsY = shape.bandIndirectY ? slotBand(0, layout::INDIRECTION_SLOTS - 1) + 1 : shape.bandMaxY + 1;
+
+	// One band's list, walked until its count or the first curve wholly behind the ray.
+	const auto walk = [&](uint32_t header, uint32_t bandLevel, bool horizontal) {
+		const std::size_t headerTexel = block + headerBase + header / layout::HEADERS_PER_TEXEL;
+		const uint32_t channel = header % layout::HEADERS_PER_TEXEL * 2;
+		const uint32_t count = bandChannel(headerTexel, channel);
+		const uint32_t list = bandChannel(headerTexel, channel + 1);
+		const uint32_t headerLevel = fetch(Fetch::BandHeader, std::max(bandLevel, gate));
+		const slug_t local = horizontal ? localX : localY;
+		const slug_t ppu = horizontal ? ppuX : ppuY;
+		// The level of the value that decided the walk goes on: the count, then each curve.
+		uint32_t decided = headerLevel;
+
+		for(uint32_t i = 0; i < count; i += layout::REFS_PER_TEXEL) {
+			const std::size_t refsTexel = block + list + i / layout::REFS_PER_TEXEL;
+			const uint32_t refsLevel = fetch(Fetch::CurveList, decided);
+
+			for(uint32_t k = 0; k < layout::REFS_PER_TEXEL && i + k < count; k++) {
+				const std::size_t curve = curveBase + bandChannel(refsTexel, k);
+				const uint32_t first = horizontal ? 0u : 1u;
+
+				// (p1, p2) and p3: two fetches, side by side.
+				decided = fetch(Fetch::CurveTexel, std::max(refsLevel, decided));
+				fetch(Fetch::CurveTexel, decided - 1);
+
+				// coverage::behindRay on max(p1, p2, p3) along the ray, relative to the sample.
+				const slug_t along = std::max({curveChannel(curve, first) - local, curveChannel(curve, first + 2) - local, curveChannel(curve + 1, first) - local});
+
+				if(along * ppu < -0.5f) return;
+
+				traffic.curves++;
+			}
+		}
+	};
+
+	walk(bandY, levelY, true);
+	walk(bandsY + bandX, levelX, false);
+
+	return traffic;
+}
+
+Traffic ShaderTrafficModel::fragment(const Shape& shape, slug_t localX, slug_t localY, slug_t ppu, bool textMode) const {
+	if(!textMode) return coverage(shape, localX, localY, ppu, ppu);
+
+	Traffic traffic;
+	const slug_t step = 1.0f / ppu;
+
+	for(const auto& sample : TEXT_SAMPLES)
+		traffic.addIndependent(coverage(shape, localX + step * sample[0], localY + step * sample[1], ppu * 2.0f, ppu * 2.0f));
+
+	return traffic;
+}
+
+void ShaderTrafficModel::addComposite(SceneTraffic& scene, const CompositeShape& composite, double originX, double originY, uint32_t width,
+	uint32_t height, bool textMode) const {
+	for(const Layer& layer : composite.layers) {
+		const Shape* shape = _atlas.getShape(layer.key);
+
+		if(!shape || shape->empty() || !layer.visible || !(layer.scale > 0)) continue;
+
+		// ShapeDrawable's em box grown by the layer's expand, on screen, dilated.
+		const double scale = layer.scale;
+		const double left = originX + double(layer.transform.x) + (double(shape->bearingX) - double(layer.expand)) * scale - DILATION_PIXELS;
+		const double right = originX + double(layer.transform.x) + (double(shape->bearingX) + double(shape->width) + double(layer.expand)) * scale + DILATION_PIXELS;
+		const double bottom = originY + double(layer.transform.y) + (double(shape->bearingY) - double(shape->height) - double(layer.expand)) * scale - DILATION_PIXELS;
+		const double top = originY + double(layer.transform.y) + (double(shape->bearingY) + double(layer.expand)) * scale + DILATION_PIXELS;
+		// Pixels whose centers c satisfy low <= c < high.
+		const auto first = [](double low, uint32_t size) { return uint32_t(std::clamp(std::ceil(low - 0.5), 0.0, double(size))); };
+		const slug_t ppu = cv(scale * double(shape->frameSize));
+
+		for(uint32_t row = first(bottom, height); row < first(top, height); row++) {
+			for(uint32_t col = first(left, width); col < first(right, width); col++) {
+				slug_t localX = 0;
+				slug_t localY = 0;
+
+				shape->toLocal((double(col) + 0.5 - originX - double(layer.transform.x)) / scale, (double(row) + 0.5 - originY - double(layer.transform.y)) / scale,
+					localX, localY);
+
+				Traffic traffic = fragment(*shape, localX, localY, ppu, textMode);
+
+				if(layer.gradientId != 0) {
+					traffic.fetches[std::size_t(Fetch::GradientRamp)]++;
+					traffic.chain = std::max(traffic.chain, 1u);
+				}
+
+				scene.add(traffic);
+			}
+		}
+	}
+}
+
+} // namespace slughorn::bench

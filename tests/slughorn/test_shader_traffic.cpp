@@ -1,0 +1,194 @@
+// The benches' CPU model of the shader's texture traffic (tests/bench/measure/shader_traffic):
+// counts worked out by hand on a unit square, and its curves per pixel against the CPU
+// renderer's (the same traversal) on curved shapes.
+
+#include <gtest/gtest.h>
+
+#include <slughorn/atlas.hpp>
+#include <slughorn/render.hpp>
+
+#include "../bench/measure/shader_traffic.hpp"
+#include "test_shapes.hpp"
+
+using namespace slughorn;
+using bench::Fetch;
+using bench::ShaderTrafficModel;
+using bench::Traffic;
+
+namespace {
+
+uint32_t fetches(const Traffic& t, Fetch kind) {
+	return t.fetches[std::size_t(kind)];
+}
+
+// The unit square as the only shape (local units = em), with the given band layout.
+struct Square {
+	Atlas atlas{64};
+	const Shape* shape = nullptr;
+
+	explicit Square(uint32_t bandsX, uint32_t bandsY, std::vector<slug_t> splitsX = {}) {
+		Atlas::ShapeInfo info;
+
+		info.curves = test::rectangle(0, 0, 1, 1);
+		info.autoMetrics = false;
+		info.numBandsX = bandsX;
+		info.numBandsY = bandsY;
+		info.splitsX = std::move(splitsX);
+		atlas.addShape(Key("square"), info);
+		atlas.build();
+		shape = atlas.getShape(Key("square"));
+	}
+};
+
+} // namespace
+
+// One band per axis: each ray reads its header, one list texel and the two edges across it
+// (the near edge evaluated, the far one fetched and found behind the ray). Chain: header ->
+// list -> near edge -> far edge (fetched only because the near edge was not behind).
+TEST(ShaderTraffic, OneBandPerAxisReadsHeaderListAndBothEdges) {
+	const Square square(1, 1);
+
+	ASSERT_FALSE(square.shape->bandCells);
+	ASSERT_FALSE(square.shape->bandIndirectX);
+
+	const ShaderTrafficModel model(square.atlas);
+	const Traffic t = model.coverage(*square.shape, 0.5f, 0.5f, 10.0f, 10.0f);
+
+	EXPECT_EQ(fetches(t, Fetch::BandHeader), 2u);
+	EXPECT_EQ(fetches(t, Fetch::CurveList), 2u);
+	EXPECT_EQ(fetches(t, Fetch::CurveTexel), 8u);
+	EXPECT_EQ(t.totalFetches(), 12u);
+	EXPECT_EQ(t.curves, 2u);
+	EXPECT_EQ(t.chain, 4u);
+
+	// 0.2 px from the left edge: the horizontal ray evaluates both edges, the fetches stay.
+	const Traffic nearLeft = model.coverage(*square.shape, 0.02f, 0.5f, 10.0f, 10.0f);
+
+	EXPECT_EQ(nearLeft.totalFetches(), 12u);
+	EXPECT_EQ(nearLeft.curves, 3u);
+	EXPECT_EQ(nearLeft.chain, 4u);
+}
+
+// 4 x 4 uniform bands: the inner cells are constant, so a sample whose half-pixel window stays in
+// one reads one cell texel and nothing else; a window wider than a quarter band skips the table.
+TEST(ShaderTraffic, ConstantCellReadsOneTexel) {
+	const Square square(4, 4);
+
+	ASSERT_TRUE(square.shape->bandCells);
+
+	const ShaderTrafficModel model(square.atlas);
+	const Traffic inside = model.coverage(*square.shape, 0.375f, 0.375f, 100.0f, 100.0f);
+
+	EXPECT_EQ(inside.totalFetches(), 1u);
+	EXPECT_EQ(fetches(inside, Fetch::CellState), 1u);
+	EXPECT_EQ(inside.curves, 0u);
+	EXPECT_EQ(inside.chain, 1u);
+
+	// 4 px per unit: the window reaches half a band, so both lists are walked as with one band.
+	const Traffic wide = model.coverage(*square.shape, 0.375f, 0.375f, 4.0f, 4.0f);
+
+	EXPECT_EQ(fetches(wide, Fetch::CellState), 0u);
+	EXPECT_EQ(wide.totalFetches(), 12u);
+	EXPECT_EQ(wide.curves, 2u);
+	EXPECT_EQ(wide.chain, 4u);
+
+	// Text mode: four independent samples, all in the constant cell.
+	const Traffic text = model.fragment(*square.shape, 0.375f, 0.375f, 100.0f, true);
+
+	EXPECT_EQ(fetches(text, Fetch::CellState), 4u);
+	EXPECT_EQ(text.totalFetches(), 4u);
+	EXPECT_EQ(text.chain, 1u);
+}
+
+// Splits at 1/4 and 1/2 on x make that axis indirect (32 slots -> 3 bands): the band of a sample
+// costs a slot fetch, on which the cell fetch waits (chain 2). A window across a slot boundary
+// also compares the two slots' bands (two more fetches, same level).
+TEST(ShaderTraffic, IndirectAxisAddsSlotFetchesBeforeTheCell) {
+	const Square square(0, 4, {0.25f, 0.5f});
+
+	ASSERT_TRUE(square.shape->bandIndirectX);
+	ASSERT_FALSE(square.shape->bandIndirectY);
+	ASSERT_TRUE(square.shape->bandCells);
+
+	const ShaderTrafficModel model(square.atlas);
+	// x = 0.39: slot 12.48, its window (+-0.16 slot) inside slot 12.
+	const Traffic inSlot = model.coverage(*square.shape, 0.39f, 0.375f, 100.0f, 100.0f);
+
+	EXPECT_EQ(fetches(inSlot, Fetch::IndirectionSlot), 1u);
+	EXPECT_EQ(fetches(inSlot, Fetch::CellState), 1u);
+	EXPECT_EQ(inSlot.totalFetches(), 2u);
+	EXPECT_EQ(inSlot.chain, 2u);
+
+	// x = 13/32: the window spans slots 12 and 13, both band 1.
+	const Traffic acrossSlots = model.coverage(*square.shape, 13.0f / 32.0f, 0.375f, 100.0f, 100.0f);
+
+	EXPECT_EQ(fetches(acrossSlots, Fetch::IndirectionSlot), 3u);
+	EXPECT_EQ(fetches(acrossSlots, Fetch::CellState), 1u);
+	EXPECT_EQ(acrossSlots.chain, 2u);
+}
+
+// A composite's fragments: the quad of a 10 px square (expand 0) dilated by 0.75 px each side
+// covers the 12 x 12 pixel centers from 4.5 to 15.5 when placed at (5, 5).
+TEST(ShaderTraffic, CompositeShadesTheDilatedQuad) {
+	const Square square(1, 1);
+	const ShaderTrafficModel model(square.atlas);
+	CompositeShape composite;
+	Layer layer;
+
+	layer.key = Key("square");
+	layer.scale = 10;
+	layer.expand = 0;
+	layer.transform = {5, 5, 0};
+	composite.layers.push_back(layer);
+
+	bench::SceneTraffic scene;
+
+	model.addComposite(scene, composite, 0, 0, 64, 64, false);
+	EXPECT_EQ(scene.fragments, 144u);
+
+	// Clipped by the viewport: 8 columns (4.5 .. 11.5) remain.
+	bench::SceneTraffic clipped;
+
+	model.addComposite(clipped, composite, 0, 0, 12, 64, false);
+	EXPECT_EQ(clipped.fragments, 8u * 12u);
+}
+
+// The model walks the same lists as the CPU renderer (which mirrors the shader): the same
+// curves evaluated at every pixel of curved shapes with automatic bands and cells.
+TEST(ShaderTraffic, CurvesEvaluatedMatchTheCpuRenderer) {
+	Atlas atlas(256);
+	const std::vector<std::pair<Key, Curves>> shapes = {{Key("ring"), test::joined(test::circle(0.5, 0.5, 0.45, 16), test::circle(0.5, 0.5, 0.3, 16, true))},
+		{Key("rounded"), test::roundedRectangle(0.1, 0.2, 0.9, 0.7, 0.15)}, {Key("stroked"), test::strokedRoundedRect()}};
+
+	for(const auto& [key, curves] : shapes) {
+		Atlas::ShapeInfo info;
+
+		info.curves = curves;
+		atlas.addShape(key, info);
+	}
+
+	atlas.build();
+
+	const ShaderTrafficModel model(atlas);
+
+	for(const auto& [key, curves] : shapes) {
+		const render::Sampler sampler = render::decode(atlas, key);
+
+		for(const slug_t ppu : {8.0f, 40.0f, 300.0f}) {
+			uint64_t evaluated = 0;
+
+			for(int row = 0; row < 50; row++) {
+				for(int col = 0; col < 50; col++) {
+					const slug_t x = cv((col + 0.5) / 50.0);
+					const slug_t y = cv((row + 0.5) / 50.0);
+					const uint32_t expected = sampler.renderLocalBanded(x, y, ppu).iters;
+
+					ASSERT_EQ(model.coverage(sampler.shape(), x, y, ppu, ppu).curves, expected) << key.str() << " at (" << x << ", " << y << "), " << ppu << " px/unit";
+					evaluated += expected;
+				}
+			}
+
+			EXPECT_GT(evaluated, 0u) << key.str();
+		}
+	}
+}
