@@ -158,7 +158,7 @@ int main(int argc, char** argv) {
 		if(!s.curves.empty()) glyphs.emplace_back(s.key, s.curves);
 	}
 
-	std::printf("\nDejaVu Sans, %zu glyphs (1.x defaults: mean 8.5 'g', 11.0 '@', 9.8 'W')\n", glyphs.size());
+	std::printf("\nDejaVu Sans, %zu glyphs\n", glyphs.size());
 	std::printf("  %-22s %8s %6s %13s %13s %13s\n", "placement", "mean", "worst", "'g'", "'@'", "'W'");
 
 	for(const Strategy& strategy : strategies()) {
