@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <slughorn/atlas.hpp>
 #include <slughorn/render.hpp>
 
@@ -17,8 +19,26 @@ using bench::Traffic;
 
 namespace {
 
-uint32_t fetches(const Traffic& t, Fetch kind) {
-	return t.fetches[std::size_t(kind)];
+// What one evaluation is expected to cost, worked out by hand.
+struct Expected {
+	uint32_t slots = 0;
+	uint32_t cells = 0;
+	uint32_t headers = 0;
+	uint32_t lists = 0;
+	uint32_t curveTexels = 0;
+	uint32_t curves = 0;
+	uint32_t chain = 0;
+};
+
+void expectTraffic(const Traffic& t, const Expected& e) {
+	EXPECT_EQ(t.fetches[std::size_t(Fetch::IndirectionSlot)], e.slots);
+	EXPECT_EQ(t.fetches[std::size_t(Fetch::CellState)], e.cells);
+	EXPECT_EQ(t.fetches[std::size_t(Fetch::BandHeader)], e.headers);
+	EXPECT_EQ(t.fetches[std::size_t(Fetch::CurveList)], e.lists);
+	EXPECT_EQ(t.fetches[std::size_t(Fetch::CurveTexel)], e.curveTexels);
+	EXPECT_EQ(t.fetches[std::size_t(Fetch::GradientRamp)], 0u);
+	EXPECT_EQ(t.curves, e.curves);
+	EXPECT_EQ(t.chain, e.chain);
 }
 
 // The unit square as the only shape (local units = em), with the given band layout.
@@ -52,21 +72,11 @@ TEST(ShaderTraffic, OneBandPerAxisReadsHeaderListAndBothEdges) {
 	ASSERT_FALSE(square.shape->bandIndirectX);
 
 	const ShaderTrafficModel model(square.atlas);
-	const Traffic t = model.coverage(*square.shape, 0.5f, 0.5f, 10.0f, 10.0f);
 
-	EXPECT_EQ(fetches(t, Fetch::BandHeader), 2u);
-	EXPECT_EQ(fetches(t, Fetch::CurveList), 2u);
-	EXPECT_EQ(fetches(t, Fetch::CurveTexel), 8u);
-	EXPECT_EQ(t.totalFetches(), 12u);
-	EXPECT_EQ(t.curves, 2u);
-	EXPECT_EQ(t.chain, 4u);
+	expectTraffic(model.coverage(*square.shape, 0.5f, 0.5f, 10.0f, 10.0f), {.headers = 2, .lists = 2, .curveTexels = 8, .curves = 2, .chain = 4});
 
-	// 0.2 px from the left edge: the horizontal ray evaluates both edges, the fetches stay.
-	const Traffic nearLeft = model.coverage(*square.shape, 0.02f, 0.5f, 10.0f, 10.0f);
-
-	EXPECT_EQ(nearLeft.totalFetches(), 12u);
-	EXPECT_EQ(nearLeft.curves, 3u);
-	EXPECT_EQ(nearLeft.chain, 4u);
+	// 0.2 px from the left edge: the horizontal ray evaluates both edges; the fetches stay.
+	expectTraffic(model.coverage(*square.shape, 0.02f, 0.5f, 10.0f, 10.0f), {.headers = 2, .lists = 2, .curveTexels = 8, .curves = 3, .chain = 4});
 }
 
 // 4 x 4 uniform bands: the inner cells are constant, so a sample whose half-pixel window stays in
@@ -77,27 +87,14 @@ TEST(ShaderTraffic, ConstantCellReadsOneTexel) {
 	ASSERT_TRUE(square.shape->bandCells);
 
 	const ShaderTrafficModel model(square.atlas);
-	const Traffic inside = model.coverage(*square.shape, 0.375f, 0.375f, 100.0f, 100.0f);
 
-	EXPECT_EQ(inside.totalFetches(), 1u);
-	EXPECT_EQ(fetches(inside, Fetch::CellState), 1u);
-	EXPECT_EQ(inside.curves, 0u);
-	EXPECT_EQ(inside.chain, 1u);
+	expectTraffic(model.coverage(*square.shape, 0.375f, 0.375f, 100.0f, 100.0f), {.cells = 1, .chain = 1});
 
 	// 4 px per unit: the window reaches half a band, so both lists are walked as with one band.
-	const Traffic wide = model.coverage(*square.shape, 0.375f, 0.375f, 4.0f, 4.0f);
-
-	EXPECT_EQ(fetches(wide, Fetch::CellState), 0u);
-	EXPECT_EQ(wide.totalFetches(), 12u);
-	EXPECT_EQ(wide.curves, 2u);
-	EXPECT_EQ(wide.chain, 4u);
+	expectTraffic(model.coverage(*square.shape, 0.375f, 0.375f, 4.0f, 4.0f), {.headers = 2, .lists = 2, .curveTexels = 8, .curves = 2, .chain = 4});
 
 	// Text mode: four independent samples, all in the constant cell.
-	const Traffic text = model.fragment(*square.shape, 0.375f, 0.375f, 100.0f, true);
-
-	EXPECT_EQ(fetches(text, Fetch::CellState), 4u);
-	EXPECT_EQ(text.totalFetches(), 4u);
-	EXPECT_EQ(text.chain, 1u);
+	expectTraffic(model.fragment(*square.shape, 0.375f, 0.375f, 100.0f, true), {.cells = 4, .chain = 1});
 }
 
 // Splits at 1/4 and 1/2 on x make that axis indirect (32 slots -> 3 bands): the band of a sample
@@ -111,20 +108,12 @@ TEST(ShaderTraffic, IndirectAxisAddsSlotFetchesBeforeTheCell) {
 	ASSERT_TRUE(square.shape->bandCells);
 
 	const ShaderTrafficModel model(square.atlas);
-	// x = 0.39: slot 12.48, its window (+-0.16 slot) inside slot 12.
-	const Traffic inSlot = model.coverage(*square.shape, 0.39f, 0.375f, 100.0f, 100.0f);
 
-	EXPECT_EQ(fetches(inSlot, Fetch::IndirectionSlot), 1u);
-	EXPECT_EQ(fetches(inSlot, Fetch::CellState), 1u);
-	EXPECT_EQ(inSlot.totalFetches(), 2u);
-	EXPECT_EQ(inSlot.chain, 2u);
+	// x = 0.39: slot 12.48, its window (+-0.16 slot) inside slot 12.
+	expectTraffic(model.coverage(*square.shape, 0.39f, 0.375f, 100.0f, 100.0f), {.slots = 1, .cells = 1, .chain = 2});
 
 	// x = 13/32: the window spans slots 12 and 13, both band 1.
-	const Traffic acrossSlots = model.coverage(*square.shape, 13.0f / 32.0f, 0.375f, 100.0f, 100.0f);
-
-	EXPECT_EQ(fetches(acrossSlots, Fetch::IndirectionSlot), 3u);
-	EXPECT_EQ(fetches(acrossSlots, Fetch::CellState), 1u);
-	EXPECT_EQ(acrossSlots.chain, 2u);
+	expectTraffic(model.coverage(*square.shape, 13.0f / 32.0f, 0.375f, 100.0f, 100.0f), {.slots = 3, .cells = 1, .chain = 2});
 }
 
 // A composite's fragments: the quad of a 10 px square (expand 0) dilated by 0.75 px each side
@@ -168,6 +157,9 @@ TEST(ShaderTraffic, CurvesEvaluatedMatchTheCpuRenderer) {
 	}
 
 	atlas.build();
+
+	// The constant-cell exit is part of what is compared.
+	ASSERT_TRUE(std::any_of(atlas.shapes().begin(), atlas.shapes().end(), [](const Shape& s) { return s.bandCells; }));
 
 	const ShaderTrafficModel model(atlas);
 
