@@ -12,9 +12,11 @@
 // frame, and osgText (OSG's texture text) on the same page and labels. Ratios are only ever
 // taken between rows of this run.
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -62,12 +64,12 @@ void main() { fragColor = vec4(0.5); }
 )";
 
 // The vertex shader of the program on a compiled osgSlug drawable's StateSet.
-osg::Shader* vertexShaderOf(const osg::Drawable& drawable) {
-	const osg::StateSet* stateSet = drawable.getStateSet();
-	const auto* program = stateSet ? dynamic_cast<const osg::Program*>(stateSet->getAttribute(osg::StateAttribute::PROGRAM)) : nullptr;
+osg::Shader* vertexShaderOf(osg::Drawable& drawable) {
+	osg::StateSet* stateSet = drawable.getStateSet();
+	auto* program = stateSet ? dynamic_cast<osg::Program*>(stateSet->getAttribute(osg::StateAttribute::PROGRAM)) : nullptr;
 
 	for(unsigned i = 0; program && i < program->getNumShaders(); i++) {
-		if(program->getShader(i)->getType() == osg::Shader::VERTEX) return const_cast<osg::Shader*>(program->getShader(i));
+		if(program->getShader(i)->getType() == osg::Shader::VERTEX) return program->getShader(i);
 	}
 
 	throw std::runtime_error("the drawable's StateSet holds no program with a vertex shader");
@@ -313,54 +315,27 @@ int main(int argc, char** argv) {
 			SLUGHORN_BUILD_TYPE, frames, WARM_UP_FRAMES);
 		std::printf("\n  %-46s %9s %9s %9s %9s %9s\n", "ms per frame (labels: 1,000 \"Label N\" at 10 px)", "median", "p10", "p90", "min", "max");
 
+		const auto measure = [&](const char* name, osg::Node* scene) {
+			const Row row{name, frameTimes(renderer, scene, frames)};
+
+			printRow(row);
+
+			return row;
+		};
+
 		// The floor first, then the rest in a fixed order.
-		const Row pageFloor{"page: empty pass (SSBO quads)", frameTimes(renderer, emptyPass(geodeOf(ssboPage.get()).get(), vertexShader).get(), frames)};
-
-		printRow(pageFloor);
-
-		const Row clear{"clear + read-back only", frameTimes(renderer, new osg::Geode, frames)};
-
-		printRow(clear);
-
-		const Row pageSSBO{"page: osgSlug SSBO", frameTimes(renderer, geodeOf(ssboPage.get()).get(), frames)};
-
-		printRow(pageSSBO);
-
-		const Row pageGL3{"page: osgSlug GL3", frameTimes(renderer, geodeOf(slugDrawable(atlas.get(), Path::GL3, page, false).get()).get(), frames)};
-
-		printRow(pageGL3);
-
-		const Row pageText{"page: osgSlug SSBO text mode", frameTimes(renderer, geodeOf(slugDrawable(atlas.get(), Path::SSBO, page, true).get()).get(), frames)};
-
-		printRow(pageText);
-
-		const Row pageOsgText{"page: osgText", frameTimes(renderer, geodeOf(osgTextPage.get()).get(), frames)};
-
-		printRow(pageOsgText);
-
-		const Row atFloor{"'@': empty pass (SSBO quad)", frameTimes(renderer, emptyPass(geodeOf(ssboAt.get()).get(), vertexShader).get(), frames)};
-
-		printRow(atFloor);
-
-		const Row atSSBO{"'@': osgSlug SSBO", frameTimes(renderer, geodeOf(ssboAt.get()).get(), frames)};
-
-		printRow(atSSBO);
-
-		const Row atGL3{"'@': osgSlug GL3", frameTimes(renderer, geodeOf(slugDrawable(atlas.get(), Path::GL3, at, false).get()).get(), frames)};
-
-		printRow(atGL3);
-
-		const Row labelFloor{"labels: empty pass (osgSlug::Text quads)", frameTimes(renderer, emptyPass(labels.get(), vertexShader).get(), frames)};
-
-		printRow(labelFloor);
-
-		const Row labelSlug{"labels: osgSlug::Text", frameTimes(renderer, labels.get(), frames)};
-
-		printRow(labelSlug);
-
-		const Row labelOsgText{"labels: osgText", frameTimes(renderer, osgTextLabels(osgTextFont.get(), size).get(), frames)};
-
-		printRow(labelOsgText);
+		const Row pageFloor = measure("page: empty pass (SSBO quads)", emptyPass(geodeOf(ssboPage.get()).get(), vertexShader).get());
+		const Row clear = measure("clear + read-back only", new osg::Geode);
+		const Row pageSSBO = measure("page: osgSlug SSBO", geodeOf(ssboPage.get()).get());
+		const Row pageGL3 = measure("page: osgSlug GL3", geodeOf(slugDrawable(atlas.get(), Path::GL3, page, false).get()).get());
+		const Row pageText = measure("page: osgSlug SSBO text mode", geodeOf(slugDrawable(atlas.get(), Path::SSBO, page, true).get()).get());
+		const Row pageOsgText = measure("page: osgText", geodeOf(osgTextPage.get()).get());
+		const Row atFloor = measure("'@': empty pass (SSBO quad)", emptyPass(geodeOf(ssboAt.get()).get(), vertexShader).get());
+		const Row atSSBO = measure("'@': osgSlug SSBO", geodeOf(ssboAt.get()).get());
+		const Row atGL3 = measure("'@': osgSlug GL3", geodeOf(slugDrawable(atlas.get(), Path::GL3, at, false).get()).get());
+		const Row labelFloor = measure("labels: empty pass (osgSlug::Text quads)", emptyPass(labels.get(), vertexShader).get());
+		const Row labelSlug = measure("labels: osgSlug::Text", labels.get());
+		const Row labelOsgText = measure("labels: osgText", osgTextLabels(osgTextFont.get(), size).get());
 
 		std::printf("\n  ratios of medians, this run\n");
 		printRatio(pageSSBO, pageOsgText);

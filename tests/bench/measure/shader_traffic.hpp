@@ -88,7 +88,8 @@ public:
 	// Every fragment the quads of `composite` shade when it is drawn 2D, one object unit per
 	// pixel, y up, its origin at pixel position (originX, originY), into a width x height
 	// viewport (a fragment is a pixel whose center lies in a dilated quad; quads that overlap
-	// each shade their own). Layers without a shape in the atlas, empty or hidden ones shade none.
+	// each shade their own). Layers without a shape in the atlas, empty or hidden ones shade
+	// none; effects (rotations) are not applied.
 	void addComposite(SceneTraffic& scene, const CompositeShape& composite, double originX, double originY, uint32_t width, uint32_t height,
 		bool textMode) const;
 
