@@ -171,11 +171,13 @@ osg::ref_ptr<osg::GraphicsContext::Traits> EGLGraphicsContext::defaultTraits(int
 }
 
 bool EGLGraphicsContext::fail(const std::string& what) {
-	_error = "EGLGraphicsContext: " + what + " (EGL error 0x" + [] {
-		char hex[16];
-		std::snprintf(hex, sizeof hex, "%04x", unsigned(eglGetError()));
-		return std::string(hex);
-	}() + ")";
+	const EGLint code = eglGetError();
+	char hex[32] = "";
+
+	// A failure of ours, not of an EGL call, has no EGL error to report.
+	if(code != EGL_SUCCESS) std::snprintf(hex, sizeof hex, " (EGL error 0x%04x)", unsigned(code));
+
+	_error = "EGLGraphicsContext: " + what + hex;
 
 	OSG_WARN << _error << std::endl;
 	closeImplementation();
