@@ -12,12 +12,13 @@
 // (llvmpipe here) through both drawables with text mode off and on, and osgText (texture
 // glyphs at a font resolution of 1x and 1/8 of the pixel size, that is 8x magnified), whose
 // layout differs from ours, so its error is taken after aligning each glyph by its ink
-// centroid and ink area. CPU times: best of 3 runs, one thread; GPU: ns/pixel from the median
-// frame less an empty frame's clear and read-back, over the pixels of the glyph cells, and
-// ms/frame as measured (all pages of the set). A GPU draw time smaller than twice its standard
-// error (from the frames' spread) is measured again with more frames, up to 8 times as many,
-// and printed as "not resolved" if it stays below: it is then left out of the CSV's time column
-// and of the plot.
+// centroid and ink area. CPU times: best of 3 runs, one thread; GPU: ns/pixel from each page's
+// median frame less that of an empty page (clear and read-back) measured just before it, so
+// that a change of the machine's load during the run does not land on one row, over the pixels
+// of the glyph cells, and ms/frame as measured (all pages of the set). A GPU draw time smaller
+// than twice its standard error (from the frames' spread) is measured again with more frames,
+// up to 8 times as many, and printed as "not resolved" if it stays below: it is then left out of
+// the CSV's time column and of the plot.
 
 #include <algorithm>
 #include <chrono>
@@ -30,7 +31,6 @@
 #include <functional>
 #include <memory>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <cairo.h>
@@ -64,6 +64,9 @@ using Clock = std::chrono::steady_clock;
 constexpr double MARGIN = 2;
 constexpr double SHIFT_X = 0.37;
 constexpr double SHIFT_Y = 0.21;
+
+// How many times the requested frames a GPU page may take to resolve its draw time.
+constexpr int MAX_FRAME_FACTOR = 8;
 
 // One shape of a set, on its grid at one size.
 struct Item {
@@ -392,9 +395,6 @@ render::Grid cellOf(const osg::Image& image, const Item& item, const Cell& cell)
 	return g;
 }
 
-// How many times the requested frames a page may take to resolve its draw time.
-constexpr int MAX_FRAME_FACTOR = 8;
-
 // Frame times of `scene` (ms, each ending with the read-back), after 2 warm-up frames.
 bench::Timings frameTimes(osgSlug::HeadlessRenderer& renderer, osg::Node* scene, int frames, osg::ref_ptr<osg::Image>& last) {
 	renderer.setSceneData(scene);
@@ -408,7 +408,7 @@ bench::Timings frameTimes(osgSlug::HeadlessRenderer& renderer, osg::Node* scene,
 }
 
 // The summed median frame times of the pages: as measured, and less an empty page's (clear and
-// read-back) each, with its error.
+// read-back, measured beside each) with its error.
 struct PageTimes {
 	double ms = 0;
 	bench::Difference drawMs;
@@ -416,7 +416,7 @@ struct PageTimes {
 
 // Draws each page of the set's cells (`pageScene` builds the scene of the items on one page):
 // the times, and every item's grid.
-PageTimes renderPages(const Set& set, const std::vector<Cell>& cells, osgSlug::HeadlessRenderer& renderer, int frames, const bench::Timings& emptyPage,
+PageTimes renderPages(const Set& set, const std::vector<Cell>& cells, osgSlug::HeadlessRenderer& renderer, int frames, osg::Node* emptyScene,
 	const std::function<osg::ref_ptr<osg::Node>(const std::vector<std::size_t>&)>& pageScene, std::vector<render::Grid>& grids) {
 	PageTimes times;
 
@@ -430,16 +430,20 @@ PageTimes renderPages(const Set& set, const std::vector<Cell>& cells, osgSlug::H
 		}
 
 		osg::ref_ptr<osg::Image> image;
+		osg::ref_ptr<osg::Image> emptyImage;
 		const osg::ref_ptr<osg::Node> scene = pageScene(items);
+		bench::Timings emptyMs = frameTimes(renderer, emptyScene, frames, emptyImage);
 		bench::Timings frameMs = frameTimes(renderer, scene.get(), frames, image);
 
-		// Too close to the empty page for the frames taken: take as many again, while allowed.
-		for(int taken = frames; !bench::medianDifference(frameMs, emptyPage).resolved() && frameMs.count() >= bench::Timings::MIN_SAMPLES_FOR_SPREAD &&
-			taken * 2 <= frames * MAX_FRAME_FACTOR; taken *= 2)
+		// Too close to the empty page for the frames taken: take as many again of both, while allowed.
+		for(int taken = frames; !bench::medianDifference(frameMs, emptyMs).resolved() && frameMs.count() >= bench::Timings::MIN_SAMPLES_FOR_SPREAD &&
+			taken * 2 <= frames * MAX_FRAME_FACTOR; taken *= 2) {
+			emptyMs.add(frameTimes(renderer, emptyScene, taken, emptyImage));
 			frameMs.add(frameTimes(renderer, scene.get(), taken, image));
+		}
 
 		times.ms += frameMs.median();
-		times.drawMs += bench::medianDifference(frameMs, emptyPage);
+		times.drawMs += bench::medianDifference(frameMs, emptyMs);
 
 		for(std::size_t i : items) grids[i] = cellOf(*image, set.items[i], cells[i]);
 	}
@@ -472,11 +476,10 @@ Point timedPoint(const Set& set, const std::string& name, const PageTimes& times
 	return {set.name, name, set.items[0].frame.pixelsPerEm, resolved ? times.drawMs.value * 1e6 / double(set.pixels) : 0.0, times.ms, error, resolved};
 }
 
-Point gpuPoint(const Set& set, osgSlug::Atlas* atlas, osgSlug::HeadlessRenderer& renderer, const bench::Timings& emptyPage, bool gl3, bool textMode,
-	int frames) {
+Point gpuPoint(const Set& set, osgSlug::Atlas* atlas, osgSlug::HeadlessRenderer& renderer, osg::Node* emptyScene, bool gl3, bool textMode, int frames) {
 	const std::vector<Cell> cells = layout(set);
 	std::vector<render::Grid> grids;
-	const PageTimes times = renderPages(set, cells, renderer, frames, emptyPage, [&](const std::vector<std::size_t>& items) {
+	const PageTimes times = renderPages(set, cells, renderer, frames, emptyScene, [&](const std::vector<std::size_t>& items) {
 		CompositeShape composite;
 
 		for(std::size_t i : items) {
@@ -539,11 +542,11 @@ test::ErrorStats alignedError(const Item& item, const render::Grid& rendered) {
 	return test::compare(rendered, exact::coverage(item.curves, matched, item.rule));
 }
 
-Point osgTextPoint(const Set& set, osgSlug::HeadlessRenderer& renderer, const bench::Timings& emptyPage, osgText::Font* font, int resolution,
+Point osgTextPoint(const Set& set, osgSlug::HeadlessRenderer& renderer, osg::Node* emptyScene, osgText::Font* font, int resolution,
 	const std::string& name, int frames) {
 	const std::vector<Cell> cells = layout(set);
 	std::vector<render::Grid> grids;
-	const PageTimes times = renderPages(set, cells, renderer, frames, emptyPage, [&](const std::vector<std::size_t>& items) {
+	const PageTimes times = renderPages(set, cells, renderer, frames, emptyScene, [&](const std::vector<std::size_t>& items) {
 		osg::ref_ptr<osg::Geode> geode = new osg::Geode;
 
 		for(std::size_t i : items) {
@@ -770,13 +773,14 @@ int main(int argc, char** argv) {
 
 	renderer->camera()->setProjectionMatrixAsOrtho(0, PAGE, 0, PAGE, -1, 1);
 
-	// The empty page's median is subtracted from every page: measure it closely.
+	// An empty page is measured beside every page; this first one tells the reader its cost.
 	osg::ref_ptr<osg::Image> emptyImage;
 	const osg::ref_ptr<osg::Node> emptyScene = new osg::Geode;
-	const bench::Timings emptyPage = frameTimes(*renderer, emptyScene.get(), std::max(frames * MAX_FRAME_FACTOR, 20), emptyImage);
+	const bench::Timings emptyPage = frameTimes(*renderer, emptyScene.get(), std::max(frames, 20), emptyImage);
 
-	std::printf("GPU: %s on %s; %dx%d pages; an empty page (clear + read-back) takes %s ms (median [p10 .. p90] of %zu frames) and is subtracted from every GPU and osgText time\n",
-		renderer->context()->glRenderer().c_str(), renderer->context()->eglPlatform().c_str(), PAGE, PAGE, emptyPage.medianAndSpread().c_str(), emptyPage.count());
+	std::printf("GPU: %s on %s; %dx%d pages; an empty page (clear + read-back) takes %s ms (median [p10 .. p90] of %zu frames);"
+		" the one measured beside each page is subtracted from its GPU and osgText time\n", renderer->context()->glRenderer().c_str(),
+		renderer->context()->eglPlatform().c_str(), PAGE, PAGE, emptyPage.medianAndSpread().c_str(), emptyPage.count());
 #endif
 
 	std::printf("  %-12s %5s  %-26s %12s %9s %9s %9s %7s %8s\n", "set", "px/em", "renderer", "ns/pixel", "ms/frame", "MAE", "RMS", "max", "streaks");
@@ -800,12 +804,12 @@ int main(int argc, char** argv) {
 			const osg::ref_ptr<osgSlug::Atlas> atlas = gpuAtlas(set);
 
 			for(bool gl3 : {false, true}) {
-				for(bool textMode : {false, true}) add(gpuPoint(set, atlas.get(), *renderer, emptyPage, gl3, textMode, frames));
+				for(bool textMode : {false, true}) add(gpuPoint(set, atlas.get(), *renderer, emptyScene.get(), gl3, textMode, frames));
 			}
 
 			if(setName == "DejaVu ASCII") {
-				add(osgTextPoint(set, *renderer, emptyPage, osgTextFont.get(), int(ppem), "osgText 1x", frames));
-				add(osgTextPoint(set, *renderer, emptyPage, osgTextFont.get(), std::max(2, int(ppem / 8)), "osgText 8x magnified", frames));
+				add(osgTextPoint(set, *renderer, emptyScene.get(), osgTextFont.get(), int(ppem), "osgText 1x", frames));
+				add(osgTextPoint(set, *renderer, emptyScene.get(), osgTextFont.get(), std::max(2, int(ppem / 8)), "osgText 8x magnified", frames));
 			}
 #endif
 		}
