@@ -32,7 +32,7 @@ public:
 	double max() const { return _sorted.empty() ? 0.0 : _sorted.back(); }
 	double median() const { return percentile(0.5); }
 
-	// The nearest-rank percentile, p in [0, 1].
+	// The sample at rank round(p (count - 1)), p in [0, 1] (the median of an even count is the upper middle one).
 	double percentile(double p) const {
 		if(_sorted.empty()) return 0.0;
 
