@@ -209,7 +209,7 @@ void main() {
 		}
 
 		else if(osgSlug_debugMode == 6) {
-			if(coverage == 0.0) fragColor = vec4(0.5);
+			fragColor += vec4(0.5) * (1.0 - fragColor.a);  // the shape over half white: every quad pixel shows
 		}
 
 		return;

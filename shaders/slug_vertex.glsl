@@ -42,25 +42,61 @@ bool slug_layerVisible(uint layer) {
 }
 #endif
 
-// How far a half-pixel-and-a-quarter fringe reaches: coverage is nonzero up to half a pixel
-// outside an edge, and the quarter absorbs the rasterizer's rounding.
-const float SLUG_DILATION_PIXELS = 0.75;
+// How far outside a shape's box a sample can still see it, per axis, in units of the pixel's
+// extent along that local axis (|grad local|, the fragment stage's 1 / ppu): half a pixel for
+// the plain filter; text mode's samples sit up to sqrt(0.125^2 + 0.375^2) = 0.395 from the
+// pixel center with windows a quarter wide; footprint pieces up to half a pixel apart with
+// windows up to half wide.
+#if defined(OSGSLUG_FOOTPRINT) && defined(OSGSLUG_TEXT)
+const float SLUG_FRINGE = 1.15;
+#elif defined(OSGSLUG_FOOTPRINT)
+const float SLUG_FRINGE = 1.0;
+#elif defined(OSGSLUG_TEXT)
+const float SLUG_FRINGE = 0.65;
+#else
+const float SLUG_FRINGE = 0.5;
+#endif
+
+// Pixels added to every fringe: the rasterizer's snapping.
+const float SLUG_FRINGE_MARGIN = 0.0625;
+
+// Times the fringe is evaluated again where its pixels lie, and how far out: this many
+// fringes from the corner.
+const int SLUG_FRINGE_STEPS = 2;
+const float SLUG_FRINGE_LOOKAHEAD = 3.0;
+
+// Most stretch (see slug_fringe) allowed for a quad seen nearly edge on.
+const float SLUG_MAX_STRETCH = 16.0;
 
 // Effect ids (osgSlug/ShapeDrawable.hpp documents them): rigid rotation about the layer origin
 // by simulation time * param radians per second, or by the angle param.
 const uint SLUG_EFFECT_SPIN = 8u;
 const uint SLUG_EFFECT_ROTATE = 9u;
 
-// Distance along the object-space unit direction e that moves p by `pixels` on screen, exactly
-// under perspective: with c = MVP p and d = MVP e, the screen offset of p + k e is
-// k L / (c.w (c.w + k d.w)) pixels, L = |screen-scaled (d.xy c.w - c.xy d.w)|.
-float slug_dilation(vec3 p, vec3 e, float pixels) {
+// Screen pixels per object unit along the object-space direction e at p: the derivative of
+// p's projected position (c = MVP p, d = MVP e).
+vec2 slug_screenRate(vec3 p, vec3 e) {
 	vec4 c = osg_ModelViewProjectionMatrix * vec4(p, 1.0);
 	vec4 d = osg_ModelViewProjectionMatrix * vec4(e, 0.0);
-	float l = length((d.xy * c.w - c.xy * d.w) * osgSlug_viewportSize * 0.5);
-	float denominator = l - pixels * c.w * d.w;
 
-	return c.w > 0.0 && denominator > 0.0 ? pixels * c.w * c.w / denominator : 0.0;
+	return c.w > 0.0 ? (d.xy * c.w - c.xy * d.w) / (c.w * c.w) * osgSlug_viewportSize * 0.5 : vec2(0.0);
+}
+
+// How far (object units along axisX and axisY) a sample near q still sees a shape beyond its
+// box: the fragment stage's window along each local axis. With rateX and rateY the screen
+// images of the axes, a pixel spans |rateY| / |rateX x rateY| along axisX: 1 / |rateX| when
+// they are perpendicular, more when perspective or a rotation in a tilted plane shears them.
+vec2 slug_fringe(vec3 q, vec3 axisX, vec3 axisY) {
+	vec2 rateX = slug_screenRate(q, axisX);
+	vec2 rateY = slug_screenRate(q, axisY);
+	float lengthX = length(rateX);
+	float lengthY = length(rateY);
+
+	if(lengthX == 0.0 || lengthY == 0.0) return vec2(0.0);
+
+	float area = max(abs(rateX.x * rateY.y - rateX.y * rateY.x), lengthX * lengthY / SLUG_MAX_STRETCH);
+
+	return vec2(SLUG_FRINGE * lengthY / area + SLUG_FRINGE_MARGIN / lengthX, SLUG_FRINGE * lengthX / area + SLUG_FRINGE_MARGIN / lengthY);
 }
 
 // position: object-space vertex; local: its shape-local coordinate; uv: where it lies in the
@@ -108,8 +144,19 @@ void slug_emitVertex(vec3 position, vec2 local, vec2 uv, float worldPerLocal, ve
 	float lengthY = length(tangentY);
 	vec3 axisX = lengthX > 0.0 ? tangentX / lengthX : vec3(0.0);
 	vec3 axisY = lengthY > 0.0 ? tangentY / lengthY : vec3(0.0);
-	float kx = outward.x != 0.0 && lengthX > 0.0 ? slug_dilation(position, axisX, SLUG_DILATION_PIXELS) : 0.0;
-	float ky = outward.y != 0.0 && lengthY > 0.0 ? slug_dilation(position, axisY, SLUG_DILATION_PIXELS) : 0.0;
+	// The fringe at the corner, then where the fringe's pixels lie (perspective stretches the
+	// footprint farther out, and the fragment stage takes its derivatives a pixel apart):
+	// whichever reaches farthest.
+	vec2 reach = slug_fringe(position, axisX, axisY);
+
+	for(int i = 0; i < SLUG_FRINGE_STEPS; i++) {
+		vec2 ahead = reach * SLUG_FRINGE_LOOKAHEAD;
+
+		reach = max(reach, slug_fringe(position + axisX * (ahead.x * outward.x) + axisY * (ahead.y * outward.y), axisX, axisY));
+	}
+
+	float kx = outward.x != 0.0 && lengthX > 0.0 ? reach.x : 0.0;
+	float ky = outward.y != 0.0 && lengthY > 0.0 ? reach.y : 0.0;
 
 	position += axisX * (kx * outward.x) + axisY * (ky * outward.y);
 	v_local = local + vec2(lengthX > 0.0 ? kx * outward.x / lengthX : 0.0, lengthY > 0.0 ? ky * outward.y / lengthY : 0.0);
