@@ -116,8 +116,8 @@ TEST(ShaderTraffic, IndirectAxisAddsSlotFetchesBeforeTheCell) {
 	expectTraffic(model.coverage(*square.shape, 13.0f / 32.0f, 0.375f, 100.0f, 100.0f), {.slots = 3, .cells = 1, .chain = 2});
 }
 
-// A composite's fragments: the quad of a 10 px square (expand 0) dilated by 0.75 px each side
-// covers the 12 x 12 pixel centers from 4.5 to 15.5 when placed at (5, 5).
+// A composite's fragments: the quad of a 10 px square (expand 0) dilated by 0.5625 px each side
+// (0.7125 in text mode) covers the 12 x 12 pixel centers from 4.5 to 15.5 when placed at (5, 5).
 TEST(ShaderTraffic, CompositeShadesTheDilatedQuad) {
 	const Square square(1, 1);
 	const ShaderTrafficModel model(square.atlas);

@@ -240,10 +240,11 @@ void ShaderTrafficModel::addComposite(SceneTraffic& scene, const CompositeShape&
 
 		// ShapeDrawable's em box grown by the layer's expand, on screen, dilated.
 		const double scale = layer.scale;
-		const double left = originX + double(layer.transform.x) + (double(shape->bearingX) - double(layer.expand)) * scale - DILATION_PIXELS;
-		const double right = originX + double(layer.transform.x) + (double(shape->bearingX) + double(shape->width) + double(layer.expand)) * scale + DILATION_PIXELS;
-		const double bottom = originY + double(layer.transform.y) + (double(shape->bearingY) - double(shape->height) - double(layer.expand)) * scale - DILATION_PIXELS;
-		const double top = originY + double(layer.transform.y) + (double(shape->bearingY) + double(layer.expand)) * scale + DILATION_PIXELS;
+		const double dilation = textMode ? TEXT_DILATION_PIXELS : PLAIN_DILATION_PIXELS;
+		const double left = originX + double(layer.transform.x) + (double(shape->bearingX) - double(layer.expand)) * scale - dilation;
+		const double right = originX + double(layer.transform.x) + (double(shape->bearingX) + double(shape->width) + double(layer.expand)) * scale + dilation;
+		const double bottom = originY + double(layer.transform.y) + (double(shape->bearingY) - double(shape->height) - double(layer.expand)) * scale - dilation;
+		const double top = originY + double(layer.transform.y) + (double(shape->bearingY) + double(layer.expand)) * scale + dilation;
 		// Pixels whose centers c satisfy low <= c < high.
 		const auto first = [](double low, uint32_t size) { return uint32_t(std::clamp(std::ceil(low - 0.5), 0.0, double(size))); };
 		const slug_t ppu = cv(scale * double(shape->frameSize));
