@@ -7,7 +7,6 @@
 // osgSlug::setTextMode() and its siblings set; the atlas' StateSet defines the texture width
 // (OSGSLUG_WIDTH_SHIFT). Drawables whose features and modes are equal run one program.
 
-#include <cstdint>
 #include <vector>
 
 #include <osg/StateSet>
@@ -24,8 +23,6 @@ struct Features {
 	bool indirect = false;    // OSGSLUG_INDIRECT: a shape with an indirection table on an axis
 	bool effects = false;     // OSGSLUG_EFFECTS: a layer with an effect id
 	bool subdivided = false;  // OSGSLUG_SUBDIVIDED: a displaced mesh (tangent attributes)
-
-	friend bool operator==(const Features&, const Features&) = default;
 };
 
 // The features of the layers of `composite`, where shapes[i] is what layer i draws (null: a
