@@ -11,12 +11,12 @@ set(SLUGHORN_CORE_SOURCES
   src/core/key.cpp
   src/core/key_text.cpp
   src/core/matrix.cpp
+  src/core/parallel_chunks.cpp
   src/core/shape.cpp
   src/core/utf8.cpp)
 set(SLUGHORN_ATLAS_SOURCES
   src/atlas/atlas.cpp
   src/atlas/gradient_ramp.cpp
-  src/atlas/parallel_chunks.cpp
   src/atlas/shape_packer.cpp)
 set(SLUGHORN_BANDS_SOURCES
   src/bands/band_builder.cpp

@@ -21,6 +21,7 @@
 #include "slughorn/exact_coverage.hpp"
 #include "slughorn/freetype.hpp"
 #include "slughorn/render.hpp"
+#include "slughorn/serial.hpp"
 
 #include "coverage_check.hpp"
 
@@ -152,9 +153,11 @@ TEST(FreeType, CorruptFontFileNamesThePath) {
 	EXPECT_TRUE(atlas.shapes().empty());
 }
 
-// A font whose header and tables are intact but whose glyph data is garbage: FreeType opens it,
-// each outline fails to load, and each failure is logged with the codepoint and FreeType's error.
-TEST(FreeType, BrokenGlyphDataIsLoggedPerGlyph) {
+namespace {
+
+// DejaVu Sans with its header and tables intact but its glyph data garbage, written to a
+// temporary file: FreeType opens it, and each outline fails to load.
+std::string writeBrokenGlyfFont() {
 	std::ifstream in(FONT, std::ios::binary);
 	std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 	const auto u16 = [&](std::size_t at) { return std::size_t(uint8_t(bytes[at])) << 8 | uint8_t(bytes[at + 1]); };
@@ -169,12 +172,20 @@ TEST(FreeType, BrokenGlyphDataIsLoggedPerGlyph) {
 		patched = true;
 	}
 
-	ASSERT_TRUE(patched);
+	EXPECT_TRUE(patched);
 
 	const std::string path = testing::TempDir() + "slughorn_broken_glyf.ttf";
 
 	std::ofstream(path, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
 
+	return path;
+}
+
+} // namespace
+
+// Each failure is logged with the codepoint and FreeType's error.
+TEST(FreeType, BrokenGlyphDataIsLoggedPerGlyph) {
+	const std::string path = writeBrokenGlyfFont();
 	std::vector<LogLine> lines;
 	Atlas atlas;
 	const std::size_t added = ft::loadAsciiFont(path, atlas, recordingTo(lines));
@@ -363,6 +374,123 @@ TEST(FreeType, RangesListsAndTheCharmap) {
 	EXPECT_EQ(ft::loadAllFontGlyphs(FONT, fromFile), charmap);
 	EXPECT_EQ(ft::loadAllFontGlyphs(FONT, fromFile), 0u);
 	EXPECT_EQ(fromFile.getShape(0x2603)->curves, atlas.getShape(0x2603)->curves);
+}
+
+namespace {
+
+// The face's charmap, in its order.
+std::vector<uint32_t> charmapOf(FT_Face face) {
+	std::vector<uint32_t> codepoints;
+	FT_UInt index = 0;
+
+	for(FT_ULong c = FT_Get_First_Char(face, &index); index != 0; c = FT_Get_Next_Char(face, c, &index))
+		codepoints.push_back(static_cast<uint32_t>(c));
+
+	return codepoints;
+}
+
+// The charmap loaded one glyph per call: every batch is too small to read on several threads.
+Atlas loadGlyphByGlyph(const std::string& path, const ft::LoadConfig& config = {}) {
+	const Face face(path);
+	Atlas atlas;
+
+	for(const uint32_t c : charmapOf(face.get())) ft::loadGlyph(face.get(), c, atlas, config);
+
+	return atlas;
+}
+
+// Everything the built atlas holds, as .slugb bytes (shape table, keys, order, textures).
+std::string builtBytes(Atlas& atlas) {
+	atlas.build();
+
+	std::ostringstream out;
+
+	slughorn::serial::writeBinary(atlas, out);
+
+	return out.str();
+}
+
+} // namespace
+
+// A charmap loaded in one call (read on several threads where there are several cores) builds
+// the same atlas, byte for byte, as one loaded a glyph at a time, through the file loader, a
+// caller's file face and a caller's memory face.
+TEST(FreeType, CharmapLoadedInOneCallMatchesGlyphByGlyphByteForByte) {
+	Atlas serial = loadGlyphByGlyph(FONT);
+	const std::string expected = builtBytes(serial);
+
+	ASSERT_GT(serial.shapes().size(), 5000u);
+
+	Atlas fromFile;
+
+	ft::loadAllFontGlyphs(FONT, fromFile);
+	EXPECT_TRUE(builtBytes(fromFile) == expected);
+	EXPECT_EQ(fromFile.textures().curveTexture.bytes, serial.textures().curveTexture.bytes);
+	EXPECT_EQ(fromFile.textures().bandTexture.bytes, serial.textures().bandTexture.bytes);
+
+	const Face face(FONT);
+
+	// FreeType maps a font file into memory, so that the loader can open more faces of it.
+	EXPECT_EQ(face.get()->stream->read, nullptr);
+
+	Atlas fromFace;
+
+	ft::loadAllGlyphs(face.get(), fromFace);
+	EXPECT_TRUE(builtBytes(fromFace) == expected);
+
+	std::ifstream in(FONT, std::ios::binary);
+	const std::vector<FT_Byte> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+	FT_Library library = nullptr;
+	FT_Face memoryFace = nullptr;
+
+	ASSERT_EQ(FT_Init_FreeType(&library), 0);
+	ASSERT_EQ(FT_New_Memory_Face(library, bytes.data(), FT_Long(bytes.size()), 0, &memoryFace), 0);
+
+	Atlas fromMemory;
+
+	ft::loadAllGlyphs(memoryFace, fromMemory);
+	EXPECT_TRUE(builtBytes(fromMemory) == expected);
+
+	FT_Done_Face(memoryFace);
+	FT_Done_FreeType(library);
+}
+
+// A face whose outlines a new face would not reproduce (a transform) is read on its own thread,
+// with the transform applied as FreeType applies it.
+TEST(FreeType, TransformedFaceLoadsAsOneGlyphAtATime) {
+	FT_Matrix shear{0x10000, 0x4000, 0, 0x10000};
+	const Face face(FONT);
+
+	FT_Set_Transform(face.get(), &shear, nullptr);
+
+	Atlas serial;
+
+	for(const uint32_t c : charmapOf(face.get())) ft::loadGlyph(face.get(), c, serial);
+
+	Atlas batch;
+
+	ft::loadAllGlyphs(face.get(), batch);
+	EXPECT_TRUE(builtBytes(batch) == builtBytes(serial));
+}
+
+// The failures of a parallel read are logged as a read on one thread logs them, in order.
+TEST(FreeType, CharmapLoadedInOneCallLogsAsGlyphByGlyph) {
+	const std::string path = writeBrokenGlyfFont();
+	std::vector<LogLine> expected;
+	std::vector<LogLine> lines;
+
+	loadGlyphByGlyph(path, recordingTo(expected));
+
+	Atlas atlas;
+
+	ft::loadAllFontGlyphs(path, atlas, recordingTo(lines));
+	ASSERT_GT(expected.size(), 5000u);
+	ASSERT_EQ(lines.size(), expected.size());
+
+	for(std::size_t i = 0; i < lines.size(); i++) {
+		EXPECT_EQ(lines[i].level, expected[i].level) << i;
+		ASSERT_EQ(lines[i].message, expected[i].message) << i;
+	}
 }
 
 TEST(FreeType, UniformTabularDigitsShareOneBoxAndKeepTheirCurves) {

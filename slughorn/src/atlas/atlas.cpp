@@ -7,11 +7,10 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 
 #include "bands/band_builder.hpp"
 #include "atlas/gradient_ramp.hpp"
-#include "atlas/parallel_chunks.hpp"
+#include "slughorn/detail/parallel_chunks.hpp"
 #include "atlas/shape_packer.hpp"
 #include "slughorn/detail/texture_layout.hpp"
 
@@ -119,8 +118,7 @@ std::vector<std::size_t> chunkBounds(const std::vector<Shape>& shapes) {
 
 	for(const Shape& shape : shapes) curves += shape.curves.size();
 
-	const std::size_t threads = std::max<std::size_t>(1,
-		std::min<std::size_t>(std::thread::hardware_concurrency(), curves / MIN_CURVES_PER_THREAD));
+	const std::size_t threads = chunkCount(curves, MIN_CURVES_PER_THREAD);
 	std::vector<std::size_t> bounds{0};
 	std::size_t done = 0;
 

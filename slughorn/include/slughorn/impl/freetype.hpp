@@ -16,6 +16,7 @@
 
 #include "../detail/colr_table.hpp"
 #include "../detail/contour_builder.hpp"
+#include "../detail/parallel_chunks.hpp"
 #include "../key.hpp"
 #include "../scalar.hpp"
 #include "../shape.hpp"
@@ -36,6 +37,11 @@ constexpr FT_UShort OS2_VERSION_WITH_HEIGHTS = 2;
 // Printable ASCII.
 constexpr uint32_t ASCII_FIRST = 32;
 constexpr uint32_t ASCII_LAST = 126;
+
+// Glyphs a loading thread should get at least: starting a thread and opening a face of its own
+// took 100-270 us on a busy 2-core machine, reading and converting a DejaVu Sans glyph about 3 us,
+// so a thread pays off from about 100 glyphs; ASCII and short lists stay on the calling thread.
+constexpr std::size_t MIN_GLYPHS_PER_THREAD = 256;
 
 // Glyphs whose boxes give the cap height and x-height when OS/2 lacks them.
 constexpr uint32_t CAP_HEIGHT_GLYPH = 'H';
@@ -62,17 +68,31 @@ void requireFace(FT_Face face) {
 	if(!face) throw std::invalid_argument("slughorn::freetype: null FT_Face");
 }
 
-// An FT_Library with one face, released together.
+// FT_Open_Face's arguments for a font file.
+FT_Open_Args pathSource(const std::string& path) {
+	FT_Open_Args args{};
+
+	args.flags = FT_OPEN_PATHNAME;
+	args.pathname = const_cast<FT_String*>(path.c_str()); // FreeType only reads it
+
+	return args;
+}
+
+// An FT_Library with one face, released together (a face is for one thread at a time; so is
+// a library's).
 class FontFile {
 public:
-	explicit FontFile(const std::string& path) {
+	explicit FontFile(const std::string& path): FontFile(pathSource(path), 0, "font '" + path + "'") {}
+
+	// Face `faceIndex` of `source`; `name` says what it is in the error message.
+	FontFile(const FT_Open_Args& source, FT_Long faceIndex, const std::string& name) {
 		if(const FT_Error error = FT_Init_FreeType(&_library))
 			throw std::runtime_error(std::string("slughorn::freetype: cannot initialize FreeType: ") + errorMessage(error));
 
-		if(const FT_Error error = FT_New_Face(_library, path.c_str(), 0, &_face)) {
+		if(const FT_Error error = FT_Open_Face(_library, &source, faceIndex, &_face)) {
 			FT_Done_FreeType(_library);
 
-			throw std::runtime_error("slughorn::freetype: cannot open font '" + path + "': " + errorMessage(error));
+			throw std::runtime_error("slughorn::freetype: cannot open " + name + ": " + errorMessage(error));
 		}
 	}
 
@@ -175,6 +195,8 @@ struct GlyphBox {
 	FT_Pos maxX = 0;
 	FT_Pos maxY = 0;
 
+	GlyphBox() = default;
+
 	explicit GlyphBox(const FT_Glyph_Metrics& m):
 		minX(m.horiBearingX), minY(m.horiBearingY - m.height), maxX(m.horiBearingX + m.width), maxY(m.horiBearingY) {}
 
@@ -193,31 +215,27 @@ struct GlyphBox {
 struct LoadedGlyph {
 	Key key;
 	OutlineCommands commands;
-	bool evenOdd;
+	bool evenOdd = false;
 	GlyphBox box;
-	FT_Pos advance;
+	FT_Pos advance = 0;
 };
 
 std::string fontName(FT_Face face) {
 	return face->family_name ? std::string("font '") + face->family_name + "'" : std::string("the font");
 }
 
-// Reads the outline and metrics of glyph `index` into `glyph` (codepoint untouched); false
-// (logged) when it fails to load or is not an outline. `label()` names the glyph in log lines
-// (called only for one: formatting it for every glyph costs a few percent of the load time).
+// Reads the outline and metrics of glyph `index` into `glyph` (codepoint untouched); the reason
+// when it fails to load or is not an outline. `label()` names the glyph in the reason (called
+// only for a failure: formatting it for every glyph costs a few percent of the load time).
+// Touches nothing but `face` and `glyph`, so that faces of their own can read on several threads.
 template<class Label>
-bool readOutline(FT_Face face, FT_UInt index, const Label& label, const LoadConfig& config, LoadedGlyph& glyph) {
-	if(const FT_Error error = FT_Load_Glyph(face, index, OUTLINE_LOAD_FLAGS)) {
-		report(config, LOG_WARN, "cannot load " + label() + ": " + errorMessage(error));
-		return false;
-	}
+std::optional<std::string> outlineFailure(FT_Face face, FT_UInt index, const Label& label, LoadedGlyph& glyph) {
+	if(const FT_Error error = FT_Load_Glyph(face, index, OUTLINE_LOAD_FLAGS))
+		return "cannot load " + label() + ": " + errorMessage(error);
 
 	const FT_GlyphSlot slot = face->glyph;
 
-	if(slot->format != FT_GLYPH_FORMAT_OUTLINE) {
-		report(config, LOG_WARN, label() + " has no outline (bitmap-only glyph); skipped");
-		return false;
-	}
+	if(slot->format != FT_GLYPH_FORMAT_OUTLINE) return label() + " has no outline (bitmap-only glyph); skipped";
 
 	glyph.commands.clear();
 	glyph.evenOdd = (slot->outline.flags & FT_OUTLINE_EVEN_ODD_FILL) != 0;
@@ -227,12 +245,102 @@ bool readOutline(FT_Face face, FT_UInt index, const Label& label, const LoadConf
 	// At most one command per point plus one move per contour: one allocation per glyph.
 	glyph.commands.reserve(std::size_t(slot->outline.n_points) + std::size_t(slot->outline.n_contours));
 
-	if(const FT_Error error = FT_Outline_Decompose(&slot->outline, &OUTLINE_RECORDER, &glyph.commands)) {
-		report(config, LOG_WARN, "cannot decompose " + label() + ": " + errorMessage(error));
-		return false;
-	}
+	if(const FT_Error error = FT_Outline_Decompose(&slot->outline, &OUTLINE_RECORDER, &glyph.commands))
+		return "cannot decompose " + label() + ": " + errorMessage(error);
 
-	return true;
+	return std::nullopt;
+}
+
+// outlineFailure(), the failure logged: false when there was one.
+template<class Label>
+bool readOutline(FT_Face face, FT_UInt index, const Label& label, const LoadConfig& config, LoadedGlyph& glyph) {
+	const std::optional<std::string> failure = outlineFailure(face, index, label, glyph);
+
+	if(failure) report(config, LOG_WARN, *failure);
+
+	return !failure;
+}
+
+// Items [begin, end) of chunk c when `count` items are split into `chunks` equal runs.
+std::pair<std::size_t, std::size_t> chunkRange(std::size_t count, std::size_t chunks, std::size_t c) {
+	return {count * c / chunks, count * (c + 1) / chunks};
+}
+
+// FT_Open_Face's arguments for more faces of `face`'s font, one per loading thread, that load
+// exactly its outlines: the font's bytes when its stream reads from memory (FreeType's Unix
+// build maps font files into memory; memory faces read from memory). None when the stream calls
+// a read function, or when state a new face lacks would change the outlines: variation
+// coordinates, a transform.
+std::optional<FT_Open_Args> siblingSource(FT_Face face) {
+	const FT_Stream stream = face->stream;
+	FT_Matrix matrix{};
+	FT_Vector delta{};
+
+	FT_Get_Transform(face, &matrix, &delta);
+
+	constexpr FT_Fixed ONE = 0x10000;
+	const bool transformed = matrix.xx != ONE || matrix.yy != ONE || matrix.xy != 0 || matrix.yx != 0 || delta.x != 0 ||
+		delta.y != 0;
+
+	if(!stream || stream->read || !stream->base || FT_HAS_MULTIPLE_MASTERS(face) || transformed) return std::nullopt;
+
+	FT_Open_Args args{};
+
+	args.flags = FT_OPEN_MEMORY;
+	args.memory_base = stream->base;
+	args.memory_size = static_cast<FT_Long>(stream->size);
+
+	return args;
+}
+
+// A requested glyph as read, with the reason when it failed (logged later, in request order).
+struct GlyphRead {
+	LoadedGlyph glyph;
+	std::optional<std::string> failure;
+};
+
+// Reads the requested glyphs in `chunks` contiguous runs: run 0 with `face` on the calling
+// thread, each other on a thread with a face of its own (siblingSource); a run whose face cannot
+// be opened is read with `face` afterwards. One run when the font has no sibling source.
+std::vector<GlyphRead> readGlyphs(FT_Face face, const std::vector<IndexedGlyph>& requested, std::size_t chunks) {
+	std::vector<GlyphRead> reads(requested.size());
+	const auto readRun = [&](FT_Face from, std::size_t c) {
+		const auto [begin, end] = chunkRange(requested.size(), chunks, c);
+
+		for(std::size_t i = begin; i < end; i++) {
+			const IndexedGlyph& request = requested[i];
+			const auto label = [&request] { return request.key.str(); };
+
+			reads[i].glyph.key = request.key;
+			reads[i].failure = outlineFailure(from, FT_UInt(request.glyphIndex), label, reads[i].glyph);
+		}
+	};
+	const std::optional<FT_Open_Args> sibling = chunks > 1 ? siblingSource(face) : std::nullopt;
+
+	if(!sibling) chunks = 1;
+
+	// Bytes, not std::vector<bool>: each thread writes its own flag.
+	std::vector<uint8_t> unread(chunks, 0);
+
+	runChunks(chunks, [&](std::size_t c) {
+		if(c == 0) return readRun(face, c);
+
+		std::optional<FontFile> own;
+
+		try {
+			own.emplace(*sibling, face->face_index, "a loading thread's face");
+		} catch(const std::runtime_error&) {
+			unread[c] = 1;
+			return;
+		}
+
+		readRun(own->face(), c);
+	});
+
+	for(std::size_t c = 1; c < chunks; c++)
+		if(unread[c]) readRun(face, c);
+
+	return reads;
 }
 
 bool hasScalableOutlines(FT_Face face, const LoadConfig& config) {
@@ -266,17 +374,18 @@ std::vector<IndexedGlyph> newGlyphs(const std::vector<IndexedGlyph>& requested, 
 }
 
 // Loads one batch (one loader call) of new glyphs: reads each, applies the uniform box, then
-// adds them in order.
+// adds them in order. Large batches read and convert on several threads (readGlyphs); the log,
+// the strategy and the atlas are called on the calling thread in request order, so the result
+// and the log lines are those of a load on one thread.
 std::size_t loadBatch(FT_Face face, const std::vector<IndexedGlyph>& requested, Atlas& atlas, const LoadConfig& config) {
+	std::vector<GlyphRead> reads = readGlyphs(face, requested, chunkCount(requested.size(), MIN_GLYPHS_PER_THREAD));
 	std::vector<LoadedGlyph> glyphs;
 
-	glyphs.reserve(requested.size());
+	glyphs.reserve(reads.size());
 
-	for(const IndexedGlyph& request : requested) {
-		const auto label = [&request] { return request.key.str(); };
-		LoadedGlyph glyph{request.key, {}, false, GlyphBox(FT_Glyph_Metrics{}), 0};
-
-		if(readOutline(face, FT_UInt(request.glyphIndex), label, config, glyph)) glyphs.push_back(std::move(glyph));
+	for(GlyphRead& read : reads) {
+		if(read.failure) report(config, LOG_WARN, *read.failure);
+		else glyphs.push_back(std::move(read.glyph));
 	}
 
 	// Uniform mode: the union of the outlined glyphs' boxes, and whether advances are tabular.
@@ -301,14 +410,29 @@ std::size_t loadBatch(FT_Face face, const std::vector<IndexedGlyph>& requested, 
 
 	const double unitsPerEm = static_cast<double>(face->units_per_EM);
 	const auto em = [unitsPerEm](FT_Pos value) { return cv(static_cast<double>(value) / unitsPerEm); };
+	const std::size_t chunks = chunkCount(glyphs.size(), MIN_GLYPHS_PER_THREAD);
+	std::vector<Curves> curves(glyphs.size());
+
+	// The conversion touches only its own glyph: contiguous runs on several threads.
+	runChunks(chunks, [&](std::size_t c) {
+		const auto [begin, end] = chunkRange(glyphs.size(), chunks, c);
+
+		for(std::size_t i = begin; i < end; i++) {
+			const GlyphBox& glyphBox = glyphs[i].box;
+			const double shiftX = centered && !glyphBox.empty() ? shared->centerX() - glyphBox.centerX() : 0.0;
+
+			curves[i] = CurveBuilder(unitsPerEm, shiftX).build(glyphs[i].commands);
+		}
+	});
+
 	std::size_t added = 0;
 
-	for(const LoadedGlyph& glyph : glyphs) {
+	for(std::size_t i = 0; i < glyphs.size(); i++) {
+		const LoadedGlyph& glyph = glyphs[i];
 		const GlyphBox& box = shared ? *shared : glyph.box;
-		const double shiftX = centered && !glyph.box.empty() ? box.centerX() - glyph.box.centerX() : 0.0;
 
 		Atlas::ShapeInfo info;
-		info.curves = CurveBuilder(unitsPerEm, shiftX).build(glyph.commands);
+		info.curves = std::move(curves[i]);
 		info.autoMetrics = false;
 		info.fillRule = glyph.evenOdd ? FillRule::EvenOdd : FillRule::NonZero;
 		info.bearingX = em(box.minX);

@@ -1,10 +1,15 @@
-#include "atlas/parallel_chunks.hpp"
+#include "slughorn/detail/parallel_chunks.hpp"
 
+#include <algorithm>
 #include <exception>
 #include <thread>
 #include <vector>
 
 namespace slughorn {
+
+std::size_t chunkCount(std::size_t work, std::size_t minPerChunk) {
+	return std::max<std::size_t>(1, std::min<std::size_t>(std::thread::hardware_concurrency(), work / minPerChunk));
+}
 
 void runChunks(std::size_t count, const std::function<void(std::size_t)>& task) {
 	std::vector<std::exception_ptr> failures(count);

@@ -5,6 +5,10 @@
 
 namespace slughorn {
 
+// How many chunks `work` units justify: one per hardware thread at most, each with at least
+// `minPerChunk` units (1 when there is too little work or the hardware count is unknown).
+std::size_t chunkCount(std::size_t work, std::size_t minPerChunk);
+
 // Runs task(c) for every chunk c in [0, count): chunk 0 on the calling thread, the others each
 // on a thread of their own (or on the calling thread when a thread cannot be started). Waits
 // for all, then rethrows the exception of the lowest failing chunk, so that results and errors
