@@ -118,6 +118,88 @@ TEST(Atlas, DuplicateKeysAreSkippedAndReported) {
 	EXPECT_NE(log.find("composite 'c' is already present"), std::string::npos) << log;
 }
 
+namespace {
+
+// A batch large enough to be checked on several threads (16 rectangles a shape), with what
+// addShape logs or rejects mixed in: a key already in the atlas, a key repeated in the batch,
+// splits that merge, and (when `failing`) a non-finite curve followed by more shapes.
+std::vector<std::pair<Key, Atlas::ShapeInfo>> mixedBatch(bool failing) {
+	std::vector<std::pair<Key, Atlas::ShapeInfo>> entries;
+
+	for(uint32_t s = 0; s < 1200; s++) {
+		Atlas::ShapeInfo info;
+
+		for(uint32_t r = 0; r < 16; r++) {
+			const double x = s * 0.25 + r * 0.125;
+			const Curves box = test::rectangle(x, r * 0.5, x + 0.1, r * 0.5 + 0.3);
+
+			info.curves.insert(info.curves.end(), box.begin(), box.end());
+		}
+
+		if(s % 7 == 0) info.splitsX = {0.5_cv, 0.501_cv};
+		if(s == 900 && failing) info.curves[5].x2 = std::numeric_limits<slug_t>::infinity();
+
+		entries.emplace_back(Key(s == 600 ? 17 : s), std::move(info));
+	}
+
+	entries.emplace_back(Key("present"), entries[3].second);
+
+	return entries;
+}
+
+// Everything an atlas holds and said, for comparing two.
+struct AtlasRecord {
+	std::vector<Shape> shapes;
+	std::string log;
+	std::string failure;
+	std::vector<std::optional<Transform>> results;
+};
+
+} // namespace
+
+// addShapes() adds, skips, logs and throws exactly as addShape() one entry at a time.
+TEST(Atlas, AddShapesIsAddShapeInOrder) {
+	for(const bool failing : {false, true}) {
+		AtlasRecord one;
+		AtlasRecord batch;
+		Atlas serial(64);
+		Atlas parallel(64);
+
+		captureLog(serial, one.log);
+		captureLog(parallel, batch.log);
+
+		Atlas::ShapeInfo present;
+
+		present.curves = test::rectangle(0, 0, 1, 1);
+
+		for(Atlas* atlas : {&serial, &parallel}) atlas->addShape("present", present);
+
+		try {
+			for(auto& [key, info] : mixedBatch(failing)) one.results.push_back(serial.addShape(key, std::move(info)));
+		} catch(const std::invalid_argument& e) {
+			one.failure = e.what();
+		}
+
+		try {
+			batch.results = parallel.addShapes(mixedBatch(failing));
+		} catch(const std::invalid_argument& e) {
+			batch.failure = e.what();
+		}
+
+		EXPECT_EQ(batch.failure, one.failure);
+		EXPECT_EQ(failing, !one.failure.empty());
+		EXPECT_NE(one.log.find("shape 'U+0011' is already present"), std::string::npos);
+		EXPECT_NE(one.log.find("splits that snap"), std::string::npos);
+		EXPECT_EQ(batch.log, one.log);
+		EXPECT_TRUE(parallel.shapes() == serial.shapes());
+		EXPECT_EQ(serial.shapes().size(), failing ? 900u : 1200u);
+
+		if(!failing) {
+			EXPECT_TRUE(batch.results == one.results);
+		}
+	}
+}
+
 TEST(Atlas, NonFiniteCurvesNameTheShape) {
 	Atlas atlas(64);
 	Atlas::ShapeInfo info;

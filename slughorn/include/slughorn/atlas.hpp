@@ -148,6 +148,11 @@ public:
 	// std::logic_error after build().
 	std::optional<Transform> addShape(const Key& key, ShapeInfo info);
 
+	// addShape() of each entry in order, with the same results, log lines and exceptions (the
+	// entries before a throwing one stay added); large batches are checked and measured on
+	// several threads.
+	std::vector<std::optional<Transform>> addShapes(std::vector<std::pair<Key, ShapeInfo>> entries);
+
 	// Registers a composite; false (and a log line) when `key` is already present.
 	// Throws std::logic_error after build().
 	bool addComposite(const Key& key, CompositeShape composite);
@@ -210,6 +215,14 @@ public:
 private:
 	void requireMutable(const char* what) const;
 	void log(int level, const std::string& message) const;
+
+	// A shape checked and measured by addShape's thread-safe half; store() files it.
+	struct CheckedShape;
+
+	// addShape's checks and measurements: touches nothing but its arguments, so that shapes can
+	// be checked on several threads.
+	static CheckedShape check(const Key& key, ShapeInfo info);
+	Transform store(CheckedShape checked);
 
 	uint32_t _width;
 	bool _built = false;

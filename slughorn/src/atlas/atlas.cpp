@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <exception>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -107,8 +108,9 @@ std::vector<uint8_t> bandTextureBytes(const std::vector<PackedChunk>& chunks, st
 	return bytes;
 }
 
-// Curves a packing thread should get at least: starting a thread costs about as much as
-// packing a few hundred curves, so small atlases stay on the calling thread.
+// Curves a packing or checking thread should get at least: starting a thread costs about as much
+// as packing a few hundred curves or checking a few thousand, so small atlases stay on the
+// calling thread.
 constexpr std::size_t MIN_CURVES_PER_THREAD = 16384;
 
 // Shape index bounds of contiguous chunks with about equal curve counts, one per hardware
@@ -150,14 +152,15 @@ void Atlas::log(int level, const std::string& message) const {
 	if(_log) _log(level, message);
 }
 
-std::optional<Transform> Atlas::addShape(const Key& key, ShapeInfo info) {
-	requireMutable("addShape");
+struct Atlas::CheckedShape {
+	Shape shape;
+	Transform transform;
+	BandRequest bands;
+	// Splits that snap together (logged when stored).
+	bool mergedSplits = false;
+};
 
-	if(_shapeIndex.count(key)) {
-		log(LOG_NOTICE, "Atlas::addShape: shape " + describe(key) + " is already present; the new one is skipped");
-		return std::nullopt;
-	}
-
+Atlas::CheckedShape Atlas::check(const Key& key, ShapeInfo info) {
 	for(std::size_t i = 0; i < info.curves.size(); i++) {
 		if(!isFinite(info.curves[i])) {
 			throw std::invalid_argument("Atlas::addShape: shape " + describe(key) + " curve " + std::to_string(i) +
@@ -179,8 +182,9 @@ std::optional<Transform> Atlas::addShape(const Key& key, ShapeInfo info) {
 		throw std::invalid_argument("Atlas::addShape: shape " + describe(key) + " has a non-finite metric or origin");
 	}
 
-	Shape shape;
-	Transform transform;
+	CheckedShape checked;
+	Shape& shape = checked.shape;
+	Transform& transform = checked.transform;
 	CurveExtent stored = exactExtent(info.curves);
 
 	shape.key = key;
@@ -227,19 +231,88 @@ std::optional<Transform> Atlas::addShape(const Key& key, ShapeInfo info) {
 	shape.splitsX = info.splitsX;
 	shape.splitsY = info.splitsY;
 
-	for(const auto* splits : {&info.splitsX, &info.splitsY}) {
-		if(splits->size() != snapSplits(*splits).size()) {
-			log(LOG_NOTICE, "Atlas::addShape: shape " + describe(key) +
-				": splits that snap to an edge or to the same 1/32 slot are merged");
-		}
+	for(const auto* splits : {&info.splitsX, &info.splitsY})
+		if(splits->size() != snapSplits(*splits).size()) checked.mergedSplits = true;
+
+	checked.bands = {info.numBandsX, info.numBandsY};
+
+	return checked;
+}
+
+
+Transform Atlas::store(CheckedShape checked) {
+	Shape& shape = checked.shape;
+
+	if(checked.mergedSplits) {
+		log(LOG_NOTICE, "Atlas::addShape: shape " + describe(shape.key) +
+			": splits that snap to an edge or to the same 1/32 slot are merged");
 	}
 
 	shape.index = static_cast<uint32_t>(_shapes.size());
-	_shapeIndex.emplace(key, _shapes.size());
+	_shapeIndex.emplace(shape.key, _shapes.size());
 	_shapes.push_back(std::move(shape));
-	_bandRequests.push_back({info.numBandsX, info.numBandsY});
+	_bandRequests.push_back(checked.bands);
 
-	return transform;
+	return checked.transform;
+}
+
+std::optional<Transform> Atlas::addShape(const Key& key, ShapeInfo info) {
+	requireMutable("addShape");
+
+	if(_shapeIndex.count(key)) {
+		log(LOG_NOTICE, "Atlas::addShape: shape " + describe(key) + " is already present; the new one is skipped");
+		return std::nullopt;
+	}
+
+	return store(check(key, std::move(info)));
+}
+
+std::vector<std::optional<Transform>> Atlas::addShapes(std::vector<std::pair<Key, ShapeInfo>> entries) {
+	requireMutable("addShapes");
+
+	std::size_t curves = 0;
+
+	for(const auto& entry : entries) curves += entry.second.curves.size();
+
+	// Checked ahead, each in its own slot; a shape already present is skipped unchecked, as
+	// addShape skips it (one repeated within the batch is checked, then skipped below).
+	std::vector<std::optional<CheckedShape>> checked(entries.size());
+	std::vector<std::exception_ptr> failures(entries.size());
+	const std::size_t chunks = chunkCount(curves, MIN_CURVES_PER_THREAD);
+
+	runChunks(chunks, [&](std::size_t c) {
+		const auto [begin, end] = chunkRange(entries.size(), chunks, c);
+
+		for(std::size_t i = begin; i < end; i++) {
+			if(_shapeIndex.count(entries[i].first)) continue;
+
+			try {
+				checked[i] = check(entries[i].first, std::move(entries[i].second));
+			} catch(...) {
+				failures[i] = std::current_exception();
+			}
+		}
+	});
+
+	std::vector<std::optional<Transform>> results;
+
+	results.reserve(entries.size());
+
+	for(std::size_t i = 0; i < entries.size(); i++) {
+		const Key& key = entries[i].first;
+
+		if(_shapeIndex.count(key)) {
+			log(LOG_NOTICE, "Atlas::addShape: shape " + describe(key) + " is already present; the new one is skipped");
+			results.push_back(std::nullopt);
+			continue;
+		}
+
+		if(failures[i]) std::rethrow_exception(failures[i]);
+
+		results.push_back(store(std::move(*checked[i])));
+	}
+
+	return results;
 }
 
 bool Atlas::addComposite(const Key& key, CompositeShape composite) {

@@ -2,12 +2,18 @@
 
 #include <cstddef>
 #include <functional>
+#include <utility>
 
 namespace slughorn {
 
 // How many chunks `work` units justify: one per hardware thread at most, each with at least
 // `minPerChunk` units (1 when there is too little work or the hardware count is unknown).
 std::size_t chunkCount(std::size_t work, std::size_t minPerChunk);
+
+// Items [begin, end) of chunk c when `count` items are split into `chunks` equal runs.
+inline std::pair<std::size_t, std::size_t> chunkRange(std::size_t count, std::size_t chunks, std::size_t c) {
+	return {count * c / chunks, count * (c + 1) / chunks};
+}
 
 // Runs task(c) for every chunk c in [0, count): chunk 0 on the calling thread, the others each
 // on a thread of their own (or on the calling thread when a thread cannot be started). Waits

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <optional>
 #include <stdexcept>
 #include <tuple>
@@ -261,11 +262,6 @@ bool readOutline(FT_Face face, FT_UInt index, const Label& label, const LoadConf
 	return !failure;
 }
 
-// Items [begin, end) of chunk c when `count` items are split into `chunks` equal runs.
-std::pair<std::size_t, std::size_t> chunkRange(std::size_t count, std::size_t chunks, std::size_t c) {
-	return {count * c / chunks, count * (c + 1) / chunks};
-}
-
 // FT_Open_Face's arguments for more faces of `face`'s font, one per loading thread, that load
 // exactly its outlines: the font's bytes when its stream reads from memory (FreeType's Unix
 // build maps font files into memory; memory faces read from memory). None when the stream calls
@@ -425,7 +421,10 @@ std::size_t loadBatch(FT_Face face, const std::vector<IndexedGlyph>& requested, 
 		}
 	});
 
-	std::size_t added = 0;
+	std::vector<std::pair<Key, Atlas::ShapeInfo>> entries;
+	std::exception_ptr strategyFailure;
+
+	entries.reserve(glyphs.size());
 
 	for(std::size_t i = 0; i < glyphs.size(); i++) {
 		const LoadedGlyph& glyph = glyphs[i];
@@ -441,12 +440,24 @@ std::size_t loadBatch(FT_Face face, const std::vector<IndexedGlyph>& requested, 
 		info.height = em(box.maxY - box.minY);
 		info.advance = em(glyph.advance);
 
-		if(config.strategy && !info.curves.empty()) std::tie(info.splitsX, info.splitsY) = config.strategy(info.curves);
+		// A throwing strategy leaves the glyphs before it added, as a load one glyph at a time would.
+		try {
+			if(config.strategy && !info.curves.empty()) std::tie(info.splitsX, info.splitsY) = config.strategy(info.curves);
+		} catch(...) {
+			strategyFailure = std::current_exception();
+			break;
+		}
 
-		if(atlas.addShape(glyph.key, std::move(info))) added++;
+		entries.emplace_back(glyph.key, std::move(info));
 	}
 
-	return added;
+	const std::vector<std::optional<Transform>> results = atlas.addShapes(std::move(entries));
+
+	if(strategyFailure) std::rethrow_exception(strategyFailure);
+
+	const auto added = std::count_if(results.begin(), results.end(), [](const auto& result) { return result.has_value(); });
+
+	return static_cast<std::size_t>(added);
 }
 
 // Top of a glyph's box in font units (0 when the font lacks the glyph).
