@@ -22,6 +22,12 @@
 // (LOG_NOTICE) and FreeType failures (LOG_WARN, with FreeType's error text). Loading into a built
 // atlas throws std::logic_error (from Atlas::addShape); a strategy's bad splits throw
 // std::invalid_argument naming the key.
+//
+// A large batch (hundreds of glyphs, e.g. a charmap) is read on several threads, each with an
+// FT_Library and face of its own over the font's bytes (when the face reads from memory, as
+// FreeType's Unix build does for files, and has no transform or variation coordinates set). The
+// log, the strategy and the atlas are called on the calling thread in request order: the atlas
+// and the log lines are those of a load on one thread.
 
 #include <cstddef>
 #include <cstdint>

@@ -108,6 +108,11 @@ std::vector<uint8_t> bandTextureBytes(const std::vector<PackedChunk>& chunks, st
 	return bytes;
 }
 
+// addShape's line for a key already present.
+std::string alreadyPresent(const Key& key) {
+	return "Atlas::addShape: shape " + describe(key) + " is already present; the new one is skipped";
+}
+
 // Curves a packing or checking thread should get at least: starting a thread costs about as much
 // as packing a few hundred curves or checking a few thousand, so small atlases stay on the
 // calling thread.
@@ -239,7 +244,6 @@ Atlas::CheckedShape Atlas::check(const Key& key, ShapeInfo info) {
 	return checked;
 }
 
-
 Transform Atlas::store(CheckedShape checked) {
 	Shape& shape = checked.shape;
 
@@ -260,7 +264,7 @@ std::optional<Transform> Atlas::addShape(const Key& key, ShapeInfo info) {
 	requireMutable("addShape");
 
 	if(_shapeIndex.count(key)) {
-		log(LOG_NOTICE, "Atlas::addShape: shape " + describe(key) + " is already present; the new one is skipped");
+		log(LOG_NOTICE, alreadyPresent(key));
 		return std::nullopt;
 	}
 
@@ -302,7 +306,7 @@ std::vector<std::optional<Transform>> Atlas::addShapes(std::vector<std::pair<Key
 		const Key& key = entries[i].first;
 
 		if(_shapeIndex.count(key)) {
-			log(LOG_NOTICE, "Atlas::addShape: shape " + describe(key) + " is already present; the new one is skipped");
+			log(LOG_NOTICE, alreadyPresent(key));
 			results.push_back(std::nullopt);
 			continue;
 		}
