@@ -97,7 +97,8 @@ std::size_t exactEntries(uint32_t n, AxisRange span, const std::vector<AxisRange
 
 // Candidates handled side by side: n u for n .. n + 7 advance by 8 u per step, so the loop needs
 // only additions (SSE2 has no 32-bit multiply) and vectorizes (one AVX2 register per array).
-constexpr int32_t LANES = 8;
+constexpr std::size_t LANES = 8;
+constexpr int32_t LANE_COUNT = int32_t(LANES);
 static_assert(MAX_AUTO_BANDS % LANES == 0);
 
 // Estimates for every candidate: entries[n - 1] curve references, uncertain[n - 1] nonzero when
@@ -124,22 +125,22 @@ SLUGHORN_AVX2_CLONE Estimates estimateEntries(const std::vector<ScaledRange>& sc
 		std::array<int32_t, LANES> nu;
 		std::array<int32_t, LANES> nv;
 
-		for(int32_t l = 0; l < LANES; l++) {
-			nu[l] = r.u * (l + 1);
-			nv[l] = r.v * (l + 1);
+		for(std::size_t l = 0; l < LANES; l++) {
+			nu[l] = r.u * int32_t(l + 1);
+			nv[l] = r.v * int32_t(l + 1);
 		}
 
-		for(int32_t base = 0; base < int32_t(MAX_AUTO_BANDS); base += LANES) {
-			for(int32_t l = 0; l < LANES; l++) {
-				const int32_t n = base + l + 1;
+		for(std::size_t base = 0; base < MAX_AUTO_BANDS; base += LANES) {
+			for(std::size_t l = 0; l < LANES; l++) {
+				const int32_t n = int32_t(base + l + 1);
 				// first < n: u < 1 since lo <= span.hi. last + 1 may pass n: v > 1 near span.hi.
 				const int32_t first = nu[l] >> FRACTION_BITS;
 				const int32_t last = nv[l] >> FRACTION_BITS;
 
 				estimates.uncertain[base + l] |= nearInteger(nu[l]) | nearInteger(nv[l]);
 				estimates.entries[base + l] += std::min(last + 1, n) - first;
-				nu[l] += LANES * r.u;
-				nv[l] += LANES * r.v;
+				nu[l] += LANE_COUNT * r.u;
+				nv[l] += LANE_COUNT * r.v;
 			}
 		}
 	}
