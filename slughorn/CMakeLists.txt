@@ -15,10 +15,12 @@ set(SLUGHORN_CORE_SOURCES
   src/core/utf8.cpp)
 set(SLUGHORN_ATLAS_SOURCES
   src/atlas/atlas.cpp
+  src/atlas/curve_texels.cpp
   src/atlas/gradient_ramp.cpp
   src/atlas/parallel_chunks.cpp
   src/atlas/shape_packer.cpp)
 set(SLUGHORN_BANDS_SOURCES
+  src/bands/band_block.cpp
   src/bands/band_builder.cpp
   src/bands/band_cells.cpp
   src/bands/band_count.cpp
@@ -119,6 +121,7 @@ endif()
 # Extend this list (paths relative to slughorn/) when another unit needs it.
 set(SLUGHORN_FLOAT_EXACT_SOURCES
   src/atlas/atlas.cpp
+  src/atlas/curve_texels.cpp
   src/core/shape.cpp
   src/render/exact_coverage.cpp)
 set_property(SOURCE ${SLUGHORN_FLOAT_EXACT_SOURCES}

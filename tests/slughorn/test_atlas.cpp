@@ -586,7 +586,7 @@ TEST(Atlas, RestoreFromBuiltParts) {
 	auto outside = parts();
 
 	outside.shapes[0].bandTexY = 1000;
-	expectError(outside, "shape 'c' has its band block outside the band texture");
+	expectError(outside, "Atlas::restore: shape 'c': band_tex_y: is 1000: the band block is outside the band texture");
 
 	auto gradients = parts();
 

@@ -293,12 +293,12 @@ TEST(Render, DecodeValidatesTextures) {
 	Atlas::TextureData truncated = bands;
 
 	truncated.bytes.resize(truncated.bytes.size() - 8);
-	expectError(shape, curves, truncated, "band texture holds");
+	expectError(shape, curves, truncated, "the band texture holds");
 
 	Shape moved = shape;
 
 	moved.bandTexY = 99;
-	expectError(moved, curves, bands, "band block position is outside");
+	expectError(moved, curves, bands, "band_tex_y: is 99: the band block is outside the band texture (height 1)");
 
 	// A header whose list points past the texture.
 	Atlas::TextureData lying = bands;
@@ -306,12 +306,12 @@ TEST(Render, DecodeValidatesTextures) {
 	const uint16_t farOffset = 0xFFFF;
 
 	std::memcpy(lying.bytes.data() + headerChannel * 2, &farOffset, 2);
-	expectError(shape, curves, lying, "band data at block texel");
+	expectError(shape, curves, lying, "band header 0 lists 2 curves at block texel 65535, past the band texture or the block limit");
 
 	Atlas::TextureData wrongFormat = curves;
 
 	wrongFormat.format = Atlas::TextureFormat::RGBA8;
-	expectError(shape, wrongFormat, bands, "curve texture has the wrong format");
+	expectError(shape, wrongFormat, bands, "the curve texture has the wrong format");
 
 	// A cell-table entry in the state 2, which means nothing: cells 8..15 of a framed square with
 	// 8 x 8 direct bands (the table follows 8 header texels).
@@ -328,5 +328,48 @@ TEST(Render, DecodeValidatesTextures) {
 
 	ASSERT_TRUE(cells.bandCells);
 	std::memcpy(badCell.bytes.data() + ((std::size_t(cells.bandTexY) * 64 + cells.bandTexX + 8) * 4 + 1) * 2, &state2, 2);
-	expectError(cells, framed.getCurveTextureData(), badCell, "cell 11 of the cell table has the unknown state 2");
+	expectError(cells, framed.getCurveTextureData(), badCell, "band_cells: cell 11 of the cell table holds the unknown state 2");
+}
+
+// The decoder checks a stored cell table against the band lists, lines along an axis included:
+// two nested squares of the same orientation (8 x 8 direct bands): the outer bottom edge alone
+// crosses cell (3, 0), and cell (3, 3) inside the inner square is constant (winding 2: full).
+TEST(Render, DecodeChecksTheCellTableAgainstTheBandLists) {
+	Atlas atlas(64);
+	Atlas::ShapeInfo info;
+
+	info.curves = test::joined(test::rectangle(0, 0, 1, 1), test::rectangle(0.3, 0.3, 0.7, 0.7));
+	info.numBandsX = info.numBandsY = 8;
+	atlas.addShape("sq", info);
+	atlas.build();
+
+	const Shape& shape = *atlas.getShape("sq");
+	// Cell c = bandX * 8 + bandY, 8 cells per channel; the table follows 8 header texels.
+	const std::size_t table = (std::size_t(shape.bandTexY) * 64 + shape.bandTexX + 8) * 4;
+	const auto withCell = [&](uint32_t cell, uint16_t value) {
+		Atlas::TextureData bands = atlas.getBandTextureData();
+		uint16_t channel;
+
+		std::memcpy(&channel, bands.bytes.data() + (table + cell / 8) * 2, 2);
+		channel = static_cast<uint16_t>((channel & ~(3u << (2 * (cell % 8)))) | uint32_t(value) << (2 * (cell % 8)));
+		std::memcpy(bands.bytes.data() + (table + cell / 8) * 2, &channel, 2);
+
+		return bands;
+	};
+	const auto error = [&](const Atlas::TextureData& bands) {
+		try {
+			render::decode(shape, atlas.getCurveTextureData(), bands);
+		} catch(const std::runtime_error& e) {
+			return std::string(e.what());
+		}
+
+		return std::string("no error");
+	};
+
+	ASSERT_TRUE(shape.bandCells);
+	EXPECT_EQ(render::decode(atlas, "sq").renderSampleBanded(0.45f, 0.45f, 64).iters, 0u);
+	EXPECT_EQ(error(withCell(3 * 8 + 0, 3)),
+		"render::decode: shape 'sq': band_cells: cell 24 (band x 3, band y 0) is stored as constant, but a curve of its bands' lists reaches it");
+	EXPECT_EQ(error(withCell(3 * 8 + 3, 1)),
+		"render::decode: shape 'sq': band_cells: cell 27 is stored as constant coverage 0, but the winding number at its group's center gives coverage 1");
 }

@@ -168,7 +168,7 @@ TEST(SerialBinary, ShapeTableErrorsNameTheShapeTheFieldAndTheValue) {
 
 	const std::string frame = readError(file.with<float>(record0 + 52, -1.0f));
 
-	EXPECT_TRUE(contains(frame, "shapes[0].frame_size: is -1.000000, not > 0")) << frame;
+	EXPECT_TRUE(contains(frame, "shapes[0].frame_size: is -1.000000, not a finite number > 0")) << frame;
 
 	// A name longer than the bytes left: "ring" is shapes[1].
 	const std::string name = readError(file.with<uint32_t>(record0 + 72, 1000));
@@ -227,6 +227,46 @@ TEST(SerialBinary, BandBlocksAndCurveReferencesAreCheckedAgainstTheTextures) {
 	const std::string cells = readError(file.with<uint16_t>(tableX + 8 * (8 + 4), 0xAAAA));
 
 	EXPECT_TRUE(contains(cells, "shapes[1].band_cells: cell 0 of the cell table holds the unknown state 2")) << cells;
+}
+
+// The cell table is checked against the band lists on read: a cell that a curve reaches may not
+// be stored as constant, and a constant cell must hold the fill of its winding number.
+TEST(SerialBinary, TamperedCellTablesAreRefusedByField) {
+	const Atlas atlas = test::featureAtlas();
+	const BinaryFile file(atlas);
+	const Shape& ring = atlas.shapes()[1];
+	// The ring's 4 x 3 cells follow its X table (8 texels) and 7 headers (4 texels): cells 0..7
+	// in channel 0, 8..11 in channel 1.
+	const std::size_t table = file.offset("band_texture", 8 * (std::size_t(ring.bandTexY) * atlas.width() + ring.bandTexX + 8 + 4));
+	const uint32_t states = file.get<uint16_t>(table) | uint32_t(file.get<uint16_t>(table + 2)) << 16;
+	const auto state = [&](uint32_t cell) { return states >> (2 * cell) & 3u; };
+	const auto withState = [&](uint32_t cell, uint32_t value) {
+		const uint32_t edited = (states & ~(3u << (2 * cell))) | value << (2 * cell);
+
+		return file.with<uint32_t>(table, edited);
+	};
+
+	ASSERT_TRUE(ring.bandIndirectX && !ring.bandIndirectY && ring.bandCells);
+	ASSERT_EQ(ring.bandMaxY + 1, 3u);
+
+	uint32_t crossed = 12;
+	uint32_t constant = 12;
+
+	for(uint32_t cell = 12; cell-- > 0;) (state(cell) == 0 ? crossed : constant) = cell;
+
+	ASSERT_LT(crossed, 12u);
+	ASSERT_LT(constant, 12u);
+
+	const std::string reached = readError(withState(crossed, 3));
+
+	EXPECT_TRUE(contains(reached, "shapes[1].band_cells: cell " + std::to_string(crossed) + " (band x " + std::to_string(crossed / 3) + ", band y " +
+		std::to_string(crossed % 3) + ") is stored as constant, but a curve of its bands' lists reaches it")) << reached;
+
+	const uint32_t flipped = state(constant) ^ 2u;
+	const std::string winding = readError(withState(constant, flipped));
+
+	EXPECT_TRUE(contains(winding, "shapes[1].band_cells: cell " + std::to_string(constant) + " is stored as constant coverage " +
+		std::to_string(flipped >> 1) + ", but the winding number at its group's center gives coverage " + std::to_string(state(constant) >> 1))) << winding;
 }
 
 TEST(SerialBinary, IndirectAxesMustAddressAllSlots) {

@@ -134,8 +134,10 @@ public:
 	};
 
 	// A built, immutable atlas from its parts. Checks what the parts must agree on (width,
-	// texture sizes and formats, unique keys, shape indices, positions inside the textures,
-	// gradient rows) and throws std::invalid_argument saying which part is wrong.
+	// texture sizes and formats, unique keys, shape indices, gradient rows, and per shape its
+	// frame, band parameters, positions inside the textures and band block: tables, headers,
+	// lists, curve references and cell table, as render::decode checks them) and throws
+	// std::invalid_argument saying which part is wrong.
 	static Atlas restore(BuiltParts parts);
 
 	// `width` is the texture width in texels: a power of two in [16, MAX_TEXTURE_WIDTH],

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "bands/band_block.hpp"
 #include "bands/band_builder.hpp"
 #include "atlas/gradient_ramp.hpp"
 #include "atlas/parallel_chunks.hpp"
@@ -392,18 +393,16 @@ const Atlas::Textures& Atlas::build() {
 Atlas Atlas::restore(BuiltParts parts) {
 	Atlas atlas(parts.width);
 	const auto fail = [](const std::string& what) { throw std::invalid_argument("Atlas::restore: " + what); };
-	const auto checkTexture = [&](const TextureData& t, TextureFormat format, uint32_t width, std::size_t texelBytes, const char* name) {
-		const std::string what = std::string("the ") + name + " texture ";
+	const auto checkTexture = [&](const TextureData& t, TextureFormat format, uint32_t width, const char* name) {
+		const std::string problem = textureProblem(t, format, name);
 
-		if(t.format != format) fail(what + "has the wrong format");
-		if(t.width != width) fail(what + "is " + std::to_string(t.width) + " wide, not " + std::to_string(width));
-		if(t.bytes.size() != std::size_t(t.width) * t.height * texelBytes)
-			fail(what + "holds " + std::to_string(t.bytes.size()) + " bytes for " + std::to_string(t.width) + " x " + std::to_string(t.height) + " texels");
+		if(!problem.empty()) fail(problem);
+		if(t.width != width) fail(std::string("the ") + name + " texture is " + std::to_string(t.width) + " wide, not " + std::to_string(width));
 	};
 
-	checkTexture(parts.textures.curveTexture, TextureFormat::RGBA32F, parts.width, 16, "curve");
-	checkTexture(parts.textures.bandTexture, TextureFormat::RGBA16UI, parts.width, 8, "band");
-	checkTexture(parts.textures.gradientTexture, TextureFormat::RGBA8, GRADIENT_RAMP_WIDTH, 4, "gradient");
+	checkTexture(parts.textures.curveTexture, TextureFormat::RGBA32F, parts.width, "curve");
+	checkTexture(parts.textures.bandTexture, TextureFormat::RGBA16UI, parts.width, "band");
+	checkTexture(parts.textures.gradientTexture, TextureFormat::RGBA8, GRADIENT_RAMP_WIDTH, "gradient");
 
 	if(parts.textures.curveTexture.height == 0 || parts.textures.curveTexture.height > MAX_TEXTURE_HEIGHT ||
 		parts.textures.bandTexture.height == 0 || parts.textures.bandTexture.height > MAX_TEXTURE_HEIGHT)
@@ -419,20 +418,15 @@ Atlas Atlas::restore(BuiltParts parts) {
 
 		if(shape.index != i) fail(name + " has index " + std::to_string(shape.index) + " at position " + std::to_string(i));
 		if(!atlas._shapeIndex.emplace(shape.key, i).second) fail(name + " appears twice");
-		// An empty shape reads nothing: build() may leave it just past the last texel.
-		const auto outside = [&](uint32_t x, uint32_t y, uint32_t height) {
-			return x >= parts.width || (y >= height && !(shape.empty() && x == 0 && y == height));
-		};
-
-		if(outside(shape.curveTexX, shape.curveTexY, parts.textures.curveTexture.height))
-			fail(name + " has its curves outside the curve texture");
-		if(outside(shape.bandTexX, shape.bandTexY, parts.textures.bandTexture.height))
-			fail(name + " has its band block outside the band texture");
-		if(!(shape.frameSize > 0) || !std::isfinite(shape.frameSize) || !std::isfinite(shape.frameX) || !std::isfinite(shape.frameY))
-			fail(name + " has an invalid local frame");
 
 		for(const Curve& c : shape.curves)
 			if(!isFinite(c)) fail(name + " has a non-finite curve");
+
+		try {
+			(void)decodeBandBlock(shape, parts.textures.curveTexture, parts.textures.bandTexture);
+		} catch(const BandBlockError& error) {
+			throw BandBlockError(shape, error.field(), error.problem(), "Atlas::restore");
+		}
 	}
 
 	for(std::size_t i = 0; i < parts.gradients.size(); i++) {

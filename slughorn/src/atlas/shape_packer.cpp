@@ -1,18 +1,15 @@
 #include "atlas/shape_packer.hpp"
 
 #include <algorithm>
-#include <cstring>
 #include <stdexcept>
 #include <string>
 
+#include "atlas/curve_texels.hpp"
 #include "slughorn/detail/texture_layout.hpp"
 
 namespace slughorn {
 
 namespace {
-
-// Bytes of one RGBA32F curve texel.
-constexpr std::size_t CURVE_TEXEL_BYTES = 4 * sizeof(slug_t);
 
 // Largest count or offset a 16-bit band header holds.
 constexpr std::size_t MAX_HEADER_VALUE = 0xFFFF;
@@ -34,57 +31,23 @@ uint64_t listHash(std::span<const uint32_t> list) {
 	return hash;
 }
 
-// True when curve i starts where curve i - 1 ends: it shares that texel.
-bool continues(const Curves& curves, std::size_t i) {
-	return i > 0 && curves[i - 1].x3 == curves[i].x1 && curves[i - 1].y3 == curves[i].y1;
-}
-
 } // namespace
 
-// Curve texture: runs of endpoint-sharing curves, one texel (p1, p2) per curve plus a closing
-// texel (p3) per run.
+// Curve texture: the shape's local curves in runs (curve_texels.hpp).
 void ShapePacker::packCurves(const Shape& shape, PackedChunk& chunk) {
-	const std::size_t count = shape.curves.size();
-	uint32_t runs = 0;
-
 	shape.toLocal(_local);
-	_curveRef.resize(count);
 
-	for(std::size_t i = 0; i < count; i++) runs += continues(_local, i) ? 0 : 1;
-
-	const std::size_t texels = count + runs;
+	const uint32_t runs = curveRunCount(_local);
+	const std::size_t texels = _local.size() + runs;
 
 	if(texels > Atlas::MAX_SHAPE_CURVE_TEXELS) {
 		throw std::length_error("Atlas::build: shape " + describe(shape.key) + " needs " + std::to_string(texels) +
 			" curve texels; a shape may use at most " + std::to_string(Atlas::MAX_SHAPE_CURVE_TEXELS));
 	}
 
-	const std::size_t start = chunk.curveBytes.size();
-
-	chunk.curveBytes.resize(start + texels * CURVE_TEXEL_BYTES);
-
-	uint8_t* out = chunk.curveBytes.data() + start;
-	uint32_t texel = 0;
-	const auto put = [&](slug_t a, slug_t b, slug_t c, slug_t d) {
-		const slug_t values[4] = {a, b, c, d};
-
-		std::memcpy(out + std::size_t(texel) * CURVE_TEXEL_BYTES, values, CURVE_TEXEL_BYTES);
-		texel++;
-	};
-
-	for(std::size_t i = 0; i < count; i++) {
-		const Curve& c = _local[i];
-
-		if(i > 0 && !continues(_local, i)) put(_local[i - 1].x3, _local[i - 1].y3, 0, 0);
-
-		_curveRef[i] = texel;
-		put(c.x1, c.y1, c.x2, c.y2);
-	}
-
-	if(count > 0) put(_local.back().x3, _local.back().y3, 0, 0);
-
+	appendCurveTexels(_local, runs, chunk.curveBytes, &_curveRef);
 	chunk.stats.contourRuns += runs;
-	chunk.stats.curves += static_cast<uint32_t>(count);
+	chunk.stats.curves += static_cast<uint32_t>(_local.size());
 }
 
 // Gives a band's list its place in the current block (texel-aligned, after the lists placed

@@ -1,6 +1,45 @@
 #include "bands/band_cells.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace slughorn {
+
+double bandCenter(const AxisBands& axis, uint32_t band) {
+	// The band's range in index space (local * scale + offset): [band, band + 1) on a direct
+	// axis, its slots on an indirect one.
+	double lo = band;
+	double hi = band + 1.0;
+
+	if(axis.indirect) {
+		uint32_t first = INDIRECTION_SLOT_COUNT;
+		uint32_t last = 0;
+
+		for(uint32_t slot = 0; slot < INDIRECTION_SLOT_COUNT; slot++) {
+			if(axis.slotToBand[slot] != band) continue;
+
+			first = std::min(first, slot);
+			last = slot;
+		}
+
+		lo = first;
+		hi = last + 1.0;
+	}
+
+	const double local = (0.5 * (lo + hi) - double(axis.offset)) / double(axis.scale);
+
+	return std::isfinite(local) ? local : 0.0;
+}
+
+CellState constantState(const std::vector<exact::Crossing>& crossings, double x, FillRule rule) {
+	int winding = 0;
+
+	for(const exact::Crossing& c : crossings) winding += c.x > x ? c.direction : 0;
+
+	const bool filled = rule == FillRule::EvenOdd ? (winding & 1) != 0 : winding != 0;
+
+	return filled ? CellState::Full : CellState::Empty;
+}
 
 uint32_t CellClassifier::classify(const Curves& localCurves, const ShapeBands& bands, FillRule rule, std::vector<CellState>& cells) {
 	const uint32_t bandsX = bands.x.count;
@@ -25,53 +64,22 @@ uint32_t CellClassifier::classify(const Curves& localCurves, const ShapeBands& b
 
 	uint32_t constant = 0;
 
-	// Open cells that share a side share their winding (no curve separates them), so each
-	// 4-connected group needs one: from the analytic crossings of a horizontal line through the
-	// first cell's center (only curves of its row's list can cross it; one along it adds nothing),
-	// the sum of those to the right of the center.
-	for(std::size_t first = 0; first < cells.size(); first++) {
-		if(!_open[first]) continue;
-
-		const auto bx = static_cast<uint32_t>(first / bandsY);
-		const auto by = static_cast<uint32_t>(first % bandsY);
-		const double x = 0.5 * (bands.x.lower[bx] + bands.x.upper[bx]);
-		const double y = 0.5 * (bands.y.lower[by] + bands.y.upper[by]);
+	// A group's winding from the horizontal line through its first cell's center: only curves of
+	// that row's list can cross it (one along it adds nothing).
+	const auto groupState = [&](uint32_t bx, uint32_t by) {
+		const double y = bandCenter(bands.y, by);
 
 		_crossings.clear();
 
 		for(const uint32_t curve : bands.horizontal.band(by)) exact::appendCrossings(localCurves[curve], y, _crossings);
 
-		int winding = 0;
+		return constantState(_crossings, bandCenter(bands.x, bx), rule);
+	};
 
-		for(const exact::Crossing& c : _crossings) winding += c.x > x ? c.direction : 0;
-
-		const bool filled = rule == FillRule::EvenOdd ? (winding & 1) != 0 : winding != 0;
-		const CellState state = filled ? CellState::Full : CellState::Empty;
-
-		_open[first] = 0;
-		_group.assign(1, first);
-
-		while(!_group.empty()) {
-			const std::size_t cell = _group.back();
-			const auto cx = static_cast<uint32_t>(cell / bandsY);
-			const auto cy = static_cast<uint32_t>(cell % bandsY);
-			const auto visit = [&](std::size_t next) {
-				if(_open[next]) {
-					_open[next] = 0;
-					_group.push_back(next);
-				}
-			};
-
-			_group.pop_back();
-			cells[cell] = state;
-			constant++;
-
-			if(cy > 0) visit(cell - 1);
-			if(cy + 1 < bandsY) visit(cell + 1);
-			if(cx > 0) visit(cell - bandsY);
-			if(cx + 1 < bandsX) visit(cell + bandsY);
-		}
-	}
+	_groups.forEachGroup(_open, bandsX, bandsY, groupState, [&](std::size_t cell, CellState state) {
+		cells[cell] = state;
+		constant++;
+	});
 
 	return constant;
 }

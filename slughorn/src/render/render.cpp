@@ -4,7 +4,9 @@
 #include <cstring>
 #include <set>
 #include <stdexcept>
+#include <tuple>
 
+#include "bands/band_block.hpp"
 #include "render/coverage_math.hpp"
 #include "slughorn/detail/texture_layout.hpp"
 
@@ -14,23 +16,6 @@ namespace {
 
 using coverage::vec2;
 using coverage::vec4;
-
-[[noreturn]] void fail(const Shape& shape, const std::string& what) {
-	throw std::runtime_error("render::decode: shape '" + shape.key.str() + "': " + what);
-}
-
-// Checks a texture's dimensions and byte count against its format.
-void checkTexture(const Shape& shape, const Atlas::TextureData& texture, Atlas::TextureFormat format, std::size_t texelBytes, const char* name) {
-	const std::string what = std::string(name) + " texture ";
-
-	if(texture.format != format) fail(shape, what + "has the wrong format");
-
-	if(texture.width == 0 || (texture.width & (texture.width - 1)) != 0)
-		fail(shape, what + "width " + std::to_string(texture.width) + " is not a power of two");
-
-	if(texture.bytes.size() != std::size_t(texture.width) * texture.height * texelBytes)
-		fail(shape, what + "holds " + std::to_string(texture.bytes.size()) + " bytes, not " + std::to_string(texture.width) + " x " + std::to_string(texture.height) + " texels");
-}
 
 // Both rays' coverage under the fill rule, combined.
 Sample finish(const coverage::RayState& state, bool evenOdd) {
@@ -57,108 +42,45 @@ Sampler decode(const Atlas& atlas, const Key& key) {
 }
 
 Sampler decode(const Shape& shape, const Atlas::TextureData& curveTexture, const Atlas::TextureData& bandTexture) {
-	checkTexture(shape, curveTexture, Atlas::TextureFormat::RGBA32F, 16, "curve");
-	checkTexture(shape, bandTexture, Atlas::TextureFormat::RGBA16UI, 8, "band");
+	BandBlockLayout block;
 
-	const std::size_t bandTexels = std::size_t(bandTexture.width) * bandTexture.height;
-	const std::size_t curveTexels = std::size_t(curveTexture.width) * curveTexture.height;
+	try {
+		for(const auto& [texture, format, name] : {std::tuple{&curveTexture, Atlas::TextureFormat::RGBA32F, "curve"},
+				std::tuple{&bandTexture, Atlas::TextureFormat::RGBA16UI, "band"}}) {
+			const std::string problem = textureProblem(*texture, format, name);
 
-	// An empty shape reads nothing: Atlas::build() may leave it just past the last texel.
-	if(shape.empty()) {
-		Sampler sampler;
+			if(!problem.empty()) throw BandBlockError(shape, "", problem);
+		}
 
-		sampler._shape = shape;
-
-		return sampler;
+		block = decodeBandBlock(shape, curveTexture, bandTexture);
+	} catch(const BandBlockError& error) {
+		throw std::runtime_error("render::decode: " + std::string(error.what()));
 	}
-
-	if(shape.bandTexX >= bandTexture.width || shape.bandTexY >= bandTexture.height) fail(shape, "band block position is outside the band texture");
-	if(shape.curveTexX >= curveTexture.width || shape.curveTexY >= curveTexture.height) fail(shape, "curve position is outside the curve texture");
-	if(shape.bandMaxX >= Atlas::MAX_BANDS || shape.bandMaxY >= Atlas::MAX_BANDS) fail(shape, "band count exceeds " + std::to_string(Atlas::MAX_BANDS));
-	if((shape.bandIndirectX && shape.bandMaxX != layout::INDIRECTION_SLOTS - 1) || (shape.bandIndirectY && shape.bandMaxY != layout::INDIRECTION_SLOTS - 1))
-		fail(shape, "an indirect axis must address 32 slots");
-	if(!(shape.frameSize > 0)) fail(shape, "frameSize must be > 0");
-
-	const std::size_t blockBase = std::size_t(shape.bandTexY) * bandTexture.width + shape.bandTexX;
-	const std::size_t blockLimit = std::min(bandTexels - blockBase, std::size_t(Atlas::MAX_BAND_BLOCK_TEXELS));
-	const auto channel = [&](std::size_t texel, uint32_t component) {
-		if(texel >= blockLimit) fail(shape, "band data at block texel " + std::to_string(texel) + " is outside the band texture or the block limit");
-
-		return readU16(bandTexture.bytes, (blockBase + texel) * layout::CHANNELS + component);
-	};
 
 	Sampler sampler;
 
 	sampler._shape = shape;
+	sampler._tableX = block.tableX;
+	sampler._headerBase = block.headerBase;
+	sampler._bandsY = block.bandsY;
+	sampler._cellBase = block.cellBase;
+	sampler._bands.resize(std::size_t(block.texels) * layout::CHANNELS);
 
-	// Band counts: direct axes from bandMax, indirect ones from their table.
-	const auto axisBands = [&](bool indirect, uint32_t max, uint32_t tableTexel) {
-		if(!indirect) return max + 1;
-
-		uint32_t previous = 0;
-
-		for(uint32_t slot = 0; slot < layout::INDIRECTION_SLOTS; slot++) {
-			const uint32_t band = channel(tableTexel + slot / layout::CHANNELS, slot % layout::CHANNELS);
-
-			if(band < previous || band > previous + 1 || (slot == 0 && band != 0)) fail(shape, "indirection table is not a run of consecutive bands");
-
-			previous = band;
-		}
-
-		return previous + 1;
-	};
-
-	sampler._tableX = shape.bandIndirectY ? layout::INDIRECTION_TEXELS : 0;
-	sampler._headerBase = layout::headerStart(shape.bandIndirectX, shape.bandIndirectY);
-	sampler._bandsY = axisBands(shape.bandIndirectY, shape.bandMaxY, 0);
-
-	const uint32_t bandsX = axisBands(shape.bandIndirectX, shape.bandMaxX, sampler._tableX);
-	const uint32_t headers = sampler._bandsY + bandsX;
-	std::size_t blockEnd = sampler._headerBase + layout::headerTexels(headers);
-	std::set<uint32_t> refs;
-
-	for(uint32_t h = 0; h < headers; h++) {
-		const std::size_t at = sampler._headerBase + h / layout::HEADERS_PER_TEXEL;
-		const uint32_t component = (h % layout::HEADERS_PER_TEXEL) * 2;
-		const uint32_t count = channel(at, component);
-		const uint32_t offset = channel(at, component + 1);
-
-		if(count == 0) continue;
-
-		const std::size_t listEnd = std::size_t(offset) + (count + layout::REFS_PER_TEXEL - 1) / layout::REFS_PER_TEXEL;
-
-		for(uint32_t i = 0; i < count; i++) refs.insert(channel(offset + i / layout::REFS_PER_TEXEL, i % layout::REFS_PER_TEXEL));
-
-		blockEnd = std::max(blockEnd, listEnd);
-	}
-
-	if(shape.bandCells) {
-		const uint32_t cells = bandsX * sampler._bandsY;
-
-		sampler._cellBase = sampler._headerBase + layout::headerTexels(headers);
-
-		for(uint32_t k = 0; k * layout::CELLS_PER_CHANNEL < cells; k++) {
-			const int bad = layout::invalidCell(channel(sampler._cellBase + k / layout::CHANNELS, k % layout::CHANNELS));
-
-			if(bad >= 0) fail(shape, "cell " + std::to_string(k * layout::CELLS_PER_CHANNEL + uint32_t(bad)) + " of the cell table has the unknown state 2");
-		}
-
-		blockEnd = std::max(blockEnd, std::size_t(sampler._cellBase) + layout::cellTexels(cells));
-	}
-
-	sampler._bands.resize(blockEnd * layout::CHANNELS);
-
-	for(std::size_t i = 0; i < sampler._bands.size(); i++) sampler._bands[i] = readU16(bandTexture.bytes, blockBase * layout::CHANNELS + i);
+	for(std::size_t i = 0; i < sampler._bands.size(); i++) sampler._bands[i] = readU16(bandTexture.bytes, block.blockBase * layout::CHANNELS + i);
 
 	// Curve texels: every referenced curve needs its texel and the next (p3).
-	const std::size_t curveBase = std::size_t(shape.curveTexY) * curveTexture.width + shape.curveTexX;
-	const std::size_t curveSpan = refs.empty() ? 0 : std::size_t(*refs.rbegin()) + 2;
+	sampler._curveTexels.resize(std::size_t(block.curveTexels) * layout::CHANNELS);
 
-	if(curveBase + curveSpan > curveTexels) fail(shape, "curve reference " + std::to_string(curveSpan - 2) + " reads past the curve texture");
+	if(block.curveTexels > 0)
+		std::memcpy(sampler._curveTexels.data(), curveTexture.bytes.data() + block.curveBase * 16, std::size_t(block.curveTexels) * 16);
 
-	sampler._curveTexels.resize(curveSpan * layout::CHANNELS);
+	std::set<uint32_t> refs;
 
-	if(curveSpan > 0) std::memcpy(sampler._curveTexels.data(), curveTexture.bytes.data() + curveBase * 16, curveSpan * 16);
+	for(uint32_t h = 0; h < block.bandsY + block.bandsX; h++) {
+		const Sampler::BandHeader list = sampler.header(h);
+
+		for(uint32_t i = 0; i < list.count; i++) refs.insert(sampler.curveRef(list.offset, i));
+	}
 
 	for(uint32_t ref : refs) {
 		const float* t = &sampler._curveTexels[std::size_t(ref) * layout::CHANNELS];

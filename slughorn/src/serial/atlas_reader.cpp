@@ -1,9 +1,11 @@
 // A document of this library's layout back into a built atlas (FORMAT.md, "Atlas files").
-// Every count, index and offset is checked before use; checkShape() and Atlas::restore() then
-// check what the parts must agree on, down to every band list and curve reference.
+// Every count, index and offset is checked before use; Atlas::restore() then checks what the
+// parts must agree on, down to every band list, curve reference and cell (its errors name the
+// shape's field).
 
 #include <stdexcept>
 
+#include "bands/band_block.hpp"
 #include "serial/curve_runs.hpp"
 #include "serial/curve_texture.hpp"
 #include "serial/document.hpp"
@@ -247,7 +249,7 @@ Atlas decodeAtlas(const Document& document, const std::string& source) {
 
 		shape.curveTexX = static_cast<uint32_t>(bases[i] & (parts.width - 1));
 		shape.curveTexY = static_cast<uint32_t>(bases[i] >> shift);
-		checkShape(shape, parts.textures, i, source);
+		checkShape(shape, i, source);
 	}
 
 	const Field composites = root["composites"];
@@ -258,6 +260,8 @@ Atlas decodeAtlas(const Document& document, const std::string& source) {
 
 	try {
 		return Atlas::restore(std::move(parts));
+	} catch(const BandBlockError& error) {
+		throw ReadError(source, "shapes[" + std::to_string(error.shapeIndex()) + "]" + (error.field().empty() ? "" : "." + error.field()), error.problem());
 	} catch(const std::invalid_argument& error) {
 		throw ReadError(source, "", error.what());
 	}

@@ -1,18 +1,16 @@
 #pragma once
 
-// What a read shape must agree on with the textures, checked once per shape at the cost of one
-// pass over its band block: everything render::decode and the shaders rely on.
+// What a read shape must satisfy beyond what Atlas::restore() checks (its frame, band
+// parameters, positions and band block, through the one band-block decoder): the stored splits.
 
 #include <cstddef>
 #include <string>
 
-#include "slughorn/atlas.hpp"
+#include "slughorn/shape.hpp"
 
 namespace slughorn::serial::detail {
 
-// Throws ReadError naming `source` and "shapes[index].<field>" when the shape's frame, splits,
-// band parameters, band block (indirection tables, headers, lists inside the texture and the
-// block limit) or curve references (inside the curve texture) are wrong.
-void checkShape(const Shape& shape, const Atlas::Textures& textures, std::size_t index, const std::string& source);
+// Throws ReadError naming `source` and "shapes[index].splits_x/y[i]" for a split outside (0, 1).
+void checkShape(const Shape& shape, std::size_t index, const std::string& source);
 
 } // namespace slughorn::serial::detail

@@ -1,0 +1,402 @@
+#include "bands/band_block.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <tuple>
+#include <vector>
+
+#include "bands/band_cells.hpp"
+#include "slughorn/detail/texture_layout.hpp"
+
+namespace slughorn {
+
+namespace {
+
+constexpr std::size_t texelBytes(Atlas::TextureFormat format) {
+	switch(format) {
+		case Atlas::TextureFormat::RGBA32F: return 16;
+		case Atlas::TextureFormat::RGBA16UI: return 8;
+		case Atlas::TextureFormat::RGBA8: return 4;
+	}
+
+	return 0;
+}
+
+constexpr std::size_t BAND_TEXEL_BYTES = texelBytes(Atlas::TextureFormat::RGBA16UI);
+constexpr std::size_t CURVE_TEXEL_BYTES = texelBytes(Atlas::TextureFormat::RGBA32F);
+
+std::string fieldMessage(const Shape& shape, const std::string& field, const std::string& problem, const std::string& context) {
+	return (context.empty() ? "" : context + ": ") + "shape '" + shape.key.str() + "': " + (field.empty() ? "" : field + ": ") + problem;
+}
+
+[[noreturn]] void fail(const Shape& shape, const std::string& field, const std::string& problem) {
+	throw BandBlockError(shape, field, problem);
+}
+
+// A shape's band block, every read checked against the band texture and the block limit.
+class BlockReader {
+public:
+	BlockReader(const Shape& shape, const Atlas::TextureData& band, std::size_t base)
+		: _shape(shape), _data(band.bytes.data() + base * BAND_TEXEL_BYTES),
+		  _limit(std::min(std::size_t(band.width) * band.height - base, std::size_t(Atlas::MAX_BAND_BLOCK_TEXELS))) {}
+
+	uint16_t channel(std::size_t texel, uint32_t component) const {
+		if(texel >= _limit)
+			fail(_shape, "", "band data at block texel " + std::to_string(texel) + " is past the band texture or the block limit (" +
+				std::to_string(_limit) + " texels from band_tex_x/y)");
+
+		return at(texel * layout::CHANNELS + component);
+	}
+
+	// The largest of `count` references from block texel `offset` (checked to fit).
+	uint32_t largestReference(uint32_t header, uint32_t count, uint32_t offset) const {
+		if(std::size_t(offset) + (count + layout::REFS_PER_TEXEL - 1) / layout::REFS_PER_TEXEL > _limit)
+			fail(_shape, "", "band header " + std::to_string(header) + " lists " + std::to_string(count) + " curves at block texel " +
+				std::to_string(offset) + ", past the band texture or the block limit (" + std::to_string(_limit) + " texels)");
+
+		uint32_t largest = 0;
+
+		for(uint32_t i = 0; i < count; i++) largest = std::max<uint32_t>(largest, at(std::size_t(offset) * layout::CHANNELS + i));
+
+		return largest;
+	}
+
+	// Channel `channelIndex` of the block, unchecked: for data already checked to fit.
+	uint16_t at(std::size_t channelIndex) const {
+		uint16_t value;
+
+		std::memcpy(&value, _data + channelIndex * 2, sizeof(value));
+
+		return value;
+	}
+
+private:
+	const Shape& _shape;
+	const uint8_t* _data;
+	std::size_t _limit;
+};
+
+// One band header: list length and offset.
+struct Header {
+	uint32_t count;
+	uint32_t offset;
+};
+
+Header header(const BlockReader& block, uint32_t headerBase, uint32_t h) {
+	const std::size_t at = headerBase + h / layout::HEADERS_PER_TEXEL;
+	const uint32_t component = (h % layout::HEADERS_PER_TEXEL) * 2;
+
+	return {block.channel(at, component), block.channel(at, component + 1)};
+}
+
+void checkFrame(const Shape& s) {
+	if(!(s.frameSize > 0) || !std::isfinite(s.frameSize)) fail(s, "frame_size", "is " + std::to_string(s.frameSize) + ", not a finite number > 0");
+	if(!std::isfinite(s.frameX)) fail(s, "frame_x", "is " + std::to_string(s.frameX) + ", not finite");
+	if(!std::isfinite(s.frameY)) fail(s, "frame_y", "is " + std::to_string(s.frameY) + ", not finite");
+}
+
+void checkBandParameters(const Shape& s) {
+	for(const auto& [field, max, indirect] : {std::tuple{"band_max_x", s.bandMaxX, s.bandIndirectX}, std::tuple{"band_max_y", s.bandMaxY, s.bandIndirectY}}) {
+		if(max >= Atlas::MAX_BANDS) fail(s, field, "is " + std::to_string(max) + ", more than " + std::to_string(Atlas::MAX_BANDS - 1));
+		if(indirect && max != layout::INDIRECTION_SLOTS - 1)
+			fail(s, field, "is " + std::to_string(max) + ", but an indirect axis addresses 32 slots (31)");
+	}
+}
+
+// Positions inside the textures. An empty shape has no curve texels: Atlas::build() may leave
+// its curve position just past the last texel.
+void checkPositions(const Shape& s, const Atlas::TextureData& curve, const Atlas::TextureData& band) {
+	const auto outside = [&](const char* field, uint32_t value, uint32_t limit, const char* what, const char* side) {
+		if(value >= limit) fail(s, field, "is " + std::to_string(value) + ": " + what + " (" + side + " " + std::to_string(limit) + ")");
+	};
+	const uint32_t curveRows = s.empty() && s.curveTexX == 0 ? curve.height + 1 : curve.height;
+
+	outside("band_tex_x", s.bandTexX, band.width, "the band block is outside the band texture", "width");
+	outside("band_tex_y", s.bandTexY, band.height, "the band block is outside the band texture", "height");
+	outside("curve_tex_x", s.curveTexX, curve.width, "the curves are outside the curve texture", "width");
+	outside("curve_tex_y", s.curveTexY, curveRows, "the curves are outside the curve texture", "height");
+}
+
+// An indirect axis's table (its band count is its last entry + 1): a run of consecutive bands
+// from 0, so each band's slots are contiguous.
+void readTable(const BlockReader& block, uint32_t tableTexel, const char* axis, const Shape& s, AxisBands& bands) {
+	uint32_t previous = 0;
+
+	for(uint32_t slot = 0; slot < layout::INDIRECTION_SLOTS; slot++) {
+		const uint32_t band = block.channel(tableTexel + slot / layout::CHANNELS, slot % layout::CHANNELS);
+
+		if(band < previous || band > previous + 1 || (slot == 0 && band != 0))
+			fail(s, "", std::string("the ") + axis + " indirection table is not a run of consecutive bands from 0 (slot " +
+				std::to_string(slot) + " holds " + std::to_string(band) + ")");
+
+		bands.slotToBand[slot] = static_cast<uint16_t>(band);
+		previous = band;
+	}
+
+	bands.count = previous + 1;
+}
+
+// The index mapping of one axis as the block and the shape store it (no band ranges).
+AxisBands axisOf(const BlockReader& block, const Shape& s, bool xAxis, uint32_t tableTexel) {
+	AxisBands axis;
+
+	axis.indirect = xAxis ? s.bandIndirectX : s.bandIndirectY;
+	axis.scale = xAxis ? s.bandScaleX : s.bandScaleY;
+	axis.offset = xAxis ? s.bandOffsetX : s.bandOffsetY;
+	axis.count = (xAxis ? s.bandMaxX : s.bandMaxY) + 1;
+
+	if(axis.indirect) readTable(block, tableTexel, xAxis ? "X" : "Y", s, axis);
+
+	return axis;
+}
+
+// The band of a local coordinate, as the shader finds it (NaN goes to band 0).
+uint32_t bandOf(const AxisBands& axis, slug_t local) {
+	const uint32_t max = axis.indirect ? layout::INDIRECTION_SLOTS - 1 : axis.count - 1;
+	const slug_t index = local * axis.scale + axis.offset;
+	const auto clamped = static_cast<uint32_t>(index > 0 ? std::min(index, cv(max)) : 0.0f);
+
+	return axis.indirect ? axis.slotToBand[clamped] : clamped;
+}
+
+// The stored cell table against the band lists (FORMAT.md, "Cell table"): a constant cell must
+// be one that no listed curve reaches (a curve in both its row's and its column's list, or a
+// line along an axis, in the lists of the other axis only, lying in it), and the state of each
+// 4-connected group of constant cells must be the fill rule of the winding number at the center
+// of its first cell, found exactly as the builder finds it.
+class CellTableCheck {
+public:
+	CellTableCheck(const Shape& shape, const BlockReader& block, const BandBlockLayout& layout, const AxisBands& x, const AxisBands& y,
+		const Atlas::TextureData& curveTexture)
+		: _shape(shape), _block(block), _layout(layout), _x(x), _y(y),
+		  _curves(curveTexture.bytes.data() + layout.curveBase * CURVE_TEXEL_BYTES) {}
+
+	void run() {
+		readStates();
+		markReachedCells();
+
+		const uint32_t bandsY = _layout.bandsY;
+
+		for(std::size_t c = 0; c < _stored.size(); c++) {
+			if(_stored[c] != 0 && _reached[c] > 0)
+				fail(_shape, "band_cells", "cell " + std::to_string(c) + " (band x " + std::to_string(c / bandsY) + ", band y " +
+					std::to_string(c % bandsY) + ") is stored as constant, but a curve of its bands' lists reaches it");
+		}
+
+		std::vector<uint8_t> open(_stored.size());
+
+		for(std::size_t c = 0; c < _stored.size(); c++) open[c] = _stored[c] != 0;
+
+		CellGroups groups;
+		std::vector<exact::Crossing> crossings;
+		const auto groupState = [&](uint32_t bx, uint32_t by) {
+			const double lineY = bandCenter(_y, by);
+			const Header row = header(_block, _layout.headerBase, by);
+
+			crossings.clear();
+
+			for(uint32_t i = 0; i < row.count; i++) exact::appendCrossings(curve(reference(row, i)), lineY, crossings);
+
+			return constantState(crossings, bandCenter(_x, bx), _shape.fillRule);
+		};
+
+		groups.forEachGroup(open, _layout.bandsX, bandsY, groupState, [&](std::size_t cell, CellState state) {
+			if(_stored[cell] != uint8_t(state))
+				fail(_shape, "band_cells", "cell " + std::to_string(cell) + " is stored as constant coverage " + std::to_string(_stored[cell] >> 1) +
+					", but the winding number at its group's center gives coverage " + std::to_string(uint32_t(state) >> 1));
+		});
+	}
+
+private:
+	void readStates() {
+		_stored.resize(std::size_t(_layout.bandsX) * _layout.bandsY);
+
+		for(std::size_t c = 0; c < _stored.size(); c++) {
+			const uint16_t channel = _block.at(_layout.cellBase * layout::CHANNELS + c / layout::CELLS_PER_CHANNEL);
+
+			_stored[c] = static_cast<uint8_t>(channel >> (c % layout::CELLS_PER_CHANNEL * 2) & 3u);
+		}
+	}
+
+	uint32_t reference(const Header& h, uint32_t i) const { return _block.at(std::size_t(h.offset) * layout::CHANNELS + i); }
+
+	Curve curve(uint32_t ref) const {
+		float t[6];
+
+		std::memcpy(t, _curves + std::size_t(ref) * CURVE_TEXEL_BYTES, 4 * sizeof(float));
+		std::memcpy(t + 4, _curves + (std::size_t(ref) + 1) * CURVE_TEXEL_BYTES, 2 * sizeof(float));
+
+		return {t[0], t[1], t[2], t[3], t[4], t[5]};
+	}
+
+	// Counts, per cell, the rectangles of cells the listed curves reach (a 2D difference grid:
+	// each curve costs O(1) whatever its reach).
+	void markReachedCells() {
+		const uint32_t bandsX = _layout.bandsX;
+		const uint32_t bandsY = _layout.bandsY;
+		// Per curve texel: the first and last band listing it, per axis (first > last: none).
+		struct Reach {
+			uint32_t first = UINT32_MAX;
+			uint32_t last = 0;
+
+			void add(uint32_t band) {
+				first = std::min(first, band);
+				last = std::max(last, band);
+			}
+			bool any() const { return first <= last; }
+		};
+		std::vector<Reach> rows(_layout.curveTexels);
+		std::vector<Reach> columns(_layout.curveTexels);
+		std::vector<int32_t> grid(std::size_t(bandsX + 1) * (bandsY + 1), 0);
+		const auto add = [&](uint32_t x0, uint32_t x1, uint32_t y0, uint32_t y1) {
+			grid[std::size_t(x0) * (bandsY + 1) + y0]++;
+			grid[std::size_t(x0) * (bandsY + 1) + y1 + 1]--;
+			grid[std::size_t(x1 + 1) * (bandsY + 1) + y0]--;
+			grid[std::size_t(x1 + 1) * (bandsY + 1) + y1 + 1]++;
+		};
+
+		for(uint32_t band = 0; band < bandsY + bandsX; band++) {
+			const Header h = header(_block, _layout.headerBase, band);
+
+			for(uint32_t i = 0; i < h.count; i++) {
+				const uint32_t ref = reference(h, i);
+
+				band < bandsY ? rows[ref].add(band) : columns[ref].add(band - bandsY);
+			}
+		}
+
+		for(uint32_t ref = 0; ref < _layout.curveTexels; ref++) {
+			const Reach& row = rows[ref];
+			const Reach& column = columns[ref];
+
+			if(row.any() && column.any()) add(column.first, column.last, row.first, row.last);
+
+			// A line along an axis is left out of that axis's lists: the band its coordinate lies in.
+			else if(row.any() || column.any()) {
+				const Curve c = curve(ref);
+
+				if(column.any() && c.y1 == c.y2 && c.y2 == c.y3) {
+					const uint32_t by = bandOf(_y, c.y1);
+
+					add(column.first, column.last, by, by);
+				}
+
+				else if(row.any() && c.x1 == c.x2 && c.x2 == c.x3) {
+					const uint32_t bx = bandOf(_x, c.x1);
+
+					add(bx, bx, row.first, row.last);
+				}
+			}
+		}
+
+		_reached.assign(_stored.size(), 0);
+
+		for(uint32_t bx = 0; bx <= bandsX; bx++) {
+			for(uint32_t by = 0; by <= bandsY; by++) {
+				int32_t& v = grid[std::size_t(bx) * (bandsY + 1) + by];
+
+				if(bx > 0) v += grid[std::size_t(bx - 1) * (bandsY + 1) + by];
+				if(by > 0) v += grid[std::size_t(bx) * (bandsY + 1) + by - 1];
+				if(bx > 0 && by > 0) v -= grid[std::size_t(bx - 1) * (bandsY + 1) + by - 1];
+				if(bx < bandsX && by < bandsY) _reached[std::size_t(bx) * bandsY + by] = v;
+			}
+		}
+	}
+
+	const Shape& _shape;
+	const BlockReader& _block;
+	const BandBlockLayout& _layout;
+	const AxisBands& _x;
+	const AxisBands& _y;
+	const uint8_t* _curves;
+	std::vector<uint8_t> _stored;
+	std::vector<int32_t> _reached;
+};
+
+} // namespace
+
+BandBlockError::BandBlockError(const Shape& shape, std::string field, std::string problem, const std::string& context)
+	: std::invalid_argument(fieldMessage(shape, field, problem, context)), _shapeIndex(shape.index), _field(std::move(field)), _problem(std::move(problem)) {}
+
+std::string textureProblem(const Atlas::TextureData& texture, Atlas::TextureFormat format, const char* name) {
+	const std::string what = std::string("the ") + name + " texture ";
+
+	if(texture.format != format) return what + "has the wrong format";
+	if(texture.width == 0 || (texture.width & (texture.width - 1)) != 0) return what + "width " + std::to_string(texture.width) + " is not a power of two";
+	if(texture.bytes.size() != std::size_t(texture.width) * texture.height * texelBytes(format))
+		return what + "holds " + std::to_string(texture.bytes.size()) + " bytes, not " + std::to_string(texture.width) + " x " +
+			std::to_string(texture.height) + " texels";
+
+	return {};
+}
+
+BandBlockLayout decodeBandBlock(const Shape& s, const Atlas::TextureData& curveTexture, const Atlas::TextureData& bandTexture) {
+	checkFrame(s);
+	checkBandParameters(s);
+	checkPositions(s, curveTexture, bandTexture);
+
+	BandBlockLayout out;
+
+	out.blockBase = std::size_t(s.bandTexY) * bandTexture.width + s.bandTexX;
+	out.curveBase = std::size_t(s.curveTexY) * curveTexture.width + s.curveTexX;
+
+	const BlockReader block(s, bandTexture, out.blockBase);
+
+	out.tableX = s.bandIndirectY ? layout::INDIRECTION_TEXELS : 0;
+	out.headerBase = layout::headerStart(s.bandIndirectX, s.bandIndirectY);
+
+	const AxisBands y = axisOf(block, s, false, 0);
+	const AxisBands x = axisOf(block, s, true, out.tableX);
+
+	out.bandsX = x.count;
+	out.bandsY = y.count;
+
+	const uint32_t headers = out.bandsY + out.bandsX;
+	// Reference r reads curve texels r and r + 1 from the shape's first curve texel.
+	const std::size_t curveTexelsLeft = std::size_t(curveTexture.width) * curveTexture.height - out.curveBase;
+	std::size_t texels = out.headerBase + layout::headerTexels(headers);
+	bool referenced = false;
+	uint32_t largest = 0;
+
+	for(uint32_t h = 0; h < headers; h++) {
+		const Header list = header(block, out.headerBase, h);
+
+		if(list.count == 0) continue;
+
+		const uint32_t listLargest = block.largestReference(h, list.count, list.offset);
+
+		if(std::size_t(listLargest) + 2 > curveTexelsLeft)
+			fail(s, "", "band header " + std::to_string(h) + " references curve " + std::to_string(listLargest) +
+				", which reads past the curve texture (" + std::to_string(curveTexelsLeft) + " texels from curve_tex_x/y)");
+
+		referenced = true;
+		largest = std::max(largest, listLargest);
+		texels = std::max(texels, std::size_t(list.offset) + (list.count + layout::REFS_PER_TEXEL - 1) / layout::REFS_PER_TEXEL);
+	}
+
+	out.curveTexels = referenced ? largest + 2 : 0;
+
+	if(s.bandCells) {
+		const uint32_t cells = out.bandsX * out.bandsY;
+
+		out.cellBase = out.headerBase + layout::headerTexels(headers);
+
+		for(uint32_t k = 0; k * layout::CELLS_PER_CHANNEL < cells; k++) {
+			const int bad = layout::invalidCell(block.channel(out.cellBase + k / layout::CHANNELS, k % layout::CHANNELS));
+
+			if(bad >= 0)
+				fail(s, "band_cells", "cell " + std::to_string(k * layout::CELLS_PER_CHANNEL + uint32_t(bad)) + " of the cell table holds the unknown state 2");
+		}
+
+		texels = std::max(texels, std::size_t(out.cellBase) + layout::cellTexels(cells));
+	}
+
+	out.texels = static_cast<uint32_t>(texels);
+
+	if(s.bandCells) CellTableCheck(s, block, out, x, y, curveTexture).run();
+
+	return out;
+}
+
+} // namespace slughorn
