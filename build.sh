@@ -7,9 +7,11 @@
 #   ./build.sh stress        build, run the tests labelled "stress"
 #   ./build.sh bench [name]  build with benchmarks, run build/bin/slughorn_bench_<name> (or all)
 #   ./build.sh sanitize      ASan+UBSan Debug build in build-asan/, run the tests there
-#   ./build.sh fuzz [secs]   clang libFuzzer build in build-fuzz/, fuzz the atlas reader (default 60 s)
+#   ./build.sh fuzz [secs]   clang libFuzzer build in build-fuzz/, run each fuzzer (default 60 s)
+#   ./build.sh ci-sanitize [secs]  clang ASan+UBSan in build-fuzz/: the library's unit tests, then
+#                            each fuzzer for a few seconds (default 10 s); what CI runs beside `test`
 #   ./build.sh deps          only install missing Debian packages
-#   ./build.sh clean         remove build/, build-asan/, out/
+#   ./build.sh clean         remove build/, build-asan/, build-fuzz/, out/
 #
 # Environment: JOBS (default 2) parallel build/test jobs.
 # To add a mode: write a mode_<name> function below and list it in usage().
@@ -41,7 +43,7 @@ log() { printf '==> %s\n' "$*" >&2; }
 die() { printf 'build.sh: error: %s\n' "$*" >&2; exit 1; }
 
 usage() {
-  sed -n '2,14p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+  sed -n '2,16p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
 }
 
 # Run as root directly, otherwise through sudo.
@@ -174,16 +176,46 @@ mode_sanitize() {
   run_ctest "$ASAN_DIR" -j"$JOBS" -LE "$EXCLUDED_LABELS"
 }
 
+# libFuzzer harnesses and the seed directories of each (tests/fuzz/).
+FUZZERS=(slughorn_fuzz_read)
+declare -A FUZZ_SEEDS=([slughorn_fuzz_read]="tests/fuzz/corpus data/slughorn1")
+
+# The clang build in build-fuzz/: everything instrumented for libFuzzer, ASan and UBSan (a UBSan
+# finding aborts). `fuzz` builds the harnesses from it, `ci-sanitize` also the unit tests.
+configure_fuzz() {
+  local flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
+  CC=clang-14 CXX=clang++-14 configure "$FUZZ_DIR" -DSLUGHORN_BUILD_FUZZERS=ON -DSLUGHORN_BUILD_TESTS=ON \
+    -DSLUGHORN_BUILD_TOOLS=ON -DSLUGHORN_BUILD_OSGSLUG=OFF "-DCMAKE_CXX_FLAGS=$flags" "-DCMAKE_C_FLAGS=$flags"
+}
+
+# run_fuzzers <seconds>: each harness for <seconds>; new inputs go to a scratch corpus per
+# harness, the committed seeds stay as they are.
+run_fuzzers() {
+  local seconds="$1" fuzzer seeds
+  for fuzzer in "${FUZZERS[@]}"; do
+    mkdir -p "$FUZZ_DIR/corpus/$fuzzer"
+    read -r -a seeds <<<"${FUZZ_SEEDS[$fuzzer]}"
+    log "fuzzing $fuzzer for $seconds s"
+    "$FUZZ_DIR/bin/$fuzzer" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \
+      "$FUZZ_DIR/corpus/$fuzzer" "${seeds[@]}"
+  done
+}
+
 mode_fuzz() {
   local seconds="${1:-60}"
-  local flags="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer"
-  CC=clang-14 CXX=clang++-14 configure "$FUZZ_DIR" -DSLUGHORN_BUILD_FUZZERS=ON -DSLUGHORN_BUILD_TESTS=OFF \
-    -DSLUGHORN_BUILD_TOOLS=OFF -DSLUGHORN_BUILD_OSGSLUG=OFF "-DCMAKE_CXX_FLAGS=$flags" "-DCMAKE_C_FLAGS=$flags"
-  cmake --build "$FUZZ_DIR" -j"$JOBS" --target slughorn_fuzz_read
-  # New inputs go to a scratch corpus; the committed seeds stay as they are.
-  mkdir -p "$FUZZ_DIR/corpus"
-  "$FUZZ_DIR/bin/slughorn_fuzz_read" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 \
-    "$FUZZ_DIR/corpus" tests/fuzz/corpus data/slughorn1
+  configure_fuzz
+  cmake --build "$FUZZ_DIR" -j"$JOBS" --target "${FUZZERS[@]}"
+  run_fuzzers "$seconds"
+}
+
+# The library's own tests (label unit; osgSlug's GL tests stay in `sanitize`) under clang's ASan
+# and UBSan, then a short run of every fuzzer: CI's sanitized step.
+mode_ci_sanitize() {
+  local seconds="${1:-10}"
+  configure_fuzz
+  compile "$FUZZ_DIR"
+  run_ctest "$FUZZ_DIR" -j"$JOBS" -L unit
+  run_fuzzers "$seconds"
 }
 
 mode_clean() {
@@ -198,12 +230,13 @@ main() {
     "") usage >&2; exit 2 ;;
   esac
   shift
-  if ! declare -F "mode_$mode" >/dev/null; then
+  local fn="mode_${mode//-/_}"
+  if ! declare -F "$fn" >/dev/null; then
     usage >&2
     die "unknown mode '$mode'"
   fi
   deps
-  "mode_$mode" "$@"
+  "$fn" "$@"
 }
 
 main "$@"

@@ -177,7 +177,7 @@ TEST(TestFontCFF, OutlinesAreCubicAndLoad) {
 	ASSERT_STREQ(FT_Get_Font_Format(face.get()), "CFF");
 	EXPECT_EQ(ft::loadAllFontGlyphs(CFF_FONT, atlas), 3u);
 
-	for(const uint32_t c : {'O', 'S'}) {
+	for(const uint32_t c : {uint32_t('O'), uint32_t('S')}) {
 		const auto outline = fontOutline(face.get(), c);
 		const auto bent = std::count_if(outline.begin(), outline.end(), [](const slughorn::test::Cubic& s) { return s.thirdDifference() > 0; });
 
@@ -197,7 +197,7 @@ TEST(TestFontCFF, CubicConversionErrorIsBelowTheStatedBound) {
 
 	ft::loadAllFontGlyphs(CFF_FONT, atlas);
 
-	for(const uint32_t c : {'O', 'S', 'L'}) {
+	for(const uint32_t c : {uint32_t('O'), uint32_t('S'), uint32_t('L')}) {
 		const std::vector<Cubic> outline = fontOutline(face.get(), c);
 		const Curves& curves = atlas.getShape(c)->curves;
 		double worst = 0;

@@ -333,7 +333,7 @@ TEST(Render, DecodeValidatesTextures) {
 
 // The decoder checks a stored cell table against the band lists, lines along an axis included:
 // two nested squares of the same orientation (8 x 8 direct bands): the outer bottom edge alone
-// crosses cell (3, 0), and cell (3, 3) inside the inner square is constant (winding 2: full).
+// crosses cell (3, 0), and the cells inside the inner square are constant (winding 2: full).
 TEST(Render, DecodeChecksTheCellTableAgainstTheBandLists) {
 	Atlas atlas(64);
 	Atlas::ShapeInfo info;
@@ -346,13 +346,16 @@ TEST(Render, DecodeChecksTheCellTableAgainstTheBandLists) {
 	const Shape& shape = *atlas.getShape("sq");
 	// Cell c = bandX * 8 + bandY, 8 cells per channel; the table follows 8 header texels.
 	const std::size_t table = (std::size_t(shape.bandTexY) * 64 + shape.bandTexX + 8) * 4;
-	const auto withCell = [&](uint32_t cell, uint16_t value) {
+	const auto withCells = [&](std::initializer_list<uint32_t> cells, uint16_t value) {
 		Atlas::TextureData bands = atlas.getBandTextureData();
-		uint16_t channel;
 
-		std::memcpy(&channel, bands.bytes.data() + (table + cell / 8) * 2, 2);
-		channel = static_cast<uint16_t>((channel & ~(3u << (2 * (cell % 8)))) | uint32_t(value) << (2 * (cell % 8)));
-		std::memcpy(bands.bytes.data() + (table + cell / 8) * 2, &channel, 2);
+		for(const uint32_t cell : cells) {
+			uint16_t channel;
+
+			std::memcpy(&channel, bands.bytes.data() + (table + cell / 8) * 2, 2);
+			channel = static_cast<uint16_t>((channel & ~(3u << (2 * (cell % 8)))) | uint32_t(value) << (2 * (cell % 8)));
+			std::memcpy(bands.bytes.data() + (table + cell / 8) * 2, &channel, 2);
+		}
 
 		return bands;
 	};
@@ -368,8 +371,12 @@ TEST(Render, DecodeChecksTheCellTableAgainstTheBandLists) {
 
 	ASSERT_TRUE(shape.bandCells);
 	EXPECT_EQ(render::decode(atlas, "sq").renderSampleBanded(0.45f, 0.45f, 64).iters, 0u);
-	EXPECT_EQ(error(withCell(3 * 8 + 0, 3)),
+	EXPECT_EQ(error(withCells({3 * 8 + 0}, 3)),
 		"render::decode: shape 'sq': band_cells: cell 24 (band x 3, band y 0) is stored as constant, but a curve of its bands' lists reaches it");
-	EXPECT_EQ(error(withCell(3 * 8 + 3, 1)),
-		"render::decode: shape 'sq': band_cells: cell 27 is stored as constant coverage 0, but the winding number at its group's center gives coverage 1");
+	// The inner square's constant cells are (3, 3), (3, 4), (4, 3) and (4, 4): one of them changed
+	// differs from its neighbours, all four from the winding number at the first one's center.
+	EXPECT_EQ(error(withCells({3 * 8 + 3}, 1)),
+		"render::decode: shape 'sq': band_cells: cell 27 is stored as constant coverage 0, but its neighbour cell 28, which no curve separates from it, as coverage 1");
+	EXPECT_EQ(error(withCells({3 * 8 + 3, 3 * 8 + 4, 4 * 8 + 3, 4 * 8 + 4}, 1)),
+		"render::decode: shape 'sq': band_cells: cell 27 is stored as constant coverage 0, but the winding number at its center gives coverage 1");
 }

@@ -262,11 +262,17 @@ TEST(SerialBinary, TamperedCellTablesAreRefusedByField) {
 	EXPECT_TRUE(contains(reached, "shapes[1].band_cells: cell " + std::to_string(crossed) + " (band x " + std::to_string(crossed / 3) + ", band y " +
 		std::to_string(crossed % 3) + ") is stored as constant, but a curve of its bands' lists reaches it")) << reached;
 
-	const uint32_t flipped = state(constant) ^ 2u;
-	const std::string winding = readError(withState(constant, flipped));
+	// Every constant cell flipped (each group stays uniform): the first one, a group start, is
+	// checked against the winding number at its center.
+	uint32_t flipped = states;
+
+	for(uint32_t cell = 0; cell < 12; cell++)
+		if(state(cell) != 0) flipped ^= 2u << (2 * cell);
+
+	const std::string winding = readError(file.with<uint32_t>(table, flipped));
 
 	EXPECT_TRUE(contains(winding, "shapes[1].band_cells: cell " + std::to_string(constant) + " is stored as constant coverage " +
-		std::to_string(flipped >> 1) + ", but the winding number at its group's center gives coverage " + std::to_string(state(constant) >> 1))) << winding;
+		std::to_string((state(constant) >> 1) ^ 1) + ", but the winding number at its center gives coverage " + std::to_string(state(constant) >> 1))) << winding;
 }
 
 TEST(SerialBinary, IndirectAxesMustAddressAllSlots) {

@@ -1,6 +1,7 @@
 #include "bands/band_block.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <tuple>
@@ -42,9 +43,7 @@ public:
 		  _limit(std::min(std::size_t(band.width) * band.height - base, std::size_t(Atlas::MAX_BAND_BLOCK_TEXELS))) {}
 
 	uint16_t channel(std::size_t texel, uint32_t component) const {
-		if(texel >= _limit)
-			fail(_shape, "", "band data at block texel " + std::to_string(texel) + " is past the band texture or the block limit (" +
-				std::to_string(_limit) + " texels from band_tex_x/y)");
+		if(texel >= _limit) failPast(texel);
 
 		return at(texel * layout::CHANNELS + component);
 	}
@@ -72,6 +71,11 @@ public:
 	}
 
 private:
+	[[noreturn]] void failPast(std::size_t texel) const {
+		fail(_shape, "", "band data at block texel " + std::to_string(texel) + " is past the band texture or the block limit (" +
+			std::to_string(_limit) + " texels from band_tex_x/y)");
+	}
+
 	const Shape& _shape;
 	const uint8_t* _data;
 	std::size_t _limit;
@@ -160,11 +164,34 @@ uint32_t bandOf(const AxisBands& axis, slug_t local) {
 	return axis.indirect ? axis.slotToBand[clamped] : clamped;
 }
 
+// The even bits of `pairs` (2-bit cell states, cell k at bits 2k) packed: bit k = bit 2k.
+uint32_t evenBits(uint32_t pairs) {
+	uint32_t v = pairs & 0x55555555u;
+
+	v = (v | v >> 1) & 0x33333333u;
+	v = (v | v >> 2) & 0x0F0F0F0Fu;
+	v = (v | v >> 4) & 0x00FF00FFu;
+
+	return (v | v >> 8) & 0x0000FFFFu;
+}
+
+// What the cell-table check needs per shape, kept per thread so that reading thousands of shapes
+// allocates once.
+struct CellCheckScratch {
+	// Per curve texel: the rows whose lists hold it (CellMask words), and whether a column's does.
+	std::vector<uint64_t> rows;
+	std::vector<uint8_t> inColumns;
+	CellMask constant;
+	CellMask full;
+	CellMask reached;
+	CellMask starts;
+};
+
 // The stored cell table against the band lists (FORMAT.md, "Cell table"): a constant cell must
 // be one that no listed curve reaches (a curve in both its row's and its column's list, or a
-// line along an axis, in the lists of the other axis only, lying in it), and the state of each
-// 4-connected group of constant cells must be the fill rule of the winding number at the center
-// of its first cell, found exactly as the builder finds it.
+// line along an axis, listed on the other axis only, lying in it), neighbouring constant cells
+// must have one state, and each group start (CellMask::starts) the state of the winding number at
+// its center, from the same lists and curve texels as the builder (CellClassifier).
 class CellTableCheck {
 public:
 	CellTableCheck(const Shape& shape, const BlockReader& block, const BandBlockLayout& layout, const AxisBands& x, const AxisBands& y,
@@ -173,49 +200,110 @@ public:
 		  _curves(curveTexture.bytes.data() + layout.curveBase * CURVE_TEXEL_BYTES) {}
 
 	void run() {
-		readStates();
-		markReachedCells();
-
+		thread_local CellCheckScratch scratch;
 		const uint32_t bandsY = _layout.bandsY;
 
-		for(std::size_t c = 0; c < _stored.size(); c++) {
-			if(_stored[c] != 0 && _reached[c] > 0)
-				fail(_shape, "band_cells", "cell " + std::to_string(c) + " (band x " + std::to_string(c / bandsY) + ", band y " +
-					std::to_string(c % bandsY) + ") is stored as constant, but a curve of its bands' lists reaches it");
+		readStates(scratch);
+		markReached(scratch);
+
+		for(uint32_t bx = 0; bx < _layout.bandsX; bx++) {
+			for(uint32_t w = 0; w < scratch.constant.words(); w++) {
+				const uint64_t both = scratch.constant.column(bx)[w] & scratch.reached.column(bx)[w];
+
+				if(both == 0) continue;
+
+				const uint32_t by = w * 64 + uint32_t(std::countr_zero(both));
+
+				fail(_shape, "band_cells", "cell " + std::to_string(std::size_t(bx) * bandsY + by) + " (band x " + std::to_string(bx) +
+					", band y " + std::to_string(by) + ") is stored as constant, but a curve of its bands' lists reaches it");
+			}
 		}
 
-		std::vector<uint8_t> open(_stored.size());
+		checkGroupsAreUniform(scratch);
+		scratch.constant.starts(scratch.starts);
 
-		for(std::size_t c = 0; c < _stored.size(); c++) open[c] = _stored[c] != 0;
+		// The state of each group start from the winding number at its center (CellClassifier).
+		for(uint32_t bx = 0; bx < _layout.bandsX; bx++) {
+			for(uint32_t w = 0; w < scratch.starts.words(); w++) {
+				for(uint64_t bits = scratch.starts.column(bx)[w]; bits != 0; bits &= bits - 1) {
+					const uint32_t by = w * 64 + uint32_t(std::countr_zero(bits));
+					const double x = bandCenter(_x, bx);
+					const double y = bandCenter(_y, by);
+					const Header row = storedHeader(by);
+					int winding = 0;
 
-		CellGroups groups;
-		std::vector<exact::Crossing> crossings;
-		const auto groupState = [&](uint32_t bx, uint32_t by) {
-			const double lineY = bandCenter(_y, by);
-			const Header row = header(_block, _layout.headerBase, by);
+					for(uint32_t i = 0; i < row.count; i++) winding += windingPart(curve(reference(row, i)), x, y);
 
-			crossings.clear();
+					const CellState expected = constantState(winding, _shape.fillRule);
 
-			for(uint32_t i = 0; i < row.count; i++) exact::appendCrossings(curve(reference(row, i)), lineY, crossings);
-
-			return constantState(crossings, bandCenter(_x, bx), _shape.fillRule);
-		};
-
-		groups.forEachGroup(open, _layout.bandsX, bandsY, groupState, [&](std::size_t cell, CellState state) {
-			if(_stored[cell] != uint8_t(state))
-				fail(_shape, "band_cells", "cell " + std::to_string(cell) + " is stored as constant coverage " + std::to_string(_stored[cell] >> 1) +
-					", but the winding number at its group's center gives coverage " + std::to_string(uint32_t(state) >> 1));
-		});
+					if(scratch.full.test(bx, by) != (expected == CellState::Full))
+						fail(_shape, "band_cells", "cell " + std::to_string(std::size_t(bx) * bandsY + by) + " is stored as constant coverage " +
+							(expected == CellState::Full ? "0" : "1") + ", but the winding number at its center gives coverage " +
+							(expected == CellState::Full ? "1" : "0"));
+				}
+			}
+		}
 	}
 
 private:
-	void readStates() {
-		_stored.resize(std::size_t(_layout.bandsX) * _layout.bandsY);
+	// Neighbouring constant cells (a side in common, no curve between them) must have one state.
+	void checkGroupsAreUniform(const CellCheckScratch& scratch) const {
+		const CellMask& constant = scratch.constant;
+		const CellMask& full = scratch.full;
+		const auto differ = [&](uint32_t bx, uint32_t by, uint32_t nx, uint32_t ny) {
+			const uint32_t bandsY = _layout.bandsY;
 
-		for(std::size_t c = 0; c < _stored.size(); c++) {
-			const uint16_t channel = _block.at(_layout.cellBase * layout::CHANNELS + c / layout::CELLS_PER_CHANNEL);
+			fail(_shape, "band_cells", "cell " + std::to_string(std::size_t(bx) * bandsY + by) + " is stored as constant coverage " +
+				std::to_string(int(full.test(bx, by))) + ", but its neighbour cell " + std::to_string(std::size_t(nx) * bandsY + ny) +
+				", which no curve separates from it, as coverage " + std::to_string(int(full.test(nx, ny))));
+		};
 
-			_stored[c] = static_cast<uint8_t>(channel >> (c % layout::CELLS_PER_CHANNEL * 2) & 3u);
+		for(uint32_t bx = 0; bx < _layout.bandsX; bx++) {
+			for(uint32_t w = 0; w < constant.words(); w++) {
+				// Bit b: cells b and b + 1 of the column; then cells b of this column and the next.
+				const uint64_t up = constant.column(bx)[w] & constant.above(bx, w) & (full.column(bx)[w] ^ full.above(bx, w));
+
+				if(up != 0) {
+					const uint32_t by = w * 64 + uint32_t(std::countr_zero(up));
+
+					differ(bx, by, bx, by + 1);
+				}
+
+				if(bx + 1 == _layout.bandsX) continue;
+
+				const uint64_t right = constant.column(bx)[w] & constant.column(bx + 1)[w] & (full.column(bx)[w] ^ full.column(bx + 1)[w]);
+
+				if(right != 0) {
+					const uint32_t by = w * 64 + uint32_t(std::countr_zero(right));
+
+					differ(bx, by, bx + 1, by);
+				}
+			}
+		}
+	}
+
+	// The constant and full cells of the stored table, 16 cells (32 bits of the table's channels)
+	// at a time.
+	void readStates(CellCheckScratch& scratch) const {
+		const uint32_t bandsY = _layout.bandsY;
+		const std::size_t tableChannels = std::size_t(layout::cellTexels(_layout.bandsX * bandsY)) * layout::CHANNELS;
+		const auto channel = [&](std::size_t k) -> uint64_t { return k < tableChannels ? _block.at(_layout.cellBase * layout::CHANNELS + k) : 0; };
+
+		scratch.constant.reset(_layout.bandsX, bandsY);
+		scratch.full.reset(_layout.bandsX, bandsY);
+
+		for(uint32_t bx = 0; bx < _layout.bandsX; bx++) {
+			for(uint32_t by = 0; by < bandsY; by += 16) {
+				const std::size_t bit = 2 * (std::size_t(bx) * bandsY + by);
+				const std::size_t k = bit / 16;
+				const auto pairs = static_cast<uint32_t>((channel(k) | channel(k + 1) << 16 | channel(k + 2) << 32) >> (bit % 16));
+				const uint32_t cells = std::min(16u, bandsY - by);
+				const uint32_t valid = cells == 16 ? 0xFFFFu : (1u << cells) - 1;
+				const uint32_t shift = by % 64;
+
+				scratch.constant.column(bx)[by / 64] |= uint64_t(evenBits(pairs) & valid) << shift;
+				scratch.full.column(bx)[by / 64] |= uint64_t(evenBits(pairs >> 1) & valid) << shift;
+			}
 		}
 	}
 
@@ -230,78 +318,71 @@ private:
 		return {t[0], t[1], t[2], t[3], t[4], t[5]};
 	}
 
-	// Counts, per cell, the rectangles of cells the listed curves reach (a 2D difference grid:
-	// each curve costs O(1) whatever its reach).
-	void markReachedCells() {
-		const uint32_t bandsX = _layout.bandsX;
+	// The cells the listed curves reach: a curve in a column's list reaches that column's cells
+	// in the rows whose lists hold it.
+	void markReached(CellCheckScratch& scratch) const {
 		const uint32_t bandsY = _layout.bandsY;
-		// Per curve texel: the first and last band listing it, per axis (first > last: none).
-		struct Reach {
-			uint32_t first = UINT32_MAX;
-			uint32_t last = 0;
+		const uint32_t words = CellMask::wordsFor(bandsY);
 
-			void add(uint32_t band) {
-				first = std::min(first, band);
-				last = std::max(last, band);
-			}
-			bool any() const { return first <= last; }
-		};
-		std::vector<Reach> rows(_layout.curveTexels);
-		std::vector<Reach> columns(_layout.curveTexels);
-		std::vector<int32_t> grid(std::size_t(bandsX + 1) * (bandsY + 1), 0);
-		const auto add = [&](uint32_t x0, uint32_t x1, uint32_t y0, uint32_t y1) {
-			grid[std::size_t(x0) * (bandsY + 1) + y0]++;
-			grid[std::size_t(x0) * (bandsY + 1) + y1 + 1]--;
-			grid[std::size_t(x1 + 1) * (bandsY + 1) + y0]--;
-			grid[std::size_t(x1 + 1) * (bandsY + 1) + y1 + 1]++;
-		};
+		scratch.rows.assign(std::size_t(_layout.curveTexels) * words, 0);
+		scratch.inColumns.assign(_layout.curveTexels, 0);
+		scratch.reached.reset(_layout.bandsX, bandsY);
 
-		for(uint32_t band = 0; band < bandsY + bandsX; band++) {
-			const Header h = header(_block, _layout.headerBase, band);
+		uint64_t* rows = scratch.rows.data();
+
+		for(uint32_t by = 0; by < bandsY; by++) {
+			const Header h = storedHeader(by);
+			const uint64_t bit = uint64_t(1) << (by % 64);
+
+			for(uint32_t i = 0; i < h.count; i++) rows[std::size_t(reference(h, i)) * words + by / 64] |= bit;
+		}
+
+		for(uint32_t bx = 0; bx < _layout.bandsX; bx++) {
+			const Header h = storedHeader(bandsY + bx);
+			uint64_t* column = scratch.reached.column(bx).data();
 
 			for(uint32_t i = 0; i < h.count; i++) {
 				const uint32_t ref = reference(h, i);
+				const uint64_t* refRows = rows + std::size_t(ref) * words;
+				uint64_t any = 0;
 
-				band < bandsY ? rows[ref].add(band) : columns[ref].add(band - bandsY);
+				scratch.inColumns[ref] = 1;
+
+				for(uint32_t w = 0; w < words; w++) {
+					column[w] |= refRows[w];
+					any |= refRows[w];
+				}
+
+				// A horizontal line is left out of the row lists: it reaches the row its y lies in.
+				if(any == 0) {
+					const Curve c = curve(ref);
+
+					if(c.y1 == c.y2 && c.y2 == c.y3) scratch.reached.set(bx, bandOf(_y, c.y1));
+				}
 			}
 		}
 
+		// A vertical line is left out of the column lists: it reaches the column its x lies in.
 		for(uint32_t ref = 0; ref < _layout.curveTexels; ref++) {
-			const Reach& row = rows[ref];
-			const Reach& column = columns[ref];
+			const uint64_t* refRows = rows + std::size_t(ref) * words;
 
-			if(row.any() && column.any()) add(column.first, column.last, row.first, row.last);
+			if(scratch.inColumns[ref] || std::all_of(refRows, refRows + words, [](uint64_t w) { return w == 0; })) continue;
 
-			// A line along an axis is left out of that axis's lists: the band its coordinate lies in.
-			else if(row.any() || column.any()) {
-				const Curve c = curve(ref);
+			const Curve c = curve(ref);
 
-				if(column.any() && c.y1 == c.y2 && c.y2 == c.y3) {
-					const uint32_t by = bandOf(_y, c.y1);
+			if(c.x1 == c.x2 && c.x2 == c.x3) {
+				uint64_t* column = scratch.reached.column(bandOf(_x, c.x1)).data();
 
-					add(column.first, column.last, by, by);
-				}
-
-				else if(row.any() && c.x1 == c.x2 && c.x2 == c.x3) {
-					const uint32_t bx = bandOf(_x, c.x1);
-
-					add(bx, bx, row.first, row.last);
-				}
+				for(uint32_t w = 0; w < words; w++) column[w] |= refRows[w];
 			}
 		}
+	}
 
-		_reached.assign(_stored.size(), 0);
+	// Header h of the block, whose headers are checked.
+	Header storedHeader(uint32_t h) const {
+		const std::size_t at = (_layout.headerBase + h / layout::HEADERS_PER_TEXEL) * layout::CHANNELS + (h % layout::HEADERS_PER_TEXEL) * 2;
 
-		for(uint32_t bx = 0; bx <= bandsX; bx++) {
-			for(uint32_t by = 0; by <= bandsY; by++) {
-				int32_t& v = grid[std::size_t(bx) * (bandsY + 1) + by];
-
-				if(bx > 0) v += grid[std::size_t(bx - 1) * (bandsY + 1) + by];
-				if(by > 0) v += grid[std::size_t(bx) * (bandsY + 1) + by - 1];
-				if(bx > 0 && by > 0) v -= grid[std::size_t(bx - 1) * (bandsY + 1) + by - 1];
-				if(bx < bandsX && by < bandsY) _reached[std::size_t(bx) * bandsY + by] = v;
-			}
-		}
+		return {_block.at(at), _block.at(at + 1)};
 	}
 
 	const Shape& _shape;
@@ -310,8 +391,6 @@ private:
 	const AxisBands& _x;
 	const AxisBands& _y;
 	const uint8_t* _curves;
-	std::vector<uint8_t> _stored;
-	std::vector<int32_t> _reached;
 };
 
 } // namespace

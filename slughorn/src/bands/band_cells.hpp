@@ -4,14 +4,16 @@
 // vertical band bandX meets horizontal band bandY, the outer bands reaching on to infinity as
 // the shader's clamp has them. A cell that no curve reaches has one winding number throughout,
 // so its coverage is known when the atlas is built and a sample whose filter window stays inside
-// it needs no curve at all. The builder classifies the cells; the band-block decoder checks a
-// stored table with the same group and winding rules.
+// it needs no curve at all. Cells that share a side and that no curve reaches share their
+// winding number, so each 4-connected group of them has one state, taken from the winding number
+// at the centers of its group starts (CellMask::starts). The builder classifies the cells with
+// these rules; the band-block decoder checks a stored table with the same ones.
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "bands/band_builder.hpp"
-#include "slughorn/exact_coverage.hpp"
 #include "slughorn/shape.hpp"
 
 namespace slughorn {
@@ -20,72 +22,108 @@ namespace slughorn {
 enum class CellState : uint8_t { Crossed = 0, Empty = 1, Full = 3 };
 
 // The local coordinate of the center of `band` on `axis`, from the index mapping a file stores
-// (scale, offset and, on an indirect axis, the slot table), so that the builder and the decoder
-// sample a cell's winding at the same point; 0 where that is not finite (an axis of no extent).
+// (scale, offset and, on an indirect axis, the slot table); 0 where that is not finite (an axis
+// of no extent).
 double bandCenter(const AxisBands& axis, uint32_t band);
 
-// The state of a constant cell whose center is at `x` on the line of `crossings` (the analytic
-// crossings of the horizontal line through it by the curves of its row's list): the fill rule
-// applied to the winding number, the sum of the directions of the crossings right of x.
-CellState constantState(const std::vector<exact::Crossing>& crossings, double x, FillRule rule);
-
-// Cells that share a side and that no curve reaches have the same winding number, so each
-// 4-connected group of them needs it once.
-class CellGroups {
+// Cells of a band grid as bits, one mask per column: bit bandY of column bandX.
+class CellMask {
 public:
-	// For each group of open cells (open[c] != 0, cell c = bandX * bandsY + bandY), in the order
-	// of their first cells: calls groupState(bandX, bandY) of its first cell, then
-	// assign(cell, state) for each of its cells. Leaves `open` all 0.
-	template<typename GroupState, typename Assign>
-	void forEachGroup(std::vector<uint8_t>& open, uint32_t bandsX, uint32_t bandsY, GroupState groupState, Assign assign);
+	// bandsX x bandsY cells, all clear.
+	void reset(uint32_t bandsX, uint32_t bandsY);
+
+	// Sets bands first..last of column bandX; sets band bandY of it.
+	void setRange(uint32_t bandX, uint32_t first, uint32_t last);
+	void set(uint32_t bandX, uint32_t bandY) { _bits[std::size_t(bandX) * _words + bandY / 64] |= uint64_t(1) << (bandY % 64); }
+
+	// Words per column of `bandsY` bands.
+	static constexpr uint32_t wordsFor(uint32_t bandsY) { return (bandsY + 63) / 64; }
+
+	// Sets the clear cells and clears the set ones.
+	void invert();
+
+	uint32_t bandsX() const noexcept { return _bandsX; }
+	uint32_t bandsY() const noexcept { return _bandsY; }
+	uint32_t words() const noexcept { return _words; }
+	std::span<uint64_t> column(uint32_t bandX) noexcept { return {_bits.data() + std::size_t(bandX) * _words, _words}; }
+	std::span<const uint64_t> column(uint32_t bandX) const noexcept { return {_bits.data() + std::size_t(bandX) * _words, _words}; }
+
+	bool test(uint32_t bandX, uint32_t bandY) const noexcept { return (_bits[std::size_t(bandX) * _words + bandY / 64] >> (bandY % 64)) & 1; }
+
+	// The set cells whose lower (bandY - 1) and left (bandX - 1) neighbours are clear: every
+	// 4-connected group of set cells has at least one, its first cell in cell order among them.
+	void starts(CellMask& out) const;
+
+	// Bit b of word `word` of column bandX shifted up (b - 1) or down (b + 1) by one band.
+	uint64_t below(uint32_t bandX, uint32_t word) const noexcept;
+	uint64_t above(uint32_t bandX, uint32_t word) const noexcept;
 
 private:
-	std::vector<std::size_t> _group;
+	uint32_t _bandsX = 0;
+	uint32_t _bandsY = 0;
+	uint32_t _words = 0;
+	std::vector<uint64_t> _bits;
 };
+
+// A vertical run of cells: column x, bands first..last.
+struct CellRun {
+	uint32_t x = 0;
+	uint32_t first = 0;
+	uint32_t last = 0;
+};
+
+// The 4-connected groups of a mask's cells, found from their vertical runs (runs of neighbouring
+// columns that overlap join), so the cost grows with the runs, not the cells.
+class CellGroups {
+public:
+	// Groups the set cells of `cells`.
+	void build(const CellMask& cells);
+
+	// The runs, by column and then band; the group of each (numbered in that order).
+	const std::vector<CellRun>& runs() const noexcept { return _runs; }
+	uint32_t groupOf(std::size_t run) const noexcept { return _group[run]; }
+	uint32_t groupCount() const noexcept { return _groups; }
+
+private:
+	uint32_t root(uint32_t run);
+
+	std::vector<CellRun> _runs;
+	std::vector<uint32_t> _columnStart;
+	std::vector<uint32_t> _parent;
+	std::vector<uint32_t> _group;
+	uint32_t _groups = 0;
+};
+
+// The part of a curve of a row's list in the winding number at the center (x, y) of a cell of
+// that row that no curve reaches: such a curve lies wholly left or right of the cell, and one
+// right of it adds its net crossings of the line at y (+1 rising, -1 falling; an end at y counts
+// as above), which its ends alone give. No roots to solve: a closed contour right of the point
+// adds 0, one around it +-1, like the analytic crossings.
+inline int windingPart(const Curve& c, double x, double y) {
+	return double(c.x1) > x ? int(double(c.y3) >= y) - int(double(c.y1) >= y) : 0;
+}
+
+// The state of a constant cell of winding number `winding`.
+inline CellState constantState(int winding, FillRule rule) {
+	const bool filled = rule == FillRule::EvenOdd ? (winding & 1) != 0 : winding != 0;
+
+	return filled ? CellState::Full : CellState::Empty;
+}
 
 class CellClassifier {
 public:
 	// Sets cells[bandX * bandsY + bandY] for every cell of `bands` (built from `localCurves`)
-	// and returns how many are constant (Empty or Full).
+	// and returns how many are constant (Empty or Full). A group is constant when the winding
+	// numbers at its starts agree (always for closed contours); else its cells stay Crossed.
 	uint32_t classify(const Curves& localCurves, const ShapeBands& bands, FillRule rule, std::vector<CellState>& cells);
 
 private:
-	std::vector<exact::Crossing> _crossings;
-	// Per cell: open (1) until its winding is known.
-	std::vector<uint8_t> _open;
+	CellMask _open;
+	CellMask _starts;
 	CellGroups _groups;
+	// Per group: its state, Crossed until a start gives it one, or when its starts disagree.
+	std::vector<CellState> _states;
+	std::vector<uint8_t> _disagree;
 };
-
-template<typename GroupState, typename Assign>
-void CellGroups::forEachGroup(std::vector<uint8_t>& open, uint32_t bandsX, uint32_t bandsY, GroupState groupState, Assign assign) {
-	for(std::size_t first = 0; first < open.size(); first++) {
-		if(!open[first]) continue;
-
-		const CellState state = groupState(static_cast<uint32_t>(first / bandsY), static_cast<uint32_t>(first % bandsY));
-
-		open[first] = 0;
-		_group.assign(1, first);
-
-		while(!_group.empty()) {
-			const std::size_t cell = _group.back();
-			const auto cx = static_cast<uint32_t>(cell / bandsY);
-			const auto cy = static_cast<uint32_t>(cell % bandsY);
-			const auto visit = [&](std::size_t next) {
-				if(open[next]) {
-					open[next] = 0;
-					_group.push_back(next);
-				}
-			};
-
-			_group.pop_back();
-			assign(cell, state);
-
-			if(cy > 0) visit(cell - 1);
-			if(cy + 1 < bandsY) visit(cell + 1);
-			if(cx > 0) visit(cell - bandsY);
-			if(cx + 1 < bandsX) visit(cell + bandsY);
-		}
-	}
-}
 
 } // namespace slughorn
