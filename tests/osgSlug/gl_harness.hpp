@@ -97,6 +97,21 @@ inline float channel(const osg::Image& image, int rowFromTop, int col, int c) {
 	return float(image.data(col, image.t() - 1 - rowFromTop)[c]) / 255.0f;
 }
 
+// The alpha channel of a rendered image as a coverage grid (row 0 at the top).
+inline slughorn::render::Grid alphaGrid(const osg::Image& image, uint32_t width, uint32_t height) {
+	slughorn::render::Grid grid;
+
+	grid.width = width;
+	grid.height = height;
+	grid.pixels.resize(std::size_t(width) * height);
+
+	for(uint32_t row = 0; row < height; row++) {
+		for(uint32_t col = 0; col < width; col++) grid.at(row, col) = channel(image, int(row), int(col), 3);
+	}
+
+	return grid;
+}
+
 // The object-space point on z = 0 seen at window position (wx, wy) (pixels, y up from the bottom).
 inline osg::Vec3d unprojectWindow(const View& view, double wx, double wy) {
 	const osg::Matrixd toWindow = view.view * view.projection * osg::Matrixd::translate(1.0, 1.0, 1.0) * osg::Matrixd::scale(0.5 * view.width, 0.5 * view.height, 0.5);

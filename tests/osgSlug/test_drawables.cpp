@@ -9,8 +9,10 @@
 #include <osgSlug/SSBOShapeDrawable.hpp>
 #include <slughorn/canvas.hpp>
 #include <slughorn/composite_render.hpp>
+#include <slughorn/exact_coverage.hpp>
 #include <slughorn/freetype.hpp>
 
+#include "../slughorn/coverage_check.hpp"
 #include "../slughorn/test_shapes.hpp"
 #include "gl_harness.hpp"
 
@@ -328,50 +330,37 @@ TEST(GlyphSwap, UniformDigitsSwapInPlace) {
 
 namespace {
 
-// Text mode: the GPU's four rotated-grid samples, stem darkening and gamma equal the same
-// arithmetic on the CPU renderer's samples.
-TEST(TextMode, MatchesTheCpuSupersampledCoverage) {
+// Text mode: the GPU's four rotated-grid samples per pixel against exact coverage, plain, and
+// with stem darkening and gamma, which the shader applies to its average (c + c (1 - c) / 2, then
+// c^gamma), applied to the exact coverage.
+TEST(TextMode, MatchesExactCoverage) {
 	osgSlug::Atlas* atlas = fontAtlas();
-	const slughorn::render::Sampler sampler = slughorn::render::decode(*atlas, slughorn::Key('a'));
+	const slughorn::Shape& shape = *atlas->getShape(slughorn::Key('a'));
 	const slughorn::GridFrame frame{-0.05, 0.65, 24, 20, 20};
-	const double offsets[4][2] = {{0.125, 0.375}, {-0.375, 0.125}, {-0.125, -0.375}, {0.375, -0.125}};
+	const std::vector<double> exact = slughorn::exact::coverage(shape.curves, frame, shape.fillRule);
 	const float gamma = 0.8f;
+	std::vector<double> darkened;
+
+	for(const double c : exact) darkened.push_back(std::pow(c + c * (1 - c) * 0.5, double(gamma)));
+
+	// The same for both paths (they draw the same pixels).
+	const slughorn::test::ErrorBounds plain{0.0075, 0.0195};
+	const slughorn::test::ErrorBounds withDarkening{0.0082, 0.025};
 
 	for(Path path : {Path::SSBO, Path::GL3}) {
-		osg::ref_ptr<osgSlug::ShapeDrawable> drawable = makeDrawable(path, atlas, single(slughorn::Key('a')));
+		for(const bool darken : {false, true}) {
+			osg::ref_ptr<osgSlug::ShapeDrawable> drawable = makeDrawable(path, atlas, single(slughorn::Key('a')));
 
-		osgSlug::setTextMode(drawable->getOrCreateStateSet(), true, true, gamma);
+			osgSlug::setTextMode(drawable->getOrCreateStateSet(), true, darken, darken ? gamma : 1.0f);
 
-		osg::ref_ptr<osg::Image> image = render(geodeOf(drawable.get()).get(), View::ortho(frame));
-		slughorn::render::Grid expected;
+			osg::ref_ptr<osg::Image> image = render(geodeOf(drawable.get()).get(), View::ortho(frame));
+			const slughorn::test::ErrorStats stats =
+				slughorn::test::compare(alphaGrid(*image, frame.width, frame.height), darken ? darkened : exact, slughorn::test::STREAK_8BIT);
+			const std::string name = std::string("text mode ") + pathName(path) + (darken ? ", darkened" : "");
 
-		expected.width = frame.width;
-		expected.height = frame.height;
-		expected.pixels.resize(frame.width * frame.height);
-
-		for(uint32_t row = 0; row < frame.height; row++) {
-			for(uint32_t col = 0; col < frame.width; col++) {
-				double sum = 0;
-
-				// Sample offsets in pixels, +y up (the screen derivative of local y is positive).
-				for(const auto& o : offsets) {
-					const double x = frame.left + (col + 0.5 + o[0]) / frame.pixelsPerEm;
-					const double y = frame.top - (row + 0.5 - o[1]) / frame.pixelsPerEm;
-
-					sum += sampler.renderSampleBanded(slughorn::cv(x), slughorn::cv(y), slughorn::cv(frame.pixelsPerEm * 2)).fill;
-				}
-
-				double c = sum / 4;
-
-				c = c + c * (1 - c) * 0.5;
-				expected.at(row, col) = slughorn::cv(std::pow(c, double(gamma)));
-			}
+			slughorn::test::report(name.c_str(), stats);
+			slughorn::test::expectWithin(stats, darken ? withDarkening : plain, name);
 		}
-
-		const Difference d = compare(*image, expected);
-
-		EXPECT_GT(d.litPixels, 100);
-		EXPECT_LE(d.max, 2) << d.summary();
 	}
 
 	osg::ref_ptr<osg::StateSet> stateSet = new osg::StateSet;

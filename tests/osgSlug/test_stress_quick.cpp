@@ -1,4 +1,5 @@
-// A quick subset of the stress families through the GPU shader (full runs: tests/stress/gl/).
+// A quick subset of the stress families through the GPU shader (full runs: tests/stress/gl/),
+// each within bounds 15 % above the figures measured when they were set.
 
 #include <gtest/gtest.h>
 
@@ -8,21 +9,22 @@ using namespace slughorn::stress;
 
 #if SLUGHORN_HAS_FREETYPE
 TEST(StressQuickGpu, DejaVuAscii) {
-	checkGpu("glyphs (quick)", subset(glyphFamily(), 97, 11), GpuPath::SSBO);
+	checkGpu("glyphs (quick)", subset(glyphFamily(), 97, 11), GpuPath::SSBO, {0.00276, 0.0143});
 }
 #endif
 
 TEST(StressQuickGpu, CanvasAndDegenerate) {
-	checkGpu("canvas shapes (quick)", subset(canvasFamily(), 11, 4), GpuPath::GL3);
-	checkGpu("degenerate (quick)", subset(degenerateFamily(), 9, 2), GpuPath::SSBO);
+	checkGpu("canvas shapes (quick)", subset(canvasFamily(), 11, 4), GpuPath::GL3, {0.00255, 0.0128});
+	checkGpu("degenerate (quick)", subset(degenerateFamily(), 9, 2), GpuPath::SSBO, {0.00147, 0.0107});
 }
 
 TEST(StressQuickGpu, AlignmentAndTopology) {
-	checkGpu("alignment (quick)", subset(alignmentFamily(), 7, 3), GpuPath::GL3);
+	checkGpu("alignment (quick)", subset(alignmentFamily(), 7, 3), GpuPath::GL3, {0.00349, 0.0179});
 }
 
 TEST(StressQuickGpu, SteepPerspective) {
 	const PerspectiveErrors e = perspectiveErrors("perspective (quick)", subset(canvasFamily(), 1000, 2 * 20 + 5), 85.0, GpuPath::SSBO, 8);
 
 	EXPECT_EQ(e.exact.streaks, 0u) << e.streaking;
+	slughorn::test::expectWithin(e.exact, {0.00143, 0.0112}, "perspective (quick)");
 }

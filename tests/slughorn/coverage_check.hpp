@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include <slughorn/render.hpp>
 
 namespace slughorn::test {
@@ -59,6 +61,21 @@ inline void accumulate(ErrorStats& total, const ErrorStats& s) {
 	total.streaks += s.streaks;
 	total.pixels = pixels;
 	total.cases += s.cases;
+}
+
+// What an accuracy test allows: no streaks, and mean absolute and RMS errors at most these,
+// set a little (10-20 %) above the figures measured when the bounds were set. A renderer that
+// lost its anti-aliasing, or half a pixel of precision, has no pixel off by 0.5 but fails these.
+struct ErrorBounds {
+	double meanAbs = 0;
+	double rms = 0;
+};
+
+// Expects `s` within `bounds` (and no streaks); `what` names the comparison in a failure.
+inline void expectWithin(const ErrorStats& s, const ErrorBounds& bounds, const std::string& what) {
+	EXPECT_EQ(s.streaks, 0u) << what << ": max error " << s.max;
+	EXPECT_LE(s.meanAbs, bounds.meanAbs) << what << ": mean abs error";
+	EXPECT_LE(s.rms, bounds.rms) << what << ": rms error";
 }
 
 // One line of the accuracy report that the tests print.

@@ -19,9 +19,9 @@ namespace {
 
 using Strategy = std::pair<std::vector<slug_t>, std::vector<slug_t>> (*)(const Curves&, uint32_t, uint32_t);
 
-// Curves per pixel of `curves` built with the splits `strategy` gives for n x n bands (n = 0:
-// the atlas' automatic uniform bands).
-test::CurvesPerPixel measure(const Curves& curves, Strategy strategy, uint32_t n) {
+// The sampler of `curves` built with the splits `strategy` gives for n x n bands (n = 0: the
+// atlas' automatic uniform bands).
+render::Sampler placed(const Curves& curves, Strategy strategy, uint32_t n) {
 	Atlas atlas(256);
 	Atlas::ShapeInfo info;
 
@@ -32,7 +32,12 @@ test::CurvesPerPixel measure(const Curves& curves, Strategy strategy, uint32_t n
 	atlas.addShape("s", info);
 	atlas.build();
 
-	return test::curvesPerPixel(render::decode(atlas, "s"));
+	return render::decode(atlas, "s");
+}
+
+// Curves per pixel of `curves` so built.
+test::CurvesPerPixel measure(const Curves& curves, Strategy strategy, uint32_t n) {
+	return test::curvesPerPixel(placed(curves, strategy, n));
 }
 
 bool onSlots(const std::vector<slug_t>& splits) {
@@ -109,8 +114,9 @@ TEST(CostSplits, StrokedRoundedRectangleMatchesHandPlacement) {
 	EXPECT_LT(cost.mean, adaptive.mean);
 }
 
-// Random soups: the cost-based placement evaluates fewer curves in total than uniform placement
-// with the same band counts.
+// Random soups: the cost-based placement renders the pixels that evaluating every curve gives
+// (as uniform placement does), and evaluates fewer curves in total than uniform placement with
+// the same band counts.
 TEST(CostSplits, SamePixelsFewerCurvesOnRandomShapes) {
 	std::mt19937 rng(31);
 	uint64_t costTotal = 0;
@@ -119,9 +125,25 @@ TEST(CostSplits, SamePixelsFewerCurvesOnRandomShapes) {
 	for(int i = 0; i < 20; i++) {
 		const Curves curves = test::joined(test::randomContour(rng, 0.5, 0.5, 0.5, 8 + i * 3), test::randomContour(rng, 0.9, 0.2, 0.2, 5));
 		const uint32_t n = 4 + uint32_t(i % 3) * 4;
+		const render::Sampler cost = placed(curves, &Atlas::computeCostSplits, n);
+		const render::Sampler uniform = placed(curves, &Atlas::computeUniformSplits, n);
+		// One frame for all three (both shapes have the same em box), at a pixel size the cells
+		// exceed, so constant cells, early exits and every curve all decide some pixels.
+		const GridFrame frame = cost.fitFrame(96, 96);
+		const render::Grid all = cost.renderFrame(frame, false);
+		const render::Grid costPixels = cost.renderFrame(frame);
+		const render::Grid uniformPixels = uniform.renderFrame(frame);
 
-		costTotal += measure(curves, &Atlas::computeCostSplits, n).total;
-		uniformTotal += measure(curves, &Atlas::computeUniformSplits, n).total;
+		ASSERT_EQ(uniform.fitFrame(96, 96).left, frame.left);
+
+		for(std::size_t p = 0; p < all.pixels.size(); p++) {
+			// Banded and all-curve sums differ only in their order of addition.
+			ASSERT_NEAR(costPixels.pixels[p], all.pixels[p], 2e-5) << "shape " << i << ", pixel " << p;
+			ASSERT_NEAR(uniformPixels.pixels[p], all.pixels[p], 2e-5) << "shape " << i << ", pixel " << p;
+		}
+
+		costTotal += test::curvesPerPixel(cost).total;
+		uniformTotal += test::curvesPerPixel(uniform).total;
 	}
 
 	std::cout << "[splits] random shapes: cost / uniform curves evaluated = " << double(costTotal) / double(uniformTotal) << "\n";

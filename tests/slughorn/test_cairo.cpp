@@ -68,8 +68,10 @@ GridFrame frameAround(double w, double h) {
 }
 
 // Builds the atlas, renders `key` through the bands, and compares with the exact coverage of
-// `truth` (the true geometry in the shape's stored coordinates).
-test::ErrorStats renderAgainstExact(Atlas& atlas, const Key& key, const Curves& truth, FillRule rule = FillRule::NonZero) {
+// `truth` (the true geometry in the shape's stored coordinates): within `bounds`, which allow for
+// edges placed within DEFAULT_CUBIC_TOLERANCE em (1/64 px here) of the truth.
+test::ErrorStats renderAgainstExact(Atlas& atlas, const Key& key, const Curves& truth, const test::ErrorBounds& bounds,
+	FillRule rule = FillRule::NonZero) {
 	atlas.build();
 
 	const Shape* shape = atlas.getShape(key);
@@ -77,10 +79,8 @@ test::ErrorStats renderAgainstExact(Atlas& atlas, const Key& key, const Curves& 
 	const test::ErrorStats stats =
 		test::compare(render::decode(atlas, key).renderFrame(frame), exact::coverage(truth, frame, rule));
 
-	EXPECT_EQ(stats.streaks, 0u) << "max error " << stats.max;
-	// Edges placed within DEFAULT_CUBIC_TOLERANCE em (1/64 px here) of the truth.
-	EXPECT_LT(stats.meanAbs, 0.01);
 	test::report(key.str().c_str(), stats);
+	test::expectWithin(stats, bounds, key.str());
 
 	return stats;
 }
@@ -144,7 +144,7 @@ TEST(Cairo, RectangleMatchesExactCoverage) {
 	EXPECT_NEAR(shape->height, 0.3, 1e-6);
 
 	renderAgainstExact(atlas, "rect",
-		test::rectangle(10 * s - t.x, 20 * s - t.y, 60 * s - t.x, 50 * s - t.y));
+		test::rectangle(10 * s - t.x, 20 * s - t.y, 60 * s - t.x, 50 * s - t.y), {0.00077, 0.0128});
 }
 
 TEST(Cairo, ArcCircleMatchesExactCoverage) {
@@ -159,7 +159,7 @@ TEST(Cairo, ArcCircleMatchesExactCoverage) {
 
 	EXPECT_NEAR(t.x, 0.1, 1e-4);
 	EXPECT_NEAR(t.y, 0.1, 1e-4);
-	renderAgainstExact(atlas, "circle", trueCircle(50 * s, 50 * s, 40 * s, t));
+	renderAgainstExact(atlas, "circle", trueCircle(50 * s, 50 * s, 40 * s, t), {0.0014, 0.0084});
 }
 
 TEST(Cairo, RingOfOppositeArcsMatchesExactCoverage) {
@@ -177,20 +177,23 @@ TEST(Cairo, RingOfOppositeArcsMatchesExactCoverage) {
 
 	EXPECT_EQ(atlas.getShapeContours("ring").size(), 2u);
 	renderAgainstExact(atlas, "ring",
-		test::joined(trueCircle(50 * s, 50 * s, 45 * s, t), trueCircle(50 * s, 50 * s, 25 * s, t, true)));
+		test::joined(trueCircle(50 * s, 50 * s, 45 * s, t), trueCircle(50 * s, 50 * s, 25 * s, t, true)), {0.0026, 0.0127});
 }
 
 TEST(Cairo, CubicsMatchExactCoverage) {
-	// A dome and an S whose chord crosses it (two lobes of opposite winding).
+	// A dome and an S whose chord crosses it (two lobes of opposite winding), and the bounds of
+	// each.
 	const std::vector<std::pair<std::vector<double>, std::vector<double>>> cubics = {
 		{{10, 10, 90, 90}, {80, 5, 5, 80}},
 		{{10, 95, 5, 90}, {10, 10, 90, 90}},
 	};
+	const test::ErrorBounds bounds[] = {{0.00134, 0.0094}, {0.00148, 0.0084}};
 	int n = 0;
 
 	for(const auto& [xs, ys] : cubics) {
 		const Context cr;
 		Atlas atlas;
+		const test::ErrorBounds& bound = bounds[n];
 		const std::string key = "cubic" + std::to_string(n++);
 		const double x[4] = {xs[0], xs[1], xs[2], xs[3]};
 		const double y[4] = {ys[0], ys[1], ys[2], ys[3]};
@@ -201,7 +204,7 @@ TEST(Cairo, CubicsMatchExactCoverage) {
 
 		const Transform t = cairo::loadShape(cr.get(), atlas, key, SCALE);
 
-		renderAgainstExact(atlas, key, trueCubicContour(x, y, SCALE, t));
+		renderAgainstExact(atlas, key, trueCubicContour(x, y, SCALE, t), bound);
 	}
 }
 
@@ -288,7 +291,7 @@ TEST(Cairo, FillRuleComesFromTheContext) {
 	const Curves truth = test::joined(test::rectangle(0 - t.x, 0 - t.y, 60 * s - t.x, 60 * s - t.y),
 		test::rectangle(40 * s - t.x, 40 * s - t.y, 100 * s - t.x, 100 * s - t.y));
 
-	renderAgainstExact(atlas, "xor", truth, FillRule::EvenOdd);
+	renderAgainstExact(atlas, "xor", truth, {0.000156, 0.0039}, FillRule::EvenOdd);
 	// The overlap is a hole.
 	EXPECT_EQ(render::decode(atlas, "xor").renderSample(0.5_cv, 0.5_cv).fill, 0);
 }

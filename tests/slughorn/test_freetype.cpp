@@ -494,6 +494,7 @@ TEST(FreeType, EveryAsciiGlyphMatchesExactCoverageAt64Px) {
 	atlas.build();
 
 	std::ostringstream table;
+	slughorn::test::ErrorStats total;
 	double worstMean = 0;
 	double worstMax = 0;
 	std::size_t glyphs = 0;
@@ -516,6 +517,7 @@ TEST(FreeType, EveryAsciiGlyphMatchesExactCoverageAt64Px) {
 			slughorn::exact::coverage(shape->curves, frame, shape->fillRule));
 
 		EXPECT_EQ(stats.streaks, 0u) << "glyph '" << char(c) << "', max error " << stats.max;
+		slughorn::test::accumulate(total, stats);
 
 		table << "  '" << char(c) << "'    " << std::setw(6) << stats.pixels << "  " << std::setw(14) << std::fixed
 			<< std::setprecision(6) << stats.meanAbs << "  " << std::setw(9) << stats.max << "  " << std::setw(7)
@@ -528,5 +530,8 @@ TEST(FreeType, EveryAsciiGlyphMatchesExactCoverageAt64Px) {
 
 	table << "  " << glyphs << " glyphs; worst mean abs error " << worstMean << ", worst pixel " << worstMax << "\n";
 	std::cout << table.str();
+	slughorn::test::report("DejaVu Sans at 64 px/em, all glyphs", total);
 	EXPECT_EQ(glyphs, ASCII_COUNT - 1);
+	slughorn::test::expectWithin(total, {0.00253, 0.0132}, "all glyphs");
+	EXPECT_LE(worstMean, 0.0067);
 }

@@ -19,7 +19,9 @@ using namespace slughorn::literals;
 namespace {
 
 using test::compare;
+using test::ErrorBounds;
 using test::ErrorStats;
+using test::expectWithin;
 using test::report;
 
 // A frame of `pixels` x `pixels` covering the curves' extent with a 2-pixel margin.
@@ -45,14 +47,18 @@ render::Sampler sampler(const Curves& curves, FillRule rule = FillRule::NonZero,
 	return render::decode(*keep.back(), "s");
 }
 
-// Renders against exact coverage and checks there are no streaks; returns the stats.
-ErrorStats checkAgainstExact(const Curves& curves, const GridFrame& frame, FillRule rule = FillRule::NonZero) {
-	const render::Sampler s = sampler(curves, rule);
-	const ErrorStats stats = compare(s.renderFrame(frame), exact::coverage(curves, frame, rule));
+// The banded render of `curves` against exact coverage.
+ErrorStats compareWithExact(const Curves& curves, const GridFrame& frame, FillRule rule = FillRule::NonZero) {
+	return compare(sampler(curves, rule).renderFrame(frame), exact::coverage(curves, frame, rule));
+}
 
-	EXPECT_EQ(stats.streaks, 0u) << "max error " << stats.max;
+// The same, reported as `name` and expected within `bounds`.
+void checkAgainstExact(const std::string& name, const Curves& curves, const GridFrame& frame, const ErrorBounds& bounds,
+	FillRule rule = FillRule::NonZero) {
+	const ErrorStats stats = compareWithExact(curves, frame, rule);
 
-	return stats;
+	report(name.c_str(), stats);
+	expectWithin(stats, bounds, name);
 }
 
 } // namespace
@@ -79,7 +85,7 @@ TEST(Render, RectanglesMatchExactCoverage) {
 	const Curves r = test::rectangle(0.13, 0.21, 0.77, 0.58);
 	const GridFrame frame{0, 1, 37.3, 40, 40};
 
-	report("rectangle", checkAgainstExact(r, frame));
+	checkAgainstExact("rectangle", r, frame, {0.00025, 0.0052});
 }
 
 TEST(Render, RotatedRectangleAndTriangleMatchExactCoverage) {
@@ -91,19 +97,27 @@ TEST(Render, RotatedRectangleAndTriangleMatchExactCoverage) {
 	const auto [cx, cy] = rot(0.3, 0.1);
 	const auto [dx, dy] = rot(-0.3, 0.1);
 
-	report("rotated rectangle", checkAgainstExact(test::polygon({ax, ay, bx, by, cx, cy, dx, dy}), {0, 1, 50, 50, 50}));
-	report("triangle", checkAgainstExact(test::polygon({0.1, 0.1, 0.9, 0.2, 0.4, 0.95}), {0, 1, 61.7, 62, 62}));
+	checkAgainstExact("rotated rectangle", test::polygon({ax, ay, bx, by, cx, cy, dx, dy}), {0, 1, 50, 50, 50}, {0.0011, 0.0075});
+	checkAgainstExact("triangle", test::polygon({0.1, 0.1, 0.9, 0.2, 0.4, 0.95}), {0, 1, 61.7, 62, 62}, {0.0015, 0.0092});
 }
 
 TEST(Render, CirclesAndRingsMatchExactCoverage) {
 	const Curves disc = test::circle(0.5, 0.5, 0.4, 16);
 	const Curves ring = test::joined(test::circle(0.5, 0.5, 0.45, 16), test::circle(0.5, 0.5, 0.3, 16, true));
 
-	for(double ppem : {8.0, 24.0, 64.0, 200.0}) {
-		const auto n = uint32_t(std::ceil(ppem));
+	// Pixels per em, and the bounds of the disc and of the ring there.
+	const struct {
+		double ppem;
+		ErrorBounds disc;
+		ErrorBounds ring;
+	} sizes[] = {{8, {0.0152, 0.0399}, {0.029, 0.0443}}, {24, {0.0047, 0.0171}, {0.0042, 0.0116}},
+		{64, {0.0011, 0.0071}, {0.0025, 0.0116}}, {200, {0.00032, 0.0041}, {0.00072, 0.0061}}};
 
-		report("circle", checkAgainstExact(disc, {0, 1, ppem, n, n}));
-		report("ring", checkAgainstExact(ring, {0, 1, ppem, n, n}));
+	for(const auto& size : sizes) {
+		const auto n = uint32_t(std::ceil(size.ppem));
+
+		checkAgainstExact("circle at " + std::to_string(n) + " px", disc, {0, 1, size.ppem, n, n}, size.disc);
+		checkAgainstExact("ring at " + std::to_string(n) + " px", ring, {0, 1, size.ppem, n, n}, size.ring);
 	}
 }
 
@@ -121,22 +135,20 @@ TEST(Render, RandomPolygonsMatchExactCoverage) {
 			c.y2 = cv(0.5 * (double(c.y1) + double(c.y3)));
 		}
 
-		const ErrorStats s = checkAgainstExact(curves, {0, 1, 48, 48, 48});
-
-		total.meanAbs += s.meanAbs / 40;
-		total.max = std::max(total.max, s.max);
-		total.pixels += s.pixels;
+		test::accumulate(total, compareWithExact(curves, {0, 1, 48, 48, 48}));
 	}
 
 	report("random polygons", total);
+	expectWithin(total, {0.0015, 0.0098}, "random polygons");
 }
 
 TEST(Render, OverlapsUnderBothFillRules) {
 	const Curves overlap = test::joined(test::rectangle(0.1, 0.1, 0.6, 0.6), test::rectangle(0.4, 0.4, 0.9, 0.9));
 	const GridFrame frame{0, 1, 40, 40, 40};
 
-	report("overlap nonzero", checkAgainstExact(overlap, frame, FillRule::NonZero));
-	report("overlap even-odd", checkAgainstExact(overlap, frame, FillRule::EvenOdd));
+	// Straight edges on both rules: errors at the level of float rounding.
+	checkAgainstExact("overlap nonzero", overlap, frame, {5e-8, 2.5e-7}, FillRule::NonZero);
+	checkAgainstExact("overlap even-odd", overlap, frame, {6e-8, 2.5e-7}, FillRule::EvenOdd);
 
 	// Only shapes with windings beyond 0 and one common +-1 keep crossings inside the pixel.
 	EXPECT_TRUE(sampler(overlap).shape().windingOverlaps);
@@ -260,8 +272,7 @@ TEST(Render, ScaleAndTranslationInvariance) {
 			if(offset == 0) {
 				EXPECT_LT(maxDiff, 1e-3) << "scale " << scale;
 			}
-			report(("scaled x" + std::to_string(scale) + " +" + std::to_string(offset)).c_str(),
-				checkAgainstExact(moved, frame));
+			checkAgainstExact("scaled x" + std::to_string(scale) + " +" + std::to_string(offset), moved, frame, {0.0027, 0.0125});
 		}
 	}
 }

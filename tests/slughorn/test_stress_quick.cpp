@@ -1,5 +1,5 @@
 // A quick subset of every stress family on the CPU renderer (the full runs carry the "stress"
-// label: tests/stress/).
+// label: tests/stress/), each within bounds 15 % above the figures measured when they were set.
 
 #include <gtest/gtest.h>
 
@@ -9,18 +9,18 @@ using namespace slughorn::stress;
 
 #if SLUGHORN_HAS_FREETYPE
 TEST(StressQuick, DejaVuAscii) {
-	checkCpu("glyphs (quick)", subset(glyphFamily(), 61, 5));
+	checkCpu("glyphs (quick)", subset(glyphFamily(), 61, 5), {0.00245, 0.0136});
 }
 #endif
 
 TEST(StressQuick, CanvasShapes) {
-	checkCpu("canvas shapes (quick)", subset(canvasFamily(), 7, 3));
+	checkCpu("canvas shapes (quick)", subset(canvasFamily(), 7, 3), {0.00215, 0.0115});
 }
 
 TEST(StressQuick, DegenerateCurves) {
-	checkCpu("degenerate (quick)", subset(degenerateFamily(), 5, 1));
+	checkCpu("degenerate (quick)", subset(degenerateFamily(), 5, 1), {0.00127, 0.0102});
 }
 
 TEST(StressQuick, AlignmentAndTopology) {
-	checkCpu("alignment (quick)", subset(alignmentFamily(), 5, 2));
+	checkCpu("alignment (quick)", subset(alignmentFamily(), 5, 2), {0.00566, 0.0225});
 }

@@ -1,7 +1,8 @@
 #pragma once
 
 // Runs a stress family through a renderer and compares every case with exact coverage: the
-// totals (cases, pixels, streaks, mean abs error, max error) and the names of streaking cases.
+// totals (cases, pixels, streaks, mean abs and RMS error, max error), checked against bounds,
+// and the names of streaking cases.
 
 #include <cstdint>
 #include <string>
@@ -75,8 +76,8 @@ inline std::string describe(const FamilyErrors& errors) {
 }
 
 // Builds the family into one atlas, renders it with the CPU renderer and checks that no case
-// streaks against exact coverage; prints the totals.
-inline void checkCpu(const std::string& name, const Family& family) {
+// streaks against exact coverage and that the totals are within `bounds`; prints the totals.
+inline void checkCpu(const std::string& name, const Family& family, const test::ErrorBounds& bounds) {
 	Atlas atlas(1024);
 
 	addCases(atlas, family);
@@ -86,6 +87,7 @@ inline void checkCpu(const std::string& name, const Family& family) {
 
 	test::report(("CPU " + name).c_str(), errors.total);
 	EXPECT_EQ(errors.total.streaks, 0u) << describe(errors);
+	test::expectWithin(errors.total, bounds, "CPU " + name);
 }
 
 } // namespace slughorn::stress

@@ -41,27 +41,13 @@ inline osg::ref_ptr<osg::Geode> sceneOf(GpuPath path, osgSlug::Atlas* atlas, con
 	return geode;
 }
 
-// The alpha channel of a rendered image as a coverage grid (row 0 at the top).
-inline render::Grid alphaGrid(const osg::Image& image, uint32_t width, uint32_t height) {
-	render::Grid grid;
-
-	grid.width = width;
-	grid.height = height;
-	grid.pixels.resize(std::size_t(width) * height);
-
-	for(uint32_t row = 0; row < height; row++) {
-		for(uint32_t col = 0; col < width; col++) grid.at(row, col) = osgSlug::test::channel(image, int(row), int(col), 3);
-	}
-
-	return grid;
-}
-
 // Renders every case of the family with the GPU path and checks that no case streaks against
-// exact coverage (beyond the 8-bit channel's rounding) and that it agrees with the CPU renderer
-// on average within one 8-bit step; prints both totals. (A pixel whose center is exactly a
-// vertex may differ between the two by 0.5 where the GPU's interpolated sample position is an
-// ulp off the CPU's: both answers are within 0.25 of exact.)
-inline void checkGpu(const std::string& name, const Family& family, GpuPath path) {
+// exact coverage (beyond the 8-bit channel's rounding), that the totals against exact coverage
+// are within `bounds` and that it agrees with the CPU renderer on average within one 8-bit
+// step; prints both totals. (A pixel whose center is exactly a vertex may differ between the two
+// by 0.5 where the GPU's interpolated sample position is an ulp off the CPU's: both answers are
+// within 0.25 of exact.)
+inline void checkGpu(const std::string& name, const Family& family, GpuPath path, const test::ErrorBounds& bounds) {
 	osg::ref_ptr<osgSlug::Atlas> atlas = new osgSlug::Atlas(1024);
 
 	addCases(*atlas, family);
@@ -74,7 +60,7 @@ inline void checkGpu(const std::string& name, const Family& family, GpuPath path
 		const osg::ref_ptr<osg::Image> image =
 			osgSlug::test::render(sceneOf(path, atlas.get(), osgSlug::ShapeDrawable::compositeFor(*atlas, "case" + std::to_string(i))).get(), osgSlug::test::View::ortho(family[i].frame));
 
-		gpu.push_back(alphaGrid(*image, family[i].frame.width, family[i].frame.height));
+		gpu.push_back(osgSlug::test::alphaGrid(*image, family[i].frame.width, family[i].frame.height));
 	}
 
 	const FamilyErrors exact = compareFamily(family, gpu, exactCoverage(family), test::STREAK_8BIT);
@@ -84,6 +70,7 @@ inline void checkGpu(const std::string& name, const Family& family, GpuPath path
 	test::report(label.c_str(), exact.total);
 	test::report((label + " vs CPU").c_str(), cpu.total);
 	EXPECT_EQ(exact.total.streaks, 0u) << describe(exact);
+	test::expectWithin(exact.total, bounds, label);
 	EXPECT_LE(cpu.total.meanAbs, 1.0 / 255) << describe(cpu);
 }
 
@@ -158,7 +145,7 @@ inline PerspectiveErrors perspectiveErrors(const std::string& name, const Family
 		osgSlug::setFootprintPieces(scene->getOrCreateStateSet(), maxPieces);
 
 		const osg::ref_ptr<osg::Image> image = osgSlug::test::render(scene.get(), view);
-		const render::Grid gpu = alphaGrid(*image, uint32_t(view.width), uint32_t(view.height));
+		const render::Grid gpu = osgSlug::test::alphaGrid(*image, uint32_t(view.width), uint32_t(view.height));
 		const render::Sampler sampler = render::decode(*atlas, key);
 		const render::Grid cpu = osgSlug::test::cpuCoverage(sampler, view, origin, scale);
 		const std::vector<double> reference = projectedCoverage(shapes[i].curves, shapes[i].rule, view, origin, scale, 8);

@@ -36,24 +36,24 @@ Family perspectiveShapes() {
 TEST(StressGpu, DejaVuAsciiScaledAndTranslated) {
 	const Family glyphs = glyphFamily();
 
-	checkGpu("glyphs", glyphs, GpuPath::SSBO);
-	checkGpu("glyphs", glyphs, GpuPath::GL3);
+	checkGpu("glyphs", glyphs, GpuPath::SSBO, {1, 1});
+	checkGpu("glyphs", glyphs, GpuPath::GL3, {1, 1});
 }
 #endif
 
 TEST(StressGpu, CanvasShapesScaledAndTranslated) {
-	checkGpu("canvas shapes", canvasFamily(), GpuPath::SSBO);
-	checkGpu("canvas shapes", canvasFamily(), GpuPath::GL3);
+	checkGpu("canvas shapes", canvasFamily(), GpuPath::SSBO, {1, 1});
+	checkGpu("canvas shapes", canvasFamily(), GpuPath::GL3, {1, 1});
 }
 
 TEST(StressGpu, DegenerateCurves) {
-	checkGpu("degenerate", degenerateFamily(), GpuPath::SSBO);
-	checkGpu("degenerate", degenerateFamily(), GpuPath::GL3);
+	checkGpu("degenerate", degenerateFamily(), GpuPath::SSBO, {1, 1});
+	checkGpu("degenerate", degenerateFamily(), GpuPath::GL3, {1, 1});
 }
 
 TEST(StressGpu, AlignmentAndTopology) {
-	checkGpu("alignment", alignmentFamily(), GpuPath::SSBO);
-	checkGpu("alignment", alignmentFamily(), GpuPath::GL3);
+	checkGpu("alignment", alignmentFamily(), GpuPath::SSBO, {1, 1});
+	checkGpu("alignment", alignmentFamily(), GpuPath::GL3, {1, 1});
 }
 
 // Up to 80 degrees: no streaks against the supersampled footprint coverage, on average within
