@@ -1,4 +1,5 @@
-// The stress families through the GPU shader on both drawables (label "stress").
+// The stress families through the GPU shader on both drawables (label "stress"), each within
+// bounds 15 % above the figures measured when they were set.
 
 #include <gtest/gtest.h>
 
@@ -36,49 +37,54 @@ Family perspectiveShapes() {
 TEST(StressGpu, DejaVuAsciiScaledAndTranslated) {
 	const Family glyphs = glyphFamily();
 
-	checkGpu("glyphs", glyphs, GpuPath::SSBO, {1, 1});
-	checkGpu("glyphs", glyphs, GpuPath::GL3, {1, 1});
+	checkGpu("glyphs", glyphs, GpuPath::SSBO, {0.00254, 0.0138});
+	checkGpu("glyphs", glyphs, GpuPath::GL3, {0.00254, 0.0138});
 }
 #endif
 
 TEST(StressGpu, CanvasShapesScaledAndTranslated) {
-	checkGpu("canvas shapes", canvasFamily(), GpuPath::SSBO, {1, 1});
-	checkGpu("canvas shapes", canvasFamily(), GpuPath::GL3, {1, 1});
+	checkGpu("canvas shapes", canvasFamily(), GpuPath::SSBO, {0.00251, 0.0123});
+	checkGpu("canvas shapes", canvasFamily(), GpuPath::GL3, {0.00251, 0.0123});
 }
 
 TEST(StressGpu, DegenerateCurves) {
-	checkGpu("degenerate", degenerateFamily(), GpuPath::SSBO, {1, 1});
-	checkGpu("degenerate", degenerateFamily(), GpuPath::GL3, {1, 1});
+	checkGpu("degenerate", degenerateFamily(), GpuPath::SSBO, {0.00136, 0.0105});
+	checkGpu("degenerate", degenerateFamily(), GpuPath::GL3, {0.00136, 0.0105});
 }
 
 TEST(StressGpu, AlignmentAndTopology) {
-	checkGpu("alignment", alignmentFamily(), GpuPath::SSBO, {1, 1});
-	checkGpu("alignment", alignmentFamily(), GpuPath::GL3, {1, 1});
+	checkGpu("alignment", alignmentFamily(), GpuPath::SSBO, {0.00584, 0.0242});
+	checkGpu("alignment", alignmentFamily(), GpuPath::GL3, {0.00584, 0.0242});
 }
 
-// Up to 80 degrees: no streaks against the supersampled footprint coverage, on average within
-// 1/255 of it, and on average within 1/255 of the CPU renderer (which filters with one isotropic
-// scale per pixel where the GPU uses one per axis). Past that a footprint is over 5 times longer
-// than wide, more than the two axis-aligned ray filters follow: with up to 8 footprint pieces
-// (osgSlug::setFootprintPieces) 80 and 85 degrees have no streaks and stay within 1/255 of the
-// footprint coverage on average; 85 degrees without pieces is reported (1 pixel just over 0.5).
+// Up to 80 degrees: no streaks against the supersampled footprint coverage, mean and RMS error
+// within bounds, and on average within 1/255 of the CPU renderer (which filters with one
+// isotropic scale per pixel where the GPU uses one per axis). Past that a footprint is over 5
+// times longer than wide, more than the two axis-aligned ray filters follow: with up to 8
+// footprint pieces (osgSlug::setFootprintPieces) 80 and 85 degrees have no streaks and stay
+// within bounds; 85 degrees without pieces is reported (1 pixel just over 0.5).
 TEST(StressGpu, SteepPerspective) {
 	const Family shapes = perspectiveShapes();
 
+	// Bounds against the footprint coverage per tilt, without and with footprint pieces.
+	const std::pair<double, slughorn::test::ErrorBounds> whole[] = {{45.0, {0.00167, 0.0106}}, {60.0, {0.0018, 0.0123}}, {75.0, {0.00213, 0.0161}},
+		{80.0, {0.0024, 0.0181}}};
+	const std::pair<double, slughorn::test::ErrorBounds> pieces[] = {{80.0, {0.00124, 0.0089}}, {85.0, {0.00146, 0.0116}}};
+
 	for(GpuPath path : {GpuPath::SSBO, GpuPath::GL3}) {
-		for(double tilt : {45.0, 60.0, 75.0, 80.0}) {
+		for(const auto& [tilt, bounds] : whole) {
 			const PerspectiveErrors e = perspectiveErrors("perspective", shapes, tilt, path);
 
 			EXPECT_EQ(e.exact.streaks, 0u) << e.streaking;
-			EXPECT_LE(e.exact.meanAbs, 1.0 / 255);
+			slughorn::test::expectWithin(e.exact, bounds, "perspective " + std::to_string(int(tilt)));
 			EXPECT_LE(e.cpu.meanAbs, 1.0 / 255);
 		}
 
-		for(double tilt : {80.0, 85.0}) {
+		for(const auto& [tilt, bounds] : pieces) {
 			const PerspectiveErrors e = perspectiveErrors("perspective", shapes, tilt, path, 8);
 
 			EXPECT_EQ(e.exact.streaks, 0u) << e.streaking;
-			EXPECT_LE(e.exact.meanAbs, 1.0 / 255);
+			slughorn::test::expectWithin(e.exact, bounds, "perspective " + std::to_string(int(tilt)) + ", pieces");
 		}
 
 		perspectiveErrors("perspective (reported only)", shapes, 85.0, path);
