@@ -176,7 +176,8 @@ TEST(Render, BandedEqualsAllCurves) {
 
 		Atlas::ShapeInfo info;
 
-		if(i % 4 == 1) info.numBandsX = info.numBandsY = 1 + uint32_t(i % 40);
+		// Up to 196 bands: grids of more than 64 rows take several mask words per column.
+		if(i % 4 == 1) info.numBandsX = info.numBandsY = 1 + uint32_t(i % 40) * (i % 3 == 0 ? 5 : 1);
 		if(i % 4 == 2) info.splitsX = {Atlas::SPLIT_05, Atlas::SPLIT_11, Atlas::SPLIT_12, Atlas::SPLIT_27};
 
 		const render::Sampler s = sampler(curves, i % 7 == 3 ? FillRule::EvenOdd : FillRule::NonZero, info);

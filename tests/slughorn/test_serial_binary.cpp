@@ -142,6 +142,8 @@ TEST(SerialBinary, ManyUniformBandsRoundTrip) {
 	atlas.addShape('O', info);
 	atlas.build();
 	ASSERT_EQ(atlas.shapes()[0].splitsY.size(), Atlas::MAX_BANDS - 1);
+	// Reading checks its 100 x 256 cell table (four mask words per column).
+	ASSERT_TRUE(atlas.shapes()[0].bandCells);
 
 	for(const std::string& file : {toBinary(atlas), toJSON(atlas)}) test::expectSameAtlas(atlas, fromString(file));
 
