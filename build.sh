@@ -14,7 +14,8 @@
 #   ./build.sh clean         remove build/, build-asan/, build-fuzz/, out/
 #
 # Environment: JOBS (default 2) parallel build/test jobs.
-# To add a mode: write a mode_<name> function below and list it in usage().
+# To add a mode: write a mode_<name> function below (a "-" in the name is "_" there) and list it
+# in usage().
 set -euo pipefail
 
 # Debian packages the whole project needs (libraries, tests, GL, tools). Extend here.

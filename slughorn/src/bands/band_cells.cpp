@@ -68,18 +68,6 @@ void CellMask::invert() {
 	}
 }
 
-uint64_t CellMask::below(uint32_t bandX, uint32_t word) const noexcept {
-	const std::span<const uint64_t> words = column(bandX);
-
-	return words[word] << 1 | (word > 0 ? words[word - 1] >> (WORD_BITS - 1) : 0);
-}
-
-uint64_t CellMask::above(uint32_t bandX, uint32_t word) const noexcept {
-	const std::span<const uint64_t> words = column(bandX);
-
-	return words[word] >> 1 | (word + 1 < _words ? words[word + 1] << (WORD_BITS - 1) : 0);
-}
-
 void CellMask::starts(CellMask& out) const {
 	out.reset(_bandsX, _bandsY);
 

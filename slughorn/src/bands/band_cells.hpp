@@ -54,9 +54,18 @@ public:
 	// 4-connected group of set cells has at least one, its first cell in cell order among them.
 	void starts(CellMask& out) const;
 
-	// Bit b of word `word` of column bandX shifted up (b - 1) or down (b + 1) by one band.
-	uint64_t below(uint32_t bandX, uint32_t word) const noexcept;
-	uint64_t above(uint32_t bandX, uint32_t word) const noexcept;
+	// Word `word` of column bandX holding at bit b the cell below band b (b - 1), or above it.
+	uint64_t below(uint32_t bandX, uint32_t word) const noexcept {
+		const uint64_t* words = _bits.data() + std::size_t(bandX) * _words;
+
+		return words[word] << 1 | (word > 0 ? words[word - 1] >> 63 : 0);
+	}
+
+	uint64_t above(uint32_t bandX, uint32_t word) const noexcept {
+		const uint64_t* words = _bits.data() + std::size_t(bandX) * _words;
+
+		return words[word] >> 1 | (word + 1 < _words ? words[word + 1] << 63 : 0);
+	}
 
 private:
 	uint32_t _bandsX = 0;
