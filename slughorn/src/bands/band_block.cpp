@@ -212,7 +212,7 @@ public:
 
 				if(both == 0) continue;
 
-				const uint32_t by = w * 64 + uint32_t(std::countr_zero(both));
+				const uint32_t by = w * CellMask::WORD_BITS + uint32_t(std::countr_zero(both));
 
 				fail(_shape, "band_cells", "cell " + std::to_string(std::size_t(bx) * bandsY + by) + " (band x " + std::to_string(bx) +
 					", band y " + std::to_string(by) + ") is stored as constant, but a curve of its bands' lists reaches it");
@@ -226,7 +226,7 @@ public:
 		for(uint32_t bx = 0; bx < _layout.bandsX; bx++) {
 			for(uint32_t w = 0; w < scratch.starts.words(); w++) {
 				for(uint64_t bits = scratch.starts.column(bx)[w]; bits != 0; bits &= bits - 1) {
-					const uint32_t by = w * 64 + uint32_t(std::countr_zero(bits));
+					const uint32_t by = w * CellMask::WORD_BITS + uint32_t(std::countr_zero(bits));
 					const double x = bandCenter(_x, bx);
 					const double y = bandCenter(_y, by);
 					const Header row = storedHeader(by);
@@ -264,7 +264,7 @@ private:
 				const uint64_t up = constant.column(bx)[w] & constant.above(bx, w) & (full.column(bx)[w] ^ full.above(bx, w));
 
 				if(up != 0) {
-					const uint32_t by = w * 64 + uint32_t(std::countr_zero(up));
+					const uint32_t by = w * CellMask::WORD_BITS + uint32_t(std::countr_zero(up));
 
 					differ(bx, by, bx, by + 1);
 				}
@@ -274,7 +274,7 @@ private:
 				const uint64_t right = constant.column(bx)[w] & constant.column(bx + 1)[w] & (full.column(bx)[w] ^ full.column(bx + 1)[w]);
 
 				if(right != 0) {
-					const uint32_t by = w * 64 + uint32_t(std::countr_zero(right));
+					const uint32_t by = w * CellMask::WORD_BITS + uint32_t(std::countr_zero(right));
 
 					differ(bx, by, bx + 1, by);
 				}
@@ -285,6 +285,9 @@ private:
 	// The constant and full cells of the stored table, 16 cells (32 bits of the table's channels)
 	// at a time.
 	void readStates(CellCheckScratch& scratch) const {
+		constexpr uint32_t CHUNK_CELLS = 16;
+		constexpr uint32_t CHANNEL_BITS = 16;
+
 		const uint32_t bandsY = _layout.bandsY;
 		const std::size_t tableChannels = std::size_t(layout::cellTexels(_layout.bandsX * bandsY)) * layout::CHANNELS;
 		const auto channel = [&](std::size_t k) -> uint64_t { return k < tableChannels ? _block.at(_layout.cellBase * layout::CHANNELS + k) : 0; };
@@ -293,16 +296,17 @@ private:
 		scratch.full.reset(_layout.bandsX, bandsY);
 
 		for(uint32_t bx = 0; bx < _layout.bandsX; bx++) {
-			for(uint32_t by = 0; by < bandsY; by += 16) {
+			for(uint32_t by = 0; by < bandsY; by += CHUNK_CELLS) {
 				const std::size_t bit = 2 * (std::size_t(bx) * bandsY + by);
-				const std::size_t k = bit / 16;
-				const auto pairs = static_cast<uint32_t>((channel(k) | channel(k + 1) << 16 | channel(k + 2) << 32) >> (bit % 16));
-				const uint32_t cells = std::min(16u, bandsY - by);
-				const uint32_t valid = cells == 16 ? 0xFFFFu : (1u << cells) - 1;
-				const uint32_t shift = by % 64;
+				const std::size_t k = bit / CHANNEL_BITS;
+				// Three channels hold the chunk's 32 bits wherever it starts in the first.
+				const auto pairs = static_cast<uint32_t>((channel(k) | channel(k + 1) << CHANNEL_BITS | channel(k + 2) << 2 * CHANNEL_BITS) >> (bit % CHANNEL_BITS));
+				const uint32_t cells = std::min(CHUNK_CELLS, bandsY - by);
+				const uint32_t valid = cells == CHUNK_CELLS ? 0xFFFFu : (1u << cells) - 1;
+				const uint32_t shift = by % CellMask::WORD_BITS;
 
-				scratch.constant.column(bx)[by / 64] |= uint64_t(evenBits(pairs) & valid) << shift;
-				scratch.full.column(bx)[by / 64] |= uint64_t(evenBits(pairs >> 1) & valid) << shift;
+				scratch.constant.column(bx)[by / CellMask::WORD_BITS] |= uint64_t(evenBits(pairs) & valid) << shift;
+				scratch.full.column(bx)[by / CellMask::WORD_BITS] |= uint64_t(evenBits(pairs >> 1) & valid) << shift;
 			}
 		}
 	}
@@ -332,9 +336,9 @@ private:
 
 		for(uint32_t by = 0; by < bandsY; by++) {
 			const Header h = storedHeader(by);
-			const uint64_t bit = uint64_t(1) << (by % 64);
+			const uint64_t bit = uint64_t(1) << (by % CellMask::WORD_BITS);
 
-			for(uint32_t i = 0; i < h.count; i++) rows[std::size_t(reference(h, i)) * words + by / 64] |= bit;
+			for(uint32_t i = 0; i < h.count; i++) rows[std::size_t(reference(h, i)) * words + by / CellMask::WORD_BITS] |= bit;
 		}
 
 		for(uint32_t bx = 0; bx < _layout.bandsX; bx++) {

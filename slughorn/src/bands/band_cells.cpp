@@ -8,7 +8,7 @@ namespace slughorn {
 
 namespace {
 
-constexpr uint32_t WORD_BITS = 64;
+constexpr uint32_t WORD_BITS = CellMask::WORD_BITS;
 
 } // namespace
 

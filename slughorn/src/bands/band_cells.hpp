@@ -29,15 +29,17 @@ double bandCenter(const AxisBands& axis, uint32_t band);
 // Cells of a band grid as bits, one mask per column: bit bandY of column bandX.
 class CellMask {
 public:
+	static constexpr uint32_t WORD_BITS = 64;
+
 	// bandsX x bandsY cells, all clear.
 	void reset(uint32_t bandsX, uint32_t bandsY);
 
 	// Sets bands first..last of column bandX; sets band bandY of it.
 	void setRange(uint32_t bandX, uint32_t first, uint32_t last);
-	void set(uint32_t bandX, uint32_t bandY) { _bits[std::size_t(bandX) * _words + bandY / 64] |= uint64_t(1) << (bandY % 64); }
+	void set(uint32_t bandX, uint32_t bandY) { _bits[std::size_t(bandX) * _words + bandY / WORD_BITS] |= uint64_t(1) << (bandY % WORD_BITS); }
 
 	// Words per column of `bandsY` bands.
-	static constexpr uint32_t wordsFor(uint32_t bandsY) { return (bandsY + 63) / 64; }
+	static constexpr uint32_t wordsFor(uint32_t bandsY) { return (bandsY + WORD_BITS - 1) / WORD_BITS; }
 
 	// Sets the clear cells and clears the set ones.
 	void invert();
@@ -48,7 +50,7 @@ public:
 	std::span<uint64_t> column(uint32_t bandX) noexcept { return {_bits.data() + std::size_t(bandX) * _words, _words}; }
 	std::span<const uint64_t> column(uint32_t bandX) const noexcept { return {_bits.data() + std::size_t(bandX) * _words, _words}; }
 
-	bool test(uint32_t bandX, uint32_t bandY) const noexcept { return (_bits[std::size_t(bandX) * _words + bandY / 64] >> (bandY % 64)) & 1; }
+	bool test(uint32_t bandX, uint32_t bandY) const noexcept { return (_bits[std::size_t(bandX) * _words + bandY / WORD_BITS] >> (bandY % WORD_BITS)) & 1; }
 
 	// The set cells whose lower (bandY - 1) and left (bandX - 1) neighbours are clear: every
 	// 4-connected group of set cells has at least one, its first cell in cell order among them.
@@ -58,13 +60,13 @@ public:
 	uint64_t below(uint32_t bandX, uint32_t word) const noexcept {
 		const uint64_t* words = _bits.data() + std::size_t(bandX) * _words;
 
-		return words[word] << 1 | (word > 0 ? words[word - 1] >> 63 : 0);
+		return words[word] << 1 | (word > 0 ? words[word - 1] >> (WORD_BITS - 1) : 0);
 	}
 
 	uint64_t above(uint32_t bandX, uint32_t word) const noexcept {
 		const uint64_t* words = _bits.data() + std::size_t(bandX) * _words;
 
-		return words[word] >> 1 | (word + 1 < _words ? words[word + 1] << 63 : 0);
+		return words[word] >> 1 | (word + 1 < _words ? words[word + 1] << (WORD_BITS - 1) : 0);
 	}
 
 private:
