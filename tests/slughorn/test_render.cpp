@@ -19,7 +19,9 @@ using namespace slughorn::literals;
 namespace {
 
 using test::compare;
+using test::ErrorBounds;
 using test::ErrorStats;
+using test::expectWithin;
 using test::report;
 
 // A frame of `pixels` x `pixels` covering the curves' extent with a 2-pixel margin.
@@ -45,14 +47,18 @@ render::Sampler sampler(const Curves& curves, FillRule rule = FillRule::NonZero,
 	return render::decode(*keep.back(), "s");
 }
 
-// Renders against exact coverage and checks there are no streaks; returns the stats.
-ErrorStats checkAgainstExact(const Curves& curves, const GridFrame& frame, FillRule rule = FillRule::NonZero) {
-	const render::Sampler s = sampler(curves, rule);
-	const ErrorStats stats = compare(s.renderFrame(frame), exact::coverage(curves, frame, rule));
+// The banded render of `curves` against exact coverage.
+ErrorStats compareWithExact(const Curves& curves, const GridFrame& frame, FillRule rule = FillRule::NonZero) {
+	return compare(sampler(curves, rule).renderFrame(frame), exact::coverage(curves, frame, rule));
+}
 
-	EXPECT_EQ(stats.streaks, 0u) << "max error " << stats.max;
+// The same, reported as `name` and expected within `bounds`.
+void checkAgainstExact(const std::string& name, const Curves& curves, const GridFrame& frame, const ErrorBounds& bounds,
+	FillRule rule = FillRule::NonZero) {
+	const ErrorStats stats = compareWithExact(curves, frame, rule);
 
-	return stats;
+	report(name.c_str(), stats);
+	expectWithin(stats, bounds, name);
 }
 
 } // namespace
@@ -79,7 +85,7 @@ TEST(Render, RectanglesMatchExactCoverage) {
 	const Curves r = test::rectangle(0.13, 0.21, 0.77, 0.58);
 	const GridFrame frame{0, 1, 37.3, 40, 40};
 
-	report("rectangle", checkAgainstExact(r, frame));
+	checkAgainstExact("rectangle", r, frame, {0.00025, 0.0052});
 }
 
 TEST(Render, RotatedRectangleAndTriangleMatchExactCoverage) {
@@ -91,19 +97,27 @@ TEST(Render, RotatedRectangleAndTriangleMatchExactCoverage) {
 	const auto [cx, cy] = rot(0.3, 0.1);
 	const auto [dx, dy] = rot(-0.3, 0.1);
 
-	report("rotated rectangle", checkAgainstExact(test::polygon({ax, ay, bx, by, cx, cy, dx, dy}), {0, 1, 50, 50, 50}));
-	report("triangle", checkAgainstExact(test::polygon({0.1, 0.1, 0.9, 0.2, 0.4, 0.95}), {0, 1, 61.7, 62, 62}));
+	checkAgainstExact("rotated rectangle", test::polygon({ax, ay, bx, by, cx, cy, dx, dy}), {0, 1, 50, 50, 50}, {0.0011, 0.0075});
+	checkAgainstExact("triangle", test::polygon({0.1, 0.1, 0.9, 0.2, 0.4, 0.95}), {0, 1, 61.7, 62, 62}, {0.0015, 0.0092});
 }
 
 TEST(Render, CirclesAndRingsMatchExactCoverage) {
 	const Curves disc = test::circle(0.5, 0.5, 0.4, 16);
 	const Curves ring = test::joined(test::circle(0.5, 0.5, 0.45, 16), test::circle(0.5, 0.5, 0.3, 16, true));
 
-	for(double ppem : {8.0, 24.0, 64.0, 200.0}) {
-		const auto n = uint32_t(std::ceil(ppem));
+	// Pixels per em, and the bounds of the disc and of the ring there.
+	const struct {
+		double ppem;
+		ErrorBounds disc;
+		ErrorBounds ring;
+	} sizes[] = {{8, {0.0152, 0.0399}, {0.029, 0.0443}}, {24, {0.0047, 0.0171}, {0.0042, 0.0116}},
+		{64, {0.0011, 0.0071}, {0.0025, 0.0116}}, {200, {0.00032, 0.0041}, {0.00072, 0.0061}}};
 
-		report("circle", checkAgainstExact(disc, {0, 1, ppem, n, n}));
-		report("ring", checkAgainstExact(ring, {0, 1, ppem, n, n}));
+	for(const auto& size : sizes) {
+		const auto n = uint32_t(std::ceil(size.ppem));
+
+		checkAgainstExact("circle at " + std::to_string(n) + " px", disc, {0, 1, size.ppem, n, n}, size.disc);
+		checkAgainstExact("ring at " + std::to_string(n) + " px", ring, {0, 1, size.ppem, n, n}, size.ring);
 	}
 }
 
@@ -121,22 +135,20 @@ TEST(Render, RandomPolygonsMatchExactCoverage) {
 			c.y2 = cv(0.5 * (double(c.y1) + double(c.y3)));
 		}
 
-		const ErrorStats s = checkAgainstExact(curves, {0, 1, 48, 48, 48});
-
-		total.meanAbs += s.meanAbs / 40;
-		total.max = std::max(total.max, s.max);
-		total.pixels += s.pixels;
+		test::accumulate(total, compareWithExact(curves, {0, 1, 48, 48, 48}));
 	}
 
 	report("random polygons", total);
+	expectWithin(total, {0.0015, 0.0098}, "random polygons");
 }
 
 TEST(Render, OverlapsUnderBothFillRules) {
 	const Curves overlap = test::joined(test::rectangle(0.1, 0.1, 0.6, 0.6), test::rectangle(0.4, 0.4, 0.9, 0.9));
 	const GridFrame frame{0, 1, 40, 40, 40};
 
-	report("overlap nonzero", checkAgainstExact(overlap, frame, FillRule::NonZero));
-	report("overlap even-odd", checkAgainstExact(overlap, frame, FillRule::EvenOdd));
+	// Straight edges on both rules: errors at the level of float rounding.
+	checkAgainstExact("overlap nonzero", overlap, frame, {5e-8, 2.5e-7}, FillRule::NonZero);
+	checkAgainstExact("overlap even-odd", overlap, frame, {6e-8, 2.5e-7}, FillRule::EvenOdd);
 
 	// Only shapes with windings beyond 0 and one common +-1 keep crossings inside the pixel.
 	EXPECT_TRUE(sampler(overlap).shape().windingOverlaps);
@@ -164,7 +176,8 @@ TEST(Render, BandedEqualsAllCurves) {
 
 		Atlas::ShapeInfo info;
 
-		if(i % 4 == 1) info.numBandsX = info.numBandsY = 1 + uint32_t(i % 40);
+		// Up to 196 bands: grids of more than 64 rows take several mask words per column.
+		if(i % 4 == 1) info.numBandsX = info.numBandsY = 1 + uint32_t(i % 40) * (i % 3 == 0 ? 5 : 1);
 		if(i % 4 == 2) info.splitsX = {Atlas::SPLIT_05, Atlas::SPLIT_11, Atlas::SPLIT_12, Atlas::SPLIT_27};
 
 		const render::Sampler s = sampler(curves, i % 7 == 3 ? FillRule::EvenOdd : FillRule::NonZero, info);
@@ -260,8 +273,7 @@ TEST(Render, ScaleAndTranslationInvariance) {
 			if(offset == 0) {
 				EXPECT_LT(maxDiff, 1e-3) << "scale " << scale;
 			}
-			report(("scaled x" + std::to_string(scale) + " +" + std::to_string(offset)).c_str(),
-				checkAgainstExact(moved, frame));
+			checkAgainstExact("scaled x" + std::to_string(scale) + " +" + std::to_string(offset), moved, frame, {0.0027, 0.0125});
 		}
 	}
 }
@@ -293,12 +305,12 @@ TEST(Render, DecodeValidatesTextures) {
 	Atlas::TextureData truncated = bands;
 
 	truncated.bytes.resize(truncated.bytes.size() - 8);
-	expectError(shape, curves, truncated, "band texture holds");
+	expectError(shape, curves, truncated, "the band texture holds");
 
 	Shape moved = shape;
 
 	moved.bandTexY = 99;
-	expectError(moved, curves, bands, "band block position is outside");
+	expectError(moved, curves, bands, "band_tex_y: is 99: the band block is outside the band texture (height 1)");
 
 	// A header whose list points past the texture.
 	Atlas::TextureData lying = bands;
@@ -306,12 +318,12 @@ TEST(Render, DecodeValidatesTextures) {
 	const uint16_t farOffset = 0xFFFF;
 
 	std::memcpy(lying.bytes.data() + headerChannel * 2, &farOffset, 2);
-	expectError(shape, curves, lying, "band data at block texel");
+	expectError(shape, curves, lying, "band header 0 lists 2 curves at block texel 65535, past the band texture or the block limit");
 
 	Atlas::TextureData wrongFormat = curves;
 
 	wrongFormat.format = Atlas::TextureFormat::RGBA8;
-	expectError(shape, wrongFormat, bands, "curve texture has the wrong format");
+	expectError(shape, wrongFormat, bands, "the curve texture has the wrong format");
 
 	// A cell-table entry in the state 2, which means nothing: cells 8..15 of a framed square with
 	// 8 x 8 direct bands (the table follows 8 header texels).
@@ -328,5 +340,55 @@ TEST(Render, DecodeValidatesTextures) {
 
 	ASSERT_TRUE(cells.bandCells);
 	std::memcpy(badCell.bytes.data() + ((std::size_t(cells.bandTexY) * 64 + cells.bandTexX + 8) * 4 + 1) * 2, &state2, 2);
-	expectError(cells, framed.getCurveTextureData(), badCell, "cell 11 of the cell table has the unknown state 2");
+	expectError(cells, framed.getCurveTextureData(), badCell, "band_cells: cell 11 of the cell table holds the unknown state 2");
+}
+
+// The decoder checks a stored cell table against the band lists, lines along an axis included:
+// two nested squares of the same orientation (8 x 8 direct bands): the outer bottom edge alone
+// crosses cell (3, 0), and the cells inside the inner square are constant (winding 2: full).
+TEST(Render, DecodeChecksTheCellTableAgainstTheBandLists) {
+	Atlas atlas(64);
+	Atlas::ShapeInfo info;
+
+	info.curves = test::joined(test::rectangle(0, 0, 1, 1), test::rectangle(0.3, 0.3, 0.7, 0.7));
+	info.numBandsX = info.numBandsY = 8;
+	atlas.addShape("sq", info);
+	atlas.build();
+
+	const Shape& shape = *atlas.getShape("sq");
+	// Cell c = bandX * 8 + bandY, 8 cells per channel; the table follows 8 header texels.
+	const std::size_t table = (std::size_t(shape.bandTexY) * 64 + shape.bandTexX + 8) * 4;
+	const auto withCells = [&](std::initializer_list<uint32_t> cells, uint16_t value) {
+		Atlas::TextureData bands = atlas.getBandTextureData();
+
+		for(const uint32_t cell : cells) {
+			uint16_t channel;
+
+			std::memcpy(&channel, bands.bytes.data() + (table + cell / 8) * 2, 2);
+			channel = static_cast<uint16_t>((channel & ~(3u << (2 * (cell % 8)))) | uint32_t(value) << (2 * (cell % 8)));
+			std::memcpy(bands.bytes.data() + (table + cell / 8) * 2, &channel, 2);
+		}
+
+		return bands;
+	};
+	const auto error = [&](const Atlas::TextureData& bands) {
+		try {
+			render::decode(shape, atlas.getCurveTextureData(), bands);
+		} catch(const std::runtime_error& e) {
+			return std::string(e.what());
+		}
+
+		return std::string("no error");
+	};
+
+	ASSERT_TRUE(shape.bandCells);
+	EXPECT_EQ(render::decode(atlas, "sq").renderSampleBanded(0.45f, 0.45f, 64).iters, 0u);
+	EXPECT_EQ(error(withCells({3 * 8 + 0}, 3)),
+		"render::decode: shape 'sq': band_cells: cell 24 (band x 3, band y 0) is stored as constant, but a curve of its bands' lists reaches it");
+	// The inner square's constant cells are (3, 3), (3, 4), (4, 3) and (4, 4): one of them changed
+	// differs from its neighbours, all four from the winding number at the first one's center.
+	EXPECT_EQ(error(withCells({3 * 8 + 3}, 1)),
+		"render::decode: shape 'sq': band_cells: cell 27 is stored as constant coverage 0, but its neighbour cell 28, which no curve separates from it, as coverage 1");
+	EXPECT_EQ(error(withCells({3 * 8 + 3, 3 * 8 + 4, 4 * 8 + 3, 4 * 8 + 4}, 1)),
+		"render::decode: shape 'sq': band_cells: cell 27 is stored as constant coverage 0, but the winding number at its center gives coverage 1");
 }
