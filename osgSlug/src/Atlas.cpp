@@ -1,5 +1,6 @@
 #include "osgSlug/Atlas.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdlib>
@@ -62,14 +63,8 @@ void Atlas::packTextures() {
 
 	_shapeBuffer = new osg::UIntArray;
 	_shapeBuffer->reserve(shapes().size() * records::SHAPE_UINTS);
-	_usesEvenOdd = false;
-	_usesWindingOverlaps = false;
 
-	for(const slughorn::Shape& shape : shapes()) {
-		records::appendShape(*_shapeBuffer, shape, getBandTextureData());
-		_usesEvenOdd = _usesEvenOdd || shape.fillRule == slughorn::FillRule::EvenOdd;
-		_usesWindingOverlaps = _usesWindingOverlaps || shape.windingOverlaps;
-	}
+	for(const slughorn::Shape& shape : shapes()) records::appendShape(*_shapeBuffer, shape, getBandTextureData());
 
 	// An atlas without shapes still binds a valid (one-record) buffer.
 	if(_shapeBuffer->empty()) _shapeBuffer->resize(records::SHAPE_UINTS, 0u);
@@ -78,6 +73,14 @@ void Atlas::packTextures() {
 
 	_shapeBuffer->setBufferObject(buffer.get());
 	_shapeBinding = new osg::ShaderStorageBufferBinding(SHAPE_BUFFER_BINDING, _shapeBuffer.get(), 0, GLsizeiptr(_shapeBuffer->size() * sizeof(GLuint)));
+}
+
+bool Atlas::usesEvenOdd() const {
+	return std::any_of(shapes().begin(), shapes().end(), [](const slughorn::Shape& s) { return s.fillRule == slughorn::FillRule::EvenOdd; });
+}
+
+bool Atlas::usesWindingOverlaps() const {
+	return std::any_of(shapes().begin(), shapes().end(), [](const slughorn::Shape& s) { return s.windingOverlaps; });
 }
 
 osg::StateSet* Atlas::getSharedStateSet() const {

@@ -282,6 +282,11 @@ void ShapeDrawable::setLayerVisible(std::size_t layer, bool visible) {
 }
 
 void ShapeDrawable::setLayerShape(std::size_t layer, const slughorn::Key& key) {
+	replaceLayerShape(layer, key);
+	updateFeatures();
+}
+
+void ShapeDrawable::replaceLayerShape(std::size_t layer, const slughorn::Key& key) {
 	requireCompiled("setLayerShape", layer);
 
 	const slughorn::Shape* shape = _atlas->getShape(key);
@@ -290,7 +295,6 @@ void ShapeDrawable::setLayerShape(std::size_t layer, const slughorn::Key& key) {
 
 	_composite.layers[layer].key = key;
 	_shapes[layer] = shape;
-	updateFeatures();
 	updateRecord(layer);
 	writeLayer(layer);
 	writeVertices(layer);

@@ -198,9 +198,11 @@ void Text::apply(slughorn::CompositeShape&& composite) {
 		if(composite.layers[i] == _composite.layers[i]) continue;
 
 		_composite.layers[i] = composite.layers[i];
-		setLayerShape(i, _composite.layers[i].key);
+		replaceLayerShape(i, _composite.layers[i].key);
 		dirtyLayers(i);
 	}
+
+	updateFeatures();
 
 	_composite.advance = composite.advance;
 }

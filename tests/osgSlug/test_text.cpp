@@ -252,6 +252,26 @@ TEST(Text, PixelAlignSnapsThePen) {
 	}
 }
 
+// An in-place setText() chooses the shader features from the new glyphs, once for all layers.
+TEST(Text, SetTextInPlaceUpdatesTheShaderFeatures) {
+	const slughorn::Atlas& atlas = *sansFont()->getAtlas();
+
+	ASSERT_FALSE(atlas.getShape(slughorn::Key('H'))->bandCells);
+	ASSERT_TRUE(atlas.getShape(slughorn::Key('o'))->bandCells);
+
+	osg::ref_ptr<osgSlug::Text> text = new osgSlug::Text(sansFont());
+
+	text->setText("HH");
+	EXPECT_EQ(text->getStateSet()->getDefinePair("OSGSLUG_CELLS"), nullptr);
+
+	text->setText("Ho");
+	ASSERT_EQ(text->getComposite().layers.size(), 2u);
+	EXPECT_NE(text->getStateSet()->getDefinePair("OSGSLUG_CELLS"), nullptr);
+
+	text->setText("HH");
+	EXPECT_EQ(text->getStateSet()->getDefinePair("OSGSLUG_CELLS"), nullptr);
+}
+
 TEST(Text, SetTextRewritesOnlyTheLayersThatChanged) {
 	osg::ref_ptr<osgSlug::Text> text = new osgSlug::Text(sansFont());
 

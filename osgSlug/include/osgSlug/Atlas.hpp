@@ -60,12 +60,12 @@ public:
 	osg::UIntArray* getShapeBuffer() const { return _shapeBuffer.get(); }
 
 	// True when some shape fills by the even-odd rule.
-	bool usesEvenOdd() const { return _usesEvenOdd; }
+	bool usesEvenOdd() const;
 
 	// True when some shape has overlapping windings (slughorn::Shape::windingOverlaps): only the
 	// drawables that draw such a shape compile the shaders' per-crossing fill rule
 	// (OSGSLUG_OVERLAPS), which costs about 1.5x per curve.
-	bool usesWindingOverlaps() const { return _usesWindingOverlaps; }
+	bool usesWindingOverlaps() const;
 
 protected:
 	~Atlas() override;
@@ -77,8 +77,6 @@ private:
 	osg::ref_ptr<osg::UIntArray> _shapeBuffer;
 	osg::ref_ptr<osg::ShaderStorageBufferBinding> _shapeBinding;
 	mutable osg::ref_ptr<osg::StateSet> _sharedStateSet;
-	bool _usesEvenOdd = false;
-	bool _usesWindingOverlaps = false;
 };
 
 // Shows only some layers of every drawable under `stateSet`: bit (layer index + 1) of the

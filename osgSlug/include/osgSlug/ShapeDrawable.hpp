@@ -97,6 +97,13 @@ protected:
 
 	// The path's part of compile(): the per-layer arrays and the StateSet entries.
 	virtual void compilePath(osg::StateSet& stateSet) = 0;
+	// setLayerShape() without updating the shader features, for changes of many layers at once
+	// (Text::setText): call updateFeatures() after the last.
+	void replaceLayerShape(std::size_t layer, const slughorn::Key& key);
+	// Sets the StateSet's feature #defines from the layers as they are now (ShaderFeatures.hpp);
+	// it reads every layer.
+	void updateFeatures();
+
 	// Writes layer `i`'s current record wherever the path keeps it.
 	virtual void writeLayer(std::size_t layer) = 0;
 
@@ -132,8 +139,6 @@ private:
 	osg::Vec3d displace(double x, double y, double z) const;
 	void writeVertices(std::size_t layer);
 	void updateRecord(std::size_t layer);
-	// Sets the StateSet's feature #defines from the layers as they are now (ShaderFeatures.hpp).
-	void updateFeatures();
 
 	std::vector<const slughorn::Shape*> _shapes;
 	std::vector<LayerRecord> _records;
