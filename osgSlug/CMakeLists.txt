@@ -23,11 +23,12 @@ add_custom_command(
 
 set(OSGSLUG_SOURCES
   src/Atlas.cpp
+  src/ContextPath.cpp
   src/EGLGraphicsContext.cpp
   src/Font.cpp
-  src/GL3ShapeDrawable.cpp
+  src/GL3LayerStore.cpp
   src/HeadlessRenderer.cpp
-  src/SSBOShapeDrawable.cpp
+  src/SSBOLayerStore.cpp
   src/ShaderFeatures.cpp
   src/ShaderLibrary.cpp
   src/ShaderRecords.cpp

@@ -69,10 +69,8 @@ void Atlas::packTextures() {
 	// An atlas without shapes still binds a valid (one-record) buffer.
 	if(_shapeBuffer->empty()) _shapeBuffer->resize(records::SHAPE_UINTS, 0u);
 
-	osg::ref_ptr<osg::ShaderStorageBufferObject> buffer = new osg::ShaderStorageBufferObject;
-
-	_shapeBuffer->setBufferObject(buffer.get());
-	_shapeBinding = new osg::ShaderStorageBufferBinding(SHAPE_BUFFER_BINDING, _shapeBuffer.get(), 0, GLsizeiptr(_shapeBuffer->size() * sizeof(GLuint)));
+	// Bound by the SSBO-path drawables at draw (binding SHAPE_BUFFER_BINDING), not by a StateSet.
+	_shapeBuffer->setBufferObject(new osg::ShaderStorageBufferObject);
 }
 
 bool Atlas::usesEvenOdd() const {
@@ -99,7 +97,6 @@ osg::ref_ptr<osg::StateSet> Atlas::createDefaultStateSet() const {
 	stateSet->addUniform(new osg::Uniform("osgSlug_curveTexture", int(CURVE_TEXTURE_UNIT)));
 	stateSet->addUniform(new osg::Uniform("osgSlug_bandTexture", int(BAND_TEXTURE_UNIT)));
 	stateSet->setDefine("OSGSLUG_WIDTH_SHIFT", std::to_string(std::countr_zero(width())));
-	stateSet->setAttribute(_shapeBinding.get());
 
 	if(_gradientTexture) {
 		stateSet->setTextureAttribute(GRADIENT_TEXTURE_UNIT, _gradientTexture.get());

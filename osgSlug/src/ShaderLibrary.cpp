@@ -8,6 +8,7 @@
 
 #include <osg/Shader>
 
+#include "ContextPath.hpp"
 #include "EmbeddedShaders.hpp"
 
 namespace osgSlug::shaders {
@@ -52,26 +53,84 @@ std::string source(const std::string& name) {
 
 namespace {
 
+// The SSBO program, which on a context without storage buffers applies the GL3 program instead
+// (drawPathOn() decides, as it does for the drawables' data). Applying the chosen program is what
+// a Program attribute does (it makes that program the one uniforms go to), so OSG's state
+// tracking and uniforms work unchanged; to anything that inspects it, it is the SSBO program.
+class PathProgram: public osg::Program {
+public:
+	PathProgram() = default;
+	explicit PathProgram(osg::Program* fallback): _fallback(fallback) {}
+	PathProgram(const PathProgram& other, const osg::CopyOp& copyop): osg::Program(other, copyop), _fallback(other._fallback) {}
+
+	META_StateAttribute(osgSlug, PathProgram, PROGRAM)
+
+	int compare(const osg::StateAttribute& sa) const override {
+		if(const int programs = osg::Program::compare(sa)) return programs;
+
+		COMPARE_StateAttribute_Types(PathProgram, sa)
+		COMPARE_StateAttribute_Parameter(_fallback)
+
+		return 0;
+	}
+
+	void apply(osg::State& state) const override {
+		if(useFallback(state)) _fallback->apply(state);
+		else osg::Program::apply(state);
+	}
+
+	void compileGLObjects(osg::State& state) const override {
+		if(useFallback(state)) _fallback->compileGLObjects(state);
+		else osg::Program::compileGLObjects(state);
+	}
+
+	void resizeGLObjectBuffers(unsigned int maxSize) override {
+		osg::Program::resizeGLObjectBuffers(maxSize);
+
+		if(_fallback) _fallback->resizeGLObjectBuffers(maxSize);
+	}
+
+	void releaseGLObjects(osg::State* state) const override {
+		osg::Program::releaseGLObjects(state);
+
+		if(_fallback) _fallback->releaseGLObjects(state);
+	}
+
+private:
+	// A default-constructed one (OSG clones one as the global default) is a plain, empty Program.
+	bool useFallback(const osg::State& state) const {
+		return _fallback && drawPathOn(state, ShapeDrawable::SSBO) == ShapeDrawable::GL3;
+	}
+
+	osg::ref_ptr<osg::Program> _fallback;
+};
+
 std::mutex programsMutex;
 osg::ref_ptr<osg::Program> programs[2];
 
-} // namespace
-
-osg::Program* program(Path path) {
-	std::lock_guard<std::mutex> lock(programsMutex);
-	osg::ref_ptr<osg::Program>& slot = programs[path == Path::SSBO ? 0 : 1];
+// Index = ShapeDrawable::DrawPath; the caller holds programsMutex.
+osg::Program* linked(ShapeDrawable::DrawPath path) {
+	osg::ref_ptr<osg::Program>& slot = programs[path];
 
 	if(!slot) {
-		const bool ssbo = path == Path::SSBO;
+		const bool ssbo = path == ShapeDrawable::SSBO;
 		const char* version = ssbo ? "430" : "330";
 
-		slot = new osg::Program;
+		slot = ssbo ? new PathProgram(linked(ShapeDrawable::GL3)) : new osg::Program;
 		slot->setName(ssbo ? "osgSlug SSBO path" : "osgSlug GL3 path");
 		slot->addShader(new osg::Shader(osg::Shader::VERTEX, assemble(version, {"slug_vertex.glsl", ssbo ? "slug_ssbo.vert.glsl" : "slug_gl3.vert.glsl"})));
 		slot->addShader(new osg::Shader(osg::Shader::FRAGMENT, assemble(version, {"slug_coverage.glsl", "slug_fragment.glsl"})));
 	}
 
 	return slot.get();
+}
+
+} // namespace
+
+osg::Program* program(ShapeDrawable::DrawPath path) {
+	std::lock_guard<std::mutex> lock(programsMutex);
+
+	return linked(path);
 }
 
 void releaseGLObjects(osg::State* state) {

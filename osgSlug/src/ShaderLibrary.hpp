@@ -7,15 +7,17 @@
 
 #include <osg/Program>
 
-namespace osgSlug::shaders {
+#include "osgSlug/ShapeDrawable.hpp"
 
-enum class Path { SSBO, GL3 };
+namespace osgSlug::shaders {
 
 // The text of one shader file; throws std::runtime_error naming the file when it is missing.
 std::string source(const std::string& name);
 
-// The program of a path, shared by every drawable of that path (built once per process).
-osg::Program* program(Path path);
+// The program of the drawables that ask for `path`, shared by all of them (built once per
+// process). The SSBO program applies the GL3 program instead on contexts without storage
+// buffers, where drawPathOn() sends the drawables' data through the GL3 path.
+osg::Program* program(ShapeDrawable::DrawPath path);
 
 // Forgets both programs' objects in the context of `state`, which is closing: a later context
 // that reuses its context id must link them anew, not use handles of a destroyed context.

@@ -9,7 +9,10 @@
 #include <osg/Notify>
 #include <osg/PrimitiveSet>
 
+#include "ContextPath.hpp"
+#include "LayerStore.hpp"
 #include "ShaderFeatures.hpp"
+#include "ShaderLibrary.hpp"
 #include "ShaderRecords.hpp"
 
 namespace osgSlug {
@@ -20,14 +23,20 @@ namespace {
 // mesh's tangents.
 constexpr double TANGENT_STEP = 1e-4;
 
+osg::ref_ptr<LayerStore> makeStore(ShapeDrawable::DrawPath path) {
+	if(path == ShapeDrawable::SSBO) return new SSBOLayerStore;
+
+	return new GL3LayerStore;
+}
+
 } // namespace
 
-ShapeDrawable::ShapeDrawable() {
+ShapeDrawable::ShapeDrawable(DrawPath path): _drawPath(path) {
 	setUseDisplayList(false);
 	setUseVertexBufferObjects(true);
 }
 
-ShapeDrawable::ShapeDrawable(Atlas* atlas, const slughorn::CompositeShape& composite): ShapeDrawable() {
+ShapeDrawable::ShapeDrawable(Atlas* atlas, const slughorn::CompositeShape& composite, DrawPath path): ShapeDrawable(path) {
 	_atlas = atlas;
 	_composite = composite;
 }
@@ -38,9 +47,8 @@ _stepsU(other._stepsU),
 _stepsV(other._stepsV),
 _positionCallback(other._positionCallback),
 _atlas(other._atlas),
-_composite(other._composite) {}
-
-void ShapeDrawable::compileCopyOf(const ShapeDrawable& other) {
+_composite(other._composite),
+_drawPath(other._drawPath) {
 	if(!other._compiled) return;
 
 	// Its own StateSet (sharing the attributes) and buffers: compiling must not touch the original's.
@@ -94,7 +102,7 @@ void ShapeDrawable::compile() {
 
 		if(!_shapes[i]) OSG_WARN << className() << "::compile: layer " << i << ": no shape '" << layer.key.str() << "' in the atlas; it draws nothing" << std::endl;
 
-		updateRecord(i);
+		_records[i] = recordOf(i);
 		writeVertices(i);
 
 		// Row-major grid of (stepsU + 1) x (stepsV + 1) vertices; two triangles per cell.
@@ -120,7 +128,19 @@ void ShapeDrawable::compile() {
 	removePrimitiveSet(0, getNumPrimitiveSets());
 	addPrimitiveSet(triangles.get());
 
-	compilePath(*getOrCreateStateSet());
+	{
+		// Stores of paths that contexts drew this drawable through are refilled; the preferred
+		// path's store is made now, the other on the first context that needs it.
+		std::lock_guard<std::mutex> lock(_storesMutex);
+
+		if(!_stores[_drawPath]) _stores[_drawPath] = makeStore(_drawPath);
+
+		for(const osg::ref_ptr<LayerStore>& s : _stores) {
+			if(s) fill(*s);
+		}
+	}
+
+	getOrCreateStateSet()->setAttribute(shaders::program(_drawPath));
 	updateFeatures();
 
 	_compiled = true;
@@ -135,16 +155,69 @@ void ShapeDrawable::updateFeatures() {
 		stateSet.setDataVariance(osg::Object::DYNAMIC);
 }
 
-void ShapeDrawable::updateRecord(std::size_t i) {
+LayerRecord ShapeDrawable::recordOf(std::size_t i) const {
 	const slughorn::Shape* shape = _shapes[i];
 
-	if(!shape) {
-		_records[i] = LayerRecord{};
+	return shape ? records::layerRecord(*_atlas, _composite.layers[i], *shape) : LayerRecord{};
+}
 
-		return;
+void ShapeDrawable::updateRecord(std::size_t i) {
+	_records[i] = recordOf(i);
+
+	std::lock_guard<std::mutex> lock(_storesMutex);
+
+	for(const osg::ref_ptr<LayerStore>& s : _stores) {
+		if(s) s->write(i, _records[i], _shapes[i]);
+	}
+}
+
+void ShapeDrawable::fill(LayerStore& store) const {
+	store.resize(*_atlas, *this, _records.size(), verticesPerLayer());
+
+	for(std::size_t i = 0; i < _records.size(); i++) store.write(i, _records[i], _shapes[i]);
+}
+
+LayerStore& ShapeDrawable::store(DrawPath path) const {
+	std::lock_guard<std::mutex> lock(_storesMutex);
+	osg::ref_ptr<LayerStore>& slot = _stores[path];
+
+	if(!slot) {
+		slot = makeStore(path);
+		fill(*slot);
 	}
 
-	_records[i] = records::layerRecord(*_atlas, _composite.layers[i], *shape);
+	return *slot;
+}
+
+void ShapeDrawable::setDrawPath(DrawPath path) {
+	_drawPath = path;
+
+	if(_compiled) getOrCreateStateSet()->setAttribute(shaders::program(path));
+}
+
+void ShapeDrawable::dirtyLayers(std::size_t layer) {
+	requireCompiled("dirtyLayers", layer);
+
+	std::lock_guard<std::mutex> lock(_storesMutex);
+
+	for(const osg::ref_ptr<LayerStore>& s : _stores) {
+		if(s) s->dirty(layer);
+	}
+}
+
+void ShapeDrawable::dirtyLayers() {
+	std::lock_guard<std::mutex> lock(_storesMutex);
+
+	for(const osg::ref_ptr<LayerStore>& s : _stores) {
+		if(s) s->dirtyAll();
+	}
+}
+
+const std::vector<osg::ref_ptr<osg::Vec4Array>>& ShapeDrawable::getLayerBuffer() const {
+	static const std::vector<osg::ref_ptr<osg::Vec4Array>> none;
+	std::lock_guard<std::mutex> lock(_storesMutex);
+
+	return _stores[SSBO] ? static_cast<const SSBOLayerStore&>(*_stores[SSBO]).layerData() : none;
 }
 
 osg::BoundingBoxd ShapeDrawable::flatBounds() const {
@@ -250,7 +323,6 @@ void ShapeDrawable::setLayerColor(std::size_t layer, const slughorn::Color& colo
 	requireCompiled("setLayerColor", layer);
 	_composite.layers[layer].color = color;
 	updateRecord(layer);
-	writeLayer(layer);
 	markDynamic();
 }
 
@@ -259,7 +331,6 @@ void ShapeDrawable::setLayerEffectId(std::size_t layer, uint32_t effectId, slugh
 	_composite.layers[layer].effectId = effectId;
 	_composite.layers[layer].effectParam = param;
 	updateRecord(layer);
-	writeLayer(layer);
 
 	updateFeatures();
 
@@ -276,7 +347,6 @@ void ShapeDrawable::setLayerVisible(std::size_t layer, bool visible) {
 	requireCompiled("setLayerVisible", layer);
 	_composite.layers[layer].visible = visible;
 	updateRecord(layer);
-	writeLayer(layer);
 	markDynamic();
 	dirtyBound();
 }
@@ -296,7 +366,6 @@ void ShapeDrawable::replaceLayerShape(std::size_t layer, const slughorn::Key& ke
 	_composite.layers[layer].key = key;
 	_shapes[layer] = shape;
 	updateRecord(layer);
-	writeLayer(layer);
 	writeVertices(layer);
 	_positions->dirty();
 	_emCoords->dirty();
@@ -387,7 +456,27 @@ void ShapeDrawable::drawImplementation(osg::RenderInfo& renderInfo) const {
 		if(location >= 0 && viewport) state.get<osg::GLExtensions>()->glUniform2f(location, float(viewport->width()), float(viewport->height()));
 	}
 
-	osg::Geometry::drawImplementation(renderInfo);
+	store(drawPathOn(state, _drawPath)).draw(renderInfo, *this);
+}
+
+void ShapeDrawable::resizeGLObjectBuffers(unsigned int maxSize) {
+	osg::Geometry::resizeGLObjectBuffers(maxSize);
+
+	std::lock_guard<std::mutex> lock(_storesMutex);
+
+	for(const osg::ref_ptr<LayerStore>& s : _stores) {
+		if(s) s->resizeGLObjectBuffers(maxSize);
+	}
+}
+
+void ShapeDrawable::releaseGLObjects(osg::State* state) const {
+	osg::Geometry::releaseGLObjects(state);
+
+	std::lock_guard<std::mutex> lock(_storesMutex);
+
+	for(const osg::ref_ptr<LayerStore>& s : _stores) {
+		if(s) s->releaseGLObjects(state);
+	}
 }
 
 void ShapeDrawable::accept(osg::PrimitiveFunctor& functor) const {

@@ -24,7 +24,7 @@ Text::Text(Font* font): Text() {
 }
 
 Text::Text(const Text& other, const osg::CopyOp& copyop):
-SSBOShapeDrawable(other, copyop), _font(other._font), _text(other._text), _fontSize(other._fontSize), _color(other._color),
+ShapeDrawable(other, copyop), _font(other._font), _text(other._text), _fontSize(other._fontSize), _color(other._color),
 _colorRanges(other._colorRanges), _alignment(other._alignment), _anchor(other._anchor), _kerning(other._kerning),
 _direction(other._direction), _pixelAlign(other._pixelAlign), _lineAdvances(other._lineAdvances) {}
 

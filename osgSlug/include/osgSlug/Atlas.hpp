@@ -5,7 +5,6 @@
 
 #include <cstdint>
 
-#include <osg/BufferIndexBinding>
 #include <osg/BufferObject>
 #include <osg/Referenced>
 #include <osg/StateSet>
@@ -39,7 +38,7 @@ public:
 
 	bool isPacked() const { return _curveTexture.valid(); }
 
-	// The state every drawable of this atlas shares: textures, shape buffer, uniforms,
+	// The state every drawable of this atlas shares: textures, uniforms,
 	// premultiplied blending, TRANSPARENT_BIN, depth test on with depth writes off, and the
 	// texture width (#define OSGSLUG_WIDTH_SHIFT). The shape features a drawable's shaders compile
 	// (gradients, even-odd, overlapping windings, cell tables, indirection tables) are chosen by
@@ -56,7 +55,8 @@ public:
 	osg::Texture2D* getBandTexture() const { return _bandTexture.get(); }
 	// Null when the atlas has no gradients.
 	osg::Texture2D* getGradientTexture() const { return _gradientTexture.get(); }
-	// 12 uints per shape (SHAPE_RECORD_BYTES), indexed by Shape::index.
+	// 12 uints per shape (SHAPE_RECORD_BYTES), indexed by Shape::index; the SSBO-path drawables
+	// bind it at SHAPE_BUFFER_BINDING when they draw.
 	osg::UIntArray* getShapeBuffer() const { return _shapeBuffer.get(); }
 
 	// True when some shape fills by the even-odd rule.
@@ -75,7 +75,6 @@ private:
 	osg::ref_ptr<osg::Texture2D> _bandTexture;
 	osg::ref_ptr<osg::Texture2D> _gradientTexture;
 	osg::ref_ptr<osg::UIntArray> _shapeBuffer;
-	osg::ref_ptr<osg::ShaderStorageBufferBinding> _shapeBinding;
 	mutable osg::ref_ptr<osg::StateSet> _sharedStateSet;
 };
 

@@ -1,9 +1,11 @@
 #pragma once
 
 // The drawables of osgSlug: one quad (a mesh, for the Subdivided drawables) per layer of a
-// slughorn::CompositeShape, covered by the Slug fragment shader. ShapeDrawable owns the geometry
-// loop; SSBOShapeDrawable (GL 4.3, the default) keeps per-layer data in a shader storage buffer,
-// GL3ShapeDrawable (GL 3.3) in vertex attributes. Both draw the same pixels.
+// slughorn::CompositeShape, covered by the Slug fragment shader. Two drawable paths hand the
+// per-layer data to the shaders and draw the same pixels: SSBO (GL 4.3, the default) keeps it in
+// a shader storage buffer, GL3 (GL 3.3) in vertex attributes. The path is chosen per graphics
+// context when a drawable is drawn there (setDrawPath), so one drawable (or Text) runs on every
+// context; SSBOShapeDrawable and GL3ShapeDrawable are ShapeDrawables preset to each path.
 //
 // Effect ids (Layer::effectId, setLayerEffectId):
 //   0  plain fill
@@ -15,6 +17,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <mutex>
+#include <vector>
 
 #include <osg/Geometry>
 #include <slughorn/composite_shape.hpp>
@@ -29,11 +33,34 @@ using Vec3 = osg::Vec3;
 // Where the point (u, v) in [0, 1]^2 of a drawable's flat layout goes in object space.
 using PositionCallback = std::function<Vec3(slughorn::slug_t u, slughorn::slug_t v)>;
 
+class LayerStore;
+
 class ShapeDrawable: public osg::Geometry {
 public:
 	static constexpr uint32_t EFFECT_NONE = 0;
 	static constexpr uint32_t EFFECT_SPIN = 8;
 	static constexpr uint32_t EFFECT_ROTATE = 9;
+
+	// How the layers reach the shaders on each graphics context.
+	enum DrawPath {
+		SSBO, // the layer buffer (GL 4.3); a context without GL 4.3 draws through GL3 (one notice per context)
+		GL3   // per-vertex copies of every layer's data (GL 3.3), on every context
+	};
+
+	// Shader storage binding of the layer buffer (the atlas' shape buffer is Atlas::SHAPE_BUFFER_BINDING).
+	static constexpr unsigned int LAYER_BUFFER_BINDING = 1;
+
+	ShapeDrawable(DrawPath path = SSBO);
+	ShapeDrawable(Atlas* atlas, const slughorn::CompositeShape& composite, DrawPath path = SSBO);
+	// A copy of a compiled drawable is compiled into its own buffers and a shallow copy of the
+	// original's StateSet.
+	ShapeDrawable(const ShapeDrawable& other, const osg::CopyOp& copyop = osg::CopyOp::SHALLOW_COPY);
+
+	META_Object(osgSlug, ShapeDrawable)
+
+	// Takes effect at the next draw on each context (the StateSet's program follows it).
+	void setDrawPath(DrawPath path);
+	DrawPath getDrawPath() const { return _drawPath; }
 
 	// The atlas must be built; compile() needs it packed.
 	void setAtlas(Atlas* atlas) { _atlas = atlas; }
@@ -68,9 +95,14 @@ public:
 	void setLayerShape(std::size_t layer, const slughorn::Key& key);
 	void setLayerShapeIndex(std::size_t layer, uint32_t shapeIndex);
 
-	// Uploads the changes of one layer, or of all layers.
-	virtual void dirtyLayers(std::size_t layer) = 0;
-	virtual void dirtyLayers() = 0;
+	// Uploads the changes of one layer (the SSBO path re-uploads only its 64 bytes), or of all layers.
+	void dirtyLayers(std::size_t layer);
+	void dirtyLayers();
+
+	// The SSBO path's layer buffer: one 4-element array (a LayerRecord) per layer, all in one
+	// shader storage buffer object, so that dirtying one re-uploads only that layer's range.
+	// Empty before compile() and while no context draws this drawable through the SSBO path.
+	const std::vector<osg::ref_ptr<osg::Vec4Array>>& getLayerBuffer() const;
 
 	// The layer a primitive (triangle) index of accept(PrimitiveFunctor) belongs to, e.g. from
 	// osgUtil::LineSegmentIntersector::Intersection::primitiveIndex.
@@ -80,36 +112,24 @@ public:
 	std::size_t verticesPerLayer() const { return std::size_t(_stepsU + 1) * (_stepsV + 1); }
 
 	osg::BoundingBox computeBoundingBox() const override;
+	// Draws through the path that getDrawPath() gives on this context.
 	void drawImplementation(osg::RenderInfo& renderInfo) const override;
 	// Triangles of every layer's quad or mesh in object space, for picking and intersection.
 	void accept(osg::PrimitiveFunctor& functor) const override;
 	using osg::Geometry::accept;
 
+	void resizeGLObjectBuffers(unsigned int maxSize) override;
+	void releaseGLObjects(osg::State* state = nullptr) const override;
+
 protected:
-	ShapeDrawable();
-	ShapeDrawable(Atlas* atlas, const slughorn::CompositeShape& composite);
-	ShapeDrawable(const ShapeDrawable& other, const osg::CopyOp& copyop);
 	~ShapeDrawable() override;
 
-	// For the paths' copy constructors: a copy of a compiled drawable is compiled into its own
-	// buffers and a shallow copy of the original's StateSet.
-	void compileCopyOf(const ShapeDrawable& other);
-
-	// The path's part of compile(): the per-layer arrays and the StateSet entries.
-	virtual void compilePath(osg::StateSet& stateSet) = 0;
 	// setLayerShape() without updating the shader features, for changes of many layers at once
 	// (Text::setText): call updateFeatures() after the last.
 	void replaceLayerShape(std::size_t layer, const slughorn::Key& key);
 	// Sets the StateSet's feature #defines from the layers as they are now (ShaderFeatures.hpp);
 	// it reads every layer.
 	void updateFeatures();
-
-	// Writes layer `i`'s current record wherever the path keeps it.
-	virtual void writeLayer(std::size_t layer) = 0;
-
-	// Layer `i`'s record as it stands, and the shape it draws now (null when its key is missing).
-	const LayerRecord& layerRecord(std::size_t layer) const { return _records[layer]; }
-	const slughorn::Shape* layerShape(std::size_t layer) const { return _shapes[layer]; }
 
 	// Vertex attribute locations of a displaced mesh's tangents (object units per local unit).
 	static constexpr unsigned int TANGENT_X_ATTRIBUTE = 9;
@@ -138,12 +158,23 @@ private:
 	osg::BoundingBoxd flatBounds() const;
 	osg::Vec3d displace(double x, double y, double z) const;
 	void writeVertices(std::size_t layer);
+	// Layer `i`'s record as its layer and shape stand now.
+	LayerRecord recordOf(std::size_t layer) const;
+	// Recomputes layer `i`'s record and writes it into every store.
 	void updateRecord(std::size_t layer);
+	// The store of `path`, made (and filled from the records) on first use.
+	LayerStore& store(DrawPath path) const;
+	void fill(LayerStore& store) const;
 
 	std::vector<const slughorn::Shape*> _shapes;
 	std::vector<LayerRecord> _records;
 	osg::BoundingBoxd _flatBox;
 	bool _compiled = false;
+	DrawPath _drawPath = SSBO;
+	// One per path that some context draws this drawable through (index = DrawPath); draw
+	// threads of several contexts may make one at once.
+	mutable osg::ref_ptr<LayerStore> _stores[2];
+	mutable std::mutex _storesMutex;
 };
 
 } // namespace osgSlug

@@ -14,7 +14,8 @@
 // rewritten and uploaded, otherwise the drawable recompiles into buffers of the new size. The
 // atlas state is Atlas::getSharedStateSet()'s, merged by reference at each (re)compile: flags
 // such as setTextMode() go on a parent or on the Text's own StateSet. Before the atlas is packed
-// only the layout is built; the first setter call after packTextures() compiles.
+// only the layout is built; the first setter call after packTextures() compiles. A Text draws
+// through either drawable path (setDrawPath; SSBO by default, GL3 on contexts without GL 4.3).
 
 #include <string>
 #include <vector>
@@ -22,11 +23,11 @@
 #include <slughorn/canvas.hpp>
 
 #include "Font.hpp"
-#include "SSBOShapeDrawable.hpp"
+#include "ShapeDrawable.hpp"
 
 namespace osgSlug {
 
-class Text: public SSBOShapeDrawable {
+class Text: public ShapeDrawable {
 public:
 	// Pen snapping in object units (user guide 16.2.4; object units = pixels in a 2D ortho
 	// view): None, Round (round(x)), HalfPixel (floor(x) + 0.5). The default comes from
