@@ -95,36 +95,28 @@ private:
 	double _scale;
 };
 
-// Reads the points of one shape; `scale` is 2^-coding for the integer coding.
-class PointReader {
-public:
-	PointReader(std::span<const uint8_t> bytes, uint32_t coding)
-		: _bytes(bytes.data()), _float(coding == FLOAT_CODING), _scale(_float ? 1 : std::ldexp(1.0f, -int(coding))) {}
+// The curves of one shape from its points, runs sharing their start points; Point reads one
+// point and returns the bytes it took.
+template<typename Point>
+void readRuns(const uint8_t* bytes, const std::vector<uint32_t>& runs, Curves& curves, Point point) {
+	Curve* c = curves.data();
 
-	void next(slug_t& x, slug_t& y) {
-		if(_float) {
-			std::memcpy(&x, _bytes, sizeof(slug_t));
-			std::memcpy(&y, _bytes + sizeof(slug_t), sizeof(slug_t));
-			_bytes += 2 * sizeof(slug_t);
-		}
+	for(uint32_t length : runs) {
+		slug_t x;
+		slug_t y;
 
-		else {
-			int16_t ix;
-			int16_t iy;
+		bytes += point(bytes, x, y);
 
-			std::memcpy(&ix, _bytes, sizeof(ix));
-			std::memcpy(&iy, _bytes + sizeof(ix), sizeof(iy));
-			x = slug_t(ix) * _scale;
-			y = slug_t(iy) * _scale;
-			_bytes += sizeof(ix) + sizeof(iy);
+		for(const Curve* end = c + length; c != end; c++) {
+			c->x1 = x;
+			c->y1 = y;
+			bytes += point(bytes, c->x2, c->y2);
+			bytes += point(bytes, c->x3, c->y3);
+			x = c->x3;
+			y = c->y3;
 		}
 	}
-
-private:
-	const uint8_t* _bytes;
-	bool _float;
-	slug_t _scale;
-};
+}
 
 } // namespace
 
@@ -202,61 +194,64 @@ std::vector<Curves> decodeCurveRuns(std::span<const uint8_t> bytes, std::size_t 
 	std::vector<uint32_t> runs;
 
 	for(std::size_t s = 0; s < shapeCount; s++) {
-		const std::string shape = "shape " + std::to_string(s);
+		const auto fail = [&](const std::string& problem) { view.fail("shape " + std::to_string(s) + ": " + problem); };
 		const uint32_t curveCount = reader.read<uint32_t>("a segment header");
 		const uint32_t runCount = reader.read<uint32_t>("a segment header");
 		const uint32_t coding = reader.read<uint32_t>("a segment header");
 
 		if(coding != FLOAT_CODING && coding > uint32_t(MAX_EXPONENT))
-			view.fail(shape + ": coding " + std::to_string(coding) + " is neither an exponent in [0, " + std::to_string(MAX_EXPONENT) +
-				"] nor " + std::to_string(FLOAT_CODING) + " (float32)");
+			fail("coding " + std::to_string(coding) + " is neither an exponent in [0, " + std::to_string(MAX_EXPONENT) + "] nor " +
+				std::to_string(FLOAT_CODING) + " (float32)");
 		if(runCount > curveCount || (curveCount > 0 && runCount == 0))
-			view.fail(shape + ": " + std::to_string(runCount) + " runs for " + std::to_string(curveCount) + " curves");
+			fail(std::to_string(runCount) + " runs for " + std::to_string(curveCount) + " curves");
 		if(curveCount > reader.left() / MIN_CURVE_BYTES)
-			view.fail(shape + ": " + std::to_string(curveCount) + " curves cannot fit in the " + std::to_string(reader.left()) + " bytes left");
+			fail(std::to_string(curveCount) + " curves cannot fit in the " + std::to_string(reader.left()) + " bytes left");
 
 		const std::span<const uint8_t> lengths = reader.take(std::size_t(runCount) * 4, "the run lengths");
 		uint64_t total = 0;
 
 		runs.resize(runCount);
 
-		for(uint32_t r = 0; r < runCount; r++) {
-			std::memcpy(&runs[r], lengths.data() + 4 * std::size_t(r), 4);
+		if(runCount) std::memcpy(runs.data(), lengths.data(), lengths.size());
 
-			if(runs[r] == 0) view.fail(shape + ": run " + std::to_string(r) + " has no curves");
+		for(uint32_t r = 0; r < runCount; r++) {
+			if(runs[r] == 0) fail("run " + std::to_string(r) + " has no curves");
 
 			total += runs[r];
 		}
 
-		if(total != curveCount)
-			view.fail(shape + ": the run lengths add up to " + std::to_string(total) + ", not its " + std::to_string(curveCount) + " curves");
+		if(total != curveCount) fail("the run lengths add up to " + std::to_string(total) + ", not its " + std::to_string(curveCount) + " curves");
 
 		const std::size_t pointBytes = coding == FLOAT_CODING ? 2 * sizeof(slug_t) : 2 * sizeof(int16_t);
-		PointReader points(reader.take((std::size_t(runCount) + 2 * std::size_t(curveCount)) * pointBytes, "the points"), coding);
+		const uint8_t* points = reader.take((std::size_t(runCount) + 2 * std::size_t(curveCount)) * pointBytes, "the points").data();
 		Curves curves(curveCount);
-		std::size_t at = 0;
 
-		for(uint32_t length : runs) {
-			slug_t x;
-			slug_t y;
+		if(coding == FLOAT_CODING) {
+			readRuns(points, runs, curves, [](const uint8_t* at, slug_t& x, slug_t& y) {
+				std::memcpy(&x, at, sizeof(slug_t));
+				std::memcpy(&y, at + sizeof(slug_t), sizeof(slug_t));
 
-			points.next(x, y);
+				return 2 * sizeof(slug_t);
+			});
 
-			for(uint32_t k = 0; k < length; k++, at++) {
-				Curve& c = curves[at];
-
-				c.x1 = x;
-				c.y1 = y;
-				points.next(c.x2, c.y2);
-				points.next(c.x3, c.y3);
-				x = c.x3;
-				y = c.y3;
-			}
+			for(std::size_t i = 0; i < curves.size(); i++)
+				if(!isFinite(curves[i])) fail("curve " + std::to_string(i) + " has a non-finite coordinate");
 		}
 
-		if(coding == FLOAT_CODING)
-			for(std::size_t i = 0; i < curves.size(); i++)
-				if(!isFinite(curves[i])) view.fail(shape + ": curve " + std::to_string(i) + " has a non-finite coordinate");
+		else {
+			// int16 * 2^-coding is exact in float (MAX_EXPONENT).
+			const slug_t scale = std::ldexp(1.0f, -int(coding));
+
+			readRuns(points, runs, curves, [scale](const uint8_t* at, slug_t& x, slug_t& y) {
+				int16_t xy[2];
+
+				std::memcpy(xy, at, sizeof(xy));
+				x = slug_t(xy[0]) * scale;
+				y = slug_t(xy[1]) * scale;
+
+				return sizeof(xy);
+			});
+		}
 
 		out.push_back(std::move(curves));
 	}

@@ -5,8 +5,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstring>
 #include <fstream>
-#include <iterator>
+#include <memory>
 #include <sstream>
 
 #include "serial/document.hpp"
@@ -104,30 +105,55 @@ Atlas read(std::span<const uint8_t> bytes, const std::string& source) {
 }
 
 Atlas read(std::istream& in, const std::string& source) {
-	const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+	// From the stream's buffer, as istreambuf_iterator reads (no stream state or exceptions), but
+	// in one read of what is left when the buffer can tell its length (a file), else chunk by
+	// chunk. A length that turns out wrong only changes the first chunk.
+	constexpr std::size_t CHUNK_BYTES = std::size_t(1) << 16;
+	const auto unknown = std::streambuf::pos_type(std::streambuf::off_type(-1));
+	std::streambuf* buffer = in.rdbuf();
+
+	if(!buffer) throw ReadError(source, "", "cannot be read (the stream has no buffer)");
+
+	const std::streambuf::pos_type at = buffer->pubseekoff(0, std::ios::cur, std::ios::in);
+	const std::streambuf::pos_type end = at == unknown ? unknown : buffer->pubseekoff(0, std::ios::end, std::ios::in);
+	std::size_t chunk = CHUNK_BYTES;
+
+	if(end != unknown) {
+		if(buffer->pubseekpos(at, std::ios::in) != at) throw ReadError(source, "", "cannot be read (it cannot seek back)");
+		if(end - at >= 0) chunk = static_cast<std::size_t>(end - at) + 1;
+	}
+
+	// Left uninitialized until read into: filling it first would cost as much as the read.
+	std::unique_ptr<uint8_t[]> bytes;
+	std::size_t size = 0;
+
+	for(std::size_t capacity = 0;; chunk = capacity) {
+		std::unique_ptr<uint8_t[]> grown = std::make_unique_for_overwrite<uint8_t[]>(capacity + chunk);
+
+		if(size) std::memcpy(grown.get(), bytes.get(), size);
+
+		bytes = std::move(grown);
+		capacity += chunk;
+
+		const auto got = static_cast<std::size_t>(buffer->sgetn(reinterpret_cast<char*>(bytes.get() + size), static_cast<std::streamsize>(chunk)));
+
+		size += got;
+
+		if(got < chunk) break;
+	}
 
 	if(in.bad()) throw ReadError(source, "", "cannot be read");
 
-	return read(std::span<const uint8_t>(bytes), source);
+	return read(std::span<const uint8_t>(bytes.get(), size), source);
 }
 
+// Through the stream path, so that files and streams are read alike.
 Atlas read(const std::string& path) {
-	std::ifstream file(path, std::ios::binary | std::ios::ate);
+	std::ifstream file(path, std::ios::binary);
 
 	if(!file) throw ReadError(path, "", "cannot be opened");
 
-	const std::streamoff size = file.tellg();
-
-	if(size < 0) throw ReadError(path, "", "cannot be read");
-
-	std::vector<uint8_t> bytes(static_cast<std::size_t>(size));
-
-	file.seekg(0);
-	file.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-
-	if(!file) throw ReadError(path, "", "cannot be read");
-
-	return read(std::span<const uint8_t>(bytes), path);
+	return read(file, path);
 }
 
 } // namespace slughorn::serial
