@@ -48,15 +48,20 @@ public:
 		return at(texel * layout::CHANNELS + component);
 	}
 
-	// The largest of `count` references from block texel `offset` (checked to fit).
+	// The largest of `count` references from block texel `offset` (checked to fit). Called for
+	// every list: kept small enough to inline, the failure out of line.
 	uint32_t largestReference(uint32_t header, uint32_t count, uint32_t offset) const {
-		if(std::size_t(offset) + (count + layout::REFS_PER_TEXEL - 1) / layout::REFS_PER_TEXEL > _limit)
-			fail(_shape, "", "band header " + std::to_string(header) + " lists " + std::to_string(count) + " curves at block texel " +
-				std::to_string(offset) + ", past the band texture or the block limit (" + std::to_string(_limit) + " texels)");
+		if(std::size_t(offset) + (count + layout::REFS_PER_TEXEL - 1) / layout::REFS_PER_TEXEL > _limit) failList(header, count, offset);
 
+		const uint8_t* refs = _data + std::size_t(offset) * layout::CHANNELS * 2;
 		uint32_t largest = 0;
 
-		for(uint32_t i = 0; i < count; i++) largest = std::max<uint32_t>(largest, at(std::size_t(offset) * layout::CHANNELS + i));
+		for(uint32_t i = 0; i < count; i++) {
+			uint16_t ref;
+
+			std::memcpy(&ref, refs + 2 * std::size_t(i), sizeof(ref));
+			largest = std::max<uint32_t>(largest, ref);
+		}
 
 		return largest;
 	}
@@ -70,7 +75,15 @@ public:
 		return value;
 	}
 
+	// The bytes of the block from channel `channelIndex`, unchecked like at().
+	const uint8_t* bytes(std::size_t channelIndex) const { return _data + channelIndex * 2; }
+
 private:
+	[[noreturn]] void failList(uint32_t header, uint32_t count, uint32_t offset) const {
+		fail(_shape, "", "band header " + std::to_string(header) + " lists " + std::to_string(count) + " curves at block texel " +
+			std::to_string(offset) + ", past the band texture or the block limit (" + std::to_string(_limit) + " texels)");
+	}
+
 	[[noreturn]] void failPast(std::size_t texel) const {
 		fail(_shape, "", "band data at block texel " + std::to_string(texel) + " is past the band texture or the block limit (" +
 			std::to_string(_limit) + " texels from band_tex_x/y)");
@@ -165,14 +178,15 @@ uint32_t bandOf(const AxisBands& axis, slug_t local) {
 }
 
 // The even bits of `pairs` (2-bit cell states, cell k at bits 2k) packed: bit k = bit 2k.
-uint32_t evenBits(uint32_t pairs) {
-	uint32_t v = pairs & 0x55555555u;
+uint64_t evenBits(uint64_t pairs) {
+	uint64_t v = pairs & 0x5555555555555555u;
 
-	v = (v | v >> 1) & 0x33333333u;
-	v = (v | v >> 2) & 0x0F0F0F0Fu;
-	v = (v | v >> 4) & 0x00FF00FFu;
+	v = (v | v >> 1) & 0x3333333333333333u;
+	v = (v | v >> 2) & 0x0F0F0F0F0F0F0F0Fu;
+	v = (v | v >> 4) & 0x00FF00FF00FF00FFu;
+	v = (v | v >> 8) & 0x0000FFFF0000FFFFu;
 
-	return (v | v >> 8) & 0x0000FFFFu;
+	return (v | v >> 16) & 0x00000000FFFFFFFFu;
 }
 
 // What the cell-table check needs per shape, kept per thread so that reading thousands of shapes
@@ -181,6 +195,8 @@ struct CellCheckScratch {
 	// Per curve texel: the rows whose lists hold it (CellMask words), and whether a column's does.
 	std::vector<uint64_t> rows;
 	std::vector<uint8_t> inColumns;
+	// The cell table's bytes, zero-padded.
+	std::vector<uint8_t> table;
 	CellMask constant;
 	CellMask full;
 	CellMask reached;
@@ -204,7 +220,9 @@ public:
 		const uint32_t bandsY = _layout.bandsY;
 
 		readStates(scratch);
-		markReached(scratch);
+
+		if(scratch.constant.words() == 1) markReached<1>(scratch);
+		else markReached<0>(scratch);
 
 		for(uint32_t bx = 0; bx < _layout.bandsX; bx++) {
 			for(uint32_t w = 0; w < scratch.constant.words(); w++) {
@@ -282,31 +300,40 @@ private:
 		}
 	}
 
-	// The constant and full cells of the stored table, 16 cells (32 bits of the table's channels)
-	// at a time.
+	// The constant and full cells of the stored table, 32 cells (64 bits of the table, which is
+	// little-endian bytes in cell order) at a time, from a copy padded with zeros so that a read
+	// may run past its end.
 	void readStates(CellCheckScratch& scratch) const {
-		constexpr uint32_t CHUNK_CELLS = 16;
-		constexpr uint32_t CHANNEL_BITS = 16;
+		constexpr uint32_t CHUNK_CELLS = 32;
+		constexpr std::size_t PADDING = 2 * sizeof(uint64_t);
 
 		const uint32_t bandsY = _layout.bandsY;
-		const std::size_t tableChannels = std::size_t(layout::cellTexels(_layout.bandsX * bandsY)) * layout::CHANNELS;
-		const auto channel = [&](std::size_t k) -> uint64_t { return k < tableChannels ? _block.at(_layout.cellBase * layout::CHANNELS + k) : 0; };
+		const std::size_t tableBytes = std::size_t(layout::cellTexels(_layout.bandsX * bandsY)) * layout::CHANNELS * 2;
+		const auto load = [&](std::size_t byte) {
+			uint64_t v;
 
+			std::memcpy(&v, scratch.table.data() + byte, sizeof(v));
+
+			return v;
+		};
+
+		scratch.table.resize(tableBytes + PADDING);
+		std::memcpy(scratch.table.data(), _block.bytes(std::size_t(_layout.cellBase) * layout::CHANNELS), tableBytes);
+		std::memset(scratch.table.data() + tableBytes, 0, PADDING);
 		scratch.constant.reset(_layout.bandsX, bandsY);
 		scratch.full.reset(_layout.bandsX, bandsY);
 
 		for(uint32_t bx = 0; bx < _layout.bandsX; bx++) {
 			for(uint32_t by = 0; by < bandsY; by += CHUNK_CELLS) {
 				const std::size_t bit = 2 * (std::size_t(bx) * bandsY + by);
-				const std::size_t k = bit / CHANNEL_BITS;
-				// Three channels hold the chunk's 32 bits wherever it starts in the first.
-				const auto pairs = static_cast<uint32_t>((channel(k) | channel(k + 1) << CHANNEL_BITS | channel(k + 2) << 2 * CHANNEL_BITS) >> (bit % CHANNEL_BITS));
+				const auto shift = uint32_t(bit % 8);
+				const uint64_t pairs = shift ? load(bit / 8) >> shift | load(bit / 8 + 8) << (64 - shift) : load(bit / 8);
 				const uint32_t cells = std::min(CHUNK_CELLS, bandsY - by);
-				const uint32_t valid = cells == CHUNK_CELLS ? 0xFFFFu : (1u << cells) - 1;
-				const uint32_t shift = by % CellMask::WORD_BITS;
+				const uint64_t valid = cells == CHUNK_CELLS ? 0xFFFFFFFFu : (uint64_t(1) << cells) - 1;
+				const uint32_t at = by % CellMask::WORD_BITS;
 
-				scratch.constant.column(bx)[by / CellMask::WORD_BITS] |= uint64_t(evenBits(pairs) & valid) << shift;
-				scratch.full.column(bx)[by / CellMask::WORD_BITS] |= uint64_t(evenBits(pairs >> 1) & valid) << shift;
+				scratch.constant.column(bx)[by / CellMask::WORD_BITS] |= (evenBits(pairs) & valid) << at;
+				scratch.full.column(bx)[by / CellMask::WORD_BITS] |= (evenBits(pairs >> 1) & valid) << at;
 			}
 		}
 	}
@@ -323,10 +350,12 @@ private:
 	}
 
 	// The cells the listed curves reach: a curve in a column's list reaches that column's cells
-	// in the rows whose lists hold it.
+	// in the rows whose lists hold it. `Words`: the words per column when fixed at compile time
+	// (1, up to 64 rows: most shapes, whose inner loops then vanish), else 0.
+	template<uint32_t Words>
 	void markReached(CellCheckScratch& scratch) const {
 		const uint32_t bandsY = _layout.bandsY;
-		const uint32_t words = CellMask::wordsFor(bandsY);
+		const uint32_t words = Words ? Words : CellMask::wordsFor(bandsY);
 
 		scratch.rows.assign(std::size_t(_layout.curveTexels) * words, 0);
 		scratch.inColumns.assign(_layout.curveTexels, 0);
