@@ -248,9 +248,10 @@ public:
 					const double x = bandCenter(_x, bx);
 					const double y = bandCenter(_y, by);
 					const Header row = storedHeader(by);
+					const uint8_t* list = listBytes(row);
 					int winding = 0;
 
-					for(uint32_t i = 0; i < row.count; i++) winding += windingPart(curve(reference(row, i)), x, y);
+					for(uint32_t i = 0; i < row.count; i++) winding += windingPart(curve(reference(list, i)), x, y);
 
 					const CellState expected = constantState(winding, _shape.fillRule);
 
@@ -338,7 +339,16 @@ private:
 		}
 	}
 
-	uint32_t reference(const Header& h, uint32_t i) const { return _block.at(std::size_t(h.offset) * layout::CHANNELS + i); }
+	// The references of a list as bytes, read with reference(list, i): no member loads per entry.
+	const uint8_t* listBytes(const Header& h) const { return _block.bytes(std::size_t(h.offset) * layout::CHANNELS); }
+
+	static uint32_t reference(const uint8_t* list, uint32_t i) {
+		uint16_t ref;
+
+		std::memcpy(&ref, list + 2 * std::size_t(i), sizeof(ref));
+
+		return ref;
+	}
 
 	Curve curve(uint32_t ref) const {
 		float t[6];
@@ -361,29 +371,35 @@ private:
 		scratch.inColumns.assign(_layout.curveTexels, 0);
 		scratch.reached.reset(_layout.bandsX, bandsY);
 
+		// Locals, not members: the byte stores below could alias members and force reloads.
 		uint64_t* rows = scratch.rows.data();
+		uint8_t* inColumns = scratch.inColumns.data();
 
 		for(uint32_t by = 0; by < bandsY; by++) {
 			const Header h = storedHeader(by);
+			const uint8_t* list = listBytes(h);
 			const uint64_t bit = uint64_t(1) << (by % CellMask::WORD_BITS);
 
-			for(uint32_t i = 0; i < h.count; i++) rows[std::size_t(reference(h, i)) * words + by / CellMask::WORD_BITS] |= bit;
+			for(uint32_t i = 0; i < h.count; i++) rows[std::size_t(reference(list, i)) * words + by / CellMask::WORD_BITS] |= bit;
 		}
 
 		for(uint32_t bx = 0; bx < _layout.bandsX; bx++) {
 			const Header h = storedHeader(bandsY + bx);
+			const uint8_t* list = listBytes(h);
 			uint64_t* column = scratch.reached.column(bx).data();
 
 			for(uint32_t i = 0; i < h.count; i++) {
-				const uint32_t ref = reference(h, i);
+				const uint32_t ref = reference(list, i);
 				const uint64_t* refRows = rows + std::size_t(ref) * words;
 				uint64_t any = 0;
 
-				scratch.inColumns[ref] = 1;
+				inColumns[ref] = 1;
 
 				for(uint32_t w = 0; w < words; w++) {
-					column[w] |= refRows[w];
-					any |= refRows[w];
+					const uint64_t r = refRows[w];
+
+					column[w] |= r;
+					any |= r;
 				}
 
 				// A horizontal line is left out of the row lists: it reaches the row its y lies in.
@@ -399,7 +415,7 @@ private:
 		for(uint32_t ref = 0; ref < _layout.curveTexels; ref++) {
 			const uint64_t* refRows = rows + std::size_t(ref) * words;
 
-			if(scratch.inColumns[ref] || std::all_of(refRows, refRows + words, [](uint64_t w) { return w == 0; })) continue;
+			if(inColumns[ref] || std::all_of(refRows, refRows + words, [](uint64_t w) { return w == 0; })) continue;
 
 			const Curve c = curve(ref);
 
