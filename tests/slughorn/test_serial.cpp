@@ -137,6 +137,40 @@ TEST(Serial, FilesChooseTheFormatByExtension) {
 	test::expectSameAtlas(atlas, serial::read(stream, binary));
 }
 
+namespace {
+
+// A stream buffer that cannot seek and hands out its bytes one at a time, like a pipe.
+class PipeBuffer : public std::streambuf {
+public:
+	explicit PipeBuffer(std::string bytes): _bytes(std::move(bytes)) {}
+
+protected:
+	int_type underflow() override { return _at < _bytes.size() ? traits_type::to_int_type(_bytes[_at]) : traits_type::eof(); }
+	int_type uflow() override { return _at < _bytes.size() ? traits_type::to_int_type(_bytes[_at++]) : traits_type::eof(); }
+
+private:
+	std::string _bytes;
+	std::size_t _at = 0;
+};
+
+} // namespace
+
+TEST(Serial, StreamsAreReadFromWhereTheyStandWhetherOrNotTheyCanSeek) {
+	const Atlas atlas = test::featureAtlas();
+	std::istringstream prefixed("junk" + toBinary(atlas));
+
+	prefixed.ignore(4);
+	test::expectSameAtlas(atlas, serial::read(prefixed, "prefixed"));
+
+	// Past the first 64 KiB chunk, so that the buffer grows.
+	const std::string json = toJSON(atlas) + std::string(100000, ' ');
+	PipeBuffer pipe(json);
+	std::istream piped(&pipe);
+
+	ASSERT_GT(json.size(), std::size_t(1) << 16);
+	test::expectSameAtlas(atlas, serial::read(piped, "piped"));
+}
+
 TEST(Serial, WriteRefusesWhatItCannotWrite) {
 	Atlas unbuilt;
 
