@@ -53,7 +53,7 @@ public:
 	uint32_t largestReference(uint32_t header, uint32_t count, uint32_t offset) const {
 		if(std::size_t(offset) + (count + layout::REFS_PER_TEXEL - 1) / layout::REFS_PER_TEXEL > _limit) failList(header, count, offset);
 
-		const uint8_t* refs = _data + std::size_t(offset) * layout::CHANNELS * 2;
+		const uint8_t* refs = _data + std::size_t(offset) * BAND_TEXEL_BYTES;
 		uint32_t largest = 0;
 
 		for(uint32_t i = 0; i < count; i++) {
@@ -309,7 +309,7 @@ private:
 		constexpr std::size_t PADDING = 2 * sizeof(uint64_t);
 
 		const uint32_t bandsY = _layout.bandsY;
-		const std::size_t tableBytes = std::size_t(layout::cellTexels(_layout.bandsX * bandsY)) * layout::CHANNELS * 2;
+		const std::size_t tableBytes = std::size_t(layout::cellTexels(_layout.bandsX * bandsY)) * BAND_TEXEL_BYTES;
 		const auto load = [&](std::size_t byte) {
 			uint64_t v;
 
