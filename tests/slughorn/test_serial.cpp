@@ -169,6 +169,9 @@ TEST(Serial, StreamsAreReadFromWhereTheyStandWhetherOrNotTheyCanSeek) {
 
 	ASSERT_GT(json.size(), std::size_t(1) << 16);
 	test::expectSameAtlas(atlas, serial::read(piped, "piped"));
+
+	// A directory opens as a file on some systems and reports an absurd length.
+	EXPECT_THROW(serial::read(testing::TempDir()), serial::ReadError);
 }
 
 TEST(Serial, WriteRefusesWhatItCannotWrite) {

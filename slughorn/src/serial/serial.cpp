@@ -107,8 +107,10 @@ Atlas read(std::span<const uint8_t> bytes, const std::string& source) {
 Atlas read(std::istream& in, const std::string& source) {
 	// From the stream's buffer, as istreambuf_iterator reads (no stream state or exceptions), but
 	// in one read of what is left when the buffer can tell its length (a file), else chunk by
-	// chunk. A length that turns out wrong only changes the first chunk.
+	// chunk. The length only sizes the first chunk, up to MAX_FIRST_CHUNK_BYTES: a wrong one (a
+	// directory reports 2^63 - 1 bytes) costs no more than that allocation.
 	constexpr std::size_t CHUNK_BYTES = std::size_t(1) << 16;
+	constexpr std::size_t MAX_FIRST_CHUNK_BYTES = std::size_t(1) << 28;
 	const auto unknown = std::streambuf::pos_type(std::streambuf::off_type(-1));
 	std::streambuf* buffer = in.rdbuf();
 
@@ -116,13 +118,15 @@ Atlas read(std::istream& in, const std::string& source) {
 
 	const std::streambuf::pos_type at = buffer->pubseekoff(0, std::ios::cur, std::ios::in);
 	const std::streambuf::pos_type end = at == unknown ? unknown : buffer->pubseekoff(0, std::ios::end, std::ios::in);
-	std::size_t chunk = CHUNK_BYTES;
+	std::streamoff length = 0;
 
 	if(end != unknown) {
 		if(buffer->pubseekpos(at, std::ios::in) != at) throw ReadError(source, "", "cannot be read (it cannot seek back)");
-		if(end - at >= 0) chunk = static_cast<std::size_t>(end - at) + 1;
+
+		length = std::max<std::streamoff>(0, end - at);
 	}
 
+	std::size_t chunk = length > 0 ? std::min(static_cast<std::size_t>(length), MAX_FIRST_CHUNK_BYTES - 1) + 1 : CHUNK_BYTES;
 	// Left uninitialized until read into: filling it first would cost as much as the read.
 	std::unique_ptr<uint8_t[]> bytes;
 	std::size_t size = 0;
@@ -135,14 +139,21 @@ Atlas read(std::istream& in, const std::string& source) {
 		bytes = std::move(grown);
 		capacity += chunk;
 
-		const auto got = static_cast<std::size_t>(buffer->sgetn(reinterpret_cast<char*>(bytes.get() + size), static_cast<std::streamsize>(chunk)));
+		std::size_t got = 0;
+
+		// A file buffer reports a failing read (a directory) by throwing.
+		try {
+			got = static_cast<std::size_t>(buffer->sgetn(reinterpret_cast<char*>(bytes.get() + size), static_cast<std::streamsize>(chunk)));
+		} catch(const std::ios_base::failure& error) {
+			throw ReadError(source, "", std::string("cannot be read: ") + error.what());
+		}
 
 		size += got;
 
 		if(got < chunk) break;
 	}
 
-	if(in.bad()) throw ReadError(source, "", "cannot be read");
+	if(in.bad() || (length > 0 && size == 0)) throw ReadError(source, "", "cannot be read");
 
 	return read(std::span<const uint8_t>(bytes.get(), size), source);
 }
