@@ -23,7 +23,7 @@ PACKAGES=(
   build-essential cmake pkg-config
   libfreetype-dev libcairo2-dev libglm-dev
   libgtest-dev libbenchmark-dev nlohmann-json3-dev
-  fonts-dejavu-core libharfbuzz-dev python3-fonttools
+  fonts-dejavu-core libharfbuzz-dev libfribidi-dev libunibreak-dev python3-fonttools
   libopenscenegraph-dev openscenegraph
   libegl-dev libegl1-mesa-dev libgl1-mesa-dri
   xvfb xauth xdotool clang

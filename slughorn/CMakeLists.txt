@@ -50,10 +50,14 @@ set(SLUGHORN_CANVAS_SOURCES
   src/canvas/path.cpp
   src/canvas/path_sampler.cpp
   src/canvas/stroke_outline.cpp)
+set(SLUGHORN_TEXT_SOURCES
+  src/text/bidi.cpp
+  src/text/line_breaks.cpp
+  src/text/text_layout.cpp)
 set(SLUGHORN_SOURCES
   ${SLUGHORN_CORE_SOURCES} ${SLUGHORN_ATLAS_SOURCES} ${SLUGHORN_BANDS_SOURCES}
   ${SLUGHORN_RENDER_SOURCES} ${SLUGHORN_SERIAL_SOURCES} ${SLUGHORN_CANVAS_SOURCES}
-  src/backends/colr_table.cpp)
+  ${SLUGHORN_TEXT_SOURCES} src/backends/colr_table.cpp)
 
 # Public headers: declarations in include/slughorn/, internal headers that installed headers need
 # in detail/, the single-translation-unit implementations in impl/.
@@ -94,6 +98,14 @@ endif()
 # BUILD_INTERFACE keeps it out of the exported link interface: installed consumers need nothing.
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(slughorn PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+
+# Text layout (src/text/): the bidi algorithm (FriBiDi) and line breaking (libunibreak). Their
+# headers stay private; a static slughorn still links them, so slughornConfig finds them too.
+# GLOBAL: the tests check the bidi order against FriBiDi's own.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FRIBIDI REQUIRED IMPORTED_TARGET GLOBAL fribidi)
+pkg_check_modules(UNIBREAK REQUIRED IMPORTED_TARGET libunibreak)
+target_link_libraries(slughorn PRIVATE PkgConfig::FRIBIDI PkgConfig::UNIBREAK)
 
 # --- FreeType backend ---------------------------------------------------------
 # PUBLIC: slughorn/freetype.hpp takes FT_Face in its API.

@@ -33,7 +33,7 @@ if(SLUGHORN_BUILD_TESTS)
   if(SLUGHORN_TEST_SOURCES)
     add_executable(slughorn_tests ${SLUGHORN_TEST_SOURCES})
     target_link_libraries(slughorn_tests PRIVATE
-      slughorn slughorn_bench_measure GTest::gtest_main $<BUILD_INTERFACE:slughorn_warnings>)
+      slughorn slughorn_bench_measure PkgConfig::FRIBIDI GTest::gtest_main $<BUILD_INTERFACE:slughorn_warnings>)
     target_compile_definitions(slughorn_tests PRIVATE
       SLUGHORN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
     if(TARGET slughorn_cli)

@@ -21,6 +21,40 @@ constexpr uint32_t ASCII_LAST = 126;
 // HarfBuzz positions per font unit (26.6 fixed point).
 constexpr int POSITION_UNITS_PER_FONT_UNIT = 64;
 
+// Shapes `buffer` (its text and segment properties set) and reads the glyphs out in ems.
+std::vector<Font::ShapedGlyph> shapeBuffer(hb_font_t* font, FT_Face face, hb_buffer_t* buffer, bool kerning) {
+	const hb_feature_t noKerning{HB_TAG('k', 'e', 'r', 'n'), 0, HB_FEATURE_GLOBAL_START, HB_FEATURE_GLOBAL_END};
+
+	hb_shape(font, buffer, kerning ? nullptr : &noKerning, kerning ? 0 : 1);
+
+	unsigned int count = 0;
+	const hb_glyph_info_t* infos = hb_buffer_get_glyph_infos(buffer, &count);
+	const hb_glyph_position_t* positions = hb_buffer_get_glyph_positions(buffer, &count);
+	const double unitsPerEm = double(face->units_per_EM) * POSITION_UNITS_PER_FONT_UNIT;
+	std::vector<Font::ShapedGlyph> glyphs;
+
+	glyphs.reserve(count);
+
+	for(unsigned int i = 0; i < count; i++) {
+		const hb_glyph_position_t& p = positions[i];
+
+		glyphs.push_back({infos[i].codepoint, infos[i].cluster, p.x_advance / unitsPerEm, p.y_advance / unitsPerEm, p.x_offset / unitsPerEm,
+			p.y_offset / unitsPerEm});
+	}
+
+	return glyphs;
+}
+
+// A buffer that destroys itself.
+struct Buffer {
+	hb_buffer_t* buffer = hb_buffer_create();
+
+	Buffer() = default;
+	Buffer(const Buffer&) = delete;
+	Buffer& operator=(const Buffer&) = delete;
+	~Buffer() { hb_buffer_destroy(buffer); }
+};
+
 } // namespace
 
 // The FreeType face, its HarfBuzz font, and each glyph's lowest codepoint.
@@ -119,15 +153,13 @@ std::size_t Font::load(const std::vector<uint32_t>& codepoints) {
 
 std::size_t Font::loadText(std::string_view utf8, Direction direction) {
 	std::vector<slughorn::freetype::IndexedGlyph> glyphs;
-	std::size_t start = 0;
+	slughorn::text::LayoutOptions options;
 
-	// Line by line, as Text shapes it; both kerning settings select the same glyphs.
-	while(start <= utf8.size()) {
-		const std::size_t end = std::min(utf8.find('\n', start), utf8.size());
+	options.direction = direction;
 
-		for(const ShapedGlyph& g : shape(utf8.substr(start, end - start), true, direction)) glyphs.push_back({g.glyphIndex, glyphKey(g.glyphIndex)});
-
-		start = end + 1;
+	// As Text lays it out; both kerning settings select the same glyphs.
+	for(const slughorn::text::Line& line : layout(utf8, options).lines) {
+		for(const slughorn::text::PlacedGlyph& g : line.glyphs) glyphs.push_back({g.glyphIndex, glyphKey(g.glyphIndex)});
 	}
 
 	return slughorn::freetype::loadGlyphIndices(_face->face, glyphs, *_atlas, _config);
@@ -148,36 +180,50 @@ std::size_t Font::loadColor(const std::vector<uint32_t>& codepoints) {
 std::vector<Font::ShapedGlyph> Font::shape(std::string_view utf8, bool kerning, Direction direction) const {
 	slughorn::decodeUtf8(utf8);
 
-	hb_buffer_t* buffer = hb_buffer_create();
+	Buffer b;
 
-	hb_buffer_add_utf8(buffer, utf8.data(), int(utf8.size()), 0, int(utf8.size()));
-	hb_buffer_guess_segment_properties(buffer);
+	hb_buffer_add_utf8(b.buffer, utf8.data(), int(utf8.size()), 0, int(utf8.size()));
+	hb_buffer_guess_segment_properties(b.buffer);
 
-	if(direction == Direction::LeftToRight) hb_buffer_set_direction(buffer, HB_DIRECTION_LTR);
-	else if(direction == Direction::RightToLeft) hb_buffer_set_direction(buffer, HB_DIRECTION_RTL);
+	if(direction == Direction::LeftToRight) hb_buffer_set_direction(b.buffer, HB_DIRECTION_LTR);
+	else if(direction == Direction::RightToLeft) hb_buffer_set_direction(b.buffer, HB_DIRECTION_RTL);
 
-	const hb_feature_t noKerning{HB_TAG('k', 'e', 'r', 'n'), 0, HB_FEATURE_GLOBAL_START, HB_FEATURE_GLOBAL_END};
+	return shapeBuffer(_face->font, _face->face, b.buffer, kerning);
+}
 
-	hb_shape(_face->font, buffer, kerning ? nullptr : &noKerning, kerning ? 0 : 1);
+namespace {
 
-	unsigned int count = 0;
-	const hb_glyph_info_t* infos = hb_buffer_get_glyph_infos(buffer, &count);
-	const hb_glyph_position_t* positions = hb_buffer_get_glyph_positions(buffer, &count);
-	const double unitsPerEm = double(_face->face->units_per_EM) * POSITION_UNITS_PER_FONT_UNIT;
-	std::vector<ShapedGlyph> glyphs;
+// The layout's shaper: each run shaped by HarfBuzz with its direction and script, in its
+// line's context (so Arabic joins across run boundaries within the line).
+class HarfBuzzShaper: public slughorn::text::Shaper {
+public:
+	HarfBuzzShaper(hb_font_t* font, FT_Face face, bool kerning): _font(font), _face(face), _kerning(kerning) {}
 
-	glyphs.reserve(count);
-
-	for(unsigned int i = 0; i < count; i++) {
-		const hb_glyph_position_t& p = positions[i];
-
-		glyphs.push_back({infos[i].codepoint, infos[i].cluster, p.x_advance / unitsPerEm, p.y_advance / unitsPerEm,
-			p.x_offset / unitsPerEm, p.y_offset / unitsPerEm});
+	uint32_t script(uint32_t codepoint) const override {
+		return uint32_t(hb_unicode_script(hb_unicode_funcs_get_default(), codepoint));
 	}
 
-	hb_buffer_destroy(buffer);
+	std::vector<slughorn::text::ShapedGlyph> shape(std::string_view context, const slughorn::text::Run& run) const override {
+		Buffer b;
 
-	return glyphs;
+		hb_buffer_add_utf8(b.buffer, context.data(), int(context.size()), unsigned(run.begin), int(run.end - run.begin));
+		hb_buffer_set_direction(b.buffer, run.direction == slughorn::text::Direction::RightToLeft ? HB_DIRECTION_RTL : HB_DIRECTION_LTR);
+		hb_buffer_set_script(b.buffer, hb_script_t(run.script));
+		hb_buffer_guess_segment_properties(b.buffer);
+
+		return shapeBuffer(_font, _face, b.buffer, _kerning);
+	}
+
+private:
+	hb_font_t* _font;
+	FT_Face _face;
+	bool _kerning;
+};
+
+} // namespace
+
+slughorn::text::Layout Font::layout(std::string_view utf8, const slughorn::text::LayoutOptions& options, bool kerning) const {
+	return slughorn::text::layout(utf8, HarfBuzzShaper(_face->font, _face->face, kerning), options);
 }
 
 } // namespace osgSlug

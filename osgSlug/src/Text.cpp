@@ -26,7 +26,7 @@ Text::Text(Font* font): Text() {
 Text::Text(const Text& other, const osg::CopyOp& copyop):
 ShapeDrawable(other, copyop), _font(other._font), _text(other._text), _fontSize(other._fontSize), _color(other._color),
 _colorRanges(other._colorRanges), _alignment(other._alignment), _anchor(other._anchor), _kerning(other._kerning),
-_direction(other._direction), _pixelAlign(other._pixelAlign), _lineAdvances(other._lineAdvances) {}
+_direction(other._direction), _maximumWidth(other._maximumWidth), _pixelAlign(other._pixelAlign), _lineAdvances(other._lineAdvances) {}
 
 void Text::setFont(Font* font) {
 	_font = font;
@@ -71,6 +71,13 @@ void Text::setAnchor(slughorn::canvas::TextAnchorY anchor) {
 	layout();
 }
 
+void Text::setMaximumWidth(float maximumWidth) {
+	if(std::isnan(maximumWidth)) throw std::invalid_argument("osgSlug::Text::setMaximumWidth: NaN");
+
+	_maximumWidth = maximumWidth;
+	layout();
+}
+
 void Text::setKerning(bool kerning) {
 	_kerning = kerning;
 	layout();
@@ -109,27 +116,25 @@ slughorn::CompositeShape Text::buildComposite() {
 	const Atlas& atlas = *_font->getAtlas();
 	const slughorn::FontMetrics& metrics = _font->metrics();
 	const double size = double(_fontSize);
-	const double lineHeight = double(metrics.lineHeightRatio()) * size;
-	double baseline = -slughorn::canvas::textAnchorRise(metrics, _anchor) * size;
-	const std::string_view text = _text;
-	std::size_t start = 0;
+	const double rise = -slughorn::canvas::textAnchorRise(metrics, _anchor) * size;
+	slughorn::text::LayoutOptions options;
+
+	options.direction = _direction;
+	options.maximumWidth = _maximumWidth > 0 ? double(_maximumWidth) / size : 0.0;
+	options.lineHeight = double(metrics.lineHeightRatio());
+	options.align = _alignment;
+
+	const slughorn::text::Layout laid = _font->layout(_text, options, _kerning);
 
 	_lineAdvances.clear();
 
-	while(start <= text.size()) {
-		const std::size_t end = std::min(text.find('\n', start), text.size());
-		const std::vector<Font::ShapedGlyph> glyphs = _font->shape(text.substr(start, end - start), _kerning, _direction);
-		double advance = 0;
+	for(const slughorn::text::Line& line : laid.lines) {
+		_lineAdvances.push_back(line.advance * size);
 
-		for(const Font::ShapedGlyph& g : glyphs) advance += g.xAdvance * size;
-
-		double pen = -slughorn::canvas::textAlignShift(advance, _alignment);
-		double rise = 0;
-
-		for(const Font::ShapedGlyph& g : glyphs) {
+		for(const slughorn::text::PlacedGlyph& g : line.glyphs) {
 			const slughorn::Key key = _font->glyphKey(g.glyphIndex);
-			const double x = snapped(pen) + g.xOffset * size;
-			const double y = baseline + rise + g.yOffset * size;
+			const double x = snapped(g.x * size) + g.xOffset * size;
+			const double y = rise + (g.y + g.yOffset) * size;
 
 			// A color glyph draws its composite's layers; anything else (missing keys included,
 			// which compile() reports) one layer.
@@ -148,20 +153,13 @@ slughorn::CompositeShape Text::buildComposite() {
 					slughorn::Layer layer;
 
 					layer.key = key;
-					layer.color = colorOf(start + g.cluster);
+					layer.color = colorOf(g.cluster);
 					layer.transform = {slughorn::cv(x), slughorn::cv(y), 0};
 					layer.scale = _fontSize;
 					composite.layers.push_back(layer);
 				}
 			}
-
-			pen += g.xAdvance * size;
-			rise += g.yAdvance * size;
 		}
-
-		_lineAdvances.push_back(advance);
-		baseline -= lineHeight;
-		start = end + 1;
 	}
 
 	composite.advance = slughorn::cv(_lineAdvances.empty() ? 0.0 : _lineAdvances.front() / size);

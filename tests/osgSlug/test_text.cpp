@@ -7,6 +7,7 @@
 #include <osg/Program>
 #include <osgSlug/Text.hpp>
 #include <slughorn/composite_render.hpp>
+#include <slughorn/utf8.hpp>
 
 #include "gl_harness.hpp"
 
@@ -17,6 +18,10 @@ using slughorn::canvas::TextAlignX;
 using slughorn::canvas::TextAnchorY;
 
 const std::string SANS = SLUGHORN_DATA_DIR "/DejaVuSans.ttf";
+// "abc <alef bet gimel> 123 def" and "<marhaban> Slug 3!" (Arabic with embedded Latin).
+const std::string MIXED_HEBREW = "abc \xD7\x90\xD7\x91\xD7\x92 123 def";
+const std::string ARABIC_WORD = "\xD9\x85\xD8\xB1\xD8\xAD\xD8\xA8\xD8\xA7";
+const std::string MIXED_ARABIC = ARABIC_WORD + " Slug 3!";
 const std::string MONO = SLUGHORN_DATA_DIR "/DejaVuSansMono.ttf";
 
 // DejaVu Sans: printable ASCII plus what the tests shape, built and packed once.
@@ -29,6 +34,8 @@ osgSlug::Font* sansFont() {
 		f->load({0xE9, 0x3A9});
 		f->loadText("fi");
 		f->loadText("\xD9\xAE\xD9\xAE\xD9\xAE");
+		f->loadText(MIXED_HEBREW);
+		f->loadText(MIXED_ARABIC);
 		atlas->build();
 		atlas->packTextures();
 
@@ -363,6 +370,104 @@ TEST(Text, TenThousandUpdatesKeepMemoryFlat) {
 		other->getStateSet()->getTextureAttribute(osgSlug::Atlas::CURVE_TEXTURE_UNIT, osg::StateAttribute::TEXTURE));
 	EXPECT_EQ(text->getStateSet()->getTextureAttribute(osgSlug::Atlas::CURVE_TEXTURE_UNIT, osg::StateAttribute::TEXTURE),
 		font->getAtlas()->getSharedStateSet()->getTextureAttribute(osgSlug::Atlas::CURVE_TEXTURE_UNIT, osg::StateAttribute::TEXTURE));
+}
+
+// The glyphs' keys in drawing order, and their pen x.
+std::vector<slughorn::Key> keysOf(const osgSlug::Text& text) {
+	std::vector<slughorn::Key> keys;
+
+	for(const slughorn::Layer& layer : text.getComposite().layers) keys.push_back(layer.key);
+
+	return keys;
+}
+
+// Mixed directions come out in FriBiDi's order: digits after a Hebrew word join its
+// right-to-left run, so "123" stands before the reversed word.
+TEST(Text, MixedDirectionsAreReorderedByTheBidiAlgorithm) {
+	osg::ref_ptr<osgSlug::Text> text = new osgSlug::Text(sansFont());
+
+	text->setFontSize(20);
+	text->setText(MIXED_HEBREW);
+
+	std::vector<slughorn::Key> expected;
+
+	for(uint32_t c : {uint32_t('a'), uint32_t('b'), uint32_t('c'), uint32_t('1'), uint32_t('2'), uint32_t('3'), 0x5D2u, 0x5D1u, 0x5D0u, uint32_t('d'), uint32_t('e'), uint32_t('f')})
+		expected.push_back(slughorn::Key(c));
+
+	EXPECT_EQ(keysOf(*text), expected);
+
+	const auto& layers = text->getComposite().layers;
+
+	for(std::size_t i = 1; i < layers.size(); i++) EXPECT_GT(layers[i].transform.x, layers[i - 1].transform.x) << "glyph " << i;
+}
+
+// An Arabic sentence with embedded Latin: a right-to-left paragraph, the Latin run in its own
+// order at the left, the Arabic joined (contextual forms, not the letters' nominal glyphs) and
+// in the order HarfBuzz shapes the word alone.
+TEST(Text, ArabicWithEmbeddedLatinIsJoinedAndOrdered) {
+	osgSlug::Font* font = sansFont();
+	osg::ref_ptr<osgSlug::Text> text = new osgSlug::Text(font);
+
+	text->setFontSize(20);
+	text->setText(MIXED_ARABIC);
+
+	std::vector<slughorn::Key> arabic;
+
+	for(const osgSlug::Font::ShapedGlyph& g : font->shape(ARABIC_WORD, true, osgSlug::Font::Direction::RightToLeft)) arabic.push_back(font->glyphKey(g.glyphIndex));
+
+	std::vector<slughorn::Key> expected = {slughorn::Key('!'), slughorn::Key('S'), slughorn::Key('l'), slughorn::Key('u'), slughorn::Key('g'), slughorn::Key('3')};
+
+	expected.insert(expected.end(), arabic.begin(), arabic.end());
+	EXPECT_EQ(keysOf(*text), expected);
+
+	std::size_t joined = 0;
+
+	for(const uint32_t c : slughorn::decodeUtf8(ARABIC_WORD)) joined += std::find(arabic.begin(), arabic.end(), font->codepointKey(c)) == arabic.end();
+
+	EXPECT_GE(joined, 4u) << "of the word's 5 letters, these are drawn by their nominal (unjoined) glyph: " << 5 - joined;
+}
+
+TEST(Text, WrapsAtTheMaximumWidth) {
+	osgSlug::Font* font = sansFont();
+	osg::ref_ptr<osgSlug::Text> text = new osgSlug::Text(font);
+	const std::string words = "the quick brown fox jumps over the lazy dog";
+	constexpr double SIZE = 20;
+
+	text->setFontSize(slughorn::slug_t(SIZE));
+	text->setText(words);
+	ASSERT_EQ(text->getLineAdvances().size(), 1u);
+
+	const double unwrapped = text->getLineAdvances()[0];
+
+	text->setMaximumWidth(150);
+	EXPECT_EQ(text->getMaximumWidth(), 150.0f);
+
+	const auto& advances = text->getLineAdvances();
+	const auto& layers = text->getComposite().layers;
+
+	ASSERT_GE(advances.size(), 3u);
+
+	double total = 0;
+
+	for(double a : advances) {
+		EXPECT_LE(a, 150.0);
+		total += a;
+	}
+
+	// Every letter is still drawn; the breaking spaces are gone from the line ends.
+	EXPECT_EQ(layers.size(), std::size_t(std::count_if(words.begin(), words.end(), [](char c) { return c != ' '; })));
+	EXPECT_LT(total, unwrapped);
+	EXPECT_NEAR(layers.back().transform.y, -double(font->metrics().lineHeightRatio()) * SIZE * double(advances.size() - 1), 1e-3);
+
+	text->setMaximumWidth(0);
+	EXPECT_EQ(text->getLineAdvances().size(), 1u);
+
+	try {
+		text->setMaximumWidth(std::nanf(""));
+		ADD_FAILURE() << "NaN accepted";
+	} catch(const std::invalid_argument& e) {
+		EXPECT_STREQ(e.what(), "osgSlug::Text::setMaximumWidth: NaN");
+	}
 }
 
 // The paragraph of the PNGs, through the GPU and through the CPU composite renderer.

@@ -1,7 +1,8 @@
 #pragma once
 
 // A font file whose glyphs live in an osgSlug::Atlas, with HarfBuzz shaping over the same
-// FreeType face (unhinted, font units) for osgSlug::Text.
+// FreeType face (unhinted, font units) for osgSlug::Text, which lays text out through
+// slughorn::text::layout (bidi, script runs, line breaking) with this font as its shaper.
 //
 // Keys: the glyph of codepoint c is stored at Key(keyOffset + c), so with keyOffset 0 the atlas
 // holds plain codepoint keys (what Canvas::text looks up). Two fonts share one atlas through
@@ -19,6 +20,7 @@
 #include <osg/ref_ptr>
 #include <slughorn/font_metrics.hpp>
 #include <slughorn/freetype_load_config.hpp>
+#include <slughorn/text_layout.hpp>
 
 #include "Atlas.hpp"
 
@@ -26,21 +28,13 @@ namespace osgSlug {
 
 class Font: public osg::Referenced {
 public:
-	// Direction of a shaped run; Auto takes it from the text's script (Arabic, Hebrew: right
-	// to left). A run is one script and one direction, guessed from its first strong
-	// character: mixed runs are neither itemized nor reordered (no bidi).
-	enum class Direction : uint8_t { Auto, LeftToRight, RightToLeft };
+	// A paragraph's base direction (shape(): the run's); Auto takes it from the first strong
+	// character.
+	using Direction = slughorn::text::Direction;
 
 	// One glyph of a shaped run; advances and offsets in ems, `cluster` the byte offset of its
 	// first character in the shaped UTF-8 text.
-	struct ShapedGlyph {
-		uint32_t glyphIndex;
-		uint32_t cluster;
-		double xAdvance;
-		double yAdvance;
-		double xOffset;
-		double yOffset;
-	};
+	using ShapedGlyph = slughorn::text::ShapedGlyph;
 
 	// Opens the font; throws std::runtime_error naming the path and FreeType's error when it is
 	// missing or not a font, std::invalid_argument for a null atlas.
@@ -54,8 +48,8 @@ public:
 	std::size_t load();
 	// Any codepoint set.
 	std::size_t load(const std::vector<uint32_t>& codepoints);
-	// Exactly the glyphs shaping `utf8` needs, line by line as Text shapes it (ligatures and
-	// contextual forms included).
+	// Exactly the glyphs laying `utf8` out needs, as an unwrapped Text lays it out (ligatures and
+	// contextual forms included; a wrapped line's end may take other contextual forms).
 	std::size_t loadText(std::string_view utf8, Direction direction = Direction::Auto);
 	// Color glyphs (COLRv0/v1) with the font's first palette, stored as atlas composites at the
 	// codepoint keys; osgSlug::Text draws their layers. Throws std::logic_error for a font with
@@ -75,9 +69,15 @@ public:
 	slughorn::Key codepointKey(uint32_t codepoint) const;
 	slughorn::Key glyphKey(uint32_t glyphIndex) const;
 
-	// Shapes one line of UTF-8 text (no '\n' handling); `kerning = false` turns the kern feature
+	// Shapes one line of UTF-8 text as one run (no '\n' handling, no bidi: its script and
+	// direction are guessed from its first characters); `kerning = false` turns the kern feature
 	// off. Throws std::invalid_argument for invalid UTF-8.
 	std::vector<ShapedGlyph> shape(std::string_view utf8, bool kerning = true, Direction direction = Direction::Auto) const;
+
+	// Lays UTF-8 text out (slughorn::text::layout) with this font's shaping: paragraphs at '\n',
+	// bidi reordering, runs itemized by script, wrapping at options.maximumWidth (ems). Throws
+	// std::invalid_argument for invalid UTF-8.
+	slughorn::text::Layout layout(std::string_view utf8, const slughorn::text::LayoutOptions& options, bool kerning = true) const;
 
 protected:
 	~Font() override;

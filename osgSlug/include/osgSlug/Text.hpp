@@ -1,12 +1,11 @@
 #pragma once
 
-// A run of UTF-8 text drawn from an osgSlug::Font's glyphs: HarfBuzz-shaped (kerning,
-// ligatures, Arabic joining, right-to-left runs), lines broken at '\n' by the font's line
+// A run of UTF-8 text drawn from an osgSlug::Font's glyphs, laid out by slughorn::text::layout:
+// paragraphs at '\n', the Unicode bidi algorithm (mixed directions in FriBiDi's order), runs
+// itemized by script and HarfBuzz-shaped (kerning, ligatures, Arabic joining), wrapped at the
+// maximum width at the Unicode line-breaking opportunities, lines spaced by the font's line
 // height, aligned and anchored with Canvas::text's arithmetic (slughorn::canvas::textAlignShift,
 // textAnchorRise) around the object-space origin. The first line's baseline is the anchored one.
-//
-// Not done: bidi reordering of mixed-direction runs (a line is shaped as one direction) and
-// line wrapping.
 //
 // Each glyph is one layer (key Font::glyphKey, transform = pen position, scale = font size); a
 // color glyph (Font::loadColor) expands into its composite's layers. setText() and the setters
@@ -56,16 +55,28 @@ public:
 
 	// The color of every glyph without a range color.
 	void setColor(const slughorn::Color& color);
+	const slughorn::Color& getColor() const { return _color; }
 	// Glyphs whose cluster starts in the UTF-8 byte range [begin, end) take `color`; later
 	// ranges win.
 	void addColorRange(std::size_t begin, std::size_t end, const slughorn::Color& color);
 	void clearColorRanges();
 
 	void setAlignment(slughorn::canvas::TextAlignX alignment);
+	slughorn::canvas::TextAlignX getAlignment() const { return _alignment; }
 	void setAnchor(slughorn::canvas::TextAnchorY anchor);
+	slughorn::canvas::TextAnchorY getAnchor() const { return _anchor; }
+	// Lines wrap to fit this width in object units (as osgText's); 0 or less: no wrapping.
+	// Throws std::invalid_argument for NaN.
+	void setMaximumWidth(float maximumWidth);
+	float getMaximumWidth() const { return _maximumWidth; }
+
 	void setKerning(bool kerning);
+	bool getKerning() const { return _kerning; }
+	// The paragraphs' base direction (Auto: from each one's first strong character).
 	void setDirection(Font::Direction direction);
+	Font::Direction getDirection() const { return _direction; }
 	void setPixelAlign(PixelAlign mode);
+	PixelAlign getPixelAlign() const { return _pixelAlign; }
 
 	// Each line's total advance in object units, as aligned.
 	const std::vector<double>& getLineAdvances() const { return _lineAdvances; }
@@ -95,6 +106,7 @@ private:
 	slughorn::canvas::TextAnchorY _anchor = slughorn::canvas::TextAnchorY::Baseline;
 	bool _kerning = true;
 	Font::Direction _direction = Font::Direction::Auto;
+	float _maximumWidth = 0;
 	PixelAlign _pixelAlign;
 	std::vector<double> _lineAdvances;
 };

@@ -169,10 +169,12 @@ public:
 
 	// Places one layer per drawing glyph of the UTF-8 `text` (missing glyphs and glyphs without
 	// curves only advance, missing ones by MISSING_GLYPH_ADVANCE em): Layer::scale = the font size
-	// in baked units (fontSize * sqrt|det CTM|), Layer::transform = the pen position. (x, y) goes
-	// through the CTM; anchoring and alignment are measured in baked space from `metrics` and the
-	// glyph advances. Throws std::invalid_argument for invalid UTF-8 or a non-finite or
-	// non-positive font size.
+	// in baked units (fontSize * sqrt|det CTM|), Layer::transform = the pen position. Laid out by
+	// slughorn::text::layout: '\n' starts a line metrics.lineHeightRatio() lower, mixed directions
+	// are reordered by the bidi algorithm (each glyph drawn as its codepoint's shape: no shaping).
+	// (x, y) goes through the CTM; anchoring and alignment (per line) are measured in baked space
+	// from `metrics` and the glyph advances. Throws std::invalid_argument for invalid UTF-8 or a
+	// non-finite or non-positive font size.
 	Canvas& text(std::string_view text, slug_t fontSize, slug_t x, slug_t y, Color color,
 		const FontMetrics& metrics, TextAnchorY anchorY = TextAnchorY::Baseline,
 		TextAlignX alignX = TextAlignX::Left);
@@ -201,11 +203,15 @@ private:
 	Key nextShapeKey();
 
 	struct GlyphRun {
-		// Pen start (baked), font size (baked), and per-glyph codepoint and advance (baked).
-		double penX = 0;
-		double baselineY = 0;
-		double size = 0;
-		std::vector<std::pair<uint32_t, double>> glyphs;
+		// A glyph's codepoint and pen position (baked).
+		struct Glyph {
+			uint32_t codepoint;
+			double x;
+			double y;
+		};
+
+		double size = 0; // the font size (baked)
+		std::vector<Glyph> glyphs;
 	};
 	GlyphRun layoutText(std::string_view text, slug_t fontSize, slug_t x, slug_t y, const FontMetrics& metrics,
 		TextAnchorY anchorY, TextAlignX alignX, const char* verb) const;

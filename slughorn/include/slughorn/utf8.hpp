@@ -16,6 +16,9 @@ inline constexpr uint32_t MAX_UNICODE = 0x10FFFF;
 // True for a Unicode scalar value: at most U+10FFFF and not a UTF-16 surrogate.
 bool isUnicodeScalarValue(uint32_t codepoint);
 
+// The bytes of a Unicode scalar value's UTF-8 form (1 to 4).
+std::size_t utf8Length(uint32_t codepoint);
+
 // The codepoints of UTF-8 text up to its first malformed sequence (overlong forms, surrogates,
 // values above U+10FFFF, truncated sequences), and that sequence's byte offset when there is one.
 struct Utf8Decoding {

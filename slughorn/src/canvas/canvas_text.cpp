@@ -1,10 +1,12 @@
 // Canvas text placement: UTF-8 runs of atlas glyphs, anchored and aligned in baked space.
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
 
 #include "slughorn/canvas.hpp"
+#include "slughorn/text_layout.hpp"
 #include "slughorn/utf8.hpp"
 
 namespace slughorn::canvas {
@@ -20,6 +22,35 @@ std::vector<uint32_t> decodeUtf8(std::string_view text, const char* verb) {
 
 	return std::move(decoding.codepoints);
 }
+
+// The layout's shaper over atlas glyphs keyed by codepoint: one glyph per codepoint at its
+// shape's advance (MISSING_GLYPH_ADVANCE without one), a right-to-left run reversed. The atlas
+// has no script data: runs split by direction only.
+class AtlasShaper: public text::Shaper {
+public:
+	explicit AtlasShaper(const Atlas& atlas): _atlas(atlas) {}
+
+	uint32_t script(uint32_t) const override { return text::SCRIPT_COMMON; }
+
+	std::vector<text::ShapedGlyph> shape(std::string_view context, const text::Run& run) const override {
+		std::vector<text::ShapedGlyph> glyphs;
+		std::size_t at = run.begin;
+
+		for(const uint32_t codepoint : slughorn::decodeUtf8(context.substr(run.begin, run.end - run.begin))) {
+			const Shape* shape = _atlas.getShape(Key(codepoint));
+
+			glyphs.push_back({codepoint, uint32_t(at), double(shape ? shape->advance : MISSING_GLYPH_ADVANCE), 0, 0, 0});
+			at += utf8Length(codepoint);
+		}
+
+		if(run.direction == text::Direction::RightToLeft) std::reverse(glyphs.begin(), glyphs.end());
+
+		return glyphs;
+	}
+
+private:
+	const Atlas& _atlas;
+};
 
 } // namespace
 
@@ -57,22 +88,21 @@ Canvas::GlyphRun Canvas::layoutText(std::string_view text, slug_t fontSize, slug
 
 	if(!(unitScale > 0)) throw std::invalid_argument(std::string("Canvas::") + verb + ": the current transform is singular");
 
+	decodeUtf8(text, verb);
+
 	GlyphRun run;
 	const PathPoint anchor = ctm.apply(x, y);
-	double total = 0;
+	text::LayoutOptions options;
 
 	run.size = double(fontSize) * unitScale;
+	options.lineHeight = double(metrics.lineHeightRatio());
+	options.align = alignX;
 
-	for(uint32_t codepoint : decodeUtf8(text, verb)) {
-		const Shape* shape = _atlas.getShape(Key(codepoint));
-		const double advance = double(shape ? shape->advance : MISSING_GLYPH_ADVANCE) * run.size;
+	const double baselineY = anchor.y - textAnchorRise(metrics, anchorY) * run.size;
 
-		run.glyphs.emplace_back(codepoint, advance);
-		total += advance;
+	for(const text::Line& line : text::layout(text, AtlasShaper(_atlas), options).lines) {
+		for(const text::PlacedGlyph& g : line.glyphs) run.glyphs.push_back({g.glyphIndex, anchor.x + g.x * run.size, baselineY + g.y * run.size});
 	}
-
-	run.penX = anchor.x - textAlignShift(total, alignX);
-	run.baselineY = anchor.y - textAnchorRise(metrics, anchorY) * run.size;
 
 	return run;
 }
@@ -80,22 +110,19 @@ Canvas::GlyphRun Canvas::layoutText(std::string_view text, slug_t fontSize, slug
 Canvas& Canvas::text(std::string_view text, slug_t fontSize, slug_t x, slug_t y, Color color,
 	const FontMetrics& metrics, TextAnchorY anchorY, TextAlignX alignX) {
 	const GlyphRun run = layoutText(text, fontSize, x, y, metrics, anchorY, alignX, "text");
-	double pen = run.penX;
 
-	for(const auto& [codepoint, advance] : run.glyphs) {
-		const Shape* shape = _atlas.getShape(Key(codepoint));
+	for(const GlyphRun::Glyph& g : run.glyphs) {
+		const Shape* shape = _atlas.getShape(Key(g.codepoint));
 
 		if(shape && !shape->empty()) {
 			Layer layer;
 
-			layer.key = Key(codepoint);
+			layer.key = Key(g.codepoint);
 			layer.color = color;
 			layer.scale = cv(run.size);
-			layer.transform = {cv(pen + double(shape->originX) * run.size), cv(run.baselineY + double(shape->originY) * run.size), 0};
+			layer.transform = {cv(g.x + double(shape->originX) * run.size), cv(g.y + double(shape->originY) * run.size), 0};
 			_composite.layers.push_back(layer);
 		}
-
-		pen += advance;
 	}
 
 	return *this;
@@ -109,17 +136,16 @@ Layer Canvas::strokeText(std::string_view text, slug_t fontSize, slug_t x, slug_
 	const GlyphRun run = layoutText(text, fontSize, x, y, metrics, anchorY, alignX, "strokeText");
 	const double unitScale = run.size / double(fontSize);
 	Path outlines;
-	double pen = run.penX;
 
-	for(const auto& [codepoint, advance] : run.glyphs) {
-		const Shape* shape = _atlas.getShape(Key(codepoint));
+	for(const GlyphRun::Glyph& g : run.glyphs) {
+		const Shape* shape = _atlas.getShape(Key(g.codepoint));
 
 		if(shape) {
 			const auto place = [&](slug_t ex, slug_t ey) {
-				return PathPoint{pen + (double(shape->originX) + ex) * run.size, run.baselineY + (double(shape->originY) + ey) * run.size};
+				return PathPoint{g.x + (double(shape->originX) + ex) * run.size, g.y + (double(shape->originY) + ey) * run.size};
 			};
 
-			for(const Curves& contour : _atlas.getShapeContours(Key(codepoint))) {
+			for(const Curves& contour : _atlas.getShapeContours(Key(g.codepoint))) {
 				SubPath sub;
 
 				sub.start = place(contour.front().x1, contour.front().y1);
@@ -138,8 +164,6 @@ Layer Canvas::strokeText(std::string_view text, slug_t fontSize, slug_t x, slug_
 				outlines._subPaths.push_back(std::move(sub));
 			}
 		}
-
-		pen += advance;
 	}
 
 	if(outlines.empty()) throw std::logic_error("Canvas::strokeText: no glyph of the text has an outline in the atlas");

@@ -58,6 +58,10 @@ std::optional<uint32_t> decodeOne(std::string_view text, std::size_t& at) {
 
 } // namespace
 
+std::size_t utf8Length(uint32_t codepoint) {
+	return codepoint < 0x80 ? 1 : codepoint < 0x800 ? 2 : codepoint < 0x10000 ? 3 : 4;
+}
+
 bool isUnicodeScalarValue(uint32_t codepoint) {
 	return codepoint <= MAX_UNICODE && (codepoint < SURROGATE_FIRST || codepoint > SURROGATE_LAST);
 }
