@@ -45,14 +45,14 @@ void CellMask::reset(uint32_t bandsX, uint32_t bandsY) {
 	_bits.assign(std::size_t(bandsX) * _words, 0);
 }
 
-void CellMask::setRange(uint32_t bandX, uint32_t first, uint32_t last) {
-	uint64_t* words = _bits.data() + std::size_t(bandX) * _words;
+void CellMask::setRect(uint32_t firstX, uint32_t lastX, uint32_t firstY, uint32_t lastY) {
+	// Each word's mask once, then into every column (most rows fit one word).
+	for(uint32_t w = firstY / WORD_BITS; w <= lastY / WORD_BITS; w++) {
+		const uint32_t lo = std::max(firstY, w * WORD_BITS) - w * WORD_BITS;
+		const uint32_t hi = std::min(lastY, w * WORD_BITS + WORD_BITS - 1) - w * WORD_BITS;
+		const uint64_t mask = (~uint64_t(0) >> (WORD_BITS - 1 - hi)) & (~uint64_t(0) << lo);
 
-	for(uint32_t w = first / WORD_BITS; w <= last / WORD_BITS; w++) {
-		const uint32_t lo = std::max(first, w * WORD_BITS) - w * WORD_BITS;
-		const uint32_t hi = std::min(last, w * WORD_BITS + WORD_BITS - 1) - w * WORD_BITS;
-
-		words[w] |= (~uint64_t(0) >> (WORD_BITS - 1 - hi)) & (~uint64_t(0) << lo);
+		for(uint32_t x = firstX; x <= lastX; x++) _bits[std::size_t(x) * _words + w] |= mask;
 	}
 }
 
@@ -164,7 +164,7 @@ uint32_t CellClassifier::classify(const Curves& localCurves, const ShapeBands& b
 		const auto [firstX, lastX] = bands.vertical.reach[i];
 		const auto [firstY, lastY] = bands.horizontal.reach[i];
 
-		for(uint32_t bx = firstX; bx <= lastX && firstY <= lastY; bx++) _open.setRange(bx, firstY, lastY);
+		if(firstX <= lastX && firstY <= lastY) _open.setRect(firstX, lastX, firstY, lastY);
 	}
 
 	_open.invert();

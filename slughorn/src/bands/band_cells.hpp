@@ -34,8 +34,8 @@ public:
 	// bandsX x bandsY cells, all clear.
 	void reset(uint32_t bandsX, uint32_t bandsY);
 
-	// Sets bands first..last of column bandX; sets band bandY of it.
-	void setRange(uint32_t bandX, uint32_t first, uint32_t last);
+	// Sets bands firstY..lastY of columns firstX..lastX; sets band bandY of column bandX.
+	void setRect(uint32_t firstX, uint32_t lastX, uint32_t firstY, uint32_t lastY);
 	void set(uint32_t bandX, uint32_t bandY) { _bits[std::size_t(bandX) * _words + bandY / WORD_BITS] |= uint64_t(1) << (bandY % WORD_BITS); }
 
 	// Words per column of `bandsY` bands.
