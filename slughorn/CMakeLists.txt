@@ -13,7 +13,8 @@ set(SLUGHORN_CORE_SOURCES
   src/core/matrix.cpp
   src/core/parallel_chunks.cpp
   src/core/shape.cpp
-  src/core/utf8.cpp)
+  src/core/utf8.cpp
+  src/core/winding_overlaps.cpp)
 set(SLUGHORN_ATLAS_SOURCES
   src/atlas/atlas.cpp
   src/atlas/curve_texels.cpp

@@ -172,9 +172,10 @@ void ShapePacker::pack(const Shape& shape, uint32_t numBandsX, uint32_t numBands
 	placement.bandStart = static_cast<uint32_t>(chunk.bandChannels.size() / layout::CHANNELS);
 
 	packCurves(shape, chunk);
-	placement.windingOverlaps = windingOverlaps(_local);
 
 	const ShapeBands& bands = _bandBuilder.build(_local, {shape.splitsX, numBandsX}, {shape.splitsY, numBandsY});
+
+	placement.windingOverlaps = _overlapTest.overlaps(_local, bands.extent);
 
 	placement.bandCells = packBandBlock(shape, bands, chunk);
 

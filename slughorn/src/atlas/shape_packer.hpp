@@ -9,6 +9,7 @@
 
 #include "bands/band_builder.hpp"
 #include "bands/band_cells.hpp"
+#include "core/winding_overlaps.hpp"
 #include "slughorn/atlas.hpp"
 
 namespace slughorn {
@@ -72,6 +73,7 @@ private:
 
 	Curves _local;
 	std::vector<uint32_t> _curveRef;
+	WindingOverlapTest _overlapTest;
 	BandBuilder _bandBuilder;
 	CellClassifier _cellClassifier;
 	std::vector<CellState> _cells;

@@ -234,6 +234,7 @@ const ShapeBands& BandBuilder::build(const Curves& localCurves, const AxisReques
 		if(!parallelToBands(c, alongY)) _rangesY.push_back({e.minY, e.maxY});
 	}
 
+	_bands.extent = total;
 	chooseBands(requestX, {total.minX, total.maxX}, _rangesX, _bands.x);
 	chooseBands(requestY, {total.minY, total.maxY}, _rangesY, _bands.y);
 	_bands.axisParallelDropped = 0;

@@ -54,6 +54,8 @@ struct ShapeBands {
 	BandLists vertical;
 	// (curve, band) pairs skipped because the curve is a line parallel to the band.
 	uint32_t axisParallelDropped = 0;
+	// exactExtent() of all the curves.
+	CurveExtent extent;
 };
 
 // What the caller asked for on one axis: explicit splits (normalized, any order) or a count

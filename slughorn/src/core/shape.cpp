@@ -1,7 +1,5 @@
 #include "slughorn/shape.hpp"
 
-#include "slughorn/exact_coverage.hpp"
-
 namespace slughorn {
 
 Transform Origin::resolve(const CurveExtent& extent) const {
@@ -42,10 +40,6 @@ void Shape::toLocal(Curves& localCurves) const {
 		toLocal(c.x2, c.y2, l.x2, l.y2);
 		toLocal(c.x3, c.y3, l.x3, l.y3);
 	}
-}
-
-bool windingOverlaps(const Curves& localCurves) {
-	return !localCurves.empty() && !exact::hasSimpleWinding(localCurves);
 }
 
 } // namespace slughorn

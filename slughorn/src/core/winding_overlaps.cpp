@@ -1,0 +1,342 @@
+#include "core/winding_overlaps.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "slughorn/exact_coverage.hpp"
+#include "slughorn/shape.hpp"
+
+namespace slughorn {
+
+namespace {
+
+// The limits of exact::hasSimpleWinding, whose answer this must give: curves closer than this
+// fraction of the extent meet; a pair still undecided at this depth, or a shape whose pair tests
+// exceed the budget, counts as meeting.
+constexpr double MEETING_TOLERANCE = 1e-9;
+constexpr int MAX_MEETING_DEPTH = 60;
+constexpr std::size_t MAX_PAIR_TESTS = std::size_t{1} << 22;
+
+constexpr std::size_t NO_NEXT = std::numeric_limits<std::size_t>::max();
+
+using Point = WindingOverlapTest::Point;
+using Quadratic = WindingOverlapTest::Quadratic;
+using Box = WindingOverlapTest::Box;
+
+Point operator+(Point a, Point b) { return {a.x + b.x, a.y + b.y}; }
+Point operator-(Point a, Point b) { return {a.x - b.x, a.y - b.y}; }
+Point operator*(double s, Point a) { return {s * a.x, s * a.y}; }
+double cross(Point a, Point b) { return a.x * b.y - a.y * b.x; }
+double dot(Point a, Point b) { return a.x * b.x + a.y * b.y; }
+double length(Point a) { return std::hypot(a.x, a.y); }
+Point midpoint(Point a, Point b) { return {(a.x + b.x) * 0.5, (a.y + b.y) * 0.5}; }
+bool isZero(Point a) { return a.x == 0.0 && a.y == 0.0; }
+
+Quadratic toEm(const Curve& c) {
+	return {{double(c.x1), double(c.y1)}, {double(c.x2), double(c.y2)}, {double(c.x3), double(c.y3)}};
+}
+
+Box controlBox(const Quadratic& q) {
+	return {std::min({q.p0.x, q.p1.x, q.p2.x}), std::min({q.p0.y, q.p1.y, q.p2.y}),
+		std::max({q.p0.x, q.p1.x, q.p2.x}), std::max({q.p0.y, q.p1.y, q.p2.y})};
+}
+
+// Whether two boxes, each grown by `margin`, overlap (touching counts).
+bool boxesOverlap(const Box& a, const Box& b, double margin) {
+	return a.minX <= b.maxX + margin && b.minX <= a.maxX + margin && a.minY <= b.maxY + margin &&
+		b.minY <= a.maxY + margin;
+}
+
+// Largest distance of the curve from its chord segment: |p0 - 2 p1 + p2| / 4, at t = 1/2.
+double chordDeviation(const Quadratic& q) {
+	return 0.25 * length({q.p0.x - 2.0 * q.p1.x + q.p2.x, q.p0.y - 2.0 * q.p1.y + q.p2.y});
+}
+
+// A piece of one curve during the pair subdivision; it remembers whether it still holds the
+// curve's start or end, where a neighbouring curve of the contour legitimately meets it.
+struct CurvePiece {
+	Quadratic curve;
+	bool hasStart = true;
+	bool hasEnd = true;
+};
+
+// The halves at t = 1/2 (de Casteljau).
+std::pair<CurvePiece, CurvePiece> splitPiece(const CurvePiece& piece) {
+	const Quadratic& q = piece.curve;
+	const Point a = midpoint(q.p0, q.p1);
+	const Point b = midpoint(q.p1, q.p2);
+	const Point m = midpoint(a, b);
+
+	return {{{q.p0, a, m}, piece.hasStart, false}, {{m, b, q.p2}, false, piece.hasEnd}};
+}
+
+double pointSegmentDistance(Point p, Point a, Point b) {
+	const Point ab = b - a;
+	const double lengthSquared = dot(ab, ab);
+	const double t = lengthSquared > 0.0 ? std::clamp(dot(p - a, ab) / lengthSquared, 0.0, 1.0) : 0.0;
+
+	return length(p - (a + t * ab));
+}
+
+// Distance between the segments ab and cd (0 when they cross).
+double segmentDistance(Point a, Point b, Point c, Point d) {
+	const double abc = cross(b - a, c - a);
+	const double abd = cross(b - a, d - a);
+	const double cda = cross(d - c, a - c);
+	const double cdb = cross(d - c, b - c);
+
+	if(((abc > 0.0 && abd < 0.0) || (abc < 0.0 && abd > 0.0)) && ((cda > 0.0 && cdb < 0.0) || (cda < 0.0 && cdb > 0.0)))
+		return 0.0;
+
+	return std::min({pointSegmentDistance(a, c, d), pointSegmentDistance(b, c, d), pointSegmentDistance(c, a, b),
+		pointSegmentDistance(d, a, b)});
+}
+
+// The cone, with its apex at one end of a piece, that holds the piece.
+struct Cone {
+	Point u;
+	Point v;
+};
+
+Cone endCone(const Quadratic& q) { return {q.p1 - q.p2, q.p0 - q.p2}; }
+Cone startCone(const Quadratic& q) { return {q.p1 - q.p0, q.p2 - q.p0}; }
+
+// Gives a zero edge the other edge's direction and orders the edges counter-clockwise; false
+// when both are zero.
+bool normalize(Cone& cone) {
+	if(isZero(cone.u) && isZero(cone.v)) return false;
+	if(isZero(cone.u)) cone.u = cone.v;
+	if(isZero(cone.v)) cone.v = cone.u;
+	if(cross(cone.u, cone.v) < 0.0) std::swap(cone.u, cone.v);
+
+	return true;
+}
+
+bool coneContains(const Cone& cone, Point w) {
+	return cross(cone.u, w) >= 0.0 && cross(w, cone.v) >= 0.0 && (dot(w, cone.u) > 0.0 || dot(w, cone.v) > 0.0);
+}
+
+// Whether two cones with the same apex share only the apex.
+bool conesDisjoint(Cone a, Cone b) {
+	if(!normalize(a) || !normalize(b)) return true;
+
+	const auto isHalfTurn = [](const Cone& c) { return cross(c.u, c.v) == 0.0 && dot(c.u, c.v) < 0.0; };
+
+	if(isHalfTurn(a) || isHalfTurn(b)) return false;
+
+	return !coneContains(a, b.u) && !coneContains(a, b.v) && !coneContains(b, a.u) && !coneContains(b, a.v);
+}
+
+// Recursive subdivision of a curve pair, in hasSimpleWinding's order and with its budget (the
+// budget runs over the whole shape, so the order of the pairs and pieces decides when it ends).
+// Control boxes are computed once per piece.
+class MeetingTest {
+public:
+	explicit MeetingTest(double tolerance): _tolerance(tolerance) {}
+
+	// A pair whose control boxes the sweep found overlapping.
+	bool meetOverlapping(const CurvePiece& a, const CurvePiece& b, bool joinAB, bool joinBA) {
+		if(++_tests > MAX_PAIR_TESTS) return true;
+
+		return decide(a, b, joinAB, joinBA, 0);
+	}
+
+private:
+	bool meet(const CurvePiece& a, const Box& boxA, const CurvePiece& b, const Box& boxB, bool joinAB, bool joinBA,
+		int depth) {
+		if(++_tests > MAX_PAIR_TESTS) return true;
+		if(!boxesOverlap(boxA, boxB, _tolerance)) return false;
+
+		return decide(a, b, joinAB, joinBA, depth);
+	}
+
+	// A counted pair whose boxes overlap: decided at the joint or from the chords, else halved.
+	bool decide(const CurvePiece& a, const CurvePiece& b, bool joinAB, bool joinBA, int depth) {
+		const bool atAB = joinAB && a.hasEnd && b.hasStart;
+		const bool atBA = joinBA && b.hasEnd && a.hasStart;
+
+		if(atAB && !atBA) {
+			if(conesDisjoint(endCone(a.curve), startCone(b.curve))) return false;
+		}
+		else if(atBA && !atAB) {
+			if(conesDisjoint(endCone(b.curve), startCone(a.curve))) return false;
+		}
+		else if(!atAB) {
+			const double deviationA = chordDeviation(a.curve);
+			const double deviationB = chordDeviation(b.curve);
+
+			if(deviationA <= _tolerance && deviationB <= _tolerance)
+				return segmentDistance(a.curve.p0, a.curve.p2, b.curve.p0, b.curve.p2) <=
+					deviationA + deviationB + _tolerance;
+		}
+
+		if(depth >= MAX_MEETING_DEPTH) return true;
+
+		const auto [a0, a1] = splitPiece(a);
+		const auto [b0, b1] = splitPiece(b);
+		const Box boxA0 = controlBox(a0.curve);
+		const Box boxA1 = controlBox(a1.curve);
+		const Box boxB0 = controlBox(b0.curve);
+		const Box boxB1 = controlBox(b1.curve);
+
+		return meet(a0, boxA0, b0, boxB0, joinAB, joinBA, depth + 1) || meet(a0, boxA0, b1, boxB1, joinAB, joinBA, depth + 1) ||
+			meet(a1, boxA1, b0, boxB0, joinAB, joinBA, depth + 1) || meet(a1, boxA1, b1, boxB1, joinAB, joinBA, depth + 1);
+	}
+
+	double _tolerance;
+	std::size_t _tests = 0;
+};
+
+// Twice-three-times the signed area term of one quadratic relative to `origin` (Green's theorem).
+double areaTerm(const Quadratic& q, Point origin) {
+	const Point a = q.p0 - origin;
+	const Point b = q.p1 - origin;
+	const Point c = q.p2 - origin;
+
+	return 2.0 * (cross(a, b) + cross(b, c)) + cross(a, c);
+}
+
+} // namespace
+
+// Whether any two curves meet other than neighbours at their shared joint: a sweep over the
+// control boxes sorted along the axis on which they are narrower in total, then the pair
+// subdivision.
+bool WindingOverlapTest::anyCurvesMeet(double tolerance) {
+	const std::size_t count = _curves.size();
+	double widths = 0;
+	double heights = 0;
+
+	for(const Box& box : _boxes) {
+		widths += box.maxX - box.minX;
+		heights += box.maxY - box.minY;
+	}
+
+	_entries.resize(count);
+
+	for(std::size_t i = 0; i < count; i++) {
+		const Box& box = _boxes[i];
+
+		_entries[i] = heights < widths ? Entry{box.minY, box.maxY, i} : Entry{box.minX, box.maxX, i};
+	}
+
+	std::sort(_entries.begin(), _entries.end(), [](const Entry& a, const Entry& b) { return a.lo < b.lo; });
+
+	MeetingTest test(tolerance);
+
+	for(std::size_t i = 0; i < count; i++) {
+		const Entry& a = _entries[i];
+
+		for(std::size_t j = i + 1; j < count && _entries[j].lo <= a.hi + tolerance; j++) {
+			const Entry& b = _entries[j];
+
+			if(!boxesOverlap(_boxes[a.curve], _boxes[b.curve], tolerance)) continue;
+			if(test.meetOverlapping({_curves[a.curve]}, {_curves[b.curve]}, _next[a.curve] == b.curve, _next[b.curve] == a.curve))
+				return true;
+		}
+	}
+
+	return false;
+}
+
+// With no curves meeting, every contour is a simple closed curve; the regions beside contour c
+// have winding W_c (the other contours' winding at a point of c) and W_c + o_c (o_c its
+// orientation). Whether all of those are 0 or one common s = +-1. One contour always passes
+// (W = 0, o = +-1 or a zero area), and a contour whose box the ray misses adds nothing to W.
+bool WindingOverlapTest::regionWindingsUniform(const Curves& curves) {
+	const std::size_t contours = _contourStart.size();
+
+	if(contours == 1) return true;
+
+	int sign = 0;
+
+	const auto admit = [&](int winding) {
+		if(winding == 0) return true;
+		if(winding != 1 && winding != -1) return false;
+		if(sign == 0) sign = winding;
+
+		return winding == sign;
+	};
+
+	const auto contourEnd = [&](std::size_t c) { return c + 1 < contours ? _contourStart[c + 1] : _curves.size(); };
+
+	for(std::size_t c = 0; c < contours; c++) {
+		const std::size_t begin = _contourStart[c];
+		const std::size_t end = contourEnd(c);
+		const Point origin = _curves[begin].p0;
+		double area = 0;
+
+		for(std::size_t i = begin; i < end; i++) area += areaTerm(_curves[i], origin);
+
+		if(area == 0.0) continue;
+
+		// The curves of the other contours whose control box the ray towards +x meets.
+		_crossing.clear();
+
+		for(std::size_t other = 0; other < contours; other++) {
+			if(other == c) continue;
+
+			for(std::size_t i = _contourStart[other]; i < contourEnd(other); i++) {
+				const Box& box = _boxes[i];
+
+				if(origin.y < box.minY || origin.y > box.maxY || origin.x > box.maxX) continue;
+
+				_crossing.push_back(curves[i]);
+			}
+		}
+
+		const int outside = exact::windingNumber(_crossing, origin.x, origin.y);
+
+		if(!admit(outside) || !admit(outside + (area > 0.0 ? 1 : -1))) return false;
+	}
+
+	return true;
+}
+
+bool WindingOverlapTest::overlaps(const Curves& localCurves, const CurveExtent& extent) {
+	if(localCurves.empty()) return false;
+
+	const std::size_t count = localCurves.size();
+	// Non-finite as soon as one coordinate is (a sum of floats cannot overflow a double).
+	double sum = 0;
+
+	_curves.resize(count);
+	_boxes.resize(count);
+	_next.resize(count);
+	_contourStart.clear();
+
+	// Contours as splitContours() cuts them; a contour whose last end is its first start is closed.
+	for(std::size_t i = 0; i < count; i++) {
+		const Curve& c = localCurves[i];
+
+		if(i == 0 || localCurves[i - 1].x3 != c.x1 || localCurves[i - 1].y3 != c.y1) _contourStart.push_back(i);
+
+		_curves[i] = toEm(c);
+		_boxes[i] = controlBox(_curves[i]);
+		sum += _curves[i].p0.x + _curves[i].p0.y + _curves[i].p1.x + _curves[i].p1.y + _curves[i].p2.x + _curves[i].p2.y;
+	}
+
+	// windingNumber() skips non-finite curves where hasSimpleWinding does not.
+	if(!std::isfinite(sum)) return !exact::hasSimpleWinding(localCurves);
+
+	for(std::size_t k = 0; k < _contourStart.size(); k++) {
+		const std::size_t begin = _contourStart[k];
+		const std::size_t end = k + 1 < _contourStart.size() ? _contourStart[k + 1] : count;
+		const bool closed = localCurves[end - 1].x3 == localCurves[begin].x1 && localCurves[end - 1].y3 == localCurves[begin].y1;
+
+		for(std::size_t i = begin; i + 1 < end; i++) _next[i] = i + 1;
+
+		_next[end - 1] = closed ? begin : NO_NEXT;
+	}
+
+	const double tolerance = MEETING_TOLERANCE * std::max(extent.maxX - extent.minX, extent.maxY - extent.minY);
+
+	return anyCurvesMeet(tolerance) || !regionWindingsUniform(localCurves);
+}
+
+bool windingOverlaps(const Curves& localCurves) {
+	return WindingOverlapTest().overlaps(localCurves, exactExtent(localCurves));
+}
+
+} // namespace slughorn

@@ -1,0 +1,59 @@
+#pragma once
+
+// Shape::windingOverlaps for the build: the same answer as !exact::hasSimpleWinding (the
+// definition FORMAT.md gives; test_winding_overlaps compares the two), with the work whose
+// answer is known skipped and the buffers kept from one shape to the next.
+
+#include <cstddef>
+#include <vector>
+
+#include "slughorn/curve.hpp"
+
+namespace slughorn {
+
+class WindingOverlapTest {
+public:
+	// Whether some region of the local curves has a winding number other than 0 and one common
+	// +-1, or two curves meet (closer than 1e-9 of the extent) other than neighbours at their
+	// joint. False for no curves. `extent` is exactExtent(localCurves) (the band builder has it).
+	bool overlaps(const Curves& localCurves, const CurveExtent& extent);
+
+	// Em-space curve in double precision, and the box of its control points.
+	struct Point {
+		double x = 0;
+		double y = 0;
+	};
+
+	struct Quadratic {
+		Point p0;
+		Point p1;
+		Point p2;
+	};
+
+	struct Box {
+		double minX = 0;
+		double minY = 0;
+		double maxX = 0;
+		double maxY = 0;
+	};
+
+private:
+	bool anyCurvesMeet(double tolerance);
+	bool regionWindingsUniform(const Curves& curves);
+
+	// Sweep entry: a curve's box extent along the sweep axis.
+	struct Entry {
+		double lo;
+		double hi;
+		std::size_t curve;
+	};
+
+	std::vector<Quadratic> _curves;
+	std::vector<Box> _boxes;
+	std::vector<std::size_t> _contourStart;
+	std::vector<std::size_t> _next;
+	std::vector<Entry> _entries;
+	Curves _crossing;
+};
+
+} // namespace slughorn
