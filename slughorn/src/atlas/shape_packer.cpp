@@ -1,6 +1,7 @@
 #include "atlas/shape_packer.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <stdexcept>
 #include <string>
 
@@ -13,6 +14,9 @@ namespace {
 
 // Largest count or offset a 16-bit band header holds.
 constexpr std::size_t MAX_HEADER_VALUE = 0xFFFF;
+
+// An empty slot of the stored-list table.
+constexpr uint32_t NO_LIST = ~uint32_t(0);
 
 std::string describe(const Key& key) {
 	return "'" + key.str() + "'";
@@ -57,8 +61,13 @@ uint32_t ShapePacker::placeList(const Shape& shape, std::span<const uint32_t> li
 	if(list.empty()) return 0;
 
 	const uint64_t hash = listHash(list);
+	const std::size_t mask = _slots.size() - 1;
+	std::size_t slot = hash & mask;
 
-	for(const StoredList& stored : _stored) {
+	// Open addressing over the stored lists (the table has room for every band's list).
+	for(; _slots[slot] != NO_LIST; slot = (slot + 1) & mask) {
+		const StoredList& stored = _stored[_slots[slot]];
+
 		if(stored.hash == hash && std::equal(list.begin(), list.end(), stored.curves.begin(), stored.curves.end())) {
 			chunk.stats.sharedBandLists++;
 			return stored.offset;
@@ -75,6 +84,7 @@ uint32_t ShapePacker::placeList(const Shape& shape, std::span<const uint32_t> li
 
 	_blockTexels += static_cast<uint32_t>((list.size() + layout::REFS_PER_TEXEL - 1) / layout::REFS_PER_TEXEL);
 	chunk.stats.bandListEntries += static_cast<uint32_t>(list.size());
+	_slots[slot] = static_cast<uint32_t>(_stored.size());
 	_stored.push_back({hash, list, offset});
 
 	return offset;
@@ -91,6 +101,7 @@ bool ShapePacker::packBandBlock(const Shape& shape, const ShapeBands& bands, Pac
 	const uint32_t cellTexels = constantCells > 0 ? layout::cellTexels(static_cast<uint32_t>(_cells.size())) : 0;
 
 	_stored.clear();
+	_slots.assign(std::bit_ceil(std::size_t(2) * bandCount), NO_LIST);
 	_headers.clear();
 	_blockTexels = cellBase + cellTexels;
 
@@ -136,8 +147,15 @@ bool ShapePacker::packBandBlock(const Shape& shape, const ShapeBands& bands, Pac
 	if(cellTexels > 0) {
 		uint16_t* table = block + std::size_t(cellBase) * layout::CHANNELS;
 
-		for(std::size_t c = 0; c < _cells.size(); c++)
-			table[c / layout::CELLS_PER_CHANNEL] |= u16(uint32_t(_cells[c]) << (c % layout::CELLS_PER_CHANNEL * 2));
+		// One channel at a time, its cells shifted in from the last.
+		for(std::size_t c = 0; c < _cells.size(); c += layout::CELLS_PER_CHANNEL) {
+			uint32_t channel = 0;
+
+			for(std::size_t k = std::min<std::size_t>(_cells.size() - c, layout::CELLS_PER_CHANNEL); k-- > 0;)
+				channel = channel << 2 | uint32_t(_cells[c + k]);
+
+			table[c / layout::CELLS_PER_CHANNEL] = u16(channel);
+		}
 	}
 
 	for(const StoredList& stored : _stored) {

@@ -78,6 +78,8 @@ private:
 	CellClassifier _cellClassifier;
 	std::vector<CellState> _cells;
 	std::vector<StoredList> _stored;
+	// Hash table over _stored: indices, NO_LIST where empty.
+	std::vector<uint32_t> _slots;
 	std::vector<BandHeader> _headers;
 	// Texels of the current block laid out so far.
 	uint32_t _blockTexels = 0;
