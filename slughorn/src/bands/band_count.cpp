@@ -117,10 +117,14 @@ struct Estimates {
 #define SLUGHORN_AVX2_CLONE
 #endif
 
-SLUGHORN_AVX2_CLONE Estimates estimateEntries(const std::vector<ScaledRange>& scaled) {
+// The ranges are scaled here, one at a time, so no buffer of scaled ranges is needed.
+SLUGHORN_AVX2_CLONE Estimates estimateEntries(AxisRange span, const std::vector<AxisRange>& ranges) {
+	const double size = span.hi - span.lo;
 	Estimates estimates;
 
-	for(const ScaledRange& r : scaled) {
+	for(const AxisRange& range : ranges) {
+		const ScaledRange r{toFixed(std::max((range.lo - BAND_OVERLAP - span.lo) / size, LOWEST_SCALED_START)),
+			toFixed((range.hi + BAND_OVERLAP - span.lo) / size)};
 		// n u and n v of the lanes' current candidates.
 		std::array<int32_t, LANES> nu;
 		std::array<int32_t, LANES> nv;
@@ -158,17 +162,7 @@ uint32_t autoBandCount(AxisRange span, const std::vector<AxisRange>& ranges) {
 
 	estimates.uncertain.fill(1);
 
-	if(estimable) {
-		std::vector<ScaledRange> scaled;
-
-		scaled.reserve(ranges.size());
-
-		for(const AxisRange& r : ranges)
-			scaled.push_back({toFixed(std::max((r.lo - BAND_OVERLAP - span.lo) / size, LOWEST_SCALED_START)),
-				toFixed((r.hi + BAND_OVERLAP - span.lo) / size)});
-
-		estimates = estimateEntries(scaled);
-	}
+	if(estimable) estimates = estimateEntries(span, ranges);
 
 	const auto entries = [&](uint32_t n) {
 		return estimates.uncertain[n - 1] ? exactEntries(n, span, ranges) : std::size_t(estimates.entries[n - 1]);
