@@ -24,9 +24,19 @@ Quad Shape::computeQuad(const Transform& transform, slug_t scale, slug_t expand)
 	};
 }
 
+namespace {
+
+// One em-space coordinate in shape-local units; inline, so the curve loop below has no call per
+// point.
+inline slug_t localCoordinate(double em, slug_t frameOrigin, slug_t frameSize) {
+	return cv((em - double(frameOrigin)) / double(frameSize));
+}
+
+} // namespace
+
 void Shape::toLocal(double emX, double emY, slug_t& localX, slug_t& localY) const {
-	localX = cv((emX - double(frameX)) / double(frameSize));
-	localY = cv((emY - double(frameY)) / double(frameSize));
+	localX = localCoordinate(emX, frameX, frameSize);
+	localY = localCoordinate(emY, frameY, frameSize);
 }
 
 void Shape::toLocal(Curves& localCurves) const {
@@ -34,11 +44,10 @@ void Shape::toLocal(Curves& localCurves) const {
 
 	for(std::size_t i = 0; i < curves.size(); i++) {
 		const Curve& c = curves[i];
-		Curve& l = localCurves[i];
 
-		toLocal(c.x1, c.y1, l.x1, l.y1);
-		toLocal(c.x2, c.y2, l.x2, l.y2);
-		toLocal(c.x3, c.y3, l.x3, l.y3);
+		localCurves[i] = {localCoordinate(c.x1, frameX, frameSize), localCoordinate(c.y1, frameY, frameSize),
+			localCoordinate(c.x2, frameX, frameSize), localCoordinate(c.y2, frameY, frameSize),
+			localCoordinate(c.x3, frameX, frameSize), localCoordinate(c.y3, frameY, frameSize)};
 	}
 }
 

@@ -106,19 +106,19 @@ Cone startCone(const Quadratic& q) { return {q.p1 - q.p0, q.p2 - q.p0}; }
 // Gives a zero edge the other edge's direction and orders the edges counter-clockwise; false
 // when both are zero.
 bool normalize(Cone& cone) {
-	if(isZero(cone.u) && isZero(cone.v)) return false;
-	if(isZero(cone.u)) cone.u = cone.v;
-	if(isZero(cone.v)) cone.v = cone.u;
+	const bool zeroU = isZero(cone.u);
+	const bool zeroV = isZero(cone.v);
+
+	if(zeroU && zeroV) return false;
+	if(zeroU) cone.u = cone.v;
+	else if(zeroV) cone.v = cone.u;
 	if(cross(cone.u, cone.v) < 0.0) std::swap(cone.u, cone.v);
 
 	return true;
 }
 
-bool coneContains(const Cone& cone, Point w) {
-	return cross(cone.u, w) >= 0.0 && cross(w, cone.v) >= 0.0 && (dot(w, cone.u) > 0.0 || dot(w, cone.v) > 0.0);
-}
-
-// Whether two cones with the same apex share only the apex.
+// Whether two cones with the same apex share only the apex (a lambda for the containment test,
+// which the compiler inlines where it kept a function call).
 bool conesDisjoint(Cone a, Cone b) {
 	if(!normalize(a) || !normalize(b)) return true;
 
@@ -126,7 +126,11 @@ bool conesDisjoint(Cone a, Cone b) {
 
 	if(isHalfTurn(a) || isHalfTurn(b)) return false;
 
-	return !coneContains(a, b.u) && !coneContains(a, b.v) && !coneContains(b, a.u) && !coneContains(b, a.v);
+	const auto contains = [](const Cone& cone, Point w) {
+		return cross(cone.u, w) >= 0.0 && cross(w, cone.v) >= 0.0 && (dot(w, cone.u) > 0.0 || dot(w, cone.v) > 0.0);
+	};
+
+	return !contains(a, b.u) && !contains(a, b.v) && !contains(b, a.u) && !contains(b, a.v);
 }
 
 // Recursive subdivision of a curve pair, in hasSimpleWinding's order and with its budget (the
