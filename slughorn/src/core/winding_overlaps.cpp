@@ -222,7 +222,7 @@ bool WindingOverlapTest::anyCurvesMeet(double tolerance) {
 	for(std::size_t i = 0; i < count; i++) {
 		const Box& box = _boxes[i];
 
-		_entries[i] = heights < widths ? Entry{box.minY, box.maxY, i} : Entry{box.minX, box.maxX, i};
+		_entries[i] = heights < widths ? Entry{box.minY, box.maxY, box.minX, box.maxX, i} : Entry{box.minX, box.maxX, box.minY, box.maxY, i};
 	}
 
 	std::sort(_entries.begin(), _entries.end(), [](const Entry& a, const Entry& b) { return a.lo < b.lo; });
@@ -232,10 +232,12 @@ bool WindingOverlapTest::anyCurvesMeet(double tolerance) {
 	for(std::size_t i = 0; i < count; i++) {
 		const Entry& a = _entries[i];
 
+		// Sorted by lo, the boxes overlap along the sweep axis exactly while this loop runs, so
+		// only the other axis is left of boxesOverlap().
 		for(std::size_t j = i + 1; j < count && _entries[j].lo <= a.hi + tolerance; j++) {
 			const Entry& b = _entries[j];
 
-			if(!boxesOverlap(_boxes[a.curve], _boxes[b.curve], tolerance)) continue;
+			if(!(a.otherLo <= b.otherHi + tolerance && b.otherLo <= a.otherHi + tolerance)) continue;
 			if(test.meetOverlapping({_curves[a.curve]}, {_curves[b.curve]}, _next[a.curve] == b.curve, _next[b.curve] == a.curve))
 				return true;
 		}

@@ -41,10 +41,12 @@ private:
 	bool anyCurvesMeet(double tolerance);
 	bool regionWindingsUniform(const Curves& curves);
 
-	// Sweep entry: a curve's box extent along the sweep axis.
+	// Sweep entry: a curve's box extent along the sweep axis and the other one.
 	struct Entry {
 		double lo;
 		double hi;
+		double otherLo;
+		double otherHi;
 		std::size_t curve;
 	};
 
