@@ -43,9 +43,15 @@ void uniformBands(uint32_t n, AxisRange span, AxisBands& bands) {
 	bands.scale = size > 0 ? cv(double(n) / size) : 0;
 	bands.offset = size > 0 ? cv(-span.lo * double(n) / size) : 0;
 
+	// Each boundary once: a band's upper edge is the next one's lower edge.
+	double lower = uniformBoundary(span, n, 0);
+
 	for(uint32_t j = 0; j < n; j++) {
-		bands.lower.push_back(uniformBoundary(span, n, j));
-		bands.upper.push_back(uniformBoundary(span, n, j + 1));
+		const double upper = uniformBoundary(span, n, j + 1);
+
+		bands.lower.push_back(lower);
+		bands.upper.push_back(upper);
+		lower = upper;
 
 		if(j > 0) bands.splits.push_back(cv(double(j) / double(n)));
 	}
