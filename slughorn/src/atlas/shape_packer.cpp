@@ -118,13 +118,16 @@ bool ShapePacker::packBandBlock(const Shape& shape, const ShapeBands& bands, Pac
 			" band texels; a shape may use at most " + std::to_string(Atlas::MAX_BAND_BLOCK_TEXELS));
 	}
 
-	std::vector<uint16_t>& channels = chunk.bandChannels;
-	const std::size_t base = channels.size();
+	// The block is laid out in a buffer kept from shape to shape (cleared with a constant zero,
+	// which compiles to a memset, unlike the chunk vector's value fill), then appended.
+	const std::size_t channelCount = std::size_t(_blockTexels) * layout::CHANNELS;
 
-	channels.resize(base + std::size_t(_blockTexels) * layout::CHANNELS, 0);
+	if(_block.size() < channelCount) _block.resize(channelCount);
 
-	uint16_t* block = channels.data() + base;
+	uint16_t* block = _block.data();
 	uint32_t tableAt = 0;
+
+	std::fill_n(block, channelCount, uint16_t{0});
 
 	for(const AxisBands* axis : {&bands.y, &bands.x}) {
 		if(!axis->indirect) continue;
@@ -163,6 +166,8 @@ bool ShapePacker::packBandBlock(const Shape& shape, const ShapeBands& bands, Pac
 
 		for(std::size_t k = 0; k < stored.curves.size(); k++) refs[k] = u16(_curveRef[stored.curves[k]]);
 	}
+
+	chunk.bandChannels.insert(chunk.bandChannels.end(), block, block + channelCount);
 
 	chunk.stats.bands += bandCount;
 	chunk.stats.bandHeaderTexels += layout::headerTexels(bandCount);

@@ -81,6 +81,8 @@ private:
 	// Hash table over _stored: indices, NO_LIST where empty.
 	std::vector<uint32_t> _slots;
 	std::vector<BandHeader> _headers;
+	// The current block's channels before they are appended to the chunk.
+	std::vector<uint16_t> _block;
 	// Texels of the current block laid out so far.
 	uint32_t _blockTexels = 0;
 };
