@@ -9,6 +9,7 @@
 
 #include "bands/band_builder.hpp"
 #include "bands/band_cells.hpp"
+#include "core/winding_overlaps.hpp"
 #include "slughorn/atlas.hpp"
 
 namespace slughorn {
@@ -72,11 +73,16 @@ private:
 
 	Curves _local;
 	std::vector<uint32_t> _curveRef;
+	WindingOverlapTest _overlapTest;
 	BandBuilder _bandBuilder;
 	CellClassifier _cellClassifier;
 	std::vector<CellState> _cells;
 	std::vector<StoredList> _stored;
+	// Hash table over _stored: indices, NO_LIST where empty.
+	std::vector<uint32_t> _slots;
 	std::vector<BandHeader> _headers;
+	// The current block's channels before they are appended to the chunk.
+	std::vector<uint16_t> _block;
 	// Texels of the current block laid out so far.
 	uint32_t _blockTexels = 0;
 };
