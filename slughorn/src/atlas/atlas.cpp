@@ -489,13 +489,14 @@ Atlas Atlas::restore(BuiltParts parts) {
 
 	for(std::size_t i = 0; i < parts.shapes.size(); i++) {
 		const Shape& shape = parts.shapes[i];
-		const std::string name = "shape " + describe(shape.key);
+		// Named only when something fails: a read restores thousands of good shapes.
+		const auto name = [&] { return "shape " + describe(shape.key); };
 
-		if(shape.index != i) fail(name + " has index " + std::to_string(shape.index) + " at position " + std::to_string(i));
-		if(!atlas._shapeIndex.emplace(shape.key, i).second) fail(name + " appears twice");
+		if(shape.index != i) fail(name() + " has index " + std::to_string(shape.index) + " at position " + std::to_string(i));
+		if(!atlas._shapeIndex.emplace(shape.key, i).second) fail(name() + " appears twice");
 
 		for(const Curve& c : shape.curves)
-			if(!isFinite(c)) fail(name + " has a non-finite curve");
+			if(!isFinite(c)) fail(name() + " has a non-finite curve");
 
 		try {
 			(void)decodeBandBlock(shape, parts.textures.curveTexture, parts.textures.bandTexture);
