@@ -85,8 +85,12 @@ private:
 
 	Shape _shape;
 	std::vector<uint16_t> _bands;    // the band block, 4 channels per texel
-	std::vector<float> _curveTexels; // the shape's curve texels, 4 channels per texel
 	Curves _curves;
+	// Every band's list resolved to its curves, in list order (horizontal bands, then vertical):
+	// the banded path reads one contiguous run instead of a reference and two texels per curve.
+	Curves _listCurves;
+	std::vector<slug_t> _listReach;   // each one's max(x1, x2, x3) in a horizontal list, of y in a vertical
+	std::vector<uint32_t> _listStart; // band h's curves are [_listStart[h], _listStart[h + 1])
 	uint32_t _headerBase = 0;        // first header texel in the block
 	uint32_t _bandsY = 1;            // horizontal bands
 	uint32_t _tableX = 0;            // texel of the X indirection table

@@ -25,6 +25,33 @@ Sample finish(const coverage::RayState& state, bool evenOdd) {
 	return {coverage::combine(xcov, ycov, state), xcov, ycov, state.x.wgt, state.y.wgt, state.iters};
 }
 
+// The end of a list's walk: its first curve more than half a pixel behind the ray (every later
+// one is too). On the curves' precomputed maxima: rounding is monotonic, so max(p) - at is
+// exactly the shader's max(p - at).
+uint32_t walkEnd(const slug_t* reach, uint32_t begin, uint32_t end, slug_t at, slug_t ppu) {
+	while(begin != end && !coverage::behindRay(reach[begin] - at, ppu)) begin++;
+
+	return begin;
+}
+
+// Both rays through the curves [h, hEnd) of a horizontal list and [v, vEnd) of a vertical one,
+// as the shader walks them. `Keep` is Shape::windingOverlaps as a constant: most shapes have
+// none, and their loops then carry no crossing slots. Flattened: every call inlined, so that the
+// constant reaches the slot code.
+template <bool Keep>
+[[gnu::flatten]] Sample listCoverage(const Curve* h, const Curve* hEnd, const Curve* v, const Curve* vEnd, vec2 at, slug_t ppu, bool evenOdd) {
+	coverage::RayState state;
+
+	state.keep = Keep;
+	state.iters = uint32_t((hEnd - h) + (vEnd - v));
+
+	for(; h != hEnd; h++) coverage::addHorizontal(state, vec4(h->x1, h->y1, h->x2, h->y2) - vec4(at, at), vec2(h->x3, h->y3) - at, ppu);
+
+	for(; v != vEnd; v++) coverage::addVertical(state, vec4(v->x1, v->y1, v->x2, v->y2) - vec4(at, at), vec2(v->x3, v->y3) - at, ppu);
+
+	return finish(state, evenOdd);
+}
+
 uint16_t readU16(const std::vector<uint8_t>& bytes, std::size_t channel) {
 	return static_cast<uint16_t>(bytes[2 * channel] | (bytes[2 * channel + 1] << 8));
 }
@@ -68,25 +95,34 @@ Sampler decode(const Shape& shape, const Atlas::TextureData& curveTexture, const
 
 	for(std::size_t i = 0; i < sampler._bands.size(); i++) sampler._bands[i] = readU16(bandTexture.bytes, block.blockBase * layout::CHANNELS + i);
 
-	// Curve texels: every referenced curve needs its texel and the next (p3).
-	sampler._curveTexels.resize(std::size_t(block.curveTexels) * layout::CHANNELS);
+	// A reference names the texel of (p1, p2); p3 is the next texel's first two channels.
+	const auto curveAt = [&](uint32_t ref) {
+		float t[6];
 
-	if(block.curveTexels > 0)
-		std::memcpy(sampler._curveTexels.data(), curveTexture.bytes.data() + block.curveBase * 16, std::size_t(block.curveTexels) * 16);
+		std::memcpy(t, curveTexture.bytes.data() + (block.curveBase + ref) * 16, sizeof t);
 
+		return Curve{t[0], t[1], t[2], t[3], t[4], t[5]};
+	};
 	std::set<uint32_t> refs;
+
+	sampler._listStart.push_back(0);
 
 	for(uint32_t h = 0; h < block.bandsY + block.bandsX; h++) {
 		const Sampler::BandHeader list = sampler.header(h);
 
-		for(uint32_t i = 0; i < list.count; i++) refs.insert(sampler.curveRef(list.offset, i));
+		for(uint32_t i = 0; i < list.count; i++) {
+			const uint32_t ref = sampler.curveRef(list.offset, i);
+			const Curve c = curveAt(ref);
+
+			refs.insert(ref);
+			sampler._listCurves.push_back(c);
+			sampler._listReach.push_back(h < block.bandsY ? glm::max(glm::max(c.x1, c.x2), c.x3) : glm::max(glm::max(c.y1, c.y2), c.y3));
+		}
+
+		sampler._listStart.push_back(uint32_t(sampler._listCurves.size()));
 	}
 
-	for(uint32_t ref : refs) {
-		const float* t = &sampler._curveTexels[std::size_t(ref) * layout::CHANNELS];
-
-		sampler._curves.push_back({t[0], t[1], t[2], t[3], t[4], t[5]});
-	}
+	for(uint32_t ref : refs) sampler._curves.push_back(curveAt(ref));
 
 	return sampler;
 }
@@ -140,11 +176,6 @@ Sample Sampler::renderLocal(slug_t localX, slug_t localY, slug_t pixelsPerUnit) 
 Sample Sampler::renderLocalBanded(slug_t localX, slug_t localY, slug_t pixelsPerUnit) const {
 	if(_shape.empty()) return {};
 
-	coverage::RayState state;
-
-	state.keep = _shape.windingOverlaps;
-
-	const vec2 at(localX, localY);
 	const uint32_t bandY = bandIndex(localY, _shape.bandScaleY, _shape.bandOffsetY, _shape.bandMaxY, _shape.bandIndirectY, 0);
 	const uint32_t bandX = bandIndex(localX, _shape.bandScaleX, _shape.bandOffsetX, _shape.bandMaxX, _shape.bandIndirectX, _tableX);
 
@@ -171,39 +202,15 @@ Sample Sampler::renderLocalBanded(slug_t localX, slug_t localY, slug_t pixelsPer
 		if(fill >= 0) return {fill, fill, fill, 0, 0, 0};
 	}
 
-	const auto curveTexel = [&](uint32_t ref) {
-		const float* t = &_curveTexels[std::size_t(ref) * layout::CHANNELS];
+	const bool evenOdd = _shape.fillRule == FillRule::EvenOdd;
+	const Curve* const list = _listCurves.data();
+	const uint32_t h = _listStart[bandY];
+	const uint32_t v = _listStart[_bandsY + bandX];
+	const uint32_t hEnd = walkEnd(_listReach.data(), h, _listStart[bandY + 1], localX, pixelsPerUnit);
+	const uint32_t vEnd = walkEnd(_listReach.data(), v, _listStart[_bandsY + bandX + 1], localY, pixelsPerUnit);
 
-		return vec4(t[0], t[1], t[2], t[3]);
-	};
-
-	const BandHeader h = header(bandY);
-
-	for(uint32_t i = 0; i < h.count; i++) {
-		const uint32_t ref = curveRef(h.offset, i);
-		const vec4 p12 = curveTexel(ref) - vec4(at, at);
-		const vec2 p3 = vec2(curveTexel(ref + 1)) - at;
-
-		if(coverage::behindRay(glm::max(glm::max(p12.x, p12.z), p3.x), pixelsPerUnit)) break;
-
-		coverage::addHorizontal(state, p12, p3, pixelsPerUnit);
-		state.iters++;
-	}
-
-	const BandHeader v = header(_bandsY + bandX);
-
-	for(uint32_t i = 0; i < v.count; i++) {
-		const uint32_t ref = curveRef(v.offset, i);
-		const vec4 p12 = curveTexel(ref) - vec4(at, at);
-		const vec2 p3 = vec2(curveTexel(ref + 1)) - at;
-
-		if(coverage::behindRay(glm::max(glm::max(p12.y, p12.w), p3.y), pixelsPerUnit)) break;
-
-		coverage::addVertical(state, p12, p3, pixelsPerUnit);
-		state.iters++;
-	}
-
-	return finish(state, _shape.fillRule == FillRule::EvenOdd);
+	return _shape.windingOverlaps ? listCoverage<true>(list + h, list + hEnd, list + v, list + vEnd, vec2(localX, localY), pixelsPerUnit, evenOdd) :
+		listCoverage<false>(list + h, list + hEnd, list + v, list + vEnd, vec2(localX, localY), pixelsPerUnit, evenOdd);
 }
 
 Sample Sampler::renderSample(slug_t x, slug_t y, slug_t pixelsPerEm) const {
