@@ -1,7 +1,8 @@
 #pragma once
 
 // The fragment shader's coverage math, written with GLM so that it reads line for line like
-// shaders/slug_coverage.glsl. Any change here is a change there.
+// shaders/slug_coverage.glsl (but for pastPixel(), a CPU-only shortcut with the same results).
+// Any other change here is a change there.
 
 #include <glm/glm.hpp>
 
@@ -96,15 +97,20 @@ inline void addCrossing(Ray& ray, float r, float side, bool keep) {
 	ray.wgt = glm::max(ray.wgt, saturate(1.0f - glm::abs(r) * 2.0f));
 }
 
+// False when `code` claims a pair of crossings but y(t) = a t^2 - 2 b t + c has no real root
+// (disc = b^2 - a c): the curve bends toward the ray without reaching it, and the pair would cancel.
+inline bool crossesRay(uint code, float disc) {
+	return code != 0x0101u || disc > 0.0f;
+}
+
 // Roots t1 = (b - d) / a and t2 = (b + d) / a of y(t) = a t^2 - 2 b t + c for the crossings
 // `code` marks eligible, in the stable form: q = b + sign(b) d has no cancellation, one root is
 // q / a and the other c / q. The eligible root of a (nearly) straight curve is always c / q, so
-// no threshold on a is needed. False when the code claims a pair of crossings but there is no
-// real root: the curve bends toward the ray without reaching it, and the pair would cancel.
+// no threshold on a is needed. False when crossesRay() is.
 inline bool solveRoots(float a, float b, float c, uint code, vec2& t) {
 	const float disc = b * b - a * c;
 
-	if(code == 0x0101u && !(disc > 0.0f)) return false;
+	if(!crossesRay(code, disc)) return false;
 
 	// A single eligible crossing always exists; a disc rounded below zero is a double root.
 	const float d = glm::sqrt(glm::max(disc, 0.0f));
@@ -117,6 +123,37 @@ inline bool solveRoots(float a, float b, float c, uint code, vec2& t) {
 	return true;
 }
 
+// CPU only (the shader always solves): true when a curve lies wholly past the sample's pixel
+// along the ray (its coordinates there, relative to the sample, in [minAlong, maxAlong]), by
+// more than a solved crossing's rounding (under 1/1000 of maxAlong, for the roots of a near
+// tangent; 1/256 is allowed). Its crossings are then past the pixel, where every position counts
+// the same (addCrossing at r >= 0.5), so they need not be solved for.
+inline bool pastPixel(float minAlong, float maxAlong, float ppu) {
+	return (minAlong - maxAlong * (1.0f / 256.0f)) * ppu > 0.5f;
+}
+
+// The positions, in pixels along the ray, of the crossings `code` marks: y(t) = a t^2 - 2 b t + c
+// across the ray, p1, p2, p3 the control coordinates along it (all relative to the sample).
+// False when there are none (crossesRay). Past the pixel they are put at 1 pixel (pastPixel).
+inline bool crossings(float a, float b, float c, uint code, float p1, float p2, float p3, float ppu, vec2& r) {
+	if(pastPixel(glm::min(glm::min(p1, p2), p3), glm::max(glm::max(p1, p2), p3), ppu)) {
+		r = vec2(1.0f);
+
+		return crossesRay(code, b * b - a * c);
+	}
+
+	vec2 t;
+
+	if(!solveRoots(a, b, c, code, t)) return false;
+
+	const float ap = p1 - p2 * 2.0f + p3;
+	const float bp = p1 - p2;
+
+	r = vec2((ap * t.x - bp * 2.0f) * t.x + p1, (ap * t.y - bp * 2.0f) * t.y + p1) * ppu;
+
+	return true;
+}
+
 // Adds one curve to the horizontal ray (toward +x) of a sample at the origin: p12 = (p1, p2),
 // p3, all relative to the sample, in local units; ppu = pixels per local unit along x.
 inline void addHorizontal(RayState& s, vec4 p12, vec2 p3, float ppu) {
@@ -124,15 +161,9 @@ inline void addHorizontal(RayState& s, vec4 p12, vec2 p3, float ppu) {
 
 	if(code == 0u) return;
 
-	const float ay = p12.y - p12.w * 2.0f + p3.y;
-	const float by = p12.y - p12.w;
-	vec2 t;
+	vec2 r;
 
-	if(!solveRoots(ay, by, p12.y, code, t)) return;
-
-	const float ax = p12.x - p12.z * 2.0f + p3.x;
-	const float bx = p12.x - p12.z;
-	const vec2 r = vec2((ax * t.x - bx * 2.0f) * t.x + p12.x, (ax * t.y - bx * 2.0f) * t.y + p12.x) * ppu;
+	if(!crossings(p12.y - p12.w * 2.0f + p3.y, p12.y - p12.w, p12.y, code, p12.x, p12.z, p3.x, ppu, r)) return;
 
 	if((code & 1u) != 0u) addCrossing(s.x, r.x, 1.0f, s.keep);
 	if(code > 1u) addCrossing(s.x, r.y, -1.0f, s.keep);
@@ -145,15 +176,9 @@ inline void addVertical(RayState& s, vec4 p12, vec2 p3, float ppu) {
 
 	if(code == 0u) return;
 
-	const float ax = p12.x - p12.z * 2.0f + p3.x;
-	const float bx = p12.x - p12.z;
-	vec2 t;
+	vec2 r;
 
-	if(!solveRoots(ax, bx, p12.x, code, t)) return;
-
-	const float ay = p12.y - p12.w * 2.0f + p3.y;
-	const float by = p12.y - p12.w;
-	const vec2 r = vec2((ay * t.x - by * 2.0f) * t.x + p12.y, (ay * t.y - by * 2.0f) * t.y + p12.y) * ppu;
+	if(!crossings(p12.x - p12.z * 2.0f + p3.x, p12.x - p12.z, p12.x, code, p12.y, p12.w, p3.y, ppu, r)) return;
 
 	if((code & 1u) != 0u) addCrossing(s.y, r.x, -1.0f, s.keep);
 	if(code > 1u) addCrossing(s.y, r.y, 1.0f, s.keep);
