@@ -74,6 +74,16 @@ private:
 		uint32_t offset;
 	};
 
+	// What the samples on one ray line share: a row's local y (its horizontal band) or a column's
+	// local x (its vertical band). The band, whether a filter window stays in it (for the cell
+	// test), and in a frame the band list's curves solved across the line.
+	struct Line;
+
+	Line line(slug_t local, slug_t pixelsPerUnit, bool vertical) const;
+
+	// renderLocalBanded() for a sample on `row` and `column`.
+	Sample bandedSample(slug_t localX, slug_t localY, slug_t pixelsPerUnit, const Line& row, const Line& column) const;
+
 	// The band of a local coordinate on one axis, as the shader finds it.
 	uint32_t bandIndex(slug_t local, slug_t scale, slug_t offset, uint32_t max, bool indirect, uint32_t tableTexel) const;
 	// The band of an indirection slot, from the table at `tableTexel`.

@@ -1,8 +1,10 @@
 #pragma once
 
-// The fragment shader's coverage math, written with GLM so that it reads line for line like
-// shaders/slug_coverage.glsl (but for pastPixel(), a CPU-only shortcut with the same results).
-// Any other change here is a change there.
+// The fragment shader's coverage math, written with GLM so that it does what
+// shaders/slug_coverage.glsl does, operation for operation. Two differences, same results: a
+// curve's step across the ray (Across) is split from the step along it, so that the samples of
+// a frame's row or column share it (render.cpp), and pastPixel() skips a solve the result does
+// not depend on. Any other change here is a change there.
 
 #include <glm/glm.hpp>
 
@@ -97,8 +99,13 @@ inline void addCrossing(Ray& ray, float r, float side, bool keep) {
 	ray.wgt = glm::max(ray.wgt, saturate(1.0f - glm::abs(r) * 2.0f));
 }
 
-// False when `code` claims a pair of crossings but y(t) = a t^2 - 2 b t + c has no real root
-// (disc = b^2 - a c): the curve bends toward the ray without reaching it, and the pair would cancel.
+// The discriminant of y(t) = a t^2 - 2 b t + c, over 4.
+inline float discriminant(float a, float b, float c) {
+	return b * b - a * c;
+}
+
+// False when `code` claims a pair of crossings but y(t) has no real root (disc below or at 0):
+// the curve bends toward the ray without reaching it, and the pair would cancel.
 inline bool crossesRay(uint code, float disc) {
 	return code != 0x0101u || disc > 0.0f;
 }
@@ -108,7 +115,7 @@ inline bool crossesRay(uint code, float disc) {
 // q / a and the other c / q. The eligible root of a (nearly) straight curve is always c / q, so
 // no threshold on a is needed. False when crossesRay() is.
 inline bool solveRoots(float a, float b, float c, uint code, vec2& t) {
-	const float disc = b * b - a * c;
+	const float disc = discriminant(a, b, c);
 
 	if(!crossesRay(code, disc)) return false;
 
@@ -132,56 +139,79 @@ inline bool pastPixel(float minAlong, float maxAlong, float ppu) {
 	return (minAlong - maxAlong * (1.0f / 256.0f)) * ppu > 0.5f;
 }
 
-// The positions, in pixels along the ray, of the crossings `code` marks: y(t) = a t^2 - 2 b t + c
-// across the ray, p1, p2, p3 the control coordinates along it (all relative to the sample).
-// False when there are none (crossesRay). Past the pixel they are put at 1 pixel (pastPixel).
-inline bool crossings(float a, float b, float c, uint code, float p1, float p2, float p3, float ppu, vec2& r) {
-	if(pastPixel(glm::min(glm::min(p1, p2), p3), glm::max(glm::max(p1, p2), p3), ppu)) {
-		r = vec2(1.0f);
+// One curve across one ray, relative to the sample (y1, y2, y3 for the horizontal ray): the
+// root code and y(t) = a t^2 - 2 b t + c. The same for every sample on the ray's line.
+struct Across {
+	uint code;
+	float a;
+	float b;
+	float c;
+};
 
-		return crossesRay(code, b * b - a * c);
+inline Across across(float p1, float p2, float p3) {
+	return {calcRootCode(p1, p2, p3), p1 - p2 * 2.0f + p3, p1 - p2, p1};
+}
+
+// The positions, in pixels along the ray, of the roots t: p1, p2, p3 are the control
+// coordinates along it, relative to the sample.
+inline vec2 alongRay(vec2 t, float p1, float p2, float p3, float ppu) {
+	const float a = p1 - p2 * 2.0f + p3;
+	const float b = p1 - p2;
+
+	return vec2((a * t.x - b * 2.0f) * t.x + p1, (a * t.y - b * 2.0f) * t.y + p1) * ppu;
+}
+
+// Adds one curve's crossings to a ray: q across it, p1, p2, p3 along it; the crossing at root t1
+// changes the winding by `side`, at t2 by -side. `roots(t)` is solveRoots() on q, or the roots a
+// row of samples solved once; a curve past the pixel needs none.
+template <class Roots>
+inline void addCurve(Ray& ray, const Across& q, float p1, float p2, float p3, float ppu, float side, bool keep, Roots roots) {
+	if(q.code == 0u) return;
+
+	vec2 r = vec2(1.0f);
+
+	if(pastPixel(glm::min(glm::min(p1, p2), p3), glm::max(glm::max(p1, p2), p3), ppu)) {
+		if(!crossesRay(q.code, discriminant(q.a, q.b, q.c))) return;
 	}
 
-	vec2 t;
+	else {
+		vec2 t;
 
-	if(!solveRoots(a, b, c, code, t)) return false;
+		if(!roots(t)) return;
 
-	const float ap = p1 - p2 * 2.0f + p3;
-	const float bp = p1 - p2;
+		r = alongRay(t, p1, p2, p3, ppu);
+	}
 
-	r = vec2((ap * t.x - bp * 2.0f) * t.x + p1, (ap * t.y - bp * 2.0f) * t.y + p1) * ppu;
+	if((q.code & 1u) != 0u) addCrossing(ray, r.x, side, keep);
+	if(q.code > 1u) addCrossing(ray, r.y, -side, keep);
+}
 
-	return true;
+// Adds one curve to the horizontal ray (toward +x): q across it, x1, x2, x3 along it (relative
+// to the sample), roots as for addCurve().
+template <class Roots>
+inline void addHorizontal(RayState& s, const Across& q, float x1, float x2, float x3, float ppu, Roots roots) {
+	addCurve(s.x, q, x1, x2, x3, ppu, 1.0f, s.keep, roots);
 }
 
 // Adds one curve to the horizontal ray (toward +x) of a sample at the origin: p12 = (p1, p2),
 // p3, all relative to the sample, in local units; ppu = pixels per local unit along x.
 inline void addHorizontal(RayState& s, vec4 p12, vec2 p3, float ppu) {
-	const uint code = calcRootCode(p12.y, p12.w, p3.y);
+	const Across q = across(p12.y, p12.w, p3.y);
 
-	if(code == 0u) return;
-
-	vec2 r;
-
-	if(!crossings(p12.y - p12.w * 2.0f + p3.y, p12.y - p12.w, p12.y, code, p12.x, p12.z, p3.x, ppu, r)) return;
-
-	if((code & 1u) != 0u) addCrossing(s.x, r.x, 1.0f, s.keep);
-	if(code > 1u) addCrossing(s.x, r.y, -1.0f, s.keep);
+	addHorizontal(s, q, p12.x, p12.z, p3.x, ppu, [&](vec2& t) { return solveRoots(q.a, q.b, q.c, q.code, t); });
 }
 
 // The vertical ray (toward +y): the same with the axes swapped and the opposite sign, so both
 // rays agree on the winding's sign.
+template <class Roots>
+inline void addVertical(RayState& s, const Across& q, float y1, float y2, float y3, float ppu, Roots roots) {
+	addCurve(s.y, q, y1, y2, y3, ppu, -1.0f, s.keep, roots);
+}
+
 inline void addVertical(RayState& s, vec4 p12, vec2 p3, float ppu) {
-	const uint code = calcRootCode(p12.x, p12.z, p3.x);
+	const Across q = across(p12.x, p12.z, p3.x);
 
-	if(code == 0u) return;
-
-	vec2 r;
-
-	if(!crossings(p12.x - p12.z * 2.0f + p3.x, p12.x - p12.z, p12.x, code, p12.y, p12.w, p3.y, ppu, r)) return;
-
-	if((code & 1u) != 0u) addCrossing(s.y, r.x, -1.0f, s.keep);
-	if(code > 1u) addCrossing(s.y, r.y, 1.0f, s.keep);
+	addVertical(s, q, p12.y, p12.w, p3.y, ppu, [&](vec2& t) { return solveRoots(q.a, q.b, q.c, q.code, t); });
 }
 
 // True when a curve (relative to the sample) lies entirely more than half a pixel behind the

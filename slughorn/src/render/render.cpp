@@ -34,20 +34,63 @@ uint32_t walkEnd(const slug_t* reach, uint32_t begin, uint32_t end, slug_t at, s
 	return begin;
 }
 
+// A curve of a band list that crosses the ray line of a frame's row (horizontal list) or
+// column (vertical list): what addHorizontal() or addVertical() finds across that line, the
+// same for every sample on it, and its roots.
+struct LineCurve {
+	const Curve* curve;
+	coverage::Across q;
+	vec2 t;
+};
+
+// The curves of one list solved across `line` (the local y of a row, x of a column; `vertical`:
+// a vertical list), those that cross it, appended to `out`.
+void solveLine(const Curve* begin, const Curve* end, slug_t line, bool vertical, std::vector<LineCurve>& out) {
+	for(const Curve* c = begin; c != end; c++) {
+		LineCurve s{c, vertical ? coverage::across(c->x1 - line, c->x2 - line, c->x3 - line) : coverage::across(c->y1 - line, c->y2 - line, c->y3 - line),
+			vec2(0.0f)};
+
+		if(s.q.code != 0u && coverage::solveRoots(s.q.a, s.q.b, s.q.c, s.q.code, s.t)) out.push_back(s);
+	}
+}
+
+// A line's solved roots, for addCurve().
+struct LineRoots {
+	const LineCurve* s;
+
+	bool operator()(vec2& t) const {
+		t = s->t;
+
+		return true;
+	}
+};
+
 // Both rays through the curves [h, hEnd) of a horizontal list and [v, vEnd) of a vertical one,
-// as the shader walks them. `Keep` is Shape::windingOverlaps as a constant: most shapes have
-// none, and their loops then carry no crossing slots. Flattened: every call inlined, so that the
-// constant reaches the slot code.
+// as the shader walks them. With `solved`, the lists' crossing curves solved for the sample's
+// row [hs, hsEnd) and column [vs, vsEnd): the others add nothing. `Keep` is
+// Shape::windingOverlaps as a constant: most shapes have none, and their loops then carry no
+// crossing slots. Flattened: every call inlined, so that the constant reaches the slot code.
 template <bool Keep>
-[[gnu::flatten]] Sample listCoverage(const Curve* h, const Curve* hEnd, const Curve* v, const Curve* vEnd, vec2 at, slug_t ppu, bool evenOdd) {
+[[gnu::flatten]] Sample listCoverage(const Curve* h, const Curve* hEnd, const Curve* v, const Curve* vEnd, bool solved, const LineCurve* hs,
+	const LineCurve* hsEnd, const LineCurve* vs, const LineCurve* vsEnd, vec2 at, slug_t ppu, bool evenOdd) {
 	coverage::RayState state;
 
 	state.keep = Keep;
 	state.iters = uint32_t((hEnd - h) + (vEnd - v));
 
-	for(; h != hEnd; h++) coverage::addHorizontal(state, vec4(h->x1, h->y1, h->x2, h->y2) - vec4(at, at), vec2(h->x3, h->y3) - at, ppu);
+	if(solved) {
+		for(; hs != hsEnd && hs->curve < hEnd; hs++)
+			coverage::addHorizontal(state, hs->q, hs->curve->x1 - at.x, hs->curve->x2 - at.x, hs->curve->x3 - at.x, ppu, LineRoots{hs});
 
-	for(; v != vEnd; v++) coverage::addVertical(state, vec4(v->x1, v->y1, v->x2, v->y2) - vec4(at, at), vec2(v->x3, v->y3) - at, ppu);
+		for(; vs != vsEnd && vs->curve < vEnd; vs++)
+			coverage::addVertical(state, vs->q, vs->curve->y1 - at.y, vs->curve->y2 - at.y, vs->curve->y3 - at.y, ppu, LineRoots{vs});
+	}
+
+	else {
+		for(; h != hEnd; h++) coverage::addHorizontal(state, vec4(h->x1, h->y1, h->x2, h->y2) - vec4(at, at), vec2(h->x3, h->y3) - at, ppu);
+
+		for(; v != vEnd; v++) coverage::addVertical(state, vec4(v->x1, v->y1, v->x2, v->y2) - vec4(at, at), vec2(v->x3, v->y3) - at, ppu);
+	}
 
 	return finish(state, evenOdd);
 }
@@ -173,44 +216,67 @@ Sample Sampler::renderLocal(slug_t localX, slug_t localY, slug_t pixelsPerUnit) 
 	return finish(state, _shape.fillRule == FillRule::EvenOdd);
 }
 
-Sample Sampler::renderLocalBanded(slug_t localX, slug_t localY, slug_t pixelsPerUnit) const {
-	if(_shape.empty()) return {};
+struct Sampler::Line {
+	uint32_t band = 0;
+	bool inCell = false;
+	bool solved = false; // in a frame: [begin, end) are the list's curves that cross the line
+	const LineCurve* begin = nullptr;
+	const LineCurve* end = nullptr;
+};
 
-	const uint32_t bandY = bandIndex(localY, _shape.bandScaleY, _shape.bandOffsetY, _shape.bandMaxY, _shape.bandIndirectY, 0);
-	const uint32_t bandX = bandIndex(localX, _shape.bandScaleX, _shape.bandOffsetX, _shape.bandMaxX, _shape.bandIndirectX, _tableX);
+// Inlined into both callers, where `vertical` is a constant.
+[[gnu::always_inline]] inline Sampler::Line Sampler::line(slug_t local, slug_t pixelsPerUnit, bool vertical) const {
+	const slug_t scale = vertical ? _shape.bandScaleX : _shape.bandScaleY;
+	const slug_t offset = vertical ? _shape.bandOffsetX : _shape.bandOffsetY;
+	const uint32_t max = vertical ? _shape.bandMaxX : _shape.bandMaxY;
+	const bool indirect = vertical ? _shape.bandIndirectX : _shape.bandIndirectY;
+	const uint32_t table = vertical ? _tableX : 0;
+	Line l;
+
+	l.band = bandIndex(local, scale, offset, max, indirect, table);
 
 	// A constant cell: when the filter window (half a pixel each way on both rays) stays in it, no
 	// curve can cross the window and both rays would find the cell's winding. The window's ends
 	// are compared by band index or slot; slots are looked up only when they differ.
 	if(_cellBase != 0) {
-		const auto inCell = [&](slug_t local, slug_t scale, slug_t offset, uint32_t max, bool indirect, uint32_t tableTexel) {
-			const slug_t index = local * scale + offset;
-			const slug_t reach = 0.5f * scale / pixelsPerUnit;
+		const slug_t index = local * scale + offset;
+		const slug_t reach = 0.5f * scale / pixelsPerUnit;
 
-			// A window wider than half a band (or slot) seldom fits: not worth the lookups.
-			if(reach > 0.25f) return false;
+		// A window wider than half a band (or slot) seldom fits: not worth the lookups.
+		if(reach > 0.25f) return l;
 
-			const auto lo = uint32_t(glm::clamp(index - reach, 0.0f, cv(max)));
-			const auto hi = uint32_t(glm::clamp(index + reach, 0.0f, cv(max)));
+		const auto lo = uint32_t(glm::clamp(index - reach, 0.0f, cv(max)));
+		const auto hi = uint32_t(glm::clamp(index + reach, 0.0f, cv(max)));
 
-			return lo == hi || (indirect && slotBand(lo, tableTexel) == slotBand(hi, tableTexel));
-		};
-		const bool inX = inCell(localX, _shape.bandScaleX, _shape.bandOffsetX, _shape.bandMaxX, _shape.bandIndirectX, _tableX);
-		const bool inY = inCell(localY, _shape.bandScaleY, _shape.bandOffsetY, _shape.bandMaxY, _shape.bandIndirectY, 0);
-		const slug_t fill = inX && inY ? constantCell(bandX, bandY) : -1.0f;
-
-		if(fill >= 0) return {fill, fill, fill, 0, 0, 0};
+		l.inCell = lo == hi || (indirect && slotBand(lo, table) == slotBand(hi, table));
 	}
+
+	return l;
+}
+
+Sample Sampler::renderLocalBanded(slug_t localX, slug_t localY, slug_t pixelsPerUnit) const {
+	if(_shape.empty()) return {};
+
+	return bandedSample(localX, localY, pixelsPerUnit, line(localY, pixelsPerUnit, false), line(localX, pixelsPerUnit, true));
+}
+
+[[gnu::always_inline]] inline Sample Sampler::bandedSample(slug_t localX, slug_t localY, slug_t pixelsPerUnit, const Line& row, const Line& column) const {
+	const slug_t fill = row.inCell && column.inCell ? constantCell(column.band, row.band) : -1.0f;
+
+	if(fill >= 0) return {fill, fill, fill, 0, 0, 0};
 
 	const bool evenOdd = _shape.fillRule == FillRule::EvenOdd;
 	const Curve* const list = _listCurves.data();
-	const uint32_t h = _listStart[bandY];
-	const uint32_t v = _listStart[_bandsY + bandX];
-	const uint32_t hEnd = walkEnd(_listReach.data(), h, _listStart[bandY + 1], localX, pixelsPerUnit);
-	const uint32_t vEnd = walkEnd(_listReach.data(), v, _listStart[_bandsY + bandX + 1], localY, pixelsPerUnit);
+	const uint32_t h = _listStart[row.band];
+	const uint32_t v = _listStart[_bandsY + column.band];
+	const uint32_t hEnd = walkEnd(_listReach.data(), h, _listStart[row.band + 1], localX, pixelsPerUnit);
+	const uint32_t vEnd = walkEnd(_listReach.data(), v, _listStart[_bandsY + column.band + 1], localY, pixelsPerUnit);
+	const bool solved = row.solved && column.solved;
+	const vec2 at(localX, localY);
 
-	return _shape.windingOverlaps ? listCoverage<true>(list + h, list + hEnd, list + v, list + vEnd, vec2(localX, localY), pixelsPerUnit, evenOdd) :
-		listCoverage<false>(list + h, list + hEnd, list + v, list + vEnd, vec2(localX, localY), pixelsPerUnit, evenOdd);
+	return _shape.windingOverlaps ?
+		listCoverage<true>(list + h, list + hEnd, list + v, list + vEnd, solved, row.begin, row.end, column.begin, column.end, at, pixelsPerUnit, evenOdd) :
+		listCoverage<false>(list + h, list + hEnd, list + v, list + vEnd, solved, row.begin, row.end, column.begin, column.end, at, pixelsPerUnit, evenOdd);
 }
 
 Sample Sampler::renderSample(slug_t x, slug_t y, slug_t pixelsPerEm) const {
@@ -260,18 +326,69 @@ Grid Sampler::renderFrame(const GridFrame& frame, bool banded) const {
 	grid.pixels.resize(std::size_t(frame.width) * frame.height);
 
 	const slug_t ppu = cv(frame.pixelsPerEm * double(_shape.frameSize));
+	const auto pixelX = [&](uint32_t col) { return frame.left + (double(col) + 0.5) / frame.pixelsPerEm; };
+
+	const auto pixelY = [&](uint32_t row) { return frame.top - (double(row) + 0.5) / frame.pixelsPerEm; };
+
+	if(!banded) {
+		for(uint32_t row = 0; row < frame.height; row++) {
+			for(uint32_t col = 0; col < frame.width; col++) {
+				slug_t lx = 0;
+				slug_t ly = 0;
+
+				_shape.toLocal(pixelX(col), pixelY(row), lx, ly);
+				grid.at(row, col) = renderLocal(lx, ly, ppu).fill;
+			}
+		}
+
+		return grid;
+	}
+
+	// An empty shape covers nothing: the pixels stay 0.
+	if(_shape.empty()) return grid;
+
+	// toLocal maps each axis alone: a row's samples share the local y, so the horizontal band and
+	// everything across its ray line, and a column's the local x and the vertical band. Both are
+	// found, and the lists' roots solved, once per row and column, not per sample.
+	std::vector<Line> columns(frame.width);
+	std::vector<LineCurve> columnCurves;
+	std::vector<std::size_t> columnStart(std::size_t(frame.width) + 1, 0);
+	std::vector<slug_t> columnX(frame.width);
+	std::vector<LineCurve> rowCurves;
+	const auto solve = [&](Line& l, bool vertical, slug_t local, std::vector<LineCurve>& out) {
+		l = line(local, ppu, vertical);
+
+		const uint32_t list = vertical ? _bandsY + l.band : l.band;
+
+		solveLine(_listCurves.data() + _listStart[list], _listCurves.data() + _listStart[list + 1], local, vertical, out);
+		l.solved = true;
+	};
+
+	for(uint32_t col = 0; col < frame.width; col++) {
+		slug_t ly = 0;
+
+		_shape.toLocal(pixelX(col), frame.top, columnX[col], ly);
+		solve(columns[col], true, columnX[col], columnCurves);
+		columnStart[col + 1] = columnCurves.size();
+	}
+
+	for(uint32_t col = 0; col < frame.width; col++) {
+		columns[col].begin = columnCurves.data() + columnStart[col];
+		columns[col].end = columnCurves.data() + columnStart[col + 1];
+	}
 
 	for(uint32_t row = 0; row < frame.height; row++) {
-		const double y = frame.top - (double(row) + 0.5) / frame.pixelsPerEm;
+		slug_t lx = 0;
+		slug_t ly = 0;
+		Line r;
 
-		for(uint32_t col = 0; col < frame.width; col++) {
-			const double x = frame.left + (double(col) + 0.5) / frame.pixelsPerEm;
-			slug_t lx = 0;
-			slug_t ly = 0;
+		_shape.toLocal(frame.left, pixelY(row), lx, ly);
+		rowCurves.clear();
+		solve(r, false, ly, rowCurves);
+		r.begin = rowCurves.data();
+		r.end = rowCurves.data() + rowCurves.size();
 
-			_shape.toLocal(x, y, lx, ly);
-			grid.at(row, col) = (banded ? renderLocalBanded(lx, ly, ppu) : renderLocal(lx, ly, ppu)).fill;
-		}
+		for(uint32_t col = 0; col < frame.width; col++) grid.at(row, col) = bandedSample(columnX[col], ly, ppu, r, columns[col]).fill;
 	}
 
 	return grid;
