@@ -254,7 +254,8 @@ struct Sampler::Line {
 	return l;
 }
 
-Sample Sampler::renderLocalBanded(slug_t localX, slug_t localY, slug_t pixelsPerUnit) const {
+// Flattened: one body per sample, from the band lookups to the coverage.
+[[gnu::flatten]] Sample Sampler::renderLocalBanded(slug_t localX, slug_t localY, slug_t pixelsPerUnit) const {
 	if(_shape.empty()) return {};
 
 	return bandedSample(localX, localY, pixelsPerUnit, line(localY, pixelsPerUnit, false), line(localX, pixelsPerUnit, true));
