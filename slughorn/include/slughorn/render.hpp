@@ -37,8 +37,8 @@ struct Grid {
 	slug_t& at(uint32_t row, uint32_t col) { return pixels[static_cast<std::size_t>(row) * width + col]; }
 };
 
-// Per-shape decoding context: a copy of the shape's band block and curve texels, read exactly
-// as the shader reads them.
+// Per-shape decoding context: a copy of the shape's band block, and its band lists resolved to
+// the curve values the shader reads from the curve texels.
 class Sampler {
 public:
 	const Shape& shape() const noexcept { return _shape; }
