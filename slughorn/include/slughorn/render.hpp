@@ -37,8 +37,8 @@ struct Grid {
 	slug_t& at(uint32_t row, uint32_t col) { return pixels[static_cast<std::size_t>(row) * width + col]; }
 };
 
-// Per-shape decoding context: a copy of the shape's band block and curve texels, read exactly
-// as the shader reads them.
+// Per-shape decoding context: a copy of the shape's band block, and its band lists resolved to
+// the curve values the shader reads from the curve texels.
 class Sampler {
 public:
 	const Shape& shape() const noexcept { return _shape; }
@@ -74,6 +74,16 @@ private:
 		uint32_t offset;
 	};
 
+	// What the samples on one ray line share: a row's local y (its horizontal band) or a column's
+	// local x (its vertical band). The band, whether a filter window stays in it (for the cell
+	// test), and in a frame the band list's curves solved across the line.
+	struct Line;
+
+	Line line(slug_t local, slug_t pixelsPerUnit, bool vertical) const;
+
+	// renderLocalBanded() for a sample on `row` and `column`.
+	Sample bandedSample(slug_t localX, slug_t localY, slug_t pixelsPerUnit, const Line& row, const Line& column) const;
+
 	// The band of a local coordinate on one axis, as the shader finds it.
 	uint32_t bandIndex(slug_t local, slug_t scale, slug_t offset, uint32_t max, bool indirect, uint32_t tableTexel) const;
 	// The band of an indirection slot, from the table at `tableTexel`.
@@ -85,8 +95,12 @@ private:
 
 	Shape _shape;
 	std::vector<uint16_t> _bands;    // the band block, 4 channels per texel
-	std::vector<float> _curveTexels; // the shape's curve texels, 4 channels per texel
 	Curves _curves;
+	// Every band's list resolved to its curves, in list order (horizontal bands, then vertical):
+	// the banded path reads one contiguous run instead of a reference and two texels per curve.
+	Curves _listCurves;
+	std::vector<slug_t> _listReach;   // each one's max(x1, x2, x3) in a horizontal list, of y in a vertical
+	std::vector<uint32_t> _listStart; // band h's curves are [_listStart[h], _listStart[h + 1])
 	uint32_t _headerBase = 0;        // first header texel in the block
 	uint32_t _bandsY = 1;            // horizontal bands
 	uint32_t _tableX = 0;            // texel of the X indirection table
