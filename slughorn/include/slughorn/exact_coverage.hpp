@@ -41,7 +41,8 @@ int windingNumber(const Curves& curves, double x, double y);
 
 // True when no two curves meet (closer than 1e-9 of the extent) except neighbours at their
 // joint, and every region's winding number is 0 or one common +-1: then the coverage of any
-// region is |its integral of the winding number| under both fill rules.
+// region is |its integral of the winding number| under both fill rules. False when a curve is
+// not finite. The same test as !windingOverlaps (shape.hpp).
 bool hasSimpleWinding(const Curves& curves);
 
 // Where a curve crosses a horizontal line, and which way: +1 rising, -1 falling.

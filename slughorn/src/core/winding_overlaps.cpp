@@ -12,9 +12,9 @@ namespace slughorn {
 
 namespace {
 
-// The limits of exact::hasSimpleWinding, whose answer this must give: curves closer than this
-// fraction of the extent meet; a pair still undecided at this depth, or a shape whose pair tests
-// exceed the budget, counts as meeting.
+// Curves closer than this fraction of the extent meet; a pair still undecided at this depth, or
+// a shape whose pair tests exceed the budget, counts as meeting (so does a pathological shape:
+// the per-crossing fill rule and exact coverage's supersampled path are right for any shape).
 constexpr double MEETING_TOLERANCE = 1e-9;
 constexpr int MAX_MEETING_DEPTH = 60;
 constexpr std::size_t MAX_PAIR_TESTS = std::size_t{1} << 22;
@@ -133,8 +133,8 @@ bool conesDisjoint(Cone a, Cone b) {
 	return !contains(a, b.u) && !contains(a, b.v) && !contains(b, a.u) && !contains(b, a.v);
 }
 
-// Recursive subdivision of a curve pair, in hasSimpleWinding's order and with its budget (the
-// budget runs over the whole shape, so the order of the pairs and pieces decides when it ends).
+// Recursive subdivision of a curve pair with a budget (the budget runs over the whole shape, so
+// the order of the pairs and pieces decides when it ends).
 // Control boxes are computed once per piece.
 class MeetingTest {
 public:
@@ -323,8 +323,8 @@ bool WindingOverlapTest::overlaps(const Curves& localCurves, const CurveExtent& 
 		sum += _curves[i].p0.x + _curves[i].p0.y + _curves[i].p1.x + _curves[i].p1.y + _curves[i].p2.x + _curves[i].p2.y;
 	}
 
-	// windingNumber() skips non-finite curves where hasSimpleWinding does not.
-	if(!std::isfinite(sum)) return !exact::hasSimpleWinding(localCurves);
+	// A non-finite curve leaves the windings undefined: take the path that is right for any shape.
+	if(!std::isfinite(sum)) return true;
 
 	for(std::size_t k = 0; k < _contourStart.size(); k++) {
 		const std::size_t begin = _contourStart[k];

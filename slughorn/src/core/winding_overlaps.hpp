@@ -1,8 +1,8 @@
 #pragma once
 
-// Shape::windingOverlaps for the build: the same answer as !exact::hasSimpleWinding (the
-// definition FORMAT.md gives; test_winding_overlaps compares the two), with the work whose
-// answer is known skipped and the buffers kept from one shape to the next.
+// Shape::windingOverlaps for the build (and !exact::hasSimpleWinding for exact coverage): the
+// test FORMAT.md defines, with the work whose answer is known skipped and the buffers kept from
+// one shape to the next.
 
 #include <cstddef>
 #include <vector>
@@ -15,7 +15,8 @@ class WindingOverlapTest {
 public:
 	// Whether some region of the local curves has a winding number other than 0 and one common
 	// +-1, or two curves meet (closer than 1e-9 of the extent) other than neighbours at their
-	// joint. False for no curves. `extent` is exactExtent(localCurves) (the band builder has it).
+	// joint. False for no curves, true when a coordinate is not finite. `extent` is
+	// exactExtent(localCurves) (the band builder has it).
 	bool overlaps(const Curves& localCurves, const CurveExtent& extent);
 
 	// Em-space curve in double precision, and the box of its control points.

@@ -19,30 +19,15 @@ constexpr double MAX_CHORDS_PER_PIECE = 65536.0;
 // Depth limit of that halving; a piece this deep is flattened with at most MAX_CHORDS_PER_PIECE.
 constexpr int MAX_FLATTEN_DEPTH = 48;
 
-// Curves closer than this fraction of the shape's extent count as meeting; the shape then takes
-// the supersampled path, which is correct for any shape (only less exact at edges).
-constexpr double MEETING_TOLERANCE = 1e-9;
-
-// Depth limit of the curve-pair subdivision; a pair still undecided there counts as meeting.
-constexpr int MAX_MEETING_DEPTH = 60;
-
-// Budget of piece-pair tests for one shape; a pathological shape that exhausts it counts as
-// having meeting curves.
-constexpr std::size_t MAX_PAIR_TESTS = std::size_t{1} << 22;
-
 struct Point {
 	double x = 0;
 	double y = 0;
 };
 
-Point operator+(Point a, Point b) { return {a.x + b.x, a.y + b.y}; }
 Point operator-(Point a, Point b) { return {a.x - b.x, a.y - b.y}; }
-Point operator*(double s, Point a) { return {s * a.x, s * a.y}; }
 double cross(Point a, Point b) { return a.x * b.y - a.y * b.x; }
-double dot(Point a, Point b) { return a.x * b.x + a.y * b.y; }
 double length(Point a) { return std::hypot(a.x, a.y); }
 Point midpoint(Point a, Point b) { return {(a.x + b.x) * 0.5, (a.y + b.y) * 0.5}; }
-bool isZero(Point a) { return a.x == 0.0 && a.y == 0.0; }
 
 // One quadratic Bézier in double precision (em-space or pixel space).
 struct Quadratic {
@@ -75,9 +60,6 @@ Point secondDifference(const Quadratic& q) {
 	return {q.p0.x - 2.0 * q.p1.x + q.p2.x, q.p0.y - 2.0 * q.p1.y + q.p2.y};
 }
 
-// Largest distance of the curve from its chord segment: |p0 - 2 p1 + p2| / 4, at t = 1/2.
-double chordDeviation(const Quadratic& q) { return 0.25 * length(secondDifference(q)); }
-
 struct Box {
 	double minX = 0;
 	double minY = 0;
@@ -89,12 +71,6 @@ struct Box {
 Box controlBox(const Quadratic& q) {
 	return {std::min({q.p0.x, q.p1.x, q.p2.x}), std::min({q.p0.y, q.p1.y, q.p2.y}),
 		std::max({q.p0.x, q.p1.x, q.p2.x}), std::max({q.p0.y, q.p1.y, q.p2.y})};
-}
-
-// Whether two boxes, each grown by `margin`, overlap (touching counts).
-bool boxesOverlap(const Box& a, const Box& b, double margin) {
-	return a.minX <= b.maxX + margin && b.minX <= a.maxX + margin && a.minY <= b.maxY + margin &&
-		b.minY <= a.maxY + margin;
 }
 
 // The em-space curve in double precision.
@@ -427,258 +403,11 @@ void addQuadratic(AreaAccumulator& accumulator, const Quadratic& q, double flatn
 	accumulator.addLine(previous, q.p2);
 }
 
-// ---------------------------------------------------------------------------------------------
-// Simplicity: may |accumulated area| stand for the coverage?
-
-// A piece of one curve during the pair subdivision; it remembers whether it still holds the
-// curve's start or end, where a neighbouring curve of the contour legitimately meets it.
-struct CurvePiece {
-	Quadratic curve;
-	bool hasStart = true;
-	bool hasEnd = true;
-};
-
-// The halves of a piece.
-std::pair<CurvePiece, CurvePiece> splitPiece(const CurvePiece& piece) {
-	const auto [first, second] = splitHalf(piece.curve);
-
-	return {{first, piece.hasStart, false}, {second, false, piece.hasEnd}};
-}
-
-// Distance from p to the segment ab.
-double pointSegmentDistance(Point p, Point a, Point b) {
-	const Point ab = b - a;
-	const double lengthSquared = dot(ab, ab);
-	const double t = lengthSquared > 0.0 ? std::clamp(dot(p - a, ab) / lengthSquared, 0.0, 1.0) : 0.0;
-
-	return length(p - (a + t * ab));
-}
-
-// Distance between the segments ab and cd (0 when they cross).
-double segmentDistance(Point a, Point b, Point c, Point d) {
-	const double abc = cross(b - a, c - a);
-	const double abd = cross(b - a, d - a);
-	const double cda = cross(d - c, a - c);
-	const double cdb = cross(d - c, b - c);
-
-	if(((abc > 0.0 && abd < 0.0) || (abc < 0.0 && abd > 0.0)) && ((cda > 0.0 && cdb < 0.0) || (cda < 0.0 && cdb > 0.0)))
-		return 0.0;
-
-	return std::min({pointSegmentDistance(a, c, d), pointSegmentDistance(b, c, d), pointSegmentDistance(c, a, b),
-		pointSegmentDistance(d, a, b)});
-}
-
-// The cone, with its apex at one end of a piece, that holds the piece: spanned by the directions
-// to the other two control points.
-struct Cone {
-	Point u;
-	Point v;
-};
-
-Cone endCone(const Quadratic& q) { return {q.p1 - q.p2, q.p0 - q.p2}; }
-Cone startCone(const Quadratic& q) { return {q.p1 - q.p0, q.p2 - q.p0}; }
-
-// Gives a zero edge the other edge's direction and orders the edges counter-clockwise; false
-// when both are zero (the piece is its apex).
-bool normalize(Cone& cone) {
-	if(isZero(cone.u) && isZero(cone.v)) return false;
-	if(isZero(cone.u)) cone.u = cone.v;
-	if(isZero(cone.v)) cone.v = cone.u;
-	if(cross(cone.u, cone.v) < 0.0) std::swap(cone.u, cone.v);
-
-	return true;
-}
-
-// Whether direction w lies in a normalized cone narrower than a half-turn (closed).
-bool coneContains(const Cone& cone, Point w) {
-	return cross(cone.u, w) >= 0.0 && cross(w, cone.v) >= 0.0 && (dot(w, cone.u) > 0.0 || dot(w, cone.v) > 0.0);
-}
-
-// Whether two cones with the same apex share only the apex: then two pieces that meet at a
-// contour joint and leave it in these cones meet nowhere else.
-bool conesDisjoint(Cone a, Cone b) {
-	if(!normalize(a) || !normalize(b)) return true;
-
-	const auto isHalfTurn = [](const Cone& c) { return cross(c.u, c.v) == 0.0 && dot(c.u, c.v) < 0.0; };
-
-	if(isHalfTurn(a) || isHalfTurn(b)) return false;
-
-	return !coneContains(a, b.u) && !coneContains(a, b.v) && !coneContains(b, a.u) && !coneContains(b, a.v);
-}
-
-// Recursive subdivision of a curve pair: whether the pieces may meet anywhere except at the
-// joints they legitimately share (joinAB: a's end is b's start; joinBA: b's end is a's start).
-class MeetingTest {
-public:
-	explicit MeetingTest(double tolerance): tolerance_(tolerance) {}
-
-	bool meet(const CurvePiece& a, const CurvePiece& b, bool joinAB, bool joinBA, int depth = 0) {
-		if(++tests_ > MAX_PAIR_TESTS) return true;
-		if(!boxesOverlap(controlBox(a.curve), controlBox(b.curve), tolerance_)) return false;
-
-		const bool atAB = joinAB && a.hasEnd && b.hasStart;
-		const bool atBA = joinBA && b.hasEnd && a.hasStart;
-
-		if(atAB && !atBA) {
-			if(conesDisjoint(endCone(a.curve), startCone(b.curve))) return false;
-		}
-		else if(atBA && !atAB) {
-			if(conesDisjoint(endCone(b.curve), startCone(a.curve))) return false;
-		}
-		else if(!atAB) {
-			const double deviationA = chordDeviation(a.curve);
-			const double deviationB = chordDeviation(b.curve);
-
-			if(deviationA <= tolerance_ && deviationB <= tolerance_)
-				return segmentDistance(a.curve.p0, a.curve.p2, b.curve.p0, b.curve.p2) <=
-					deviationA + deviationB + tolerance_;
-		}
-
-		if(depth >= MAX_MEETING_DEPTH) return true;
-
-		const auto [a0, a1] = splitPiece(a);
-		const auto [b0, b1] = splitPiece(b);
-
-		return meet(a0, b0, joinAB, joinBA, depth + 1) || meet(a0, b1, joinAB, joinBA, depth + 1) ||
-			meet(a1, b0, joinAB, joinBA, depth + 1) || meet(a1, b1, joinAB, joinBA, depth + 1);
-	}
-
-private:
-	double tolerance_;
-	std::size_t tests_ = 0;
-};
-
-// The curves (em-space) grouped into contours, with each curve's successor in its contour.
-struct ContourSet {
-	std::vector<Quadratic> curves;
-	std::vector<std::size_t> contourStart; // one past the last entry is curves.size()
-	std::vector<std::size_t> next;         // successor index; NO_NEXT at the end of an open contour
-
-	static constexpr std::size_t NO_NEXT = std::numeric_limits<std::size_t>::max();
-};
-
-// Groups the curves into contours (splitContours) and links successors, closing a contour whose
-// last end is its first start.
-ContourSet buildContours(const Curves& curves) {
-	ContourSet set;
-
-	for(const Curves& contour : splitContours(curves)) {
-		const std::size_t start = set.curves.size();
-		const bool closed = contour.back().x3 == contour.front().x1 && contour.back().y3 == contour.front().y1;
-
-		set.contourStart.push_back(start);
-
-		for(std::size_t i = 0; i < contour.size(); i++) {
-			set.curves.push_back(toEm(contour[i]));
-			set.next.push_back(i + 1 < contour.size() ? start + i + 1 : (closed ? start : ContourSet::NO_NEXT));
-		}
-	}
-
-	return set;
-}
-
-// Whether any two curves meet other than neighbours at their shared joint (a sweep over the
-// control boxes sorted along the axis on which they are narrower in total, so fewer pairs
-// overlap in the sweep, then the pair subdivision).
-bool anyCurvesMeet(const ContourSet& set, double tolerance) {
-	struct Entry {
-		double lo;
-		double hi;
-		Box box;
-		std::size_t curve;
-	};
-
-	const std::size_t count = set.curves.size();
-	std::vector<Entry> entries(count);
-	double widths = 0;
-	double heights = 0;
-
-	for(std::size_t i = 0; i < count; i++) {
-		const Box box = controlBox(set.curves[i]);
-
-		entries[i] = {box.minX, box.maxX, box, i};
-		widths += box.maxX - box.minX;
-		heights += box.maxY - box.minY;
-	}
-
-	if(heights < widths) {
-		for(Entry& e : entries) {
-			e.lo = e.box.minY;
-			e.hi = e.box.maxY;
-		}
-	}
-
-	std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return a.lo < b.lo; });
-
-	MeetingTest test(tolerance);
-
-	for(std::size_t i = 0; i < count; i++) {
-		const Entry& a = entries[i];
-
-		for(std::size_t j = i + 1; j < count && entries[j].lo <= a.hi + tolerance; j++) {
-			const Entry& b = entries[j];
-
-			if(!boxesOverlap(a.box, b.box, tolerance)) continue;
-			if(test.meet({set.curves[a.curve]}, {set.curves[b.curve]}, set.next[a.curve] == b.curve, set.next[b.curve] == a.curve)) return true;
-		}
-	}
-
-	return false;
-}
-
-// With no curves meeting, every contour is a simple closed curve; the regions beside contour i
-// have winding W_i (the other contours' winding at a point of i) and W_i + o_i (o_i its
-// orientation). Whether all of those are 0 or one common s = +-1.
-bool regionWindingsUniform(const ContourSet& set) {
-	int sign = 0;
-
-	const auto admit = [&](int winding) {
-		if(winding == 0) return true;
-		if(winding != 1 && winding != -1) return false;
-		if(sign == 0) sign = winding;
-
-		return winding == sign;
-	};
-
-	const std::size_t contours = set.contourStart.size();
-
-	for(std::size_t c = 0; c < contours; c++) {
-		const std::size_t begin = set.contourStart[c];
-		const std::size_t end = c + 1 < contours ? set.contourStart[c + 1] : set.curves.size();
-		const Point origin = set.curves[begin].p0;
-		double area = 0;
-
-		for(std::size_t i = begin; i < end; i++) area += areaTerm(set.curves[i], origin);
-
-		if(area == 0.0) continue;
-
-		int outside = 0;
-
-		for(std::size_t i = 0; i < set.curves.size(); i++) {
-			if(i >= begin && i < end) continue;
-
-			// A curve whose control box the ray towards +x misses adds nothing.
-			const Box box = controlBox(set.curves[i]);
-
-			if(origin.y < box.minY || origin.y > box.maxY || origin.x > box.maxX) continue;
-
-			outside += windingContribution(set.curves[i], origin.x, origin.y);
-		}
-
-		if(!admit(outside) || !admit(outside + (area > 0.0 ? 1 : -1))) return false;
-	}
-
-	return true;
-}
-
 } // namespace
 
+// The build's overlap test (core/winding_overlaps) answers exactly this question.
 bool hasSimpleWinding(const Curves& curves) {
-	const ContourSet set = buildContours(curves);
-	const CurveExtent extent = exactExtent(curves);
-	const double tolerance = MEETING_TOLERANCE * std::max(extent.maxX - extent.minX, extent.maxY - extent.minY);
-
-	return !anyCurvesMeet(set, tolerance) && regionWindingsUniform(set);
+	return !windingOverlaps(curves);
 }
 
 namespace {
