@@ -155,39 +155,50 @@ bool slug_solveRoots(float a, float b, float c, uint code, out vec2 t) {
 	return true;
 }
 
-void slug_addHorizontal(inout SlugRays s, vec4 p12, vec2 p3, float ppu) {
+// A curve's crossings of the horizontal ray from the origin of p12 and p3 towards +x: their
+// codes (slug_calcRootCode: bit 0 a rising crossing at r.x, bit 8 a falling one at r.y; 0 none)
+// and their distances along the ray times ppu.
+uint slug_horizontalRoots(vec4 p12, vec2 p3, float ppu, out vec2 r) {
 	uint code = slug_calcRootCode(p12.y, p12.w, p3.y);
+	float ay = p12.y - p12.w * 2.0 + p3.y;
+	float by = p12.y - p12.w;
+	float ax = p12.x - p12.z * 2.0 + p3.x;
+	float bx = p12.x - p12.z;
+	vec2 t;
+	// Computed whatever the code (GPUs run both sides of a short branch anyway); masked after.
+	bool solved = slug_solveRoots(ay, by, p12.y, code, t) && code != 0u;
 
-	if(code == 0u) return;
+	r = vec2((ax * t.x - bx * 2.0) * t.x + p12.x, (ax * t.y - bx * 2.0) * t.y + p12.x) * ppu;
 
+	return solved ? code : 0u;
+}
+
+// The same for the vertical ray towards +y (bit 0 then counts -1, bit 8 +1).
+uint slug_verticalRoots(vec4 p12, vec2 p3, float ppu, out vec2 r) {
+	uint code = slug_calcRootCode(p12.x, p12.z, p3.x);
+	float ax = p12.x - p12.z * 2.0 + p3.x;
+	float bx = p12.x - p12.z;
 	float ay = p12.y - p12.w * 2.0 + p3.y;
 	float by = p12.y - p12.w;
 	vec2 t;
+	bool solved = slug_solveRoots(ax, bx, p12.x, code, t) && code != 0u;
 
-	if(!slug_solveRoots(ay, by, p12.y, code, t)) return;
+	r = vec2((ay * t.x - by * 2.0) * t.x + p12.y, (ay * t.y - by * 2.0) * t.y + p12.y) * ppu;
 
-	float ax = p12.x - p12.z * 2.0 + p3.x;
-	float bx = p12.x - p12.z;
-	vec2 r = vec2((ax * t.x - bx * 2.0) * t.x + p12.x, (ax * t.y - bx * 2.0) * t.y + p12.x) * ppu;
+	return solved ? code : 0u;
+}
+
+void slug_addHorizontal(inout SlugRays s, vec4 p12, vec2 p3, float ppu) {
+	vec2 r;
+	uint code = slug_horizontalRoots(p12, p3, ppu, r);
 
 	if((code & 1u) != 0u) slug_addCrossing(s.x, r.x, 1.0, s.keep);
 	if(code > 1u) slug_addCrossing(s.x, r.y, -1.0, s.keep);
 }
 
 void slug_addVertical(inout SlugRays s, vec4 p12, vec2 p3, float ppu) {
-	uint code = slug_calcRootCode(p12.x, p12.z, p3.x);
-
-	if(code == 0u) return;
-
-	float ax = p12.x - p12.z * 2.0 + p3.x;
-	float bx = p12.x - p12.z;
-	vec2 t;
-
-	if(!slug_solveRoots(ax, bx, p12.x, code, t)) return;
-
-	float ay = p12.y - p12.w * 2.0 + p3.y;
-	float by = p12.y - p12.w;
-	vec2 r = vec2((ay * t.x - by * 2.0) * t.x + p12.y, (ay * t.y - by * 2.0) * t.y + p12.y) * ppu;
+	vec2 r;
+	uint code = slug_verticalRoots(p12, p3, ppu, r);
 
 	if((code & 1u) != 0u) slug_addCrossing(s.y, r.x, -1.0, s.keep);
 	if(code > 1u) slug_addCrossing(s.y, r.y, 1.0, s.keep);
@@ -236,8 +247,8 @@ float slug_rayCoverage(SlugRay ray, bool evenOdd) {
 	return coverage + (edge + 0.5) * slug_filled(winding, evenOdd);
 }
 
-float slug_combine(float xcov, float ycov, SlugRays s) {
-	return clamp(max((xcov * s.x.wgt + ycov * s.y.wgt) / max(s.x.wgt + s.y.wgt, 1.0 / 65536.0), min(xcov, ycov)), 0.0, 1.0);
+float slug_combine(float xcov, float ycov, SlugRay x, SlugRay y) {
+	return clamp(max((xcov * x.wgt + ycov * y.wgt) / max(x.wgt + y.wgt, 1.0 / 65536.0), min(xcov, ycov)), 0.0, 1.0);
 }
 
 // Where a sample's bands are: the header texel base and both band indices.
@@ -370,5 +381,116 @@ float slug_coverage(vec2 local, vec2 ppu, vec4 bandXform, uvec4 data, out uint i
 	bool evenOdd = false;
 #endif
 
-	return slug_combine(slug_rayCoverage(s.x, evenOdd), slug_rayCoverage(s.y, evenOdd), s);
+	return slug_combine(slug_rayCoverage(s.x, evenOdd), slug_rayCoverage(s.y, evenOdd), s.x, s.y);
 }
+
+#ifdef OSGSLUG_TEXT
+// One band list walked by a ray from `at` shared by two samples half a filter unit either side of
+// it along the ray (ppu2: filter units, half pixels, per local unit): each crossing is placed
+// for both. `horizontal` picks the ray (towards +x, else +y).
+void slug_sharedRay(vec2 at, float ppu2, bool horizontal, uint base, uint curveBase, uvec2 list, bool keep, inout SlugRay before,
+	inout SlugRay after, inout uint iters) {
+	for(uint i = 0u; i < list.x; i += 4u) {
+		uvec4 refs = slug_bandTexel(base, list.y + i / 4u);
+		bool behind = false;
+
+		for(uint k = 0u; k < 4u && i + k < list.x; k++) {
+			vec4 p12 = slug_curveTexel(curveBase, refs[k]) - vec4(at, at);
+			vec2 p3 = slug_curveTexel(curveBase, refs[k] + 1u).xy - at;
+
+			// Behind the window of the sample before `at` too.
+			behind = (horizontal ? max(max(p12.x, p12.z), p3.x) : max(max(p12.y, p12.w), p3.y)) * ppu2 < -1.0;
+
+			if(behind) break;
+
+			vec2 r;
+			uint code = horizontal ? slug_horizontalRoots(p12, p3, ppu2, r) : slug_verticalRoots(p12, p3, ppu2, r);
+			// A horizontal ray's first root rises (+1), a vertical one's falls (-1).
+			float first = horizontal ? 1.0 : -1.0;
+
+			if((code & 1u) != 0u) {
+				slug_addCrossing(before, r.x + 0.5, first, keep);
+				slug_addCrossing(after, r.x - 0.5, first, keep);
+			}
+
+			if(code > 1u) {
+				slug_addCrossing(before, r.y + 0.5, -first, keep);
+				slug_addCrossing(after, r.y - 0.5, -first, keep);
+			}
+
+			iters++;
+		}
+
+		if(behind) break;
+	}
+}
+
+// Text mode's four samples: a 2 x 2 grid a quarter pixel from `local` along the local axes,
+// each filtered over half a pixel, so together they integrate the pixel more closely than one
+// sample. The two samples of a row share its horizontal ray (one band list, one root solve per
+// curve, the crossing placed for each) and the two of a column its vertical ray: the four cost
+// about two plain samples' curve work. Returns their mean coverage.
+float slug_textGridCoverage(vec2 local, vec2 ppu, vec4 bandXform, uvec4 data, out uint iters) {
+	SlugBands b = slug_findBands(local, bandXform, data);
+
+	iters = 0u;
+
+#ifdef OSGSLUG_CELLS
+	// The whole pixel's window in one constant cell: every sample's is.
+	float cellCoverage = slug_constantCell(local, ppu, bandXform, data, b);
+
+	if(cellCoverage >= 0.0) return cellCoverage;
+#endif
+
+#ifdef OSGSLUG_OVERLAPS
+	bool keep = (data.w & SLUG_OVERLAPS) != 0u;
+#else
+	bool keep = false;
+#endif
+#ifdef OSGSLUG_EVEN_ODD
+	bool evenOdd = (data.w & SLUG_EVEN_ODD) != 0u;
+#else
+	bool evenOdd = false;
+#endif
+
+	uint base = data.x;
+	uint curveBase = data.y;
+	vec2 ppu2 = ppu * 2.0;
+	vec2 quarter = 0.25 / ppu;
+	vec2 below = vec2(local.x, local.y - quarter.y);
+	vec2 above = vec2(local.x, local.y + quarter.y);
+	vec2 left = vec2(local.x - quarter.x, local.y);
+	vec2 right = vec2(local.x + quarter.x, local.y);
+	uint maxY = (data.z >> 8u) & 0xFFu;
+	uint maxX = data.z & 0xFFu;
+	// Samples: (left, below), (right, below), (left, above), (right, above); each has the
+	// horizontal ray of its row and the vertical ray of its column.
+	SlugRay belowLeft = slug_emptyRay();
+	SlugRay belowRight = slug_emptyRay();
+	SlugRay aboveLeft = slug_emptyRay();
+	SlugRay aboveRight = slug_emptyRay();
+	SlugRay leftBelow = slug_emptyRay();
+	SlugRay leftAbove = slug_emptyRay();
+	SlugRay rightBelow = slug_emptyRay();
+	SlugRay rightAbove = slug_emptyRay();
+
+	slug_sharedRay(below, ppu2.x, true, base, curveBase,
+		slug_bandHeader(base, b.headerBase, slug_bandIndex(below.y, bandXform.y, bandXform.w, maxY, SLUG_INDIRECT_Y, data, 0u)), keep, belowLeft, belowRight, iters);
+	slug_sharedRay(above, ppu2.x, true, base, curveBase,
+		slug_bandHeader(base, b.headerBase, slug_bandIndex(above.y, bandXform.y, bandXform.w, maxY, SLUG_INDIRECT_Y, data, 0u)), keep, aboveLeft, aboveRight, iters);
+	slug_sharedRay(left, ppu2.y, false, base, curveBase,
+		slug_bandHeader(base, b.headerBase, b.bandsY + slug_bandIndex(left.x, bandXform.x, bandXform.z, maxX, SLUG_INDIRECT_X, data, b.tableX)), keep, leftBelow,
+		leftAbove, iters);
+	slug_sharedRay(right, ppu2.y, false, base, curveBase,
+		slug_bandHeader(base, b.headerBase, b.bandsY + slug_bandIndex(right.x, bandXform.x, bandXform.z, maxX, SLUG_INDIRECT_X, data, b.tableX)), keep, rightBelow,
+		rightAbove, iters);
+
+	float sum = slug_combine(slug_rayCoverage(belowLeft, evenOdd), slug_rayCoverage(leftBelow, evenOdd), belowLeft, leftBelow);
+
+	sum += slug_combine(slug_rayCoverage(belowRight, evenOdd), slug_rayCoverage(rightBelow, evenOdd), belowRight, rightBelow);
+	sum += slug_combine(slug_rayCoverage(aboveLeft, evenOdd), slug_rayCoverage(leftAbove, evenOdd), aboveLeft, leftAbove);
+	sum += slug_combine(slug_rayCoverage(aboveRight, evenOdd), slug_rayCoverage(rightAbove, evenOdd), aboveRight, rightAbove);
+
+	return sum * 0.25;
+}
+#endif

@@ -56,25 +56,10 @@ vec4 slug_gradientColor(vec2 local) {
 uniform bool osgSlug_stemDarken;
 uniform float osgSlug_gamma;
 
-// Text mode: four samples on a rotated grid inside the footprint spanned by stepX and stepY
-// (a pixel, or a piece of one), each filtered over half of it (so together they integrate the
-// box more closely than one sample), then stem darkening (thickens partially covered edges:
-// c + c (1 - c) / 2) and the gamma exponent.
-const vec2 SLUG_TEXT_SAMPLES[4] = vec2[4](vec2(0.125, 0.375), vec2(-0.375, 0.125), vec2(-0.125, -0.375), vec2(0.375, -0.125));
-
-float slug_textCoverage(vec2 local, vec2 stepX, vec2 stepY, vec2 ppu, out uint iters) {
-	float sum = 0.0;
-
-	iters = 0u;
-
-	for(int i = 0; i < 4; i++) {
-		uint n;
-
-		sum += slug_coverage(local + stepX * SLUG_TEXT_SAMPLES[i].x + stepY * SLUG_TEXT_SAMPLES[i].y, ppu * 2.0, v_bandXform, v_shapeData, n);
-		iters += n;
-	}
-
-	float c = sum * 0.25;
+// Text mode: four samples per pixel (or piece of one; slug_textGridCoverage), then stem
+// darkening (thickens partially covered edges: c + c (1 - c) / 2) and the gamma exponent.
+float slug_textCoverage(vec2 local, vec2 ppu, out uint iters) {
+	float c = slug_textGridCoverage(local, ppu, v_bandXform, v_shapeData, iters);
 
 	if(osgSlug_stemDarken) c = c + c * (1.0 - c) * 0.5;
 
@@ -118,7 +103,7 @@ float slug_footprintCoverage(vec2 local, vec2 stepX, vec2 stepY, out uint iters)
 		vec2 at = local + major * ((i + 0.5) / pieces - 0.5);
 		uint n;
 #ifdef OSGSLUG_TEXT
-		sum += slug_textCoverage(at, pieceX, pieceY, ppu, n);
+		sum += slug_textCoverage(at, ppu, n);
 #else
 		sum += slug_coverage(at, ppu, v_bandXform, v_shapeData, n);
 #endif
@@ -167,7 +152,7 @@ void main() {
 #if defined(OSGSLUG_FOOTPRINT)
 	float coverage = slug_footprintCoverage(v_local, stepX, stepY, iters);
 #elif defined(OSGSLUG_TEXT)
-	float coverage = slug_textCoverage(v_local, stepX, stepY, ppu, iters);
+	float coverage = slug_textCoverage(v_local, ppu, iters);
 #else
 	float coverage = slug_coverage(v_local, ppu, v_bandXform, v_shapeData, iters);
 #endif

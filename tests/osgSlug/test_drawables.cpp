@@ -330,7 +330,7 @@ TEST(GlyphSwap, UniformDigitsSwapInPlace) {
 
 namespace {
 
-// Text mode: the GPU's four rotated-grid samples per pixel against exact coverage, plain, and
+// Text mode: the GPU's 2 x 2 grid of samples per pixel against exact coverage, plain, and
 // with stem darkening and gamma, which the shader applies to its average (c + c (1 - c) / 2, then
 // c^gamma), applied to the exact coverage.
 TEST(TextMode, MatchesExactCoverage) {
@@ -344,8 +344,8 @@ TEST(TextMode, MatchesExactCoverage) {
 	for(const double c : exact) darkened.push_back(std::pow(c + c * (1 - c) * 0.5, double(gamma)));
 
 	// The same for both paths (they draw the same pixels).
-	const slughorn::test::ErrorBounds plain{0.0075, 0.0195};
-	const slughorn::test::ErrorBounds withDarkening{0.0082, 0.025};
+	const slughorn::test::ErrorBounds plain{0.0016, 0.0046};
+	const slughorn::test::ErrorBounds withDarkening{0.0019, 0.0066};
 
 	for(Path path : {Path::SSBO, Path::GL3}) {
 		for(const bool darken : {false, true}) {

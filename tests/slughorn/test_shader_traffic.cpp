@@ -93,8 +93,11 @@ TEST(ShaderTraffic, ConstantCellReadsOneTexel) {
 	// 4 px per unit: the window reaches half a band, so both lists are walked as with one band.
 	expectTraffic(model.coverage(*square.shape, 0.375f, 0.375f, 4.0f, 4.0f), {.headers = 2, .lists = 2, .curveTexels = 8, .curves = 2, .chain = 4});
 
-	// Text mode: four independent samples, all in the constant cell.
-	expectTraffic(model.fragment(*square.shape, 0.375f, 0.375f, 100.0f, true), {.cells = 4, .chain = 1});
+	// Text mode: the pixel's window in the constant cell answers for its four samples.
+	expectTraffic(model.fragment(*square.shape, 0.375f, 0.375f, 100.0f, true), {.cells = 1, .chain = 1});
+
+	// At 4 px per unit: two rows and two columns, each walking its band's two curves.
+	expectTraffic(model.fragment(*square.shape, 0.375f, 0.375f, 4.0f, true), {.headers = 4, .lists = 4, .curveTexels = 16, .curves = 4, .chain = 4});
 }
 
 // Splits at 1/4 and 1/2 on x make that axis indirect (32 slots -> 3 bands): the band of a sample

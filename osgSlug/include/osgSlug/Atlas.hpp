@@ -89,8 +89,9 @@ void setLayerMask(osg::StateSet* stateSet, const std::vector<uint32_t>& words);
 // createDefaultStateSet(). Throws std::invalid_argument outside 0..6.
 void setDebugMode(osg::StateSet* stateSet, int mode);
 
-// Text rendering for every drawable under `stateSet` (user guide 16.2.3): four rotated-grid
-// samples per pixel, optional stem darkening, then coverage^gamma. Compiled in (OSGSLUG_TEXT)
+// Text rendering for every drawable under `stateSet` (user guide 16.2.3): four samples per
+// pixel on a 2 x 2 grid along the shape's axes, each row and column sharing one ray (about twice
+// a plain pixel's work), optional stem darkening, then coverage^gamma. Compiled in (OSGSLUG_TEXT)
 // only while on; `enabled = false` removes it. Throws std::invalid_argument unless gamma > 0.
 void setTextMode(osg::StateSet* stateSet, bool enabled, bool stemDarken = false, float gamma = 1.0f);
 

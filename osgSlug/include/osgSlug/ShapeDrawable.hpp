@@ -50,7 +50,7 @@ public:
 	// Shader storage binding of the layer buffer (the atlas' shape buffer is Atlas::SHAPE_BUFFER_BINDING).
 	static constexpr unsigned int LAYER_BUFFER_BINDING = 1;
 
-	ShapeDrawable(DrawPath path = SSBO);
+	explicit ShapeDrawable(DrawPath path = SSBO);
 	ShapeDrawable(Atlas* atlas, const slughorn::CompositeShape& composite, DrawPath path = SSBO);
 	// A copy of a compiled drawable is compiled into its own buffers and a shallow copy of the
 	// original's StateSet.
@@ -101,7 +101,7 @@ public:
 
 	// The SSBO path's layer buffer: one 4-element array (a LayerRecord) per layer, all in one
 	// shader storage buffer object, so that dirtying one re-uploads only that layer's range.
-	// Empty before compile() and while no context draws this drawable through the SSBO path.
+	// Empty before compile(), and for a GL3 drawable until some context draws it through SSBO.
 	const std::vector<osg::ref_ptr<osg::Vec4Array>>& getLayerBuffer() const;
 
 	// The layer a primitive (triangle) index of accept(PrimitiveFunctor) belongs to, e.g. from

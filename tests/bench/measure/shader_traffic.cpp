@@ -11,9 +11,6 @@ namespace slughorn::bench {
 
 namespace {
 
-// slug_fragment.glsl's SLUG_TEXT_SAMPLES, in pixels along screen x and y.
-constexpr float TEXT_SAMPLES[4][2] = {{0.125f, 0.375f}, {-0.375f, 0.125f}, {-0.125f, -0.375f}, {0.375f, -0.125f}};
-
 // slug_bandIndex's first step: the band (direct axis) or slot (indirect axis) of a coordinate.
 uint32_t indexOf(slug_t local, slug_t scale, slug_t offset, uint32_t max) {
 	return uint32_t(std::clamp(local * scale + offset, 0.0f, cv(max)));
@@ -41,13 +38,6 @@ uint32_t Traffic::totalFetches() const {
 	for(uint32_t n : fetches) total += n;
 
 	return total;
-}
-
-void Traffic::addIndependent(const Traffic& other) {
-	for(std::size_t k = 0; k < FETCH_KINDS; k++) fetches[k] += other.fetches[k];
-
-	curves += other.curves;
-	chain = std::max(chain, other.chain);
 }
 
 void SceneTraffic::add(const Traffic& fragment) {
@@ -110,6 +100,10 @@ float ShaderTrafficModel::curveChannel(std::size_t texel, uint32_t channel) cons
 }
 
 Traffic ShaderTrafficModel::coverage(const Shape& shape, slug_t localX, slug_t localY, slug_t ppuX, slug_t ppuY) const {
+	return traverse(shape, localX, localY, ppuX, ppuY, false);
+}
+
+Traffic ShaderTrafficModel::traverse(const Shape& shape, slug_t localX, slug_t localY, slug_t ppuX, slug_t ppuY, bool textGrid) const {
 	Traffic traffic;
 
 	if(shape.empty()) return traffic;
@@ -178,16 +172,21 @@ Traffic ShaderTrafficModel::coverage(const Shape& shape, slug_t localX, slug_t l
 	}
 
 	const uint32_t bandsY = shape.bandIndirectY ? slotBand(0, layout::INDIRECTION_SLOTS - 1) + 1 : shape.bandMaxY + 1;
+	// Text mode's rays are filtered over half a pixel and shared by two samples half a pixel
+	// apart: a curve is behind them both a whole filter unit behind the ray's origin.
+	const slug_t walkPpuX = textGrid ? ppuX * 2.0f : ppuX;
+	const slug_t walkPpuY = textGrid ? ppuY * 2.0f : ppuY;
+	const slug_t behindLimit = textGrid ? -1.0f : -0.5f;
 
-	// One band's list, walked until its count or the first curve wholly behind the ray.
-	const auto walk = [&](uint32_t header, uint32_t bandLevel, bool horizontal) {
+	// One band's list from `origin` along the ray, walked until its count or the first curve
+	// wholly behind the ray.
+	const auto walk = [&](uint32_t header, uint32_t bandLevel, bool horizontal, slug_t origin) {
 		const std::size_t headerTexel = block + headerBase + header / layout::HEADERS_PER_TEXEL;
 		const uint32_t channel = header % layout::HEADERS_PER_TEXEL * 2;
 		const uint32_t count = bandChannel(headerTexel, channel);
 		const uint32_t list = bandChannel(headerTexel, channel + 1);
 		const uint32_t headerLevel = fetch(Fetch::BandHeader, std::max(bandLevel, gate));
-		const slug_t local = horizontal ? localX : localY;
-		const slug_t ppu = horizontal ? ppuX : ppuY;
+		const slug_t ppu = horizontal ? walkPpuX : walkPpuY;
 		// The level of the value that decided the walk goes on: the count, then each curve.
 		uint32_t decided = headerLevel;
 
@@ -203,32 +202,45 @@ Traffic ShaderTrafficModel::coverage(const Shape& shape, slug_t localX, slug_t l
 				decided = fetch(Fetch::CurveTexel, std::max(refsLevel, decided));
 				fetch(Fetch::CurveTexel, decided - 1);
 
-				// coverage::behindRay on max(p1, p2, p3) along the ray, relative to the sample.
-				const slug_t along = std::max({curveChannel(curve, first) - local, curveChannel(curve, first + 2) - local, curveChannel(curve + 1, first) - local});
+				// coverage::behindRay on max(p1, p2, p3) along the ray, relative to its origin.
+				const slug_t along = std::max({curveChannel(curve, first) - origin, curveChannel(curve, first + 2) - origin, curveChannel(curve + 1, first) - origin});
 
-				if(along * ppu < -0.5f) return;
+				if(along * ppu < behindLimit) return;
 
 				traffic.curves++;
 			}
 		}
 	};
 
-	walk(bandY, levelY, true);
-	walk(bandsY + bandX, levelX, false);
+	if(!textGrid) {
+		walk(bandY, levelY, true, localX);
+		walk(bandsY + bandX, levelX, false, localY);
+
+		return traffic;
+	}
+
+	// slug_textGridCoverage: a horizontal ray from each of two rows a quarter pixel below and
+	// above the sample, a vertical one from each of two columns left and right of it, each in
+	// the band of its own row or column.
+	for(const slug_t side : {-0.25f, 0.25f}) {
+		const uint32_t slot = indexOf(localY + side / ppuY, shape.bandScaleY, shape.bandOffsetY, shape.bandMaxY);
+		const uint32_t level = shape.bandIndirectY ? fetch(Fetch::IndirectionSlot, 0) : 0u;
+
+		walk(shape.bandIndirectY ? slotBand(0, slot) : slot, level, true, localX);
+	}
+
+	for(const slug_t side : {-0.25f, 0.25f}) {
+		const uint32_t slot = indexOf(localX + side / ppuX, shape.bandScaleX, shape.bandOffsetX, shape.bandMaxX);
+		const uint32_t level = shape.bandIndirectX ? fetch(Fetch::IndirectionSlot, 0) : 0u;
+
+		walk(bandsY + (shape.bandIndirectX ? slotBand(tableX, slot) : slot), level, false, localY);
+	}
 
 	return traffic;
 }
 
 Traffic ShaderTrafficModel::fragment(const Shape& shape, slug_t localX, slug_t localY, slug_t ppu, bool textMode) const {
-	if(!textMode) return coverage(shape, localX, localY, ppu, ppu);
-
-	Traffic traffic;
-	const slug_t step = 1.0f / ppu;
-
-	for(const auto& sample : TEXT_SAMPLES)
-		traffic.addIndependent(coverage(shape, localX + step * sample[0], localY + step * sample[1], ppu * 2.0f, ppu * 2.0f));
-
-	return traffic;
+	return traverse(shape, localX, localY, ppu, ppu, textMode);
 }
 
 void ShaderTrafficModel::addComposite(SceneTraffic& scene, const CompositeShape& composite, double originX, double originY, uint32_t width,

@@ -48,8 +48,6 @@ struct Traffic {
 
 	uint32_t totalFetches() const;
 
-	// Adds an evaluation that depends on none of this one's fetches (another text-mode sample).
-	void addIndependent(const Traffic& other);
 };
 
 // Sums over the fragments of a scene.
@@ -85,7 +83,8 @@ public:
 	Traffic coverage(const Shape& shape, slug_t localX, slug_t localY, slug_t ppuX, slug_t ppuY) const;
 
 	// One fragment of an unrotated, unskewed layer (ppu pixels per local unit on both axes):
-	// one coverage call, or text mode's four samples.
+	// one coverage call, or text mode's grid (slug_textGridCoverage: one constant-cell test,
+	// two horizontal and two vertical band walks).
 	Traffic fragment(const Shape& shape, slug_t localX, slug_t localY, slug_t ppu, bool textMode) const;
 
 	// Every fragment the quads of `composite` shade when it is drawn 2D, one object unit per
@@ -97,6 +96,8 @@ public:
 		bool textMode) const;
 
 private:
+	// slug_coverage, or with `textGrid` slug_textGridCoverage, at a shape-local point.
+	Traffic traverse(const Shape& shape, slug_t localX, slug_t localY, slug_t ppuX, slug_t ppuY, bool textGrid) const;
 	uint32_t bandChannel(std::size_t texel, uint32_t channel) const;
 	float curveChannel(std::size_t texel, uint32_t channel) const;
 
