@@ -44,15 +44,11 @@ bool slug_layerVisible(uint layer) {
 
 // How far outside a shape's box a sample can still see it, per axis, in units of the pixel's
 // extent along that local axis (|grad local|, the fragment stage's 1 / ppu): half a pixel for
-// the plain filter; text mode's samples sit up to sqrt(0.125^2 + 0.375^2) = 0.395 from the
-// pixel center with windows a quarter wide; footprint pieces up to half a pixel apart with
-// windows up to half wide.
-#if defined(OSGSLUG_FOOTPRINT) && defined(OSGSLUG_TEXT)
-const float SLUG_FRINGE = 1.15;
-#elif defined(OSGSLUG_FOOTPRINT)
+// the plain filter, and for text mode's samples (a quarter pixel from the center along each
+// axis, with windows a quarter wide along their rays); footprint pieces up to half a pixel apart
+// with windows up to half wide.
+#if defined(OSGSLUG_FOOTPRINT)
 const float SLUG_FRINGE = 1.0;
-#elif defined(OSGSLUG_TEXT)
-const float SLUG_FRINGE = 0.65;
 #else
 const float SLUG_FRINGE = 0.5;
 #endif

@@ -120,7 +120,7 @@ TEST(ShaderTraffic, IndirectAxisAddsSlotFetchesBeforeTheCell) {
 }
 
 // A composite's fragments: the quad of a 10 px square (expand 0) dilated by 0.5625 px each side
-// (0.7125 in text mode) covers the 12 x 12 pixel centers from 4.5 to 15.5 when placed at (5, 5).
+// (in text mode too) covers the 12 x 12 pixel centers from 4.5 to 15.5 when placed at (5, 5).
 TEST(ShaderTraffic, CompositeShadesTheDilatedQuad) {
 	const Square square(1, 1);
 	const ShaderTrafficModel model(square.atlas);
@@ -137,6 +137,11 @@ TEST(ShaderTraffic, CompositeShadesTheDilatedQuad) {
 
 	model.addComposite(scene, composite, 0, 0, 64, 64, false);
 	EXPECT_EQ(scene.fragments, 144u);
+
+	bench::SceneTraffic text;
+
+	model.addComposite(text, composite, 0, 0, 64, 64, true);
+	EXPECT_EQ(text.fragments, 144u);
 
 	// Clipped by the viewport: 8 columns (4.5 .. 11.5) remain.
 	bench::SceneTraffic clipped;

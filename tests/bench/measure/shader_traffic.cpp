@@ -252,7 +252,7 @@ void ShaderTrafficModel::addComposite(SceneTraffic& scene, const CompositeShape&
 
 		// ShapeDrawable's em box grown by the layer's expand, on screen, dilated.
 		const double scale = layer.scale;
-		const double dilation = textMode ? TEXT_DILATION_PIXELS : PLAIN_DILATION_PIXELS;
+		const double dilation = DILATION_PIXELS;
 		const double left = originX + double(layer.transform.x) + (double(shape->bearingX) - double(layer.expand)) * scale - dilation;
 		const double right = originX + double(layer.transform.x) + (double(shape->bearingX) + double(shape->width) + double(layer.expand)) * scale + dilation;
 		const double bottom = originY + double(layer.transform.y) + (double(shape->bearingY) - double(shape->height) - double(layer.expand)) * scale - dilation;

@@ -69,11 +69,10 @@ struct SceneTraffic {
 
 class ShaderTrafficModel {
 public:
-	// How far the vertex stage dilates an unrotated, unskewed quad (slug_vertex.glsl's
-	// SLUG_FRINGE for the variant, plus SLUG_FRINGE_MARGIN).
+	// How far the vertex stage dilates an unrotated, unskewed quad, plain or in text mode
+	// (slug_vertex.glsl's SLUG_FRINGE without footprint pieces, plus SLUG_FRINGE_MARGIN).
 	static constexpr double FRINGE_MARGIN_PIXELS = 0.0625;
-	static constexpr double PLAIN_DILATION_PIXELS = 0.5 + FRINGE_MARGIN_PIXELS;
-	static constexpr double TEXT_DILATION_PIXELS = 0.65 + FRINGE_MARGIN_PIXELS;
+	static constexpr double DILATION_PIXELS = 0.5 + FRINGE_MARGIN_PIXELS;
 
 	// `atlas` must be built and outlive the model.
 	explicit ShaderTrafficModel(const Atlas& atlas);
