@@ -8,3 +8,7 @@ endif()
 add_executable(slughorn_fuzz_read fuzz_read.cpp)
 target_link_libraries(slughorn_fuzz_read PRIVATE slughorn $<BUILD_INTERFACE:slughorn_warnings>)
 target_link_options(slughorn_fuzz_read PRIVATE -fsanitize=fuzzer)
+
+add_executable(slughorn_fuzz_text_layout fuzz_text_layout.cpp)
+target_link_libraries(slughorn_fuzz_text_layout PRIVATE slughorn $<BUILD_INTERFACE:slughorn_warnings>)
+target_link_options(slughorn_fuzz_text_layout PRIVATE -fsanitize=fuzzer)

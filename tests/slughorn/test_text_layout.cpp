@@ -160,6 +160,13 @@ TEST(TextLayout, WrapsAtBreakOpportunitiesWithinTheMaximumWidth) {
 
 	// No wrapping without a width: one line, its spaces kept.
 	EXPECT_EQ(layout(text, shaper).lines.size(), 1u);
+	EXPECT_DOUBLE_EQ(layout(text + "  ", shaper).lines[0].advance, double(text.size() + 2));
+
+	// With one, the last line's end spaces go too (a found fuzz case: they made it too wide).
+	const Layout spaced = layout(text + "  ", shaper, options);
+
+	EXPECT_EQ(spaced.lines.back().end, text.size());
+	EXPECT_DOUBLE_EQ(spaced.lines.back().advance, 5.0);
 }
 
 TEST(TextLayout, AWordWiderThanTheLineBreaksBetweenClusters) {

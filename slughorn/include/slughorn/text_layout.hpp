@@ -81,7 +81,7 @@ struct PlacedGlyph {
 
 struct Line {
 	std::vector<PlacedGlyph> glyphs; // in visual order, left to right
-	std::size_t begin;               // bytes [begin, end) of the text; a wrapped line's breaking spaces are not in it
+	std::size_t begin;               // bytes [begin, end) of the text; with a width, its end spaces are not in it
 	std::size_t end;
 	double advance;                  // total advance in ems
 	double baseline;                 // y of its baseline: -index * lineHeight

@@ -111,9 +111,9 @@ Measure measure(const Paragraph& p, const detail::Bidi& bidi, const std::vector<
 }
 
 // The lines of a paragraph as codepoint ranges [first, last): at mandatory breaks and, with a
-// maximum width, greedily at the last break opportunity that fits (whitespace at a wrapped
-// line's end neither counts nor stays in the line); a cluster wider than the line on its own
-// breaks between clusters.
+// maximum width, greedily at the last break opportunity that fits (whitespace at a line's end
+// then neither counts nor stays in the line); a cluster wider than the line on its own breaks
+// between clusters.
 std::vector<std::pair<std::size_t, std::size_t>> breakLines(const Paragraph& p, const detail::Bidi& bidi, const std::vector<uint32_t>& scripts,
 	const Shaper& shaper, double maximumWidth) {
 	const std::size_t n = p.codepoints.size();
@@ -163,10 +163,11 @@ std::vector<std::pair<std::size_t, std::size_t>> breakLines(const Paragraph& p, 
 			if(breaks[i] == detail::BreakAfter::Allow) lastOpportunity = i;
 		}
 
-		// A mandatory break's separator (U+2028 and the like) draws nothing: it leaves the line with its spaces.
+		// A mandatory break's separator (U+2028 and the like) draws nothing: it leaves the line with
+		// its spaces. With a width, every line's end spaces go (they do not count against it).
 		const bool mandatory = !wrapped && end < n;
 
-		push(start, mandatory ? end - 1 : end, wrapped || mandatory);
+		push(start, mandatory ? end - 1 : end, wraps || mandatory);
 		start = end;
 	}
 
