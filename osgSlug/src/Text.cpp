@@ -5,6 +5,9 @@
 #include <stdexcept>
 #include <string_view>
 
+#include <osg/Notify>
+#include <slughorn/utf8.hpp>
+
 namespace osgSlug {
 
 Text::PixelAlign Text::pixelAlignFromEnvironment() {
@@ -42,7 +45,17 @@ void Text::setFontSize(slughorn::slug_t size) {
 }
 
 void Text::setText(const std::string& utf8) {
-	_text = utf8;
+	slughorn::Utf8Repair repaired = slughorn::repairUtf8(utf8);
+
+	if(!repaired.replacedAt.empty()) {
+		OSG_WARN << "osgSlug::Text::setText: malformed UTF-8 at byte " << repaired.replacedAt.front();
+
+		if(repaired.replacedAt.size() > 1) OSG_WARN << " (and " << repaired.replacedAt.size() - 1 << " more bytes)";
+
+		OSG_WARN << " replaced by U+FFFD" << std::endl;
+	}
+
+	_text = std::move(repaired.text);
 	layout();
 }
 
@@ -180,11 +193,16 @@ void Text::apply(slughorn::CompositeShape&& composite) {
 		[this](const slughorn::Layer& layer) { return getAtlas()->getShape(layer.key) != nullptr; });
 
 	if(!packed || !sameCount || !allPresent) {
+		const bool recompiles = isCompiled();
+
 		_composite = std::move(composite);
 
 		if(!packed) return;
 
 		compile();
+
+		// Changed after it was drawn: frames may overlap the next update (DrawThreadPerContext).
+		if(recompiles) markDynamic();
 		getOrCreateStateSet()->merge(*getAtlas()->getSharedStateSet());
 		dirtyLayers();
 

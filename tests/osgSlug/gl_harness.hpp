@@ -7,18 +7,40 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
 #include <osg/Geode>
 #include <osg/Image>
 #include <osg/Matrixd>
+#include <osg/Notify>
 #include <osgSlug/GL3ShapeDrawable.hpp>
 #include <osgSlug/HeadlessRenderer.hpp>
 #include <osgSlug/SSBOShapeDrawable.hpp>
 #include <slughorn/render.hpp>
 
 namespace osgSlug::test {
+
+// Collects what osg::notify says.
+class NoticeLog: public osg::NotifyHandler {
+public:
+	void notify(osg::NotifySeverity, const char* message) override {
+		std::lock_guard<std::mutex> lock(_mutex);
+
+		_text += message;
+	}
+
+	std::string text() {
+		std::lock_guard<std::mutex> lock(_mutex);
+
+		return _text;
+	}
+
+private:
+	std::mutex _mutex;
+	std::string _text;
+};
 
 // One renderer (EGL context + viewer) per size, kept for the whole test run.
 inline HeadlessRenderer& renderer(int width, int height) {

@@ -169,26 +169,6 @@ TEST(DrawPath, SwitchingAfterCompileKeepsTheLayers) {
 	EXPECT_LE(worstAgainstCpu(*hiddenSSBO, *text, TEXT_FRAME), 3);
 }
 
-// Collects what osg::notify says.
-class NoticeLog: public osg::NotifyHandler {
-public:
-	void notify(osg::NotifySeverity, const char* message) override {
-		std::lock_guard<std::mutex> lock(_mutex);
-
-		_text += message;
-	}
-
-	std::string text() {
-		std::lock_guard<std::mutex> lock(_mutex);
-
-		return _text;
-	}
-
-private:
-	std::mutex _mutex;
-	std::string _text;
-};
-
 std::size_t occurrences(const std::string& text, const std::string& what) {
 	std::size_t count = 0;
 

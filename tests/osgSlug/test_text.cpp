@@ -2,8 +2,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 
 #include <hb.h>
+#include <osg/Notify>
 #include <osg/Program>
 #include <osgSlug/Text.hpp>
 #include <slughorn/composite_render.hpp>
@@ -31,7 +33,7 @@ osgSlug::Font* sansFont() {
 		osg::ref_ptr<osgSlug::Font> f = new osgSlug::Font(SANS, atlas.get());
 
 		f->load();
-		f->load({0xE9, 0x3A9});
+		f->load({0xE9, 0x3A9, 0xFFFD});
 		f->loadText("fi");
 		f->loadText("\xD9\xAE\xD9\xAE\xD9\xAE");
 		f->loadText(MIXED_HEBREW);
@@ -43,6 +45,15 @@ osgSlug::Font* sansFont() {
 	}();
 
 	return font.get();
+}
+
+// The glyphs' keys in drawing order.
+std::vector<slughorn::Key> keysOf(const osgSlug::Text& text) {
+	std::vector<slughorn::Key> keys;
+
+	for(const slughorn::Layer& layer : text.getComposite().layers) keys.push_back(layer.key);
+
+	return keys;
 }
 
 double advanceSum(const std::vector<osgSlug::Font::ShapedGlyph>& glyphs) {
@@ -191,7 +202,41 @@ TEST(Text, Utf8MultiByteCharactersDrawTheirGlyphs) {
 	ASSERT_EQ(layers.size(), 2u);
 	EXPECT_EQ(layers[0].key, slughorn::Key(0xE9u));
 	EXPECT_EQ(layers[1].key, slughorn::Key(0x3A9u));
-	EXPECT_THROW(text->setText("\xC3"), std::invalid_argument);
+}
+
+// Text from users: a malformed byte draws U+FFFD, says where it was, and never throws (setText
+// runs in update callbacks).
+TEST(Text, MalformedUtf8DrawsReplacementCharacters) {
+	osg::ref_ptr<osgSlug::Text> text = new osgSlug::Text(sansFont());
+	osg::ref_ptr<NoticeLog> log = new NoticeLog;
+	osg::ref_ptr<osg::NotifyHandler> previous = osg::getNotifyHandler();
+
+	osg::setNotifyHandler(log.get());
+	EXPECT_NO_THROW(text->setText("a\xC3z"));
+	osg::setNotifyHandler(previous.get());
+
+	std::vector<slughorn::Key> expected = {slughorn::Key('a'), slughorn::Key(0xFFFDu), slughorn::Key('z')};
+
+	EXPECT_EQ(keysOf(*text), expected);
+	EXPECT_EQ(text->getText(), "a\xEF\xBF\xBDz");
+	EXPECT_NE(log->text().find("osgSlug::Text::setText: malformed UTF-8 at byte 1 replaced by U+FFFD"), std::string::npos) << log->text();
+}
+
+// A Text whose text changes may change every frame: DYNAMIC, whether it rewrote its layers in
+// place or recompiled for another glyph count (the recompile left the variance unset before).
+TEST(Text, ChangesAfterCompileMakeItDynamic) {
+	osg::ref_ptr<osgSlug::Text> inPlace = new osgSlug::Text(sansFont());
+	osg::ref_ptr<osgSlug::Text> recompiled = new osgSlug::Text(sansFont());
+
+	inPlace->setText("ab");
+	recompiled->setText("ab");
+	inPlace->setDataVariance(osg::Object::STATIC);
+	recompiled->setDataVariance(osg::Object::STATIC);
+
+	inPlace->setText("cd");
+	recompiled->setText("abc");
+	EXPECT_EQ(inPlace->getDataVariance(), osg::Object::DYNAMIC);
+	EXPECT_EQ(recompiled->getDataVariance(), osg::Object::DYNAMIC);
 }
 
 TEST(Text, AlignmentAndAnchorsFollowTheMetrics) {
@@ -370,15 +415,6 @@ TEST(Text, TenThousandUpdatesKeepMemoryFlat) {
 		other->getStateSet()->getTextureAttribute(osgSlug::Atlas::CURVE_TEXTURE_UNIT, osg::StateAttribute::TEXTURE));
 	EXPECT_EQ(text->getStateSet()->getTextureAttribute(osgSlug::Atlas::CURVE_TEXTURE_UNIT, osg::StateAttribute::TEXTURE),
 		font->getAtlas()->getSharedStateSet()->getTextureAttribute(osgSlug::Atlas::CURVE_TEXTURE_UNIT, osg::StateAttribute::TEXTURE));
-}
-
-// The glyphs' keys in drawing order, and their pen x.
-std::vector<slughorn::Key> keysOf(const osgSlug::Text& text) {
-	std::vector<slughorn::Key> keys;
-
-	for(const slughorn::Layer& layer : text.getComposite().layers) keys.push_back(layer.key);
-
-	return keys;
 }
 
 // Mixed directions come out in FriBiDi's order: digits after a Hebrew word join its

@@ -45,3 +45,19 @@ TEST(KeyText, DecodesUtf8Text) {
 	EXPECT_TRUE(slughorn::decodeUtf8("").empty());
 	EXPECT_THROW(slughorn::decodeUtf8("ok\xE2\x98"), std::invalid_argument);
 }
+
+// Each byte that starts no well-formed sequence becomes one U+FFFD; good sequences stay as they are.
+TEST(KeyText, RepairsMalformedUtf8ByteByByte) {
+	const slughorn::Utf8Repair clean = slughorn::repairUtf8("A\xC3\xA9");
+
+	EXPECT_EQ(clean.text, "A\xC3\xA9");
+	EXPECT_TRUE(clean.replacedAt.empty());
+
+	// A truncated 3-byte sequence (2 bytes), an overlong NUL, a lone continuation byte, a surrogate.
+	const slughorn::Utf8Repair bad = slughorn::repairUtf8("ok\xE2\x98!\xC0\x80x\x80\xED\xA0\x80");
+	const std::string fffd = "\xEF\xBF\xBD";
+
+	EXPECT_EQ(bad.text, "ok" + fffd + fffd + "!" + fffd + fffd + "x" + fffd + fffd + fffd + fffd);
+	EXPECT_EQ(bad.replacedAt, (std::vector<std::size_t>{2, 3, 5, 6, 8, 9, 10, 11}));
+	EXPECT_NO_THROW(slughorn::decodeUtf8(bad.text));
+}

@@ -10,8 +10,10 @@
 // Each glyph is one layer (key Font::glyphKey, transform = pen position, scale = font size); a
 // color glyph (Font::loadColor) expands into its composite's layers. setText() and the setters
 // rebuild the layout; when the layer count is unchanged only the layers that differ are
-// rewritten and uploaded, otherwise the drawable recompiles into buffers of the new size. The
-// atlas state is Atlas::getSharedStateSet()'s, merged by reference at each (re)compile: flags
+// rewritten and uploaded, otherwise the drawable recompiles into buffers of the new size; either
+// way the Text becomes DYNAMIC, so OSG finishes drawing it before the next update as
+// DrawThreadPerContext needs (set STATIC yourself for text that no longer changes). The atlas
+// state is Atlas::getSharedStateSet()'s, merged by reference at each (re)compile: flags
 // such as setTextMode() go on a parent or on the Text's own StateSet. Before the atlas is packed
 // only the layout is built; the first setter call after packTextures() compiles. A Text draws
 // through either drawable path (setDrawPath; SSBO by default, GL3 on contexts without GL 4.3).
@@ -49,7 +51,8 @@ public:
 	void setFontSize(slughorn::slug_t size);
 	slughorn::slug_t getFontSize() const { return _fontSize; }
 
-	// Throws std::invalid_argument for invalid UTF-8.
+	// Malformed UTF-8 is drawn as U+FFFD (one per bad byte), with a warning naming the first
+	// bad byte's offset; getText() returns the repaired text.
 	void setText(const std::string& utf8);
 	const std::string& getText() const { return _text; }
 

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -26,6 +27,15 @@ struct Utf8Decoding {
 	std::optional<std::size_t> malformedAt;
 };
 Utf8Decoding tryDecodeUtf8(std::string_view text);
+
+// `text` with every byte that starts no well-formed sequence (as tryDecodeUtf8 decodes them)
+// replaced by U+FFFD, and the offsets of the replaced bytes, for a warning: for text from users,
+// where a frame must not throw.
+struct Utf8Repair {
+	std::string text;
+	std::vector<std::size_t> replacedAt;
+};
+Utf8Repair repairUtf8(std::string_view text);
 
 // The codepoints of UTF-8 text; throws std::invalid_argument at the first malformed sequence,
 // naming its byte offset and quoting the text.

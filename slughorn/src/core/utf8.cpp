@@ -84,6 +84,27 @@ Utf8Decoding tryDecodeUtf8(std::string_view text) {
 	return decoding;
 }
 
+Utf8Repair repairUtf8(std::string_view text) {
+	// U+FFFD REPLACEMENT CHARACTER.
+	constexpr std::string_view REPLACEMENT = "\xEF\xBF\xBD";
+	Utf8Repair repair;
+
+	repair.text.reserve(text.size());
+
+	for(std::size_t at = 0; at < text.size();) {
+		const std::size_t start = at;
+
+		if(decodeOne(text, at)) repair.text.append(text.substr(start, at - start));
+		else {
+			repair.text.append(REPLACEMENT);
+			repair.replacedAt.push_back(start);
+			at = start + 1;
+		}
+	}
+
+	return repair;
+}
+
 std::vector<uint32_t> decodeUtf8(std::string_view text) {
 	Utf8Decoding decoding = tryDecodeUtf8(text);
 
