@@ -433,6 +433,9 @@ osg::BoundingBox ShapeDrawable::computeBoundingBox() const {
 }
 
 void ShapeDrawable::drawImplementation(osg::RenderInfo& renderInfo) const {
+	// Nothing to draw before compile() (no atlas may be set yet).
+	if(!_compiled) return;
+
 	osg::State& state = *renderInfo.getState();
 
 	// The shaders read osg_ModelViewProjectionMatrix, which OSG's GL2 build supplies only when

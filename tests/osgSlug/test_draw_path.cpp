@@ -169,6 +169,15 @@ TEST(DrawPath, SwitchingAfterCompileKeepsTheLayers) {
 	EXPECT_LE(worstAgainstCpu(*hiddenSSBO, *text, TEXT_FRAME), 3);
 }
 
+// A drawable in the scene before compile() (no atlas yet) draws nothing: no store is made.
+TEST(DrawPath, UncompiledDrawablesDrawNothing) {
+	osg::ref_ptr<osgSlug::ShapeDrawable> empty = new osgSlug::ShapeDrawable;
+	osg::ref_ptr<osg::Image> image = render(geodeOf(empty.get()).get(), View::ortho(TEXT_FRAME));
+
+	EXPECT_EQ(litPixels(*image), 0);
+	EXPECT_TRUE(empty->getLayerBuffer().empty());
+}
+
 std::size_t occurrences(const std::string& text, const std::string& what) {
 	std::size_t count = 0;
 

@@ -112,7 +112,7 @@ public:
 	std::size_t verticesPerLayer() const { return std::size_t(_stepsU + 1) * (_stepsV + 1); }
 
 	osg::BoundingBox computeBoundingBox() const override;
-	// Draws through the path that getDrawPath() gives on this context.
+	// Draws through the path that getDrawPath() gives on this context; nothing before compile().
 	void drawImplementation(osg::RenderInfo& renderInfo) const override;
 	// Triangles of every layer's quad or mesh in object space, for picking and intersection.
 	void accept(osg::PrimitiveFunctor& functor) const override;
