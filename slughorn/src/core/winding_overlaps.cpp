@@ -21,38 +21,7 @@ constexpr std::size_t MAX_PAIR_TESTS = std::size_t{1} << 22;
 
 constexpr std::size_t NO_NEXT = std::numeric_limits<std::size_t>::max();
 
-using Point = WindingOverlapTest::Point;
-using Quadratic = WindingOverlapTest::Quadratic;
-using Box = WindingOverlapTest::Box;
-
-Point operator+(Point a, Point b) { return {a.x + b.x, a.y + b.y}; }
-Point operator-(Point a, Point b) { return {a.x - b.x, a.y - b.y}; }
-Point operator*(double s, Point a) { return {s * a.x, s * a.y}; }
-double cross(Point a, Point b) { return a.x * b.y - a.y * b.x; }
-double dot(Point a, Point b) { return a.x * b.x + a.y * b.y; }
-double length(Point a) { return std::hypot(a.x, a.y); }
-Point midpoint(Point a, Point b) { return {(a.x + b.x) * 0.5, (a.y + b.y) * 0.5}; }
-bool isZero(Point a) { return a.x == 0.0 && a.y == 0.0; }
-
-Quadratic toEm(const Curve& c) {
-	return {{double(c.x1), double(c.y1)}, {double(c.x2), double(c.y2)}, {double(c.x3), double(c.y3)}};
-}
-
-Box controlBox(const Quadratic& q) {
-	return {std::min({q.p0.x, q.p1.x, q.p2.x}), std::min({q.p0.y, q.p1.y, q.p2.y}),
-		std::max({q.p0.x, q.p1.x, q.p2.x}), std::max({q.p0.y, q.p1.y, q.p2.y})};
-}
-
-// Whether two boxes, each grown by `margin`, overlap (touching counts).
-bool boxesOverlap(const Box& a, const Box& b, double margin) {
-	return a.minX <= b.maxX + margin && b.minX <= a.maxX + margin && a.minY <= b.maxY + margin &&
-		b.minY <= a.maxY + margin;
-}
-
-// Largest distance of the curve from its chord segment: |p0 - 2 p1 + p2| / 4, at t = 1/2.
-double chordDeviation(const Quadratic& q) {
-	return 0.25 * length({q.p0.x - 2.0 * q.p1.x + q.p2.x, q.p0.y - 2.0 * q.p1.y + q.p2.y});
-}
+using namespace geometry;
 
 // A piece of one curve during the pair subdivision; it remembers whether it still holds the
 // curve's start or end, where a neighbouring curve of the contour legitimately meets it.
@@ -62,14 +31,11 @@ struct CurvePiece {
 	bool hasEnd = true;
 };
 
-// The halves at t = 1/2 (de Casteljau).
+// The halves of a piece.
 std::pair<CurvePiece, CurvePiece> splitPiece(const CurvePiece& piece) {
-	const Quadratic& q = piece.curve;
-	const Point a = midpoint(q.p0, q.p1);
-	const Point b = midpoint(q.p1, q.p2);
-	const Point m = midpoint(a, b);
+	const auto [first, second] = splitHalf(piece.curve);
 
-	return {{{q.p0, a, m}, piece.hasStart, false}, {{m, b, q.p2}, false, piece.hasEnd}};
+	return {{first, piece.hasStart, false}, {second, false, piece.hasEnd}};
 }
 
 double pointSegmentDistance(Point p, Point a, Point b) {
@@ -192,15 +158,6 @@ private:
 	double _tolerance;
 	std::size_t _tests = 0;
 };
-
-// Twice-three-times the signed area term of one quadratic relative to `origin` (Green's theorem).
-double areaTerm(const Quadratic& q, Point origin) {
-	const Point a = q.p0 - origin;
-	const Point b = q.p1 - origin;
-	const Point c = q.p2 - origin;
-
-	return 2.0 * (cross(a, b) + cross(b, c)) + cross(a, c);
-}
 
 } // namespace
 

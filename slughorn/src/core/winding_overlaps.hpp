@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "core/quadratic_geometry.hpp"
 #include "slughorn/curve.hpp"
 
 namespace slughorn {
@@ -18,25 +19,6 @@ public:
 	// joint. False for no curves, true when a coordinate is not finite. `extent` is
 	// exactExtent(localCurves) (the band builder has it).
 	bool overlaps(const Curves& localCurves, const CurveExtent& extent);
-
-	// Em-space curve in double precision, and the box of its control points.
-	struct Point {
-		double x = 0;
-		double y = 0;
-	};
-
-	struct Quadratic {
-		Point p0;
-		Point p1;
-		Point p2;
-	};
-
-	struct Box {
-		double minX = 0;
-		double minY = 0;
-		double maxX = 0;
-		double maxY = 0;
-	};
 
 private:
 	bool anyCurvesMeet(double tolerance);
@@ -51,8 +33,8 @@ private:
 		std::size_t curve;
 	};
 
-	std::vector<Quadratic> _curves;
-	std::vector<Box> _boxes;
+	std::vector<geometry::Quadratic> _curves;
+	std::vector<geometry::Box> _boxes;
 	std::vector<std::size_t> _contourStart;
 	std::vector<std::size_t> _next;
 	std::vector<Entry> _entries;

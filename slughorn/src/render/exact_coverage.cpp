@@ -8,7 +8,11 @@
 #include <stdexcept>
 #include <utility>
 
+#include "core/quadratic_geometry.hpp"
+
 namespace slughorn::exact {
+
+using namespace geometry;
 
 namespace {
 
@@ -19,66 +23,9 @@ constexpr double MAX_CHORDS_PER_PIECE = 65536.0;
 // Depth limit of that halving; a piece this deep is flattened with at most MAX_CHORDS_PER_PIECE.
 constexpr int MAX_FLATTEN_DEPTH = 48;
 
-struct Point {
-	double x = 0;
-	double y = 0;
-};
-
-Point operator-(Point a, Point b) { return {a.x - b.x, a.y - b.y}; }
-double cross(Point a, Point b) { return a.x * b.y - a.y * b.x; }
-double length(Point a) { return std::hypot(a.x, a.y); }
-Point midpoint(Point a, Point b) { return {(a.x + b.x) * 0.5, (a.y + b.y) * 0.5}; }
-
-// One quadratic Bézier in double precision (em-space or pixel space).
-struct Quadratic {
-	Point p0;
-	Point p1;
-	Point p2;
-};
-
-// The point at parameter t (Bernstein form: exact endpoints at t = 0 and t = 1).
-Point evaluate(const Quadratic& q, double t) {
-	const double s = 1.0 - t;
-	const double w0 = s * s;
-	const double w1 = 2.0 * s * t;
-	const double w2 = t * t;
-
-	return {w0 * q.p0.x + w1 * q.p1.x + w2 * q.p2.x, w0 * q.p0.y + w1 * q.p1.y + w2 * q.p2.y};
-}
-
-// The halves at t = 1/2 (de Casteljau), sharing one computed midpoint.
-std::pair<Quadratic, Quadratic> splitHalf(const Quadratic& q) {
-	const Point a = midpoint(q.p0, q.p1);
-	const Point b = midpoint(q.p1, q.p2);
-	const Point m = midpoint(a, b);
-
-	return {{q.p0, a, m}, {m, b, q.p2}};
-}
-
-// p0 - 2 p1 + p2: half the constant second derivative, which sets the chord error.
-Point secondDifference(const Quadratic& q) {
-	return {q.p0.x - 2.0 * q.p1.x + q.p2.x, q.p0.y - 2.0 * q.p1.y + q.p2.y};
-}
-
-struct Box {
-	double minX = 0;
-	double minY = 0;
-	double maxX = 0;
-	double maxY = 0;
-};
-
-// The box of the control points, which contains the curve (convex hull property).
-Box controlBox(const Quadratic& q) {
-	return {std::min({q.p0.x, q.p1.x, q.p2.x}), std::min({q.p0.y, q.p1.y, q.p2.y}),
-		std::max({q.p0.x, q.p1.x, q.p2.x}), std::max({q.p0.y, q.p1.y, q.p2.y})};
-}
-
-// The em-space curve in double precision.
-Quadratic toEm(const Curve& c) {
-	return {{static_cast<double>(c.x1), static_cast<double>(c.y1)},
-		{static_cast<double>(c.x2), static_cast<double>(c.y2)},
-		{static_cast<double>(c.x3), static_cast<double>(c.y3)}};
-}
+using geometry::Box;
+using geometry::Point;
+using geometry::Quadratic;
 
 // The curve in pixel space (x right, y down, origin at the frame's top-left corner). The frame
 // origin is subtracted before scaling, so a frame far from the em origin loses nothing.
@@ -102,17 +49,6 @@ Curves boundingCurves(const Curves& curves) {
 	}
 
 	return kept;
-}
-
-// Twice-three-times the signed area term of one quadratic relative to `origin` (Green's theorem:
-// the integral of x dy - y dx is (2 (p0 x p1 + p1 x p2) + p0 x p2) / 3); summed and divided by 6
-// it gives the enclosed area.
-double areaTerm(const Quadratic& q, Point origin) {
-	const Point a = q.p0 - origin;
-	const Point b = q.p1 - origin;
-	const Point c = q.p2 - origin;
-
-	return 2.0 * (cross(a, b) + cross(b, c)) + cross(a, c);
 }
 
 // ---------------------------------------------------------------------------------------------
