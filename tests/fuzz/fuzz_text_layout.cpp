@@ -4,7 +4,6 @@
 // layout loses a letter or draws a character twice, places one outside its line, overlaps
 // lines, or lets a line that could wrap exceed the width. Build and run: ./build.sh fuzz [seconds].
 
-#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -15,41 +14,12 @@
 #include <slughorn/text_layout.hpp>
 #include <slughorn/utf8.hpp>
 
+#include "../slughorn/codepoint_shaper.hpp"
+
 namespace {
 
 using namespace slughorn::text;
-
-bool isMark(uint32_t c) {
-	return c >= 0x0300 && c <= 0x036F;
-}
-
-class CodepointShaper: public Shaper {
-public:
-	uint32_t script(uint32_t c) const override {
-		if(c >= 0x0590 && c <= 0x05FF) return scriptTag('H', 'e', 'b', 'r');
-		if(c >= 0x0600 && c <= 0x06FF) return scriptTag('A', 'r', 'a', 'b');
-		if(isMark(c)) return SCRIPT_INHERITED;
-		if((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z')) return scriptTag('L', 'a', 't', 'n');
-
-		return SCRIPT_COMMON;
-	}
-
-	std::vector<ShapedGlyph> shape(std::string_view context, const Run& run) const override {
-		if(run.begin > run.end || run.end > context.size() || run.direction == Direction::Auto) std::abort();
-
-		std::vector<ShapedGlyph> glyphs;
-		std::size_t at = run.begin;
-
-		for(const uint32_t c : slughorn::decodeUtf8(context.substr(run.begin, run.end - run.begin))) {
-			glyphs.push_back({c, uint32_t(at), isMark(c) ? 0.0 : 0.5, 0, 0, 0});
-			at += slughorn::utf8Length(c);
-		}
-
-		if(run.direction == Direction::RightToLeft) std::reverse(glyphs.begin(), glyphs.end());
-
-		return glyphs;
-	}
-};
+using slughorn::test::CodepointShaper;
 
 } // namespace
 
@@ -86,7 +56,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
 		for(const PlacedGlyph& g : line.glyphs) {
 			if(g.cluster < line.begin || g.cluster >= line.end || !clusters.insert(g.cluster).second) std::abort();
 
-			wide += !isMark(g.glyphIndex);
+			wide += !CodepointShaper::isMark(g.glyphIndex);
 		}
 
 		// Only a line of one spacing character may be wider than the width.

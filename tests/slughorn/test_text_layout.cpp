@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -13,55 +12,14 @@
 #include <slughorn/text_layout.hpp>
 #include <slughorn/utf8.hpp>
 
+#include "codepoint_shaper.hpp"
 #include "expect_error.hpp"
 
 namespace {
 
 using namespace slughorn::text;
 
-// One glyph per codepoint (glyph index = codepoint), `advance` ems wide (0 for combining marks);
-// right-to-left runs come out reversed, as HarfBuzz gives them. Records the runs it shapes.
-class CodepointShaper: public Shaper {
-public:
-	explicit CodepointShaper(double advance = 0.5): _advance(advance) {}
-
-	uint32_t script(uint32_t c) const override {
-		if(c >= 0x0590 && c <= 0x05FF) return scriptTag('H', 'e', 'b', 'r');
-		if(c >= 0x0600 && c <= 0x06FF) return scriptTag('A', 'r', 'a', 'b');
-		if(c >= 0x0300 && c <= 0x036F) return SCRIPT_INHERITED;
-		if((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z')) return scriptTag('L', 'a', 't', 'n');
-
-		return SCRIPT_COMMON;
-	}
-
-	std::vector<ShapedGlyph> shape(std::string_view context, const Run& run) const override {
-		runs.push_back({std::string(context.substr(run.begin, run.end - run.begin)), run});
-
-		std::vector<ShapedGlyph> glyphs;
-		std::size_t at = run.begin;
-
-		for(const uint32_t c : slughorn::decodeUtf8(context.substr(run.begin, run.end - run.begin))) {
-			const double advance = c >= 0x0300 && c <= 0x036F ? 0.0 : _advance;
-
-			glyphs.push_back({c, uint32_t(at), advance, 0, 0, 0});
-			at += slughorn::utf8Length(c);
-		}
-
-		if(run.direction == Direction::RightToLeft) std::reverse(glyphs.begin(), glyphs.end());
-
-		return glyphs;
-	}
-
-	struct Shaped {
-		std::string text;
-		Run run;
-	};
-
-	mutable std::vector<Shaped> runs;
-
-private:
-	double _advance;
-};
+using slughorn::test::CodepointShaper;
 
 // The codepoints of a line in the order its glyphs are placed (left to right).
 std::vector<uint32_t> visual(const Line& line) {

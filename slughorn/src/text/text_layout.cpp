@@ -21,9 +21,13 @@ struct Paragraph {
 	std::vector<std::size_t> starts; // byte offset in `text` of each codepoint, then text.size()
 };
 
-Paragraph paragraphOf(std::string_view text, std::size_t offset) {
-	Paragraph p{text, offset, decodeUtf8(text), {}};
+// The paragraph of bytes [offset, offset + text.size()) of the text, whose codepoints (decoded
+// once for the whole text) are `codepoints`.
+Paragraph paragraphOf(std::string_view text, std::size_t offset, std::vector<uint32_t> codepoints) {
+	Paragraph p{text, offset, std::move(codepoints), {}};
 	std::size_t at = 0;
+
+	p.starts.reserve(p.codepoints.size() + 1);
 
 	for(const uint32_t c : p.codepoints) {
 		p.starts.push_back(at);
@@ -217,17 +221,18 @@ Layout layout(std::string_view utf8, const Shaper& shaper, const LayoutOptions& 
 	if(!std::isfinite(options.lineHeight)) throw std::invalid_argument("slughorn::text::layout: line height " + std::to_string(options.lineHeight) + " is not finite");
 	if(std::isnan(options.maximumWidth)) throw std::invalid_argument("slughorn::text::layout: maximum width is NaN");
 
-	// Whole-text validation first, so the error names the offset in the text the caller gave.
-	decodeUtf8(utf8);
-
+	// Decoded once, so an error names the offset in the text the caller gave.
+	const std::vector<uint32_t> codepoints = decodeUtf8(utf8);
 	Layout result;
 	std::size_t start = 0;
+	auto next = codepoints.begin();
 
 	while(start <= utf8.size()) {
 		const std::size_t end = std::min(utf8.find('\n', start), utf8.size());
+		const auto newline = std::find(next, codepoints.end(), uint32_t('\n'));
 		// A CRLF line end draws no '\r'.
-		const std::size_t stop = end > start && utf8[end - 1] == '\r' ? end - 1 : end;
-		const Paragraph p = paragraphOf(utf8.substr(start, stop - start), start);
+		const bool crlf = end > start && utf8[end - 1] == '\r';
+		const Paragraph p = paragraphOf(utf8.substr(start, end - start - crlf), start, std::vector<uint32_t>(next, newline - crlf));
 		const detail::Bidi bidi = detail::resolveBidi(p.codepoints, options.direction);
 		std::vector<uint32_t> scripts(p.codepoints.size());
 
@@ -242,6 +247,7 @@ Layout layout(std::string_view utf8, const Shaper& shaper, const LayoutOptions& 
 		}
 
 		start = end + 1;
+		next = newline == codepoints.end() ? newline : newline + 1;
 	}
 
 	return result;
