@@ -17,6 +17,14 @@ bool hasStorageBuffers(const osg::State& state) {
 ShapeDrawable::DrawPath drawPathOn(const osg::State& state, ShapeDrawable::DrawPath preferred) {
 	if(preferred == ShapeDrawable::GL3 || hasStorageBuffers(state)) return preferred;
 
+	// Every draw on such a context comes here: a draw thread usually serves one context, so it
+	// remembers the last context whose notice is settled and skips the lock for it.
+	thread_local unsigned int noticedHere = ~0u;
+
+	if(noticedHere == state.getContextID()) return ShapeDrawable::GL3;
+
+	noticedHere = state.getContextID();
+
 	static std::mutex mutex;
 	static std::set<unsigned int> noticed;
 	std::lock_guard<std::mutex> lock(mutex);
