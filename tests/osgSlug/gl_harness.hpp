@@ -18,6 +18,7 @@
 #include <osgSlug/GL3ShapeDrawable.hpp>
 #include <osgSlug/HeadlessRenderer.hpp>
 #include <osgSlug/SSBOShapeDrawable.hpp>
+#include <slughorn/composite_render.hpp>
 #include <slughorn/render.hpp>
 
 namespace osgSlug::test {
@@ -174,6 +175,24 @@ inline slughorn::render::Grid cpuCoverage(const slughorn::render::Sampler& sampl
 	}
 
 	return grid;
+}
+
+// The largest difference, in 1/255 steps over all four channels, between an RGBA image and the
+// CPU composite renderer's grid of the same pixels (row 0 at the top).
+inline int worstChannelDifference(const osg::Image& image, const slughorn::render::ColorGrid& expected) {
+	int worst = 0;
+
+	for(uint32_t row = 0; row < expected.height; row++) {
+		for(uint32_t col = 0; col < expected.width; col++) {
+			const slughorn::Color& want = expected.at(row, col);
+			const unsigned char* got = image.data(int(col), image.t() - 1 - int(row));
+			const float channels[4] = {want.r, want.g, want.b, want.a};
+
+			for(int c = 0; c < 4; c++) worst = std::max(worst, std::abs(int(std::lround(channels[c] * 255)) - int(got[c])));
+		}
+	}
+
+	return worst;
 }
 
 // How far an image channel is from a coverage grid, in 1/255 steps.

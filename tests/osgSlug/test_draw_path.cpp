@@ -54,20 +54,7 @@ const slughorn::GridFrame TEXT_FRAME{-4, 40, 1, 200, 80};
 
 // The largest channel difference (1/255) between `image` and the CPU composite renderer.
 int worstAgainstCpu(const osg::Image& image, const osgSlug::Text& text, const slughorn::GridFrame& frame) {
-	const slughorn::render::ColorGrid expected = slughorn::render::renderComposite(*text.getAtlas(), text.getComposite(), frame);
-	int worst = 0;
-
-	for(uint32_t row = 0; row < frame.height; row++) {
-		for(uint32_t col = 0; col < frame.width; col++) {
-			const slughorn::Color& want = expected.at(row, col);
-			const unsigned char* got = image.data(int(col), int(frame.height - 1 - row));
-			const float channels[4] = {want.r, want.g, want.b, want.a};
-
-			for(int c = 0; c < 4; c++) worst = std::max(worst, std::abs(int(std::lround(channels[c] * 255)) - int(got[c])));
-		}
-	}
-
-	return worst;
+	return worstChannelDifference(image, slughorn::render::renderComposite(*text.getAtlas(), text.getComposite(), frame));
 }
 
 int litPixels(const osg::Image& image) {

@@ -439,17 +439,7 @@ TEST(CanvasComposite, MatchesTheCpuCompositeRenderer) {
 
 	for(Path path : {Path::SSBO, Path::GL3}) {
 		osg::ref_ptr<osg::Image> image = render(geodeOf(makeDrawable(path, atlas.get(), card).get()).get(), View::ortho(frame));
-		int worst = 0;
-
-		for(uint32_t row = 0; row < frame.height; row++) {
-			for(uint32_t col = 0; col < frame.width; col++) {
-				const slughorn::Color& want = expected.at(row, col);
-				const unsigned char* got = image->data(int(col), int(frame.height - 1 - row));
-				const float channels[4] = {want.r, want.g, want.b, want.a};
-
-				for(int c = 0; c < 4; c++) worst = std::max(worst, std::abs(int(std::lround(channels[c] * 255)) - int(got[c])));
-			}
-		}
+		const int worst = worstChannelDifference(*image, expected);
 
 		std::printf("    %s canvas composite (%zu layers): max %d/255\n", pathName(path), card.layers.size(), worst);
 		EXPECT_LE(worst, 3);

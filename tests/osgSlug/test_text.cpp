@@ -525,17 +525,7 @@ TEST(Text, ParagraphMatchesTheCpuRendererWithKerningOnAndOff) {
 
 		osg::ref_ptr<osg::Image> image = render(geode.get(), View::ortho(frame));
 		const slughorn::render::ColorGrid expected = slughorn::render::renderComposite(*font->getAtlas(), text->getComposite(), frame);
-		int worst = 0;
-
-		for(uint32_t row = 0; row < frame.height; row++) {
-			for(uint32_t col = 0; col < frame.width; col++) {
-				const slughorn::Color& want = expected.at(row, col);
-				const unsigned char* got = image->data(int(col), int(frame.height - 1 - row));
-				const float channels[4] = {want.r, want.g, want.b, want.a};
-
-				for(int c = 0; c < 4; c++) worst = std::max(worst, std::abs(int(std::lround(channels[c] * 255)) - int(got[c])));
-			}
-		}
+		const int worst = worstChannelDifference(*image, expected);
 
 		const std::string png = (std::filesystem::temp_directory_path() / (std::string("osgSlug_text_kerning_") + (kerning ? "on" : "off") + ".png")).string();
 
@@ -568,20 +558,8 @@ TEST(Text, ColorEmojiDrawsItsLayersAsTheCpuRendererDoes) {
 
 	osg::ref_ptr<osg::Image> image = render(geode.get(), View::ortho(frame));
 	const slughorn::render::ColorGrid expected = slughorn::render::renderComposite(*atlas, text->getComposite(), frame);
-	int worst = 0;
-	int lit = 0;
-
-	for(uint32_t row = 0; row < frame.height; row++) {
-		for(uint32_t col = 0; col < frame.width; col++) {
-			const slughorn::Color& want = expected.at(row, col);
-			const unsigned char* got = image->data(int(col), int(frame.height - 1 - row));
-			const float channels[4] = {want.r, want.g, want.b, want.a};
-
-			lit += want.a > 0.5f;
-
-			for(int c = 0; c < 4; c++) worst = std::max(worst, std::abs(int(std::lround(channels[c] * 255)) - int(got[c])));
-		}
-	}
+	const int worst = worstChannelDifference(*image, expected);
+	const auto lit = std::count_if(expected.pixels.begin(), expected.pixels.end(), [](const slughorn::Color& c) { return c.a > 0.5f; });
 
 	EXPECT_GT(lit, 300);
 	EXPECT_LE(worst, 3);
