@@ -238,23 +238,31 @@ TEST(Atlas, BadSplitsAndBandCountsAreRejected) {
 	EXPECT_THROW(atlas.addShape("s", info), std::invalid_argument);
 }
 
-TEST(Atlas, ImmutableAfterBuild) {
+TEST(Atlas, AddsAfterBuildWaitForTheNextBuild) {
 	Atlas atlas(64);
 
 	EXPECT_FALSE(atlas.is_built());
+	EXPECT_TRUE(atlas.hasPendingChanges());
 	atlas.build();
 	EXPECT_TRUE(atlas.is_built());
+	EXPECT_FALSE(atlas.hasPendingChanges());
 
-	try {
-		atlas.addShape("late", {});
-		FAIL();
-	} catch(const std::logic_error& e) {
-		EXPECT_NE(std::string(e.what()).find("Atlas::addShape: the atlas is built and immutable"), std::string::npos) << e.what();
-	}
+	Atlas::ShapeInfo square;
 
-	EXPECT_THROW(atlas.addComposite("c", {}), std::logic_error);
-	EXPECT_THROW(atlas.addGradient({}), std::logic_error);
-	EXPECT_THROW(atlas.build(), std::logic_error);
+	square.curves = test::rectangle(0, 0, 1, 1);
+	ASSERT_TRUE(atlas.addShape("late", square));
+	EXPECT_TRUE(atlas.addComposite("c", {}));
+	GradientInfo white;
+
+	white.stops = {{0_cv, {1, 1, 1, 1}}};
+	white.transform = buildLinearGradientMatrix(0, 0, 1, 0);
+	EXPECT_EQ(atlas.addGradient(white), 1u);
+	EXPECT_TRUE(atlas.hasPendingChanges());
+	EXPECT_EQ(atlas.builtShapeCount(), 0u);
+	atlas.build();
+	EXPECT_EQ(atlas.builtShapeCount(), 1u);
+	EXPECT_EQ(atlas.getPackingStats().shapes, 1u);
+	EXPECT_EQ(atlas.getGradientTextureData().height, 1u);
 }
 
 TEST(Atlas, LocalOriginConventions) {

@@ -374,8 +374,10 @@ TEST(Cairo, BadArgumentsAndBrokenContextsSayWhatIsWrong) {
 			cairo_status_to_string(CAIRO_STATUS_NULL_POINTER));
 	cairo_destroy(broken);
 
+	// After build(), a shape waits for the next one.
 	atlas.build();
 	cairo_rectangle(cr.get(), 0, 0, 1, 1);
-	EXPECT_THROW(cairo::loadShape(cr.get(), atlas, "late"), std::logic_error);
+	EXPECT_NO_THROW(cairo::loadShape(cr.get(), atlas, "late"));
+	EXPECT_TRUE(atlas.hasPendingChanges());
 	EXPECT_EQ(atlas.getShape("k"), nullptr);
 }

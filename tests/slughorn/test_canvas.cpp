@@ -792,6 +792,10 @@ TEST(CanvasBadInput, ClearErrorsOrDocumentedNoOps) {
 	expectThrowsWith([&] { canvas.fill(RED, 1_cv, "taken"); }, "shape 'taken' is already in the atlas");
 	expectThrowsWith([&] { canvas.fill(RED, -1_cv); }, "the scale -1");
 	expectThrowsWith([&] { canvas.setAdvance(nan); }, "non-finite advance");
+	// After build(), commits add shapes for the next one.
 	atlas.build();
-	expectThrowsWith([&] { canvas.fill(RED); }, "immutable");
+	canvas.rect(0, 0, 1, 1).fill(RED, 1_cv, "late");
+	EXPECT_TRUE(atlas.hasPendingChanges());
+	atlas.build();
+	EXPECT_NE(atlas.getShape("late"), nullptr);
 }

@@ -20,7 +20,13 @@
 namespace slughorn {
 
 // Owns shapes, composites and gradients, and packs them on build() into GPU-ready textures
-// (plain bytes, no GL). Immutable after build(). Texture layout: slughorn/FORMAT.md.
+// (plain bytes, no GL). Texture layout: slughorn/FORMAT.md.
+//
+// An atlas grows: shapes, composites and gradients may be added after build(), and the next
+// build() packs only those, appended after the texels already built. Shapes already built keep
+// their texel positions and bytes exactly, so data already uploaded stays valid and only the rows
+// getLastBuildChanges() names need uploading; an atlas grown shape by shape is byte-identical to
+// one built in one go with the same insertion order.
 class Atlas {
 public:
 	using Curve = slughorn::Curve;
@@ -43,7 +49,8 @@ public:
 
 	// Most bands per axis (uniform bands; indirect axes have at most INDIRECTION_SIZE).
 	static constexpr uint32_t MAX_BANDS = 256;
-	// Most rows of a texture (GL_MAX_TEXTURE_SIZE of common hardware and llvmpipe).
+	// Most rows of a texture (GL_MAX_TEXTURE_SIZE of common hardware and llvmpipe); the
+	// default of setMaxTextureHeight().
 	static constexpr uint32_t MAX_TEXTURE_HEIGHT = 16384;
 	// Largest texture width accepted by the constructor.
 	static constexpr uint32_t MAX_TEXTURE_WIDTH = 16384;
@@ -91,6 +98,27 @@ public:
 		std::vector<uint8_t> bytes;
 
 		friend bool operator==(const TextureData&, const TextureData&) = default;
+	};
+
+	// Rows [begin, end) of a texture, or entries [begin, end) of a table; empty when begin == end.
+	struct Range {
+		uint32_t begin = 0;
+		uint32_t end = 0;
+
+		bool empty() const noexcept { return begin == end; }
+		friend bool operator==(const Range&, const Range&) = default;
+	};
+
+	// What the last build() wrote: the rows of each texture whose bytes changed (the row the
+	// previous build ended in included) and the shape indices and gradient ids it packed.
+	struct BuildChanges {
+		Range curveRows;
+		Range bandRows;
+		Range gradientRows;
+		Range shapes;    // Shape::index
+		Range gradients; // gradient id - 1, as the gradient texture's rows
+
+		friend bool operator==(const BuildChanges&, const BuildChanges&) = default;
 	};
 
 	// The three textures build() produces.
@@ -144,10 +172,10 @@ public:
 	// else std::invalid_argument.
 	explicit Atlas(uint32_t width = 512);
 
-	// Registers a shape. Returns the local-origin Transform, or nothing when `key` is already
-	// present (the existing shape is kept, never overwritten; the log says so). Throws
-	// std::invalid_argument naming the key for non-finite curves or bad splits, and
-	// std::logic_error after build().
+	// Registers a shape (packed by the next build()). Returns the local-origin Transform, or
+	// nothing when `key` is already present (the existing shape is kept, never overwritten; the
+	// log says so). Throws std::invalid_argument naming the key for non-finite curves or bad
+	// splits.
 	std::optional<Transform> addShape(const Key& key, ShapeInfo info);
 
 	// addShape() of each entry in order, with the same results, log lines and exceptions (the
@@ -156,20 +184,36 @@ public:
 	std::vector<std::optional<Transform>> addShapes(std::vector<std::pair<Key, ShapeInfo>> entries);
 
 	// Registers a composite; false (and a log line) when `key` is already present.
-	// Throws std::logic_error after build().
 	bool addComposite(const Key& key, CompositeShape composite);
 
-	// Registers a gradient and returns its 1-based id. Throws std::invalid_argument when the
-	// gradient is unusable (no stops, t outside [0, 1], non-finite or singular transform) and
-	// std::logic_error after build().
+	// Registers a gradient and returns its 1-based id (its row once built). Throws
+	// std::invalid_argument when the gradient is unusable (no stops, t outside [0, 1],
+	// non-finite or singular transform).
 	uint32_t addGradient(GradientInfo gradient);
 
-	// Packs everything into textures; afterwards the atlas is immutable. Throws
-	// std::length_error when a layout limit is exceeded (the message names the shape and limit)
-	// and std::logic_error when called twice.
+	// Packs what was added since the last build() (everything, the first time) into the
+	// textures, after what is built. Throws std::length_error when a layout limit is exceeded
+	// (the message names the shape and the limit); then everything added since the last
+	// build() is removed again and the atlas is as that build left it.
 	const Textures& build();
 
+	// True once build() has succeeded (later additions wait for the next one: hasPendingChanges).
 	bool is_built() const noexcept { return _built; }
+
+	// True when shapes, composites or gradients were added since the last build() (or none ran).
+	bool hasPendingChanges() const noexcept;
+
+	// Shapes [0, builtShapeCount()) have their GPU fields; later ones wait for build().
+	std::size_t builtShapeCount() const noexcept { return _builtShapes; }
+
+	// What the last build() changed (everything, after the first; nothing, after restore()).
+	const BuildChanges& getLastBuildChanges() const noexcept { return _changes; }
+
+	// The most rows build() may give a texture, in [1, MAX_TEXTURE_HEIGHT] (a renderer passes its
+	// GL_MAX_TEXTURE_SIZE). Throws std::invalid_argument outside that range or below the rows
+	// already built.
+	void setMaxTextureHeight(uint32_t rows);
+	uint32_t getMaxTextureHeight() const noexcept { return _maxTextureHeight; }
 
 	// The shape for `key` (metrics and curves before build, GPU fields after), or nullptr.
 	const Shape* getShape(const Key& key) const;
@@ -215,8 +259,11 @@ public:
 		const Curves& curves, uint32_t numBandsX, uint32_t numBandsY);
 
 private:
-	void requireMutable(const char* what) const;
 	void log(int level, const std::string& message) const;
+	// Packs the shapes and gradients added since the last build; build() without the rollback.
+	void buildPending();
+	// Removes everything added since the last build.
+	void discardPending();
 
 	// A shape checked and measured by addShape's thread-safe half; store() files it.
 	struct CheckedShape;
@@ -227,9 +274,14 @@ private:
 	Transform store(CheckedShape checked);
 
 	uint32_t _width;
+	uint32_t _maxTextureHeight = MAX_TEXTURE_HEIGHT;
 	bool _built = false;
+	// How much of each list the last build() packed.
+	std::size_t _builtShapes = 0;
+	std::size_t _builtComposites = 0;
+	std::size_t _builtGradients = 0;
 	std::vector<Shape> _shapes;
-	// Requested band counts per shape (0 = automatic), consumed by build().
+	// Requested band counts of the shapes after _builtShapes (0 = automatic), consumed by build().
 	struct BandRequest {
 		uint32_t numBandsX = 0;
 		uint32_t numBandsY = 0;
@@ -241,6 +293,7 @@ private:
 	std::vector<GradientInfo> _gradients;
 	Textures _textures;
 	PackingStats _stats;
+	BuildChanges _changes;
 	LogCallback _log;
 };
 

@@ -43,7 +43,7 @@ std::pair<Atlas::ShapeInfo, Transform> decomposePath(
 // decomposePath() registered in `atlas` under `key`. Returns the local-origin Transform of the
 // shape stored under `key` (copy it into layer.transform); when `key` was already present, the
 // existing shape is kept (Atlas::addShape logs it) and its Transform is returned. Throws as
-// decomposePath() does, and std::logic_error when the atlas is built.
+// decomposePath() does.
 Transform loadShape(cairo_t* cr, Atlas& atlas, const Key& key, slug_t scale = 1, bool autoMetrics = true,
 	Origin origin = {});
 

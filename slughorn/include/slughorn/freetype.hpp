@@ -19,9 +19,9 @@
 //
 // Every loader returns the number of glyphs it added and skips, with a log line: codepoints
 // already in the atlas (LOG_INFO; incremental loading is safe), codepoints the font lacks
-// (LOG_NOTICE) and FreeType failures (LOG_WARN, with FreeType's error text). Loading into a built
-// atlas throws std::logic_error (from Atlas::addShape); a strategy's bad splits throw
-// std::invalid_argument naming the key.
+// (LOG_NOTICE) and FreeType failures (LOG_WARN, with FreeType's error text). Glyphs loaded into a
+// built atlas wait for its next build(); a strategy's bad splits throw std::invalid_argument
+// naming the key.
 //
 // A large batch (hundreds of glyphs, e.g. a charmap) is read on several threads, each with an
 // FT_Library and face of its own over the font's bytes (when the face reads from memory, as

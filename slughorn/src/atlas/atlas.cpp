@@ -6,11 +6,13 @@
 #include <cstring>
 #include <exception>
 #include <limits>
+#include <span>
 #include <sstream>
 #include <stdexcept>
 
 #include "bands/band_block.hpp"
 #include "bands/band_builder.hpp"
+#include "atlas/curve_texels.hpp"
 #include "atlas/gradient_ramp.hpp"
 #include "slughorn/detail/parallel_chunks.hpp"
 #include "atlas/shape_packer.hpp"
@@ -69,25 +71,19 @@ void validateSplits(const Key& key, const char* axis, const std::vector<slug_t>&
 	}
 }
 
-// The chunks' curve texels back to back, padded with zeros to `size` bytes.
-std::vector<uint8_t> curveTextureBytes(std::vector<PackedChunk>& chunks, std::size_t size) {
-	std::vector<uint8_t> bytes = std::move(chunks.front().curveBytes);
+// Writes the chunks' curve texels back to back into `bytes` from byte `at`.
+void writeCurveTexels(const std::vector<PackedChunk>& chunks, std::vector<uint8_t>& bytes, std::size_t at) {
+	for(const PackedChunk& chunk : chunks) {
+		if(!chunk.curveBytes.empty()) std::memcpy(bytes.data() + at, chunk.curveBytes.data(), chunk.curveBytes.size());
 
-	bytes.reserve(size);
-
-	for(std::size_t c = 1; c < chunks.size(); c++)
-		bytes.insert(bytes.end(), chunks[c].curveBytes.begin(), chunks[c].curveBytes.end());
-
-	bytes.resize(size, 0);
-
-	return bytes;
+		at += chunk.curveBytes.size();
+	}
 }
 
-// The chunks' u16 band channels back to back as RGBA16UI bytes (little-endian: a plain copy on
-// little-endian hosts), padded with zeros to `size` bytes.
-std::vector<uint8_t> bandTextureBytes(const std::vector<PackedChunk>& chunks, std::size_t size) {
-	std::vector<uint8_t> bytes(size, 0);
-	uint8_t* out = bytes.data();
+// Writes the chunks' u16 band channels back to back into `bytes` from byte `at`, as RGBA16UI
+// bytes (little-endian: a plain copy on little-endian hosts).
+void writeBandTexels(const std::vector<PackedChunk>& chunks, std::vector<uint8_t>& bytes, std::size_t at) {
+	uint8_t* out = bytes.data() + at;
 
 	for(const PackedChunk& chunk : chunks) {
 		const std::vector<uint16_t>& channels = chunk.bandChannels;
@@ -105,8 +101,26 @@ std::vector<uint8_t> bandTextureBytes(const std::vector<PackedChunk>& chunks, st
 
 		out += channels.size() * 2;
 	}
+}
 
-	return bytes;
+// The first of the chunks' shapes (counted over all chunks) whose texels, starting at `start`
+// and ending where the next shape's start (the last one's at `texels`), reach past `capacity`.
+std::size_t firstPastCapacity(const std::vector<PackedChunk>& chunks, uint32_t ShapePlacement::*start, std::size_t texels, std::size_t capacity) {
+	std::vector<std::size_t> ends;
+
+	for(const PackedChunk& chunk : chunks)
+		for(const ShapePlacement& placement : chunk.placements) ends.push_back(placement.*start);
+
+	if(!ends.empty()) ends.erase(ends.begin());
+
+	ends.push_back(texels);
+
+	return std::size_t(std::find_if(ends.begin(), ends.end(), [&](std::size_t end) { return end > capacity; }) - ends.begin());
+}
+
+// [begin, end), or the empty Range when they are equal.
+Atlas::Range range(std::size_t begin, std::size_t end) {
+	return begin == end ? Atlas::Range{} : Atlas::Range{static_cast<uint32_t>(begin), static_cast<uint32_t>(end)};
 }
 
 // addShape's line for a key already present.
@@ -121,7 +135,7 @@ constexpr std::size_t MIN_CURVES_PER_THREAD = 16384;
 
 // Shape index bounds of contiguous chunks with about equal curve counts, one per hardware
 // thread the curve count justifies: chunk c is [bounds[c], bounds[c + 1]).
-std::vector<std::size_t> chunkBounds(const std::vector<Shape>& shapes) {
+std::vector<std::size_t> chunkBounds(std::span<const Shape> shapes) {
 	std::size_t curves = 0;
 
 	for(const Shape& shape : shapes) curves += shape.curves.size();
@@ -148,10 +162,6 @@ Atlas::Atlas(uint32_t width): _width(width) {
 		throw std::invalid_argument("slughorn::Atlas: width " + std::to_string(width) +
 			" must be a power of two in [16, " + std::to_string(MAX_TEXTURE_WIDTH) + "]");
 	}
-}
-
-void Atlas::requireMutable(const char* what) const {
-	if(_built) throw std::logic_error(std::string("Atlas::") + what + ": the atlas is built and immutable; start a new Atlas");
 }
 
 void Atlas::log(int level, const std::string& message) const {
@@ -262,8 +272,6 @@ Transform Atlas::store(CheckedShape checked) {
 }
 
 std::optional<Transform> Atlas::addShape(const Key& key, ShapeInfo info) {
-	requireMutable("addShape");
-
 	if(_shapeIndex.count(key)) {
 		log(LOG_NOTICE, alreadyPresent(key));
 		return std::nullopt;
@@ -273,8 +281,6 @@ std::optional<Transform> Atlas::addShape(const Key& key, ShapeInfo info) {
 }
 
 std::vector<std::optional<Transform>> Atlas::addShapes(std::vector<std::pair<Key, ShapeInfo>> entries) {
-	requireMutable("addShapes");
-
 	std::size_t curves = 0;
 
 	for(const auto& entry : entries) curves += entry.second.curves.size();
@@ -321,8 +327,6 @@ std::vector<std::optional<Transform>> Atlas::addShapes(std::vector<std::pair<Key
 }
 
 bool Atlas::addComposite(const Key& key, CompositeShape composite) {
-	requireMutable("addComposite");
-
 	if(_composites.count(key)) {
 		log(LOG_NOTICE, "Atlas::addComposite: composite " + describe(key) + " is already present; the new one is skipped");
 		return false;
@@ -335,8 +339,6 @@ bool Atlas::addComposite(const Key& key, CompositeShape composite) {
 }
 
 uint32_t Atlas::addGradient(GradientInfo gradient) {
-	requireMutable("addGradient");
-
 	const std::string problem = validateGradient(gradient);
 
 	if(!problem.empty()) {
@@ -367,24 +369,65 @@ const CompositeShape* Atlas::getComposite(const Key& key) const {
 	return it == _composites.end() ? nullptr : &it->second;
 }
 
-const Atlas::Textures& Atlas::build() {
-	requireMutable("build");
+bool Atlas::hasPendingChanges() const noexcept {
+	return !_built || _shapes.size() > _builtShapes || _compositeKeys.size() > _builtComposites || _gradients.size() > _builtGradients;
+}
 
+void Atlas::setMaxTextureHeight(uint32_t rows) {
+	const uint32_t built = std::max({_textures.curveTexture.height, _textures.bandTexture.height, _textures.gradientTexture.height});
+
+	if(rows < 1 || rows > MAX_TEXTURE_HEIGHT || rows < built) {
+		throw std::invalid_argument("Atlas::setMaxTextureHeight: " + std::to_string(rows) + " rows must be in [" +
+			std::to_string(std::max(1u, built)) + ", " + std::to_string(MAX_TEXTURE_HEIGHT) + "]" +
+			(built > 1 ? " (the built textures have " + std::to_string(built) + ")" : ""));
+	}
+
+	_maxTextureHeight = rows;
+}
+
+const Atlas::Textures& Atlas::build() {
+	try {
+		buildPending();
+	} catch(const std::length_error& error) {
+		discardPending();
+		throw std::length_error(std::string(error.what()) + " (what was added since the last build() is removed again)");
+	} catch(...) {
+		discardPending();
+		throw;
+	}
+
+	return _textures;
+}
+
+void Atlas::discardPending() {
+	for(std::size_t s = _builtShapes; s < _shapes.size(); s++) _shapeIndex.erase(_shapes[s].key);
+	for(std::size_t c = _builtComposites; c < _compositeKeys.size(); c++) _composites.erase(_compositeKeys[c]);
+
+	_shapes.resize(_builtShapes);
+	_bandRequests.clear();
+	_compositeKeys.resize(_builtComposites);
+	_gradients.resize(_builtGradients);
+}
+
+void Atlas::buildPending() {
 	const uint32_t shift = layout::widthShift(_width);
-	const std::vector<std::size_t> bounds = chunkBounds(_shapes);
+	const std::span<const Shape> pending(_shapes.data() + _builtShapes, _shapes.size() - _builtShapes);
+	const std::vector<std::size_t> bounds = chunkBounds(pending);
 	std::vector<PackedChunk> chunks(bounds.size() - 1);
 
 	runChunks(chunks.size(), [&](std::size_t c) {
 		ShapePacker packer;
 
 		for(std::size_t s = bounds[c]; s < bounds[c + 1]; s++)
-			packer.pack(_shapes[s], _bandRequests[s].numBandsX, _bandRequests[s].numBandsY, chunks[c]);
+			packer.pack(pending[s], _bandRequests[s].numBandsX, _bandRequests[s].numBandsY, chunks[c]);
 	});
 
-	// The chunks in order: each chunk's texels follow the previous one's.
-	PackingStats stats;
-	std::size_t curveTexels = 0;
-	std::size_t bandTexels = 0;
+	// The chunks in order after what is built: each chunk's texels follow the previous one's.
+	PackingStats stats = _stats;
+	const std::size_t builtCurveTexels = stats.curveTexels;
+	const std::size_t builtBandTexels = stats.bandTexels;
+	std::size_t curveTexels = builtCurveTexels;
+	std::size_t bandTexels = builtBandTexels;
 
 	for(PackedChunk& chunk : chunks) {
 		for(ShapePlacement& placement : chunk.placements) {
@@ -392,10 +435,34 @@ const Atlas::Textures& Atlas::build() {
 			placement.bandStart += static_cast<uint32_t>(bandTexels);
 		}
 
-		curveTexels += chunk.curveBytes.size() / 16;
+		curveTexels += chunk.curveBytes.size() / CURVE_TEXEL_BYTES;
 		bandTexels += chunk.bandChannels.size() / layout::CHANNELS;
-		addShapeCounters(stats, chunk.stats);
 	}
+
+	// Whole rows; at least one so every texture is valid to upload, and never fewer than built. A
+	// texture past the cap names the first shape that does not fit.
+	const auto rows = [&](std::size_t texels, const TextureData& built, const char* what, uint32_t ShapePlacement::*start) {
+		const std::size_t height = std::max<std::size_t>({1, (texels + _width - 1) >> shift, built.height});
+
+		if(height <= _maxTextureHeight) return static_cast<uint32_t>(height);
+
+		const std::size_t first = firstPastCapacity(chunks, start, texels, std::size_t(_maxTextureHeight) << shift);
+
+		throw std::length_error("Atlas::build: shape " + describe(pending[first].key) + " does not fit: the " + what +
+			" texture would need " + std::to_string(height) + " rows at width " + std::to_string(_width) + ", more than " +
+			std::to_string(_maxTextureHeight) + "; use a wider atlas or a second one");
+	};
+
+	const uint32_t curveHeight = rows(curveTexels, _textures.curveTexture, "curve", &ShapePlacement::curveStart);
+	const uint32_t bandHeight = rows(bandTexels, _textures.bandTexture, "band", &ShapePlacement::bandStart);
+
+	if(_gradients.size() > _maxTextureHeight) {
+		throw std::length_error("Atlas::build: gradient " + std::to_string(_maxTextureHeight + 1) + " does not fit: the gradient texture has at most " +
+			std::to_string(_maxTextureHeight) + " rows");
+	}
+
+	// Nothing can fail from here on: the textures grow in place.
+	for(const PackedChunk& chunk : chunks) addShapeCounters(stats, chunk.stats);
 
 	stats.shapes = static_cast<uint32_t>(_shapes.size());
 	stats.composites = static_cast<uint32_t>(_composites.size());
@@ -403,39 +470,44 @@ const Atlas::Textures& Atlas::build() {
 	stats.textureWidth = _width;
 	stats.curveTexels = static_cast<uint32_t>(curveTexels);
 	stats.bandTexels = static_cast<uint32_t>(bandTexels);
+	stats.curveTextureHeight = curveHeight;
+	stats.bandTextureHeight = bandHeight;
 
-	// Whole rows; at least one so every texture is valid to upload.
-	const auto rows = [&](uint32_t texels, const char* what) {
-		const uint32_t height = std::max(1u, (texels + _width - 1) >> shift);
+	BuildChanges changes;
+	const auto changedRows = [&](std::size_t builtTexels, std::size_t texels, uint32_t height) {
+		if(!_built) return range(0, height);
 
-		if(height > MAX_TEXTURE_HEIGHT) {
-			throw std::length_error(std::string("Atlas::build: the ") + what + " texture needs " + std::to_string(height) +
-				" rows at width " + std::to_string(_width) + ", more than " + std::to_string(MAX_TEXTURE_HEIGHT) +
-				"; use a wider atlas");
-		}
-
-		return height;
+		return texels > builtTexels ? range(builtTexels >> shift, height) : Range{};
 	};
 
-	stats.curveTextureHeight = rows(stats.curveTexels, "curve");
-	stats.bandTextureHeight = rows(stats.bandTexels, "band");
+	changes.curveRows = changedRows(builtCurveTexels, curveTexels, curveHeight);
+	changes.bandRows = changedRows(builtBandTexels, bandTexels, bandHeight);
+	changes.shapes = range(_builtShapes, _shapes.size());
+	changes.gradients = range(_builtGradients, _gradients.size());
+	changes.gradientRows = changes.gradients;
 
-	Textures textures;
+	Textures& textures = _textures;
 
-	textures.curveTexture = {_width, stats.curveTextureHeight, TextureFormat::RGBA32F,
-		curveTextureBytes(chunks, std::size_t(_width) * stats.curveTextureHeight * 16)};
-	textures.bandTexture = {_width, stats.bandTextureHeight, TextureFormat::RGBA16UI,
-		bandTextureBytes(chunks, std::size_t(_width) * stats.bandTextureHeight * layout::CHANNELS * 2)};
+	textures.curveTexture.width = textures.bandTexture.width = _width;
+	textures.curveTexture.format = TextureFormat::RGBA32F;
+	textures.bandTexture.format = TextureFormat::RGBA16UI;
+	textures.curveTexture.height = curveHeight;
+	textures.bandTexture.height = bandHeight;
+	textures.curveTexture.bytes.resize(std::size_t(_width) * curveHeight * CURVE_TEXEL_BYTES, 0);
+	textures.bandTexture.bytes.resize(std::size_t(_width) * bandHeight * layout::CHANNELS * 2, 0);
+	writeCurveTexels(chunks, textures.curveTexture.bytes, builtCurveTexels * CURVE_TEXEL_BYTES);
+	writeBandTexels(chunks, textures.bandTexture.bytes, builtBandTexels * layout::CHANNELS * 2);
+
 	textures.gradientTexture.width = GRADIENT_RAMP_WIDTH;
 	textures.gradientTexture.height = static_cast<uint32_t>(_gradients.size());
 	textures.gradientTexture.format = TextureFormat::RGBA8;
 
-	for(const GradientInfo& gradient : _gradients) appendGradientRamp(gradient, textures.gradientTexture.bytes);
+	for(std::size_t g = _builtGradients; g < _gradients.size(); g++) appendGradientRamp(_gradients[g], textures.gradientTexture.bytes);
 
-	// Everything is packed: only now do the shapes get their GPU fields.
+	// Everything is packed: only now do the new shapes get their GPU fields.
 	for(std::size_t c = 0; c < chunks.size(); c++) {
 		for(std::size_t s = bounds[c]; s < bounds[c + 1]; s++) {
-			Shape& shape = _shapes[s];
+			Shape& shape = _shapes[_builtShapes + s];
 			ShapePlacement& placement = chunks[c].placements[s - bounds[c]];
 
 			shape.curveTexX = placement.curveStart & (_width - 1);
@@ -457,12 +529,13 @@ const Atlas::Textures& Atlas::build() {
 		}
 	}
 
-	_textures = std::move(textures);
 	_stats = stats;
+	_changes = changes;
 	_bandRequests.clear();
+	_builtShapes = _shapes.size();
+	_builtComposites = _compositeKeys.size();
+	_builtGradients = _gradients.size();
 	_built = true;
-
-	return _textures;
 }
 
 Atlas Atlas::restore(BuiltParts parts) {
@@ -487,6 +560,9 @@ Atlas Atlas::restore(BuiltParts parts) {
 		fail("the gradient texture has " + std::to_string(parts.textures.gradientTexture.height) + " rows for " +
 			std::to_string(parts.gradients.size()) + " gradients");
 
+	std::size_t curveEnd = 0;
+	std::size_t bandEnd = 0;
+
 	for(std::size_t i = 0; i < parts.shapes.size(); i++) {
 		const Shape& shape = parts.shapes[i];
 		// Named only when something fails: a read restores thousands of good shapes.
@@ -499,11 +575,26 @@ Atlas Atlas::restore(BuiltParts parts) {
 			if(!isFinite(c)) fail(name() + " has a non-finite curve");
 
 		try {
-			(void)decodeBandBlock(shape, parts.textures.curveTexture, parts.textures.bandTexture);
+			const BandBlockLayout block = decodeBandBlock(shape, parts.textures.curveTexture, parts.textures.bandTexture);
+
+			curveEnd = std::max(curveEnd, block.curveBase + block.curveTexels);
+			bandEnd = std::max(bandEnd, block.blockBase + block.texels);
 		} catch(const BandBlockError& error) {
 			throw BandBlockError(shape, error.field(), error.problem(), "Atlas::restore");
 		}
 	}
+
+	// Where build() appends next: the counters, unless some shape's texels reach past them.
+	const auto appendAt = [&](uint32_t counted, std::size_t used, const TextureData& texture, const char* name) {
+		if(counted > std::size_t(texture.width) * texture.height)
+			fail(std::string("packing stats count ") + std::to_string(counted) + " " + name + " texels; the " + name + " texture holds " +
+				std::to_string(std::size_t(texture.width) * texture.height));
+
+		return static_cast<uint32_t>(std::max<std::size_t>(counted, used));
+	};
+
+	parts.stats.curveTexels = appendAt(parts.stats.curveTexels, curveEnd, parts.textures.curveTexture, "curve");
+	parts.stats.bandTexels = appendAt(parts.stats.bandTexels, bandEnd, parts.textures.bandTexture, "band");
 
 	for(std::size_t i = 0; i < parts.gradients.size(); i++) {
 		const std::string problem = validateGradient(parts.gradients[i]);
@@ -522,6 +613,9 @@ Atlas Atlas::restore(BuiltParts parts) {
 	atlas._gradients = std::move(parts.gradients);
 	atlas._textures = std::move(parts.textures);
 	atlas._stats = parts.stats;
+	atlas._builtShapes = atlas._shapes.size();
+	atlas._builtComposites = atlas._compositeKeys.size();
+	atlas._builtGradients = atlas._gradients.size();
 	atlas._built = true;
 
 	return atlas;

@@ -107,6 +107,8 @@ Sampler decode(const Atlas& atlas, const Key& key) {
 	const Shape* shape = atlas.getShape(key);
 
 	if(!shape) throw std::out_of_range("render::decode: no shape '" + key.str() + "' in the atlas");
+	if(shape->index >= atlas.builtShapeCount())
+		throw std::logic_error("render::decode: shape '" + key.str() + "' was added after the atlas' last build()");
 
 	return decode(*shape, atlas.getCurveTextureData(), atlas.getBandTextureData());
 }

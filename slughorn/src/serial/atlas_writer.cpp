@@ -132,6 +132,8 @@ Json builtView(Encoded& encoded, std::vector<uint8_t> bytes, Json meta) {
 
 Encoded encodeAtlas(const Atlas& atlas, ShapeForm shapeForm) {
 	if(!atlas.is_built()) throw std::logic_error("slughorn::serial::write: the atlas is not built; call build() first");
+	if(atlas.hasPendingChanges())
+		throw std::logic_error("slughorn::serial::write: the atlas has shapes, composites or gradients added since its last build(); call build() first");
 
 	Encoded encoded;
 	Json& json = encoded.json;
