@@ -6,6 +6,7 @@ project(slughorn VERSION 0.1.0 LANGUAGES C CXX)
 # Options
 # ---------------------------------------------------------------------------
 option(SLUGHORN_FREETYPE          "Build the FreeType backend (src/backends/freetype.cpp)" ON)
+option(SLUGHORN_HARFBUZZ          "Build the HarfBuzz shaping backend (src/backends/harfbuzz.cpp; needs SLUGHORN_FREETYPE)" ON)
 option(SLUGHORN_CAIRO             "Build the Cairo backend (src/backends/cairo.cpp)" ON)
 option(SLUGHORN_BUILD_OSGSLUG     "Build the osgSlug node-kit and osgdb_slug plugin (if present)" ON)
 option(SLUGHORN_BUILD_TOOLS       "Build the slughorn command-line tool" ON)

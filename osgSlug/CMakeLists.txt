@@ -3,9 +3,10 @@
 find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osg osgDB osgUtil osgGA osgViewer)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
-# Text shaping (Font, Text); private: the public headers do not include hb.h. GLOBAL: the
-# tests check the shaping against HarfBuzz's own OpenType functions.
-pkg_check_modules(HARFBUZZ REQUIRED IMPORTED_TARGET GLOBAL harfbuzz)
+# Text shaping (Font, Text) is slughorn's HarfBuzz backend.
+if(NOT SLUGHORN_HARFBUZZ)
+  message(FATAL_ERROR "osgSlug needs SLUGHORN_HARFBUZZ")
+endif()
 
 # Shaders are embedded: shaders/*.glsl become one generated source (OSGSLUG_SHADER_PATH
 # overrides them at run time).
@@ -23,6 +24,8 @@ add_custom_command(
 
 set(OSGSLUG_SOURCES
   src/Atlas.cpp
+  src/AtlasShapeBuffer.cpp
+  src/AtlasTexture.cpp
   src/ContextPath.cpp
   src/EGLGraphicsContext.cpp
   src/Font.cpp
@@ -44,7 +47,7 @@ target_include_directories(osgSlug PUBLIC
 target_include_directories(osgSlug PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(osgSlug
   PUBLIC slughorn ${OPENSCENEGRAPH_LIBRARIES}
-  PRIVATE PkgConfig::EGL PkgConfig::HARFBUZZ $<BUILD_INTERFACE:slughorn_warnings>)
+  PRIVATE PkgConfig::EGL $<BUILD_INTERFACE:slughorn_warnings>)
 # OSG's headers are not -Wconversion clean; they are system headers here.
 set_target_properties(osgSlug PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 

@@ -17,7 +17,6 @@ out vec4 fragColor;
 
 #ifdef OSGSLUG_GRADIENTS
 uniform sampler2D osgSlug_gradientTexture; // RGBA8 premultiplied ramps, 256 texels per row
-uniform int osgSlug_gradientCount;
 
 const float SLUG_GRADIENT_LINEAR = -1.0;
 const float SLUG_GRADIENT_SWEEP = -2.0;
@@ -46,7 +45,8 @@ float slug_gradientT(vec2 local) {
 
 vec4 slug_gradientColor(vec2 local) {
 	float t = clamp(slug_gradientT(local), 0.0, 1.0);
-	vec2 uv = vec2((t * 255.0 + 0.5) / 256.0, (v_gradientMeta.x - 0.5) / float(osgSlug_gradientCount));
+	// Rows past the gradients are a context's spare rows (AtlasTexture): the row count is the texture's.
+	vec2 uv = vec2((t * 255.0 + 0.5) / 256.0, (v_gradientMeta.x - 0.5) / float(textureSize(osgSlug_gradientTexture, 0).y));
 
 	return texture(osgSlug_gradientTexture, uv);
 }

@@ -117,6 +117,20 @@ if(SLUGHORN_FREETYPE)
   target_compile_definitions(slughorn PUBLIC SLUGHORN_HAS_FREETYPE=1)
 endif()
 
+# --- HarfBuzz backend (shaping over a FreeType face) ------------------------------
+# PRIVATE: slughorn/harfbuzz.hpp keeps HarfBuzz out; a static slughorn still links it, so
+# slughornConfig finds it too.
+if(SLUGHORN_HARFBUZZ)
+  if(NOT SLUGHORN_FREETYPE)
+    message(FATAL_ERROR "SLUGHORN_HARFBUZZ needs SLUGHORN_FREETYPE")
+  endif()
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(HARFBUZZ REQUIRED IMPORTED_TARGET GLOBAL harfbuzz)
+  target_sources(slughorn PRIVATE src/backends/harfbuzz.cpp)
+  target_link_libraries(slughorn PRIVATE PkgConfig::HARFBUZZ)
+  target_compile_definitions(slughorn PUBLIC SLUGHORN_HAS_HARFBUZZ=1)
+endif()
+
 # --- Cairo backend ------------------------------------------------------------
 # PUBLIC: slughorn/cairo.hpp takes cairo_t* in its API. Cairo is also the PNG writer.
 if(SLUGHORN_CAIRO)

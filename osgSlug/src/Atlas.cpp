@@ -9,40 +9,12 @@
 
 #include <osg/BlendFunc>
 #include <osg/Depth>
-#include <osg/Image>
 
+#include "AtlasShapeBuffer.hpp"
+#include "AtlasTexture.hpp"
 #include "ShaderRecords.hpp"
 
 namespace osgSlug {
-
-namespace {
-
-osg::ref_ptr<osg::Texture2D> makeTexture(const slughorn::Atlas::TextureData& data, GLint internalFormat, GLenum pixelFormat, GLenum type, bool linear, const char* name) {
-	osg::ref_ptr<osg::Image> image = new osg::Image;
-
-	// The pixels stay in the slughorn::Atlas, which lives as long as this wrapper.
-	image->setImage(int(data.width), int(data.height), 1, internalFormat, pixelFormat, type,
-		const_cast<unsigned char*>(data.bytes.data()), osg::Image::NO_DELETE);
-
-	osg::ref_ptr<osg::Texture2D> texture = new osg::Texture2D(image.get());
-	const osg::Texture::FilterMode filter = linear ? osg::Texture::LINEAR : osg::Texture::NEAREST;
-
-	texture->setName(name);
-	texture->setInternalFormat(internalFormat);
-	texture->setSourceFormat(pixelFormat);
-	texture->setSourceType(type);
-	texture->setFilter(osg::Texture::MIN_FILTER, filter);
-	texture->setFilter(osg::Texture::MAG_FILTER, filter);
-	texture->setWrap(osg::Texture::WRAP_S, osg::Texture::CLAMP_TO_EDGE);
-	texture->setWrap(osg::Texture::WRAP_T, osg::Texture::CLAMP_TO_EDGE);
-	texture->setResizeNonPowerOfTwoHint(false);
-	texture->setUseHardwareMipMapGeneration(false);
-	texture->setUnRefImageDataAfterApply(false);
-
-	return texture;
-}
-
-} // namespace
 
 Atlas::Atlas(uint32_t width): slughorn::Atlas(width) {}
 
@@ -51,26 +23,51 @@ Atlas::Atlas(slughorn::Atlas&& atlas): slughorn::Atlas(std::move(atlas)) {}
 Atlas::~Atlas() = default;
 
 void Atlas::packTextures() {
-	if(!is_built()) throw std::logic_error("osgSlug::Atlas::packTextures: build() the atlas first");
+	{
+		std::lock_guard<std::mutex> lock(_growMutex);
 
-	_sharedStateSet = nullptr;
+		if(hasPendingChanges()) build();
 
-	_curveTexture = makeTexture(getCurveTextureData(), GL_RGBA32F_ARB, GL_RGBA, GL_FLOAT, false, "osgSlug curves");
-	_bandTexture = makeTexture(getBandTextureData(), GL_RGBA16UI_EXT, GL_RGBA_INTEGER_EXT, GL_UNSIGNED_SHORT, false, "osgSlug bands");
-	_gradientTexture = getGradientTextureData().height > 0
-		? makeTexture(getGradientTextureData(), GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, true, "osgSlug gradients")
-		: nullptr;
+		_shapeRecords.reserve(shapes().size() * records::SHAPE_UINTS);
 
-	_shapeBuffer = new osg::UIntArray;
-	_shapeBuffer->reserve(shapes().size() * records::SHAPE_UINTS);
+		for(std::size_t s = _shapeRecords.size() / records::SHAPE_UINTS; s < shapes().size(); s++)
+			records::appendShape(_shapeRecords, shapes()[s], getBandTextureData());
 
-	for(const slughorn::Shape& shape : shapes()) records::appendShape(*_shapeBuffer, shape, getBandTextureData());
+		_revision.fetch_add(1, std::memory_order_release);
+	}
 
-	// An atlas without shapes still binds a valid (one-record) buffer.
-	if(_shapeBuffer->empty()) _shapeBuffer->resize(records::SHAPE_UINTS, 0u);
+	if(isPacked()) return;
 
-	// Bound by the SSBO-path drawables at draw (binding SHAPE_BUFFER_BINDING), not by a StateSet.
-	_shapeBuffer->setBufferObject(new osg::ShaderStorageBufferObject);
+	_curveTexture = new AtlasTexture(*this, AtlasTexture::Source::Curves);
+	_bandTexture = new AtlasTexture(*this, AtlasTexture::Source::Bands);
+	_gradientTexture = new AtlasTexture(*this, AtlasTexture::Source::Gradients);
+	_shapeBuffer = new AtlasShapeBuffer(*this);
+}
+
+osg::Texture2D* Atlas::getCurveTexture() const {
+	return _curveTexture.get();
+}
+
+osg::Texture2D* Atlas::getBandTexture() const {
+	return _bandTexture.get();
+}
+
+osg::Texture2D* Atlas::getGradientTexture() const {
+	return _gradientTexture.get();
+}
+
+void Atlas::bindShapeBuffer(osg::State& state, unsigned int index) const {
+	if(!_shapeBuffer) throw std::logic_error("osgSlug::Atlas::bindShapeBuffer: call packTextures() first");
+
+	_shapeBuffer->bind(state, index);
+}
+
+void Atlas::resizeGLObjectBuffers(unsigned int maxSize) {
+	if(_shapeBuffer) _shapeBuffer->resizeGLObjectBuffers(maxSize);
+}
+
+void Atlas::releaseGLObjects(osg::State* state) const {
+	if(_shapeBuffer) _shapeBuffer->releaseGLObjects(state);
 }
 
 bool Atlas::usesEvenOdd() const {
@@ -97,12 +94,10 @@ osg::ref_ptr<osg::StateSet> Atlas::createDefaultStateSet() const {
 	stateSet->addUniform(new osg::Uniform("osgSlug_curveTexture", int(CURVE_TEXTURE_UNIT)));
 	stateSet->addUniform(new osg::Uniform("osgSlug_bandTexture", int(BAND_TEXTURE_UNIT)));
 	stateSet->setDefine("OSGSLUG_WIDTH_SHIFT", std::to_string(std::countr_zero(width())));
-
-	if(_gradientTexture) {
-		stateSet->setTextureAttribute(GRADIENT_TEXTURE_UNIT, _gradientTexture.get());
-		stateSet->addUniform(new osg::Uniform("osgSlug_gradientTexture", int(GRADIENT_TEXTURE_UNIT)));
-		stateSet->addUniform(new osg::Uniform("osgSlug_gradientCount", int(getGradientTextureData().height)));
-	}
+	// Bound even without gradients, which a growing atlas may gain; only drawables with a
+	// gradient layer compile the code that reads it.
+	stateSet->setTextureAttribute(GRADIENT_TEXTURE_UNIT, _gradientTexture.get());
+	stateSet->addUniform(new osg::Uniform("osgSlug_gradientTexture", int(GRADIENT_TEXTURE_UNIT)));
 
 	// Premultiplied output over what is behind; depth tested but not written, so 3D scenes keep
 	// occlusion while overlapping layers blend in draw order.

@@ -13,10 +13,9 @@ constexpr unsigned int SHARED_ATTRIBUTES[] = {0, 1, 9, 10};
 
 } // namespace
 
-void GL3LayerStore::resize(Atlas& atlas, const osg::Geometry& mesh, std::size_t layers, std::size_t verticesPerLayer) {
+void GL3LayerStore::resize(Atlas&, const osg::Geometry& mesh, std::size_t layers, std::size_t verticesPerLayer) {
 	const auto vertices = unsigned(layers * verticesPerLayer);
 
-	_atlas = &atlas;
 	_verticesPerLayer = verticesPerLayer;
 	_geometry = new osg::Geometry;
 	_geometry->setName("osgSlug GL3 path");
@@ -48,8 +47,7 @@ void GL3LayerStore::resize(Atlas& atlas, const osg::Geometry& mesh, std::size_t 
 	_geometry->setVertexAttribArray(FRAME, _frames.get(), osg::Array::BIND_PER_VERTEX);
 }
 
-void GL3LayerStore::write(std::size_t layer, const LayerRecord& record, const slughorn::Shape* shape) {
-	const records::ShapeRecord s = shape ? records::shapeRecord(*shape, _atlas->getBandTextureData()) : records::ShapeRecord{};
+void GL3LayerStore::write(std::size_t layer, const LayerRecord& record, const records::ShapeRecord& s) {
 	// No shape index: the shape's record travels with the vertices.
 	const osg::Vec4 effect(record.effectData.x(), 0.0f, record.effectData.z(), record.effectData.w());
 

@@ -11,6 +11,7 @@
 
 #include "osgSlug/Atlas.hpp"
 #include "osgSlug/LayerRecord.hpp"
+#include "ShaderRecords.hpp"
 
 namespace osgSlug {
 
@@ -20,8 +21,8 @@ public:
 	// triangles, verticesPerLayer vertices per layer) drawn from `atlas`.
 	virtual void resize(Atlas& atlas, const osg::Geometry& mesh, std::size_t layers, std::size_t verticesPerLayer) = 0;
 
-	// Layer `layer`'s record; `shape` is what it draws (null: nothing).
-	virtual void write(std::size_t layer, const LayerRecord& record, const slughorn::Shape* shape) = 0;
+	// Layer `layer`'s record and the record of the shape it draws (all zero: none).
+	virtual void write(std::size_t layer, const LayerRecord& record, const records::ShapeRecord& shape) = 0;
 
 	// Marks one layer's data (or all) for upload at the next draw.
 	virtual void dirty(std::size_t layer) = 0;
@@ -40,7 +41,7 @@ protected:
 class SSBOLayerStore: public LayerStore {
 public:
 	void resize(Atlas& atlas, const osg::Geometry& mesh, std::size_t layers, std::size_t verticesPerLayer) override;
-	void write(std::size_t layer, const LayerRecord& record, const slughorn::Shape* shape) override;
+	void write(std::size_t layer, const LayerRecord& record, const records::ShapeRecord& shape) override;
 	void dirty(std::size_t layer) override;
 	void dirtyAll() override;
 	void draw(osg::RenderInfo& renderInfo, const osg::Geometry& mesh) const override;
@@ -59,7 +60,7 @@ private:
 class GL3LayerStore: public LayerStore {
 public:
 	void resize(Atlas& atlas, const osg::Geometry& mesh, std::size_t layers, std::size_t verticesPerLayer) override;
-	void write(std::size_t layer, const LayerRecord& record, const slughorn::Shape* shape) override;
+	void write(std::size_t layer, const LayerRecord& record, const records::ShapeRecord& shape) override;
 	void dirty(std::size_t layer) override;
 	void dirtyAll() override;
 	void draw(osg::RenderInfo& renderInfo, const osg::Geometry& mesh) const override;
@@ -67,7 +68,6 @@ public:
 	void releaseGLObjects(osg::State* state) const override;
 
 private:
-	osg::ref_ptr<Atlas> _atlas;
 	std::size_t _verticesPerLayer = 4;
 	// The drawable's arrays and triangles plus the seven per-vertex copies (locations 2..8).
 	osg::ref_ptr<osg::Geometry> _geometry;

@@ -35,7 +35,7 @@ void SSBOLayerStore::resize(Atlas& atlas, const osg::Geometry&, std::size_t laye
 	}
 }
 
-void SSBOLayerStore::write(std::size_t layer, const LayerRecord& record, const slughorn::Shape*) {
+void SSBOLayerStore::write(std::size_t layer, const LayerRecord& record, const records::ShapeRecord&) {
 	osg::Vec4Array& data = *_layerData[layer];
 
 	data[0] = record.color;
@@ -54,9 +54,8 @@ void SSBOLayerStore::dirtyAll() {
 
 void SSBOLayerStore::draw(osg::RenderInfo& renderInfo, const osg::Geometry& mesh) const {
 	osg::State& state = *renderInfo.getState();
-	const osg::UIntArray& shapes = *_atlas->getShapeBuffer();
 
-	bindStorage(state, shapes, Atlas::SHAPE_BUFFER_BINDING, GLsizeiptr(shapes.getTotalDataSize()));
+	_atlas->bindShapeBuffer(state, Atlas::SHAPE_BUFFER_BINDING);
 	bindStorage(state, *_layerData.front(), ShapeDrawable::LAYER_BUFFER_BINDING, GLsizeiptr(_layerData.size() * sizeof(LayerRecord)));
 	mesh.osg::Geometry::drawImplementation(renderInfo);
 }
@@ -69,7 +68,7 @@ void SSBOLayerStore::releaseGLObjects(osg::State* state) const {
 	if(_buffer) _buffer->releaseGLObjects(state);
 
 	// The atlas' shape buffer is bound by its drawables only; release it with them.
-	if(_atlas) _atlas->getShapeBuffer()->releaseGLObjects(state);
+	if(_atlas) _atlas->releaseGLObjects(state);
 }
 
 } // namespace osgSlug

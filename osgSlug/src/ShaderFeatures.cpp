@@ -4,14 +4,15 @@
 
 namespace osgSlug::shaders {
 
-Features featuresOf(const slughorn::CompositeShape& composite, const std::vector<const slughorn::Shape*>& shapes, bool subdivided) {
+Features featuresOf(const slughorn::CompositeShape& composite, const slughorn::Atlas& atlas, const std::vector<uint32_t>& shapeIndices, bool subdivided) {
 	Features f;
 
 	f.subdivided = subdivided;
 
 	for(std::size_t i = 0; i < composite.layers.size(); i++) {
 		const slughorn::Layer& layer = composite.layers[i];
-		const slughorn::Shape* shape = i < shapes.size() ? shapes[i] : nullptr;
+		const uint32_t index = i < shapeIndices.size() ? shapeIndices[i] : NO_SHAPE;
+		const slughorn::Shape* shape = index != NO_SHAPE ? &atlas.shapes()[index] : nullptr;
 
 		f.effects = f.effects || layer.effectId != 0;
 

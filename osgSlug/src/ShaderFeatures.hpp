@@ -7,11 +7,12 @@
 // osgSlug::setTextMode() and its siblings set; the atlas' StateSet defines the texture width
 // (OSGSLUG_WIDTH_SHIFT). Drawables whose features and modes are equal run one program.
 
+#include <cstdint>
 #include <vector>
 
 #include <osg/StateSet>
+#include <slughorn/atlas.hpp>
 #include <slughorn/composite_shape.hpp>
-#include <slughorn/shape.hpp>
 
 namespace osgSlug::shaders {
 
@@ -25,9 +26,12 @@ struct Features {
 	bool subdivided = false;  // OSGSLUG_SUBDIVIDED: a displaced mesh (tangent attributes)
 };
 
-// The features of the layers of `composite`, where shapes[i] is what layer i draws (null: a
-// missing key, which draws nothing and needs nothing).
-Features featuresOf(const slughorn::CompositeShape& composite, const std::vector<const slughorn::Shape*>& shapes, bool subdivided);
+// A layer's shape index when the atlas has none for its key (it draws nothing, needs nothing).
+inline constexpr uint32_t NO_SHAPE = ~uint32_t(0);
+
+// The features of the layers of `composite`, where shapeIndices[i] is the index in `atlas` of
+// what layer i draws (or NO_SHAPE).
+Features featuresOf(const slughorn::CompositeShape& composite, const slughorn::Atlas& atlas, const std::vector<uint32_t>& shapeIndices, bool subdivided);
 
 // Sets the #define of every feature that is on and removes those that are off; true when that
 // changed the StateSet.

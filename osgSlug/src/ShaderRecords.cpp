@@ -43,7 +43,7 @@ ShapeRecord shapeRecord(const slughorn::Shape& shape, const slughorn::Atlas::Tex
 		osg::Vec4(shape.frameX, shape.frameY, shape.frameSize, 0.0f)};
 }
 
-void appendShape(osg::UIntArray& buffer, const slughorn::Shape& shape, const slughorn::Atlas::TextureData& bandTexture) {
+void appendShape(std::vector<uint32_t>& buffer, const slughorn::Shape& shape, const slughorn::Atlas::TextureData& bandTexture) {
 	const ShapeRecord r = shapeRecord(shape, bandTexture);
 
 	for(int i = 0; i < 4; i++) buffer.push_back(std::bit_cast<uint32_t>(r.bandXform[i]));

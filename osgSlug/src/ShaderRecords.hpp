@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 #include <osg/Array>
 #include <osg/Vec4>
@@ -34,7 +35,8 @@ struct ShapeRecord {
 
 ShapeRecord shapeRecord(const slughorn::Shape& shape, const slughorn::Atlas::TextureData& bandTexture);
 
-void appendShape(osg::UIntArray& buffer, const slughorn::Shape& shape, const slughorn::Atlas::TextureData& bandTexture);
+// Appends the shape's record as SHAPE_UINTS uints (what the SSBO path's shape buffer holds).
+void appendShape(std::vector<uint32_t>& buffer, const slughorn::Shape& shape, const slughorn::Atlas::TextureData& bandTexture);
 
 // Throws std::out_of_range naming the layer's key when its gradient id is not in the atlas.
 LayerRecord layerRecord(const slughorn::Atlas& atlas, const slughorn::Layer& layer, const slughorn::Shape& shape);

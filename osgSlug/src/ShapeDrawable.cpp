@@ -81,7 +81,8 @@ void ShapeDrawable::compile() {
 
 	const std::size_t layers = _composite.layers.size();
 
-	_shapes.assign(layers, nullptr);
+	_shapeIndices.assign(layers, shaders::NO_SHAPE);
+	_shapeRecords.assign(layers, records::ShapeRecord{});
 	_records.assign(layers, LayerRecord{});
 	const std::size_t perLayer = verticesPerLayer();
 
@@ -98,9 +99,9 @@ void ShapeDrawable::compile() {
 	for(std::size_t i = 0; i < layers; i++) {
 		const slughorn::Layer& layer = _composite.layers[i];
 
-		_shapes[i] = _atlas->getShape(layer.key);
+		takeShape(i);
 
-		if(!_shapes[i]) OSG_WARN << className() << "::compile: layer " << i << ": no shape '" << layer.key.str() << "' in the atlas; it draws nothing" << std::endl;
+		if(_shapeIndices[i] == shaders::NO_SHAPE) OSG_WARN << className() << "::compile: layer " << i << ": no shape '" << layer.key.str() << "' in the atlas; it draws nothing" << std::endl;
 
 		_records[i] = recordOf(i);
 		writeVertices(i);
@@ -151,30 +152,44 @@ void ShapeDrawable::updateFeatures() {
 	osg::StateSet& stateSet = *getOrCreateStateSet();
 
 	// A variant that changes after compile() changes the StateSet while frames are drawn.
-	if(shaders::applyFeatures(stateSet, shaders::featuresOf(_composite, _shapes, bool(_positionCallback))) && _compiled)
+	if(shaders::applyFeatures(stateSet, shaders::featuresOf(_composite, *_atlas, _shapeIndices, bool(_positionCallback))) && _compiled)
 		stateSet.setDataVariance(osg::Object::DYNAMIC);
 }
 
+const slughorn::Shape* ShapeDrawable::shapeOf(std::size_t i) const {
+	return _shapeIndices[i] == shaders::NO_SHAPE ? nullptr : &_atlas->shapes()[_shapeIndices[i]];
+}
+
+void ShapeDrawable::takeShape(std::size_t i) {
+	const slughorn::Shape* found = _atlas->getShape(_composite.layers[i].key);
+	// A shape added since the atlas was last built has no place in its textures yet.
+	const slughorn::Shape* shape = found && found->index < _atlas->builtShapeCount() ? found : nullptr;
+
+	_shapeIndices[i] = shape ? shape->index : shaders::NO_SHAPE;
+	_shapeRecords[i] = shape ? records::shapeRecord(*shape, _atlas->getBandTextureData()) : records::ShapeRecord{};
+}
+
 LayerRecord ShapeDrawable::recordOf(std::size_t i) const {
-	const slughorn::Shape* shape = _shapes[i];
+	const slughorn::Shape* shape = shapeOf(i);
 
 	return shape ? records::layerRecord(*_atlas, _composite.layers[i], *shape) : LayerRecord{};
 }
 
 void ShapeDrawable::updateRecord(std::size_t i) {
-	_records[i] = recordOf(i);
-
+	const LayerRecord record = recordOf(i);
 	std::lock_guard<std::mutex> lock(_storesMutex);
 
+	_records[i] = record;
+
 	for(const osg::ref_ptr<LayerStore>& s : _stores) {
-		if(s) s->write(i, _records[i], _shapes[i]);
+		if(s) s->write(i, _records[i], _shapeRecords[i]);
 	}
 }
 
 void ShapeDrawable::fill(LayerStore& store) const {
 	store.resize(*_atlas, *this, _records.size(), verticesPerLayer());
 
-	for(std::size_t i = 0; i < _records.size(); i++) store.write(i, _records[i], _shapes[i]);
+	for(std::size_t i = 0; i < _records.size(); i++) store.write(i, _records[i], _shapeRecords[i]);
 }
 
 LayerStore& ShapeDrawable::store(DrawPath path) const {
@@ -248,7 +263,7 @@ osg::Vec3d ShapeDrawable::displace(double x, double y, double z) const {
 
 void ShapeDrawable::writeVertices(std::size_t i) {
 	const slughorn::Layer& layer = _composite.layers[i];
-	const slughorn::Shape* shape = _shapes[i];
+	const slughorn::Shape* shape = shapeOf(i);
 	const std::size_t perLayer = verticesPerLayer();
 	const auto at = unsigned(i * perLayer);
 	const auto layerId = float(i + 1);
@@ -359,12 +374,10 @@ void ShapeDrawable::setLayerShape(std::size_t layer, const slughorn::Key& key) {
 void ShapeDrawable::replaceLayerShape(std::size_t layer, const slughorn::Key& key) {
 	requireCompiled("setLayerShape", layer);
 
-	const slughorn::Shape* shape = _atlas->getShape(key);
-
-	if(!shape) throw std::out_of_range(std::string(className()) + "::setLayerShape: no shape '" + key.str() + "' in the atlas");
+	if(!_atlas->getShape(key)) throw std::out_of_range(std::string(className()) + "::setLayerShape: no shape '" + key.str() + "' in the atlas");
 
 	_composite.layers[layer].key = key;
-	_shapes[layer] = shape;
+	takeShape(layer);
 	updateRecord(layer);
 	writeVertices(layer);
 	_positions->dirty();

@@ -139,6 +139,15 @@ slughorn::CompositeShape Text::buildComposite() {
 
 	const slughorn::text::Layout laid = _font->layout(_text, options, _kerning);
 
+	// Glyphs on demand: those the layout draws and the atlas lacks load (and, in a packed atlas,
+	// pack) now. A full atlas leaves them out, said once per setter call: a frame callback that
+	// sets text must not throw.
+	try {
+		_font->loadGlyphs(laid);
+	} catch(const std::exception& error) {
+		OSG_WARN << "osgSlug::Text: glyphs of '" << _text << "' could not be loaded: " << error.what() << std::endl;
+	}
+
 	_lineAdvances.clear();
 
 	for(const slughorn::text::Line& line : laid.lines) {

@@ -571,7 +571,9 @@ TEST(ShapeDrawableErrors, MisuseGivesClearErrors) {
 	}
 
 	EXPECT_THROW(unpacked->createDefaultStateSet(), std::logic_error);
-	EXPECT_THROW(unpacked->packTextures(), std::logic_error);
+	osg::ref_ptr<osg::State> state = new osg::State;
+
+	EXPECT_THROW(unpacked->bindShapeBuffer(*state, 0), std::logic_error);
 }
 
 } // namespace

@@ -172,7 +172,6 @@ TEST(Font, KeyOffsetKeepsTwoFontsApartInOneAtlas) {
 
 	ASSERT_TRUE(a && b);
 	EXPECT_NE(a->advance, b->advance);
-	EXPECT_THROW(mono->loadColor({'i'}), std::logic_error);
 
 	osg::ref_ptr<osgSlug::Text> text = new osgSlug::Text(mono.get());
 

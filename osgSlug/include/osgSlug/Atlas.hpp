@@ -1,17 +1,25 @@
 #pragma once
 
 // A slughorn::Atlas that also owns its GPU side: the curve, band and gradient textures and the
-// shape buffer every drawable of the atlas reads, and the StateSet they share.
+// shape buffer every drawable of the atlas reads, and the StateSet they share. It grows while it
+// is drawn: add shapes (Font does, for the glyphs a Text needs) and call packTextures() again;
+// each graphics context then uploads only the rows and records that were appended.
 
+#include <atomic>
 #include <cstdint>
+#include <mutex>
 
-#include <osg/BufferObject>
+#include <osg/Array>
 #include <osg/Referenced>
+#include <osg/State>
 #include <osg/StateSet>
 #include <osg/Texture2D>
 #include <slughorn/atlas.hpp>
 
 namespace osgSlug {
+
+class AtlasShapeBuffer;
+class AtlasTexture;
 
 class Atlas: public osg::Referenced, public slughorn::Atlas {
 public:
@@ -31,12 +39,19 @@ public:
 	// Takes over an atlas built elsewhere (read from a .slug file, say).
 	explicit Atlas(slughorn::Atlas&& atlas);
 
-	// Uploads the built atlas: curve (RGBA32F) and band (RGBA16UI) textures, nearest filtered;
-	// the gradient texture (RGBA8, linear) only when there are gradients; the shape buffer.
-	// Throws std::logic_error when the atlas is not built.
+	// Builds what was added since the last build() (everything, the first time) and brings the
+	// GPU side up to date: the first call makes the textures (curve RGBA32F and band RGBA16UI,
+	// nearest filtered; gradient RGBA8, linear) and the shape buffer, and each later call makes
+	// every graphics context upload, at its next draw, only the rows and shape records appended
+	// since its last one. Grow an atlas that is being drawn through this, not build(): it builds
+	// under the lock that the draw threads' uploads take. Throws as build() does (the atlas and
+	// its GPU side then stay as they were).
 	void packTextures();
 
 	bool isPacked() const { return _curveTexture.valid(); }
+
+	// Bytes of texture rows and shape records uploaded so far, all contexts together.
+	uint64_t getUploadedBytes() const { return _uploadedBytes.load(std::memory_order_relaxed); }
 
 	// The state every drawable of this atlas shares: textures, uniforms,
 	// premultiplied blending, TRANSPARENT_BIN, depth test on with depth writes off, and the
@@ -51,13 +66,19 @@ public:
 	// programs of their own. Throws std::logic_error before packTextures().
 	osg::StateSet* getSharedStateSet() const;
 
-	osg::Texture2D* getCurveTexture() const { return _curveTexture.get(); }
-	osg::Texture2D* getBandTexture() const { return _bandTexture.get(); }
-	// Null when the atlas has no gradients.
-	osg::Texture2D* getGradientTexture() const { return _gradientTexture.get(); }
-	// 12 uints per shape (SHAPE_RECORD_BYTES), indexed by Shape::index; the SSBO-path drawables
-	// bind it at SHAPE_BUFFER_BINDING when they draw.
-	osg::UIntArray* getShapeBuffer() const { return _shapeBuffer.get(); }
+	osg::Texture2D* getCurveTexture() const;
+	osg::Texture2D* getBandTexture() const;
+	// One row per gradient (one row of zeros while there are none).
+	osg::Texture2D* getGradientTexture() const;
+
+	// Binds the shape records (SHAPE_RECORD_BYTES each, indexed by Shape::index) to shader
+	// storage binding `index` on the current context, uploading what was appended first: what the
+	// SSBO-path drawables do when they draw.
+	void bindShapeBuffer(osg::State& state, unsigned int index) const;
+
+	// The shape buffer's GL objects (the textures are the StateSets').
+	void resizeGLObjectBuffers(unsigned int maxSize);
+	void releaseGLObjects(osg::State* state = nullptr) const;
 
 	// True when some shape fills by the even-odd rule.
 	bool usesEvenOdd() const;
@@ -71,10 +92,20 @@ protected:
 	~Atlas() override;
 
 private:
-	osg::ref_ptr<osg::Texture2D> _curveTexture;
-	osg::ref_ptr<osg::Texture2D> _bandTexture;
-	osg::ref_ptr<osg::Texture2D> _gradientTexture;
-	osg::ref_ptr<osg::UIntArray> _shapeBuffer;
+	friend class AtlasShapeBuffer;
+	friend class AtlasTexture;
+
+	// Taken by packTextures() while it builds and by the uploads while they read.
+	mutable std::mutex _growMutex;
+	// Counts the packTextures() calls; a context whose upload is older uploads again.
+	std::atomic<uint64_t> _revision{0};
+	mutable std::atomic<uint64_t> _uploadedBytes{0};
+	osg::ref_ptr<AtlasTexture> _curveTexture;
+	osg::ref_ptr<AtlasTexture> _bandTexture;
+	osg::ref_ptr<AtlasTexture> _gradientTexture;
+	// 12 uints per built shape: what the shape buffer holds.
+	std::vector<uint32_t> _shapeRecords;
+	osg::ref_ptr<AtlasShapeBuffer> _shapeBuffer;
 	mutable osg::ref_ptr<osg::StateSet> _sharedStateSet;
 };
 

@@ -43,21 +43,27 @@ public:
 	Font(const Font&) = delete;
 	Font& operator=(const Font&) = delete;
 
-	// Load glyphs into the atlas (before its build()); each returns how many it added.
+	// Load glyphs into the atlas; each returns how many it added. Before the atlas is packed they
+	// wait for packTextures(); after, each loader that adds glyphs packs them itself (they are
+	// drawn from the next frame on). Text loads what it draws on demand (loadGlyphs), so these
+	// only preload.
 	// Printable ASCII, 32..126.
 	std::size_t load();
 	// Any codepoint set.
 	std::size_t load(const std::vector<uint32_t>& codepoints);
 	// Exactly the glyphs laying `utf8` out needs, as an unwrapped Text lays it out (ligatures and
-	// contextual forms included; a wrapped line's end may take other contextual forms).
+	// contextual forms included).
 	std::size_t loadText(std::string_view utf8, Direction direction = Direction::Auto);
+	// The glyphs of `layout` (a layout() of this font) that the atlas lacks: a color font's glyphs
+	// as their COLR layers where they have them, the others as outlines.
+	std::size_t loadGlyphs(const slughorn::text::Layout& layout);
 	// Color glyphs (COLRv0/v1) with the font's first palette, stored as atlas composites at the
-	// codepoint keys; osgSlug::Text draws their layers. Throws std::logic_error for a font with
-	// a key offset (the color loader keys by codepoint).
+	// codepoint keys; osgSlug::Text draws their layers.
 	std::size_t loadColor(const std::vector<uint32_t>& codepoints);
 
 	// The load options (band strategy, log callback) every loader above uses.
 	slughorn::freetype::LoadConfig& loadConfig() { return _config; }
+	const slughorn::freetype::LoadConfig& loadConfig() const { return _config; }
 
 	const slughorn::FontMetrics& metrics() const { return _metrics; }
 	uint32_t keyOffset() const { return _keyOffset; }
@@ -84,6 +90,9 @@ protected:
 
 private:
 	struct Face;
+
+	// Packs `added` new glyphs when the atlas is already packed; returns `added`.
+	std::size_t packed(std::size_t added);
 
 	std::string _path;
 	osg::ref_ptr<Atlas> _atlas;

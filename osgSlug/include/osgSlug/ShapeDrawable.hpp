@@ -35,6 +35,10 @@ using PositionCallback = std::function<Vec3(slughorn::slug_t u, slughorn::slug_t
 
 class LayerStore;
 
+namespace records {
+struct ShapeRecord;
+}
+
 class ShapeDrawable: public osg::Geometry {
 public:
 	static constexpr uint32_t EFFECT_NONE = 0;
@@ -158,6 +162,10 @@ private:
 	osg::BoundingBoxd flatBounds() const;
 	osg::Vec3d displace(double x, double y, double z) const;
 	void writeVertices(std::size_t layer);
+	// The shape layer `i` draws, or null.
+	const slughorn::Shape* shapeOf(std::size_t layer) const;
+	// Takes layer `i`'s shape (by its key) and shape record from the atlas.
+	void takeShape(std::size_t layer);
 	// Layer `i`'s record as its layer and shape stand now.
 	LayerRecord recordOf(std::size_t layer) const;
 	// Recomputes layer `i`'s record and writes it into every store.
@@ -166,7 +174,11 @@ private:
 	LayerStore& store(DrawPath path) const;
 	void fill(LayerStore& store) const;
 
-	std::vector<const slughorn::Shape*> _shapes;
+	// What layer i draws: its shape's index in the atlas (shaders::NO_SHAPE: none) and shader
+	// record, taken when the layer is set, so that a draw thread filling a store late reads
+	// nothing of the atlas, which may be growing meanwhile.
+	std::vector<uint32_t> _shapeIndices;
+	std::vector<records::ShapeRecord> _shapeRecords;
 	std::vector<LayerRecord> _records;
 	osg::BoundingBoxd _flatBox;
 	bool _compiled = false;

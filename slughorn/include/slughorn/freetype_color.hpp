@@ -77,6 +77,14 @@ bool loadColorGlyph(FT_Face face, uint32_t codepoint, const FT_Color* palette, A
 std::size_t loadColorGlyphs(FT_Face face, const std::vector<uint32_t>& codepoints, const FT_Color* palette,
 	Atlas& atlas, std::map<uint32_t, CompositeShape>& composites, const LoadConfig& config = {});
 
+// The color glyphs of glyphs by index, each composite under its IndexedGlyph key and its layer
+// shapes under "<key>/<layer>" (how a font in its own key range of a shared atlas, or shaped text,
+// reaches them). A glyph without color layers is skipped without a log line and, when
+// `uncolored` is given, appended to it (to load its outline instead); one whose composite is
+// already in the atlas is skipped. Returns how many were added.
+std::size_t loadColorGlyphIndices(FT_Face face, const std::vector<IndexedGlyph>& glyphs, const FT_Color* palette, Atlas& atlas,
+	std::vector<IndexedGlyph>* uncolored, const LoadConfig& config = {});
+
 // loadColorGlyphs() of a font file with its first palette (none: opaque white). Throws
 // std::runtime_error naming the path and FreeType's error when the file is missing or corrupt.
 std::size_t loadEmojiFont(const std::string& path, const std::vector<uint32_t>& codepoints, Atlas& atlas,

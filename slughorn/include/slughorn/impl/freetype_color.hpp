@@ -515,21 +515,15 @@ private:
 	bool _truncated = false;
 };
 
-bool loadColorGlyphOf(const ColorFont& font, uint32_t codepoint, Atlas& atlas, CompositeShape& composite, const LoadConfig& config) {
+// The color glyph of glyph `index` under `key`; `quiet` leaves a glyph without color layers
+// unlogged (its caller loads the outline instead).
+bool loadColorGlyphAt(const ColorFont& font, FT_UInt index, const Key& key, Atlas& atlas, CompositeShape& composite, const LoadConfig& config, bool quiet) {
 	const FT_Face face = font.face;
-	const Key key(codepoint);
 	const std::string label = key.str();
 
 	if(const CompositeShape* existing = atlas.getComposite(key)) {
 		report(config, LOG_INFO, label + " is already loaded; skipped");
 		composite = *existing;
-		return false;
-	}
-
-	const FT_UInt index = FT_Get_Char_Index(face, codepoint);
-
-	if(index == 0) {
-		report(config, LOG_NOTICE, fontName(face) + " has no glyph for " + label + "; skipped");
 		return false;
 	}
 
@@ -542,7 +536,7 @@ bool loadColorGlyphOf(const ColorFont& font, uint32_t codepoint, Atlas& atlas, C
 
 	try {
 		if(!reader.read(index)) {
-			report(config, LOG_NOTICE, fontName(face) + " has no color glyph for " + label + "; skipped");
+			if(!quiet) report(config, LOG_NOTICE, fontName(face) + " has no color glyph for " + label + "; skipped");
 			return false;
 		}
 	} catch(const std::runtime_error& e) {
@@ -588,6 +582,21 @@ bool loadColorGlyphOf(const ColorFont& font, uint32_t codepoint, Atlas& atlas, C
 	return true;
 }
 
+bool loadColorGlyphOf(const ColorFont& font, uint32_t codepoint, Atlas& atlas, CompositeShape& composite, const LoadConfig& config) {
+	const Key key(codepoint);
+
+	if(atlas.getComposite(key)) return loadColorGlyphAt(font, 0, key, atlas, composite, config, false);
+
+	const FT_UInt index = FT_Get_Char_Index(font.face, codepoint);
+
+	if(index == 0) {
+		report(config, LOG_NOTICE, fontName(font.face) + " has no glyph for " + key.str() + "; skipped");
+		return false;
+	}
+
+	return loadColorGlyphAt(font, index, key, atlas, composite, config, false);
+}
+
 } // namespace
 
 bool loadColorGlyph(FT_Face face, uint32_t codepoint, const FT_Color* palette, Atlas& atlas,
@@ -610,6 +619,23 @@ std::size_t loadColorGlyphs(FT_Face face, const std::vector<uint32_t>& codepoint
 		if(loadColorGlyphOf(font, codepoint, atlas, composite, config)) added++;
 
 		if(!composite.empty()) composites[codepoint] = std::move(composite);
+	}
+
+	return added;
+}
+
+std::size_t loadColorGlyphIndices(FT_Face face, const std::vector<IndexedGlyph>& glyphs, const FT_Color* palette, Atlas& atlas,
+	std::vector<IndexedGlyph>* uncolored, const LoadConfig& config) {
+	requireFace(face);
+
+	const ColorFont font(face, palette, config);
+	std::size_t added = 0;
+
+	for(const IndexedGlyph& glyph : glyphs) {
+		CompositeShape composite;
+
+		if(loadColorGlyphAt(font, glyph.glyphIndex, glyph.key, atlas, composite, config, true)) added++;
+		else if(composite.empty() && uncolored) uncolored->push_back(glyph);
 	}
 
 	return added;

@@ -1,0 +1,107 @@
+#include "slughorn/harfbuzz.hpp"
+
+#include <hb-ft.h>
+#include <hb.h>
+
+#include "slughorn/utf8.hpp"
+
+namespace slughorn::harfbuzz {
+
+namespace {
+
+// HarfBuzz positions per font unit (26.6 fixed point).
+constexpr int POSITION_UNITS_PER_FONT_UNIT = 64;
+
+// A buffer that destroys itself.
+struct Buffer {
+	hb_buffer_t* buffer = hb_buffer_create();
+
+	Buffer() = default;
+	Buffer(const Buffer&) = delete;
+	Buffer& operator=(const Buffer&) = delete;
+	~Buffer() { hb_buffer_destroy(buffer); }
+};
+
+} // namespace
+
+// The HarfBuzz font over the face, scaled to font units.
+struct Shaper::Font {
+	hb_font_t* font = nullptr;
+	double positionsPerEm = 1;
+
+	explicit Font(FT_Face face) {
+		const auto unitsPerEm = int(face->units_per_EM);
+
+		// One pixel per font unit, unhinted: hb-ft's advances (26.6 pixels) and HarfBuzz's own
+		// scaled GPOS values are then both font units times 64, exactly.
+		if(FT_IS_SCALABLE(face)) FT_Set_Char_Size(face, 0, FT_F26Dot6(unitsPerEm) * 64, 72, 72);
+
+		font = hb_ft_font_create_referenced(face);
+		hb_ft_font_set_load_flags(font, FT_LOAD_DEFAULT | FT_LOAD_NO_HINTING);
+		hb_font_set_scale(font, unitsPerEm * POSITION_UNITS_PER_FONT_UNIT, unitsPerEm * POSITION_UNITS_PER_FONT_UNIT);
+		positionsPerEm = double(unitsPerEm) * POSITION_UNITS_PER_FONT_UNIT;
+	}
+
+	~Font() { hb_font_destroy(font); }
+
+	Font(const Font&) = delete;
+	Font& operator=(const Font&) = delete;
+
+	// Shapes `buffer` (its text and segment properties set) and reads the glyphs out in ems.
+	std::vector<text::ShapedGlyph> shape(hb_buffer_t* buffer, bool kerning) const {
+		const hb_feature_t noKerning{HB_TAG('k', 'e', 'r', 'n'), 0, HB_FEATURE_GLOBAL_START, HB_FEATURE_GLOBAL_END};
+
+		hb_shape(font, buffer, kerning ? nullptr : &noKerning, kerning ? 0 : 1);
+
+		unsigned int count = 0;
+		const hb_glyph_info_t* infos = hb_buffer_get_glyph_infos(buffer, &count);
+		const hb_glyph_position_t* positions = hb_buffer_get_glyph_positions(buffer, &count);
+		std::vector<text::ShapedGlyph> glyphs;
+
+		glyphs.reserve(count);
+
+		for(unsigned int i = 0; i < count; i++) {
+			const hb_glyph_position_t& p = positions[i];
+
+			glyphs.push_back({infos[i].codepoint, infos[i].cluster, p.x_advance / positionsPerEm, p.y_advance / positionsPerEm,
+				p.x_offset / positionsPerEm, p.y_offset / positionsPerEm});
+		}
+
+		return glyphs;
+	}
+};
+
+Shaper::Shaper(FT_Face face, bool kerning): _font(std::make_unique<Font>(face)), _kerning(kerning) {}
+
+Shaper::~Shaper() = default;
+
+uint32_t Shaper::script(uint32_t codepoint) const {
+	return uint32_t(hb_unicode_script(hb_unicode_funcs_get_default(), codepoint));
+}
+
+std::vector<text::ShapedGlyph> Shaper::shape(std::string_view context, const text::Run& run) const {
+	Buffer b;
+
+	hb_buffer_add_utf8(b.buffer, context.data(), int(context.size()), unsigned(run.begin), int(run.end - run.begin));
+	hb_buffer_set_direction(b.buffer, run.direction == text::Direction::RightToLeft ? HB_DIRECTION_RTL : HB_DIRECTION_LTR);
+	hb_buffer_set_script(b.buffer, hb_script_t(run.script));
+	hb_buffer_guess_segment_properties(b.buffer);
+
+	return _font->shape(b.buffer, _kerning);
+}
+
+std::vector<text::ShapedGlyph> Shaper::shapeLine(std::string_view utf8, text::Direction direction) const {
+	decodeUtf8(utf8);
+
+	Buffer b;
+
+	hb_buffer_add_utf8(b.buffer, utf8.data(), int(utf8.size()), 0, int(utf8.size()));
+	hb_buffer_guess_segment_properties(b.buffer);
+
+	if(direction == text::Direction::LeftToRight) hb_buffer_set_direction(b.buffer, HB_DIRECTION_LTR);
+	else if(direction == text::Direction::RightToLeft) hb_buffer_set_direction(b.buffer, HB_DIRECTION_RTL);
+
+	return _font->shape(b.buffer, _kerning);
+}
+
+} // namespace slughorn::harfbuzz
