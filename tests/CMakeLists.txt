@@ -189,9 +189,11 @@ if(SLUGHORN_BUILD_TESTS AND TARGET osgSlug)
   if(NOT TARGET osgdb_slug)
     list(FILTER OSGSLUG_TEST_SOURCES EXCLUDE REGEX "/test_plugin\\.cpp$")
   endif()
+  # osgText: test_text_placement.cpp lays the same words out with it to compare positions.
+  find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgText)
   add_executable(osgSlug_tests ${OSGSLUG_TEST_SOURCES})
   target_link_libraries(osgSlug_tests PRIVATE
-    osgSlug PkgConfig::HARFBUZZ GTest::gtest_main $<BUILD_INTERFACE:slughorn_warnings>)
+    osgSlug PkgConfig::HARFBUZZ GTest::gtest_main ${OPENSCENEGRAPH_LIBRARIES} $<BUILD_INTERFACE:slughorn_warnings>)
   target_compile_definitions(osgSlug_tests PRIVATE SLUGHORN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   if(TARGET osgdb_slug)
     # test_plugin.cpp: the built plugin through osgDB, and the osgviewer / osgconv programs on it.

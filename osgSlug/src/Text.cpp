@@ -1,14 +1,75 @@
 #include "osgSlug/Text.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
 #include <string_view>
 
 #include <osg/Notify>
+#include <osgUtil/CullVisitor>
 #include <slughorn/utf8.hpp>
 
 namespace osgSlug {
+
+namespace {
+
+slughorn::Color colorOf(const osg::Vec4& c) {
+	return {c.r(), c.g(), c.b(), c.a()};
+}
+
+// The rotation taking local x and y to `x` and `y` (unit, orthogonal).
+osg::Quat planeRotation(const osg::Vec3d& x, const osg::Vec3d& y) {
+	const osg::Vec3d z = x ^ y;
+	osg::Quat q;
+
+	q.set(osg::Matrixd(x.x(), x.y(), x.z(), 0, y.x(), y.y(), y.z(), 0, z.x(), z.y(), z.z(), 0, 0, 0, 0, 1));
+
+	return q;
+}
+
+osg::BoundingBox transformed(const osg::BoundingBox& box, const osg::Matrix& matrix) {
+	osg::BoundingBox out;
+
+	if(!box.valid()) return out;
+
+	for(unsigned int i = 0; i < 8; i++) out.expandBy(box.corner(i) * matrix);
+
+	return out;
+}
+
+slughorn::canvas::TextAlignX horizontalOf(Text::AlignmentType alignment) {
+	switch(alignment) {
+	case Text::CENTER_TOP:
+	case Text::CENTER_CENTER:
+	case Text::CENTER_BOTTOM:
+	case Text::CENTER_BASE_LINE:
+	case Text::CENTER_BOTTOM_BASE_LINE: return slughorn::canvas::TextAlignX::Center;
+	case Text::RIGHT_TOP:
+	case Text::RIGHT_CENTER:
+	case Text::RIGHT_BOTTOM:
+	case Text::RIGHT_BASE_LINE:
+	case Text::RIGHT_BOTTOM_BASE_LINE: return slughorn::canvas::TextAlignX::Right;
+	default: return slughorn::canvas::TextAlignX::Left;
+	}
+}
+
+void requirePositive(const char* what, float value) {
+	if(!std::isfinite(value) || !(value > 0)) throw std::invalid_argument(std::string("osgSlug::Text::") + what + ": " + std::to_string(value) + " must be finite and > 0");
+}
+
+void requireNumber(const char* what, float value) {
+	if(std::isnan(value)) throw std::invalid_argument(std::string("osgSlug::Text::") + what + ": NaN");
+}
+
+} // namespace
+
+// What placement needs of a camera.
+struct Text::CameraView {
+	osg::Matrix modelView;
+	osg::Matrix projection;
+	double viewportHeight;
+};
 
 Text::PixelAlign Text::pixelAlignFromEnvironment() {
 	const char* value = std::getenv("OSGSLUG_TEXT_PIXEL_ALIGN");
@@ -27,20 +88,16 @@ Text::Text(Font* font): Text() {
 }
 
 Text::Text(const Text& other, const osg::CopyOp& copyop):
-ShapeDrawable(other, copyop), _font(other._font), _text(other._text), _fontSize(other._fontSize), _color(other._color),
-_colorRanges(other._colorRanges), _alignment(other._alignment), _anchor(other._anchor), _kerning(other._kerning),
-_direction(other._direction), _maximumWidth(other._maximumWidth), _pixelAlign(other._pixelAlign), _lineAdvances(other._lineAdvances) {}
+ShapeDrawable(other, copyop), _font(other._font), _text(other._text), _color(other._color), _colorRanges(other._colorRanges),
+_position(other._position), _rotation(other._rotation), _axisAlignment(other._axisAlignment), _autoRotateToScreen(other._autoRotateToScreen),
+_characterHeight(other._characterHeight), _aspectRatio(other._aspectRatio), _characterSizeMode(other._characterSizeMode),
+_maximumScreenCharacterHeight(other._maximumScreenCharacterHeight), _alignment(other._alignment), _lineSpacing(other._lineSpacing),
+_maximumWidth(other._maximumWidth), _maximumHeight(other._maximumHeight), _direction(other._direction), _kerning(other._kerning),
+_pixelAlign(other._pixelAlign), _lineAdvances(other._lineAdvances), _textBox(other._textBox) {}
 
 void Text::setFont(Font* font) {
 	_font = font;
 	setAtlas(font ? font->getAtlas() : nullptr);
-	layout();
-}
-
-void Text::setFontSize(slughorn::slug_t size) {
-	if(!std::isfinite(size) || !(size > 0)) throw std::invalid_argument("osgSlug::Text::setFontSize: " + std::to_string(size) + " must be finite and > 0");
-
-	_fontSize = size;
 	layout();
 }
 
@@ -59,13 +116,13 @@ void Text::setText(const std::string& utf8) {
 	layout();
 }
 
-void Text::setColor(const slughorn::Color& color) {
+void Text::setColor(const osg::Vec4& color) {
 	_color = color;
 	layout();
 }
 
-void Text::addColorRange(std::size_t begin, std::size_t end, const slughorn::Color& color) {
-	_colorRanges.push_back({begin, end, color});
+void Text::addColorRange(std::size_t begin, std::size_t end, const osg::Vec4& color) {
+	_colorRanges.push_back({begin, end, osgSlug::colorOf(color)});
 	layout();
 }
 
@@ -74,30 +131,106 @@ void Text::clearColorRanges() {
 	layout();
 }
 
-void Text::setAlignment(slughorn::canvas::TextAlignX alignment) {
+void Text::setPosition(const osg::Vec3& position) {
+	_position = position;
+	placementChanged();
+}
+
+void Text::setRotation(const osg::Quat& rotation) {
+	_rotation = rotation;
+	placementChanged();
+}
+
+void Text::setAxisAlignment(AxisAlignment axis) {
+	_axisAlignment = axis;
+
+	// Local x and y of each plane; the reversed planes are read from behind.
+	switch(axis) {
+	case XY_PLANE: _rotation = osg::Quat(); break;
+	case REVERSED_XY_PLANE: _rotation = planeRotation({-1, 0, 0}, {0, 1, 0}); break;
+	case XZ_PLANE: _rotation = planeRotation({1, 0, 0}, {0, 0, 1}); break;
+	case REVERSED_XZ_PLANE: _rotation = planeRotation({-1, 0, 0}, {0, 0, 1}); break;
+	case YZ_PLANE: _rotation = planeRotation({0, 1, 0}, {0, 0, 1}); break;
+	case REVERSED_YZ_PLANE: _rotation = planeRotation({0, -1, 0}, {0, 0, 1}); break;
+	case SCREEN: _rotation = osg::Quat(); break;
+	case USER_DEFINED_ROTATION: placementChanged(); return;
+	}
+
+	_autoRotateToScreen = axis == SCREEN;
+	placementChanged();
+}
+
+void Text::setAutoRotateToScreen(bool autoRotateToScreen) {
+	_autoRotateToScreen = autoRotateToScreen;
+	placementChanged();
+}
+
+void Text::setCharacterSize(float height) {
+	setCharacterSize(height, _aspectRatio);
+}
+
+void Text::setCharacterSize(float height, float aspectRatio) {
+	requirePositive("setCharacterSize", height);
+	requirePositive("setCharacterSize (aspect ratio)", aspectRatio);
+
+	_characterHeight = height;
+	_aspectRatio = aspectRatio;
+	layout();
+	placementChanged();
+}
+
+void Text::setCharacterSizeMode(CharacterSizeMode mode) {
+	_characterSizeMode = mode;
+	// No bound in object space: it culls itself per camera (accept).
+	setCullingActive(mode != SCREEN_COORDS);
+	placementChanged();
+}
+
+void Text::setMaximumScreenCharacterHeight(float pixels) {
+	requirePositive("setMaximumScreenCharacterHeight", pixels);
+
+	_maximumScreenCharacterHeight = pixels;
+}
+
+void Text::setAlignment(AlignmentType alignment) {
 	_alignment = alignment;
 	layout();
 }
 
-void Text::setAnchor(slughorn::canvas::TextAnchorY anchor) {
-	_anchor = anchor;
+void Text::setLineSpacing(float lineSpacing) {
+	if(!std::isfinite(lineSpacing)) throw std::invalid_argument("osgSlug::Text::setLineSpacing: " + std::to_string(lineSpacing) + " is not finite");
+
+	_lineSpacing = lineSpacing;
 	layout();
 }
 
 void Text::setMaximumWidth(float maximumWidth) {
-	if(std::isnan(maximumWidth)) throw std::invalid_argument("osgSlug::Text::setMaximumWidth: NaN");
+	requireNumber("setMaximumWidth", maximumWidth);
 
 	_maximumWidth = maximumWidth;
 	layout();
 }
 
-void Text::setKerning(bool kerning) {
-	_kerning = kerning;
+void Text::setMaximumHeight(float maximumHeight) {
+	requireNumber("setMaximumHeight", maximumHeight);
+
+	_maximumHeight = maximumHeight;
 	layout();
+}
+
+void Text::setLayout(Layout layout) {
+	if(layout == VERTICAL) throw std::invalid_argument("osgSlug::Text::setLayout: VERTICAL is not supported");
+
+	setDirection(layout == RIGHT_TO_LEFT ? Font::Direction::RightToLeft : Font::Direction::LeftToRight);
 }
 
 void Text::setDirection(Font::Direction direction) {
 	_direction = direction;
+	layout();
+}
+
+void Text::setKerning(bool kerning) {
+	_kerning = kerning;
 	layout();
 }
 
@@ -111,7 +244,7 @@ slughorn::Color Text::colorOf(std::size_t cluster) const {
 		if(cluster >= range->begin && cluster < range->end) return range->color;
 	}
 
-	return _color;
+	return osgSlug::colorOf(_color);
 }
 
 double Text::snapped(double x) const {
@@ -127,54 +260,109 @@ double Text::snapped(double x) const {
 slughorn::CompositeShape Text::buildComposite() {
 	slughorn::CompositeShape composite;
 	const Atlas& atlas = *_font->getAtlas();
-	const slughorn::FontMetrics& metrics = _font->metrics();
-	const double size = double(_fontSize);
-	const double rise = -slughorn::canvas::textAnchorRise(metrics, _anchor) * size;
+	const double size = double(_characterHeight);
+	// Baselines lie a character height (the em) plus the spacing apart, as osgText's.
+	const double pitch = 1.0 + double(_lineSpacing);
 	slughorn::text::LayoutOptions options;
 
 	options.direction = _direction;
-	options.maximumWidth = _maximumWidth > 0 ? double(_maximumWidth) / size : 0.0;
-	options.lineHeight = double(metrics.lineHeightRatio());
-	options.align = _alignment;
+	options.maximumWidth = _maximumWidth > 0 ? double(_maximumWidth) * double(_aspectRatio) / size : 0.0;
+	options.lineHeight = pitch;
+	options.align = horizontalOf(_alignment);
 
 	const slughorn::text::Layout laid = _font->layout(_text, options, _kerning);
+	// Each layer's place before the alignment of the text box, rounded once when that is known:
+	// the pen (snapped then) and the offset from it.
+	std::vector<osg::Vec3d> places;
+	osg::BoundingBoxd box;
 
+	// osgText's text box holds the alignment point.
+	box.expandBy(osg::Vec3d(0, 0, 0));
 	_lineAdvances.clear();
 
 	for(const slughorn::text::Line& line : laid.lines) {
+		// A line reaching below the maximum height is left out, and so are the ones after it.
+		if(_maximumHeight > 0 && (1.0 + double(_lineAdvances.size()) * pitch) * size > double(_maximumHeight)) break;
+
 		_lineAdvances.push_back(line.advance * size);
 
 		for(const slughorn::text::PlacedGlyph& g : line.glyphs) {
 			const slughorn::Key key = _font->glyphKey(g.glyphIndex);
-			const double x = snapped(g.x * size) + g.xOffset * size;
-			const double y = rise + (g.y + g.yOffset) * size;
+			const double pen = g.x * size;
+			const double y = (g.y + g.yOffset) * size;
+			// Adds a layer at pen + (dx, dy), its ink to the box.
+			const auto place = [&](const slughorn::Layer& layer, const slughorn::Shape* shape, double dx, double dy) {
+				places.push_back({pen, dx, dy});
+				composite.layers.push_back(layer);
+
+				if(!shape) return;
+
+				const slughorn::Quad q = shape->computeQuad({}, layer.scale, 0);
+
+				box.expandBy(osg::Vec3d(pen + dx + double(q.x0), dy + double(q.y0), 0));
+				box.expandBy(osg::Vec3d(pen + dx + double(q.x1), dy + double(q.y1), 0));
+			};
 
 			// A color glyph draws its composite's layers; anything else (missing keys included,
 			// which compile() reports) one layer.
 			if(const slughorn::CompositeShape* glyph = atlas.getComposite(key)) {
 				for(slughorn::Layer layer : glyph->layers) {
-					layer.transform.x = slughorn::cv(x + double(layer.transform.x) * size);
-					layer.transform.y = slughorn::cv(y + double(layer.transform.y) * size);
 					layer.scale = slughorn::cv(double(layer.scale) * size);
-					composite.layers.push_back(layer);
+					place(layer, atlas.getShape(layer.key), (g.xOffset + double(layer.transform.x)) * size, y + double(layer.transform.y) * size);
 				}
 			} else {
 				const slughorn::Shape* shape = atlas.getShape(key);
 
-				// Spaces and other empty glyphs only advance.
+				// Spaces and other empty glyphs only advance (and count in the box at their pen).
 				if(!shape || !shape->curves.empty()) {
 					slughorn::Layer layer;
 
 					layer.key = key;
 					layer.color = colorOf(g.cluster);
-					layer.transform = {slughorn::cv(x), slughorn::cv(y), 0};
-					layer.scale = _fontSize;
-					composite.layers.push_back(layer);
+					layer.scale = _characterHeight;
+					place(layer, shape, g.xOffset * size, y);
 				}
+
+				if(!shape || shape->curves.empty()) box.expandBy(osg::Vec3d(pen, y, 0));
 			}
 		}
 	}
 
+	// The text box's left, center or right (each line is aligned within it) and its top,
+	// center or bottom, the first baseline or the last one go to the alignment point.
+	double shift = 0;
+	double rise = 0;
+
+	switch(horizontalOf(_alignment)) {
+	case slughorn::canvas::TextAlignX::Left: shift = -box.xMin(); break;
+	case slughorn::canvas::TextAlignX::Center: shift = -0.5 * (box.xMin() + box.xMax()); break;
+	case slughorn::canvas::TextAlignX::Right: shift = -box.xMax(); break;
+	}
+
+	switch(_alignment) {
+	case LEFT_TOP:
+	case CENTER_TOP:
+	case RIGHT_TOP: rise = -box.yMax(); break;
+	case LEFT_CENTER:
+	case CENTER_CENTER:
+	case RIGHT_CENTER: rise = -0.5 * (box.yMin() + box.yMax()); break;
+	case LEFT_BOTTOM:
+	case CENTER_BOTTOM:
+	case RIGHT_BOTTOM: rise = -box.yMin(); break;
+	case LEFT_BOTTOM_BASE_LINE:
+	case CENTER_BOTTOM_BASE_LINE:
+	case RIGHT_BOTTOM_BASE_LINE: rise = pitch * size * double(std::max<std::size_t>(_lineAdvances.size(), 1) - 1); break;
+	default: break;
+	}
+
+	for(std::size_t i = 0; i < composite.layers.size(); i++) {
+		slughorn::Transform& t = composite.layers[i].transform;
+
+		t.x = slughorn::cv(snapped(places[i].x() + shift) + places[i].y());
+		t.y = slughorn::cv(places[i].z() + rise);
+	}
+
+	_textBox.set(osg::Vec3(slughorn::cv(box.xMin() + shift), slughorn::cv(box.yMin() + rise), 0), osg::Vec3(slughorn::cv(box.xMax() + shift), slughorn::cv(box.yMax() + rise), 0));
 	composite.advance = slughorn::cv(_lineAdvances.empty() ? 0.0 : _lineAdvances.front() / size);
 
 	return composite;
@@ -184,6 +372,11 @@ void Text::layout() {
 	if(!_font) return;
 
 	apply(buildComposite());
+	dirtyBound();
+}
+
+void Text::placementChanged() {
+	dirtyBound();
 }
 
 void Text::apply(slughorn::CompositeShape&& composite) {
@@ -221,6 +414,125 @@ void Text::apply(slughorn::CompositeShape&& composite) {
 	updateFeatures();
 
 	_composite.advance = composite.advance;
+}
+
+osg::Matrix Text::placement(const CameraView* view) const {
+	// Aspect ratio and rotation in the local plane, then what the view asks, then the position.
+	osg::Matrix matrix = osg::Matrix::scale(1.0 / double(_aspectRatio), 1.0, 1.0) * osg::Matrix::rotate(_rotation);
+
+	if(view) {
+		osg::Matrix toScreen;
+
+		if(_autoRotateToScreen) {
+			// The inverse of the model-view's rotation (its scale kept out): local axes along the eye's.
+			osg::Matrix eye = osg::Matrix::orthoNormal(view->modelView);
+
+			eye.setTrans(0, 0, 0);
+			toScreen = osg::Matrix::inverse(eye);
+		}
+
+		if(_characterSizeMode != OBJECT_COORDS && view->viewportHeight > 0) {
+			// Pixels per object unit along the text's vertical at its position: the eye length of
+			// that unit over the clip w there, through the projection's vertical scale.
+			const osg::Vec3d up = osg::Matrix::transform3x3(osg::Vec3d(0, 1, 0), osg::Matrix::rotate(_rotation) * toScreen);
+			const double eyeLength = osg::Matrix::transform3x3(up, view->modelView).length();
+			const osg::Vec3d eye = osg::Vec3d(_position) * view->modelView;
+			const osg::Matrix& p = view->projection;
+			const double w = std::abs(eye.x() * p(0, 3) + eye.y() * p(1, 3) + eye.z() * p(2, 3) + p(3, 3));
+			const double pixelsPerUnit = eyeLength * std::abs(p(1, 1)) * 0.5 * view->viewportHeight / w;
+
+			if(std::isfinite(pixelsPerUnit) && pixelsPerUnit > 0) {
+				const double pixels = double(_characterHeight) * pixelsPerUnit;
+				double scale = 1;
+
+				if(_characterSizeMode == SCREEN_COORDS) scale = 1.0 / pixelsPerUnit;
+				else if(pixels > double(_maximumScreenCharacterHeight)) scale = double(_maximumScreenCharacterHeight) / pixels;
+
+				matrix.postMultScale(osg::Vec3d(scale, scale, scale));
+			}
+		}
+
+		matrix.postMult(toScreen);
+	}
+
+	matrix.postMultTranslate(osg::Vec3d(_position));
+
+	return matrix;
+}
+
+bool Text::computeMatrix(osg::Matrix& matrix, osg::State* state) const {
+	if(!state || !dependsOnView()) {
+		matrix = placement(nullptr);
+
+		return dependsOnView();
+	}
+
+	const osg::Viewport* viewport = state->getCurrentViewport();
+	const CameraView view{state->getModelViewMatrix(), state->getProjectionMatrix(), viewport ? viewport->height() : 0.0};
+
+	matrix = placement(&view);
+
+	return true;
+}
+
+osg::BoundingBox Text::localBounds() const {
+	osg::BoundingBox box = ShapeDrawable::computeBoundingBox();
+
+	box.expandBy(_textBox);
+
+	return box;
+}
+
+osg::BoundingBox Text::computeBoundingBox() const {
+	if(_characterSizeMode == SCREEN_COORDS) return osg::BoundingBox(_position, _position);
+
+	const osg::BoundingBox local = localBounds();
+
+	if(!_autoRotateToScreen) return transformed(local, placement(nullptr));
+
+	// Facing any camera: within the sphere about the position through the farthest corner (the
+	// capped mode only shrinks the text about the position).
+	const osg::Matrix aspect = osg::Matrix::scale(1.0 / double(_aspectRatio), 1.0, 1.0);
+	float radius = 0;
+
+	for(unsigned int i = 0; i < 8 && local.valid(); i++) radius = std::max(radius, (local.corner(i) * aspect).length());
+
+	const osg::Vec3 reach(radius, radius, radius);
+
+	return osg::BoundingBox(_position - reach, _position + reach);
+}
+
+void Text::drawImplementation(osg::RenderInfo& renderInfo) const {
+	osg::State& state = *renderInfo.getState();
+	const osg::Matrix modelView = state.getModelViewMatrix();
+	osg::Matrix matrix;
+
+	computeMatrix(matrix, &state);
+	state.applyModelViewMatrix(matrix * modelView);
+	state.applyModelViewAndProjectionUniformsIfRequired();
+	ShapeDrawable::drawImplementation(renderInfo);
+	state.applyModelViewMatrix(modelView);
+	state.applyModelViewAndProjectionUniformsIfRequired();
+}
+
+void Text::accept(osg::NodeVisitor& visitor) {
+	osgUtil::CullVisitor* cull = _characterSizeMode == SCREEN_COORDS && visitor.validNodeMask(*this) ? visitor.asCullVisitor() : nullptr;
+
+	if(cull) {
+		const osg::Viewport* viewport = cull->getViewport();
+		const CameraView view{*cull->getModelViewMatrix(), *cull->getProjectionMatrix(), viewport ? viewport->height() : 0.0};
+		const osg::BoundingBox box = transformed(localBounds(), placement(&view));
+
+		if(cull->isCulled(box)) return;
+
+		cull->updateCalculatedNearFar(view.modelView, box);
+	}
+
+	ShapeDrawable::accept(visitor);
+}
+
+void Text::accept(osg::PrimitiveFunctor& functor) const {
+	acceptPlaced(functor, placement(nullptr));
 }
 
 } // namespace osgSlug

@@ -40,7 +40,7 @@ osg::ref_ptr<osgSlug::Text> paragraph(osgSlug::ShapeDrawable::DrawPath path) {
 
 	text->setDrawPath(path);
 	text->setFont(sansFont());
-	text->setFontSize(20);
+	text->setCharacterSize(20);
 	text->setText("Paths: SSBO & GL3\nthe same pixels");
 	text->addColorRange(0, 6, {1, 0.5f, 0.1f, 1});
 

@@ -16,8 +16,6 @@
 namespace {
 
 using namespace osgSlug::test;
-using slughorn::canvas::TextAlignX;
-using slughorn::canvas::TextAnchorY;
 
 const std::string SANS = SLUGHORN_DATA_DIR "/DejaVuSans.ttf";
 // "abc <alef bet gimel> 123 def" and "<marhaban> Slug 3!" (Arabic with embedded Latin).
@@ -75,7 +73,7 @@ TEST(Font, KerningMakesAVShorterThanItsAdvances) {
 
 	osg::ref_ptr<osgSlug::Text> text = new osgSlug::Text(font);
 
-	text->setFontSize(40);
+	text->setCharacterSize(40);
 	text->setText("AV");
 	EXPECT_NEAR(text->getLineAdvances().at(0), kerned * 40, 1e-4);
 	text->setKerning(false);
@@ -239,40 +237,10 @@ TEST(Text, ChangesAfterCompileMakeItDynamic) {
 	EXPECT_EQ(recompiled->getDataVariance(), osg::Object::DYNAMIC);
 }
 
-TEST(Text, AlignmentAndAnchorsFollowTheMetrics) {
-	osgSlug::Font* font = sansFont();
-	const slughorn::FontMetrics& m = font->metrics();
-	osg::ref_ptr<osgSlug::Text> text = new osgSlug::Text(font);
-	constexpr double SIZE = 20;
-
-	text->setFontSize(slughorn::slug_t(SIZE));
-	text->setText("H\nHH");
-
-	for(TextAlignX align : {TextAlignX::Left, TextAlignX::Center, TextAlignX::Right}) {
-		for(TextAnchorY anchor : {TextAnchorY::Baseline, TextAnchorY::CapCenter, TextAnchorY::CapTop, TextAnchorY::XCenter}) {
-			text->setAlignment(align);
-			text->setAnchor(anchor);
-
-			const auto& layers = text->getComposite().layers;
-			const auto& advances = text->getLineAdvances();
-			const double rise = slughorn::canvas::textAnchorRise(m, anchor) * SIZE;
-
-			ASSERT_EQ(layers.size(), 3u);
-			EXPECT_NEAR(layers[0].transform.x, -slughorn::canvas::textAlignShift(advances[0], align), 1e-4);
-			EXPECT_NEAR(layers[1].transform.x, -slughorn::canvas::textAlignShift(advances[1], align), 1e-4);
-			EXPECT_NEAR(layers[0].transform.y, -rise, 1e-4);
-			EXPECT_NEAR(layers[1].transform.y, -rise - double(m.lineHeightRatio()) * SIZE, 1e-4);
-		}
-	}
-
-	EXPECT_NEAR(slughorn::canvas::textAnchorRise(m, TextAnchorY::CapTop), double(m.capHeightRatio), 1e-9);
-	EXPECT_NEAR(slughorn::canvas::textAlignShift(10, TextAlignX::Center), 5, 1e-12);
-}
-
 TEST(Text, ColorsPerTextAndPerRange) {
 	osg::ref_ptr<osgSlug::Text> text = new osgSlug::Text(sansFont());
-	const slughorn::Color red{1, 0, 0, 1};
-	const slughorn::Color blue{0, 0, 1, 1};
+	const osg::Vec4 red(1, 0, 0, 1);
+	const osg::Vec4 blue(0, 0, 1, 1);
 
 	text->setColor(red);
 	text->setText("ab\ncd");
@@ -281,16 +249,19 @@ TEST(Text, ColorsPerTextAndPerRange) {
 	const auto& layers = text->getComposite().layers;
 
 	ASSERT_EQ(layers.size(), 4u);
-	EXPECT_EQ(layers[0].color, red);
-	EXPECT_EQ(layers[1].color, blue);
-	EXPECT_EQ(layers[2].color, blue);
-	EXPECT_EQ(layers[3].color, red);
+	const slughorn::Color r{1, 0, 0, 1};
+	const slughorn::Color b{0, 0, 1, 1};
+
+	EXPECT_EQ(layers[0].color, r);
+	EXPECT_EQ(layers[1].color, b);
+	EXPECT_EQ(layers[2].color, b);
+	EXPECT_EQ(layers[3].color, r);
 }
 
 TEST(Text, PixelAlignSnapsThePen) {
 	osg::ref_ptr<osgSlug::Text> text = new osgSlug::Text(sansFont());
 
-	text->setFontSize(13);
+	text->setCharacterSize(13);
 	text->setText("iiii");
 
 	for(auto mode : {osgSlug::Text::PixelAlign::Round, osgSlug::Text::PixelAlign::HalfPixel}) {
@@ -350,7 +321,7 @@ TEST(Text, SetTextRewritesOnlyTheLayersThatChanged) {
 	osg::ref_ptr<osg::Geode> geode = new osg::Geode;
 	const slughorn::GridFrame frame{-1, 24, 1, 48, 32};
 
-	text->setFontSize(16);
+	text->setCharacterSize(16);
 	text->setText("abc");
 	geode->addDrawable(text.get());
 	render(geode.get(), View::ortho(frame));
@@ -422,7 +393,7 @@ TEST(Text, TenThousandUpdatesKeepMemoryFlat) {
 TEST(Text, MixedDirectionsAreReorderedByTheBidiAlgorithm) {
 	osg::ref_ptr<osgSlug::Text> text = new osgSlug::Text(sansFont());
 
-	text->setFontSize(20);
+	text->setCharacterSize(20);
 	text->setText(MIXED_HEBREW);
 
 	std::vector<slughorn::Key> expected;
@@ -444,7 +415,7 @@ TEST(Text, ArabicWithEmbeddedLatinIsJoinedAndOrdered) {
 	osgSlug::Font* font = sansFont();
 	osg::ref_ptr<osgSlug::Text> text = new osgSlug::Text(font);
 
-	text->setFontSize(20);
+	text->setCharacterSize(20);
 	text->setText(MIXED_ARABIC);
 
 	std::vector<slughorn::Key> arabic;
@@ -469,7 +440,7 @@ TEST(Text, WrapsAtTheMaximumWidth) {
 	const std::string words = "the quick brown fox jumps over the lazy dog";
 	constexpr double SIZE = 20;
 
-	text->setFontSize(slughorn::slug_t(SIZE));
+	text->setCharacterSize(slughorn::slug_t(SIZE));
 	text->setText(words);
 	ASSERT_EQ(text->getLineAdvances().size(), 1u);
 
@@ -493,7 +464,8 @@ TEST(Text, WrapsAtTheMaximumWidth) {
 	// Every letter is still drawn; the breaking spaces are gone from the line ends.
 	EXPECT_EQ(layers.size(), std::size_t(std::count_if(words.begin(), words.end(), [](char c) { return c != ' '; })));
 	EXPECT_LT(total, unwrapped);
-	EXPECT_NEAR(layers.back().transform.y, -double(font->metrics().lineHeightRatio()) * SIZE * double(advances.size() - 1), 1e-3);
+	// Baselines a character height apart (osgText's line spacing 0).
+	EXPECT_NEAR(layers.back().transform.y, -SIZE * double(advances.size() - 1), 1e-3);
 
 	text->setMaximumWidth(0);
 	EXPECT_EQ(text->getLineAdvances().size(), 1u);
@@ -509,12 +481,14 @@ TEST(Text, WrapsAtTheMaximumWidth) {
 // The paragraph of the PNGs, through the GPU and through the CPU composite renderer.
 TEST(Text, ParagraphMatchesTheCpuRendererWithKerningOnAndOff) {
 	osgSlug::Font* font = sansFont();
-	const slughorn::GridFrame frame{-4, 40, 1, 320, 120};
+	// Pixel centers off the glyphs' edges (baselines lie at whole units, and so do the pens of
+	// a text box that starts at the origin), where float rounding decides on the CPU and the GPU.
+	const slughorn::GridFrame frame{-4.13, 40.37, 1, 320, 120};
 
 	for(bool kerning : {true, false}) {
 		osg::ref_ptr<osgSlug::Text> text = new osgSlug::Text(font);
 
-		text->setFontSize(24);
+		text->setCharacterSize(24);
 		text->setKerning(kerning);
 		text->setText("AVATAR Wave To\nfinal \xC3\xA9t\xC3\xA9 \xCE\xA9\nYou LTAV");
 		text->addColorRange(0, 6, {1, 0.6f, 0.1f, 1});
@@ -545,7 +519,7 @@ TEST(Text, ColorEmojiDrawsItsLayersAsTheCpuRendererDoes) {
 
 	osg::ref_ptr<osgSlug::Text> text = new osgSlug::Text(emoji.get());
 
-	text->setFontSize(32);
+	text->setCharacterSize(32);
 	text->setText("\xEE\x80\x80\xEE\x80\x81");
 
 	// U+E000: square + disc; U+E001: square, bar, disc.

@@ -1,27 +1,42 @@
 #pragma once
 
-// A run of UTF-8 text drawn from an osgSlug::Font's glyphs, laid out by slughorn::text::layout:
-// paragraphs at '\n', the Unicode bidi algorithm (mixed directions in FriBiDi's order), runs
-// itemized by script and HarfBuzz-shaped (kerning, ligatures, Arabic joining), wrapped at the
-// maximum width at the Unicode line-breaking opportunities, lines spaced by the font's line
-// height, aligned and anchored with Canvas::text's arithmetic (slughorn::canvas::textAlignShift,
-// textAnchorRise) around the object-space origin. The first line's baseline is the anchored one.
+// A run of UTF-8 text drawn from an osgSlug::Font's glyphs, a drop-in for osgText::Text: the
+// names, enum values and defaults of osgText 3.6's TextBase for placement (position, rotation,
+// axis alignment, SCREEN and auto-rotation), size (character height = the em, as osgText maps
+// it; OBJECT_COORDS, SCREEN_COORDS, capped screen size), alignment (the 15 AlignmentType
+// values), line spacing, maximum width and height, layout direction and color.
 //
-// Each glyph is one layer (key Font::glyphKey, transform = pen position, scale = font size); a
-// color glyph (Font::loadColor) expands into its composite's layers. setText() and the setters
-// rebuild the layout; when the layer count is unchanged only the layers that differ are
-// rewritten and uploaded, otherwise the drawable recompiles into buffers of the new size; either
-// way the Text becomes DYNAMIC, so OSG finishes drawing it before the next update as
-// DrawThreadPerContext needs (set STATIC yourself for text that no longer changes). The atlas
-// state is Atlas::getSharedStateSet()'s, merged by reference at each (re)compile: flags
-// such as setTextMode() go on a parent or on the Text's own StateSet. Before the atlas is packed
-// only the layout is built; the first setter call after packTextures() compiles. A Text draws
-// through either drawable path (setDrawPath; SSBO by default, GL3 on contexts without GL 4.3).
+// Layout is slughorn::text::layout's: paragraphs at '\n', the Unicode bidi algorithm (mixed
+// directions in FriBiDi's order), runs itemized by script and HarfBuzz-shaped (kerning,
+// ligatures, Arabic joining), wrapped at the maximum width at the Unicode line-breaking
+// opportunities. As in osgText, baselines lie characterHeight * (1 + lineSpacing) apart, each
+// line is aligned horizontally by its own advance, and TOP/CENTER/BOTTOM align the text box
+// (getTextBoundingBox) of all lines. Glyphs are laid out in the text's local plane (x right,
+// y up, units of object space at aspect ratio 1); computeMatrix() places that plane: the aspect
+// ratio, the rotation, for SCREEN_COORDS and the capped mode a scale measured in the viewing
+// camera's pixels, the rotation to the screen, then the position. Placement that depends on the
+// view is computed per camera when drawn (two views of one Text each get their own), so it
+// costs nothing per frame on the CPU and never changes the layers.
+//
+// Each glyph is one layer (key Font::glyphKey, transform = pen position, scale = character
+// height); a color glyph (Font::loadColor) expands into its composite's layers. Setters that
+// change the layout rebuild it; when the layer count is unchanged only the layers that differ
+// are rewritten and uploaded, otherwise the drawable recompiles into buffers of the new size;
+// either way the Text becomes DYNAMIC, so OSG finishes drawing it before the next update as
+// DrawThreadPerContext needs (set STATIC yourself for text that no longer changes). Placement
+// setters change no layer. The atlas state is Atlas::getSharedStateSet()'s, merged by reference
+// at each (re)compile: flags such as setTextMode() go on a parent or on the Text's own StateSet.
+// Before the atlas is packed only the layout is built; the first setter call after
+// packTextures() compiles. A Text draws through either drawable path (setDrawPath; SSBO by
+// default, GL3 on contexts without GL 4.3).
 
 #include <string>
 #include <vector>
 
-#include <slughorn/canvas.hpp>
+#include <osg/BoundingBox>
+#include <osg/Quat>
+#include <osg/State>
+#include <osg/Vec4>
 
 #include "Font.hpp"
 #include "ShapeDrawable.hpp"
@@ -30,10 +45,53 @@ namespace osgSlug {
 
 class Text: public ShapeDrawable {
 public:
-	// Pen snapping in object units (user guide 16.2.4; object units = pixels in a 2D ortho
-	// view): None, Round (round(x)), HalfPixel (floor(x) + 0.5). The default comes from
-	// OSGSLUG_TEXT_PIXEL_ALIGN (0, 1 or "true", 2).
+	// Pen snapping in local units (user guide 16.2.4; local units = pixels in a 2D ortho view
+	// and in SCREEN_COORDS): None, Round (round(x)), HalfPixel (floor(x) + 0.5). The default
+	// comes from OSGSLUG_TEXT_PIXEL_ALIGN (0, 1 or "true", 2).
 	enum class PixelAlign : uint8_t { None = 0, Round = 1, HalfPixel = 2 };
+
+	// osgText::TextBase's enums, same names and values.
+	enum AlignmentType {
+		LEFT_TOP,
+		LEFT_CENTER,
+		LEFT_BOTTOM,
+		CENTER_TOP,
+		CENTER_CENTER,
+		CENTER_BOTTOM,
+		RIGHT_TOP,
+		RIGHT_CENTER,
+		RIGHT_BOTTOM,
+		LEFT_BASE_LINE,
+		CENTER_BASE_LINE,
+		RIGHT_BASE_LINE,
+		LEFT_BOTTOM_BASE_LINE,
+		CENTER_BOTTOM_BASE_LINE,
+		RIGHT_BOTTOM_BASE_LINE,
+		BASE_LINE = LEFT_BASE_LINE // the default
+	};
+
+	enum AxisAlignment {
+		XY_PLANE, // the default
+		REVERSED_XY_PLANE,
+		XZ_PLANE,
+		REVERSED_XZ_PLANE,
+		YZ_PLANE,
+		REVERSED_YZ_PLANE,
+		SCREEN,
+		USER_DEFINED_ROTATION
+	};
+
+	enum CharacterSizeMode {
+		OBJECT_COORDS, // the default: the character height in object units
+		SCREEN_COORDS, // the character height in pixels of each viewing camera, at any distance
+		OBJECT_COORDS_WITH_MAXIMUM_SCREEN_SIZE_CAPPED_BY_FONT_HEIGHT // object units, at most getMaximumScreenCharacterHeight() pixels
+	};
+
+	enum Layout {
+		LEFT_TO_RIGHT, // the paragraphs' base direction is left to right
+		RIGHT_TO_LEFT, // right to left
+		VERTICAL       // not supported: setLayout throws
+	};
 
 	static PixelAlign pixelAlignFromEnvironment();
 
@@ -43,46 +101,105 @@ public:
 
 	META_Object(osgSlug, Text)
 
-	// Each setter re-lays the text out (once the font's atlas is packed, the GPU side too).
+	// Setters of layout and looks re-lay the text out (once the font's atlas is packed, the GPU
+	// side too); placement setters change the matrix only.
 	void setFont(Font* font);
 	Font* getFont() const { return _font.get(); }
-
-	// The em size in object units; throws std::invalid_argument unless finite and > 0.
-	void setFontSize(slughorn::slug_t size);
-	slughorn::slug_t getFontSize() const { return _fontSize; }
 
 	// Malformed UTF-8 is drawn as U+FFFD (one per bad byte), with a warning naming the first
 	// bad byte's offset; getText() returns the repaired text.
 	void setText(const std::string& utf8);
 	const std::string& getText() const { return _text; }
 
-	// The color of every glyph without a range color.
-	void setColor(const slughorn::Color& color);
-	const slughorn::Color& getColor() const { return _color; }
+	// The color of every glyph without a range color (default opaque white, as osgText's).
+	void setColor(const osg::Vec4& color);
+	const osg::Vec4& getColor() const { return _color; }
 	// Glyphs whose cluster starts in the UTF-8 byte range [begin, end) take `color`; later
 	// ranges win.
-	void addColorRange(std::size_t begin, std::size_t end, const slughorn::Color& color);
+	void addColorRange(std::size_t begin, std::size_t end, const osg::Vec4& color);
 	void clearColorRanges();
 
-	void setAlignment(slughorn::canvas::TextAlignX alignment);
-	slughorn::canvas::TextAlignX getAlignment() const { return _alignment; }
-	void setAnchor(slughorn::canvas::TextAnchorY anchor);
-	slughorn::canvas::TextAnchorY getAnchor() const { return _anchor; }
-	// Lines wrap to fit this width in object units (as osgText's); 0 or less: no wrapping.
-	// Throws std::invalid_argument for NaN.
+	// Where the alignment point lies in object space (default the origin).
+	void setPosition(const osg::Vec3& position);
+	const osg::Vec3& getPosition() const { return _position; }
+	// The local plane's rotation; setAxisAlignment() sets it as osgText does (identity for
+	// SCREEN; USER_DEFINED_ROTATION keeps it).
+	void setRotation(const osg::Quat& rotation);
+	const osg::Quat& getRotation() const { return _rotation; }
+	// SCREEN turns auto-rotation on, the planes turn it off, USER_DEFINED_ROTATION leaves it.
+	void setAxisAlignment(AxisAlignment axis);
+	AxisAlignment getAxisAlignment() const { return _axisAlignment; }
+	// After the rotation, turn the text to face each viewing camera (its local axes along the
+	// eye's x and y).
+	void setAutoRotateToScreen(bool autoRotateToScreen);
+	bool getAutoRotateToScreen() const { return _autoRotateToScreen; }
+
+	// The em size (osgText's character height, default 32) and height / width of a character
+	// (default 1); throws std::invalid_argument unless both are finite and > 0.
+	void setCharacterSize(float height);
+	void setCharacterSize(float height, float aspectRatio);
+	float getCharacterHeight() const { return _characterHeight; }
+	float getCharacterAspectRatio() const { return _aspectRatio; }
+	void setCharacterSizeMode(CharacterSizeMode mode);
+	CharacterSizeMode getCharacterSizeMode() const { return _characterSizeMode; }
+	// The cap of the capped mode in pixels (osgText caps at its glyph texture's height, 32 by
+	// default); throws std::invalid_argument unless finite and > 0.
+	void setMaximumScreenCharacterHeight(float pixels);
+	float getMaximumScreenCharacterHeight() const { return _maximumScreenCharacterHeight; }
+
+	void setAlignment(AlignmentType alignment);
+	AlignmentType getAlignment() const { return _alignment; }
+	// Extra space between lines as a fraction of the character height (osgText's, default 0).
+	// Throws std::invalid_argument unless finite.
+	void setLineSpacing(float lineSpacing);
+	float getLineSpacing() const { return _lineSpacing; }
+	// Lines wrap to fit this width in object units at aspect ratio 1 (as osgText's); 0 or
+	// less: no wrapping. Throws std::invalid_argument for NaN.
 	void setMaximumWidth(float maximumWidth);
 	float getMaximumWidth() const { return _maximumWidth; }
+	// Lines below this height (from the first line's top, characterHeight above its baseline,
+	// to a line's bottom, its baseline) are left out; 0 or less: no limit. Throws
+	// std::invalid_argument for NaN.
+	void setMaximumHeight(float maximumHeight);
+	float getMaximumHeight() const { return _maximumHeight; }
+	// The paragraphs' base direction, as setDirection(LeftToRight or RightToLeft) sets it;
+	// getLayout() says RIGHT_TO_LEFT only for that. Throws std::invalid_argument for VERTICAL.
+	void setLayout(Layout layout);
+	Layout getLayout() const { return _direction == Font::Direction::RightToLeft ? RIGHT_TO_LEFT : LEFT_TO_RIGHT; }
+	// The same base direction with Auto (the default): each paragraph's from its first strong
+	// character.
+	void setDirection(Font::Direction direction);
+	Font::Direction getDirection() const { return _direction; }
 
 	void setKerning(bool kerning);
 	bool getKerning() const { return _kerning; }
-	// The paragraphs' base direction (Auto: from each one's first strong character).
-	void setDirection(Font::Direction direction);
-	Font::Direction getDirection() const { return _direction; }
 	void setPixelAlign(PixelAlign mode);
 	PixelAlign getPixelAlign() const { return _pixelAlign; }
 
-	// Each line's total advance in object units, as aligned.
+	// Lines laid out (after wrapping and the maximum height).
+	unsigned int getLineCount() const { return unsigned(_lineAdvances.size()); }
+	// Each line's total advance in local units, as aligned.
 	const std::vector<double>& getLineAdvances() const { return _lineAdvances; }
+	// osgText's text box in local units, aligned: the glyphs' ink boxes, the pen of each blank
+	// glyph and the alignment point (the origin).
+	const osg::BoundingBox& getTextBoundingBox() const { return _textBox; }
+
+	// The matrix from local units to object space, for the view of `state` (its model-view
+	// matrix, projection and viewport) or, without one, the part that depends on no view
+	// (osgText's); returns whether the placement depends on the view.
+	bool computeMatrix(osg::Matrix& matrix, osg::State* state = nullptr) const;
+
+	// The text box through the placement; for SCREEN_COORDS, which has no bound in object space,
+	// the position only: such a Text culls itself per camera (with culling inactive on it).
+	osg::BoundingBox computeBoundingBox() const override;
+	// Draws with the view's placement applied to the model-view matrix.
+	void drawImplementation(osg::RenderInfo& renderInfo) const override;
+	// For SCREEN_COORDS, a cull traversal culls it and widens the near/far range with its box
+	// in that camera's placement.
+	void accept(osg::NodeVisitor& visitor) override;
+	// Triangles in object space through the placement that depends on no view.
+	void accept(osg::PrimitiveFunctor& functor) const override;
+	using ShapeDrawable::accept;
 
 protected:
 	~Text() override = default;
@@ -99,19 +216,37 @@ private:
 	slughorn::Color colorOf(std::size_t cluster) const;
 	double snapped(double x) const;
 	void apply(slughorn::CompositeShape&& composite);
+	struct CameraView;
+
+	// The placement for a camera, or without one the part that depends on no view.
+	osg::Matrix placement(const CameraView* view) const;
+	bool dependsOnView() const { return _autoRotateToScreen || _characterSizeMode != OBJECT_COORDS; }
+	// The local box that bounds what is drawn: the text box and the glyphs' quads.
+	osg::BoundingBox localBounds() const;
+	// Placement changes move the bound only.
+	void placementChanged();
 
 	osg::ref_ptr<Font> _font;
 	std::string _text;
-	slughorn::slug_t _fontSize = 1;
-	slughorn::Color _color{1, 1, 1, 1};
+	osg::Vec4 _color{1, 1, 1, 1};
 	std::vector<ColorRange> _colorRanges;
-	slughorn::canvas::TextAlignX _alignment = slughorn::canvas::TextAlignX::Left;
-	slughorn::canvas::TextAnchorY _anchor = slughorn::canvas::TextAnchorY::Baseline;
-	bool _kerning = true;
-	Font::Direction _direction = Font::Direction::Auto;
+	osg::Vec3 _position;
+	osg::Quat _rotation;
+	AxisAlignment _axisAlignment = XY_PLANE;
+	bool _autoRotateToScreen = false;
+	float _characterHeight = 32;
+	float _aspectRatio = 1;
+	CharacterSizeMode _characterSizeMode = OBJECT_COORDS;
+	float _maximumScreenCharacterHeight = 32;
+	AlignmentType _alignment = BASE_LINE;
+	float _lineSpacing = 0;
 	float _maximumWidth = 0;
+	float _maximumHeight = 0;
+	Font::Direction _direction = Font::Direction::Auto;
+	bool _kerning = true;
 	PixelAlign _pixelAlign;
 	std::vector<double> _lineAdvances;
+	osg::BoundingBox _textBox;
 };
 
 } // namespace osgSlug

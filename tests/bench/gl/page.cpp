@@ -196,7 +196,7 @@ osg::ref_ptr<osg::Group> slugLabels(osgSlug::Font* font, int size, std::vector<o
 		osg::ref_ptr<osgSlug::Text> text = new osgSlug::Text(font);
 		osg::ref_ptr<osg::MatrixTransform> at = new osg::MatrixTransform(osg::Matrix::translate(labelPosition(i, size)));
 
-		text->setFontSize(slug_t(LABEL_PIXELS));
+		text->setCharacterSize(float(LABEL_PIXELS));
 		text->setText(labelText(i));
 		at->addChild(text.get());
 		group->addChild(at.get());
