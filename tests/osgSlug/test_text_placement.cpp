@@ -281,6 +281,45 @@ TEST(TextPlacement, ScreenAlignmentFacesEachCameraOfOneFrame) {
 	}
 }
 
+// What computeMatrix gives for the camera that draws.
+class MatrixAtDraw: public osg::Drawable::DrawCallback {
+public:
+	void drawImplementation(osg::RenderInfo& renderInfo, const osg::Drawable* drawable) const override {
+		static_cast<const Text*>(drawable)->computeMatrix(matrix, renderInfo.getState());
+		modelView = renderInfo.getState()->getModelViewMatrix();
+		drawable->drawImplementation(renderInfo);
+	}
+
+	mutable osg::Matrix matrix;
+	mutable osg::Matrix modelView;
+};
+
+// setAutoRotateToScreen after a rotation, as osgText composes them: the rotation turns the text
+// within the screen plane of each camera.
+TEST(TextPlacement, AutoRotationKeepsTheRotationWithinTheScreen) {
+	osg::ref_ptr<Text> text = makeText(Path::SSBO, "Turn", 2);
+	osg::ref_ptr<MatrixAtDraw> callback = new MatrixAtDraw;
+	const double angle = osg::inDegrees(30.0);
+
+	text->setRotation(osg::Quat(angle, osg::Vec3d(0, 0, 1)));
+	text->setAutoRotateToScreen(true);
+	EXPECT_EQ(text->getAxisAlignment(), Text::XY_PLANE);
+	text->setDrawCallback(callback.get());
+
+	for(const View& v : {perspective({3, -7, 4}, {0, 0, 0}, {0, 0, 1}, 64), perspective({-5, 2, -6}, {0.2, 0, 0}, {0, 1, 0}, 64)}) {
+		render(geodeOf(text.get()).get(), v);
+
+		const osg::Matrix toEye = callback->matrix * callback->modelView;
+		osg::Vec3d x = osg::Matrix::transform3x3(osg::Vec3d(1, 0, 0), toEye);
+		osg::Vec3d y = osg::Matrix::transform3x3(osg::Vec3d(0, 1, 0), toEye);
+
+		x.normalize();
+		y.normalize();
+		EXPECT_LT((x - osg::Vec3d(std::cos(angle), std::sin(angle), 0)).length(), 1e-5);
+		EXPECT_LT((y - osg::Vec3d(-std::sin(angle), std::cos(angle), 0)).length(), 1e-5);
+	}
+}
+
 // SCREEN_COORDS: the character height in pixels, from near and far, head-on and at an angle;
 // the position off the view (only its glyphs in it) still draws: it culls itself per camera.
 TEST(TextPlacement, ScreenCoordsKeepThePixelSizeAtAnyDistance) {

@@ -15,8 +15,9 @@
 // y up, units of object space at aspect ratio 1); computeMatrix() places that plane: the aspect
 // ratio, the rotation, for SCREEN_COORDS and the capped mode a scale measured in the viewing
 // camera's pixels, the rotation to the screen, then the position. Placement that depends on the
-// view is computed per camera when drawn (two views of one Text each get their own), so it
-// costs nothing per frame on the CPU and never changes the layers.
+// view is computed per camera when drawn (two views of one Text each get their own): a matrix
+// per draw, never a change of the layers. Picking (accept(PrimitiveFunctor)) sees the placement
+// that depends on no view.
 //
 // Each glyph is one layer (key Font::glyphKey, transform = pen position, scale = character
 // height); a color glyph (Font::loadColor) expands into its composite's layers. Setters that
