@@ -39,9 +39,9 @@ enum class TextAnchorY : uint8_t {
 // Where text()'s x refers to: the start, middle or end of the run's total advance.
 enum class TextAlignX : uint8_t { Left, Center, Right };
 
-// text()'s placement arithmetic, shared by every layout over FontMetrics (osgSlug::Text): how
-// far the baseline lies below the anchor, in ems, and how far the run starts left of the anchor
-// for a run `advance` long.
+// text()'s placement arithmetic over FontMetrics (slughorn::text::layout aligns each line with
+// textAlignShift): how far the baseline lies below the anchor, in ems, and how far the run
+// starts left of the anchor for a run `advance` long.
 double textAnchorRise(const FontMetrics& metrics, TextAnchorY anchorY);
 double textAlignShift(double advance, TextAlignX alignX);
 
