@@ -29,6 +29,7 @@ set(OSGSLUG_SOURCES
   src/ContextPath.cpp
   src/EGLGraphicsContext.cpp
   src/Font.cpp
+  src/FontCache.cpp
   src/GL3LayerStore.cpp
   src/HeadlessRenderer.cpp
   src/SSBOLayerStore.cpp
@@ -56,6 +57,12 @@ install(TARGETS osgSlug EXPORT osgSlugTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/osgSlug DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The fonts readFontFile() finds by name (DejaVu Sans is the default font), with their license.
+install(FILES ${PROJECT_SOURCE_DIR}/data/DejaVuSans.ttf ${PROJECT_SOURCE_DIR}/data/DejaVuSansMono.ttf ${PROJECT_SOURCE_DIR}/data/LICENSE-DejaVu.txt
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/osgSlug/fonts)
+target_compile_definitions(osgSlug PRIVATE
+  OSGSLUG_INSTALLED_FONT_DIR="${CMAKE_INSTALL_FULL_DATADIR}/osgSlug/fonts"
+  OSGSLUG_SOURCE_FONT_DIR="${PROJECT_SOURCE_DIR}/data")
 install(EXPORT osgSlugTargets NAMESPACE osgSlug:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/osgSlug)
 configure_package_config_file(cmake/osgSlugConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/osgSlugConfig.cmake

@@ -45,10 +45,10 @@ struct Font::Face {
 	std::unique_ptr<slughorn::harfbuzz::Shaper> kerned;
 	std::unique_ptr<slughorn::harfbuzz::Shaper> unkerned;
 
-	explicit Face(const std::string& path) {
+	Face(const std::string& path, unsigned int faceIndex) {
 		if(FT_Init_FreeType(&library)) throw std::runtime_error("osgSlug::Font: cannot initialize FreeType");
 
-		if(const FT_Error error = FT_New_Face(library, path.c_str(), 0, &face)) {
+		if(const FT_Error error = FT_New_Face(library, path.c_str(), FT_Long(faceIndex), &face)) {
 			FT_Done_FreeType(library);
 
 			throw std::runtime_error("osgSlug::Font: cannot open font '" + path + "': FreeType error " + std::to_string(error));
@@ -86,10 +86,11 @@ struct Font::Face {
 	}
 };
 
-Font::Font(const std::string& path, Atlas* atlas, uint32_t keyOffset): _path(path), _atlas(atlas), _keyOffset(keyOffset) {
+Font::Font(const std::string& path, Atlas* atlas, uint32_t keyOffset, unsigned int faceIndex):
+_path(path), _faceIndex(faceIndex), _atlas(atlas), _keyOffset(keyOffset) {
 	if(!atlas) throw std::invalid_argument("osgSlug::Font: null atlas for '" + path + "'");
 
-	_face = std::make_unique<Face>(path);
+	_face = std::make_unique<Face>(path, faceIndex);
 	_metrics = slughorn::freetype::readFontMetrics(_face->face);
 }
 

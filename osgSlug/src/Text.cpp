@@ -97,8 +97,19 @@ _pixelAlign(other._pixelAlign), _lineAdvances(other._lineAdvances), _textBox(oth
 
 void Text::setFont(Font* font) {
 	_font = font;
-	setAtlas(font ? font->getAtlas() : nullptr);
 	layout();
+}
+
+void Text::setFont(const std::string& fontFile) {
+	osg::ref_ptr<Font> font = readFontFile(fontFile);
+
+	if(!font) OSG_WARN << "osgSlug::Text::setFont: '" << fontFile << "' not found; the Text draws with the default font" << std::endl;
+
+	setFont(font.get());
+}
+
+Font* Text::getActiveFont() const {
+	return _font ? _font.get() : getDefaultFont();
 }
 
 void Text::setText(const std::string& utf8) {
@@ -259,7 +270,8 @@ double Text::snapped(double x) const {
 
 slughorn::CompositeShape Text::buildComposite() {
 	slughorn::CompositeShape composite;
-	const Atlas& atlas = *_font->getAtlas();
+	Font& font = *getActiveFont();
+	const Atlas& atlas = *font.getAtlas();
 	const double size = double(_characterHeight);
 	// Baselines lie a character height (the em) plus the spacing apart, as osgText's.
 	const double pitch = 1.0 + double(_lineSpacing);
@@ -270,13 +282,13 @@ slughorn::CompositeShape Text::buildComposite() {
 	options.lineHeight = pitch;
 	options.align = horizontalOf(_alignment);
 
-	const slughorn::text::Layout laid = _font->layout(_text, options, _kerning);
+	const slughorn::text::Layout laid = font.layout(_text, options, _kerning);
 
 	// Glyphs on demand: those the layout draws and the atlas lacks load (and, in a packed atlas,
 	// pack) now. A full atlas leaves them out, said once per setter call: a frame callback that
 	// sets text must not throw.
 	try {
-		_font->loadGlyphs(laid);
+		font.loadGlyphs(laid);
 	} catch(const std::exception& error) {
 		OSG_WARN << "osgSlug::Text: glyphs of '" << _text << "' could not be loaded: " << error.what() << std::endl;
 	}
@@ -297,7 +309,7 @@ slughorn::CompositeShape Text::buildComposite() {
 		_lineAdvances.push_back(line.advance * size);
 
 		for(const slughorn::text::PlacedGlyph& g : line.glyphs) {
-			const slughorn::Key key = _font->glyphKey(g.glyphIndex);
+			const slughorn::Key key = font.glyphKey(g.glyphIndex);
 			const double pen = g.x * size;
 			const double y = (g.y + g.yOffset) * size;
 			// Adds a layer at pen + (dx, dy), its ink to the box.
@@ -379,9 +391,15 @@ slughorn::CompositeShape Text::buildComposite() {
 }
 
 void Text::layout() {
-	if(!_font) return;
+	Font* font = getActiveFont();
 
-	apply(buildComposite());
+	if(!font) return;
+
+	// Another font's atlas: the layers recompile into its buffers.
+	const bool newAtlas = getAtlas() != font->getAtlas();
+
+	setAtlas(font->getAtlas());
+	apply(buildComposite(), newAtlas);
 	dirtyBound();
 }
 
@@ -389,13 +407,13 @@ void Text::placementChanged() {
 	dirtyBound();
 }
 
-void Text::apply(slughorn::CompositeShape&& composite) {
+void Text::apply(slughorn::CompositeShape&& composite, bool newAtlas) {
 	const bool packed = getAtlas() && getAtlas()->isPacked();
 	const bool sameCount = isCompiled() && composite.layers.size() == _composite.layers.size();
 	const bool allPresent = std::all_of(composite.layers.begin(), composite.layers.end(),
 		[this](const slughorn::Layer& layer) { return getAtlas()->getShape(layer.key) != nullptr; });
 
-	if(!packed || !sameCount || !allPresent) {
+	if(!packed || newAtlas || !sameCount || !allPresent) {
 		const bool recompiles = isCompiled();
 
 		_composite = std::move(composite);

@@ -36,9 +36,9 @@ public:
 	// first character in the shaped UTF-8 text.
 	using ShapedGlyph = slughorn::text::ShapedGlyph;
 
-	// Opens the font; throws std::runtime_error naming the path and FreeType's error when it is
-	// missing or not a font, std::invalid_argument for a null atlas.
-	Font(const std::string& path, Atlas* atlas, uint32_t keyOffset = 0);
+	// Opens face `faceIndex` of the font file; throws std::runtime_error naming the path and
+	// FreeType's error when it is missing or not a font, std::invalid_argument for a null atlas.
+	Font(const std::string& path, Atlas* atlas, uint32_t keyOffset = 0, unsigned int faceIndex = 0);
 
 	Font(const Font&) = delete;
 	Font& operator=(const Font&) = delete;
@@ -68,6 +68,7 @@ public:
 	const slughorn::FontMetrics& metrics() const { return _metrics; }
 	uint32_t keyOffset() const { return _keyOffset; }
 	const std::string& path() const { return _path; }
+	unsigned int faceIndex() const { return _faceIndex; }
 	Atlas* getAtlas() const { return _atlas.get(); }
 
 	// The key of codepoint `codepoint` (throws std::overflow_error past 32 bits) and of glyph
@@ -95,11 +96,24 @@ private:
 	std::size_t packed(std::size_t added);
 
 	std::string _path;
+	unsigned int _faceIndex;
 	osg::ref_ptr<Atlas> _atlas;
 	uint32_t _keyOffset;
 	std::unique_ptr<Face> _face;
 	slughorn::FontMetrics _metrics;
 	slughorn::freetype::LoadConfig _config;
 };
+
+// The font `name` names: a path; else a file on osgDB's data file path (OSGFILEPATH; also under
+// its fonts/ folders, as osgText looks); else one of the fonts shipped with osgSlug
+// (DejaVuSans.ttf, DejaVuSansMono.ttf); else a file of that name in the system font folders
+// (/usr/share/fonts and its subfolders, /usr/local/share/fonts, ~/.fonts). Each file and face is
+// opened once: later calls return the same Font, on its own atlas, packed, so that every Text of
+// the font shares it. Null, with a warning naming what was looked for, when no such font opens.
+osg::ref_ptr<Font> readFontFile(const std::string& name, unsigned int faceIndex = 0);
+
+// readFontFile("DejaVuSans.ttf"): what a Text draws with when no font is set (null, warned once,
+// when the shipped font is not installed).
+Font* getDefaultFont();
 
 } // namespace osgSlug

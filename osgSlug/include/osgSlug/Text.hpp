@@ -104,8 +104,13 @@ public:
 
 	// Setters of layout and looks re-lay the text out (once the font's atlas is packed, the GPU
 	// side too); placement setters change the matrix only.
+	// Null: the default font (getDefaultFont()).
 	void setFont(Font* font);
+	// The font readFontFile(fontFile) finds; the default font, with a warning, when none opens.
+	void setFont(const std::string& fontFile);
 	Font* getFont() const { return _font.get(); }
+	// The font the Text draws with: its own, else the default font (null when that is missing).
+	Font* getActiveFont() const;
 
 	// Malformed UTF-8 is drawn as U+FFFD (one per bad byte), with a warning naming the first
 	// bad byte's offset; getText() returns the repaired text.
@@ -216,7 +221,8 @@ private:
 	slughorn::CompositeShape buildComposite();
 	slughorn::Color colorOf(std::size_t cluster) const;
 	double snapped(double x) const;
-	void apply(slughorn::CompositeShape&& composite);
+	// Recompiles when the layer count or the atlas changed, else rewrites the layers that differ.
+	void apply(slughorn::CompositeShape&& composite, bool newAtlas);
 	struct CameraView;
 
 	// The placement for a camera, or without one the part that depends on no view.
