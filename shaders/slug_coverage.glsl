@@ -95,10 +95,9 @@ SlugRay slug_emptyRay() {
 	return SlugRay(0.0, vec4(-0.5), vec4(0.0), 0u, 0.0);
 }
 
-void slug_addCrossing(inout SlugRay ray, float r, float side, bool keep) {
-	if(!keep) ray.beyond += side * clamp(r + 0.5, 0.0, 1.0);
-
-	else if(r >= 0.5) ray.beyond += side;
+// A kept crossing (slug_addRoot adds the others).
+void slug_addCrossing(inout SlugRay ray, float r, float side) {
+	if(r >= 0.5) ray.beyond += side;
 
 	else if(r > -0.5) {
 		if(ray.count < 4u) {
@@ -127,6 +126,22 @@ void slug_addCrossing(inout SlugRay ray, float r, float side, bool keep) {
 	ray.wgt = max(ray.wgt, clamp(1.0 - abs(r) * 2.0, 0.0, 1.0));
 }
 
+// Adds a curve's root at r (pixels along the ray) with winding change `side` to the ray when
+// `crossing` (its bit of the root code). Unless kept, its filtered part is added through selects
+// rather than under a branch: where both sides of a branch run (llvmpipe) that is fewer
+// instructions, and the sums are the same (beyond starts at +0 and never becomes -0, so adding a
+// signed zero changes nothing; wgt >= 0).
+void slug_addRoot(inout SlugRay ray, bool crossing, float r, float side, bool keep) {
+	if(keep) {
+		if(crossing) slug_addCrossing(ray, r, side);
+	}
+
+	else {
+		ray.beyond += side * (crossing ? clamp(r + 0.5, 0.0, 1.0) : 0.0);
+		ray.wgt = max(ray.wgt, crossing ? clamp(1.0 - abs(r) * 2.0, 0.0, 1.0) : 0.0);
+	}
+}
+
 uint slug_calcRootCode(float y1, float y2, float y3) {
 	uint i1 = floatBitsToUint(y1) >> 31u;
 	uint i2 = floatBitsToUint(y2) >> 30u;
@@ -138,13 +153,10 @@ uint slug_calcRootCode(float y1, float y2, float y3) {
 	return (0x2E74u >> shift) & 0x0101u;
 }
 
+// t is computed whatever the result (no early return: a branch both of whose sides run costs more
+// than the few operations); it is used only when the result is true.
 bool slug_solveRoots(float a, float b, float c, uint code, out vec2 t) {
 	float disc = b * b - a * c;
-
-	t = vec2(0.0);
-
-	if(code == 0x0101u && !(disc > 0.0)) return false;
-
 	float d = sqrt(max(disc, 0.0));
 	float q = b >= 0.0 ? b + d : b - d;
 	float rootQ = q / a;
@@ -152,7 +164,7 @@ bool slug_solveRoots(float a, float b, float c, uint code, out vec2 t) {
 
 	t = b >= 0.0 ? vec2(rootC, rootQ) : vec2(rootQ, rootC);
 
-	return true;
+	return code != 0x0101u || disc > 0.0;
 }
 
 // A curve's crossings of the horizontal ray from the origin of p12 and p3 towards +x: their
@@ -192,16 +204,16 @@ void slug_addHorizontal(inout SlugRays s, vec4 p12, vec2 p3, float ppu) {
 	vec2 r;
 	uint code = slug_horizontalRoots(p12, p3, ppu, r);
 
-	if((code & 1u) != 0u) slug_addCrossing(s.x, r.x, 1.0, s.keep);
-	if(code > 1u) slug_addCrossing(s.x, r.y, -1.0, s.keep);
+	slug_addRoot(s.x, (code & 1u) != 0u, r.x, 1.0, s.keep);
+	slug_addRoot(s.x, code > 1u, r.y, -1.0, s.keep);
 }
 
 void slug_addVertical(inout SlugRays s, vec4 p12, vec2 p3, float ppu) {
 	vec2 r;
 	uint code = slug_verticalRoots(p12, p3, ppu, r);
 
-	if((code & 1u) != 0u) slug_addCrossing(s.y, r.x, -1.0, s.keep);
-	if(code > 1u) slug_addCrossing(s.y, r.y, 1.0, s.keep);
+	slug_addRoot(s.y, (code & 1u) != 0u, r.x, -1.0, s.keep);
+	slug_addRoot(s.y, code > 1u, r.y, 1.0, s.keep);
 }
 
 float slug_filled(float winding, bool evenOdd) {
@@ -408,15 +420,10 @@ void slug_sharedRay(vec2 at, float ppu2, bool horizontal, uint base, uint curveB
 			// A horizontal ray's first root rises (+1), a vertical one's falls (-1).
 			float first = horizontal ? 1.0 : -1.0;
 
-			if((code & 1u) != 0u) {
-				slug_addCrossing(before, r.x + 0.5, first, keep);
-				slug_addCrossing(after, r.x - 0.5, first, keep);
-			}
-
-			if(code > 1u) {
-				slug_addCrossing(before, r.y + 0.5, -first, keep);
-				slug_addCrossing(after, r.y - 0.5, -first, keep);
-			}
+			slug_addRoot(before, (code & 1u) != 0u, r.x + 0.5, first, keep);
+			slug_addRoot(after, (code & 1u) != 0u, r.x - 0.5, first, keep);
+			slug_addRoot(before, code > 1u, r.y + 0.5, -first, keep);
+			slug_addRoot(after, code > 1u, r.y - 0.5, -first, keep);
 
 			iters++;
 		}

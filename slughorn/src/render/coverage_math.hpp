@@ -4,7 +4,9 @@
 // shaders/slug_coverage.glsl does, operation for operation. Two differences, same results: a
 // curve's step across the ray (Across) is split from the step along it, so that the samples of
 // a frame's row or column share it (render.cpp), and pastPixel() skips a solve the result does
-// not depend on. Any other change here is a change there.
+// not depend on. The shader's branches are written as selects where that is cheaper there
+// (slug_addRoot, slug_solveRoots): the same operations on every value that is used. Any other
+// change here is a change there.
 
 #include <glm/glm.hpp>
 
