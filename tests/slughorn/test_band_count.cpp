@@ -19,10 +19,10 @@ namespace {
 
 // FORMAT.md: a curve belongs to a band when its exact extent overlaps the band's range grown by
 // 1/1024 local unit on each side; the automatic count is the n in 1..32 minimizing mean list
-// length + 0.1 n (the first such n on ties); lines along the bands' direction are in no list.
+// length + 0.02 n (the first such n on ties); lines along the bands' direction are in no list.
 constexpr double OVERLAP = 1.0 / 1024;
 constexpr uint32_t MAX_AUTO_BANDS = 32;
-constexpr double PENALTY = 0.1;
+constexpr double PENALTY = 0.02;
 
 struct Range {
 	double lo;

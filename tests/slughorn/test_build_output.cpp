@@ -1,8 +1,9 @@
 // Atlas::build() output pinned byte for byte: textures, every Shape field and the packing
 // stats of DejaVu Sans builds hash to the values this file printed when built against the
-// straightforward packer (commit 7a29cde, before the build-path optimizations). A different
-// hash means the packed atlas changed: intended format changes update these values
-// deliberately, speed work never does.
+// straightforward packer (commit 7a29cde, before the build-path optimizations), updated where
+// the automatic band count's penalty went from 0.1 to 0.02 per band. A different hash means the
+// packed atlas changed: intended format changes update these values deliberately, speed work on
+// the build never does.
 
 #include <gtest/gtest.h>
 
@@ -92,7 +93,7 @@ TEST(BuildOutput, AsciiWithAutomaticBands) {
 
 	freetype::loadAsciiFont(FONT, atlas);
 	atlas.build();
-	EXPECT_EQ(hashOf(atlas), "00d1a5b1ed4922a3");
+	EXPECT_EQ(hashOf(atlas), "074016a530122871");
 }
 
 // 141k curves: large enough to be packed in several chunks on a multi-core machine.
@@ -102,7 +103,7 @@ TEST(BuildOutput, FullCharmapWithAutomaticBands) {
 	freetype::loadAllFontGlyphs(FONT, atlas);
 	atlas.build();
 	EXPECT_EQ(atlas.getPackingStats().curves, 141435u);
-	EXPECT_EQ(hashOf(atlas), "47ae5979425fc775");
+	EXPECT_EQ(hashOf(atlas), "1031b6cade18b65d");
 }
 
 // Indirect (non-uniform) axes from the adaptive strategy, and the uniform-box loader path.
@@ -138,7 +139,7 @@ TEST(BuildOutput, ExplicitBandCountsAndCenteredOrigins) {
 	}
 
 	atlas.build();
-	EXPECT_EQ(hashOf(atlas), "5a2cc336359611fb");
+	EXPECT_EQ(hashOf(atlas), "e0b769d63bf8fb70");
 }
 
 // A closed polygon of lines (quadratics with the control point at the midpoint).
@@ -185,7 +186,7 @@ TEST(BuildOutput, CurveEndsOnBandBoundariesAndThinShapes) {
 	}
 
 	atlas.build();
-	EXPECT_EQ(hashOf(atlas), "081a8ec0279f77e8");
+	EXPECT_EQ(hashOf(atlas), "cef234d93d9af059");
 }
 
 } // namespace

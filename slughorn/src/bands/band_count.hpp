@@ -22,7 +22,9 @@ inline constexpr double BAND_OVERLAP = 1.0 / 1024.0;
 inline constexpr uint32_t MAX_AUTO_BANDS = 32;
 
 // Curve evaluations per pixel one more band must save to be worth its memory (automatic choice).
-inline constexpr double AUTO_BAND_PENALTY = 0.1;
+// Against 0.1 it takes about 2x the bands, 37% more .slugb bytes for the DejaVu charmap, and 6-11%
+// fewer instructions per llvmpipe frame (text at 10-20 px/em, a glyph filling the view).
+inline constexpr double AUTO_BAND_PENALTY = 0.02;
 
 // Boundary k of n equal parts of the span (k = 0 .. n); one expression for every user, so
 // the automatic choice counts exactly what the built bands hold.
