@@ -77,6 +77,7 @@ struct Font::Face {
 	Face& operator=(const Face&) = delete;
 
 	const slughorn::harfbuzz::Shaper& shaper(bool kerning) const { return kerning ? *kerned : *unkerned; }
+	slughorn::harfbuzz::Shaper& shaper(bool kerning) { return kerning ? *kerned : *unkerned; }
 
 	// The first palette (null: none, every palette color white).
 	const FT_Color* palette() const {
@@ -140,18 +141,31 @@ std::size_t Font::loadText(std::string_view utf8, Direction direction) {
 }
 
 std::size_t Font::loadGlyphs(const slughorn::text::Layout& laid) {
-	std::vector<slughorn::freetype::IndexedGlyph> missing;
-	std::unordered_set<uint32_t> seen;
+	// The glyphs the atlas lacks, per font (this one, then each fallback).
+	std::vector<std::vector<uint32_t>> missing(1 + _fallbacks.size());
+	std::unordered_set<slughorn::Key> seen;
 
 	for(const slughorn::text::Line& line : laid.lines) {
 		for(const slughorn::text::PlacedGlyph& g : line.glyphs) {
-			const slughorn::Key key = glyphKey(g.glyphIndex);
+			const slughorn::Key key = glyphKey(g);
 
-			if(seen.insert(g.glyphIndex).second && !_atlas->getShape(key) && !_atlas->getComposite(key)) missing.push_back({g.glyphIndex, key});
+			if(seen.insert(key).second && !_atlas->getShape(key) && !_atlas->getComposite(key)) missing.at(g.font).push_back(g.glyphIndex);
 		}
 	}
 
-	if(missing.empty()) return 0;
+	std::size_t added = 0;
+
+	for(std::size_t f = 0; f < missing.size(); f++) {
+		if(!missing[f].empty()) added += fontOf(uint32_t(f)).loadGlyphIndices(missing[f]);
+	}
+
+	return packed(added);
+}
+
+std::size_t Font::loadGlyphIndices(const std::vector<uint32_t>& glyphIndices) {
+	std::vector<slughorn::freetype::IndexedGlyph> glyphs;
+
+	for(const uint32_t index : glyphIndices) glyphs.push_back({index, glyphKey(index)});
 
 	std::size_t added = 0;
 
@@ -159,13 +173,53 @@ std::size_t Font::loadGlyphs(const slughorn::text::Layout& laid) {
 	if(FT_HAS_COLOR(_face->face)) {
 		std::vector<slughorn::freetype::IndexedGlyph> outlines;
 
-		added += slughorn::freetype::loadColorGlyphIndices(_face->face, missing, _face->palette(), *_atlas, &outlines, _config);
-		missing = std::move(outlines);
+		added += slughorn::freetype::loadColorGlyphIndices(_face->face, glyphs, _face->palette(), *_atlas, &outlines, _config);
+		glyphs = std::move(outlines);
 	}
 
-	added += slughorn::freetype::loadGlyphIndices(_face->face, missing, *_atlas, _config);
+	return added + slughorn::freetype::loadGlyphIndices(_face->face, glyphs, *_atlas, _config);
+}
 
-	return packed(added);
+void Font::addFallback(Font* fallback) {
+	const auto fail = [&](const std::string& why) { throw std::invalid_argument("osgSlug::Font::addFallback: '" + _path + "': " + why); };
+
+	if(!fallback) fail("null fallback");
+	if(fallback == this) fail("a font cannot be its own fallback");
+	if(fallback->_atlas != _atlas) fail("fallback '" + fallback->_path + "' draws into another atlas; fallbacks share the font's atlas");
+
+	for(const osg::ref_ptr<Font>& other : fallback->_fallbacks) {
+		if(other == this) fail("'" + fallback->_path + "' already falls back to this font");
+	}
+
+	if(fallback->_keyOffset == _keyOffset) fail("fallback '" + fallback->_path + "' has this font's key offset " + std::to_string(_keyOffset));
+
+	for(const osg::ref_ptr<Font>& other : _fallbacks) {
+		if(other == fallback) fail("'" + fallback->_path + "' is already a fallback");
+		if(other->_keyOffset == fallback->_keyOffset)
+			fail("fallback '" + fallback->_path + "' has the key offset " + std::to_string(fallback->_keyOffset) + " of fallback '" + other->_path + "'");
+	}
+
+	_fallbacks.push_back(fallback);
+
+	for(const bool kerning : {true, false}) {
+		std::vector<const slughorn::harfbuzz::Shaper*> shapers;
+
+		for(const osg::ref_ptr<Font>& f : _fallbacks) shapers.push_back(&f->_face->shaper(kerning));
+
+		_face->shaper(kerning).setFallbacks(std::move(shapers));
+	}
+}
+
+Font& Font::fontOf(uint32_t font) {
+	return font == 0 ? *this : *_fallbacks.at(font - 1);
+}
+
+const Font& Font::fontOf(uint32_t font) const {
+	return font == 0 ? *this : *_fallbacks.at(font - 1);
+}
+
+slughorn::Key Font::glyphKey(const slughorn::text::PlacedGlyph& glyph) const {
+	return fontOf(glyph.font).glyphKey(glyph.glyphIndex);
 }
 
 std::size_t Font::loadColor(const std::vector<uint32_t>& codepoints) {

@@ -309,7 +309,7 @@ slughorn::CompositeShape Text::buildComposite() {
 		_lineAdvances.push_back(line.advance * size);
 
 		for(const slughorn::text::PlacedGlyph& g : line.glyphs) {
-			const slughorn::Key key = font.glyphKey(g.glyphIndex);
+			const slughorn::Key key = font.glyphKey(g);
 			const double pen = g.x * size;
 			const double y = (g.y + g.yOffset) * size;
 			// Adds a layer at pen + (dx, dy), its ink to the box.

@@ -41,7 +41,7 @@ public:
 		std::size_t at = run.begin;
 
 		for(const uint32_t c : decodeUtf8(context.substr(run.begin, run.end - run.begin))) {
-			glyphs.push_back({c, uint32_t(at), isMark(c) ? 0.0 : _advance, 0, 0, 0});
+			glyphs.push_back({c, uint32_t(at), isMark(c) ? 0.0 : _advance, 0, 0, 0, 0});
 			at += utf8Length(c);
 		}
 

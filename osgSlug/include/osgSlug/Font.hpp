@@ -75,6 +75,21 @@ public:
 	// `glyphIndex` (its lowest codepoint's key, else the "gid:" name).
 	slughorn::Key codepointKey(uint32_t codepoint) const;
 	slughorn::Key glyphKey(uint32_t glyphIndex) const;
+	// The key of a glyph of layout() (of this font or of a fallback, by PlacedGlyph::font).
+	slughorn::Key glyphKey(const slughorn::text::PlacedGlyph& glyph) const;
+
+	// Fonts for the characters this one lacks, tried in the order added: layout() takes each
+	// character from the first of this font and its fallbacks that has it, and shapes each
+	// stretch of one font with that font (slughorn::harfbuzz::Shaper::setFallbacks); Text and
+	// loadGlyphs load each glyph from its own font. A fallback draws into this font's atlas under
+	// its own key offset. Throws std::invalid_argument for a null font, this font, another
+	// atlas, a key offset this font or a fallback already has, or a font that falls back to
+	// this one.
+	void addFallback(Font* fallback);
+	const std::vector<osg::ref_ptr<Font>>& getFallbacks() const { return _fallbacks; }
+	// This font (0) or fallback `font - 1`, as PlacedGlyph::font numbers them.
+	Font& fontOf(uint32_t font);
+	const Font& fontOf(uint32_t font) const;
 
 	// Shapes one line of UTF-8 text as one run (no '\n' handling, no bidi: its script and
 	// direction are guessed from its first characters); `kerning = false` turns the kern feature
@@ -94,6 +109,9 @@ private:
 
 	// Packs `added` new glyphs when the atlas is already packed; returns `added`.
 	std::size_t packed(std::size_t added);
+	// Loads glyphs of this font by index under glyphKey() (color layers first for a color
+	// font), without packing; returns how many it added.
+	std::size_t loadGlyphIndices(const std::vector<uint32_t>& glyphIndices);
 
 	std::string _path;
 	unsigned int _faceIndex;
@@ -102,6 +120,7 @@ private:
 	std::unique_ptr<Face> _face;
 	slughorn::FontMetrics _metrics;
 	slughorn::freetype::LoadConfig _config;
+	std::vector<osg::ref_ptr<Font>> _fallbacks;
 };
 
 // The font `name` names: a path; else a file on osgDB's data file path (OSGFILEPATH; also under

@@ -30,6 +30,17 @@ public:
 
 	bool getKerning() const noexcept { return _kerning; }
 
+	// Fonts for the characters this one lacks: each character takes the first of this font and
+	// then `fallbacks` that has a glyph for it (marks and format characters stay with the
+	// character before them), and each stretch of one font is shaped with that font (its glyphs'
+	// ShapedGlyph::font = 1 + its place in `fallbacks`). Characters no font has stay with this one
+	// (its .notdef). The shapers must outlive this one.
+	void setFallbacks(std::vector<const Shaper*> fallbacks);
+	const std::vector<const Shaper*>& getFallbacks() const noexcept { return _fallbacks; }
+
+	// True when the font has a glyph for `codepoint`.
+	bool hasGlyph(uint32_t codepoint) const;
+
 	// HarfBuzz's script of `codepoint` (text::SCRIPT_COMMON for spaces, digits, punctuation).
 	uint32_t script(uint32_t codepoint) const override;
 
@@ -43,8 +54,12 @@ public:
 private:
 	struct Font;
 
+	// `run` of `context` shaped with this font alone.
+	std::vector<text::ShapedGlyph> shapeOwn(std::string_view context, const text::Run& run) const;
+
 	std::unique_ptr<Font> _font;
 	bool _kerning;
+	std::vector<const Shaper*> _fallbacks;
 };
 
 } // namespace slughorn::harfbuzz

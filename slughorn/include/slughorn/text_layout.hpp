@@ -39,7 +39,8 @@ struct Run {
 };
 
 // One glyph of a shaped run; advances and offsets in ems, `cluster` the byte offset (in the
-// context text) of the first character it draws.
+// context text) of the first character it draws, `font` the font its index is of (0: the
+// shaper's own font, k: its k-th fallback).
 struct ShapedGlyph {
 	uint32_t glyphIndex;
 	uint32_t cluster;
@@ -47,6 +48,7 @@ struct ShapedGlyph {
 	double yAdvance;
 	double xOffset;
 	double yOffset;
+	uint32_t font;
 };
 
 class Shaper {
@@ -77,6 +79,7 @@ struct PlacedGlyph {
 	double y;
 	double xOffset;
 	double yOffset;
+	uint32_t font;    // as ShapedGlyph::font
 };
 
 struct Line {

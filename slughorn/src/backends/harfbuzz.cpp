@@ -1,5 +1,7 @@
 #include "slughorn/harfbuzz.hpp"
 
+#include <algorithm>
+
 #include <hb-ft.h>
 #include <hb.h>
 
@@ -64,7 +66,7 @@ struct Shaper::Font {
 			const hb_glyph_position_t& p = positions[i];
 
 			glyphs.push_back({infos[i].codepoint, infos[i].cluster, p.x_advance / positionsPerEm, p.y_advance / positionsPerEm,
-				p.x_offset / positionsPerEm, p.y_offset / positionsPerEm});
+				p.x_offset / positionsPerEm, p.y_offset / positionsPerEm, 0});
 		}
 
 		return glyphs;
@@ -79,7 +81,71 @@ uint32_t Shaper::script(uint32_t codepoint) const {
 	return uint32_t(hb_unicode_script(hb_unicode_funcs_get_default(), codepoint));
 }
 
+void Shaper::setFallbacks(std::vector<const Shaper*> fallbacks) {
+	_fallbacks = std::move(fallbacks);
+}
+
+bool Shaper::hasGlyph(uint32_t codepoint) const {
+	hb_codepoint_t glyph = 0;
+
+	return hb_font_get_nominal_glyph(_font->font, codepoint, &glyph) && glyph != 0;
+}
+
 std::vector<text::ShapedGlyph> Shaper::shape(std::string_view context, const text::Run& run) const {
+	if(_fallbacks.empty()) return shapeOwn(context, run);
+
+	// Each character's font: the first that has it (0 this one, k the k-th fallback).
+	const std::vector<uint32_t> codepoints = decodeUtf8(context.substr(run.begin, run.end - run.begin));
+	std::vector<uint32_t> fontOf(codepoints.size(), 0);
+
+	for(std::size_t i = 0; i < codepoints.size(); i++) {
+		const auto category = hb_unicode_general_category(hb_unicode_funcs_get_default(), codepoints[i]);
+		const bool joins = category == HB_UNICODE_GENERAL_CATEGORY_NON_SPACING_MARK || category == HB_UNICODE_GENERAL_CATEGORY_ENCLOSING_MARK ||
+			category == HB_UNICODE_GENERAL_CATEGORY_SPACING_MARK || category == HB_UNICODE_GENERAL_CATEGORY_FORMAT;
+
+		if(joins && i > 0) {
+			fontOf[i] = fontOf[i - 1];
+			continue;
+		}
+
+		for(std::size_t f = 0; f <= _fallbacks.size(); f++) {
+			if((f == 0 ? this : _fallbacks[f - 1])->hasGlyph(codepoints[i])) {
+				fontOf[i] = uint32_t(f);
+				break;
+			}
+		}
+	}
+
+	// Stretches of one font, shaped by it, in visual order (a right-to-left run's last first).
+	std::vector<std::vector<text::ShapedGlyph>> stretches;
+	std::size_t byte = run.begin;
+
+	for(std::size_t i = 0; i < codepoints.size();) {
+		std::size_t end = i;
+		std::size_t endByte = byte;
+
+		while(end < codepoints.size() && fontOf[end] == fontOf[i]) endByte += utf8Length(codepoints[end++]);
+
+		const Shaper& shaper = fontOf[i] == 0 ? *this : *_fallbacks[fontOf[i] - 1];
+		std::vector<text::ShapedGlyph> glyphs = shaper.shapeOwn(context, {byte, endByte, run.direction, run.script});
+
+		for(text::ShapedGlyph& g : glyphs) g.font = fontOf[i];
+
+		stretches.push_back(std::move(glyphs));
+		i = end;
+		byte = endByte;
+	}
+
+	if(run.direction == text::Direction::RightToLeft) std::reverse(stretches.begin(), stretches.end());
+
+	std::vector<text::ShapedGlyph> glyphs;
+
+	for(std::vector<text::ShapedGlyph>& stretch : stretches) glyphs.insert(glyphs.end(), stretch.begin(), stretch.end());
+
+	return glyphs;
+}
+
+std::vector<text::ShapedGlyph> Shaper::shapeOwn(std::string_view context, const text::Run& run) const {
 	Buffer b;
 
 	hb_buffer_add_utf8(b.buffer, context.data(), int(context.size()), unsigned(run.begin), int(run.end - run.begin));

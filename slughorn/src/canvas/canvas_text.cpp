@@ -39,7 +39,7 @@ public:
 		for(const uint32_t codepoint : slughorn::decodeUtf8(context.substr(run.begin, run.end - run.begin))) {
 			const Shape* shape = _atlas.getShape(Key(codepoint));
 
-			glyphs.push_back({codepoint, uint32_t(at), double(shape ? shape->advance : MISSING_GLYPH_ADVANCE), 0, 0, 0});
+			glyphs.push_back({codepoint, uint32_t(at), double(shape ? shape->advance : MISSING_GLYPH_ADVANCE), 0, 0, 0, 0});
 			at += utf8Length(codepoint);
 		}
 

@@ -200,7 +200,7 @@ Line placeLine(const Paragraph& p, const detail::Bidi& bidi, const std::vector<u
 		const Run run{p.starts[item.first] - lineByte, p.starts[item.last] - lineByte, directionOf(item.level), item.script};
 
 		for(const ShapedGlyph& g : shaper.shape(context, run)) {
-			line.glyphs.push_back({g.glyphIndex, uint32_t(line.begin + g.cluster), pen, baseline + rise, g.xOffset, g.yOffset});
+			line.glyphs.push_back({g.glyphIndex, uint32_t(line.begin + g.cluster), pen, baseline + rise, g.xOffset, g.yOffset, g.font});
 			pen += g.xAdvance;
 			rise += g.yAdvance;
 		}
