@@ -1,6 +1,6 @@
 #include "osgSlug/Font.hpp"
 
-#include <limits>
+#include <optional>
 #include <stdexcept>
 #include <unordered_set>
 
@@ -10,8 +10,6 @@
 namespace osgSlug {
 
 namespace {
-
-constexpr uint32_t NO_CODEPOINT = std::numeric_limits<uint32_t>::max();
 
 constexpr uint32_t ASCII_FIRST = 32;
 constexpr uint32_t ASCII_LAST = 126;
@@ -37,15 +35,15 @@ std::vector<slughorn::freetype::IndexedGlyph> glyphsOf(const Font& font, FT_Face
 
 } // namespace
 
-// The FreeType face, its shapers (kerning on, off) and each glyph's lowest codepoint.
+// The FreeType face, its shapers (kerning on, off) and its glyphs' keys.
 struct Font::Face {
 	FT_Library library = nullptr;
 	FT_Face face = nullptr;
-	std::vector<uint32_t> codepointOfGlyph;
+	std::optional<slughorn::freetype::GlyphKeys> keys; // set once the face is open
 	std::unique_ptr<slughorn::harfbuzz::Shaper> kerned;
 	std::unique_ptr<slughorn::harfbuzz::Shaper> unkerned;
 
-	explicit Face(const std::string& path) {
+	Face(const std::string& path, uint32_t keyOffset) {
 		if(FT_Init_FreeType(&library)) throw std::runtime_error("osgSlug::Font: cannot initialize FreeType");
 
 		if(const FT_Error error = FT_New_Face(library, path.c_str(), 0, &face)) {
@@ -54,14 +52,7 @@ struct Font::Face {
 			throw std::runtime_error("osgSlug::Font: cannot open font '" + path + "': FreeType error " + std::to_string(error));
 		}
 
-		codepointOfGlyph.assign(std::size_t(face->num_glyphs), NO_CODEPOINT);
-
-		FT_UInt index = 0;
-
-		for(FT_ULong c = FT_Get_First_Char(face, &index); index != 0; c = FT_Get_Next_Char(face, c, &index)) {
-			if(index < codepointOfGlyph.size() && c < codepointOfGlyph[index]) codepointOfGlyph[index] = uint32_t(c);
-		}
-
+		keys.emplace(face, keyOffset);
 		kerned = std::make_unique<slughorn::harfbuzz::Shaper>(face, true);
 		unkerned = std::make_unique<slughorn::harfbuzz::Shaper>(face, false);
 	}
@@ -89,25 +80,18 @@ struct Font::Face {
 Font::Font(const std::string& path, Atlas* atlas, uint32_t keyOffset): _path(path), _atlas(atlas), _keyOffset(keyOffset) {
 	if(!atlas) throw std::invalid_argument("osgSlug::Font: null atlas for '" + path + "'");
 
-	_face = std::make_unique<Face>(path);
+	_face = std::make_unique<Face>(path, keyOffset);
 	_metrics = slughorn::freetype::readFontMetrics(_face->face);
 }
 
 Font::~Font() = default;
 
 slughorn::Key Font::codepointKey(uint32_t codepoint) const {
-	if(codepoint > std::numeric_limits<uint32_t>::max() - _keyOffset)
-		throw std::overflow_error("osgSlug::Font: key offset " + std::to_string(_keyOffset) + " + codepoint " + std::to_string(codepoint) + " exceeds 32 bits");
-
-	return slughorn::Key(_keyOffset + codepoint);
+	return _face->keys->codepointKey(codepoint);
 }
 
 slughorn::Key Font::glyphKey(uint32_t glyphIndex) const {
-	const std::vector<uint32_t>& codepoints = _face->codepointOfGlyph;
-
-	if(glyphIndex < codepoints.size() && codepoints[glyphIndex] != NO_CODEPOINT) return codepointKey(codepoints[glyphIndex]);
-
-	return slughorn::Key("gid:" + std::to_string(_keyOffset) + ":" + std::to_string(glyphIndex));
+	return _face->keys->glyphKey(glyphIndex);
 }
 
 std::size_t Font::load() {

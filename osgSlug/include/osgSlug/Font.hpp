@@ -71,7 +71,7 @@ public:
 	Atlas* getAtlas() const { return _atlas.get(); }
 
 	// The key of codepoint `codepoint` (throws std::overflow_error past 32 bits) and of glyph
-	// `glyphIndex` (its lowest codepoint's key, else the "gid:" name).
+	// `glyphIndex` (its lowest codepoint's key, else the "gid:" name): slughorn::freetype::GlyphKeys.
 	slughorn::Key codepointKey(uint32_t codepoint) const;
 	slughorn::Key glyphKey(uint32_t glyphIndex) const;
 

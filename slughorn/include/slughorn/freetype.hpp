@@ -80,6 +80,28 @@ struct IndexedGlyph {
 // skipped, as above).
 std::size_t loadGlyphIndices(FT_Face face, const std::vector<IndexedGlyph>& glyphs, Atlas& atlas, const LoadConfig& config = {});
 
+// The keys a font's glyphs are stored under (osgSlug::Font's and the slughorn CLI's): the glyph
+// of codepoint c at Key(keyOffset + c); a glyph by index (shaped text) at its lowest codepoint's
+// key, else, for a glyph no codepoint maps to (ligatures, contextual forms), at the name
+// "gid:<keyOffset>:<glyph index>". Two fonts share an atlas through different key offsets.
+class GlyphKeys {
+public:
+	// Reads the face's charmap (the face may be closed afterwards). Throws std::invalid_argument
+	// for a null face.
+	explicit GlyphKeys(FT_Face face, uint32_t keyOffset = 0);
+
+	// Throws std::overflow_error when keyOffset + codepoint exceeds 32 bits.
+	Key codepointKey(uint32_t codepoint) const;
+	Key glyphKey(uint32_t glyphIndex) const;
+
+	uint32_t keyOffset() const noexcept { return _keyOffset; }
+
+private:
+	// Per glyph index, its lowest codepoint (UINT32_MAX where none maps to it).
+	std::vector<uint32_t> _lowestCodepoint;
+	uint32_t _keyOffset;
+};
+
 // File-based loaders: they open and close FreeType themselves and throw std::runtime_error
 // naming the path and FreeType's error when the font file is missing or corrupt.
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <tuple>
@@ -583,6 +584,38 @@ std::size_t loadAllGlyphs(FT_Face face, Atlas& atlas, const LoadConfig& config) 
 		codepoints.push_back(static_cast<uint32_t>(codepoint));
 
 	return loadCodepoints(face, codepoints, atlas, config);
+}
+
+namespace {
+
+constexpr uint32_t NO_CODEPOINT = std::numeric_limits<uint32_t>::max();
+
+} // namespace
+
+GlyphKeys::GlyphKeys(FT_Face face, uint32_t keyOffset): _keyOffset(keyOffset) {
+	requireFace(face);
+
+	_lowestCodepoint.assign(std::size_t(face->num_glyphs), NO_CODEPOINT);
+
+	FT_UInt index = 0;
+
+	for(FT_ULong codepoint = FT_Get_First_Char(face, &index); index != 0; codepoint = FT_Get_Next_Char(face, codepoint, &index)) {
+		if(index < _lowestCodepoint.size() && codepoint < _lowestCodepoint[index]) _lowestCodepoint[index] = static_cast<uint32_t>(codepoint);
+	}
+}
+
+Key GlyphKeys::codepointKey(uint32_t codepoint) const {
+	if(codepoint > std::numeric_limits<uint32_t>::max() - _keyOffset)
+		throw std::overflow_error("slughorn::freetype::GlyphKeys: key offset " + std::to_string(_keyOffset) + " + codepoint " +
+			std::to_string(codepoint) + " exceeds 32 bits");
+
+	return Key(_keyOffset + codepoint);
+}
+
+Key GlyphKeys::glyphKey(uint32_t glyphIndex) const {
+	if(glyphIndex < _lowestCodepoint.size() && _lowestCodepoint[glyphIndex] != NO_CODEPOINT) return codepointKey(_lowestCodepoint[glyphIndex]);
+
+	return Key("gid:" + std::to_string(_keyOffset) + ":" + std::to_string(glyphIndex));
 }
 
 std::size_t loadAsciiFont(const std::string& path, Atlas& atlas, const LoadConfig& config) {
