@@ -13,8 +13,8 @@ set(SLUGHORN_CLI_SOURCES
   render_command.cpp
   svg_command.cpp)
 
-# The CLI loads fonts (FreeType) and writes PNGs (Cairo).
-if(SLUGHORN_FREETYPE AND SLUGHORN_CAIRO)
+# The CLI loads fonts (FreeType), shapes text (HarfBuzz) and writes PNGs (Cairo).
+if(SLUGHORN_FREETYPE AND SLUGHORN_HARFBUZZ AND SLUGHORN_CAIRO)
   add_executable(slughorn_cli ${SLUGHORN_CLI_SOURCES})
   set_target_properties(slughorn_cli PROPERTIES OUTPUT_NAME slughorn)
   target_link_libraries(slughorn_cli PRIVATE slughorn $<BUILD_INTERFACE:slughorn_warnings>)

@@ -4,12 +4,14 @@
 
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include "arguments.hpp"
 #include "atlas_source.hpp"
 #include "key_argument.hpp"
 #include "slughorn/freetype.hpp"
+#include "slughorn/harfbuzz.hpp"
 #include "slughorn/key_text.hpp"
 #include "slughorn/utf8.hpp"
 #include "slughorn/serial.hpp"
@@ -27,9 +29,20 @@ struct FontOptions {
 	std::string font;
 	std::string output;
 	std::vector<uint32_t> codepoints; // empty with `all`
+	std::vector<std::string> texts;   // UTF-8, checked
+	std::optional<std::string> append; // the atlas file that the glyphs are added to
+	std::optional<uint32_t> maxRows;
 	bool all = false;
 	bool progress = false;
 };
+
+std::vector<uint32_t> printableAscii() {
+	std::vector<uint32_t> codepoints;
+
+	for(uint32_t cp = FIRST_PRINTABLE; cp <= LAST_PRINTABLE; cp++) codepoints.push_back(cp);
+
+	return codepoints;
+}
 
 uint32_t rangeEnd(const std::string& text) {
 	const Key key = parseKeyArgument(text);
@@ -49,7 +62,7 @@ FontOptions parseOptions(const std::vector<std::string>& args) {
 		const std::string& arg = args[i];
 
 		if(arg == "--ascii") {
-			for(uint32_t cp = FIRST_PRINTABLE; cp <= LAST_PRINTABLE; cp++) options.codepoints.push_back(cp);
+			options.codepoints = printableAscii();
 			selections++;
 		} else if(const auto range = optionValue(args, i, "--range")) {
 			const std::size_t dash = range->find('-');
@@ -70,6 +83,18 @@ FontOptions parseOptions(const std::vector<std::string>& args) {
 				throw UsageError(std::string("--chars: ") + error.what());
 			}
 			selections++;
+		} else if(const auto text = optionValue(args, i, "--text")) {
+			try {
+				(void)decodeUtf8(*text);
+			} catch(const std::invalid_argument& error) {
+				throw UsageError(std::string("--text: ") + error.what());
+			}
+			options.texts.push_back(*text);
+		} else if(const auto append = optionValue(args, i, "--append")) {
+			if(options.append) throw UsageError("give --append once");
+			options.append = *append;
+		} else if(const auto rows = optionValue(args, i, "--max-rows")) {
+			options.maxRows = parseInteger(*rows, "--max-rows", 1, Atlas::MAX_TEXTURE_HEIGHT);
 		} else if(arg == "--all") {
 			options.all = true;
 			selections++;
@@ -78,15 +103,17 @@ FontOptions parseOptions(const std::vector<std::string>& args) {
 		else positional.push_back(arg);
 	}
 
-	expectPositional(positional, 2, 2, "<font> <out.slug|out.slugb>");
+	// Appending writes the file back unless an output is given.
+	if(options.append) expectPositional(positional, 1, 2, "<font> --append <atlas> [out.slug|out.slugb]");
+	else expectPositional(positional, 2, 2, "<font> <out.slug|out.slugb>");
 
 	if(selections > 1) throw UsageError("give one of --ascii, --range, --chars, --all");
-	if(selections == 0)
-		for(uint32_t cp = FIRST_PRINTABLE; cp <= LAST_PRINTABLE; cp++) options.codepoints.push_back(cp);
-	if(!isAtlasPath(positional[1])) throw UsageError("the output '" + positional[1] + "' must end in .slug or .slugb");
+	if(selections == 0 && options.texts.empty()) options.codepoints = printableAscii();
 
 	options.font = positional[0];
-	options.output = positional[1];
+	options.output = positional.size() > 1 ? positional[1] : *options.append;
+
+	if(!isAtlasPath(options.output)) throw UsageError("the output '" + options.output + "' must end in .slug or .slugb");
 
 	return options;
 }
@@ -105,6 +132,22 @@ void drawProgress(std::size_t done, std::size_t total) {
 
 	std::cerr << "\r[" << std::string(std::size_t(filled), '#') << std::string(std::size_t(PROGRESS_WIDTH - filled), ' ') << "] "
 			  << done << "/" << total << " glyphs" << std::flush;
+}
+
+// The glyphs that laying each text out takes (ligatures, contextual forms, bidi), under the keys
+// osgSlug::Font gives them.
+std::vector<freetype::IndexedGlyph> textGlyphs(FT_Face face, const std::vector<std::string>& texts) {
+	const harfbuzz::Shaper shaper(face);
+	const freetype::GlyphKeys keys(face);
+	std::vector<freetype::IndexedGlyph> glyphs;
+
+	for(const std::string& utf8 : texts) {
+		for(const text::Line& line : text::layout(utf8, shaper).lines) {
+			for(const text::PlacedGlyph& glyph : line.glyphs) glyphs.push_back({glyph.glyphIndex, keys.glyphKey(glyph.glyphIndex)});
+		}
+	}
+
+	return glyphs;
 }
 
 } // namespace
@@ -134,7 +177,9 @@ int runFont(const std::vector<std::string>& args) {
 	}
 
 	const bool progress = options.progress || isatty(STDERR_FILENO);
-	Atlas atlas;
+	// An appended file's shapes keep their texels; build() packs the new glyphs after them.
+	Atlas atlas = options.append ? serial::read(*options.append) : Atlas();
+	const std::size_t before = atlas.shapes().size();
 	freetype::LoadConfig config;
 	std::size_t done = 0;
 	std::size_t step = std::max<std::size_t>(1, options.codepoints.size() / 100);
@@ -149,12 +194,25 @@ int runFont(const std::vector<std::string>& args) {
 		if(progress && (++done % step == 0 || done == options.codepoints.size())) drawProgress(done, options.codepoints.size());
 	}
 
-	if(progress) std::cerr << "\n";
+	if(progress && !options.codepoints.empty()) std::cerr << "\n";
 
-	atlas.build();
+	freetype::loadGlyphIndices(face.get(), textGlyphs(face.get(), options.texts), atlas, config);
+
+	const std::string& target = options.append ? *options.append : options.output;
+
+	try {
+		if(options.maxRows) atlas.setMaxTextureHeight(*options.maxRows);
+
+		atlas.build();
+	} catch(const std::exception& error) {
+		throw std::runtime_error("cannot add the glyphs to '" + target + "': " + error.what());
+	}
+
 	serial::write(atlas, options.output);
 
-	std::cout << options.output << ": " << atlas.shapes().size() << " glyphs, " << atlas.getPackingStats().curves << " curves\n";
+	std::cout << options.output << ": " << atlas.shapes().size() << " glyphs";
+	if(options.append) std::cout << " (" << atlas.shapes().size() - before << " added)";
+	std::cout << ", " << atlas.getPackingStats().curves << " curves\n";
 
 	return 0;
 }

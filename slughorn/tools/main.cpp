@@ -34,7 +34,7 @@ const Subcommand SUBCOMMANDS[] = {
 	{"render", "render a shape or composite to a PNG", slughorn::cli::RENDER_SYNOPSIS, slughorn::cli::RENDER_HELP,
 		slughorn::cli::runRender},
 	{"svg", "a shape's decoded curves and bands as SVG", slughorn::cli::SVG_SYNOPSIS, slughorn::cli::SVG_HELP, slughorn::cli::runSvg},
-	{"font", "pack font glyphs into a new atlas file", slughorn::cli::FONT_SYNOPSIS, slughorn::cli::FONT_HELP, slughorn::cli::runFont},
+	{"font", "pack font glyphs into a new atlas file or append them to one", slughorn::cli::FONT_SYNOPSIS, slughorn::cli::FONT_HELP, slughorn::cli::runFont},
 	{"convert", "any readable atlas to .slug or .slugb", slughorn::cli::CONVERT_SYNOPSIS, slughorn::cli::CONVERT_HELP,
 		slughorn::cli::runConvert},
 };

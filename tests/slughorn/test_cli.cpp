@@ -10,6 +10,7 @@
 #include <iterator>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "key_argument.hpp"
 #include "slughorn/key.hpp"
@@ -248,4 +249,142 @@ TEST(Cli, SvgShowsDecodedCurvesAndBands) {
 	EXPECT_TRUE(contains(run.output, std::to_string(paths) + " curves")) << run.output;
 	EXPECT_GT(paths, 40u);
 	EXPECT_TRUE(contains(text, "stroke=\"red\"")) << "no band boundaries";
+}
+
+namespace {
+
+// "fi" (one ligature glyph, U+FB01), a space and U+066E three times (DejaVu's initial, medial
+// and final forms, which no codepoint maps to), laid out left to right with the Arabic reversed.
+const std::string LIGATURE_AND_ARABIC = "fi \xD9\xAE\xD9\xAE\xD9\xAE";
+
+std::vector<std::string> lines(const std::string& text) {
+	std::vector<std::string> result;
+
+	for(std::size_t begin = 0, end; begin < text.size(); begin = end + 1) {
+		end = text.find('\n', begin);
+		if(end == std::string::npos) end = text.size();
+		result.push_back(text.substr(begin, end - begin));
+	}
+
+	return result;
+}
+
+std::vector<std::string> shapeKeys(const std::string& atlas) {
+	const RunResult list = runCli("list '" + atlas + "' --shapes");
+
+	EXPECT_EQ(list.exitCode, 0) << list.output;
+
+	return lines(list.output);
+}
+
+} // namespace
+
+TEST(Cli, FontTextLoadsExactlyTheShapedGlyphs) {
+	const std::string atlas = testing::TempDir() + "cli_text.slugb";
+
+	ASSERT_EQ(runCli("font '" + FONT + "' '" + atlas + "' --text '" + LIGATURE_AND_ARABIC + "'").exitCode, 0);
+
+	const std::vector<std::string> keys = shapeKeys(atlas);
+
+	// No 'f', no 'i', no ASCII default: the ligature, the space and three codepoint-less forms.
+	ASSERT_EQ(keys.size(), 5u) << ::testing::PrintToString(keys);
+	EXPECT_EQ(keys[0], "U+FB01");
+	EXPECT_EQ(keys[1], "U+0020");
+
+	for(std::size_t k = 2; k < 5; k++) EXPECT_EQ(keys[k].rfind("gid:0:", 0), 0u) << keys[k];
+
+	EXPECT_NE(keys[2], keys[3]);
+	EXPECT_NE(keys[3], keys[4]);
+
+	// Several --text options add up, after the codepoint selection; repeats are loaded once.
+	const std::string combined = testing::TempDir() + "cli_text_combined.slugb";
+
+	ASSERT_EQ(runCli("font '" + FONT + "' '" + combined + "' --chars f --text fi --text '" + LIGATURE_AND_ARABIC + "'").exitCode, 0);
+
+	std::vector<std::string> expected = {"U+0066"};
+
+	expected.insert(expected.end(), keys.begin(), keys.end());
+	EXPECT_EQ(shapeKeys(combined), expected);
+
+	const RunResult invalid = runCli("font '" + FONT + "' '" + combined + "' --text \"$(printf '\\377')\"");
+
+	EXPECT_EQ(invalid.exitCode, EXIT_USAGE_CODE) << invalid.output;
+	EXPECT_TRUE(contains(invalid.output, "--text: ")) << invalid.output;
+}
+
+TEST(Cli, FontAppendEqualsBuildingTheUnionInOneGo) {
+	const std::string dir = testing::TempDir();
+
+	// .slugb written back in place; codepoints appended.
+	const std::string grown = dir + "cli_append_grown.slugb";
+	const std::string whole = dir + "cli_append_whole.slugb";
+
+	ASSERT_EQ(runCli("font '" + FONT + "' '" + grown + "' --chars Hi").exitCode, 0);
+
+	const RunResult append = runCli("font '" + FONT + "' --append '" + grown + "' --chars 'Hi g!'");
+
+	ASSERT_EQ(append.exitCode, 0) << append.output;
+	EXPECT_TRUE(contains(append.output, grown + ": 5 glyphs (3 added)")) << append.output;
+	ASSERT_EQ(runCli("font '" + FONT + "' '" + whole + "' --chars 'Hi g!'").exitCode, 0);
+	EXPECT_EQ(fileText(grown), fileText(whole));
+
+	// .slug to a new output; shaped text appended; the appended file is left as it was.
+	const std::string base = dir + "cli_append_base.slug";
+	const std::string out = dir + "cli_append_out.slug";
+	const std::string wholeJson = dir + "cli_append_whole.slug";
+
+	ASSERT_EQ(runCli("font '" + FONT + "' '" + base + "' --chars Hi").exitCode, 0);
+
+	const std::string baseBytes = fileText(base);
+
+	ASSERT_EQ(runCli("font '" + FONT + "' --append '" + base + "' '" + out + "' --text '" + LIGATURE_AND_ARABIC + "'").exitCode, 0);
+	ASSERT_EQ(runCli("font '" + FONT + "' '" + wholeJson + "' --chars Hi --text '" + LIGATURE_AND_ARABIC + "'").exitCode, 0);
+	EXPECT_EQ(fileText(out), fileText(wholeJson));
+	EXPECT_EQ(fileText(base), baseBytes);
+
+	// Glyphs already there are skipped: nothing changes, byte for byte, in either format.
+	for(const std::string& atlas : {grown, out}) {
+		const std::string before = fileText(atlas);
+		const RunResult again = runCli("font '" + FONT + "' --append '" + atlas + "' --chars H --text Hi");
+
+		ASSERT_EQ(again.exitCode, 0) << again.output;
+		EXPECT_TRUE(contains(again.output, "(0 added)")) << again.output;
+		EXPECT_EQ(fileText(atlas), before) << atlas;
+	}
+}
+
+TEST(Cli, FontAppendNamesTheFileItCannotAppendTo) {
+	const std::string dir = testing::TempDir();
+
+	const RunResult missing = runCli("font '" + FONT + "' --append /nonexistent/labels.slugb");
+
+	EXPECT_EQ(missing.exitCode, EXIT_FAILURE_CODE);
+	EXPECT_TRUE(contains(missing.output, "'/nonexistent/labels.slugb': cannot be opened")) << missing.output;
+
+	const std::string junk = dir + "cli_append_junk.slug";
+
+	std::ofstream(junk) << "glyphs, please";
+
+	const RunResult notAtlas = runCli("font '" + FONT + "' --append '" + junk + "'");
+
+	EXPECT_EQ(notAtlas.exitCode, EXIT_FAILURE_CODE);
+	EXPECT_TRUE(contains(notAtlas.output, "'" + junk + "': starts with neither '{' (.slug) nor 'S' (.slugb)")) << notAtlas.output;
+
+	const RunResult fontAsAtlas = runCli("font '" + FONT + "' --append '" + FONT + "'");
+
+	EXPECT_EQ(fontAsAtlas.exitCode, EXIT_USAGE_CODE);
+	EXPECT_TRUE(contains(fontAsAtlas.output, "the output '" + FONT + "' must end in .slug or .slugb")) << fontAsAtlas.output;
+
+	// One row of 512 texels holds "Hi" but not all of ASCII: the file is named and left as it was.
+	const std::string full = dir + "cli_append_full.slugb";
+
+	ASSERT_EQ(runCli("font '" + FONT + "' '" + full + "' --chars Hi").exitCode, 0);
+
+	const std::string before = fileText(full);
+	const RunResult overflow = runCli("font '" + FONT + "' --append '" + full + "' --ascii --max-rows 1");
+
+	EXPECT_EQ(overflow.exitCode, EXIT_FAILURE_CODE);
+	EXPECT_TRUE(contains(overflow.output, "cannot add the glyphs to '" + full + "': Atlas::build: shape '")) << overflow.output;
+	EXPECT_TRUE(contains(overflow.output, "more than 1; use a wider atlas or a second one")) << overflow.output;
+	EXPECT_EQ(fileText(full), before);
 }
