@@ -12,7 +12,8 @@
 // for). Counters, all measured in this run: append_us (median of the appends), full_ms (median
 // load + build of the whole charmap in one go), full_over_append (their ratio), upload_bytes
 // (median bytes a renderer uploads per append: the rows getLastBuildChanges() names times each
-// texture's row bytes, plus a shape record per new shape) and atlas_bytes (all texture bytes).
+// texture's row bytes, plus a shape record per new shape), atlas_bytes (all texture bytes) and
+// upload_percent (the one over the other).
 
 #include <benchmark/benchmark.h>
 
@@ -209,6 +210,7 @@ void appendOneGlyph(benchmark::State& state) {
 		state.counters["full_over_append"] = fullMs * 1e3 / appendUs;
 		state.counters["upload_bytes"] = static_cast<double>(median(uploads));
 		state.counters["atlas_bytes"] = static_cast<double>(atlasBytes(atlas));
+		state.counters["upload_percent"] = 100.0 * static_cast<double>(median(uploads)) / static_cast<double>(atlasBytes(atlas));
 	}
 }
 
