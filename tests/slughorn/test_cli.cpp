@@ -122,7 +122,9 @@ TEST(Cli, UsageErrorsExitWithTwo) {
 			"render font.ttf g out.png --size", "render font.ttf g out.png --size 0", "render font.ttf g out.png --margin 0.5",
 			"render font.ttf g out.png --bogus", "render font.ttf g --em-box 0 0 1", "render font.ttf g --em-box 1 0 0 1",
 			"info", "info a.slug g extra", "list a.slug --shapes --composites", "svg a.slug", "font f.ttf out.png",
-			"font f.ttf out.slug --ascii --all", "font f.ttf out.slug --range U+0050-U+0040", "convert a.slug", "convert a.slug b.txt"}) {
+			"font f.ttf out.slug --ascii --all", "font f.ttf out.slug --range U+0050-U+0040", "font f.ttf out.slug --max-rows 0",
+			"font f.ttf --append a.slug b.slug c.slug", "font f.ttf --append a.slug --append b.slug", "font f.ttf --append a.slug out.png",
+			"convert a.slug", "convert a.slug b.txt"}) {
 		EXPECT_EQ(runCli(arguments).exitCode, EXIT_USAGE_CODE) << "slughorn " << arguments;
 	}
 
