@@ -1,11 +1,17 @@
 #include "osgSlug/Font.hpp"
 
+#include <charconv>
+#include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
+#include <tuple>
 #include <unordered_set>
 
+#include <slughorn/exact_coverage.hpp>
 #include <slughorn/freetype.hpp>
 #include <slughorn/harfbuzz.hpp>
+#include <slughorn/path.hpp>
 
 namespace osgSlug {
 
@@ -33,6 +39,33 @@ std::vector<slughorn::freetype::IndexedGlyph> glyphsOf(const Font& font, FT_Face
 	}
 
 	return glyphs;
+}
+
+// `shape` grown by `distance` ems: its contours' stroke 2 * distance wide (round joins: the
+// exact offset, to the stroker's tolerance) and the shape itself, all wound as its outer
+// contours are, so that the nonzero rule fills their union. Empty when the stroke draws nothing.
+slughorn::Curves outlineOf(const slughorn::Atlas& atlas, const slughorn::Shape& shape, slughorn::slug_t distance) {
+	slughorn::canvas::Path path;
+
+	for(const slughorn::Curves& contour : atlas.getShapeContours(shape.key)) {
+		path.moveTo(contour.front().x1, contour.front().y1);
+
+		for(const slughorn::Curve& c : contour) path.quadTo(c.x2, c.y2, c.x3, c.y3);
+
+		path.closePath();
+	}
+
+	path.setLineJoin(slughorn::canvas::LineJoin::Round);
+
+	// The stroke winds counter-clockwise unless told otherwise; a clockwise glyph (TrueType's
+	// outer contours) needs clockwise strokes, or they would cancel its fill.
+	if(!path.strokePath(slughorn::cv(2.0 * double(distance)), slughorn::exact::signedArea(shape.curves) < 0)) return {};
+
+	slughorn::Curves curves = path.toCurves();
+
+	curves.insert(curves.end(), shape.curves.begin(), shape.curves.end());
+
+	return curves;
 }
 
 } // namespace
@@ -163,6 +196,43 @@ std::size_t Font::loadGlyphs(const slughorn::text::Layout& laid) {
 	}
 
 	added += slughorn::freetype::loadGlyphIndices(_face->face, missing, *_atlas, _config);
+
+	return packed(added);
+}
+
+slughorn::Key Font::outlineKey(const slughorn::Key& glyph, slughorn::slug_t distance) {
+	char digits[32];
+	const std::to_chars_result written = std::to_chars(digits, digits + sizeof(digits), distance);
+
+	return slughorn::Key("outline:" + std::string(digits, written.ptr) + ":" + glyph.str());
+}
+
+std::size_t Font::loadOutlines(const std::vector<slughorn::Key>& glyphs, slughorn::slug_t distance) {
+	if(!std::isfinite(distance) || !(distance > 0)) throw std::invalid_argument("osgSlug::Font::loadOutlines: the distance " + std::to_string(distance) + " must be finite and > 0");
+
+	std::vector<std::pair<slughorn::Key, slughorn::Atlas::ShapeInfo>> outlines;
+	std::unordered_set<slughorn::Key> seen;
+
+	for(const slughorn::Key& glyph : glyphs) {
+		const slughorn::Key key = outlineKey(glyph, distance);
+		const slughorn::Shape* shape = _atlas->getShape(glyph);
+
+		if(!shape || shape->curves.empty() || _atlas->getShape(key) || !seen.insert(key).second) continue;
+
+		slughorn::Atlas::ShapeInfo info;
+
+		// The glyph's em coordinates as they are (the metrics from the outline's extent): the
+		// outline takes the glyph's layer transform.
+		info.autoMetrics = false;
+		info.curves = outlineOf(*_atlas, *shape, distance);
+
+		if(_config.strategy) std::tie(info.splitsX, info.splitsY) = _config.strategy(info.curves);
+		if(!info.curves.empty()) outlines.emplace_back(key, std::move(info));
+	}
+
+	std::size_t added = 0;
+
+	for(const std::optional<slughorn::Transform>& transform : _atlas->addShapes(std::move(outlines))) added += transform.has_value();
 
 	return packed(added);
 }

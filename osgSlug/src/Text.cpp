@@ -1,6 +1,7 @@
 #include "osgSlug/Text.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
@@ -8,11 +9,15 @@
 
 #include <osg/Notify>
 #include <osgUtil/CullVisitor>
+#include <slughorn/path.hpp>
 #include <slughorn/utf8.hpp>
 
 namespace osgSlug {
 
 namespace {
+
+// Where each drop shadow goes, right and up +1 (osgText's, in the order of BackdropType).
+constexpr int SHADOW_DIRECTIONS[8][2] = {{1, -1}, {1, 0}, {1, 1}, {0, -1}, {0, 1}, {-1, -1}, {-1, 0}, {-1, 1}};
 
 slughorn::Color colorOf(const osg::Vec4& c) {
 	return {c.r(), c.g(), c.b(), c.a()};
@@ -62,6 +67,27 @@ void requireNumber(const char* what, float value) {
 	if(std::isnan(value)) throw std::invalid_argument(std::string("osgSlug::Text::") + what + ": NaN");
 }
 
+// The shape `key` of the atlas: `path` filled, in ems as given; added (and packed into a packed
+// atlas, as Font loads glyphs) when the atlas lacks it. Shared by every Text of the atlas.
+slughorn::Key decorationShape(Atlas& atlas, const slughorn::Key& key, const slughorn::canvas::Path& path) {
+	if(atlas.getShape(key)) return key;
+
+	slughorn::Atlas::ShapeInfo info;
+
+	info.autoMetrics = false;
+	info.curves = path.toCurves();
+
+	if(atlas.addShape(key, std::move(info)) && atlas.isPacked()) atlas.packTextures();
+
+	return key;
+}
+
+std::string decimal(float value) {
+	char digits[32];
+
+	return std::string(digits, std::to_chars(digits, digits + sizeof(digits), value).ptr);
+}
+
 } // namespace
 
 // What placement needs of a camera.
@@ -93,7 +119,9 @@ _position(other._position), _rotation(other._rotation), _axisAlignment(other._ax
 _characterHeight(other._characterHeight), _aspectRatio(other._aspectRatio), _characterSizeMode(other._characterSizeMode),
 _maximumScreenCharacterHeight(other._maximumScreenCharacterHeight), _alignment(other._alignment), _lineSpacing(other._lineSpacing),
 _maximumWidth(other._maximumWidth), _maximumHeight(other._maximumHeight), _direction(other._direction), _kerning(other._kerning),
-_pixelAlign(other._pixelAlign), _lineAdvances(other._lineAdvances), _textBox(other._textBox) {}
+_backdropType(other._backdropType), _backdropHorizontalOffset(other._backdropHorizontalOffset), _backdropVerticalOffset(other._backdropVerticalOffset),
+_backdropColor(other._backdropColor), _drawMode(other._drawMode), _boundingBoxMargin(other._boundingBoxMargin),
+_boundingBoxColor(other._boundingBoxColor), _pixelAlign(other._pixelAlign), _lineAdvances(other._lineAdvances), _textBox(other._textBox) {}
 
 void Text::setFont(Font* font) {
 	_font = font;
@@ -226,6 +254,46 @@ void Text::setLayout(Layout layout) {
 
 void Text::setDirection(Font::Direction direction) {
 	_direction = direction;
+	layout();
+}
+
+void Text::setBackdropType(BackdropType type) {
+	_backdropType = type;
+	layout();
+}
+
+void Text::setBackdropOffset(float offset) {
+	setBackdropOffset(offset, offset);
+}
+
+void Text::setBackdropOffset(float horizontal, float vertical) {
+	if(!std::isfinite(horizontal) || !std::isfinite(vertical))
+		throw std::invalid_argument("osgSlug::Text::setBackdropOffset: (" + std::to_string(horizontal) + ", " + std::to_string(vertical) + ") is not finite");
+
+	_backdropHorizontalOffset = horizontal;
+	_backdropVerticalOffset = vertical;
+	layout();
+}
+
+void Text::setBackdropColor(const osg::Vec4& color) {
+	_backdropColor = color;
+	layout();
+}
+
+void Text::setDrawMode(unsigned int mode) {
+	_drawMode = mode;
+	layout();
+}
+
+void Text::setBoundingBoxMargin(float margin) {
+	if(!std::isfinite(margin)) throw std::invalid_argument("osgSlug::Text::setBoundingBoxMargin: " + std::to_string(margin) + " is not finite");
+
+	_boundingBoxMargin = margin;
+	layout();
+}
+
+void Text::setBoundingBoxColor(const osg::Vec4& color) {
+	_boundingBoxColor = color;
 	layout();
 }
 
@@ -374,8 +442,131 @@ slughorn::CompositeShape Text::buildComposite() {
 
 	_textBox.set(osg::Vec3(slughorn::cv(box.xMin() + shift), slughorn::cv(box.yMin() + rise), 0), osg::Vec3(slughorn::cv(box.xMax() + shift), slughorn::cv(box.yMax() + rise), 0));
 	composite.advance = slughorn::cv(_lineAdvances.empty() ? 0.0 : _lineAdvances.front() / size);
+	addBackdrop(composite);
+	addDecorations(composite);
 
 	return composite;
+}
+
+void Text::addBackdrop(slughorn::CompositeShape& composite) {
+	if(_backdropType == NONE || (_backdropType == OUTLINE && !(_backdropHorizontalOffset > 0))) return;
+
+	const slughorn::Color color = osgSlug::colorOf(_backdropColor);
+	const Atlas& atlas = *_font->getAtlas();
+	std::vector<slughorn::Layer> backdrop;
+
+	if(_backdropType == OUTLINE) {
+		std::vector<slughorn::Key> glyphs;
+
+		for(const slughorn::Layer& layer : composite.layers) glyphs.push_back(layer.key);
+
+		// On demand, as the glyphs: a frame callback that sets text must not throw.
+		try {
+			_font->loadOutlines(glyphs, _backdropHorizontalOffset);
+		} catch(const std::exception& error) {
+			OSG_WARN << "osgSlug::Text: outlines of '" << _text << "' could not be loaded: " << error.what() << std::endl;
+		}
+
+		for(const slughorn::Layer& layer : composite.layers) {
+			slughorn::Layer outline = layer;
+
+			outline.key = Font::outlineKey(layer.key, _backdropHorizontalOffset);
+
+			// Glyphs without curves have no outline.
+			if(!atlas.getShape(outline.key)) continue;
+
+			outline.color = color;
+			outline.gradientId = 0;
+			backdrop.push_back(outline);
+		}
+	} else {
+		const double size = double(_characterHeight);
+		const double dx = double(SHADOW_DIRECTIONS[_backdropType][0]) * double(_backdropHorizontalOffset) * size;
+		const double dy = double(SHADOW_DIRECTIONS[_backdropType][1]) * double(_backdropVerticalOffset) * size;
+
+		for(const slughorn::Layer& layer : composite.layers) {
+			slughorn::Layer shadow = layer;
+
+			shadow.transform.x = slughorn::cv(double(layer.transform.x) + dx);
+			shadow.transform.y = slughorn::cv(double(layer.transform.y) + dy);
+			shadow.color = color;
+			shadow.gradientId = 0;
+			backdrop.push_back(shadow);
+		}
+	}
+
+	// osgText draws the backdrop of all glyphs before any glyph.
+	composite.layers.insert(composite.layers.begin(), backdrop.begin(), backdrop.end());
+}
+
+void Text::addDecorations(slughorn::CompositeShape& composite) {
+	if(!(_drawMode & TEXT)) composite.layers.clear();
+	if(!(_drawMode & (BOUNDINGBOX | FILLEDBOUNDINGBOX | ALIGNMENT))) return;
+
+	Atlas& atlas = *_font->getAtlas();
+	const double size = double(_characterHeight);
+	const float line = BOUNDING_BOX_LINE_WIDTH;
+	std::vector<slughorn::Layer> decorations;
+	slughorn::Layer layer;
+
+	layer.scale = _characterHeight;
+
+	if(_drawMode & (BOUNDINGBOX | FILLEDBOUNDINGBOX)) {
+		// The margin is in object units: local x is narrowed by the aspect ratio.
+		const double marginX = double(_boundingBoxMargin) * double(_aspectRatio);
+		const double marginY = double(_boundingBoxMargin);
+		double x0 = double(_textBox.xMin()) - marginX, x1 = double(_textBox.xMax()) + marginX;
+		double y0 = double(_textBox.yMin()) - marginY, y1 = double(_textBox.yMax()) + marginY;
+
+		// The backdrop's reach: a shadow's side, the outline's all around.
+		if(_backdropType == OUTLINE) {
+			const double reach = std::max(0.0, double(_backdropHorizontalOffset) * size);
+
+			x0 -= reach, x1 += reach, y0 -= reach, y1 += reach;
+		} else if(_backdropType != NONE) {
+			const double dx = double(SHADOW_DIRECTIONS[_backdropType][0]) * double(_backdropHorizontalOffset) * size;
+			const double dy = double(SHADOW_DIRECTIONS[_backdropType][1]) * double(_backdropVerticalOffset) * size;
+
+			x0 = std::min(x0, x0 + dx), x1 = std::max(x1, x1 + dx), y0 = std::min(y0, y0 + dy), y1 = std::max(y1, y1 + dy);
+		}
+
+		const slughorn::slug_t w = slughorn::cv((x1 - x0) / size);
+		const slughorn::slug_t h = slughorn::cv((y1 - y0) / size);
+		const std::string dimensions = decimal(w) + "x" + decimal(h);
+		slughorn::canvas::Path box;
+
+		box.rect(0, 0, w, h);
+		layer.transform = {slughorn::cv(x0), slughorn::cv(y0), 0};
+
+		if((_drawMode & FILLEDBOUNDINGBOX) && w > 0 && h > 0) {
+			layer.key = decorationShape(atlas, "osgSlug:box:" + dimensions, box);
+			layer.color = osgSlug::colorOf(_boundingBoxColor);
+			decorations.push_back(layer);
+		}
+
+		// The frame's lines are centered on the box's edges, as GL lines are.
+		if((_drawMode & BOUNDINGBOX) && box.strokePath(line)) {
+			layer.key = decorationShape(atlas, "osgSlug:frame:" + dimensions + ":" + decimal(line), box);
+			layer.color = {1, 1, 1, 1};
+			decorations.push_back(layer);
+		}
+	}
+
+	if(_drawMode & ALIGNMENT) {
+		slughorn::canvas::Path cross;
+		slughorn::canvas::Path bar;
+
+		cross.rect(-0.5f, -0.5f * line, 1, line);
+		bar.rect(-0.5f * line, -0.5f, line, 1);
+		cross.addPath(bar);
+		// The alignment point is the local origin.
+		layer.transform = {};
+		layer.key = decorationShape(atlas, "osgSlug:alignment:" + decimal(line), cross);
+		layer.color = {1, 1, 1, 1};
+		decorations.push_back(layer);
+	}
+
+	composite.layers.insert(composite.layers.begin(), decorations.begin(), decorations.end());
 }
 
 void Text::layout() {

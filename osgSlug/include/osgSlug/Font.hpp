@@ -8,7 +8,9 @@
 // holds plain codepoint keys (what Canvas::text looks up). Two fonts share one atlas through
 // different offsets: 0x110000 * n keeps every Unicode codepoint apart; 0x10000 * n is enough for
 // fonts used only within the Basic Multilingual Plane. A glyph no codepoint maps to (ligatures,
-// Arabic contextual forms) is stored under the name "gid:<keyOffset>:<glyph index>".
+// Arabic contextual forms) is stored under the name "gid:<keyOffset>:<glyph index>". The
+// outline of a glyph (Text's OUTLINE backdrop) is stored under outlineKey(): a name no glyph
+// key takes, shared by every Text of the atlas that draws that glyph with that outline.
 
 #include <cstdint>
 #include <memory>
@@ -57,6 +59,16 @@ public:
 	// The glyphs of `layout` (a layout() of this font) that the atlas lacks: a color font's glyphs
 	// as their COLR layers where they have them, the others as outlines.
 	std::size_t loadGlyphs(const slughorn::text::Layout& layout);
+	// The outlines `distance` ems wide of the atlas shapes `glyphs` that the atlas lacks (shapes
+	// without curves have none): each shape's contours stroked 2 * distance wide with round joins
+	// (slughorn::canvas::Path::strokePath, within STROKE_TOLERANCE of that width of the exact
+	// offset) and united with the shape itself, so the outline is the glyph grown by `distance`,
+	// in the glyph's own em coordinates (drawn with the glyph's transform). Packed as the loaders
+	// above pack; returns how many it added. Throws std::invalid_argument unless distance is
+	// finite and > 0.
+	std::size_t loadOutlines(const std::vector<slughorn::Key>& glyphs, slughorn::slug_t distance);
+	// The key of the outline `distance` ems wide of the shape `glyph`.
+	static slughorn::Key outlineKey(const slughorn::Key& glyph, slughorn::slug_t distance);
 	// Color glyphs (COLRv0/v1) with the font's first palette, stored as atlas composites at the
 	// codepoint keys; osgSlug::Text draws their layers.
 	std::size_t loadColor(const std::vector<uint32_t>& codepoints);

@@ -4,7 +4,9 @@
 // names, enum values and defaults of osgText 3.6's TextBase for placement (position, rotation,
 // axis alignment, SCREEN and auto-rotation), size (character height = the em, as osgText maps
 // it; OBJECT_COORDS, SCREEN_COORDS, capped screen size), alignment (the 15 AlignmentType
-// values), line spacing, maximum width and height, layout direction and color.
+// values), line spacing, maximum width and height, layout direction, color and backdrop (drop
+// shadows in the 8 directions and an outline stroked from the glyphs' curves) and draw modes
+// (bounding box, filled bounding box, alignment cross, all drawn with curves).
 //
 // Layout is slughorn::text::layout's: paragraphs at '\n', the Unicode bidi algorithm (mixed
 // directions in FriBiDi's order), runs itemized by script and HarfBuzz-shaped (kerning,
@@ -94,6 +96,33 @@ public:
 		VERTICAL       // not supported: setLayout throws
 	};
 
+	// osgText::Text's, same names and values: a copy of the glyphs under them, shifted by the
+	// backdrop offset in that direction, or OUTLINE, the glyphs grown by the horizontal offset.
+	enum BackdropType {
+		DROP_SHADOW_BOTTOM_RIGHT = 0,
+		DROP_SHADOW_CENTER_RIGHT,
+		DROP_SHADOW_TOP_RIGHT,
+		DROP_SHADOW_BOTTOM_CENTER,
+		DROP_SHADOW_TOP_CENTER,
+		DROP_SHADOW_BOTTOM_LEFT,
+		DROP_SHADOW_CENTER_LEFT,
+		DROP_SHADOW_TOP_LEFT,
+		OUTLINE,
+		NONE // the default
+	};
+
+	// osgText::TextBase's DrawModeMask, same values: the bits of setDrawMode().
+	enum DrawModeMask {
+		TEXT = 1, // the default
+		BOUNDINGBOX = 2,
+		FILLEDBOUNDINGBOX = 4,
+		ALIGNMENT = 8
+	};
+
+	// Width of the frame and cross lines in ems: a pixel at osgText's default 32 px character
+	// height.
+	static constexpr float BOUNDING_BOX_LINE_WIDTH = 1.0f / 32;
+
 	static PixelAlign pixelAlignFromEnvironment();
 
 	Text();
@@ -172,6 +201,39 @@ public:
 	void setDirection(Font::Direction direction);
 	Font::Direction getDirection() const { return _direction; }
 
+	// Drawn under all glyphs in the backdrop color (osgText 3.6's semantics): a drop shadow is
+	// every glyph layer again, shifted by the horizontal offset times the character width and the
+	// vertical offset times the character height in the type's direction; OUTLINE is every glyph
+	// grown by the horizontal offset times the character height (osgText's outline takes only the
+	// horizontal offset), drawn from outline shapes that Font::loadOutlines strokes from the
+	// glyphs' curves on demand and shares between Texts.
+	void setBackdropType(BackdropType type);
+	BackdropType getBackdropType() const { return _backdropType; }
+	// Fractions of the character size (default 0.07, as osgText's); throws std::invalid_argument
+	// unless finite.
+	void setBackdropOffset(float offset = 0.07f);
+	void setBackdropOffset(float horizontal, float vertical);
+	float getBackdropHorizontalOffset() const { return _backdropHorizontalOffset; }
+	float getBackdropVerticalOffset() const { return _backdropVerticalOffset; }
+	// Default opaque black, as osgText's.
+	void setBackdropColor(const osg::Vec4& color);
+	const osg::Vec4& getBackdropColor() const { return _backdropColor; }
+
+	// What is drawn, DrawModeMask bits (osgText's): TEXT the glyphs and their backdrop;
+	// FILLEDBOUNDINGBOX a rectangle in the bounding-box color, BOUNDINGBOX its frame and ALIGNMENT
+	// a cross one character height wide at the alignment point, both white and
+	// BOUNDING_BOX_LINE_WIDTH ems wide, as osgText draws its lines. All are curve shapes of the
+	// atlas under the glyphs; the box is the text box grown by the margin and by the backdrop's
+	// reach (the outline's in every direction).
+	void setDrawMode(unsigned int mode);
+	unsigned int getDrawMode() const { return _drawMode; }
+	// In object units (default 0, as osgText's); throws std::invalid_argument unless finite.
+	void setBoundingBoxMargin(float margin);
+	float getBoundingBoxMargin() const { return _boundingBoxMargin; }
+	// Default (0, 0, 0, 0.5), as osgText's.
+	void setBoundingBoxColor(const osg::Vec4& color);
+	const osg::Vec4& getBoundingBoxColor() const { return _boundingBoxColor; }
+
 	void setKerning(bool kerning);
 	bool getKerning() const { return _kerning; }
 	void setPixelAlign(PixelAlign mode);
@@ -216,6 +278,11 @@ private:
 	slughorn::CompositeShape buildComposite();
 	slughorn::Color colorOf(std::size_t cluster) const;
 	double snapped(double x) const;
+	// Puts the backdrop's layers under the glyph layers of `composite`.
+	void addBackdrop(slughorn::CompositeShape& composite);
+	// Puts the draw mode's box, frame and cross under the layers of `composite` (and, without
+	// TEXT, removes those).
+	void addDecorations(slughorn::CompositeShape& composite);
 	void apply(slughorn::CompositeShape&& composite);
 	struct CameraView;
 
@@ -245,6 +312,13 @@ private:
 	float _maximumHeight = 0;
 	Font::Direction _direction = Font::Direction::Auto;
 	bool _kerning = true;
+	BackdropType _backdropType = NONE;
+	float _backdropHorizontalOffset = 0.07f;
+	float _backdropVerticalOffset = 0.07f;
+	osg::Vec4 _backdropColor{0, 0, 0, 1};
+	unsigned int _drawMode = TEXT;
+	float _boundingBoxMargin = 0;
+	osg::Vec4 _boundingBoxColor{0, 0, 0, 0.5f};
 	PixelAlign _pixelAlign;
 	std::vector<double> _lineAdvances;
 	osg::BoundingBox _textBox;

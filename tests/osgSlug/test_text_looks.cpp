@@ -1,0 +1,515 @@
+// osgSlug::Text's looks from osgText: backdrops (drop shadows, the outline). Pixels against the CPU
+// composite renderer on both drawable paths; the outline against the exact offset of the glyphs'
+// curves.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+#include <limits>
+
+#include <osgSlug/Text.hpp>
+#include <osgText/Text>
+#include <slughorn/composite_render.hpp>
+#include <slughorn/exact_coverage.hpp>
+#include <slughorn/path.hpp>
+
+#include "gl_harness.hpp"
+
+namespace {
+
+using namespace osgSlug::test;
+using osgSlug::Text;
+
+const std::string SANS = SLUGHORN_DATA_DIR "/DejaVuSans.ttf";
+
+// A font of its own atlas (tests count what the atlas holds), ASCII loaded and packed.
+osg::ref_ptr<osgSlug::Font> packedFont() {
+	osg::ref_ptr<osgSlug::Atlas> atlas = new osgSlug::Atlas(512);
+	osg::ref_ptr<osgSlug::Font> font = new osgSlug::Font(SANS, atlas.get());
+
+	font->load();
+	atlas->build();
+	atlas->packTextures();
+
+	return font;
+}
+
+osgSlug::Font* sharedFont() {
+	static osg::ref_ptr<osgSlug::Font> font = packedFont();
+
+	return font.get();
+}
+
+osg::ref_ptr<Text> makeText(Path path, osgSlug::Font* font, const std::string& words, float height) {
+	osg::ref_ptr<Text> text = new Text(font);
+
+	text->setDrawPath(path == Path::SSBO ? osgSlug::ShapeDrawable::SSBO : osgSlug::ShapeDrawable::GL3);
+	text->setCharacterSize(height);
+	text->setColor({1, 0.8f, 0.2f, 1});
+	text->setText(words);
+
+	return text;
+}
+
+std::size_t lit(const slughorn::render::ColorGrid& grid) {
+	return std::size_t(std::count_if(grid.pixels.begin(), grid.pixels.end(), [](const slughorn::Color& c) { return c.a > 0.5f; }));
+}
+
+TEST(TextBackdrop, EnumValuesAndDefaultsAreOsgText) {
+	static_assert(int(Text::DROP_SHADOW_BOTTOM_RIGHT) == int(osgText::Text::DROP_SHADOW_BOTTOM_RIGHT));
+	static_assert(int(Text::DROP_SHADOW_TOP_LEFT) == int(osgText::Text::DROP_SHADOW_TOP_LEFT));
+	static_assert(int(Text::OUTLINE) == int(osgText::Text::OUTLINE));
+	static_assert(int(Text::NONE) == int(osgText::Text::NONE));
+
+	osg::ref_ptr<Text> ours = new Text;
+	osg::ref_ptr<osgText::Text> theirs = new osgText::Text;
+
+	EXPECT_EQ(int(ours->getBackdropType()), int(theirs->getBackdropType()));
+	EXPECT_EQ(ours->getBackdropHorizontalOffset(), theirs->getBackdropHorizontalOffset());
+	EXPECT_EQ(ours->getBackdropVerticalOffset(), theirs->getBackdropVerticalOffset());
+	EXPECT_EQ(ours->getBackdropColor(), theirs->getBackdropColor());
+
+	ours->setBackdropOffset(0.1f, 0.2f);
+	EXPECT_EQ(ours->getBackdropHorizontalOffset(), 0.1f);
+	EXPECT_EQ(ours->getBackdropVerticalOffset(), 0.2f);
+	ours->setBackdropOffset();
+	EXPECT_EQ(ours->getBackdropHorizontalOffset(), 0.07f);
+	EXPECT_EQ(ours->getBackdropVerticalOffset(), 0.07f);
+
+	try {
+		ours->setBackdropOffset(std::nanf(""), 0);
+		ADD_FAILURE() << "NaN accepted";
+	} catch(const std::invalid_argument& e) {
+		EXPECT_STREQ(e.what(), "osgSlug::Text::setBackdropOffset: (nan, 0.000000) is not finite");
+	}
+}
+
+// Every drop shadow: each glyph layer again, under all glyphs, in the backdrop color, shifted by
+// the offsets times the character size in the type's direction; drawn as the CPU renders it.
+TEST(TextBackdrop, DropShadowsAreTheGlyphsShiftedUnderThem) {
+	constexpr float SIZE = 24;
+	const osg::Vec4 backdrop(0.1f, 0.3f, 0.9f, 0.8f);
+	// Pixel centers off the glyphs' horizontal edges (see test_text_placement.cpp).
+	const slughorn::GridFrame frame{-6.13, 30.37, 1, 112, 44};
+	// Right and up per type, as osgText 3.6 shifts them.
+	const int directions[8][2] = {{1, -1}, {1, 0}, {1, 1}, {0, -1}, {0, 1}, {-1, -1}, {-1, 0}, {-1, 1}};
+
+	for(Path path : {Path::SSBO, Path::GL3}) {
+		for(int type = Text::DROP_SHADOW_BOTTOM_RIGHT; type <= Text::DROP_SHADOW_TOP_LEFT; type++) {
+			osg::ref_ptr<Text> text = makeText(path, sharedFont(), "Wg y", SIZE);
+			const std::vector<slughorn::Layer> glyphs = text->getComposite().layers;
+
+			text->setBackdropOffset(0.1f, 0.15f);
+			text->setBackdropColor(backdrop);
+			text->setBackdropType(Text::BackdropType(type));
+			EXPECT_EQ(text->getBackdropType(), Text::BackdropType(type));
+
+			const auto& layers = text->getComposite().layers;
+
+			ASSERT_EQ(layers.size(), 2 * glyphs.size());
+
+			for(std::size_t i = 0; i < glyphs.size(); i++) {
+				const slughorn::Layer& shadow = layers[i];
+
+				EXPECT_EQ(layers[glyphs.size() + i], glyphs[i]) << "glyph " << i;
+				EXPECT_EQ(shadow.key, glyphs[i].key);
+				EXPECT_EQ(shadow.color, (slughorn::Color{0.1f, 0.3f, 0.9f, 0.8f}));
+				EXPECT_FLOAT_EQ(shadow.transform.x, slughorn::cv(double(glyphs[i].transform.x) + directions[type][0] * 0.1 * SIZE)) << "type " << type;
+				EXPECT_FLOAT_EQ(shadow.transform.y, slughorn::cv(double(glyphs[i].transform.y) + directions[type][1] * double(0.15f) * SIZE)) << "type " << type;
+			}
+
+			const slughorn::render::ColorGrid expected = slughorn::render::renderComposite(*sharedFont()->getAtlas(), text->getComposite(), frame);
+			osg::ref_ptr<osg::Image> image = render(geodeOf(text.get()).get(), View::ortho(frame));
+
+			ASSERT_GT(lit(expected), 300u);
+			EXPECT_LE(worstChannelDifference(*image, expected), 3) << pathName(path) << " type " << type;
+		}
+	}
+}
+
+// --- The outline against exact geometry -----------------------------------------------------
+
+double distanceSquared(double ax, double ay, double bx, double by) {
+	return (ax - bx) * (ax - bx) + (ay - by) * (ay - by);
+}
+
+// The distance from (x, y) to a quadratic: the best of 16 samples, refined by Newton's method on
+// the squared distance (one minimum near the best sample).
+double distanceToCurve(const slughorn::Curve& c, double x, double y) {
+	const auto point = [&c](double t, double& px, double& py) {
+		const double u = 1 - t;
+
+		px = u * u * c.x1 + 2 * u * t * c.x2 + t * t * c.x3;
+		py = u * u * c.y1 + 2 * u * t * c.y2 + t * t * c.y3;
+	};
+	double best = std::numeric_limits<double>::max();
+	double bestT = 0;
+
+	for(int i = 0; i <= 16; i++) {
+		double px, py;
+
+		point(i / 16.0, px, py);
+
+		if(distanceSquared(px, py, x, y) < best) {
+			best = distanceSquared(px, py, x, y);
+			bestT = i / 16.0;
+		}
+	}
+
+	// B(t) = a t^2 + b t + p1; f(t) = |B - q|^2 / 2, f' = (B - q).B', f'' = B'.B' + (B - q).B''.
+	const double ax = c.x1 - 2.0 * c.x2 + c.x3, ay = c.y1 - 2.0 * c.y2 + c.y3;
+	const double bx = 2.0 * (c.x2 - c.x1), by = 2.0 * (c.y2 - c.y1);
+	double t = bestT;
+
+	for(int i = 0; i < 12; i++) {
+		double px, py;
+
+		point(t, px, py);
+
+		const double dx = 2 * ax * t + bx, dy = 2 * ay * t + by;
+		const double f1 = (px - x) * dx + (py - y) * dy;
+		const double f2 = dx * dx + dy * dy + (px - x) * 2 * ax + (py - y) * 2 * ay;
+
+		if(!(f2 > 0)) break;
+
+		t = std::clamp(t - f1 / f2, 0.0, 1.0);
+	}
+
+	double px, py;
+
+	point(t, px, py);
+
+	return std::sqrt(std::min(best, distanceSquared(px, py, x, y)));
+}
+
+// The distance from (x, y) to the curves and the direction from the nearest point to (x, y).
+struct Nearest {
+	double distance;
+	double nx;
+	double ny;
+};
+
+Nearest nearest(const slughorn::Curves& curves, double x, double y) {
+	Nearest n{std::numeric_limits<double>::max(), 0, 0};
+	const slughorn::Curve* closest = nullptr;
+
+	for(const slughorn::Curve& c : curves) {
+		// No nearer than the control points' box (the curve lies in their hull).
+		const double left = std::min({c.x1, c.x2, c.x3}), right = std::max({c.x1, c.x2, c.x3});
+		const double bottom = std::min({c.y1, c.y2, c.y3}), top = std::max({c.y1, c.y2, c.y3});
+		const double gx = std::max({left - x, 0.0, x - right}), gy = std::max({bottom - y, 0.0, y - top});
+
+		if(std::hypot(gx, gy) >= n.distance) continue;
+
+		const double d = distanceToCurve(c, x, y);
+
+		if(d < n.distance) {
+			n.distance = d;
+			closest = &c;
+		}
+	}
+
+	// The direction away from the curve: the gradient of the distance, by central differences.
+	if(closest) {
+		constexpr double H = 1e-7;
+
+		n.nx = distanceToCurve(*closest, x + H, y) - distanceToCurve(*closest, x - H, y);
+		n.ny = distanceToCurve(*closest, x, y + H) - distanceToCurve(*closest, x, y - H);
+
+		const double length = std::hypot(n.nx, n.ny);
+
+		n.nx /= length;
+		n.ny /= length;
+	}
+
+	return n;
+}
+
+// The area of the unit pixel [-1/2, 1/2]^2 where n . u < s (n a unit vector).
+double halfPlaneArea(double nx, double ny, double s) {
+	std::vector<std::array<double, 2>> polygon = {{-0.5, -0.5}, {0.5, -0.5}, {0.5, 0.5}, {-0.5, 0.5}};
+	std::vector<std::array<double, 2>> clipped;
+
+	for(std::size_t i = 0; i < polygon.size(); i++) {
+		const auto& a = polygon[i];
+		const auto& b = polygon[(i + 1) % polygon.size()];
+		const double da = nx * a[0] + ny * a[1] - s;
+		const double db = nx * b[0] + ny * b[1] - s;
+
+		if(da < 0) clipped.push_back(a);
+		if((da < 0) != (db < 0)) clipped.push_back({a[0] + (b[0] - a[0]) * da / (da - db), a[1] + (b[1] - a[1]) * da / (da - db)});
+	}
+
+	double area = 0;
+
+	for(std::size_t i = 0; i < clipped.size(); i++) {
+		const auto& a = clipped[i];
+		const auto& b = clipped[(i + 1) % clipped.size()];
+
+		area += a[0] * b[1] - b[0] * a[1];
+	}
+
+	return std::abs(area) * 0.5;
+}
+
+// The offset s (pixels) of a straight edge with normal n whose inner side covers `coverage`.
+double edgeOffset(double nx, double ny, double coverage) {
+	double low = -1;
+	double high = 1;
+
+	for(int i = 0; i < 60; i++) {
+		const double mid = 0.5 * (low + high);
+
+		(halfPlaneArea(nx, ny, mid) < coverage ? low : high) = mid;
+	}
+
+	return 0.5 * (low + high);
+}
+
+// At 1000 px/em, the exact coverage of each glyph's outline shape against the exact offset of its
+// curves: pixels farther than a pixel from the offset curve are fully in (nearer the glyph than
+// the distance, or inside it) or fully out, and at every pixel the edge crosses, the edge that
+// the coverage implies (a straight edge across the pixel along the distance's gradient) lies
+// within 1/1024 em of the true offset distance from the glyph's curves.
+TEST(TextBackdrop, OutlineIsTheExactOffsetOfTheCurvesAt1000PixelsPerEm) {
+	constexpr double PPEM = 1000;
+	constexpr float OFFSET = 0.07f;
+	const double distance = double(OFFSET);
+	osg::ref_ptr<osgSlug::Font> font = packedFont();
+	const osgSlug::Atlas& atlas = *font->getAtlas();
+	double worstEdge = 0;
+	std::size_t edgePixels = 0;
+
+	for(const char glyph : {'g', 'M', 'O', '&'}) {
+		const slughorn::Key glyphKey(uint32_t{uint8_t(glyph)});
+		const slughorn::Key key = osgSlug::Font::outlineKey(glyphKey, OFFSET);
+
+		ASSERT_EQ(font->loadOutlines({glyphKey}, OFFSET), 1u);
+
+		const slughorn::Shape* outline = atlas.getShape(key);
+		const slughorn::Curves& curves = atlas.getShape(glyphKey)->curves;
+
+		ASSERT_NE(outline, nullptr);
+		EXPECT_EQ(key.name().rfind("outline:0.07:", 0), 0u) << key.str();
+
+		// Two pixels beyond the outline's box.
+		const slughorn::GridFrame frame{double(outline->bearingX) - 2 / PPEM, double(outline->bearingY) + 2 / PPEM, PPEM,
+			uint32_t(std::ceil(double(outline->width) * PPEM)) + 4, uint32_t(std::ceil(double(outline->height) * PPEM)) + 4};
+		const std::vector<double> coverage = slughorn::exact::coverage(outline->curves, frame);
+		double worst = 0;
+		int wrongInside = 0;
+		int wrongOutside = 0;
+
+		for(uint32_t row = 0; row < frame.height; row++) {
+			for(uint32_t col = 0; col < frame.width; col++) {
+				const double x = frame.left + (col + 0.5) / PPEM;
+				const double y = frame.top - (row + 0.5) / PPEM;
+				const double c = coverage[std::size_t(row) * frame.width + col];
+
+				if(slughorn::exact::windingNumber(curves, x, y) != 0) {
+					wrongInside += c < 1 - 1e-9;
+					continue;
+				}
+
+				const Nearest n = nearest(curves, x, y);
+				// Pixels from the center to where the offset curve should be, along the gradient.
+				const double expected = (distance - n.distance) * PPEM;
+
+				if(expected > 1) wrongInside += c < 1 - 1e-9;
+				else if(expected < -1) wrongOutside += c > 1e-9;
+				else if(c > 1e-9 && c < 1 - 1e-9) {
+					worst = std::max(worst, std::abs(edgeOffset(n.nx, n.ny, c) - expected) / PPEM);
+					edgePixels++;
+				}
+			}
+		}
+
+		std::printf("    '%c': %u x %u px, %zu outline curves, edge within %.3g em of the offset (%.3f px)\n", glyph, frame.width, frame.height,
+			outline->curves.size(), worst, worst * PPEM);
+		EXPECT_EQ(wrongInside, 0) << glyph;
+		EXPECT_EQ(wrongOutside, 0) << glyph;
+		EXPECT_LE(worst, 1.0 / 1024) << glyph;
+		worstEdge = std::max(worstEdge, worst);
+	}
+
+	EXPECT_GT(edgePixels, 10000u);
+	std::printf("    worst edge %.3g em over %zu edge pixels (bound %.3g em)\n", worstEdge, edgePixels, 1.0 / 1024);
+}
+
+// OUTLINE draws the outline shapes under all glyphs in the backdrop color, as the CPU renders them.
+TEST(TextBackdrop, OutlineDrawsAsTheCpuRenderer) {
+	const slughorn::GridFrame frame{-6.13, 36.37, 1, 168, 52};
+
+	for(Path path : {Path::SSBO, Path::GL3}) {
+		osg::ref_ptr<Text> text = makeText(path, sharedFont(), "Out line", 32);
+		const std::vector<slughorn::Layer> glyphs = text->getComposite().layers;
+
+		text->setBackdropColor({0.1f, 0.2f, 0.6f, 1});
+		text->setBackdropOffset(0.08f, 0.5f);
+		text->setBackdropType(Text::OUTLINE);
+
+		const auto& layers = text->getComposite().layers;
+
+		ASSERT_EQ(layers.size(), 2 * glyphs.size());
+
+		for(std::size_t i = 0; i < glyphs.size(); i++) {
+			EXPECT_EQ(layers[i].key, osgSlug::Font::outlineKey(glyphs[i].key, 0.08f));
+			EXPECT_EQ(layers[i].transform, glyphs[i].transform);
+			EXPECT_EQ(layers[glyphs.size() + i], glyphs[i]);
+		}
+
+		const slughorn::render::ColorGrid expected = slughorn::render::renderComposite(*sharedFont()->getAtlas(), text->getComposite(), frame);
+		osg::ref_ptr<osg::Image> image = render(geodeOf(text.get()).get(), View::ortho(frame));
+		const std::size_t outlinePixels = std::size_t(std::count_if(expected.pixels.begin(), expected.pixels.end(),
+			[](const slughorn::Color& c) { return c.a > 0.99f && c.b > 0.55f && c.r < 0.15f; }));
+
+		EXPECT_GT(outlinePixels, 300u);
+		EXPECT_LE(worstChannelDifference(*image, expected), 3) << pathName(path);
+	}
+}
+
+// Outlines load on demand into a packed atlas, once per glyph and width for every Text, under
+// keys apart from the glyphs'.
+TEST(TextBackdrop, OutlinesLoadOnDemandAndAreShared) {
+	osg::ref_ptr<osgSlug::Font> font = packedFont();
+	osgSlug::Atlas& atlas = *font->getAtlas();
+	const std::size_t glyphs = atlas.shapes().size();
+	osg::ref_ptr<Text> a = makeText(Path::SSBO, font.get(), "abca", 20);
+
+	a->setBackdropType(Text::OUTLINE);
+	// a, b, c: packed at once, for the next frame.
+	EXPECT_EQ(atlas.shapes().size(), glyphs + 3);
+	EXPECT_EQ(atlas.builtShapeCount(), glyphs + 3);
+
+	osg::ref_ptr<Text> b = makeText(Path::GL3, font.get(), "cab", 40);
+
+	b->setBackdropType(Text::OUTLINE);
+	EXPECT_EQ(atlas.shapes().size(), glyphs + 3);
+
+	b->setBackdropOffset(0.05f);
+	EXPECT_EQ(atlas.shapes().size(), glyphs + 6);
+	EXPECT_NE(osgSlug::Font::outlineKey('a', 0.05f), osgSlug::Font::outlineKey('a', 0.07f));
+	EXPECT_EQ(osgSlug::Font::outlineKey('a', 0.05f).str(), "outline:0.05:U+0061");
+
+	try {
+		font->loadOutlines({'a'}, 0);
+		ADD_FAILURE() << "distance 0 accepted";
+	} catch(const std::invalid_argument& e) {
+		EXPECT_STREQ(e.what(), "osgSlug::Font::loadOutlines: the distance 0.000000 must be finite and > 0");
+	}
+}
+
+// --- Draw modes ---------------------------------------------------------------------------------
+
+TEST(TextDrawMode, EnumValuesAndDefaultsAreOsgText) {
+	static_assert(int(Text::TEXT) == int(osgText::TextBase::TEXT));
+	static_assert(int(Text::BOUNDINGBOX) == int(osgText::TextBase::BOUNDINGBOX));
+	static_assert(int(Text::FILLEDBOUNDINGBOX) == int(osgText::TextBase::FILLEDBOUNDINGBOX));
+	static_assert(int(Text::ALIGNMENT) == int(osgText::TextBase::ALIGNMENT));
+
+	osg::ref_ptr<Text> ours = new Text;
+	osg::ref_ptr<osgText::Text> theirs = new osgText::Text;
+
+	EXPECT_EQ(ours->getDrawMode(), theirs->getDrawMode());
+	EXPECT_EQ(ours->getBoundingBoxMargin(), theirs->getBoundingBoxMargin());
+	EXPECT_EQ(ours->getBoundingBoxColor(), theirs->getBoundingBoxColor());
+
+	try {
+		ours->setBoundingBoxMargin(INFINITY);
+		ADD_FAILURE() << "infinity accepted";
+	} catch(const std::invalid_argument& e) {
+		EXPECT_STREQ(e.what(), "osgSlug::Text::setBoundingBoxMargin: inf is not finite");
+	}
+}
+
+// The box of a layer's shape (no expand), in local units.
+slughorn::Quad quadOf(const Text& text, const slughorn::Layer& layer) {
+	return text.getAtlas()->getShape(layer.key)->computeQuad(layer.transform, layer.scale, 0);
+}
+
+// Each draw mode bit and their union: the filled box is the text box grown by the margin (and by
+// the shadow on its side), the frame's lines are centered on its edges, the cross lies at the
+// alignment point, all under the glyphs and drawn as the CPU renders them.
+TEST(TextDrawMode, BoxFrameAndCrossDrawAsTheCpuRenderer) {
+	constexpr float SIZE = 24;
+	constexpr float MARGIN = 3;
+	const slughorn::GridFrame frame{-52.13, 24.37, 1, 104, 48};
+	const osg::Vec4 boxColor(0.2f, 0.6f, 0.3f, 0.7f);
+	const unsigned int modes[] = {Text::FILLEDBOUNDINGBOX, Text::BOUNDINGBOX, Text::ALIGNMENT, Text::TEXT | Text::BOUNDINGBOX | Text::FILLEDBOUNDINGBOX | Text::ALIGNMENT};
+
+	for(Path path : {Path::SSBO, Path::GL3}) {
+		for(const unsigned int mode : modes) {
+			for(const bool shadow : {false, true}) {
+				osg::ref_ptr<Text> text = makeText(path, sharedFont(), "Box gy", SIZE);
+				const std::string what = std::string(pathName(path)) + " mode " + std::to_string(mode) + (shadow ? " with a shadow" : "");
+
+				text->setAlignment(Text::CENTER_CENTER);
+				text->setBoundingBoxMargin(MARGIN);
+				text->setBoundingBoxColor(boxColor);
+				text->setBackdropOffset(0.1f, 0.2f);
+				text->setBackdropType(shadow ? Text::DROP_SHADOW_BOTTOM_RIGHT : Text::NONE);
+
+				const std::size_t textLayers = text->getComposite().layers.size();
+				const osg::BoundingBox box = text->getTextBoundingBox();
+
+				text->setDrawMode(mode);
+				EXPECT_EQ(text->getDrawMode(), mode);
+
+				const auto& layers = text->getComposite().layers;
+				const std::size_t decorations = std::size_t(std::popcount(mode & ~unsigned(Text::TEXT)));
+
+				ASSERT_EQ(layers.size(), decorations + (mode & Text::TEXT ? textLayers : 0)) << what;
+
+				std::size_t i = 0;
+
+				// Shadows reach 0.1 * 24 right and 0.2 * 24 down.
+				const double right = shadow ? 2.4 : 0;
+				const double down = shadow ? 4.8 : 0;
+
+				if(mode & Text::FILLEDBOUNDINGBOX) {
+					const slughorn::Quad q = quadOf(*text, layers[i]);
+
+					EXPECT_NEAR(q.x0, box.xMin() - MARGIN, 1e-4) << what;
+					EXPECT_NEAR(q.x1, box.xMax() + MARGIN + right, 1e-4) << what;
+					EXPECT_NEAR(q.y0, box.yMin() - MARGIN - down, 1e-4) << what;
+					EXPECT_NEAR(q.y1, box.yMax() + MARGIN, 1e-4) << what;
+					EXPECT_EQ(layers[i].color, (slughorn::Color{0.2f, 0.6f, 0.3f, 0.7f}));
+					i++;
+				}
+
+				if(mode & Text::BOUNDINGBOX) {
+					const slughorn::Quad q = quadOf(*text, layers[i]);
+					const double half = 0.5 * SIZE / 32;
+
+					EXPECT_NEAR(q.x0, box.xMin() - MARGIN - half, 1e-4) << what;
+					EXPECT_NEAR(q.x1, box.xMax() + MARGIN + right + half, 1e-4) << what;
+					EXPECT_NEAR(q.y0, box.yMin() - MARGIN - down - half, 1e-4) << what;
+					EXPECT_NEAR(q.y1, box.yMax() + MARGIN + half, 1e-4) << what;
+					EXPECT_EQ(layers[i].color, (slughorn::Color{1, 1, 1, 1}));
+					i++;
+				}
+
+				if(mode & Text::ALIGNMENT) {
+					const slughorn::Quad q = quadOf(*text, layers[i]);
+
+					EXPECT_NEAR(q.x0, -SIZE / 2, 1e-4) << what;
+					EXPECT_NEAR(q.x1, SIZE / 2, 1e-4) << what;
+					EXPECT_NEAR(q.y0, -SIZE / 2, 1e-4) << what;
+					EXPECT_NEAR(q.y1, SIZE / 2, 1e-4) << what;
+					i++;
+				}
+
+				const slughorn::render::ColorGrid expected = slughorn::render::renderComposite(*sharedFont()->getAtlas(), text->getComposite(), frame);
+				osg::ref_ptr<osg::Image> image = render(geodeOf(text.get()).get(), View::ortho(frame));
+
+				ASSERT_GT(std::count_if(expected.pixels.begin(), expected.pixels.end(), [](const slughorn::Color& c) { return c.a > 0.1f; }), 40) << what;
+				EXPECT_LE(worstChannelDifference(*image, expected), 3) << what;
+			}
+		}
+	}
+}
+
+} // namespace
