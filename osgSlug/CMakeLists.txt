@@ -1,6 +1,6 @@
 # osgSlug: the OpenSceneGraph node-kit over slughorn (shared library, OSG style).
 
-find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osg osgDB osgUtil osgGA osgViewer)
+find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osg osgDB osgUtil osgGA osgViewer osgText)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 # Text shaping (Font, Text) is slughorn's HarfBuzz backend.

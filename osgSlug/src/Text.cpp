@@ -88,6 +88,17 @@ std::string decimal(float value) {
 	return std::string(digits, std::to_chars(digits, digits + sizeof(digits), value).ptr);
 }
 
+// Says where setText replaced input by U+FFFD: `what` and the first offset, how many more.
+void warnReplaced(const char* what, const std::vector<std::size_t>& replacedAt, const char* units) {
+	if(replacedAt.empty()) return;
+
+	OSG_WARN << "osgSlug::Text::setText: " << what << " " << replacedAt.front();
+
+	if(replacedAt.size() > 1) OSG_WARN << " (and " << replacedAt.size() - 1 << " more " << units << ")";
+
+	OSG_WARN << " replaced by U+FFFD" << std::endl;
+}
+
 } // namespace
 
 // What placement needs of a camera.
@@ -132,15 +143,25 @@ void Text::setFont(Font* font) {
 void Text::setText(const std::string& utf8) {
 	slughorn::Utf8Repair repaired = slughorn::repairUtf8(utf8);
 
-	if(!repaired.replacedAt.empty()) {
-		OSG_WARN << "osgSlug::Text::setText: malformed UTF-8 at byte " << repaired.replacedAt.front();
-
-		if(repaired.replacedAt.size() > 1) OSG_WARN << " (and " << repaired.replacedAt.size() - 1 << " more bytes)";
-
-		OSG_WARN << " replaced by U+FFFD" << std::endl;
-	}
-
+	warnReplaced("malformed UTF-8 at byte", repaired.replacedAt, "bytes");
 	_text = std::move(repaired.text);
+	layout();
+}
+
+void Text::setText(const std::string& text, osgText::String::Encoding encoding) {
+	if(encoding == osgText::String::ENCODING_UTF8) setText(text);
+	else setText(osgText::String(text, encoding));
+}
+
+void Text::setText(const wchar_t* text) {
+	setText(osgText::String(text ? text : L""));
+}
+
+void Text::setText(const osgText::String& text) {
+	slughorn::Utf8Repair encoded = slughorn::encodeUtf8(std::vector<uint32_t>(text.begin(), text.end()));
+
+	warnReplaced("no Unicode scalar value at index", encoded.replacedAt, "values");
+	_text = std::move(encoded.text);
 	layout();
 }
 

@@ -8,8 +8,10 @@
 #include <array>
 #include <bit>
 #include <cmath>
+#include <functional>
 #include <limits>
 
+#include <osg/Notify>
 #include <osgSlug/Text.hpp>
 #include <osgText/Text>
 #include <slughorn/composite_render.hpp>
@@ -510,6 +512,60 @@ TEST(TextDrawMode, BoxFrameAndCrossDrawAsTheCpuRenderer) {
 			}
 		}
 	}
+}
+
+// --- Input ------------------------------------------------------------------------------------
+
+// What setText warns while `call` runs (setText never throws: it runs in update callbacks).
+std::string warningsOf(const std::function<void()>& call) {
+	osg::ref_ptr<NoticeLog> log = new NoticeLog;
+	osg::ref_ptr<osg::NotifyHandler> previous = osg::getNotifyHandler();
+
+	osg::setNotifyHandler(log.get());
+	EXPECT_NO_THROW(call());
+	osg::setNotifyHandler(previous.get());
+
+	return log->text();
+}
+
+// osgText's input forms all become UTF-8 text; values that are no scalar value draw U+FFFD and
+// are named.
+TEST(TextInput, OsgTextEncodingsWideCharactersAndStrings) {
+	osg::ref_ptr<Text> text = new Text(sharedFont());
+	const std::string fffd = "\xEF\xBF\xBD";
+
+	// Latin-1 bytes as osgText's ASCII takes them, UTF-16 little-endian, UTF-32 big-endian.
+	EXPECT_EQ(warningsOf([&] { text->setText(std::string("\xE9t\xE9"), osgText::String::ENCODING_ASCII); }), "");
+	EXPECT_EQ(text->getText(), "\xC3\xA9t\xC3\xA9");
+	text->setText(std::string("A\0\xE9\0", 4), osgText::String::ENCODING_UTF16_LE);
+	EXPECT_EQ(text->getText(), "A\xC3\xA9");
+	text->setText(std::string("\0\0\0W\0\0\x26\x03", 8), osgText::String::ENCODING_UTF32_BE);
+	EXPECT_EQ(text->getText(), "W\xE2\x98\x83");
+	// UTF-8 through the encoding repairs as setText(utf8) does.
+	EXPECT_NE(warningsOf([&] { text->setText(std::string("a\xC3z"), osgText::String::ENCODING_UTF8); }).find("malformed UTF-8 at byte 1 replaced by U+FFFD"), std::string::npos);
+	EXPECT_EQ(text->getText(), "a" + fffd + "z");
+
+	// A UTF-32 surrogate, which osgText's decoder passes on (it leaves out values past U+10FFFF).
+	const std::string invalid = warningsOf([&] { text->setText(std::string("\0\0\0b" "\0\0\xD8\0", 8), osgText::String::ENCODING_UTF32_BE); });
+
+	EXPECT_EQ(text->getText(), "b" + fffd);
+	EXPECT_EQ(invalid, "osgSlug::Text::setText: no Unicode scalar value at index 1 replaced by U+FFFD\n");
+
+	text->setText(L"W\u00e9!");
+	EXPECT_EQ(text->getText(), "W\xC3\xA9!");
+	ASSERT_EQ(text->getComposite().layers.size(), 3u);
+	EXPECT_EQ(text->getComposite().layers[1].key, slughorn::Key(0xE9u));
+	text->setText(static_cast<const wchar_t*>(nullptr));
+	EXPECT_EQ(text->getText(), "");
+
+	osgText::String codepoints;
+
+	for(const unsigned int c : {0x41u, 0xD800u, 0x110000u, 0x42u}) codepoints.push_back(c);
+
+	EXPECT_EQ(warningsOf([&] { text->setText(codepoints); }), "osgSlug::Text::setText: no Unicode scalar value at index 1 (and 1 more values) replaced by U+FFFD\n");
+	EXPECT_EQ(text->getText(), "A" + fffd + fffd + "B");
+	// U+FFFD is drawn: the font has it (sharedFont loads glyphs on demand).
+	EXPECT_EQ(text->getComposite().layers.size(), 4u);
 }
 
 } // namespace

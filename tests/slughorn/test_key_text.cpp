@@ -61,3 +61,20 @@ TEST(KeyText, RepairsMalformedUtf8ByteByByte) {
 	EXPECT_EQ(bad.replacedAt, (std::vector<std::size_t>{2, 3, 5, 6, 8, 9, 10, 11}));
 	EXPECT_NO_THROW(slughorn::decodeUtf8(bad.text));
 }
+
+// UTF-32 to UTF-8 at every length boundary, round trip through the decoder; values that are no
+// scalar value (surrogates, past U+10FFFF) become U+FFFD, their indices named.
+TEST(KeyText, EncodesCodepointsReplacingNonScalarValues) {
+	const std::vector<uint32_t> scalars = {0x0, 0x7F, 0x80, 0x7FF, 0x800, 0xD7FF, 0xE000, 0xFFFF, 0x10000, 0x10FFFF};
+	const slughorn::Utf8Repair good = slughorn::encodeUtf8(scalars);
+
+	EXPECT_TRUE(good.replacedAt.empty());
+	EXPECT_EQ(slughorn::decodeUtf8(good.text), scalars);
+	EXPECT_EQ(slughorn::encodeUtf8({0x41, 0xE9, 0x2603, 0x1F600}).text, "A\xC3\xA9\xE2\x98\x83\xF0\x9F\x98\x80");
+
+	const slughorn::Utf8Repair bad = slughorn::encodeUtf8({'a', 0xD800, 'b', 0xDFFF, 0x110000, 0xFFFFFFFF});
+	const std::string fffd = "\xEF\xBF\xBD";
+
+	EXPECT_EQ(bad.text, "a" + fffd + "b" + fffd + fffd + fffd);
+	EXPECT_EQ(bad.replacedAt, (std::vector<std::size_t>{1, 3, 4, 5}));
+}

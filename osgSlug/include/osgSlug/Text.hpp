@@ -40,6 +40,7 @@
 #include <osg/Quat>
 #include <osg/State>
 #include <osg/Vec4>
+#include <osgText/String>
 
 #include "Font.hpp"
 #include "ShapeDrawable.hpp"
@@ -139,6 +140,16 @@ public:
 	// Malformed UTF-8 is drawn as U+FFFD (one per bad byte), with a warning naming the first
 	// bad byte's offset; getText() returns the repaired text.
 	void setText(const std::string& utf8);
+	// osgText's input forms: bytes in an osgText encoding (decoded by osgText::String;
+	// ENCODING_UTF8 repairs as above), wide characters (as osgText::String takes them: one
+	// codepoint per wchar_t; null is empty) and osgText's codepoints. A value that is no Unicode
+	// scalar value (a surrogate, past U+10FFFF) is drawn as U+FFFD, with a warning naming the
+	// first one's index (what osgText::String cannot decode, such as a lone UTF-16 surrogate or a
+	// UTF-32 value past U+10FFFF, it leaves out); none of them throws.
+	void setText(const std::string& text, osgText::String::Encoding encoding);
+	void setText(const wchar_t* text);
+	void setText(const osgText::String& text);
+	// The text as UTF-8.
 	const std::string& getText() const { return _text; }
 
 	// The color of every glyph without a range color (default opaque white, as osgText's).

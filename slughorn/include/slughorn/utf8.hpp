@@ -37,6 +37,10 @@ struct Utf8Repair {
 };
 Utf8Repair repairUtf8(std::string_view text);
 
+// The UTF-8 form of `codepoints` (UTF-32 text from users), every value that is no Unicode scalar
+// value replaced by U+FFFD; replacedAt holds the indices of the replaced values.
+Utf8Repair encodeUtf8(const std::vector<uint32_t>& codepoints);
+
 // The codepoints of UTF-8 text; throws std::invalid_argument at the first malformed sequence,
 // naming its byte offset and quoting the text.
 std::vector<uint32_t> decodeUtf8(std::string_view text);

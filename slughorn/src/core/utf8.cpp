@@ -105,6 +105,31 @@ Utf8Repair repairUtf8(std::string_view text) {
 	return repair;
 }
 
+Utf8Repair encodeUtf8(const std::vector<uint32_t>& codepoints) {
+	Utf8Repair encoding;
+
+	encoding.text.reserve(codepoints.size());
+
+	for(std::size_t i = 0; i < codepoints.size(); i++) {
+		uint32_t c = codepoints[i];
+
+		if(!isUnicodeScalarValue(c)) {
+			c = 0xFFFD;
+			encoding.replacedAt.push_back(i);
+		}
+
+		const std::size_t length = utf8Length(c);
+		// The lead byte's marker for each length, then 6 bits per continuation byte.
+		constexpr uint8_t LEAD[5] = {0, 0x00, 0xC0, 0xE0, 0xF0};
+
+		encoding.text.push_back(char(uint8_t(LEAD[length] | (c >> (6 * (length - 1))))));
+
+		for(std::size_t k = length - 1; k > 0; k--) encoding.text.push_back(char(uint8_t(0x80 | ((c >> (6 * (k - 1))) & 0x3F))));
+	}
+
+	return encoding;
+}
+
 std::vector<uint32_t> decodeUtf8(std::string_view text) {
 	Utf8Decoding decoding = tryDecodeUtf8(text);
 
