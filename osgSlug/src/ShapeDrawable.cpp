@@ -496,10 +496,6 @@ void ShapeDrawable::releaseGLObjects(osg::State* state) const {
 }
 
 void ShapeDrawable::accept(osg::PrimitiveFunctor& functor) const {
-	acceptPlaced(functor, osg::Matrix::identity());
-}
-
-void ShapeDrawable::acceptPlaced(osg::PrimitiveFunctor& functor, const osg::Matrix& placement) const {
 	if(!_positions || _positions->empty()) return;
 
 	std::vector<osg::Vec3> corners(_positions->size());
@@ -511,7 +507,7 @@ void ShapeDrawable::acceptPlaced(osg::PrimitiveFunctor& functor, const osg::Matr
 		const bool hidden = layer < _records.size() && _records[layer].effectData.z() == 0.0f;
 		const osg::Vec4& p = (*_positions)[hidden ? layer * verticesPerLayer() : i];
 
-		corners[i] = osg::Vec3(p.x(), p.y(), p.z()) * placement;
+		corners[i] = osg::Vec3(p.x(), p.y(), p.z());
 	}
 
 	functor.setVertexArray(unsigned(corners.size()), corners.data());

@@ -132,7 +132,7 @@ _maximumScreenCharacterHeight(other._maximumScreenCharacterHeight), _alignment(o
 _maximumWidth(other._maximumWidth), _maximumHeight(other._maximumHeight), _direction(other._direction), _kerning(other._kerning),
 _backdropType(other._backdropType), _backdropHorizontalOffset(other._backdropHorizontalOffset), _backdropVerticalOffset(other._backdropVerticalOffset),
 _backdropColor(other._backdropColor), _drawMode(other._drawMode), _boundingBoxMargin(other._boundingBoxMargin),
-_boundingBoxColor(other._boundingBoxColor), _pixelAlign(other._pixelAlign), _lineAdvances(other._lineAdvances), _textBox(other._textBox) {}
+_boundingBoxColor(other._boundingBoxColor), _pixelAlign(other._pixelAlign), _lineAdvances(other._lineAdvances), _textBox(other._textBox), _cells(other._cells) {}
 
 void Text::setFont(Font* font) {
 	_font = font;
@@ -374,6 +374,10 @@ slughorn::CompositeShape Text::buildComposite() {
 	// the pen (snapped then) and the offset from it.
 	std::vector<osg::Vec3d> places;
 	osg::BoundingBoxd box;
+	// Each glyph's cell before the alignment: pen to the next pen, the line's slot from the
+	// descender up by the pitch.
+	std::vector<std::pair<osg::BoundingBoxd, std::size_t>> cells;
+	const double descender = double(_font->metrics().descenderRatio) * size;
 
 	// osgText's text box holds the alignment point.
 	box.expandBy(osg::Vec3d(0, 0, 0));
@@ -384,6 +388,13 @@ slughorn::CompositeShape Text::buildComposite() {
 		if(_maximumHeight > 0 && (1.0 + double(_lineAdvances.size()) * pitch) * size > double(_maximumHeight)) break;
 
 		_lineAdvances.push_back(line.advance * size);
+
+		for(std::size_t i = 0; i < line.glyphs.size(); i++) {
+			const double end = i + 1 < line.glyphs.size() ? line.glyphs[i + 1].x : line.glyphs.front().x + line.advance;
+			const double bottom = line.baseline * size - descender;
+
+			cells.push_back({osg::BoundingBoxd(line.glyphs[i].x * size, bottom, 0, end * size, bottom + pitch * size, 0), line.glyphs[i].cluster});
+		}
 
 		for(const slughorn::text::PlacedGlyph& g : line.glyphs) {
 			const slughorn::Key key = _font->glyphKey(g.glyphIndex);
@@ -459,6 +470,15 @@ slughorn::CompositeShape Text::buildComposite() {
 
 		t.x = slughorn::cv(snapped(places[i].x() + shift) + places[i].y());
 		t.y = slughorn::cv(places[i].z() + rise);
+	}
+
+	_cells.clear();
+
+	// Within the text box, so that the drawable's bound (osgText's) holds what picking sees.
+	for(const auto& [cell, cluster] : cells) {
+		const osg::BoundingBoxd inside = cell.intersect(box);
+
+		_cells.push_back({osg::Vec2(slughorn::cv(inside.xMin() + shift), slughorn::cv(inside.yMin() + rise)), osg::Vec2(slughorn::cv(inside.xMax() + shift), slughorn::cv(inside.yMax() + rise)), cluster});
 	}
 
 	_textBox.set(osg::Vec3(slughorn::cv(box.xMin() + shift), slughorn::cv(box.yMin() + rise), 0), osg::Vec3(slughorn::cv(box.xMax() + shift), slughorn::cv(box.yMax() + rise), 0));
@@ -754,7 +774,27 @@ void Text::accept(osg::NodeVisitor& visitor) {
 }
 
 void Text::accept(osg::PrimitiveFunctor& functor) const {
-	acceptPlaced(functor, placement(nullptr));
+	const osg::Matrix matrix = placement(nullptr);
+	std::vector<osg::Vec3> corners;
+	std::vector<GLuint> triangles;
+
+	for(const Cell& cell : _cells) {
+		const auto base = GLuint(corners.size());
+
+		for(const osg::Vec2& corner : {cell.min, osg::Vec2(cell.max.x(), cell.min.y()), cell.max, osg::Vec2(cell.min.x(), cell.max.y())}) corners.push_back(osg::Vec3(corner, 0) * matrix);
+		for(const GLuint i : {0u, 1u, 2u, 0u, 2u, 3u}) triangles.push_back(base + i);
+	}
+
+	if(corners.empty()) return;
+
+	functor.setVertexArray(unsigned(corners.size()), corners.data());
+	functor.drawElements(GL_TRIANGLES, GLsizei(triangles.size()), triangles.data());
+}
+
+std::size_t Text::getCharacterIndex(const osgUtil::LineSegmentIntersector::Intersection& hit) const {
+	const std::size_t cell = hit.primitiveIndex / 2;
+
+	return hit.drawable.get() == this && cell < _cells.size() ? _cells[cell].cluster : std::string::npos;
 }
 
 } // namespace osgSlug

@@ -12,11 +12,13 @@
 #include <limits>
 
 #include <osg/Notify>
+#include <osgUtil/IntersectionVisitor>
 #include <osgSlug/Text.hpp>
 #include <osgText/Text>
 #include <slughorn/composite_render.hpp>
 #include <slughorn/exact_coverage.hpp>
 #include <slughorn/path.hpp>
+#include <slughorn/utf8.hpp>
 
 #include "gl_harness.hpp"
 
@@ -566,6 +568,103 @@ TEST(TextInput, OsgTextEncodingsWideCharactersAndStrings) {
 	EXPECT_EQ(text->getText(), "A" + fffd + fffd + "B");
 	// U+FFFD is drawn: the font has it (sharedFont loads glyphs on demand).
 	EXPECT_EQ(text->getComposite().layers.size(), 4u);
+}
+
+// --- Picking ----------------------------------------------------------------------------------
+
+// What pick() answers when the ray hits nothing.
+constexpr std::size_t NO_HIT = std::numeric_limits<std::size_t>::max() - 1;
+
+// What a real LineSegmentIntersector says of a ray through local point (x, y) of the text's plane.
+std::size_t pick(Text& text, double x, double y) {
+	osg::Matrix placement;
+
+	text.computeMatrix(placement);
+
+	const osg::Vec3d point = osg::Vec3d(x, y, 0) * placement;
+	const osg::Vec3d normal = osg::Matrix::transform3x3(osg::Vec3d(0, 0, 1), placement);
+	osg::ref_ptr<osgUtil::LineSegmentIntersector> picker = new osgUtil::LineSegmentIntersector(point + normal * 10.0, point - normal * 10.0);
+	osgUtil::IntersectionVisitor visitor(picker.get());
+	osg::ref_ptr<osg::Geode> geode = geodeOf(&text);
+
+	geode->accept(visitor);
+
+	return picker->containsIntersections() ? text.getCharacterIndex(picker->getFirstIntersection()) : NO_HIT;
+}
+
+// A glyph layer's ink center (local units).
+osg::Vec2d inkCenter(const Text& text, const slughorn::Layer& layer) {
+	const slughorn::Quad q = quadOf(text, layer);
+
+	return {0.5 * (double(q.x0) + double(q.x1)), 0.5 * (double(q.y0) + double(q.y1))};
+}
+
+// A hit on a glyph answers the byte index of its cluster's first character: a ligature's first,
+// a space's (which draws nothing), a color glyph's for each of its layers, and each glyph of a
+// mixed-direction line its own, through a placement.
+TEST(TextPicking, IntersectorHitsAnswerTheClusterOfTheGlyph) {
+	for(Path path : {Path::SSBO, Path::GL3}) {
+		osg::ref_ptr<Text> text = makeText(path, sharedFont(), "fi x", 20);
+
+		text->setPosition({10, 20, 30});
+		text->setAxisAlignment(Text::XZ_PLANE);
+		text->setAlignment(Text::CENTER_CENTER);
+		text->setBackdropType(Text::OUTLINE);
+		text->setDrawMode(Text::TEXT | Text::FILLEDBOUNDINGBOX);
+
+		// Box, two outlines, then the glyphs "fi" (the ligature) and "x".
+		const auto& layers = text->getComposite().layers;
+
+		ASSERT_EQ(layers.size(), 5u);
+		ASSERT_EQ(layers[3].key, slughorn::Key(0xFB01u));
+
+		const double ligatureEnd = double(layers[3].transform.x) + double(sharedFont()->getAtlas()->getShape(layers[3].key)->advance) * 20;
+		const double y = inkCenter(*text, layers[4]).y();
+
+		EXPECT_EQ(pick(*text, inkCenter(*text, layers[3]).x(), y), 0u) << pathName(path);
+		EXPECT_EQ(pick(*text, 0.5 * (ligatureEnd + double(layers[4].transform.x)), y), 2u) << pathName(path) << " the space";
+		EXPECT_EQ(pick(*text, inkCenter(*text, layers[4]).x(), y), 3u) << pathName(path);
+		// Below the line's slot, and left of the text: nothing.
+		EXPECT_EQ(pick(*text, inkCenter(*text, layers[4]).x(), y - 30), NO_HIT);
+		EXPECT_EQ(pick(*text, double(text->getTextBoundingBox().xMin()) - 1, y), NO_HIT);
+	}
+
+	// Mixed directions: each glyph of "abc <alef bet gimel> 123 def", wherever bidi puts it.
+	const std::string mixed = "abc \xD7\x90\xD7\x91\xD7\x92 123 def";
+	osg::ref_ptr<Text> text = makeText(Path::SSBO, sharedFont(), mixed, 20);
+	std::size_t checked = 0;
+
+	for(const slughorn::Layer& layer : text->getComposite().layers) {
+		const std::string utf8 = slughorn::encodeUtf8({layer.key.codepoint()}).text;
+		const osg::Vec2d center = inkCenter(*text, layer);
+
+		EXPECT_EQ(pick(*text, center.x(), center.y()), mixed.find(utf8)) << layer.key.str();
+		checked++;
+	}
+
+	EXPECT_EQ(checked, 12u);
+}
+
+// A color glyph of several layers is one cell: every layer answers its index.
+TEST(TextPicking, ColorGlyphLayersAnswerOneIndex) {
+	osg::ref_ptr<osgSlug::Atlas> atlas = new osgSlug::Atlas(512);
+	osg::ref_ptr<osgSlug::Font> emoji = new osgSlug::Font(SLUGHORN_DATA_DIR "/SlughornTestCOLRv0.ttf", atlas.get());
+
+	ASSERT_EQ(emoji->loadColor({0xE000, 0xE001}), 2u);
+	atlas->build();
+	atlas->packTextures();
+
+	osg::ref_ptr<Text> text = makeText(Path::SSBO, emoji.get(), "\xEE\x80\x80\xEE\x80\x81", 32);
+	const auto& layers = text->getComposite().layers;
+
+	// U+E000: square + disc (byte 0); U+E001: square, bar, disc (byte 3).
+	ASSERT_EQ(layers.size(), 5u);
+
+	for(std::size_t i = 0; i < layers.size(); i++) {
+		const osg::Vec2d center = inkCenter(*text, layers[i]);
+
+		EXPECT_EQ(pick(*text, center.x(), center.y()), i < 2 ? 0u : 3u) << "layer " << i;
+	}
 }
 
 } // namespace

@@ -134,8 +134,6 @@ protected:
 	// Sets the StateSet's feature #defines from the layers as they are now (ShaderFeatures.hpp);
 	// it reads every layer.
 	void updateFeatures();
-	// accept(PrimitiveFunctor) with every vertex through `placement` (Text's position and rotation).
-	void acceptPlaced(osg::PrimitiveFunctor& functor, const osg::Matrix& placement) const;
 
 	// Vertex attribute locations of a displaced mesh's tangents (object units per local unit).
 	static constexpr unsigned int TANGENT_X_ATTRIBUTE = 9;

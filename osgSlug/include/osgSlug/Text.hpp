@@ -18,8 +18,9 @@
 // ratio, the rotation, for SCREEN_COORDS and the capped mode a scale measured in the viewing
 // camera's pixels, the rotation to the screen, then the position. Placement that depends on the
 // view is computed per camera when drawn (two views of one Text each get their own): a matrix
-// per draw, never a change of the layers. Picking (accept(PrimitiveFunctor)) sees the placement
-// that depends on no view.
+// per draw, never a change of the layers. Picking (accept(PrimitiveFunctor)) sees a cell per
+// glyph, spaces included, through the placement that depends on no view; getCharacterIndex()
+// turns a LineSegmentIntersector hit into the string index of the glyph's first character.
 //
 // Each glyph is one layer (key Font::glyphKey, transform = pen position, scale = character
 // height); a color glyph (Font::loadColor) expands into its composite's layers. Setters that
@@ -41,6 +42,7 @@
 #include <osg/State>
 #include <osg/Vec4>
 #include <osgText/String>
+#include <osgUtil/LineSegmentIntersector>
 
 #include "Font.hpp"
 #include "ShapeDrawable.hpp"
@@ -254,6 +256,14 @@ public:
 	unsigned int getLineCount() const { return unsigned(_lineAdvances.size()); }
 	// Each line's total advance in local units, as aligned.
 	const std::vector<double>& getLineAdvances() const { return _lineAdvances; }
+	// The UTF-8 byte index of the first character of the glyph that `hit` (an intersection of
+	// this Text, osgUtil::LineSegmentIntersector's) picked, or std::string::npos for a hit of
+	// another drawable. Picking sees one cell per glyph, spaces included: its advance wide (to the
+	// next glyph's pen) and its line's slot high (from the descender up by the line pitch), within
+	// the text box; so a ligature answers its first character and a color glyph one index for all
+	// its layers.
+	std::size_t getCharacterIndex(const osgUtil::LineSegmentIntersector::Intersection& hit) const;
+
 	// osgText's text box in local units, aligned: the glyphs' ink boxes, the pen of each blank
 	// glyph and the alignment point (the origin).
 	const osg::BoundingBox& getTextBoundingBox() const { return _textBox; }
@@ -271,7 +281,8 @@ public:
 	// For SCREEN_COORDS, a cull traversal culls it and widens the near/far range with its box
 	// in that camera's placement.
 	void accept(osg::NodeVisitor& visitor) override;
-	// Triangles in object space through the placement that depends on no view.
+	// Two triangles per glyph cell (getCharacterIndex) in object space, through the placement
+	// that depends on no view: what intersectors pick.
 	void accept(osg::PrimitiveFunctor& functor) const override;
 	using ShapeDrawable::accept;
 
@@ -296,6 +307,13 @@ private:
 	void addDecorations(slughorn::CompositeShape& composite);
 	void apply(slughorn::CompositeShape&& composite);
 	struct CameraView;
+
+	// Where picking finds a glyph (local units) and the byte index of its first character.
+	struct Cell {
+		osg::Vec2 min;
+		osg::Vec2 max;
+		std::size_t cluster;
+	};
 
 	// The placement for a camera, or without one the part that depends on no view.
 	osg::Matrix placement(const CameraView* view) const;
@@ -333,6 +351,7 @@ private:
 	PixelAlign _pixelAlign;
 	std::vector<double> _lineAdvances;
 	osg::BoundingBox _textBox;
+	std::vector<Cell> _cells;
 };
 
 } // namespace osgSlug
