@@ -563,12 +563,18 @@ void Text::addDecorations(slughorn::CompositeShape& composite) {
 		if(_backdropType == OUTLINE) {
 			const double reach = std::max(0.0, double(_backdropHorizontalOffset) * size);
 
-			x0 -= reach, x1 += reach, y0 -= reach, y1 += reach;
+			x0 -= reach;
+			x1 += reach;
+			y0 -= reach;
+			y1 += reach;
 		} else if(_backdropType != NONE) {
 			const double dx = double(SHADOW_DIRECTIONS[_backdropType][0]) * double(_backdropHorizontalOffset) * size;
 			const double dy = double(SHADOW_DIRECTIONS[_backdropType][1]) * double(_backdropVerticalOffset) * size;
 
-			x0 = std::min(x0, x0 + dx), x1 = std::max(x1, x1 + dx), y0 = std::min(y0, y0 + dy), y1 = std::max(y1, y1 + dy);
+			x0 += std::min(dx, 0.0);
+			x1 += std::max(dx, 0.0);
+			y0 += std::min(dy, 0.0);
+			y1 += std::max(dy, 0.0);
 		}
 
 		const slughorn::slug_t w = slughorn::cv((x1 - x0) / size);

@@ -23,7 +23,11 @@
 // turns a LineSegmentIntersector hit into the string index of the glyph's first character.
 //
 // Each glyph is one layer (key Font::glyphKey, transform = pen position, scale = character
-// height); a color glyph (Font::loadColor) expands into its composite's layers. Setters that
+// height); a color glyph (Font::loadColor) expands into its composite's layers. Under the glyph
+// layers lie the backdrop's (a shadow: the glyph layers shifted; OUTLINE: Font::outlineKey
+// shapes, loaded on demand as glyphs are) and under those the draw mode's box, frame and cross
+// (atlas shapes keyed by their dimensions). setText also takes osgText's encodings, wide
+// characters and osgText::String; getCharacterIndex() answers which character a pick hit. Setters that
 // change the layout rebuild it; when the layer count is unchanged only the layers that differ
 // are rewritten and uploaded, otherwise the drawable recompiles into buffers of the new size;
 // either way the Text becomes DYNAMIC, so OSG finishes drawing it before the next update as
