@@ -4,7 +4,9 @@
 // names, enum values and defaults of osgText 3.6's TextBase for placement (position, rotation,
 // axis alignment, SCREEN and auto-rotation), size (character height = the em, as osgText maps
 // it; OBJECT_COORDS, SCREEN_COORDS, capped screen size), alignment (the 15 AlignmentType
-// values), line spacing, maximum width and height, layout direction and color.
+// values), line spacing, maximum width and height, layout direction, color and backdrop (drop
+// shadows in the 8 directions and an outline stroked from the glyphs' curves) and draw modes
+// (bounding box, filled bounding box, alignment cross, all drawn with curves).
 //
 // Layout is slughorn::text::layout's: paragraphs at '\n', the Unicode bidi algorithm (mixed
 // directions in FriBiDi's order), runs itemized by script and HarfBuzz-shaped (kerning,
@@ -16,11 +18,16 @@
 // ratio, the rotation, for SCREEN_COORDS and the capped mode a scale measured in the viewing
 // camera's pixels, the rotation to the screen, then the position. Placement that depends on the
 // view is computed per camera when drawn (two views of one Text each get their own): a matrix
-// per draw, never a change of the layers. Picking (accept(PrimitiveFunctor)) sees the placement
-// that depends on no view.
+// per draw, never a change of the layers. Picking (accept(PrimitiveFunctor)) sees a cell per
+// glyph, spaces included, through the placement that depends on no view; getCharacterIndex()
+// turns a LineSegmentIntersector hit into the string index of the glyph's first character.
 //
 // Each glyph is one layer (key Font::glyphKey, transform = pen position, scale = character
-// height); a color glyph (Font::loadColor) expands into its composite's layers. Setters that
+// height); a color glyph (Font::loadColor) expands into its composite's layers. Under the glyph
+// layers lie the backdrop's (a shadow: the glyph layers shifted; OUTLINE: Font::outlineKey
+// shapes, loaded on demand as glyphs are) and under those the draw mode's box, frame and cross
+// (atlas shapes keyed by their dimensions). setText also takes osgText's encodings, wide
+// characters and osgText::String; getCharacterIndex() answers which character a pick hit. Setters that
 // change the layout rebuild it; when the layer count is unchanged only the layers that differ
 // are rewritten and uploaded, otherwise the drawable recompiles into buffers of the new size;
 // either way the Text becomes DYNAMIC, so OSG finishes drawing it before the next update as
@@ -38,6 +45,8 @@
 #include <osg/Quat>
 #include <osg/State>
 #include <osg/Vec4>
+#include <osgText/String>
+#include <osgUtil/LineSegmentIntersector>
 
 #include "Font.hpp"
 #include "ShapeDrawable.hpp"
@@ -94,6 +103,33 @@ public:
 		VERTICAL       // not supported: setLayout throws
 	};
 
+	// osgText::Text's, same names and values: a copy of the glyphs under them, shifted by the
+	// backdrop offset in that direction, or OUTLINE, the glyphs grown by the horizontal offset.
+	enum BackdropType {
+		DROP_SHADOW_BOTTOM_RIGHT = 0,
+		DROP_SHADOW_CENTER_RIGHT,
+		DROP_SHADOW_TOP_RIGHT,
+		DROP_SHADOW_BOTTOM_CENTER,
+		DROP_SHADOW_TOP_CENTER,
+		DROP_SHADOW_BOTTOM_LEFT,
+		DROP_SHADOW_CENTER_LEFT,
+		DROP_SHADOW_TOP_LEFT,
+		OUTLINE,
+		NONE // the default
+	};
+
+	// osgText::TextBase's DrawModeMask, same values: the bits of setDrawMode().
+	enum DrawModeMask {
+		TEXT = 1, // the default
+		BOUNDINGBOX = 2,
+		FILLEDBOUNDINGBOX = 4,
+		ALIGNMENT = 8
+	};
+
+	// Width of the frame and cross lines in ems: a pixel at osgText's default 32 px character
+	// height.
+	static constexpr float BOUNDING_BOX_LINE_WIDTH = 1.0f / 32;
+
 	static PixelAlign pixelAlignFromEnvironment();
 
 	Text();
@@ -115,6 +151,16 @@ public:
 	// Malformed UTF-8 is drawn as U+FFFD (one per bad byte), with a warning naming the first
 	// bad byte's offset; getText() returns the repaired text.
 	void setText(const std::string& utf8);
+	// osgText's input forms: bytes in an osgText encoding (decoded by osgText::String;
+	// ENCODING_UTF8 repairs as above), wide characters (as osgText::String takes them: one
+	// codepoint per wchar_t; null is empty) and osgText's codepoints. A value that is no Unicode
+	// scalar value (a surrogate, past U+10FFFF) is drawn as U+FFFD, with a warning naming the
+	// first one's index (what osgText::String cannot decode, such as a lone UTF-16 surrogate or a
+	// UTF-32 value past U+10FFFF, it leaves out); none of them throws.
+	void setText(const std::string& text, osgText::String::Encoding encoding);
+	void setText(const wchar_t* text);
+	void setText(const osgText::String& text);
+	// The text as UTF-8.
 	const std::string& getText() const { return _text; }
 
 	// The color of every glyph without a range color (default opaque white, as osgText's).
@@ -177,6 +223,39 @@ public:
 	void setDirection(Font::Direction direction);
 	Font::Direction getDirection() const { return _direction; }
 
+	// Drawn under all glyphs in the backdrop color (osgText 3.6's semantics): a drop shadow is
+	// every glyph layer again, shifted by the horizontal offset times the character width and the
+	// vertical offset times the character height in the type's direction; OUTLINE is every glyph
+	// grown by the horizontal offset times the character height (osgText's outline takes only the
+	// horizontal offset), drawn from outline shapes that Font::loadOutlines strokes from the
+	// glyphs' curves on demand and shares between Texts.
+	void setBackdropType(BackdropType type);
+	BackdropType getBackdropType() const { return _backdropType; }
+	// Fractions of the character size (default 0.07, as osgText's); throws std::invalid_argument
+	// unless finite.
+	void setBackdropOffset(float offset = 0.07f);
+	void setBackdropOffset(float horizontal, float vertical);
+	float getBackdropHorizontalOffset() const { return _backdropHorizontalOffset; }
+	float getBackdropVerticalOffset() const { return _backdropVerticalOffset; }
+	// Default opaque black, as osgText's.
+	void setBackdropColor(const osg::Vec4& color);
+	const osg::Vec4& getBackdropColor() const { return _backdropColor; }
+
+	// What is drawn, DrawModeMask bits (osgText's): TEXT the glyphs and their backdrop;
+	// FILLEDBOUNDINGBOX a rectangle in the bounding-box color, BOUNDINGBOX its frame and ALIGNMENT
+	// a cross one character height wide at the alignment point, both white and
+	// BOUNDING_BOX_LINE_WIDTH ems wide, as osgText draws its lines. All are curve shapes of the
+	// atlas under the glyphs; the box is the text box grown by the margin and by the backdrop's
+	// reach (the outline's in every direction).
+	void setDrawMode(unsigned int mode);
+	unsigned int getDrawMode() const { return _drawMode; }
+	// In object units (default 0, as osgText's); throws std::invalid_argument unless finite.
+	void setBoundingBoxMargin(float margin);
+	float getBoundingBoxMargin() const { return _boundingBoxMargin; }
+	// Default (0, 0, 0, 0.5), as osgText's.
+	void setBoundingBoxColor(const osg::Vec4& color);
+	const osg::Vec4& getBoundingBoxColor() const { return _boundingBoxColor; }
+
 	void setKerning(bool kerning);
 	bool getKerning() const { return _kerning; }
 	void setPixelAlign(PixelAlign mode);
@@ -186,6 +265,14 @@ public:
 	unsigned int getLineCount() const { return unsigned(_lineAdvances.size()); }
 	// Each line's total advance in local units, as aligned.
 	const std::vector<double>& getLineAdvances() const { return _lineAdvances; }
+	// The UTF-8 byte index of the first character of the glyph that `hit` (an intersection of
+	// this Text, osgUtil::LineSegmentIntersector's) picked, or std::string::npos for a hit of
+	// another drawable. Picking sees one cell per glyph, spaces included: its advance wide (to the
+	// next glyph's pen) and its line's slot high (from the descender up by the line pitch), within
+	// the text box; so a ligature answers its first character and a color glyph one index for all
+	// its layers.
+	std::size_t getCharacterIndex(const osgUtil::LineSegmentIntersector::Intersection& hit) const;
+
 	// osgText's text box in local units, aligned: the glyphs' ink boxes, the pen of each blank
 	// glyph and the alignment point (the origin).
 	const osg::BoundingBox& getTextBoundingBox() const { return _textBox; }
@@ -203,7 +290,8 @@ public:
 	// For SCREEN_COORDS, a cull traversal culls it and widens the near/far range with its box
 	// in that camera's placement.
 	void accept(osg::NodeVisitor& visitor) override;
-	// Triangles in object space through the placement that depends on no view.
+	// Two triangles per glyph cell (getCharacterIndex) in object space, through the placement
+	// that depends on no view: what intersectors pick.
 	void accept(osg::PrimitiveFunctor& functor) const override;
 	using ShapeDrawable::accept;
 
@@ -221,9 +309,21 @@ private:
 	slughorn::CompositeShape buildComposite();
 	slughorn::Color colorOf(std::size_t cluster) const;
 	double snapped(double x) const;
+	// Puts the backdrop's layers under the glyph layers of `composite`.
+	void addBackdrop(slughorn::CompositeShape& composite);
+	// Puts the draw mode's box, frame and cross under the layers of `composite` (and, without
+	// TEXT, removes those).
+	void addDecorations(slughorn::CompositeShape& composite);
 	// Recompiles when the layer count or the atlas changed, else rewrites the layers that differ.
 	void apply(slughorn::CompositeShape&& composite, bool newAtlas);
 	struct CameraView;
+
+	// Where picking finds a glyph (local units) and the byte index of its first character.
+	struct Cell {
+		osg::Vec2 min;
+		osg::Vec2 max;
+		std::size_t cluster;
+	};
 
 	// The placement for a camera, or without one the part that depends on no view.
 	osg::Matrix placement(const CameraView* view) const;
@@ -251,9 +351,17 @@ private:
 	float _maximumHeight = 0;
 	Font::Direction _direction = Font::Direction::Auto;
 	bool _kerning = true;
+	BackdropType _backdropType = NONE;
+	float _backdropHorizontalOffset = 0.07f;
+	float _backdropVerticalOffset = 0.07f;
+	osg::Vec4 _backdropColor{0, 0, 0, 1};
+	unsigned int _drawMode = TEXT;
+	float _boundingBoxMargin = 0;
+	osg::Vec4 _boundingBoxColor{0, 0, 0, 0.5f};
 	PixelAlign _pixelAlign;
 	std::vector<double> _lineAdvances;
 	osg::BoundingBox _textBox;
+	std::vector<Cell> _cells;
 };
 
 } // namespace osgSlug
