@@ -6,6 +6,7 @@
 #include <osgSlug/Text.hpp>
 #include <slughorn/composite_render.hpp>
 
+#include "../slughorn/expect_error.hpp"
 #include "gl_harness.hpp"
 
 namespace {
@@ -76,16 +77,6 @@ TEST_P(Fallback, CharactersTheFontLacksComeFromTheFirstFallbackThatHasThem) {
 
 INSTANTIATE_TEST_SUITE_P(Paths, Fallback, ::testing::Values(Path::SSBO, Path::GL3), [](const auto& info) { return std::string(pathName(info.param)); });
 
-template<typename F>
-void expectInvalid(F&& f, const std::string& fragment) {
-	try {
-		f();
-		ADD_FAILURE() << "no exception; expected one mentioning '" << fragment << "'";
-	} catch(const std::invalid_argument& e) {
-		EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-	}
-}
-
 TEST(FallbackErrors, BadFallbacksAreRefusedWithTheReason) {
 	Fonts fonts;
 	osg::ref_ptr<osgSlug::Atlas> other = new osgSlug::Atlas(512);
@@ -93,13 +84,13 @@ TEST(FallbackErrors, BadFallbacksAreRefusedWithTheReason) {
 	osg::ref_ptr<osgSlug::Font> sameOffset = new osgSlug::Font(SANS, fonts.atlas.get(), 0x110000);
 	osg::ref_ptr<osgSlug::Font> monoOffset = new osgSlug::Font(SANS, fonts.atlas.get());
 
-	expectInvalid([&] { fonts.mono->addFallback(nullptr); }, "null fallback");
-	expectInvalid([&] { fonts.mono->addFallback(fonts.mono.get()); }, "a font cannot be its own fallback");
-	expectInvalid([&] { fonts.mono->addFallback(elsewhere.get()); }, "draws into another atlas; fallbacks share the font's atlas");
-	expectInvalid([&] { fonts.mono->addFallback(fonts.sans.get()); }, "is already a fallback");
-	expectInvalid([&] { fonts.mono->addFallback(sameOffset.get()); }, "has the key offset 1114112 of fallback");
-	expectInvalid([&] { fonts.mono->addFallback(monoOffset.get()); }, "has this font's key offset 0");
-	expectInvalid([&] { fonts.sans->addFallback(fonts.mono.get()); }, "already falls back to this font");
+	slughorn::test::expectThrowsWith([&] { fonts.mono->addFallback(nullptr); }, "null fallback");
+	slughorn::test::expectThrowsWith([&] { fonts.mono->addFallback(fonts.mono.get()); }, "a font cannot be its own fallback");
+	slughorn::test::expectThrowsWith([&] { fonts.mono->addFallback(elsewhere.get()); }, "draws into another atlas; fallbacks share the font's atlas");
+	slughorn::test::expectThrowsWith([&] { fonts.mono->addFallback(fonts.sans.get()); }, "is already a fallback");
+	slughorn::test::expectThrowsWith([&] { fonts.mono->addFallback(sameOffset.get()); }, "has the key offset 1114112 of fallback");
+	slughorn::test::expectThrowsWith([&] { fonts.mono->addFallback(monoOffset.get()); }, "has this font's key offset 0");
+	slughorn::test::expectThrowsWith([&] { fonts.sans->addFallback(fonts.mono.get()); }, "already falls back to this font");
 	EXPECT_EQ(fonts.mono->getFallbacks().size(), 2u);
 }
 

@@ -6,11 +6,11 @@
 #include <random>
 #include <set>
 
-#include <ft2build.h>
-#include FT_FREETYPE_H
 #include <osgSlug/Text.hpp>
 #include <slughorn/composite_render.hpp>
+#include <slughorn/utf8.hpp>
 
+#include "../bench/measure/charmap_strings.hpp"
 #include "gl_harness.hpp"
 
 namespace {
@@ -126,65 +126,24 @@ TEST_P(OnDemand, AnAppendUploadsOnlyTheChangedRows) {
 
 INSTANTIATE_TEST_SUITE_P(Paths, OnDemand, ::testing::Values(Path::SSBO, Path::GL3), [](const auto& info) { return std::string(pathName(info.param)); });
 
-// Codepoints DejaVu Sans covers, from its charmap.
-std::vector<uint32_t> coveredCodepoints(std::size_t count) {
-	FT_Library library = nullptr;
-	FT_Face face = nullptr;
-	std::vector<uint32_t> codepoints;
-
-	EXPECT_EQ(FT_Init_FreeType(&library), 0);
-	EXPECT_EQ(FT_New_Face(library, SANS.c_str(), 0, &face), 0);
-
-	FT_UInt index = 0;
-
-	for(FT_ULong c = FT_Get_First_Char(face, &index); index != 0 && codepoints.size() < count; c = FT_Get_Next_Char(face, c, &index)) {
-		if(c > 32 && (c < 0x7F || c > 0x9F)) codepoints.push_back(uint32_t(c));
-	}
-
-	FT_Done_Face(face);
-	FT_Done_FreeType(library);
-
-	return codepoints;
-}
-
-std::string utf8Of(const std::vector<uint32_t>& codepoints) {
-	std::string s;
-
-	for(const uint32_t c : codepoints) {
-		const auto byte = [&](uint32_t b) { s.push_back(static_cast<char>(b)); };
-
-		if(c < 0x80) byte(c);
-		else if(c < 0x800) byte(0xC0 | c >> 6), byte(0x80 | (c & 0x3F));
-		else if(c < 0x10000) byte(0xE0 | c >> 12), byte(0x80 | (c >> 6 & 0x3F)), byte(0x80 | (c & 0x3F));
-		else byte(0xF0 | c >> 18), byte(0x80 | (c >> 12 & 0x3F)), byte(0x80 | (c >> 6 & 0x3F)), byte(0x80 | (c & 0x3F));
-	}
-
-	return s;
-}
-
 // Random strings over 3,000 codepoints: the atlas ends holding exactly the distinct glyphs they
 // shape to, and the uploads stay a small multiple of the final textures: rows are appended, and a
 // context that outgrows its spare rows uploads everything into half as many again (at most about
 // 3x in all), where uploading the textures whole on every change would be some 10x here.
 TEST(OnDemandStrings, RandomStringsLoadExactlyTheirGlyphs) {
-	const std::vector<uint32_t> covered = coveredCodepoints(3000);
+	const std::vector<uint32_t> covered = slughorn::bench::charmapCodepoints(SANS, 3000);
 	osg::ref_ptr<osgSlug::Font> font = emptyPackedFont(SANS);
 	osg::ref_ptr<osgSlug::Text> text = textOf(font.get(), Path::SSBO);
 	osg::ref_ptr<osg::Geode> geode = geodeOf(text.get());
 	std::mt19937 random(20261217);
-	std::uniform_int_distribution<std::size_t> pick(0, covered.size() - 1);
-	std::uniform_int_distribution<int> length(1, 12);
+	std::uniform_int_distribution<std::size_t> length(1, 12);
 	std::set<uint32_t> glyphs;
 	const int strings = 10000;
 
 	ASSERT_EQ(covered.size(), 3000u);
 
 	for(int i = 0; i < strings; i++) {
-		std::vector<uint32_t> codepoints(std::size_t(length(random)));
-
-		for(uint32_t& c : codepoints) c = covered[pick(random)];
-
-		const std::string s = utf8Of(codepoints);
+		const std::string s = slughorn::bench::randomString(covered, length(random), random);
 
 		text->setText(s);
 
@@ -233,7 +192,7 @@ private:
 // Under the threaded models the next frame's update (which grows the atlas) overlaps this frame's
 // draw (which uploads from it): the last frame still shows the last string, as the CPU draws it.
 TEST(OnDemandThreading, GrowingWhileDrawingUnderEachThreadingModel) {
-	const std::vector<uint32_t> covered = coveredCodepoints(600);
+	const std::vector<uint32_t> covered = slughorn::bench::charmapCodepoints(SANS, 600);
 
 	for(const auto model : {osgViewer::Viewer::SingleThreaded, osgViewer::Viewer::DrawThreadPerContext, osgViewer::Viewer::CullThreadPerCameraDrawThreadPerContext}) {
 		osg::ref_ptr<osgSlug::Font> font = emptyPackedFont(SANS);
@@ -241,7 +200,7 @@ TEST(OnDemandThreading, GrowingWhileDrawingUnderEachThreadingModel) {
 		std::vector<std::string> strings;
 
 		// Eight new glyphs per frame.
-		for(std::size_t i = 0; i + 8 <= covered.size(); i += 8) strings.push_back(utf8Of({covered.begin() + std::ptrdiff_t(i), covered.begin() + std::ptrdiff_t(i + 8)}));
+		for(std::size_t i = 0; i + 8 <= covered.size(); i += 8) strings.push_back(slughorn::encodeUtf8({covered.begin() + std::ptrdiff_t(i), covered.begin() + std::ptrdiff_t(i + 8)}).text);
 
 		osg::ref_ptr<CyclingText> cycling = new CyclingText(strings);
 		osgSlug::HeadlessRenderer renderer(FRAME.width, FRAME.height, 4.3);

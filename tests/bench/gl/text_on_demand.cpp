@@ -19,14 +19,13 @@
 #include <string>
 #include <vector>
 
-#include <ft2build.h>
-#include FT_FREETYPE_H
 #include <osg/Geode>
 #include <osgSlug/Font.hpp>
 #include <osgSlug/HeadlessRenderer.hpp>
 #include <osgSlug/Text.hpp>
 #include <osgText/Text>
 
+#include "../measure/charmap_strings.hpp"
 #include "../measure/machine.hpp"
 #include "../measure/timings.hpp"
 
@@ -38,57 +37,15 @@ const char* const FONT = SLUGHORN_DATA_DIR "/DejaVuSans.ttf";
 
 constexpr std::size_t CODEPOINTS = 3000;
 constexpr int BLOCKS = 3;
-constexpr int STRING_LENGTH = 24;
+constexpr std::size_t STRING_LENGTH = 24;
 constexpr float CHARACTER_SIZE = 20;
-
-// The first CODEPOINTS printable codepoints of the font's charmap.
-std::vector<uint32_t> coveredCodepoints() {
-	FT_Library library = nullptr;
-	FT_Face face = nullptr;
-	std::vector<uint32_t> codepoints;
-
-	if(FT_Init_FreeType(&library) || FT_New_Face(library, FONT, 0, &face)) throw std::runtime_error(std::string("cannot open ") + FONT);
-
-	FT_UInt index = 0;
-
-	for(FT_ULong c = FT_Get_First_Char(face, &index); index != 0 && codepoints.size() < CODEPOINTS; c = FT_Get_Next_Char(face, c, &index)) {
-		if(c > 32 && (c < 0x7F || c > 0x9F)) codepoints.push_back(uint32_t(c));
-	}
-
-	FT_Done_Face(face);
-	FT_Done_FreeType(library);
-
-	return codepoints;
-}
-
-std::string utf8Of(const std::vector<uint32_t>& codepoints) {
-	std::string s;
-
-	for(const uint32_t c : codepoints) {
-		const auto byte = [&](uint32_t b) { s.push_back(static_cast<char>(b)); };
-
-		if(c < 0x80) byte(c);
-		else if(c < 0x800) byte(0xC0 | c >> 6), byte(0x80 | (c & 0x3F));
-		else if(c < 0x10000) byte(0xE0 | c >> 12), byte(0x80 | (c >> 6 & 0x3F)), byte(0x80 | (c & 0x3F));
-		else byte(0xF0 | c >> 18), byte(0x80 | (c >> 12 & 0x3F)), byte(0x80 | (c >> 6 & 0x3F)), byte(0x80 | (c & 0x3F));
-	}
-
-	return s;
-}
 
 // `frames` random strings (the same for every row: one seed).
 std::vector<std::string> randomStrings(const std::vector<uint32_t>& covered, int frames) {
 	std::mt19937 random(20261217);
-	std::uniform_int_distribution<std::size_t> pick(0, covered.size() - 1);
 	std::vector<std::string> strings;
 
-	for(int i = 0; i < frames; i++) {
-		std::vector<uint32_t> codepoints(STRING_LENGTH);
-
-		for(uint32_t& c : codepoints) c = covered[pick(random)];
-
-		strings.push_back(utf8Of(codepoints));
-	}
+	for(int i = 0; i < frames; i++) strings.push_back(slughorn::bench::randomString(covered, STRING_LENGTH, random));
 
 	return strings;
 }
@@ -141,7 +98,7 @@ int main(int argc, char** argv) {
 	}
 
 	try {
-		const std::vector<uint32_t> covered = coveredCodepoints();
+		const std::vector<uint32_t> covered = slughorn::bench::charmapCodepoints(FONT, CODEPOINTS);
 		const std::vector<std::string> strings = randomStrings(covered, frames);
 		osgSlug::HeadlessRenderer renderer(size, size, 4.3);
 
@@ -195,7 +152,7 @@ int main(int argc, char** argv) {
 
 		std::printf("%s\n", slughorn::bench::describeMachine().c_str());
 		std::printf("GL: %s\n", renderer.context()->glRenderer().c_str());
-		std::printf("%d frames of a %d-character string over %zu codepoints, %dx%d, %zu frames per block; ms per frame, median [p10 .. p90]\n\n", frames,
+		std::printf("%d frames of a %zu-character string over %zu codepoints, %dx%d, %zu frames per block; ms per frame, median [p10 .. p90]\n\n", frames,
 			STRING_LENGTH, covered.size(), size, size, std::size_t(frames) / BLOCKS);
 		std::printf("%-6s %-28s %-28s %-28s %-10s %-10s\n", "block", "osgSlug on demand", "osgSlug preloaded", "osgText", "on demand", "on demand");
 		std::printf("%-6s %-28s %-28s %-28s %-10s %-10s\n", "", "", "", "", "/preload", "/osgText");
