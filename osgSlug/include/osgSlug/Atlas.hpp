@@ -8,8 +8,8 @@
 #include <atomic>
 #include <cstdint>
 #include <mutex>
+#include <vector>
 
-#include <osg/Array>
 #include <osg/Referenced>
 #include <osg/State>
 #include <osg/StateSet>
@@ -68,7 +68,7 @@ public:
 
 	osg::Texture2D* getCurveTexture() const;
 	osg::Texture2D* getBandTexture() const;
-	// One row per gradient (one row of zeros while there are none).
+	// One row per gradient (and spare rows, which nothing reads).
 	osg::Texture2D* getGradientTexture() const;
 
 	// Binds the shape records (SHAPE_RECORD_BYTES each, indexed by Shape::index) to shader
