@@ -66,8 +66,18 @@ std::string findFont(const std::string& name) {
 } // namespace
 
 osg::ref_ptr<Font> readFontFile(const std::string& name, unsigned int faceIndex) {
+	using FontKey = std::pair<std::string, unsigned int>;
 	static std::mutex mutex;
-	static std::map<std::pair<std::string, unsigned int>, osg::ref_ptr<Font>> fonts;
+	// By file (canonical path) and face; and by the name asked for, so a name found once is not
+	// searched for again (the system folders are walked through their subfolders).
+	static std::map<FontKey, osg::ref_ptr<Font>> fonts;
+	static std::map<FontKey, osg::ref_ptr<Font>> byName;
+
+	{
+		std::lock_guard<std::mutex> lock(mutex);
+
+		if(const auto it = byName.find({name, faceIndex}); it != byName.end()) return it->second;
+	}
 
 	const std::string path = findFont(name);
 
@@ -80,10 +90,10 @@ osg::ref_ptr<Font> readFontFile(const std::string& name, unsigned int faceIndex)
 
 	std::error_code error;
 	const std::filesystem::path canonical = std::filesystem::weakly_canonical(path, error);
-	const std::pair<std::string, unsigned int> key{error ? path : canonical.string(), faceIndex};
+	const FontKey key{error ? path : canonical.string(), faceIndex};
 	std::lock_guard<std::mutex> lock(mutex);
 
-	if(const auto it = fonts.find(key); it != fonts.end()) return it->second;
+	if(const auto it = fonts.find(key); it != fonts.end()) return byName[{name, faceIndex}] = it->second;
 
 	try {
 		osg::ref_ptr<Atlas> atlas = new Atlas;
@@ -91,6 +101,7 @@ osg::ref_ptr<Font> readFontFile(const std::string& name, unsigned int faceIndex)
 
 		atlas->packTextures();
 		fonts.emplace(key, font);
+		byName.emplace(FontKey{name, faceIndex}, font);
 
 		return font;
 	} catch(const std::exception& e) {

@@ -56,6 +56,9 @@ TEST(FontCache, FontsOnTheDataFilePathAreFound) {
 	osgDB::Registry::instance()->getDataFilePathList().pop_back();
 	ASSERT_TRUE(found);
 	EXPECT_NE(found->path().find("OnThePath.ttf"), std::string::npos);
+
+	// A name found is not searched for again: off the path now, it still gives its font.
+	EXPECT_EQ(osgSlug::readFontFile("OnThePath.ttf"), found);
 }
 
 TEST(FontCache, MissingFontsAreNamed) {

@@ -47,6 +47,14 @@ slughorn::GradientInfo twoStops(slughorn::slug_t x) {
 	return gradient;
 }
 
+Atlas::ShapeInfo unitSquare() {
+	Atlas::ShapeInfo square;
+
+	square.curves = slughorn::test::rectangle(0, 0, 1, 1);
+
+	return square;
+}
+
 // The bytes of `after` that `before` had: the same up to `builtBytes`, however the rest grew.
 void expectPrefixKept(const Atlas::TextureData& before, const Atlas::TextureData& after, std::size_t builtBytes) {
 	ASSERT_GE(after.bytes.size(), builtBytes);
@@ -140,9 +148,7 @@ TEST(AtlasGrowth, ARestoredAtlasGrowsAsIfBuiltInOneGo) {
 
 TEST(AtlasGrowth, BuildWithNothingAddedChangesNothing) {
 	Atlas atlas(64);
-	Atlas::ShapeInfo square;
-
-	square.curves = slughorn::test::rectangle(0, 0, 1, 1);
+	const Atlas::ShapeInfo square = unitSquare();
 	atlas.addShape("square", square);
 	atlas.build();
 
@@ -171,9 +177,7 @@ TEST(AtlasGrowth, BuildWithNothingAddedChangesNothing) {
 
 TEST(AtlasGrowth, UnbuiltShapesCannotBeRenderedOrWritten) {
 	Atlas atlas(64);
-	Atlas::ShapeInfo square;
-
-	square.curves = slughorn::test::rectangle(0, 0, 1, 1);
+	const Atlas::ShapeInfo square = unitSquare();
 	atlas.addShape("built", square);
 	atlas.build();
 	atlas.addShape("late", square);
@@ -229,9 +233,7 @@ TEST(AtlasGrowth, AFullAtlasNamesTheShapeAndKeepsWhatIsBuilt) {
 	expectPrefixKept(before.curveTexture, atlas.getCurveTextureData(), std::size_t(stats.curveTexels) * 16);
 	EXPECT_NO_THROW((void)slughorn::render::decode(atlas, Key('a')));
 
-	Atlas::ShapeInfo square;
-
-	square.curves = slughorn::test::rectangle(0, 0, 1, 1);
+	const Atlas::ShapeInfo square = unitSquare();
 	atlas.addShape("small", square);
 	EXPECT_NO_THROW(atlas.build());
 

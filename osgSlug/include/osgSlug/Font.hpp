@@ -140,7 +140,7 @@ private:
 // (DejaVuSans.ttf, DejaVuSansMono.ttf); else a file of that name in the system font folders
 // (/usr/share/fonts and its subfolders, /usr/local/share/fonts, ~/.fonts). Each file and face is
 // opened once: later calls return the same Font, on its own atlas, packed, so that every Text of
-// the font shares it. Null, with a warning naming what was looked for, when no such font opens.
+// the font shares it. A name found is not looked up again. Null, with a warning naming what was looked for, when no such font opens.
 osg::ref_ptr<Font> readFontFile(const std::string& name, unsigned int faceIndex = 0);
 
 // readFontFile("DejaVuSans.ttf"): what a Text draws with when no font is set (null, warned once,
