@@ -20,6 +20,8 @@ const uint SLUG_WIDTH_SHIFT = uint(OSGSLUG_WIDTH_SHIFT);
 //   data.z = bandMaxX | bandMaxY << 8 | cell table texel << 16 (0: none),
 //   data.w = flags | first band header texel << 8 | horizontal band count << 16
 //   (flag bit 0: X indirect, bit 1: Y indirect, bit 2: even-odd fill, bit 3: windings overlap)
+//   walk = (splitX, splitY, spanX, spanY): a sample below the split on an axis casts that
+//   axis' ray backwards, walking its list from the end (slughorn/ray_walk.hpp)
 // Code for a flag is compiled in only when some shape of the drawable has it (OSGSLUG_INDIRECT,
 // OSGSLUG_EVEN_ODD, OSGSLUG_OVERLAPS, and OSGSLUG_CELLS for cell tables).
 const uint SLUG_INDIRECT_X = 1u;
@@ -78,17 +80,6 @@ struct SlugRay {
 	vec4 side;
 	uint count;
 	float wgt;
-};
-
-// keep: false for a shape whose every region has winding 0 or one common +-1 (flag bit 3
-// clear), and for every shape when OSGSLUG_OVERLAPS is not defined (no shape of the atlas has
-// overlapping windings): each crossing then just adds its filtered part to `beyond`, and the
-// compiler drops the slots.
-struct SlugRays {
-	SlugRay x;
-	SlugRay y;
-	uint iters;
-	bool keep;
 };
 
 SlugRay slug_emptyRay() {
@@ -200,22 +191,6 @@ uint slug_verticalRoots(vec4 p12, vec2 p3, float ppu, out vec2 r) {
 	return solved ? code : 0u;
 }
 
-void slug_addHorizontal(inout SlugRays s, vec4 p12, vec2 p3, float ppu) {
-	vec2 r;
-	uint code = slug_horizontalRoots(p12, p3, ppu, r);
-
-	slug_addRoot(s.x, (code & 1u) != 0u, r.x, 1.0, s.keep);
-	slug_addRoot(s.x, code > 1u, r.y, -1.0, s.keep);
-}
-
-void slug_addVertical(inout SlugRays s, vec4 p12, vec2 p3, float ppu) {
-	vec2 r;
-	uint code = slug_verticalRoots(p12, p3, ppu, r);
-
-	slug_addRoot(s.y, (code & 1u) != 0u, r.x, -1.0, s.keep);
-	slug_addRoot(s.y, code > 1u, r.y, 1.0, s.keep);
-}
-
 float slug_filled(float winding, bool evenOdd) {
 	return evenOdd ? mod(abs(winding), 2.0) : min(abs(winding), 1.0);
 }
@@ -321,123 +296,92 @@ float slug_constantCell(vec2 local, vec2 ppu, vec4 bandXform, uvec4 data, SlugBa
 }
 #endif
 
+// One band list (count, texel) walked by a ray from `at`, shared, when `pair`, by two samples
+// `offset` either side of it along the ray (each crossing is placed for both; else only `before`
+// gets it, at offset 0). `horizontal` picks the ray: toward +x (+y) from the list's first curve,
+// or with `back` toward -x (-y) from its last, which is the forward ray of the mirrored outline:
+// positions and winding changes negate. A forward walk stops at the first curve behind both
+// samples' windows (the lists are sorted by descending reach); a backward one at the first whose
+// reach less `span` is ahead of them (every curve before it starts ahead too).
+// keep: false for a shape whose every region has winding 0 or one common +-1 (flag bit 3
+// clear), and for every shape when OSGSLUG_OVERLAPS is not defined: each crossing then just adds
+// its filtered part to `beyond`, and the compiler drops the slots.
+void slug_walkList(vec2 at, float ppu, float offset, bool pair, bool horizontal, bool back, float span, uint base, uint curveBase, uvec2 list, bool keep,
+	inout SlugRay before, inout SlugRay after, inout uint iters) {
+	float dir = back ? -1.0 : 1.0;
+	// A horizontal ray's first root rises (+1), a vertical one's falls (-1).
+	float first = horizontal ? dir : -dir;
+	float window = 0.5 + offset;
+
+	// One loop over the curves, each fetching its reference (four share a texel, which stays in
+	// cache): fewer instructions on llvmpipe than a loop over texels with an inner one over
+	// their four references, whose partly used last texel a backward walk meets first.
+	for(uint i = 0u; i < list.x; i++) {
+		uint entry = back ? list.x - 1u - i : i;
+		uint ref = slug_component(slug_bandTexel(base, list.y + entry / 4u), entry & 3u);
+		vec4 p12 = slug_curveTexel(curveBase, ref) - vec4(at, at);
+		vec2 p3 = slug_curveTexel(curveBase, ref + 1u).xy - at;
+		float reach = horizontal ? max(max(p12.x, p12.z), p3.x) : max(max(p12.y, p12.w), p3.y);
+
+		if(back ? (reach - span) * ppu > window : reach * ppu < -window) break;
+
+		vec2 r;
+		uint code = horizontal ? slug_horizontalRoots(p12, p3, ppu, r) : slug_verticalRoots(p12, p3, ppu, r);
+
+		slug_addRoot(before, (code & 1u) != 0u, (r.x + offset) * dir, first, keep);
+		slug_addRoot(before, code > 1u, (r.y + offset) * dir, -first, keep);
+
+		if(pair) {
+			slug_addRoot(after, (code & 1u) != 0u, (r.x - offset) * dir, first, keep);
+			slug_addRoot(after, code > 1u, (r.y - offset) * dir, -first, keep);
+		}
+
+		iters++;
+	}
+}
+
 // Coverage at a shape-local point; ppu = pixels per local unit along x (horizontal ray) and y.
-float slug_coverage(vec2 local, vec2 ppu, vec4 bandXform, uvec4 data, out uint iters) {
+float slug_coverage(vec2 local, vec2 ppu, vec4 bandXform, uvec4 data, vec4 walk, out uint iters) {
 	SlugBands b = slug_findBands(local, bandXform, data);
+
+	iters = 0u;
 
 #ifdef OSGSLUG_CELLS
 	float cellCoverage = slug_constantCell(local, ppu, bandXform, data, b);
 
-	if(cellCoverage >= 0.0) {
-		iters = 0u;
-		return cellCoverage;
-	}
+	if(cellCoverage >= 0.0) return cellCoverage;
 #endif
 
 #ifdef OSGSLUG_OVERLAPS
-	SlugRays s = SlugRays(slug_emptyRay(), slug_emptyRay(), 0u, (data.w & SLUG_OVERLAPS) != 0u);
+	bool keep = (data.w & SLUG_OVERLAPS) != 0u;
 #else
-	SlugRays s = SlugRays(slug_emptyRay(), slug_emptyRay(), 0u, false);
+	bool keep = false;
 #endif
-	uint base = data.x;
-	uint curveBase = data.y;
-
-	uvec2 h = slug_bandHeader(base, b.headerBase, b.bandY);
-
-	// Four curve references per band texel: fetch each texel once.
-	for(uint i = 0u; i < h.x; i += 4u) {
-		uvec4 refs = slug_bandTexel(base, h.y + i / 4u);
-		bool behind = false;
-
-		for(uint k = 0u; k < 4u && i + k < h.x; k++) {
-			vec4 p12 = slug_curveTexel(curveBase, refs[k]) - vec4(local, local);
-			vec2 p3 = slug_curveTexel(curveBase, refs[k] + 1u).xy - local;
-
-			behind = max(max(p12.x, p12.z), p3.x) * ppu.x < -0.5;
-
-			if(behind) break;
-
-			slug_addHorizontal(s, p12, p3, ppu.x);
-			s.iters++;
-		}
-
-		if(behind) break;
-	}
-
-	uvec2 v = slug_bandHeader(base, b.headerBase, b.bandsY + b.bandX);
-
-	for(uint i = 0u; i < v.x; i += 4u) {
-		uvec4 refs = slug_bandTexel(base, v.y + i / 4u);
-		bool behind = false;
-
-		for(uint k = 0u; k < 4u && i + k < v.x; k++) {
-			vec4 p12 = slug_curveTexel(curveBase, refs[k]) - vec4(local, local);
-			vec2 p3 = slug_curveTexel(curveBase, refs[k] + 1u).xy - local;
-
-			behind = max(max(p12.y, p12.w), p3.y) * ppu.y < -0.5;
-
-			if(behind) break;
-
-			slug_addVertical(s, p12, p3, ppu.y);
-			s.iters++;
-		}
-
-		if(behind) break;
-	}
-
-	iters = s.iters;
-
 #ifdef OSGSLUG_EVEN_ODD
 	bool evenOdd = (data.w & SLUG_EVEN_ODD) != 0u;
 #else
 	bool evenOdd = false;
 #endif
 
-	return slug_combine(slug_rayCoverage(s.x, evenOdd), slug_rayCoverage(s.y, evenOdd), s.x, s.y);
+	SlugRay x = slug_emptyRay();
+	SlugRay y = slug_emptyRay();
+	SlugRay unused = slug_emptyRay();
+
+	slug_walkList(local, ppu.x, 0.0, false, true, local.x < walk.x, walk.z, data.x, data.y, slug_bandHeader(data.x, b.headerBase, b.bandY), keep, x, unused, iters);
+	slug_walkList(local, ppu.y, 0.0, false, false, local.y < walk.y, walk.w, data.x, data.y, slug_bandHeader(data.x, b.headerBase, b.bandsY + b.bandX), keep, y,
+		unused, iters);
+
+	return slug_combine(slug_rayCoverage(x, evenOdd), slug_rayCoverage(y, evenOdd), x, y);
 }
 
 #ifdef OSGSLUG_TEXT
-// One band list walked by a ray from `at` shared by two samples half a filter unit either side of
-// it along the ray (ppu2: filter units, half pixels, per local unit): each crossing is placed
-// for both. `horizontal` picks the ray (towards +x, else +y).
-void slug_sharedRay(vec2 at, float ppu2, bool horizontal, uint base, uint curveBase, uvec2 list, bool keep, inout SlugRay before,
-	inout SlugRay after, inout uint iters) {
-	for(uint i = 0u; i < list.x; i += 4u) {
-		uvec4 refs = slug_bandTexel(base, list.y + i / 4u);
-		bool behind = false;
-
-		for(uint k = 0u; k < 4u && i + k < list.x; k++) {
-			vec4 p12 = slug_curveTexel(curveBase, refs[k]) - vec4(at, at);
-			vec2 p3 = slug_curveTexel(curveBase, refs[k] + 1u).xy - at;
-
-			// Behind the window of the sample before `at` too.
-			behind = (horizontal ? max(max(p12.x, p12.z), p3.x) : max(max(p12.y, p12.w), p3.y)) * ppu2 < -1.0;
-
-			if(behind) break;
-
-			vec2 r;
-			uint code = horizontal ? slug_horizontalRoots(p12, p3, ppu2, r) : slug_verticalRoots(p12, p3, ppu2, r);
-			// A horizontal ray's first root rises (+1), a vertical one's falls (-1).
-			float first = horizontal ? 1.0 : -1.0;
-
-			slug_addRoot(before, (code & 1u) != 0u, r.x + 0.5, first, keep);
-			slug_addRoot(after, (code & 1u) != 0u, r.x - 0.5, first, keep);
-			slug_addRoot(before, code > 1u, r.y + 0.5, -first, keep);
-			slug_addRoot(after, code > 1u, r.y - 0.5, -first, keep);
-
-			iters++;
-		}
-
-		if(behind) break;
-	}
-}
-
 // Text mode's four samples: a 2 x 2 grid a quarter pixel from `local` along the local axes,
 // each filtered over half a pixel, so together they integrate the pixel more closely than one
 // sample. The two samples of a row share its horizontal ray (one band list, one root solve per
-// curve, the crossing placed for each) and the two of a column its vertical ray: the four cost
-// about two plain samples' curve work. Returns their mean coverage.
-float slug_textGridCoverage(vec2 local, vec2 ppu, vec4 bandXform, uvec4 data, out uint iters) {
+// curve, the crossing placed for each, half a filter unit, a quarter pixel, either side) and the
+// two of a column its vertical ray: the four cost about two plain samples' curve work. Returns
+// their mean coverage.
+float slug_textGridCoverage(vec2 local, vec2 ppu, vec4 bandXform, uvec4 data, vec4 walk, out uint iters) {
 	SlugBands b = slug_findBands(local, bandXform, data);
 
 	iters = 0u;
@@ -462,6 +406,7 @@ float slug_textGridCoverage(vec2 local, vec2 ppu, vec4 bandXform, uvec4 data, ou
 
 	uint base = data.x;
 	uint curveBase = data.y;
+	// Filter units (half pixels) per local unit.
 	vec2 ppu2 = ppu * 2.0;
 	vec2 quarter = 0.25 / ppu;
 	vec2 below = vec2(local.x, local.y - quarter.y);
@@ -480,15 +425,17 @@ float slug_textGridCoverage(vec2 local, vec2 ppu, vec4 bandXform, uvec4 data, ou
 	SlugRay leftAbove = slug_emptyRay();
 	SlugRay rightBelow = slug_emptyRay();
 	SlugRay rightAbove = slug_emptyRay();
+	bool backX = local.x < walk.x;
+	bool backY = local.y < walk.y;
 
-	slug_sharedRay(below, ppu2.x, true, base, curveBase,
+	slug_walkList(below, ppu2.x, 0.5, true, true, backX, walk.z, base, curveBase,
 		slug_bandHeader(base, b.headerBase, slug_bandIndex(below.y, bandXform.y, bandXform.w, maxY, SLUG_INDIRECT_Y, data, 0u)), keep, belowLeft, belowRight, iters);
-	slug_sharedRay(above, ppu2.x, true, base, curveBase,
+	slug_walkList(above, ppu2.x, 0.5, true, true, backX, walk.z, base, curveBase,
 		slug_bandHeader(base, b.headerBase, slug_bandIndex(above.y, bandXform.y, bandXform.w, maxY, SLUG_INDIRECT_Y, data, 0u)), keep, aboveLeft, aboveRight, iters);
-	slug_sharedRay(left, ppu2.y, false, base, curveBase,
+	slug_walkList(left, ppu2.y, 0.5, true, false, backY, walk.w, base, curveBase,
 		slug_bandHeader(base, b.headerBase, b.bandsY + slug_bandIndex(left.x, bandXform.x, bandXform.z, maxX, SLUG_INDIRECT_X, data, b.tableX)), keep, leftBelow,
 		leftAbove, iters);
-	slug_sharedRay(right, ppu2.y, false, base, curveBase,
+	slug_walkList(right, ppu2.y, 0.5, true, false, backY, walk.w, base, curveBase,
 		slug_bandHeader(base, b.headerBase, b.bandsY + slug_bandIndex(right.x, bandXform.x, bandXform.z, maxX, SLUG_INDIRECT_X, data, b.tableX)), keep, rightBelow,
 		rightAbove, iters);
 

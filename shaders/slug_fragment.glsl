@@ -4,6 +4,7 @@
 flat in vec4 v_color;          // straight RGBA
 flat in vec4 v_bandXform;
 flat in uvec4 v_shapeData;
+flat in vec4 v_walk;           // (splitX, splitY, spanX, spanY): slug_walkList
 in vec2 v_local;               // shape-local coordinate
 #ifdef OSGSLUG_GRADIENTS
 flat in vec4 v_gradientMeta;   // (gradientId, translation x, y, kind: see slug_gradientT)
@@ -59,7 +60,7 @@ uniform float osgSlug_gamma;
 // Text mode: four samples per pixel (or piece of one; slug_textGridCoverage), then stem
 // darkening (thickens partially covered edges: c + c (1 - c) / 2) and the gamma exponent.
 float slug_textCoverage(vec2 local, vec2 ppu, out uint iters) {
-	float c = slug_textGridCoverage(local, ppu, v_bandXform, v_shapeData, iters);
+	float c = slug_textGridCoverage(local, ppu, v_bandXform, v_shapeData, v_walk, iters);
 
 	if(osgSlug_stemDarken) c = c + c * (1.0 - c) * 0.5;
 
@@ -105,7 +106,7 @@ float slug_footprintCoverage(vec2 local, vec2 stepX, vec2 stepY, out uint iters)
 #ifdef OSGSLUG_TEXT
 		sum += slug_textCoverage(at, ppu, n);
 #else
-		sum += slug_coverage(at, ppu, v_bandXform, v_shapeData, n);
+		sum += slug_coverage(at, ppu, v_bandXform, v_shapeData, v_walk, n);
 #endif
 		iters += n;
 	}
@@ -154,7 +155,7 @@ void main() {
 #elif defined(OSGSLUG_TEXT)
 	float coverage = slug_textCoverage(v_local, ppu, iters);
 #else
-	float coverage = slug_coverage(v_local, ppu, v_bandXform, v_shapeData, iters);
+	float coverage = slug_coverage(v_local, ppu, v_bandXform, v_shapeData, v_walk, iters);
 #endif
 
 #ifdef OSGSLUG_GRADIENTS

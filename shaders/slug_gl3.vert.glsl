@@ -10,6 +10,7 @@ layout(location = 5) in vec4 a_effectData;     // (effectId, 0, em-to-object sca
 layout(location = 6) in vec4 a_gradientMeta;
 layout(location = 7) in vec4 a_gradientXform;
 layout(location = 8) in vec4 a_frame;          // (frameX, frameY, frameSize, 0) in em
+layout(location = 11) in vec4 a_walk;          // (splitX, splitY, spanX, spanY); 9 and 10 are a displaced mesh's tangents
 
 void main() {
 	v_color = a_color;
@@ -19,6 +20,7 @@ void main() {
 #endif
 	v_bandXform = a_bandXform;
 	v_shapeData = a_shapeData;
+	v_walk = a_walk;
 
 	slug_emitVertex(a_position.xyz, a_emCoord.xy, a_emCoord.zw, a_effectData.z * a_frame.z, a_effectData.xw, a_frame.xyz, a_effectData.z, uint(a_position.w));
 }

@@ -7,6 +7,7 @@ struct SlugShape {
 	vec4 bandXform;
 	uvec4 data;
 	vec4 frame;  // (frameX, frameY, frameSize, 0) in em
+	vec4 walk;   // (splitX, splitY, spanX, spanY): slug_walkList
 };
 
 layout(std430, binding = 0) readonly buffer SlugShapeBuffer {
@@ -32,6 +33,7 @@ void main() {
 #endif
 	v_bandXform = shape.bandXform;
 	v_shapeData = shape.data;
+	v_walk = shape.walk;
 
 	slug_emitVertex(a_position.xyz, a_emCoord.xy, a_emCoord.zw, effectData.z * shape.frame.z, effectData.xw, shape.frame.xyz, effectData.z, layer);
 }

@@ -14,6 +14,7 @@ layout(location = 10) in vec3 a_tangentY;
 flat out vec4 v_color;
 flat out vec4 v_bandXform;
 flat out uvec4 v_shapeData;
+flat out vec4 v_walk;
 out vec2 v_local;
 #ifdef OSGSLUG_GRADIENTS
 flat out vec4 v_gradientMeta;

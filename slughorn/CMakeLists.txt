@@ -25,7 +25,8 @@ set(SLUGHORN_BANDS_SOURCES
   src/bands/band_builder.cpp
   src/bands/band_cells.cpp
   src/bands/band_count.cpp
-  src/bands/band_splits.cpp)
+  src/bands/band_splits.cpp
+  src/bands/ray_walk.cpp)
 set(SLUGHORN_RENDER_SOURCES
   src/render/composite_render.cpp
   src/render/exact_coverage.cpp

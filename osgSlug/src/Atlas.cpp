@@ -31,7 +31,7 @@ void Atlas::packTextures() {
 		_shapeRecords.reserve(shapes().size() * records::SHAPE_UINTS);
 
 		for(std::size_t s = _shapeRecords.size() / records::SHAPE_UINTS; s < shapes().size(); s++)
-			records::appendShape(_shapeRecords, shapes()[s], getBandTextureData());
+			records::appendShape(_shapeRecords, shapes()[s], *this);
 
 		_revision.fetch_add(1, std::memory_order_release);
 	}

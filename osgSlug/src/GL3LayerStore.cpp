@@ -6,7 +6,7 @@ namespace osgSlug {
 namespace {
 
 // Vertex attribute locations of slug_gl3.vert.glsl; 0, 1 and the tangents are the drawable's.
-enum Attribute : unsigned int { COLOR = 2, BAND_XFORM, SHAPE_DATA, EFFECT_DATA, GRADIENT_META, GRADIENT_XFORM, FRAME };
+enum Attribute : unsigned int { COLOR = 2, BAND_XFORM, SHAPE_DATA, EFFECT_DATA, GRADIENT_META, GRADIENT_XFORM, FRAME, WALK = 11 };
 
 // The drawable's own arrays, which this store's geometry draws too.
 constexpr unsigned int SHARED_ATTRIBUTES[] = {0, 1, 9, 10};
@@ -35,6 +35,7 @@ void GL3LayerStore::resize(Atlas&, const osg::Geometry& mesh, std::size_t layers
 	_gradientMeta = new osg::Vec4Array(vertices);
 	_gradientXforms = new osg::Vec4Array(vertices);
 	_frames = new osg::Vec4Array(vertices);
+	_walks = new osg::Vec4Array(vertices);
 	// Integer attribute: glVertexAttribIPointer, not converted to float.
 	_shapeData->setPreserveDataType(true);
 
@@ -45,6 +46,7 @@ void GL3LayerStore::resize(Atlas&, const osg::Geometry& mesh, std::size_t layers
 	_geometry->setVertexAttribArray(GRADIENT_META, _gradientMeta.get(), osg::Array::BIND_PER_VERTEX);
 	_geometry->setVertexAttribArray(GRADIENT_XFORM, _gradientXforms.get(), osg::Array::BIND_PER_VERTEX);
 	_geometry->setVertexAttribArray(FRAME, _frames.get(), osg::Array::BIND_PER_VERTEX);
+	_geometry->setVertexAttribArray(WALK, _walks.get(), osg::Array::BIND_PER_VERTEX);
 }
 
 void GL3LayerStore::write(std::size_t layer, const LayerRecord& record, const records::ShapeRecord& s) {
@@ -61,6 +63,7 @@ void GL3LayerStore::write(std::size_t layer, const LayerRecord& record, const re
 		(*_gradientMeta)[at] = record.gradientMeta;
 		(*_gradientXforms)[at] = record.gradientXform;
 		(*_frames)[at] = s.frame;
+		(*_walks)[at] = s.walk;
 	}
 }
 
@@ -72,7 +75,7 @@ void GL3LayerStore::dirty(std::size_t) {
 void GL3LayerStore::dirtyAll() {
 	for(osg::Array* array : {static_cast<osg::Array*>(_colors.get()), static_cast<osg::Array*>(_bandXforms.get()), static_cast<osg::Array*>(_shapeData.get()),
 		    static_cast<osg::Array*>(_effectData.get()), static_cast<osg::Array*>(_gradientMeta.get()), static_cast<osg::Array*>(_gradientXforms.get()),
-		    static_cast<osg::Array*>(_frames.get())})
+		    static_cast<osg::Array*>(_frames.get()), static_cast<osg::Array*>(_walks.get())})
 		array->dirty();
 }
 

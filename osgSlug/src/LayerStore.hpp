@@ -78,6 +78,7 @@ private:
 	osg::ref_ptr<osg::Vec4Array> _gradientMeta;
 	osg::ref_ptr<osg::Vec4Array> _gradientXforms;
 	osg::ref_ptr<osg::Vec4Array> _frames;
+	osg::ref_ptr<osg::Vec4Array> _walks;
 };
 
 } // namespace osgSlug

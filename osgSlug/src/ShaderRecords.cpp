@@ -5,8 +5,13 @@
 #include <string>
 
 #include <slughorn/detail/texture_layout.hpp>
+#include <slughorn/ray_walk.hpp>
+
+#include "osgSlug/Atlas.hpp"
 
 namespace osgSlug::records {
+
+static_assert(SHAPE_UINTS * sizeof(uint32_t) == Atlas::SHAPE_RECORD_BYTES, "the shape buffer's record size");
 
 namespace {
 
@@ -21,7 +26,8 @@ uint32_t bandValue(const slughorn::Atlas::TextureData& bands, std::size_t texel,
 
 } // namespace
 
-ShapeRecord shapeRecord(const slughorn::Shape& shape, const slughorn::Atlas::TextureData& bandTexture) {
+ShapeRecord shapeRecord(const slughorn::Shape& shape, const slughorn::Atlas& atlas) {
+	const slughorn::Atlas::TextureData& bandTexture = atlas.getBandTextureData();
 	const uint32_t bandBase = shape.bandTexY * bandTexture.width + shape.bandTexX;
 	// An indirect axis' band count is its table's last slot + 1; the Y table comes first.
 	const uint32_t tableX = shape.bandIndirectY ? slughorn::layout::INDIRECTION_TEXELS : 0u;
@@ -37,18 +43,21 @@ ShapeRecord shapeRecord(const slughorn::Shape& shape, const slughorn::Atlas::Tex
 	const uint32_t flags = (shape.bandIndirectX ? FLAG_INDIRECT_X : 0u) | (shape.bandIndirectY ? FLAG_INDIRECT_Y : 0u) |
 		(shape.fillRule == slughorn::FillRule::EvenOdd ? FLAG_EVEN_ODD : 0u) | (shape.windingOverlaps ? FLAG_OVERLAPS : 0u);
 
+	const slughorn::RayWalk walk = slughorn::rayWalk(shape, atlas.getCurveTextureData(), bandTexture);
+
 	return {
 		osg::Vec4(shape.bandScaleX, shape.bandScaleY, shape.bandOffsetX, shape.bandOffsetY),
 		osg::Vec4ui(bandBase, shape.curveTexY * bandTexture.width + shape.curveTexX, shape.bandMaxX | shape.bandMaxY << 8 | cellBase << 16, flags | headerBase << 8 | bandsY << 16),
-		osg::Vec4(shape.frameX, shape.frameY, shape.frameSize, 0.0f)};
+		osg::Vec4(shape.frameX, shape.frameY, shape.frameSize, 0.0f), osg::Vec4(walk.splitX, walk.splitY, walk.spanX, walk.spanY)};
 }
 
-void appendShape(std::vector<uint32_t>& buffer, const slughorn::Shape& shape, const slughorn::Atlas::TextureData& bandTexture) {
-	const ShapeRecord r = shapeRecord(shape, bandTexture);
+void appendShape(std::vector<uint32_t>& buffer, const slughorn::Shape& shape, const slughorn::Atlas& atlas) {
+	const ShapeRecord r = shapeRecord(shape, atlas);
 
 	for(int i = 0; i < 4; i++) buffer.push_back(std::bit_cast<uint32_t>(r.bandXform[i]));
 	for(int i = 0; i < 4; i++) buffer.push_back(r.data[i]);
 	for(int i = 0; i < 4; i++) buffer.push_back(std::bit_cast<uint32_t>(r.frame[i]));
+	for(int i = 0; i < 4; i++) buffer.push_back(std::bit_cast<uint32_t>(r.walk[i]));
 }
 
 LayerRecord layerRecord(const slughorn::Atlas& atlas, const slughorn::Layer& layer, const slughorn::Shape& shape) {

@@ -16,8 +16,9 @@
 
 namespace osgSlug::records {
 
-// uints per shape record: bandXform (4 floats as bits), data (4 uints), frame (4 floats).
-inline constexpr std::size_t SHAPE_UINTS = 12;
+// uints per shape record: bandXform (4 floats as bits), data (4 uints), frame and walk (4 floats
+// each).
+inline constexpr std::size_t SHAPE_UINTS = 16;
 
 // slug_coverage.glsl's flag bits and gradient kinds of slug_fragment.glsl.
 inline constexpr uint32_t FLAG_INDIRECT_X = 1;
@@ -31,12 +32,14 @@ struct ShapeRecord {
 	osg::Vec4 bandXform;
 	osg::Vec4ui data;
 	osg::Vec4 frame;
+	osg::Vec4 walk;  // slughorn::RayWalk: (splitX, splitY, spanX, spanY)
 };
 
-ShapeRecord shapeRecord(const slughorn::Shape& shape, const slughorn::Atlas::TextureData& bandTexture);
+// The record of a built shape of `atlas`.
+ShapeRecord shapeRecord(const slughorn::Shape& shape, const slughorn::Atlas& atlas);
 
 // Appends the shape's record as SHAPE_UINTS uints (what the SSBO path's shape buffer holds).
-void appendShape(std::vector<uint32_t>& buffer, const slughorn::Shape& shape, const slughorn::Atlas::TextureData& bandTexture);
+void appendShape(std::vector<uint32_t>& buffer, const slughorn::Shape& shape, const slughorn::Atlas& atlas);
 
 // Throws std::out_of_range naming the layer's key when its gradient id is not in the atlas.
 LayerRecord layerRecord(const slughorn::Atlas& atlas, const slughorn::Layer& layer, const slughorn::Shape& shape);

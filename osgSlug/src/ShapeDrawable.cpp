@@ -166,7 +166,7 @@ void ShapeDrawable::takeShape(std::size_t i) {
 	const slughorn::Shape* shape = found && found->index < _atlas->builtShapeCount() ? found : nullptr;
 
 	_shapeIndices[i] = shape ? shape->index : shaders::NO_SHAPE;
-	_shapeRecords[i] = shape ? records::shapeRecord(*shape, _atlas->getBandTextureData()) : records::ShapeRecord{};
+	_shapeRecords[i] = shape ? records::shapeRecord(*shape, *_atlas) : records::ShapeRecord{};
 }
 
 LayerRecord ShapeDrawable::recordOf(std::size_t i) const {

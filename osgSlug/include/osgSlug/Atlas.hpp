@@ -31,8 +31,8 @@ public:
 	// Shader storage binding of the shape buffer (the layer buffer is binding 1).
 	static constexpr unsigned int SHAPE_BUFFER_BINDING = 0;
 
-	// Bytes per shape in the shape buffer: bandXform, shapeData, frame (3 x 16).
-	static constexpr unsigned int SHAPE_RECORD_BYTES = 48;
+	// Bytes per shape in the shape buffer: bandXform, shapeData, frame, walk (4 x 16).
+	static constexpr unsigned int SHAPE_RECORD_BYTES = 64;
 
 	explicit Atlas(uint32_t width = 512);
 

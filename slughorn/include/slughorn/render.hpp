@@ -7,6 +7,7 @@
 #include "curve.hpp"
 #include "grid_frame.hpp"
 #include "key.hpp"
+#include "ray_walk.hpp"
 #include "scalar.hpp"
 #include "shape.hpp"
 
@@ -45,6 +46,9 @@ public:
 
 	// The curves referenced by the band lists, in shape-local units (what the GPU evaluates).
 	const Curves& curves() const noexcept { return _curves; }
+
+	// Which way its rays walk the band lists (from those curves).
+	const RayWalk& walk() const noexcept { return _walk; }
 
 	// Coverage at em-space (x, y), evaluating every curve (the reference path).
 	Sample renderSample(slug_t x, slug_t y, slug_t pixelsPerEm = DEFAULT_PIXELS_PER_EM) const;
@@ -105,6 +109,7 @@ private:
 	uint32_t _bandsY = 1;            // horizontal bands
 	uint32_t _tableX = 0;            // texel of the X indirection table
 	uint32_t _cellBase = 0;          // texel of the cell table, 0 when there is none
+	RayWalk _walk;
 };
 
 // The sampler for `key` of a built atlas; throws std::out_of_range for an unknown key and

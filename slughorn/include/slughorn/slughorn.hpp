@@ -14,6 +14,7 @@
 #include "log.hpp"
 #include "matrix.hpp"
 #include "quad.hpp"
+#include "ray_walk.hpp"
 #include "scalar.hpp"
 #include "shape.hpp"
 #include "transform.hpp"

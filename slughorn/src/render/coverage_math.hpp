@@ -188,38 +188,52 @@ inline void addCurve(Ray& ray, const Across& q, float p1, float p2, float p3, fl
 	if(q.code > 1u) addCrossing(ray, r.y, -side, keep);
 }
 
-// Adds one curve to the horizontal ray (toward +x): q across it, x1, x2, x3 along it (relative
-// to the sample), roots as for addCurve().
+// Adds one curve to the horizontal ray (toward +x, or with `back` toward -x): q across it, x1,
+// x2, x3 along it (relative to the sample), roots as for addCurve(). The ray toward -x is the one
+// toward +x of the mirrored outline: positions and winding changes negate (exactly; the shader
+// negates the solved positions, which gives the same bits).
 template <class Roots>
-inline void addHorizontal(RayState& s, const Across& q, float x1, float x2, float x3, float ppu, Roots roots) {
-	addCurve(s.x, q, x1, x2, x3, ppu, 1.0f, s.keep, roots);
+inline void addHorizontal(RayState& s, const Across& q, float x1, float x2, float x3, float ppu, bool back, Roots roots) {
+	if(back) addCurve(s.x, q, -x1, -x2, -x3, ppu, -1.0f, s.keep, roots);
+
+	else addCurve(s.x, q, x1, x2, x3, ppu, 1.0f, s.keep, roots);
 }
 
-// Adds one curve to the horizontal ray (toward +x) of a sample at the origin: p12 = (p1, p2),
-// p3, all relative to the sample, in local units; ppu = pixels per local unit along x.
-inline void addHorizontal(RayState& s, vec4 p12, vec2 p3, float ppu) {
+// Adds one curve to the horizontal ray of a sample at the origin: p12 = (p1, p2), p3, all
+// relative to the sample, in local units; ppu = pixels per local unit along x.
+inline void addHorizontal(RayState& s, vec4 p12, vec2 p3, float ppu, bool back) {
 	const Across q = across(p12.y, p12.w, p3.y);
 
-	addHorizontal(s, q, p12.x, p12.z, p3.x, ppu, [&](vec2& t) { return solveRoots(q.a, q.b, q.c, q.code, t); });
+	addHorizontal(s, q, p12.x, p12.z, p3.x, ppu, back, [&](vec2& t) { return solveRoots(q.a, q.b, q.c, q.code, t); });
 }
 
-// The vertical ray (toward +y): the same with the axes swapped and the opposite sign, so both
-// rays agree on the winding's sign.
+// The vertical ray (toward +y, or -y): the same with the axes swapped and the opposite sign, so
+// both rays agree on the winding's sign.
 template <class Roots>
-inline void addVertical(RayState& s, const Across& q, float y1, float y2, float y3, float ppu, Roots roots) {
-	addCurve(s.y, q, y1, y2, y3, ppu, -1.0f, s.keep, roots);
+inline void addVertical(RayState& s, const Across& q, float y1, float y2, float y3, float ppu, bool back, Roots roots) {
+	if(back) addCurve(s.y, q, -y1, -y2, -y3, ppu, 1.0f, s.keep, roots);
+
+	else addCurve(s.y, q, y1, y2, y3, ppu, -1.0f, s.keep, roots);
 }
 
-inline void addVertical(RayState& s, vec4 p12, vec2 p3, float ppu) {
+inline void addVertical(RayState& s, vec4 p12, vec2 p3, float ppu, bool back) {
 	const Across q = across(p12.x, p12.z, p3.x);
 
-	addVertical(s, q, p12.y, p12.w, p3.y, ppu, [&](vec2& t) { return solveRoots(q.a, q.b, q.c, q.code, t); });
+	addVertical(s, q, p12.y, p12.w, p3.y, ppu, back, [&](vec2& t) { return solveRoots(q.a, q.b, q.c, q.code, t); });
 }
 
 // True when a curve (relative to the sample) lies entirely more than half a pixel behind the
 // ray along `along`: with lists sorted by descending maximum, every later curve does too.
 inline bool behindRay(float maxAlong, float ppu) {
 	return maxAlong * ppu < -0.5f;
+}
+
+// The same for a ray cast backwards, walking the list from its end (RayWalk): true when the
+// curve's maximum less `span` (the longest curve extent along the axis) lies more than half a
+// pixel ahead of the sample, so that it and every curve before it in the list start ahead of
+// the pixel.
+inline bool aheadOfRay(float maxAlong, float span, float ppu) {
+	return (maxAlong - span) * ppu > 0.5f;
 }
 
 // Whether a winding number (a whole number) is inside under the fill rule: 1 or 0; a filtered

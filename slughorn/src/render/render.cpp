@@ -34,6 +34,22 @@ uint32_t walkEnd(const slug_t* reach, uint32_t begin, uint32_t end, slug_t at, s
 	return begin;
 }
 
+// The start of a backward walk (from the list's end down to here): the curves before it start
+// more than half a pixel ahead of the ray.
+uint32_t walkStart(const slug_t* reach, uint32_t begin, uint32_t end, slug_t at, slug_t span, slug_t ppu) {
+	while(begin != end && coverage::aheadOfRay(reach[begin] - at, span, ppu)) begin++;
+
+	return begin;
+}
+
+// The curves of a band list one ray walks: [begin, end), from begin on, or with `back` from
+// end - 1 down (RayWalk).
+struct Walk {
+	const Curve* begin;
+	const Curve* end;
+	bool back;
+};
+
 // A curve of a band list that crosses the ray line of a frame's row (horizontal list) or
 // column (vertical list): what addHorizontal() or addVertical() finds across that line, the
 // same for every sample on it, and its roots.
@@ -65,31 +81,47 @@ struct LineRoots {
 	}
 };
 
-// Both rays through the curves [h, hEnd) of a horizontal list and [v, vEnd) of a vertical one,
-// as the shader walks them. With `solved`, the lists' crossing curves solved for the sample's
-// row [hs, hsEnd) and column [vs, vsEnd): the others add nothing. `Keep` is
-// Shape::windingOverlaps as a constant: most shapes have none, and their loops then carry no
-// crossing slots. Flattened: every call inlined, so that the constant reaches the slot code.
+// Both rays through the curves their walks visit, in the order the shader visits them. With
+// `solved`, the lists' crossing curves solved for the sample's row [hs, hsEnd) and column
+// [vs, vsEnd): the others add nothing. `Keep` is Shape::windingOverlaps as a constant: most
+// shapes have none, and their loops then carry no crossing slots. Flattened: every call
+// inlined, so that the constant reaches the slot code.
 template <bool Keep>
-[[gnu::flatten]] Sample listCoverage(const Curve* h, const Curve* hEnd, const Curve* v, const Curve* vEnd, bool solved, const LineCurve* hs,
-	const LineCurve* hsEnd, const LineCurve* vs, const LineCurve* vsEnd, vec2 at, slug_t ppu, bool evenOdd) {
+[[gnu::flatten]] Sample listCoverage(Walk h, Walk v, bool solved, const LineCurve* hs, const LineCurve* hsEnd, const LineCurve* vs, const LineCurve* vsEnd,
+	vec2 at, slug_t ppu, bool evenOdd) {
 	coverage::RayState state;
 
 	state.keep = Keep;
-	state.iters = uint32_t((hEnd - h) + (vEnd - v));
+	state.iters = uint32_t((h.end - h.begin) + (v.end - v.begin));
+
+	const auto horizontal = [&](const LineCurve* c) {
+		coverage::addHorizontal(state, c->q, c->curve->x1 - at.x, c->curve->x2 - at.x, c->curve->x3 - at.x, ppu, h.back, LineRoots{c});
+	};
+	const auto vertical = [&](const LineCurve* c) {
+		coverage::addVertical(state, c->q, c->curve->y1 - at.y, c->curve->y2 - at.y, c->curve->y3 - at.y, ppu, v.back, LineRoots{c});
+	};
 
 	if(solved) {
-		for(; hs != hsEnd && hs->curve < hEnd; hs++)
-			coverage::addHorizontal(state, hs->q, hs->curve->x1 - at.x, hs->curve->x2 - at.x, hs->curve->x3 - at.x, ppu, LineRoots{hs});
+		if(h.back) for(; hsEnd != hs && (hsEnd - 1)->curve >= h.begin; hsEnd--) horizontal(hsEnd - 1);
 
-		for(; vs != vsEnd && vs->curve < vEnd; vs++)
-			coverage::addVertical(state, vs->q, vs->curve->y1 - at.y, vs->curve->y2 - at.y, vs->curve->y3 - at.y, ppu, LineRoots{vs});
+		else for(; hs != hsEnd && hs->curve < h.end; hs++) horizontal(hs);
+
+		if(v.back) for(; vsEnd != vs && (vsEnd - 1)->curve >= v.begin; vsEnd--) vertical(vsEnd - 1);
+
+		else for(; vs != vsEnd && vs->curve < v.end; vs++) vertical(vs);
 	}
 
 	else {
-		for(; h != hEnd; h++) coverage::addHorizontal(state, vec4(h->x1, h->y1, h->x2, h->y2) - vec4(at, at), vec2(h->x3, h->y3) - at, ppu);
+		const auto addH = [&](const Curve* c) { coverage::addHorizontal(state, vec4(c->x1, c->y1, c->x2, c->y2) - vec4(at, at), vec2(c->x3, c->y3) - at, ppu, h.back); };
+		const auto addV = [&](const Curve* c) { coverage::addVertical(state, vec4(c->x1, c->y1, c->x2, c->y2) - vec4(at, at), vec2(c->x3, c->y3) - at, ppu, v.back); };
 
-		for(; v != vEnd; v++) coverage::addVertical(state, vec4(v->x1, v->y1, v->x2, v->y2) - vec4(at, at), vec2(v->x3, v->y3) - at, ppu);
+		if(h.back) for(const Curve* c = h.end; c != h.begin;) addH(--c);
+
+		else for(const Curve* c = h.begin; c != h.end; c++) addH(c);
+
+		if(v.back) for(const Curve* c = v.end; c != v.begin;) addV(--c);
+
+		else for(const Curve* c = v.begin; c != v.end; c++) addV(c);
 	}
 
 	return finish(state, evenOdd);
@@ -169,6 +201,8 @@ Sampler decode(const Shape& shape, const Atlas::TextureData& curveTexture, const
 
 	for(uint32_t ref : refs) sampler._curves.push_back(curveAt(ref));
 
+	sampler._walk = rayWalk(sampler._curves.data(), sampler._curves.size());
+
 	return sampler;
 }
 
@@ -210,8 +244,8 @@ Sample Sampler::renderLocal(slug_t localX, slug_t localY, slug_t pixelsPerUnit) 
 		const vec4 p12 = vec4(c.x1, c.y1, c.x2, c.y2) - at;
 		const vec2 p3 = vec2(c.x3, c.y3) - vec2(localX, localY);
 
-		coverage::addHorizontal(state, p12, p3, pixelsPerUnit);
-		coverage::addVertical(state, p12, p3, pixelsPerUnit);
+		coverage::addHorizontal(state, p12, p3, pixelsPerUnit, false);
+		coverage::addVertical(state, p12, p3, pixelsPerUnit, false);
 		state.iters += 2;
 	}
 
@@ -270,16 +304,21 @@ struct Sampler::Line {
 
 	const bool evenOdd = _shape.fillRule == FillRule::EvenOdd;
 	const Curve* const list = _listCurves.data();
-	const uint32_t h = _listStart[row.band];
-	const uint32_t v = _listStart[_bandsY + column.band];
-	const uint32_t hEnd = walkEnd(_listReach.data(), h, _listStart[row.band + 1], localX, pixelsPerUnit);
-	const uint32_t vEnd = walkEnd(_listReach.data(), v, _listStart[_bandsY + column.band + 1], localY, pixelsPerUnit);
+	const slug_t* const reach = _listReach.data();
+	const auto walk = [&](uint32_t band, slug_t at, slug_t split, slug_t span) {
+		const uint32_t begin = _listStart[band];
+		const uint32_t end = _listStart[band + 1];
+
+		return at < split ? Walk{list + walkStart(reach, begin, end, at, span, pixelsPerUnit), list + end, true} :
+			Walk{list + begin, list + walkEnd(reach, begin, end, at, pixelsPerUnit), false};
+	};
+	const Walk h = walk(row.band, localX, _walk.splitX, _walk.spanX);
+	const Walk v = walk(_bandsY + column.band, localY, _walk.splitY, _walk.spanY);
 	const bool solved = row.solved && column.solved;
 	const vec2 at(localX, localY);
 
-	return _shape.windingOverlaps ?
-		listCoverage<true>(list + h, list + hEnd, list + v, list + vEnd, solved, row.begin, row.end, column.begin, column.end, at, pixelsPerUnit, evenOdd) :
-		listCoverage<false>(list + h, list + hEnd, list + v, list + vEnd, solved, row.begin, row.end, column.begin, column.end, at, pixelsPerUnit, evenOdd);
+	return _shape.windingOverlaps ? listCoverage<true>(h, v, solved, row.begin, row.end, column.begin, column.end, at, pixelsPerUnit, evenOdd) :
+		listCoverage<false>(h, v, solved, row.begin, row.end, column.begin, column.end, at, pixelsPerUnit, evenOdd);
 }
 
 Sample Sampler::renderSample(slug_t x, slug_t y, slug_t pixelsPerEm) const {

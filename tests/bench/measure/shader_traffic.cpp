@@ -76,6 +76,8 @@ double SceneTraffic::meanChain() const {
 
 ShaderTrafficModel::ShaderTrafficModel(const Atlas& atlas): _atlas(atlas) {
 	if(!atlas.is_built()) throw std::logic_error("ShaderTrafficModel: the atlas is not built");
+
+	for(const Shape& shape : atlas.shapes()) _walks.push_back(rayWalk(shape, atlas.getCurveTextureData(), atlas.getBandTextureData()));
 }
 
 uint32_t ShaderTrafficModel::bandChannel(std::size_t texel, uint32_t channel) const {
@@ -176,10 +178,12 @@ Traffic ShaderTrafficModel::traverse(const Shape& shape, slug_t localX, slug_t l
 	// apart: a curve is behind them both a whole filter unit behind the ray's origin.
 	const slug_t walkPpuX = textGrid ? ppuX * 2.0f : ppuX;
 	const slug_t walkPpuY = textGrid ? ppuY * 2.0f : ppuY;
-	const slug_t behindLimit = textGrid ? -1.0f : -0.5f;
+	const slug_t window = textGrid ? 1.0f : 0.5f;
+	const RayWalk& rays = _walks.at(shape.index);
 
 	// One band's list from `origin` along the ray, walked until its count or the first curve
-	// wholly behind the ray.
+	// wholly behind the ray; backwards (slug_walkList) from its end until the first curve whose
+	// reach less the span is ahead of it.
 	const auto walk = [&](uint32_t header, uint32_t bandLevel, bool horizontal, slug_t origin) {
 		const std::size_t headerTexel = block + headerBase + header / layout::HEADERS_PER_TEXEL;
 		const uint32_t channel = header % layout::HEADERS_PER_TEXEL * 2;
@@ -187,28 +191,29 @@ Traffic ShaderTrafficModel::traverse(const Shape& shape, slug_t localX, slug_t l
 		const uint32_t list = bandChannel(headerTexel, channel + 1);
 		const uint32_t headerLevel = fetch(Fetch::BandHeader, std::max(bandLevel, gate));
 		const slug_t ppu = horizontal ? walkPpuX : walkPpuY;
+		const bool back = origin < (horizontal ? rays.splitX : rays.splitY);
+		const slug_t span = horizontal ? rays.spanX : rays.spanY;
 		// The level of the value that decided the walk goes on: the count, then each curve.
 		uint32_t decided = headerLevel;
 
-		for(uint32_t i = 0; i < count; i += layout::REFS_PER_TEXEL) {
-			const std::size_t refsTexel = block + list + i / layout::REFS_PER_TEXEL;
-			const uint32_t refsLevel = fetch(Fetch::CurveList, decided);
+		// slug_walkList: each curve fetches its reference's texel once the walk goes on, then
+		// the curve's two texels.
+		for(uint32_t i = 0; i < count; i++) {
+			const uint32_t entry = back ? count - 1 - i : i;
+			const std::size_t curve = curveBase + bandChannel(block + list + entry / layout::REFS_PER_TEXEL, entry % layout::REFS_PER_TEXEL);
+			const uint32_t first = horizontal ? 0u : 1u;
+			const uint32_t refLevel = fetch(Fetch::CurveList, decided);
 
-			for(uint32_t k = 0; k < layout::REFS_PER_TEXEL && i + k < count; k++) {
-				const std::size_t curve = curveBase + bandChannel(refsTexel, k);
-				const uint32_t first = horizontal ? 0u : 1u;
+			// (p1, p2) and p3: two fetches, side by side.
+			decided = fetch(Fetch::CurveTexel, refLevel);
+			fetch(Fetch::CurveTexel, decided - 1);
 
-				// (p1, p2) and p3: two fetches, side by side.
-				decided = fetch(Fetch::CurveTexel, std::max(refsLevel, decided));
-				fetch(Fetch::CurveTexel, decided - 1);
+			// coverage::behindRay (aheadOfRay backwards) on max(p1, p2, p3) along the ray, relative to its origin.
+			const slug_t along = std::max({curveChannel(curve, first) - origin, curveChannel(curve, first + 2) - origin, curveChannel(curve + 1, first) - origin});
 
-				// coverage::behindRay on max(p1, p2, p3) along the ray, relative to its origin.
-				const slug_t along = std::max({curveChannel(curve, first) - origin, curveChannel(curve, first + 2) - origin, curveChannel(curve + 1, first) - origin});
+			if(back ? (along - span) * ppu > window : along * ppu < -window) return;
 
-				if(along * ppu < behindLimit) return;
-
-				traffic.curves++;
-			}
+			traffic.curves++;
 		}
 	};
 

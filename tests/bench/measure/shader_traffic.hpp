@@ -18,9 +18,11 @@
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
+#include <vector>
 
 #include <slughorn/atlas.hpp>
 #include <slughorn/composite_shape.hpp>
+#include <slughorn/ray_walk.hpp>
 
 namespace slughorn::bench {
 
@@ -29,7 +31,7 @@ enum class Fetch : uint8_t {
 	IndirectionSlot, // a band index from an axis' 32-slot table
 	CellState,       // a texel of the constant-cell table
 	BandHeader,      // a band's (count, list offset)
-	CurveList,       // four curve references
+	CurveList,       // a texel of four curve references (each curve fetches the one holding its own)
 	CurveTexel,      // (p1, p2) or p3 of a curve: two per curve
 	GradientRamp,    // the gradient texture (a layer with a gradient)
 	Count
@@ -101,6 +103,7 @@ private:
 	float curveChannel(std::size_t texel, uint32_t channel) const;
 
 	const Atlas& _atlas;
+	std::vector<RayWalk> _walks;  // each shape's, by index (what its shader record holds)
 };
 
 } // namespace slughorn::bench
