@@ -12,6 +12,25 @@ flat in vec4 v_gradientXform;  // column-major 2x2: shape-local -> gradient spac
 #ifdef OSGSLUG_DEBUG
 in vec2 v_uv;                  // [0, 1] across the layer's quad
 #endif
+#ifdef OSGSLUG_COLOR_GRADIENT
+in vec2 v_colorGradientUV;     // [0, 1] across the gradient's box
+flat in float v_colorGradientOn;
+// Straight RGBA at the box's top left, bottom left, bottom right and top right (osgText's order).
+uniform vec4 osgSlug_colorGradientCorners[4];
+
+// The premultiplied bilinear color at this pixel (white for a layer without the gradient); the
+// box's edge color beyond it (the dilated fringe).
+vec4 slug_colorGradient() {
+	if(v_colorGradientOn == 0.0) return vec4(1.0);
+
+	vec2 t = clamp(v_colorGradientUV, 0.0, 1.0);
+	vec4 top = mix(osgSlug_colorGradientCorners[0], osgSlug_colorGradientCorners[3], t.x);
+	vec4 bottom = mix(osgSlug_colorGradientCorners[1], osgSlug_colorGradientCorners[2], t.x);
+	vec4 c = mix(bottom, top, t.y);
+
+	return vec4(c.rgb * c.a, c.a);
+}
+#endif
 
 out vec4 fragColor;
 
@@ -161,6 +180,10 @@ void main() {
 	vec4 color = v_gradientMeta.x > 0.0 ? slug_gradientColor(v_local) * v_color.a : vec4(v_color.rgb * v_color.a, v_color.a);
 #else
 	vec4 color = vec4(v_color.rgb * v_color.a, v_color.a);
+#endif
+#ifdef OSGSLUG_COLOR_GRADIENT
+	// Multiplies the layer's color: premultiplied, the product of the two premultiplied colors.
+	color *= slug_colorGradient();
 #endif
 
 	fragColor = color * coverage;

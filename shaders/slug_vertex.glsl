@@ -10,6 +10,13 @@ uniform float osg_SimulationTime;
 layout(location = 9) in vec3 a_tangentX;
 layout(location = 10) in vec3 a_tangentY;
 #endif
+#ifdef OSGSLUG_COLOR_GRADIENT
+// The box (x0, y0, x1, y1; object units of the flat layout) over which a Text's color gradient
+// spans this layer's glyph; x1 < x0: the layer takes no gradient.
+layout(location = 11) in vec4 a_colorGradientBox;
+out vec2 v_colorGradientUV;  // where the vertex lies in that box, [0, 1] inside it
+flat out float v_colorGradientOn;
+#endif
 
 flat out vec4 v_color;
 flat out vec4 v_bandXform;
@@ -39,6 +46,17 @@ bool slug_layerVisible(uint layer) {
 	if(!any || word >= uint(OSGSLUG_LAYER_MASK)) return !any;
 
 	return ((uint(osgSlug_layerMask[word]) >> (layer & 31u)) & 1u) != 0u;
+}
+#endif
+
+#ifdef OSGSLUG_COLOR_GRADIENT
+// From the dilated position, so that the fragment stage's bilinear color is exact at every pixel
+// the quad covers (per-vertex colors interpolated over two triangles are not bilinear).
+void slug_colorGradientVertex(vec3 position) {
+	vec2 size = a_colorGradientBox.zw - a_colorGradientBox.xy;
+
+	v_colorGradientOn = size.x >= 0.0 ? 1.0 : 0.0;
+	v_colorGradientUV = vec2(size.x > 0.0 ? (position.x - a_colorGradientBox.x) / size.x : 0.5, size.y > 0.0 ? (position.y - a_colorGradientBox.y) / size.y : 0.5);
 }
 #endif
 
@@ -110,6 +128,9 @@ void slug_emitVertex(vec3 position, vec2 local, vec2 uv, float worldPerLocal, ve
 #ifdef OSGSLUG_DEBUG
 		v_uv = vec2(0.0);
 #endif
+#ifdef OSGSLUG_COLOR_GRADIENT
+		slug_colorGradientVertex(position);
+#endif
 		return;
 	}
 
@@ -158,6 +179,9 @@ void slug_emitVertex(vec3 position, vec2 local, vec2 uv, float worldPerLocal, ve
 	v_local = local + vec2(lengthX > 0.0 ? kx * outward.x / lengthX : 0.0, lengthY > 0.0 ? ky * outward.y / lengthY : 0.0);
 #ifdef OSGSLUG_DEBUG
 	v_uv = uv;
+#endif
+#ifdef OSGSLUG_COLOR_GRADIENT
+	slug_colorGradientVertex(position);
 #endif
 	gl_Position = osg_ModelViewProjectionMatrix * vec4(position, 1.0);
 }

@@ -8,8 +8,9 @@ namespace {
 // Vertex attribute locations of slug_gl3.vert.glsl; 0, 1 and the tangents are the drawable's.
 enum Attribute : unsigned int { COLOR = 2, BAND_XFORM, SHAPE_DATA, EFFECT_DATA, GRADIENT_META, GRADIENT_XFORM, FRAME };
 
-// The drawable's own arrays, which this store's geometry draws too.
-constexpr unsigned int SHARED_ATTRIBUTES[] = {0, 1, 9, 10};
+// The drawable's own arrays (ShapeDrawable.hpp: positions, em coordinates, tangents, the color
+// gradient's box), which this store's geometry draws too.
+constexpr unsigned int SHARED_ATTRIBUTES[] = {0, 1, 9, 10, 11};
 
 } // namespace
 

@@ -4,10 +4,11 @@
 
 namespace osgSlug::shaders {
 
-Features featuresOf(const slughorn::CompositeShape& composite, const slughorn::Atlas& atlas, const std::vector<uint32_t>& shapeIndices, bool subdivided) {
+Features featuresOf(const slughorn::CompositeShape& composite, const slughorn::Atlas& atlas, const std::vector<uint32_t>& shapeIndices, bool subdivided, bool colorGradient) {
 	Features f;
 
 	f.subdivided = subdivided;
+	f.colorGradient = colorGradient;
 
 	for(std::size_t i = 0; i < composite.layers.size(); i++) {
 		const slughorn::Layer& layer = composite.layers[i];
@@ -46,6 +47,7 @@ bool applyFeatures(osg::StateSet& stateSet, const Features& features) {
 	apply("OSGSLUG_INDIRECT", features.indirect);
 	apply("OSGSLUG_EFFECTS", features.effects);
 	apply("OSGSLUG_SUBDIVIDED", features.subdivided);
+	apply("OSGSLUG_COLOR_GRADIENT", features.colorGradient);
 
 	return changed;
 }

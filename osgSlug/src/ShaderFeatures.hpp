@@ -24,14 +24,15 @@ struct Features {
 	bool indirect = false;    // OSGSLUG_INDIRECT: a shape with an indirection table on an axis
 	bool effects = false;     // OSGSLUG_EFFECTS: a layer with an effect id
 	bool subdivided = false;  // OSGSLUG_SUBDIVIDED: a displaced mesh (tangent attributes)
+	bool colorGradient = false; // OSGSLUG_COLOR_GRADIENT: a Text's color gradient (box attribute, corner uniforms)
 };
 
 // A layer's shape index when the atlas has none for its key (it draws nothing, needs nothing).
 inline constexpr uint32_t NO_SHAPE = ~uint32_t(0);
 
 // The features of the layers of `composite`, where shapeIndices[i] is the index in `atlas` of
-// what layer i draws (or NO_SHAPE).
-Features featuresOf(const slughorn::CompositeShape& composite, const slughorn::Atlas& atlas, const std::vector<uint32_t>& shapeIndices, bool subdivided);
+// what layer i draws (or NO_SHAPE); the mesh and the color gradient are the drawable's.
+Features featuresOf(const slughorn::CompositeShape& composite, const slughorn::Atlas& atlas, const std::vector<uint32_t>& shapeIndices, bool subdivided, bool colorGradient);
 
 // Sets the #define of every feature that is on and removes those that are off; true when that
 // changed the StateSet.

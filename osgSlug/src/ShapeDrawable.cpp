@@ -48,6 +48,8 @@ _stepsV(other._stepsV),
 _positionCallback(other._positionCallback),
 _atlas(other._atlas),
 _composite(other._composite),
+_colorGradientBoxes(other._colorGradientBoxes),
+_colorGradientCorners(other._colorGradientCorners),
 _drawPath(other._drawPath) {
 	if(!other._compiled) return;
 
@@ -126,6 +128,13 @@ void ShapeDrawable::compile() {
 		setVertexAttribArray(TANGENT_X_ATTRIBUTE, _tangentsX.get(), osg::Array::BIND_PER_VERTEX);
 		setVertexAttribArray(TANGENT_Y_ATTRIBUTE, _tangentsY.get(), osg::Array::BIND_PER_VERTEX);
 	}
+
+	// Only drawables with a color gradient carry its box per vertex.
+	_colorGradientBoxArray = _colorGradientBoxes.size() == layers && layers > 0 ? new osg::Vec4Array(unsigned(layers * perLayer)) : nullptr;
+
+	if(_colorGradientBoxArray || getVertexAttribArray(COLOR_GRADIENT_BOX_ATTRIBUTE))
+		setVertexAttribArray(COLOR_GRADIENT_BOX_ATTRIBUTE, _colorGradientBoxArray.get(), osg::Array::BIND_PER_VERTEX);
+	writeColorGradient();
 	removePrimitiveSet(0, getNumPrimitiveSets());
 	addPrimitiveSet(triangles.get());
 
@@ -152,8 +161,49 @@ void ShapeDrawable::updateFeatures() {
 	osg::StateSet& stateSet = *getOrCreateStateSet();
 
 	// A variant that changes after compile() changes the StateSet while frames are drawn.
-	if(shaders::applyFeatures(stateSet, shaders::featuresOf(_composite, *_atlas, _shapeIndices, bool(_positionCallback))) && _compiled)
+	if(shaders::applyFeatures(stateSet, shaders::featuresOf(_composite, *_atlas, _shapeIndices, bool(_positionCallback), _colorGradientBoxArray.valid())) && _compiled)
 		stateSet.setDataVariance(osg::Object::DYNAMIC);
+}
+
+bool ShapeDrawable::setColorGradient(std::vector<osg::Vec4> boxes, const std::array<osg::Vec4, 4>& corners) {
+	const bool unchanged = boxes == _colorGradientBoxes && corners == _colorGradientCorners;
+
+	_colorGradientBoxes = std::move(boxes);
+	_colorGradientCorners = corners;
+
+	if(!_compiled) return true;
+
+	const bool fits = _colorGradientBoxes.size() == _composite.layers.size() && !_composite.layers.empty();
+
+	if(fits != _colorGradientBoxArray.valid()) return false;
+	if(unchanged) return true;
+
+	writeColorGradient();
+	// The corners are a uniform of the StateSet, the boxes an array frames may be drawing.
+	getOrCreateStateSet()->setDataVariance(osg::Object::DYNAMIC);
+	markDynamic();
+
+	return true;
+}
+
+void ShapeDrawable::writeColorGradient() {
+	if(!_colorGradientBoxArray) {
+		if(getStateSet()) getStateSet()->removeUniform("osgSlug_colorGradientCorners");
+
+		return;
+	}
+
+	const std::size_t perLayer = verticesPerLayer();
+
+	for(std::size_t i = 0; i < _colorGradientBoxes.size(); i++) {
+		for(std::size_t c = 0; c < perLayer; c++) (*_colorGradientBoxArray)[unsigned(i * perLayer + c)] = _colorGradientBoxes[i];
+	}
+
+	_colorGradientBoxArray->dirty();
+
+	osg::Uniform* uniform = getOrCreateStateSet()->getOrCreateUniform("osgSlug_colorGradientCorners", osg::Uniform::FLOAT_VEC4, 4);
+
+	for(unsigned int i = 0; i < 4; i++) uniform->setElement(i, _colorGradientCorners[i]);
 }
 
 const slughorn::Shape* ShapeDrawable::shapeOf(std::size_t i) const {

@@ -9,6 +9,7 @@
 
 #include <osg/Notify>
 #include <osgUtil/CullVisitor>
+#include <osgUtil/IntersectionVisitor>
 #include <slughorn/path.hpp>
 #include <slughorn/utf8.hpp>
 
@@ -54,6 +55,24 @@ slughorn::canvas::TextAlignX horizontalOf(Text::AlignmentType alignment) {
 	case Text::RIGHT_CENTER:
 	case Text::RIGHT_BOTTOM:
 	case Text::RIGHT_BASE_LINE:
+	case Text::RIGHT_BOTTOM_BASE_LINE: return slughorn::canvas::TextAlignX::Right;
+	default: return slughorn::canvas::TextAlignX::Left;
+	}
+}
+
+// Where a VERTICAL column is aligned along its length (osgText aligns each column): TOP and the
+// base lines its start (the first glyph's top) at the origin, CENTER its middle, BOTTOM and the
+// bottom base lines its end.
+slughorn::canvas::TextAlignX columnOf(Text::AlignmentType alignment) {
+	switch(alignment) {
+	case Text::LEFT_CENTER:
+	case Text::CENTER_CENTER:
+	case Text::RIGHT_CENTER: return slughorn::canvas::TextAlignX::Center;
+	case Text::LEFT_BOTTOM:
+	case Text::CENTER_BOTTOM:
+	case Text::RIGHT_BOTTOM:
+	case Text::LEFT_BOTTOM_BASE_LINE:
+	case Text::CENTER_BOTTOM_BASE_LINE:
 	case Text::RIGHT_BOTTOM_BASE_LINE: return slughorn::canvas::TextAlignX::Right;
 	default: return slughorn::canvas::TextAlignX::Left;
 	}
@@ -126,10 +145,11 @@ Text::Text(Font* font): Text() {
 
 Text::Text(const Text& other, const osg::CopyOp& copyop):
 ShapeDrawable(other, copyop), _font(other._font), _text(other._text), _color(other._color), _colorRanges(other._colorRanges),
+_colorGradientMode(other._colorGradientMode), _colorGradientCorners(other._colorGradientCorners),
 _position(other._position), _rotation(other._rotation), _axisAlignment(other._axisAlignment), _autoRotateToScreen(other._autoRotateToScreen),
 _characterHeight(other._characterHeight), _aspectRatio(other._aspectRatio), _characterSizeMode(other._characterSizeMode),
 _maximumScreenCharacterHeight(other._maximumScreenCharacterHeight), _alignment(other._alignment), _lineSpacing(other._lineSpacing),
-_maximumWidth(other._maximumWidth), _maximumHeight(other._maximumHeight), _direction(other._direction), _kerning(other._kerning),
+_maximumWidth(other._maximumWidth), _maximumHeight(other._maximumHeight), _direction(other._direction), _vertical(other._vertical), _kerning(other._kerning),
 _backdropType(other._backdropType), _backdropHorizontalOffset(other._backdropHorizontalOffset), _backdropVerticalOffset(other._backdropVerticalOffset),
 _backdropColor(other._backdropColor), _drawMode(other._drawMode), _boundingBoxMargin(other._boundingBoxMargin),
 _boundingBoxColor(other._boundingBoxColor), _pixelAlign(other._pixelAlign), _lineAdvances(other._lineAdvances), _textBox(other._textBox), _cells(other._cells) {}
@@ -188,6 +208,16 @@ void Text::addColorRange(std::size_t begin, std::size_t end, const osg::Vec4& co
 
 void Text::clearColorRanges() {
 	_colorRanges.clear();
+	layout();
+}
+
+void Text::setColorGradientMode(ColorGradientMode mode) {
+	_colorGradientMode = mode;
+	layout();
+}
+
+void Text::setColorGradientCorners(const osg::Vec4& topLeft, const osg::Vec4& bottomLeft, const osg::Vec4& bottomRight, const osg::Vec4& topRight) {
+	_colorGradientCorners = {topLeft, bottomLeft, bottomRight, topRight};
 	layout();
 }
 
@@ -279,9 +309,17 @@ void Text::setMaximumHeight(float maximumHeight) {
 }
 
 void Text::setLayout(Layout layout) {
-	if(layout == VERTICAL) throw std::invalid_argument("osgSlug::Text::setLayout: VERTICAL is not supported");
+	_vertical = layout == VERTICAL;
 
-	setDirection(layout == RIGHT_TO_LEFT ? Font::Direction::RightToLeft : Font::Direction::LeftToRight);
+	// A column has no base direction of its own: VERTICAL keeps the one there is.
+	if(_vertical) this->layout();
+	else setDirection(layout == RIGHT_TO_LEFT ? Font::Direction::RightToLeft : Font::Direction::LeftToRight);
+}
+
+Text::Layout Text::getLayout() const {
+	if(_vertical) return VERTICAL;
+
+	return _direction == Font::Direction::RightToLeft ? RIGHT_TO_LEFT : LEFT_TO_RIGHT;
 }
 
 void Text::setDirection(Font::Direction direction) {
@@ -344,7 +382,8 @@ slughorn::Color Text::colorOf(std::size_t cluster) const {
 		if(cluster >= range->begin && cluster < range->end) return range->color;
 	}
 
-	return osgSlug::colorOf(_color);
+	// The gradient takes the place of the text's color (osgText's).
+	return _colorGradientMode == SOLID ? osgSlug::colorOf(_color) : slughorn::Color{1, 1, 1, 1};
 }
 
 double Text::snapped(double x) const {
@@ -357,7 +396,7 @@ double Text::snapped(double x) const {
 	return x;
 }
 
-slughorn::CompositeShape Text::buildComposite() {
+slughorn::CompositeShape Text::buildComposite(std::vector<osg::Vec4>& gradientBoxes) {
 	slughorn::CompositeShape composite;
 	Font& font = *getActiveFont();
 	const Atlas& atlas = *font.getAtlas();
@@ -367,9 +406,12 @@ slughorn::CompositeShape Text::buildComposite() {
 	slughorn::text::LayoutOptions options;
 
 	options.direction = _direction;
-	options.maximumWidth = _maximumWidth > 0 ? double(_maximumWidth) * double(_aspectRatio) / size : 0.0;
+	// Columns wrap at the maximum height, as osgText's VERTICAL does (and ignores the width).
+	if(_vertical) options.maximumWidth = _maximumHeight > 0 ? double(_maximumHeight) / size : 0.0;
+	else options.maximumWidth = _maximumWidth > 0 ? double(_maximumWidth) * double(_aspectRatio) / size : 0.0;
 	options.lineHeight = pitch;
-	options.align = horizontalOf(_alignment);
+	options.align = _vertical ? columnOf(_alignment) : horizontalOf(_alignment);
+	options.vertical = _vertical;
 
 	const slughorn::text::Layout laid = font.layout(_text, options, _kerning);
 
@@ -389,6 +431,8 @@ slughorn::CompositeShape Text::buildComposite() {
 	// Each glyph's cell before the alignment: pen to the next pen, the line's slot from the
 	// descender up by the pitch.
 	std::vector<std::pair<osg::BoundingBoxd, std::size_t>> cells;
+	// The glyph each layer belongs to (a color glyph has several layers).
+	std::vector<std::size_t> glyphOfLayer;
 	const double descender = double(getActiveFont()->metrics().descenderRatio) * size;
 
 	// osgText's text box holds the alignment point.
@@ -397,16 +441,29 @@ slughorn::CompositeShape Text::buildComposite() {
 
 	for(const slughorn::text::Line& line : laid.lines) {
 		// A line reaching below the maximum height is left out, and so are the ones after it.
-		if(_maximumHeight > 0 && (1.0 + double(_lineAdvances.size()) * pitch) * size > double(_maximumHeight)) break;
+		// (Columns wrapped at it instead.)
+		if(!_vertical && _maximumHeight > 0 && (1.0 + double(_lineAdvances.size()) * pitch) * size > double(_maximumHeight)) break;
 
 		_lineAdvances.push_back(line.advance * size);
 
 		for(std::size_t i = 0; i < line.glyphs.size(); i++) {
+			if(_vertical) {
+				// The column's slot, a pitch wide about its center line, from this pen down to the next.
+				const double end = i + 1 < line.glyphs.size() ? line.glyphs[i + 1].y : line.glyphs.front().y - line.advance;
+				const double left = (line.baseline - 0.5 * pitch) * size;
+
+				cells.push_back({osg::BoundingBoxd(left, end * size, 0, left + pitch * size, line.glyphs[i].y * size, 0), line.glyphs[i].cluster});
+				continue;
+			}
+
 			const double end = i + 1 < line.glyphs.size() ? line.glyphs[i + 1].x : line.glyphs.front().x + line.advance;
 			const double bottom = line.baseline * size - descender;
 
 			cells.push_back({osg::BoundingBoxd(line.glyphs[i].x * size, bottom, 0, end * size, bottom + pitch * size, 0), line.glyphs[i].cluster});
 		}
+
+		// The cells of this line's glyphs were just added: the glyph's index is its cell's.
+		std::size_t glyphIndex = cells.size() - line.glyphs.size();
 
 		for(const slughorn::text::PlacedGlyph& g : line.glyphs) {
 			const slughorn::Key key = font.glyphKey(g);
@@ -415,6 +472,7 @@ slughorn::CompositeShape Text::buildComposite() {
 			// Adds a layer at pen + (dx, dy), its ink to the box.
 			const auto place = [&](const slughorn::Layer& layer, const slughorn::Shape* shape, double dx, double dy) {
 				places.push_back({pen, dx, dy});
+				glyphOfLayer.push_back(glyphIndex);
 				composite.layers.push_back(layer);
 
 				if(!shape) return;
@@ -447,6 +505,8 @@ slughorn::CompositeShape Text::buildComposite() {
 
 				if(!shape || shape->curves.empty()) box.expandBy(osg::Vec3d(pen, y, 0));
 			}
+
+			glyphIndex++;
 		}
 	}
 
@@ -473,7 +533,10 @@ slughorn::CompositeShape Text::buildComposite() {
 	case RIGHT_BOTTOM: rise = -box.yMin(); break;
 	case LEFT_BOTTOM_BASE_LINE:
 	case CENTER_BOTTOM_BASE_LINE:
-	case RIGHT_BOTTOM_BASE_LINE: rise = pitch * size * double(std::max<std::size_t>(_lineAdvances.size(), 1) - 1); break;
+	case RIGHT_BOTTOM_BASE_LINE:
+		// Columns already end at the origin (columnOf).
+		if(!_vertical) rise = pitch * size * double(std::max<std::size_t>(_lineAdvances.size(), 1) - 1);
+		break;
 	default: break;
 	}
 
@@ -495,8 +558,44 @@ slughorn::CompositeShape Text::buildComposite() {
 
 	_textBox.set(osg::Vec3(slughorn::cv(box.xMin() + shift), slughorn::cv(box.yMin() + rise), 0), osg::Vec3(slughorn::cv(box.xMax() + shift), slughorn::cv(box.yMax() + rise), 0));
 	composite.advance = slughorn::cv(_lineAdvances.empty() ? 0.0 : _lineAdvances.front() / size);
+
+	// The gradient's box of each glyph layer: its glyph's ink (PER_CHARACTER) or all glyphs' ink.
+	std::vector<osg::BoundingBox> glyphInk(cells.size());
+	osg::BoundingBox allInk;
+
+	for(std::size_t i = 0; i < composite.layers.size() && _colorGradientMode != SOLID; i++) {
+		const slughorn::Layer& layer = composite.layers[i];
+		const slughorn::Shape* shape = atlas.getShape(layer.key);
+
+		if(!shape || shape->empty()) continue;
+
+		const slughorn::Quad q = shape->computeQuad(layer.transform, layer.scale, 0);
+
+		for(osg::BoundingBox* ink : {&glyphInk[glyphOfLayer[i]], &allInk}) {
+			ink->expandBy(osg::Vec3(q.x0, q.y0, 0));
+			ink->expandBy(osg::Vec3(q.x1, q.y1, 0));
+		}
+	}
+
+	const std::size_t glyphLayers = composite.layers.size();
+
 	addBackdrop(composite);
 	addDecorations(composite);
+	gradientBoxes.clear();
+
+	if(_colorGradientMode != SOLID) {
+		// Backdrop and decorations come first and take no gradient; without TEXT no glyph is left.
+		const std::size_t shown = _drawMode & TEXT ? glyphLayers : 0;
+		const osg::Vec4 none(0, 0, -1, -1);
+
+		gradientBoxes.assign(composite.layers.size() - shown, none);
+
+		for(std::size_t i = 0; i < shown; i++) {
+			const osg::BoundingBox& ink = _colorGradientMode == OVERALL ? allInk : glyphInk[glyphOfLayer[i]];
+
+			gradientBoxes.push_back(ink.valid() ? osg::Vec4(ink.xMin(), ink.yMin(), ink.xMax(), ink.yMax()) : none);
+		}
+	}
 
 	return composite;
 }
@@ -636,8 +735,13 @@ void Text::layout() {
 	// Another font's atlas: the layers recompile into its buffers.
 	const bool newAtlas = getAtlas() != font->getAtlas();
 
+	std::vector<osg::Vec4> gradientBoxes;
+
 	setAtlas(font->getAtlas());
-	apply(buildComposite(), newAtlas);
+
+	slughorn::CompositeShape composite = buildComposite(gradientBoxes);
+
+	apply(std::move(composite), std::move(gradientBoxes), newAtlas);
 	dirtyBound();
 }
 
@@ -645,13 +749,15 @@ void Text::placementChanged() {
 	dirtyBound();
 }
 
-void Text::apply(slughorn::CompositeShape&& composite, bool newAtlas) {
+void Text::apply(slughorn::CompositeShape&& composite, std::vector<osg::Vec4>&& gradientBoxes, bool newAtlas) {
 	const bool packed = getAtlas() && getAtlas()->isPacked();
 	const bool sameCount = isCompiled() && composite.layers.size() == _composite.layers.size();
 	const bool allPresent = std::all_of(composite.layers.begin(), composite.layers.end(),
 		[this](const slughorn::Layer& layer) { return getAtlas()->getShape(layer.key) != nullptr; });
+	// In place only when the layer count is the same (false: a gradient came or went).
+	const bool gradientInPlace = setColorGradient(std::move(gradientBoxes), _colorGradientCorners) && sameCount;
 
-	if(!packed || newAtlas || !sameCount || !allPresent) {
+	if(!packed || newAtlas || !sameCount || !allPresent || !gradientInPlace) {
 		const bool recompiles = isCompiled();
 
 		_composite = std::move(composite);
@@ -781,7 +887,41 @@ void Text::drawImplementation(osg::RenderInfo& renderInfo) const {
 	state.applyModelViewAndProjectionUniformsIfRequired();
 }
 
+bool Text::pickInView(osgUtil::IntersectionVisitor& visitor) {
+	auto* segment = dynamic_cast<osgUtil::LineSegmentIntersector*>(visitor.getIntersector());
+	const osg::RefMatrix* window = visitor.getWindowMatrix();
+
+	// The camera's view is only known below a Camera with a viewport (a window-coordinates pick).
+	if(!segment || !window || !visitor.getViewMatrix() || !visitor.getProjectionMatrix()) return false;
+	if(visitor.getDoDummyTraversal()) return true;
+
+	const osg::Matrix model = visitor.getModelMatrix() ? *visitor.getModelMatrix() : osg::Matrix();
+	// The window matrix scales clip y by half the viewport's height.
+	const CameraView view{model * *visitor.getViewMatrix(), *visitor.getProjectionMatrix(), 2.0 * (*window)(1, 1)};
+	// accept(PrimitiveFunctor) places the cells without the view; this matrix moves them to where
+	// this camera's placement puts them.
+	const osg::Matrix toView = osg::Matrix::inverse(placement(nullptr)) * placement(&view);
+
+	visitor.pushOntoNodePath(this);
+	visitor.pushModelMatrix(new osg::RefMatrix(toView * model));
+
+	// A clone in the cells' coordinates (it records into the visitor's intersector); the whole
+	// segment, as the bound of a SCREEN_COORDS Text is its position only.
+	osg::ref_ptr<osgUtil::Intersector> local = segment->clone(visitor);
+	auto* localSegment = static_cast<osgUtil::LineSegmentIntersector*>(local.get());
+
+	localSegment->intersect(visitor, this, localSegment->getStart(), localSegment->getEnd());
+	visitor.popModelMatrix();
+	visitor.popFromNodePath();
+
+	return true;
+}
+
 void Text::accept(osg::NodeVisitor& visitor) {
+	if(dependsOnView() && visitor.validNodeMask(*this)) {
+		if(auto* intersection = dynamic_cast<osgUtil::IntersectionVisitor*>(&visitor); intersection && pickInView(*intersection)) return;
+	}
+
 	osgUtil::CullVisitor* cull = _characterSizeMode == SCREEN_COORDS && visitor.validNodeMask(*this) ? visitor.asCullVisitor() : nullptr;
 
 	if(cull) {

@@ -11,6 +11,7 @@
 #include <functional>
 #include <limits>
 
+#include <osg/Camera>
 #include <osg/Notify>
 #include <osgUtil/IntersectionVisitor>
 #include <osgSlug/Text.hpp>
@@ -643,6 +644,57 @@ TEST(TextPicking, IntersectorHitsAnswerTheClusterOfTheGlyph) {
 	}
 
 	EXPECT_EQ(checked, 12u);
+}
+
+// SCREEN-aligned texts, in object size and in SCREEN_COORDS, picked in window coordinates below
+// a perspective camera from two distances: a ray through where that camera shows a glyph (the
+// text faces it, so the glyph lies at the position's window point plus its local offset times
+// the pixels per local unit there: 1 for SCREEN_COORDS) answers that glyph, a ray three
+// character heights above it nothing.
+TEST(TextPicking, ScreenAlignedTextsPickWhereEachCameraDrawsThem) {
+	constexpr double WIDTH = 200, HEIGHT = 150, SIZE = 20;
+	const osg::Vec3d position(10, 20, 30);
+
+	for(Text::CharacterSizeMode mode : {Text::SCREEN_COORDS, Text::OBJECT_COORDS}) {
+		osg::ref_ptr<Text> text = makeText(Path::SSBO, sharedFont(), "abc def", float(SIZE));
+
+		text->setPosition(position);
+		text->setAxisAlignment(Text::SCREEN);
+		text->setCharacterSizeMode(mode);
+
+		// 'd' (byte 4): the fourth drawn layer.
+		const osg::Vec2d d = inkCenter(*text, text->getComposite().layers[3]);
+
+		for(double distance : {150.0, 600.0}) {
+			osg::ref_ptr<osg::Camera> camera = new osg::Camera;
+			const osg::Vec3d eye = position + osg::Vec3d(0.3, -0.8, 0.52) * distance;
+
+			camera->setViewport(0, 0, int(WIDTH), int(HEIGHT));
+			camera->setViewMatrixAsLookAt(eye, position + osg::Vec3d(2, 0, 1), osg::Vec3d(0, 0, 1));
+			camera->setProjectionMatrixAsPerspective(40, WIDTH / HEIGHT, 1, 5000);
+			camera->addChild(text.get());
+
+			const osg::Matrixd& projection = camera->getProjectionMatrix();
+			const osg::Vec3d inEye = position * camera->getViewMatrix();
+			const osg::Vec3d ndc = position * camera->getViewMatrix() * projection;
+			const double pixelsPerUnit = mode == Text::SCREEN_COORDS ? 1.0 : projection(1, 1) * 0.5 * HEIGHT / -inEye.z();
+			const double wx = (ndc.x() + 1) * 0.5 * WIDTH + d.x() * pixelsPerUnit;
+			const double wy = (ndc.y() + 1) * 0.5 * HEIGHT + d.y() * pixelsPerUnit;
+			const auto pickAt = [&](double x, double y) {
+				osg::ref_ptr<osgUtil::LineSegmentIntersector> picker = new osgUtil::LineSegmentIntersector(osgUtil::Intersector::WINDOW, x, y);
+				osgUtil::IntersectionVisitor visitor(picker.get());
+
+				camera->accept(visitor);
+
+				return picker->containsIntersections() ? text->getCharacterIndex(picker->getFirstIntersection()) : NO_HIT;
+			};
+
+			ASSERT_GT(wx, 0);
+			ASSERT_LT(wx, WIDTH);
+			EXPECT_EQ(pickAt(wx, wy), 4u) << "mode " << mode << " at " << distance;
+			EXPECT_EQ(pickAt(wx, wy + 3 * SIZE * pixelsPerUnit), NO_HIT) << "mode " << mode << " at " << distance;
+		}
+	}
 }
 
 // A color glyph of several layers is one cell: every layer answers its index.

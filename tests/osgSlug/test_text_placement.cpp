@@ -560,12 +560,10 @@ TEST(TextLayout, RightToLeftLayoutIsTheBaseDirection) {
 	EXPECT_EQ(keys(), expected(slughorn::text::Direction::LeftToRight));
 	EXPECT_EQ(keys().front(), slughorn::Key('a'));
 
-	try {
-		text->setLayout(Text::VERTICAL);
-		ADD_FAILURE() << "VERTICAL accepted";
-	} catch(const std::invalid_argument& e) {
-		EXPECT_STREQ(e.what(), "osgSlug::Text::setLayout: VERTICAL is not supported");
-	}
+	// VERTICAL (test_text_vertical.cpp) keeps the base direction for when it is left.
+	text->setLayout(Text::VERTICAL);
+	EXPECT_EQ(text->getLayout(), Text::VERTICAL);
+	EXPECT_EQ(text->getDirection(), osgSlug::Font::Direction::LeftToRight);
 }
 
 // Color and the queries: getColor as set, getCharacterHeight, getLineCount, and getBoundingBox

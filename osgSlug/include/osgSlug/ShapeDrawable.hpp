@@ -14,6 +14,7 @@
 // Other ids draw as 0; user effects hook in by overriding slug_emitVertex (shaders/
 // slug_vertex.glsl) through OSGSLUG_SHADER_PATH, where effectId and param arrive unchanged.
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -53,6 +54,9 @@ public:
 
 	// Shader storage binding of the layer buffer (the atlas' shape buffer is Atlas::SHAPE_BUFFER_BINDING).
 	static constexpr unsigned int LAYER_BUFFER_BINDING = 1;
+	// Vertex attribute location of a color gradient's box (Text's; slug_vertex.glsl): only
+	// drawables with one have that array.
+	static constexpr unsigned int COLOR_GRADIENT_BOX_ATTRIBUTE = 11;
 
 	explicit ShapeDrawable(DrawPath path = SSBO);
 	ShapeDrawable(Atlas* atlas, const slughorn::CompositeShape& composite, DrawPath path = SSBO);
@@ -135,6 +139,15 @@ protected:
 	// it reads every layer.
 	void updateFeatures();
 
+	// Text's color gradients: layer i's color times the bilinear interpolation of `corners` (top
+	// left, bottom left, bottom right, top right: osgText's order; straight RGBA) over boxes[i]
+	// ((x0, y0, x1, y1) in the flat layout; x1 < x0: no gradient on that layer), computed per
+	// pixel. Empty `boxes`: no gradient, and the shaders compile without OSGSLUG_COLOR_GRADIENT.
+	// Before compile() it is what compile() builds. After it, it takes effect at once and returns
+	// true when there is one box per layer and whether there is a gradient is unchanged; otherwise
+	// it returns false and takes effect at the next compile().
+	bool setColorGradient(std::vector<osg::Vec4> boxes, const std::array<osg::Vec4, 4>& corners);
+
 	// Vertex attribute locations of a displaced mesh's tangents (object units per local unit).
 	static constexpr unsigned int TANGENT_X_ATTRIBUTE = 9;
 	static constexpr unsigned int TANGENT_Y_ATTRIBUTE = 10;
@@ -162,6 +175,8 @@ private:
 	osg::BoundingBoxd flatBounds() const;
 	osg::Vec3d displace(double x, double y, double z) const;
 	void writeVertices(std::size_t layer);
+	// Writes the color gradient's box attribute and corner uniform.
+	void writeColorGradient();
 	// The shape layer `i` draws, or null.
 	const slughorn::Shape* shapeOf(std::size_t layer) const;
 	// Takes layer `i`'s shape (by its key) and shape record from the atlas.
@@ -181,6 +196,9 @@ private:
 	std::vector<records::ShapeRecord> _shapeRecords;
 	std::vector<LayerRecord> _records;
 	osg::BoundingBoxd _flatBox;
+	std::vector<osg::Vec4> _colorGradientBoxes;
+	std::array<osg::Vec4, 4> _colorGradientCorners;
+	osg::ref_ptr<osg::Vec4Array> _colorGradientBoxArray;
 	bool _compiled = false;
 	DrawPath _drawPath = SSBO;
 	// One per path that some context draws this drawable through (index = DrawPath); draw

@@ -4,9 +4,10 @@
 // names, enum values and defaults of osgText 3.6's TextBase for placement (position, rotation,
 // axis alignment, SCREEN and auto-rotation), size (character height = the em, as osgText maps
 // it; OBJECT_COORDS, SCREEN_COORDS, capped screen size), alignment (the 15 AlignmentType
-// values), line spacing, maximum width and height, layout direction, color and backdrop (drop
-// shadows in the 8 directions and an outline stroked from the glyphs' curves) and draw modes
-// (bounding box, filled bounding box, alignment cross, all drawn with curves).
+// values), line spacing, maximum width and height, layout (directions and VERTICAL columns),
+// color and color gradients (bilinear per pixel, a shader variant only such Texts compile),
+// backdrop (drop shadows in the 8 directions and an outline stroked from the glyphs' curves)
+// and draw modes (bounding box, filled bounding box, alignment cross, all drawn with curves).
 //
 // Layout is slughorn::text::layout's: paragraphs at '\n', the Unicode bidi algorithm (mixed
 // directions in FriBiDi's order), runs itemized by script and HarfBuzz-shaped (kerning,
@@ -19,8 +20,10 @@
 // camera's pixels, the rotation to the screen, then the position. Placement that depends on the
 // view is computed per camera when drawn (two views of one Text each get their own): a matrix
 // per draw, never a change of the layers. Picking (accept(PrimitiveFunctor)) sees a cell per
-// glyph, spaces included, through the placement that depends on no view; getCharacterIndex()
-// turns a LineSegmentIntersector hit into the string index of the glyph's first character.
+// glyph, spaces included, through the placement that depends on no view, and a pick in window
+// coordinates below a Camera through that camera's placement (accept(NodeVisitor&));
+// getCharacterIndex() turns a LineSegmentIntersector hit into the string index of the glyph's
+// first character.
 //
 // Each glyph is one layer (key Font::glyphKey, transform = pen position, scale = character
 // height); a color glyph (Font::loadColor) expands into its composite's layers. Under the glyph
@@ -38,6 +41,7 @@
 // packTextures() compiles. A Text draws through either drawable path (setDrawPath; SSBO by
 // default, GL3 on contexts without GL 4.3).
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -46,6 +50,7 @@
 #include <osg/State>
 #include <osg/Vec4>
 #include <osgText/String>
+#include <osgUtil/IntersectionVisitor>
 #include <osgUtil/LineSegmentIntersector>
 
 #include "Font.hpp"
@@ -100,7 +105,7 @@ public:
 	enum Layout {
 		LEFT_TO_RIGHT, // the paragraphs' base direction is left to right
 		RIGHT_TO_LEFT, // right to left
-		VERTICAL       // not supported: setLayout throws
+		VERTICAL       // each paragraph a column set top to bottom by HarfBuzz's vertical metrics, columns going right
 	};
 
 	// osgText::Text's, same names and values: a copy of the glyphs under them, shifted by the
@@ -116,6 +121,15 @@ public:
 		DROP_SHADOW_TOP_LEFT,
 		OUTLINE,
 		NONE // the default
+	};
+
+	// osgText::Text's, same names and values: SOLID draws the glyphs in their color; the others
+	// in the bilinear interpolation of the four corner colors over the box of all glyphs
+	// (OVERALL) or of each glyph (PER_CHARACTER).
+	enum ColorGradientMode {
+		SOLID = 0, // the default
+		PER_CHARACTER,
+		OVERALL
 	};
 
 	// osgText::TextBase's DrawModeMask, same values: the bits of setDrawMode().
@@ -171,6 +185,21 @@ public:
 	void addColorRange(std::size_t begin, std::size_t end, const osg::Vec4& color);
 	void clearColorRanges();
 
+	// Not SOLID: each glyph is drawn in the bilinear interpolation of the corner colors over the
+	// union of all glyphs' ink boxes (OVERALL) or over its own ink box (PER_CHARACTER; a color
+	// glyph's box holds all its layers), evaluated at every pixel. As in osgText the gradient
+	// takes the place of setColor(); a range color (addColorRange) and a color glyph's own colors
+	// are multiplied by it (osgText has neither); the backdrop and the draw mode's boxes keep
+	// their colors, as in osgText. Only Texts with a gradient compile its shader code.
+	void setColorGradientMode(ColorGradientMode mode);
+	ColorGradientMode getColorGradientMode() const { return _colorGradientMode; }
+	// osgText's argument order and defaults (red, green, blue, white); straight RGBA.
+	void setColorGradientCorners(const osg::Vec4& topLeft, const osg::Vec4& bottomLeft, const osg::Vec4& bottomRight, const osg::Vec4& topRight);
+	const osg::Vec4& getColorGradientTopLeft() const { return _colorGradientCorners[0]; }
+	const osg::Vec4& getColorGradientBottomLeft() const { return _colorGradientCorners[1]; }
+	const osg::Vec4& getColorGradientBottomRight() const { return _colorGradientCorners[2]; }
+	const osg::Vec4& getColorGradientTopRight() const { return _colorGradientCorners[3]; }
+
 	// Where the alignment point lies in object space (default the origin).
 	void setPosition(const osg::Vec3& position);
 	const osg::Vec3& getPosition() const { return _position; }
@@ -210,14 +239,22 @@ public:
 	void setMaximumWidth(float maximumWidth);
 	float getMaximumWidth() const { return _maximumWidth; }
 	// Lines below this height (from the first line's top, characterHeight above its baseline,
-	// to a line's bottom, its baseline) are left out; 0 or less: no limit. Throws
-	// std::invalid_argument for NaN.
+	// to a line's bottom, its baseline) are left out; VERTICAL: columns wrap at this length (as
+	// osgText's). 0 or less: no limit. Throws std::invalid_argument for NaN.
 	void setMaximumHeight(float maximumHeight);
 	float getMaximumHeight() const { return _maximumHeight; }
-	// The paragraphs' base direction, as setDirection(LeftToRight or RightToLeft) sets it;
-	// getLayout() says RIGHT_TO_LEFT only for that. Throws std::invalid_argument for VERTICAL.
+	// LEFT_TO_RIGHT and RIGHT_TO_LEFT: the paragraphs' base direction, as setDirection(LeftToRight
+	// or RightToLeft) sets it (getLayout() says RIGHT_TO_LEFT only for that). VERTICAL (osgText's):
+	// each paragraph is a column, shaped top to bottom by HarfBuzz (HB_DIRECTION_TTB: the font's
+	// vertical advances and origins, synthesized from its ascender and descender where it has
+	// none), its glyphs' vertical origins on the column's center line going down from the first
+	// column's top at y = 0; columns lie characterHeight * (1 + lineSpacing) apart to the right
+	// and wrap at the maximum height at the line-breaking opportunities (the maximum width is
+	// unused). Each column is aligned along its length (TOP and the base lines: its top at the
+	// alignment point, CENTER: its middle, BOTTOM and the bottom base lines: its end), then the
+	// text box as for lines. getLineCount() counts columns, getLineAdvances() their lengths.
 	void setLayout(Layout layout);
-	Layout getLayout() const { return _direction == Font::Direction::RightToLeft ? RIGHT_TO_LEFT : LEFT_TO_RIGHT; }
+	Layout getLayout() const;
 	// The same base direction with Auto (the default): each paragraph's from its first strong
 	// character.
 	void setDirection(Font::Direction direction);
@@ -270,7 +307,8 @@ public:
 	// another drawable. Picking sees one cell per glyph, spaces included: its advance wide (to the
 	// next glyph's pen) and its line's slot high (from the descender up by the line pitch), within
 	// the text box; so a ligature answers its first character and a color glyph one index for all
-	// its layers.
+	// its layers. For a Text whose placement depends on the view, the cells are where the picking
+	// camera's placement draws them (accept(NodeVisitor&)).
 	std::size_t getCharacterIndex(const osgUtil::LineSegmentIntersector::Intersection& hit) const;
 
 	// osgText's text box in local units, aligned: the glyphs' ink boxes, the pen of each blank
@@ -288,7 +326,10 @@ public:
 	// Draws with the view's placement applied to the model-view matrix.
 	void drawImplementation(osg::RenderInfo& renderInfo) const override;
 	// For SCREEN_COORDS, a cull traversal culls it and widens the near/far range with its box
-	// in that camera's placement.
+	// in that camera's placement. When the placement depends on the view (SCREEN, auto-rotation,
+	// the screen size modes), an IntersectionVisitor with a LineSegmentIntersector below a Camera
+	// with a viewport (a pick in window coordinates) intersects the glyph cells where that
+	// camera's placement draws them.
 	void accept(osg::NodeVisitor& visitor) override;
 	// Two triangles per glyph cell (getCharacterIndex) in object space, through the placement
 	// that depends on no view: what intersectors pick.
@@ -306,7 +347,8 @@ private:
 	};
 
 	void layout();
-	slughorn::CompositeShape buildComposite();
+	// The layers and, with a color gradient, each layer's gradient box (ShapeDrawable::setColorGradient).
+	slughorn::CompositeShape buildComposite(std::vector<osg::Vec4>& gradientBoxes);
 	slughorn::Color colorOf(std::size_t cluster) const;
 	double snapped(double x) const;
 	// Puts the backdrop's layers under the glyph layers of `composite`.
@@ -314,8 +356,9 @@ private:
 	// Puts the draw mode's box, frame and cross under the layers of `composite` (and, without
 	// TEXT, removes those).
 	void addDecorations(slughorn::CompositeShape& composite);
-	// Recompiles when the layer count or the atlas changed, else rewrites the layers that differ.
-	void apply(slughorn::CompositeShape&& composite, bool newAtlas);
+	// Recompiles when the layer count, the atlas or whether there is a color gradient changed,
+	// else rewrites the layers that differ.
+	void apply(slughorn::CompositeShape&& composite, std::vector<osg::Vec4>&& gradientBoxes, bool newAtlas);
 	struct CameraView;
 
 	// Where picking finds a glyph (local units) and the byte index of its first character.
@@ -332,11 +375,17 @@ private:
 	osg::BoundingBox localBounds() const;
 	// Placement changes move the bound only.
 	void placementChanged();
+	// accept(NodeVisitor&)'s pick in the view of the visitor's camera; false (nothing done) when
+	// the visitor has no camera view or no line segment.
+	bool pickInView(osgUtil::IntersectionVisitor& visitor);
 
 	osg::ref_ptr<Font> _font;
 	std::string _text;
 	osg::Vec4 _color{1, 1, 1, 1};
 	std::vector<ColorRange> _colorRanges;
+	ColorGradientMode _colorGradientMode = SOLID;
+	// Top left, bottom left, bottom right, top right.
+	std::array<osg::Vec4, 4> _colorGradientCorners{osg::Vec4(1, 0, 0, 1), osg::Vec4(0, 1, 0, 1), osg::Vec4(0, 0, 1, 1), osg::Vec4(1, 1, 1, 1)};
 	osg::Vec3 _position;
 	osg::Quat _rotation;
 	AxisAlignment _axisAlignment = XY_PLANE;
@@ -350,6 +399,7 @@ private:
 	float _maximumWidth = 0;
 	float _maximumHeight = 0;
 	Font::Direction _direction = Font::Direction::Auto;
+	bool _vertical = false;
 	bool _kerning = true;
 	BackdropType _backdropType = NONE;
 	float _backdropHorizontalOffset = 0.07f;

@@ -30,12 +30,14 @@ inline constexpr uint32_t SCRIPT_COMMON = scriptTag('Z', 'y', 'y', 'y');
 inline constexpr uint32_t SCRIPT_INHERITED = scriptTag('Z', 'i', 'n', 'h');
 inline constexpr uint32_t SCRIPT_UNKNOWN = scriptTag('Z', 'z', 'z', 'z');
 
-// A run to shape: bytes [begin, end) of a context text, one direction (never Auto) and one script.
+// A run to shape: bytes [begin, end) of a context text, one direction (never Auto) and one
+// script; `vertical`: set top to bottom (HarfBuzz's HB_DIRECTION_TTB), direction then unused.
 struct Run {
 	std::size_t begin;
 	std::size_t end;
 	Direction direction;
 	uint32_t script;
+	bool vertical = false;
 };
 
 // One glyph of a shaped run; advances and offsets in ems, `cluster` the byte offset (in the
@@ -63,11 +65,17 @@ public:
 	virtual std::vector<ShapedGlyph> shape(std::string_view context, const Run& run) const = 0;
 };
 
+// `vertical`: each line is a column set top to bottom (runs shaped with Run::vertical, in logical
+// order, no bidi reordering), its glyphs' pens going down from y = 0 by the shaper's vertical
+// advances, columns lineHeight apart going right (osgText's VERTICAL); maximumWidth is then the
+// column's length at which it wraps, and `align` aligns each column along its length: Left its
+// start at the origin, Center its middle, Right its end.
 struct LayoutOptions {
 	Direction direction = Direction::Auto; // each paragraph's base direction
 	double maximumWidth = 0;               // in ems; lines wrap beyond it; 0 (or less): no wrapping
 	double lineHeight = 1.2;               // ems from one baseline to the next
 	canvas::TextAlignX align = canvas::TextAlignX::Left;
+	bool vertical = false;
 };
 
 // A glyph placed on its line, in ems from the layout origin (where the first line's baseline
@@ -83,11 +91,11 @@ struct PlacedGlyph {
 };
 
 struct Line {
-	std::vector<PlacedGlyph> glyphs; // in visual order, left to right
+	std::vector<PlacedGlyph> glyphs; // in visual order, left to right (vertical: top to bottom)
 	std::size_t begin;               // bytes [begin, end) of the text; with a width, its end spaces are not in it
 	std::size_t end;
-	double advance;                  // total advance in ems
-	double baseline;                 // y of its baseline: -index * lineHeight
+	double advance;                  // total advance in ems (vertical: the column's length, > 0)
+	double baseline;                 // y of its baseline: -index * lineHeight (vertical: x of the column, index * lineHeight)
 };
 
 struct Layout {

@@ -29,6 +29,11 @@ struct Buffer {
 // The HarfBuzz font over the face, scaled to font units.
 struct Shaper::Font {
 	hb_font_t* font = nullptr;
+	// For vertical runs: HarfBuzz's own OpenType functions over the same face, which read vmtx
+	// and VORG and, where the font has none, synthesize vertical advances and origins from its
+	// ascender and descender (FreeType's synthesized advance, which hb-ft reads, is one em for
+	// every glyph).
+	hb_font_t* vertical = nullptr;
 	double positionsPerEm = 1;
 
 	explicit Font(FT_Face face) {
@@ -42,9 +47,18 @@ struct Shaper::Font {
 		hb_ft_font_set_load_flags(font, FT_LOAD_DEFAULT | FT_LOAD_NO_HINTING);
 		hb_font_set_scale(font, unitsPerEm * POSITION_UNITS_PER_FONT_UNIT, unitsPerEm * POSITION_UNITS_PER_FONT_UNIT);
 		positionsPerEm = double(unitsPerEm) * POSITION_UNITS_PER_FONT_UNIT;
+
+		hb_face_t* verticalFace = hb_ft_face_create_referenced(face);
+
+		vertical = hb_font_create(verticalFace);
+		hb_face_destroy(verticalFace);
+		hb_font_set_scale(vertical, unitsPerEm * POSITION_UNITS_PER_FONT_UNIT, unitsPerEm * POSITION_UNITS_PER_FONT_UNIT);
 	}
 
-	~Font() { hb_font_destroy(font); }
+	~Font() {
+		hb_font_destroy(vertical);
+		hb_font_destroy(font);
+	}
 
 	Font(const Font&) = delete;
 	Font& operator=(const Font&) = delete;
@@ -52,8 +66,9 @@ struct Shaper::Font {
 	// Shapes `buffer` (its text and segment properties set) and reads the glyphs out in ems.
 	std::vector<text::ShapedGlyph> shape(hb_buffer_t* buffer, bool kerning) const {
 		const hb_feature_t noKerning{HB_TAG('k', 'e', 'r', 'n'), 0, HB_FEATURE_GLOBAL_START, HB_FEATURE_GLOBAL_END};
+		hb_font_t* shaping = HB_DIRECTION_IS_VERTICAL(hb_buffer_get_direction(buffer)) ? vertical : font;
 
-		hb_shape(font, buffer, kerning ? nullptr : &noKerning, kerning ? 0 : 1);
+		hb_shape(shaping, buffer, kerning ? nullptr : &noKerning, kerning ? 0 : 1);
 
 		unsigned int count = 0;
 		const hb_glyph_info_t* infos = hb_buffer_get_glyph_infos(buffer, &count);
@@ -127,7 +142,7 @@ std::vector<text::ShapedGlyph> Shaper::shape(std::string_view context, const tex
 		while(end < codepoints.size() && fontOf[end] == fontOf[i]) endByte += utf8Length(codepoints[end++]);
 
 		const Shaper& shaper = fontOf[i] == 0 ? *this : *_fallbacks[fontOf[i] - 1];
-		std::vector<text::ShapedGlyph> glyphs = shaper.shapeOwn(context, {byte, endByte, run.direction, run.script});
+		std::vector<text::ShapedGlyph> glyphs = shaper.shapeOwn(context, {byte, endByte, run.direction, run.script, run.vertical});
 
 		for(text::ShapedGlyph& g : glyphs) g.font = fontOf[i];
 
@@ -136,7 +151,7 @@ std::vector<text::ShapedGlyph> Shaper::shape(std::string_view context, const tex
 		byte = endByte;
 	}
 
-	if(run.direction == text::Direction::RightToLeft) std::reverse(stretches.begin(), stretches.end());
+	if(run.direction == text::Direction::RightToLeft && !run.vertical) std::reverse(stretches.begin(), stretches.end());
 
 	std::vector<text::ShapedGlyph> glyphs;
 
@@ -149,7 +164,9 @@ std::vector<text::ShapedGlyph> Shaper::shapeOwn(std::string_view context, const 
 	Buffer b;
 
 	hb_buffer_add_utf8(b.buffer, context.data(), int(context.size()), unsigned(run.begin), int(run.end - run.begin));
-	hb_buffer_set_direction(b.buffer, run.direction == text::Direction::RightToLeft ? HB_DIRECTION_RTL : HB_DIRECTION_LTR);
+	// Vertical: HarfBuzz's vertical advances and origins (the font's vmtx / VORG, or synthesized
+	// from its ascender and descender where it has none).
+	hb_buffer_set_direction(b.buffer, run.vertical ? HB_DIRECTION_TTB : run.direction == text::Direction::RightToLeft ? HB_DIRECTION_RTL : HB_DIRECTION_LTR);
 	hb_buffer_set_script(b.buffer, hb_script_t(run.script));
 	hb_buffer_guess_segment_properties(b.buffer);
 

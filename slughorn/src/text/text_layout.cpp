@@ -97,16 +97,17 @@ struct Measure {
 	std::vector<bool> clusterStarts;
 };
 
-Measure measure(const Paragraph& p, const detail::Bidi& bidi, const std::vector<uint32_t>& scripts, const Shaper& shaper) {
+Measure measure(const Paragraph& p, const detail::Bidi& bidi, const std::vector<uint32_t>& scripts, const Shaper& shaper, bool vertical) {
 	Measure m{std::vector<double>(p.codepoints.size(), 0.0), std::vector<bool>(p.codepoints.size(), false)};
 
 	for(const Item& item : itemize(bidi.levels, scripts, 0, p.codepoints.size())) {
-		const Run run{p.starts[item.first], p.starts[item.last], directionOf(item.level), item.script};
+		const Run run{p.starts[item.first], p.starts[item.last], directionOf(item.level), item.script, vertical};
 
 		for(const ShapedGlyph& g : shaper.shape(p.text, run)) {
 			const std::size_t at = codepointAt(p, g.cluster);
 
-			m.advances[at] += g.xAdvance;
+			// A column's advances go down (negative y).
+			m.advances[at] += vertical ? -g.yAdvance : g.xAdvance;
 			m.clusterStarts[at] = true;
 		}
 	}
@@ -119,11 +120,11 @@ Measure measure(const Paragraph& p, const detail::Bidi& bidi, const std::vector<
 // then neither counts nor stays in the line); a cluster wider than the line on its own breaks
 // between clusters.
 std::vector<std::pair<std::size_t, std::size_t>> breakLines(const Paragraph& p, const detail::Bidi& bidi, const std::vector<uint32_t>& scripts,
-	const Shaper& shaper, double maximumWidth) {
+	const Shaper& shaper, double maximumWidth, bool vertical) {
 	const std::size_t n = p.codepoints.size();
 	const std::vector<detail::BreakAfter> breaks = detail::lineBreaks(p.codepoints);
 	const bool wraps = maximumWidth > 0;
-	const Measure m = wraps ? measure(p, bidi, scripts, shaper) : Measure{};
+	const Measure m = wraps ? measure(p, bidi, scripts, shaper, vertical) : Measure{};
 	std::vector<std::pair<std::size_t, std::size_t>> lines;
 	std::size_t start = 0;
 
@@ -181,7 +182,7 @@ std::vector<std::pair<std::size_t, std::size_t>> breakLines(const Paragraph& p, 
 }
 
 Line placeLine(const Paragraph& p, const detail::Bidi& bidi, const std::vector<uint32_t>& scripts, const Shaper& shaper, std::size_t first,
-	std::size_t last, double baseline, canvas::TextAlignX align) {
+	std::size_t last, double baseline, canvas::TextAlignX align, bool vertical) {
 	const std::vector<uint8_t> levels = detail::lineLevels(bidi, first, last);
 	const std::vector<Item> items = itemize(levels, scripts, first, last);
 	std::vector<uint8_t> itemLevels;
@@ -195,22 +196,35 @@ Line placeLine(const Paragraph& p, const detail::Bidi& bidi, const std::vector<u
 	double pen = 0;
 	double rise = 0;
 
-	for(const std::size_t at : detail::visualOrder(itemLevels)) {
+	// A column keeps the logical order: its runs stack top to bottom.
+	std::vector<std::size_t> order = detail::visualOrder(itemLevels);
+
+	if(vertical) {
+		for(std::size_t i = 0; i < order.size(); i++) order[i] = i;
+	}
+
+	for(const std::size_t at : order) {
 		const Item& item = items[at];
-		const Run run{p.starts[item.first] - lineByte, p.starts[item.last] - lineByte, directionOf(item.level), item.script};
+		const Run run{p.starts[item.first] - lineByte, p.starts[item.last] - lineByte, directionOf(item.level), item.script, vertical};
 
 		for(const ShapedGlyph& g : shaper.shape(context, run)) {
-			line.glyphs.push_back({g.glyphIndex, uint32_t(line.begin + g.cluster), pen, baseline + rise, g.xOffset, g.yOffset, g.font});
+			if(vertical) line.glyphs.push_back({g.glyphIndex, uint32_t(line.begin + g.cluster), baseline + pen, rise, g.xOffset, g.yOffset, g.font});
+			else line.glyphs.push_back({g.glyphIndex, uint32_t(line.begin + g.cluster), pen, baseline + rise, g.xOffset, g.yOffset, g.font});
+
 			pen += g.xAdvance;
 			rise += g.yAdvance;
 		}
 	}
 
-	line.advance = pen;
+	// A column's length is how far its pen went down; aligning it moves it up.
+	line.advance = vertical ? -rise : pen;
 
-	const double shift = canvas::textAlignShift(pen, align);
+	const double shift = canvas::textAlignShift(line.advance, align);
 
-	for(PlacedGlyph& g : line.glyphs) g.x -= shift;
+	for(PlacedGlyph& g : line.glyphs) {
+		if(vertical) g.y += shift;
+		else g.x -= shift;
+	}
 
 	return line;
 }
@@ -240,10 +254,11 @@ Layout layout(std::string_view utf8, const Shaper& shaper, const LayoutOptions& 
 
 		if(start == 0) result.direction = directionOf(bidi.baseLevel);
 
-		for(const auto& [first, last] : breakLines(p, bidi, scripts, shaper, options.maximumWidth)) {
-			const double baseline = -double(result.lines.size()) * options.lineHeight;
+		for(const auto& [first, last] : breakLines(p, bidi, scripts, shaper, options.maximumWidth, options.vertical)) {
+			// Lines go down, columns right.
+			const double baseline = (options.vertical ? 1.0 : -1.0) * double(result.lines.size()) * options.lineHeight;
 
-			result.lines.push_back(placeLine(p, bidi, scripts, shaper, first, last, baseline, options.align));
+			result.lines.push_back(placeLine(p, bidi, scripts, shaper, first, last, baseline, options.align, options.vertical));
 		}
 
 		start = end + 1;
