@@ -2,8 +2,14 @@
 add_library(osgslug_example_view STATIC headless_view.cpp)
 target_link_libraries(osgslug_example_view PUBLIC osgSlug PRIVATE $<BUILD_INTERFACE:slughorn_warnings>)
 
-foreach(_example osgslug-demo osgslug-render)
+foreach(_example osgslug-demo osgslug-render osgslug-text-port)
   add_executable(${_example} ${_example}.cpp)
   target_link_libraries(${_example} PRIVATE osgslug_example_view $<BUILD_INTERFACE:slughorn_warnings>)
   target_compile_definitions(${_example} PRIVATE SLUGHORN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 endforeach()
+
+# The osgText port renders its scene (the checks of its layout are tests/osgSlug/test_text_port.cpp).
+if(SLUGHORN_BUILD_TESTS)
+  add_test(NAME example_osgslug_text_port COMMAND osgslug-text-port ${CMAKE_CURRENT_BINARY_DIR}/text-port.png --size 256)
+  set_tests_properties(example_osgslug_text_port PROPERTIES LABELS gl TIMEOUT 300 RESOURCE_LOCK gl)
+endif()
