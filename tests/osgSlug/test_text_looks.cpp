@@ -647,7 +647,9 @@ TEST(TextPicking, IntersectorHitsAnswerTheClusterOfTheGlyph) {
 }
 
 // SCREEN-aligned texts, in object size and in SCREEN_COORDS, picked in window coordinates below
-// a perspective camera from two distances: a ray through where that camera shows a glyph (the
+// a perspective camera from two distances (the Text a child of the camera: OSG 3.6.5's
+// IntersectionVisitor visits a Geode's drawables only through their bound and primitives,
+// without the camera): a ray through where that camera shows a glyph (the
 // text faces it, so the glyph lies at the position's window point plus its local offset times
 // the pixels per local unit there: 1 for SCREEN_COORDS) answers that glyph, a ray three
 // character heights above it nothing.

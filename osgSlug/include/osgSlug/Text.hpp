@@ -329,7 +329,9 @@ public:
 	// in that camera's placement. When the placement depends on the view (SCREEN, auto-rotation,
 	// the screen size modes), an IntersectionVisitor with a LineSegmentIntersector below a Camera
 	// with a viewport (a pick in window coordinates) intersects the glyph cells where that
-	// camera's placement draws them.
+	// camera's placement draws them. OSG 3.6.5's IntersectionVisitor reaches this only for a Text
+	// that is a child of a Group (osg::Drawable is a Node): under an osg::Geode it intersects the
+	// drawables itself, through accept(PrimitiveFunctor) and the bound, which have no camera.
 	void accept(osg::NodeVisitor& visitor) override;
 	// Two triangles per glyph cell (getCharacterIndex) in object space, through the placement
 	// that depends on no view: what intersectors pick.
