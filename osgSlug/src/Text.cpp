@@ -583,9 +583,11 @@ slughorn::CompositeShape Text::buildComposite(std::vector<osg::Vec4>& gradientBo
 	addDecorations(composite);
 	gradientBoxes.clear();
 
-	if(_colorGradientMode != SOLID) {
-		// Backdrop and decorations come first and take no gradient; without TEXT no glyph is left.
-		const std::size_t shown = _drawMode & TEXT ? glyphLayers : 0;
+	// Without TEXT no glyph is left, and the gradient's code is not needed.
+	const std::size_t shown = _drawMode & TEXT ? glyphLayers : 0;
+
+	if(_colorGradientMode != SOLID && shown > 0) {
+		// Backdrop and decorations come first and take no gradient.
 		const osg::Vec4 none(0, 0, -1, -1);
 
 		gradientBoxes.assign(composite.layers.size() - shown, none);

@@ -11,6 +11,7 @@
 #include <hb-ot.h>
 #include <hb.h>
 #include <osgSlug/Text.hpp>
+#include <osgUtil/IntersectionVisitor>
 #include <slughorn/composite_render.hpp>
 
 #include "gl_harness.hpp"
@@ -162,6 +163,36 @@ TEST(TextVertical, ColumnsWrapAtTheMaximumHeightAndAlign) {
 	const std::vector<VerticalGlyph> expected = harfBuzzVertical("ab cd ef");
 
 	EXPECT_NEAR(double(text->getComposite().layers[0].transform.y) - expected[0].yOffset * SIZE, text->getLineAdvances()[0], 1e-3);
+}
+
+// Picking sees one cell per glyph of a column, from its pen down to the next, a column pitch
+// wide: the ink center of each glyph answers its byte, a point right of the last column nothing.
+TEST(TextVertical, PickingAnswersEachGlyphOfAColumn) {
+	const std::string words = "ab cd";
+	osg::ref_ptr<Text> text = makeVertical(Path::SSBO, words, 20);
+
+	text->setMaximumHeight(50);
+	ASSERT_EQ(text->getLineCount(), 2u);
+
+	const auto pick = [&text](double x, double y) {
+		osg::ref_ptr<osgUtil::LineSegmentIntersector> picker = new osgUtil::LineSegmentIntersector(osg::Vec3d(x, y, 10), osg::Vec3d(x, y, -10));
+		osgUtil::IntersectionVisitor visitor(picker.get());
+
+		geodeOf(text.get())->accept(visitor);
+
+		return picker->containsIntersections() ? text->getCharacterIndex(picker->getFirstIntersection()) : std::string::npos - 1;
+	};
+	const auto& layers = text->getComposite().layers;
+
+	ASSERT_EQ(layers.size(), 4u);
+
+	for(const slughorn::Layer& layer : layers) {
+		const slughorn::Quad q = sharedFont()->getAtlas()->getShape(layer.key)->computeQuad(layer.transform, layer.scale, 0);
+
+		EXPECT_EQ(pick(0.5 * (double(q.x0) + double(q.x1)), 0.5 * (double(q.y0) + double(q.y1))), words.find(char(layer.key.codepoint()))) << layer.key.str();
+	}
+
+	EXPECT_EQ(pick(double(text->getTextBoundingBox().xMax()) + 5, -10), std::string::npos - 1);
 }
 
 // What both drawable paths draw of a wrapped vertical text is what the CPU renders of its layers.
