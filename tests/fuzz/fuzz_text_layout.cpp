@@ -1,6 +1,6 @@
 // libFuzzer harness for slughorn::text::layout (UTF-8 from users: labels, chat, localized
 // strings): bidi, script runs, line breaking and wrapping over a shaper with one glyph per
-// codepoint. The first two bytes choose the options, the rest is the text. Aborts when the
+// codepoint. The first two bytes choose the options (vertical columns among them), the rest is the text. Aborts when the
 // layout loses a letter or draws a character twice, places one outside its line, overlaps
 // lines, or lets a line that could wrap exceed the width. Build and run: ./build.sh fuzz [seconds].
 
@@ -30,6 +30,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
 
 	options.direction = Direction(data[0] % 3);
 	options.align = slughorn::canvas::TextAlignX(data[0] / 3 % 3);
+	options.vertical = data[0] / 9 % 2 != 0;
 	options.maximumWidth = data[1] / 16.0;
 
 	const std::string_view text(reinterpret_cast<const char*>(data + 2), size - 2);

@@ -2,7 +2,8 @@
 
 // A text::Shaper for tests and the layout fuzzer: one glyph per codepoint (glyph index =
 // codepoint, cluster = byte offset), `advance` ems wide (combining marks U+0300..U+036F: 0),
-// right-to-left runs reversed as HarfBuzz gives them; scripts Latin (ASCII letters), Hebrew,
+// right-to-left runs reversed as HarfBuzz gives them, vertical runs going down `advance` ems a
+// glyph (in logical order); scripts Latin (ASCII letters), Hebrew,
 // Arabic, Inherited (the marks), Common (the rest). Records the runs it shapes, and throws
 // std::logic_error for a run outside its context or without a direction.
 
@@ -41,11 +42,13 @@ public:
 		std::size_t at = run.begin;
 
 		for(const uint32_t c : decodeUtf8(context.substr(run.begin, run.end - run.begin))) {
-			glyphs.push_back({c, uint32_t(at), isMark(c) ? 0.0 : _advance, 0, 0, 0, 0});
+			const double advance = isMark(c) ? 0.0 : _advance;
+
+			glyphs.push_back({c, uint32_t(at), run.vertical ? 0.0 : advance, run.vertical ? -advance : 0.0, 0, 0, 0});
 			at += utf8Length(c);
 		}
 
-		if(run.direction == text::Direction::RightToLeft) std::reverse(glyphs.begin(), glyphs.end());
+		if(run.direction == text::Direction::RightToLeft && !run.vertical) std::reverse(glyphs.begin(), glyphs.end());
 
 		return glyphs;
 	}

@@ -171,6 +171,45 @@ TEST(TextLayout, AlignmentShiftsEachLine) {
 	EXPECT_DOUBLE_EQ(layout("abcd", shaper, options).lines[0].glyphs.front().x, -2.0);
 }
 
+// Vertical: each line a column of runs shaped vertical, in logical order (no bidi reordering),
+// pens going down by the vertical advances from y = 0, columns a line height apart going right,
+// wrapping at the maximum length and aligned along it.
+TEST(TextLayout, VerticalColumnsGoDownAndWrapAtTheMaximumLength) {
+	const CodepointShaper shaper(0.5);
+	LayoutOptions options;
+
+	options.vertical = true;
+	options.lineHeight = 1.5;
+	options.maximumWidth = 1.2;
+
+	// "ab c" would be 1.5 long: "ab" | "cd", then the paragraph alef bet (Hebrew, kept in
+	// logical order).
+	const Layout columns = layout("ab cd\n\xD7\x90\xD7\x91", shaper, options);
+
+	ASSERT_EQ(columns.lines.size(), 3u);
+
+	for(std::size_t i = 0; i < columns.lines.size(); i++) {
+		const Line& column = columns.lines[i];
+
+		ASSERT_EQ(column.glyphs.size(), 2u) << i;
+		EXPECT_DOUBLE_EQ(column.baseline, 1.5 * double(i));
+		EXPECT_DOUBLE_EQ(column.advance, 1.0);
+		EXPECT_DOUBLE_EQ(column.glyphs[0].x, 1.5 * double(i));
+		EXPECT_DOUBLE_EQ(column.glyphs[0].y, 0.0);
+		EXPECT_DOUBLE_EQ(column.glyphs[1].y, -0.5);
+	}
+
+	EXPECT_EQ(visual(columns.lines[2]), (std::vector<uint32_t>{0x5D0, 0x5D1}));
+
+	for(const auto& shaped : shaper.runs) EXPECT_TRUE(shaped.run.vertical) << shaped.text;
+
+	// Center: a column's middle at y = 0; Right: its end.
+	options.align = slughorn::canvas::TextAlignX::Center;
+	EXPECT_DOUBLE_EQ(layout("ab", shaper, options).lines[0].glyphs[0].y, 0.5);
+	options.align = slughorn::canvas::TextAlignX::Right;
+	EXPECT_DOUBLE_EQ(layout("ab", shaper, options).lines[0].glyphs[0].y, 1.0);
+}
+
 TEST(TextLayout, BadInputIsNamed) {
 	const CodepointShaper shaper;
 
