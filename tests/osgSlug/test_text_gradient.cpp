@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 
 #include <osgSlug/Text.hpp>
 #include <osgText/Text>
@@ -182,7 +183,23 @@ TEST(TextColorGradient, PixelsAreCoverageTimesTheBilinearColor) {
 			osg::ref_ptr<osg::Image> image = render(geodeOf(text.get()).get(), View::ortho(frame));
 			const int worst = worstChannelDifference(*image, expected);
 
-			EXPECT_LE(worst, 3) << pathName(path) << " mode " << mode;
+			const auto lit = std::count_if(expected.pixels.begin(), expected.pixels.end(), [](const slughorn::Color& c) { return c.a > 0.5f; });
+			// The gradient shows: the reddest and the greenest covered pixels are far apart.
+			float redMost = 0, greenMost = 0;
+
+			for(const slughorn::Color& c : expected.pixels) {
+				if(c.a > 0.9f) {
+					redMost = std::max(redMost, c.r - c.g);
+					greenMost = std::max(greenMost, c.g - c.r);
+				}
+			}
+
+			std::printf("[ gradient ] %s %s: worst channel difference %d/255\n", pathName(path), mode == Text::OVERALL ? "OVERALL" : "PER_CHARACTER", worst);
+			EXPECT_GT(lit, 300);
+			EXPECT_GT(redMost, 0.3f);
+			EXPECT_GT(greenMost, 0.3f);
+			// Measured 0 on llvmpipe, both paths and modes.
+			EXPECT_LE(worst, 1) << pathName(path) << " mode " << mode;
 		}
 	}
 }

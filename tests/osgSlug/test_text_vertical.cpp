@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include <hb-ot.h>
 #include <hb.h>
@@ -210,8 +211,12 @@ TEST(TextVertical, PixelsMatchTheCpuRendererOnBothPaths) {
 		osg::ref_ptr<osg::Image> image = render(geodeOf(text.get()).get(), View::ortho(frame));
 		const auto lit = std::count_if(expected.pixels.begin(), expected.pixels.end(), [](const slughorn::Color& c) { return c.a > 0.5f; });
 
+		const int worst = worstChannelDifference(*image, expected);
+
+		std::printf("[ vertical ] %s: worst channel difference %d/255\n", pathName(path), worst);
 		EXPECT_GT(lit, 200);
-		EXPECT_LE(worstChannelDifference(*image, expected), 3) << pathName(path);
+		// Measured 0 on llvmpipe, both paths.
+		EXPECT_LE(worst, 1) << pathName(path);
 	}
 }
 
