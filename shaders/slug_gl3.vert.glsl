@@ -10,7 +10,7 @@ layout(location = 5) in vec4 a_effectData;     // (effectId, 0, em-to-object sca
 layout(location = 6) in vec4 a_gradientMeta;
 layout(location = 7) in vec4 a_gradientXform;
 layout(location = 8) in vec4 a_frame;          // (frameX, frameY, frameSize, 0) in em
-layout(location = 11) in vec4 a_walk;          // (splitX, splitY, spanX, spanY); 9 and 10 are a displaced mesh's tangents
+layout(location = 12) in vec4 a_walk;          // (splitX, splitY, spanX, spanY); 9 to 11 are the drawable's (slug_vertex.glsl)
 
 void main() {
 	v_color = a_color;

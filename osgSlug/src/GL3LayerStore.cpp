@@ -6,7 +6,7 @@ namespace osgSlug {
 namespace {
 
 // Vertex attribute locations of slug_gl3.vert.glsl; 0, 1 and the tangents are the drawable's.
-enum Attribute : unsigned int { COLOR = 2, BAND_XFORM, SHAPE_DATA, EFFECT_DATA, GRADIENT_META, GRADIENT_XFORM, FRAME, WALK = 11 };
+enum Attribute : unsigned int { COLOR = 2, BAND_XFORM, SHAPE_DATA, EFFECT_DATA, GRADIENT_META, GRADIENT_XFORM, FRAME, WALK = 12 };
 
 // The drawable's own arrays (ShapeDrawable.hpp: positions, em coordinates, tangents, the color
 // gradient's box), which this store's geometry draws too.
