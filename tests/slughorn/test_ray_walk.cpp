@@ -22,14 +22,17 @@ constexpr slug_t LOWEST = std::numeric_limits<slug_t>::lowest();
 
 } // namespace
 
-TEST(RayWalk, SplitsInTheMiddleAndSpansOfTheLongestCurve) {
+TEST(RayWalk, SplitsBalanceTheWalksAndSpansAreTheLongestCurve) {
 	// A triangle with a horizontal base: the base is in no horizontal list, so spanX is the
-	// slanted sides' extent along x, not the base's.
+	// slanted sides' extent along x (3), not the base's. Horizontal reaches 3 and 4: from x in
+	// [1, 3] both walks pass both sides (below, a backward walk passes one; above, a forward
+	// one): the middle of the tie. Vertical reaches 0 (the base) and 1, 1 with span 1: a backward
+	// walk passes all three from any y >= 0, so y rays go forward.
 	const Curves triangle = test::polygon({0, 0, 4, 0, 3, 1});
 	const RayWalk walk = rayWalk(triangle.data(), triangle.size());
 
-	EXPECT_FLOAT_EQ(walk.splitX, 2.0f);
-	EXPECT_FLOAT_EQ(walk.splitY, 0.5f);
+	EXPECT_NEAR(walk.splitX, 2.0f, 1e-6f);
+	EXPECT_NEAR(walk.splitY, 0.0f, 1e-6f);
 	EXPECT_FLOAT_EQ(walk.spanX, 3.0f);
 	EXPECT_FLOAT_EQ(walk.spanY, 1.0f);
 }
@@ -106,7 +109,7 @@ TEST(RayWalk, BothDirectionsGiveTheSameCoverage) {
 		const double perPixel = double(walked) / double(samples);
 
 		std::cout << "[ray walk] " << ppem << " px/em: " << samples << " samples, " << perPixel << " curves walked per pixel\n";
-		// Measured 3.605 and 3.493 (4.520 and 4.352 with every ray walking forward).
-		EXPECT_LT(perPixel, ppem == 20.0f ? 3.65 : 3.54);
+		// Measured 3.473 and 3.346 (4.520 and 4.352 with every ray walking forward).
+		EXPECT_LT(perPixel, ppem == 20.0f ? 3.52 : 3.39);
 	}
 }

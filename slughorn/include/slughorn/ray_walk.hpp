@@ -18,8 +18,9 @@ namespace slughorn {
 
 struct RayWalk {
 	// A sample whose local x (y) is below splitX (splitY) casts its horizontal (vertical) ray
-	// backwards: the middle of the shape's curves along that axis, or the lowest float where
-	// the outline is open (its crossings need not cancel) so that every ray goes forward.
+	// backwards: where a forward and a backward walk pass as many of the axis' list curves, or
+	// the lowest float where the outline is open (its crossings need not cancel), so that every
+	// ray goes forward.
 	slug_t splitX = std::numeric_limits<slug_t>::lowest();
 	slug_t splitY = std::numeric_limits<slug_t>::lowest();
 

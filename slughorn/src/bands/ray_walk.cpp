@@ -16,6 +16,36 @@ uint64_t pointBits(slug_t x, slug_t y) {
 	return uint64_t(std::bit_cast<uint32_t>(x)) << 32 | std::bit_cast<uint32_t>(y);
 }
 
+// Where walking forward from s (past the curves reaching at least s) and backwards (past those
+// whose reach less the span is at most s) pass as many of `reaches` (one axis' list curves):
+// splitting there balances the two walks over the shape, each list's share of them alike. Where
+// they tie over a range (a square's two sides), its middle.
+slug_t balancedSplit(std::vector<slug_t>& reaches, slug_t span, slug_t low, slug_t high) {
+	std::sort(reaches.begin(), reaches.end());
+
+	// The balance, backward minus forward, grows with s.
+	const auto balance = [&](slug_t s) {
+		return (std::upper_bound(reaches.begin(), reaches.end(), s + span) - reaches.begin()) -
+			(reaches.end() - std::lower_bound(reaches.begin(), reaches.end(), s));
+	};
+	// The first s in [low, high] where balance(s) reaches `atLeast` (bisection).
+	const auto first = [&](std::ptrdiff_t atLeast) {
+		slug_t a = low;
+		slug_t b = high;
+
+		for(int i = 0; i < 32; i++) {
+			const slug_t s = a + (b - a) * 0.5f;
+
+			if(balance(s) < atLeast) a = s;
+			else b = s;
+		}
+
+		return a + (b - a) * 0.5f;
+	};
+
+	return first(0) + (first(1) - first(0)) * 0.5f;
+}
+
 } // namespace
 
 RayWalk rayWalk(const Curve* localCurves, std::size_t count) {
@@ -31,6 +61,8 @@ RayWalk rayWalk(const Curve* localCurves, std::size_t count) {
 	slug_t highX = lowX;
 	slug_t lowY = localCurves[0].y1;
 	slug_t highY = lowY;
+	std::vector<slug_t> reachX;
+	std::vector<slug_t> reachY;
 
 	for(std::size_t i = 0; i < count; i++) {
 		const Curve& c = localCurves[i];
@@ -47,16 +79,23 @@ RayWalk rayWalk(const Curve* localCurves, std::size_t count) {
 		highY = std::max(highY, maxY);
 
 		// A line along an axis is in no list of that axis (FORMAT.md): its span does not count.
-		if(minY != maxY) walk.spanX = std::max(walk.spanX, maxX - minX);
-		if(minX != maxX) walk.spanY = std::max(walk.spanY, maxY - minY);
+		if(minY != maxY) {
+			walk.spanX = std::max(walk.spanX, maxX - minX);
+			reachX.push_back(maxX);
+		}
+
+		if(minX != maxX) {
+			walk.spanY = std::max(walk.spanY, maxY - minY);
+			reachY.push_back(maxY);
+		}
 	}
 
 	std::sort(starts.begin(), starts.end());
 	std::sort(ends.begin(), ends.end());
 
 	if(starts == ends) {
-		walk.splitX = lowX + (highX - lowX) * 0.5f;
-		walk.splitY = lowY + (highY - lowY) * 0.5f;
+		walk.splitX = balancedSplit(reachX, walk.spanX, lowX, highX);
+		walk.splitY = balancedSplit(reachY, walk.spanY, lowY, highY);
 	}
 
 	return walk;
