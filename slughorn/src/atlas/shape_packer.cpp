@@ -97,8 +97,8 @@ bool ShapePacker::packBandBlock(const Shape& shape, const ShapeBands& bands, Pac
 	const uint32_t bandCount = bands.y.count + bands.x.count;
 	const uint32_t headerBase = layout::headerStart(bands.x.indirect, bands.y.indirect);
 	const uint32_t cellBase = headerBase + layout::headerTexels(bandCount);
-	const uint32_t constantCells = _cellClassifier.classify(_local, bands, shape.fillRule, _cells);
-	const uint32_t cellTexels = constantCells > 0 ? layout::cellTexels(static_cast<uint32_t>(_cells.size())) : 0;
+	const bool constantCells = _cellClassifier.classify(_local, bands, shape.fillRule);
+	const uint32_t cellTexels = constantCells ? layout::cellTexels(bands.x.count * bands.y.count) : 0;
 
 	_stored.clear();
 	_slots.assign(std::bit_ceil(std::size_t(2) * bandCount), NO_LIST);
@@ -108,8 +108,12 @@ bool ShapePacker::packBandBlock(const Shape& shape, const ShapeBands& bands, Pac
 	for(const BandLists* lists : {&bands.horizontal, &bands.vertical}) {
 		for(uint32_t band = 0; band < lists->bandCount(); band++) {
 			const std::span<const uint32_t> list = lists->band(band);
+			// Neighbouring bands often hold the same curves: that list is found without a hash.
+			const bool repeated = band > 0 && !list.empty() && std::ranges::equal(list, lists->band(band - 1));
 
-			_headers.push_back({static_cast<uint32_t>(list.size()), placeList(shape, list, chunk)});
+			if(repeated) chunk.stats.sharedBandLists++;
+
+			_headers.push_back({static_cast<uint32_t>(list.size()), repeated ? _headers.back().offset : placeList(shape, list, chunk)});
 		}
 	}
 
@@ -147,19 +151,7 @@ bool ShapePacker::packBandBlock(const Shape& shape, const ShapeBands& bands, Pac
 		header[1] = u16(_headers[h].offset);
 	}
 
-	if(cellTexels > 0) {
-		uint16_t* table = block + std::size_t(cellBase) * layout::CHANNELS;
-
-		// One channel at a time, its cells shifted in from the last.
-		for(std::size_t c = 0; c < _cells.size(); c += layout::CELLS_PER_CHANNEL) {
-			uint32_t channel = 0;
-
-			for(std::size_t k = std::min<std::size_t>(_cells.size() - c, layout::CELLS_PER_CHANNEL); k-- > 0;)
-				channel = channel << 2 | uint32_t(_cells[c + k]);
-
-			table[c / layout::CELLS_PER_CHANNEL] = u16(channel);
-		}
-	}
+	if(cellTexels > 0) _cellClassifier.writeTable(block + std::size_t(cellBase) * layout::CHANNELS);
 
 	for(const StoredList& stored : _stored) {
 		uint16_t* refs = block + std::size_t(stored.offset) * layout::CHANNELS;

@@ -76,7 +76,6 @@ private:
 	WindingOverlapTest _overlapTest;
 	BandBuilder _bandBuilder;
 	CellClassifier _cellClassifier;
-	std::vector<CellState> _cells;
 	std::vector<StoredList> _stored;
 	// Hash table over _stored: indices, NO_LIST where empty.
 	std::vector<uint32_t> _slots;

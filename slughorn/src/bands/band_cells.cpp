@@ -148,65 +148,170 @@ void CellGroups::build(const CellMask& cells) {
 	}
 }
 
-uint32_t CellClassifier::classify(const Curves& localCurves, const ShapeBands& bands, FillRule rule, std::vector<CellState>& cells) {
+bool CellClassifier::classify(const Curves& localCurves, const ShapeBands& bands, FillRule rule) {
 	const uint32_t bandsX = bands.x.count;
 	const uint32_t bandsY = bands.y.count;
 
-	cells.assign(std::size_t(bandsX) * bandsY, CellState::Crossed);
+	_constant.reset(bandsX, bandsY);
+	_full.reset(bandsX, bandsY);
 
-	if(localCurves.empty()) return 0;
+	if(localCurves.empty()) return false;
 
 	// A cell that a curve's extent reaches (margin included, as for the band lists) is crossed;
-	// the others are open.
-	_open.reset(bandsX, bandsY);
-
+	// the others are constant.
 	for(std::size_t i = 0; i < localCurves.size(); i++) {
 		const auto [firstX, lastX] = bands.vertical.reach[i];
 		const auto [firstY, lastY] = bands.horizontal.reach[i];
 
-		if(firstX <= lastX && firstY <= lastY) _open.setRect(firstX, lastX, firstY, lastY);
+		if(firstX <= lastX && firstY <= lastY) _constant.setRect(firstX, lastX, firstY, lastY);
 	}
 
-	_open.invert();
-	_open.starts(_starts);
-	_groups.build(_open);
+	_constant.invert();
+
+	// The winding number at the center (x, y) of each constant cell of a row is the sum of
+	// windingPart() over the row's list. A listed curve does not reach the cell, so it lies right
+	// of the center exactly when its first vertical band is right of the cell's column: the
+	// winding number is constant between those bands, and is found for all the row's cells at once.
+	for(uint32_t by = 0; by < bandsY; by++) {
+		const double y = bandCenter(bands.y, by);
+		int winding = 0;
+
+		_steps.clear();
+
+		for(const uint32_t i : bands.horizontal.band(by)) {
+			const Curve& c = localCurves[i];
+			const int part = int(double(c.y3) >= y) - int(double(c.y1) >= y);
+
+			if(part == 0) continue;
+
+			winding += part;
+			_steps.push_back({bands.vertical.reach[i].first, part});
+		}
+
+		// Few steps per row: an insertion sort by column.
+		for(std::size_t k = 1; k < _steps.size(); k++) {
+			const std::pair<uint32_t, int> step = _steps[k];
+			std::size_t j = k;
+
+			for(; j > 0 && step.first < _steps[j - 1].first; j--) _steps[j] = _steps[j - 1];
+
+			_steps[j] = step;
+		}
+
+		uint32_t from = 0;
+
+		for(std::size_t k = 0; k <= _steps.size(); k++) {
+			const uint32_t to = k < _steps.size() ? _steps[k].first : bandsX;
+
+			// Crossed cells too; they are cleared below.
+			if(constantState(winding, rule) == CellState::Full)
+				for(uint32_t bx = from; bx < to; bx++) _full.set(bx, by);
+
+			if(k < _steps.size()) winding -= _steps[k].second;
+
+			from = to;
+		}
+	}
+
+	for(uint32_t bx = 0; bx < bandsX; bx++)
+		for(uint32_t w = 0; w < _constant.words(); w++) _full.column(bx)[w] &= _constant.column(bx)[w];
+
+	// Neighbouring constant cells (a side in common) of different states: group them.
+	uint64_t constant = 0;
+
+	for(uint32_t bx = 0; bx < bandsX; bx++) {
+		for(uint32_t w = 0; w < _constant.words(); w++) {
+			const uint64_t open = _constant.column(bx)[w];
+			const uint64_t full = _full.column(bx)[w];
+			const uint64_t up = open & _constant.above(bx, w) & (full ^ _full.above(bx, w));
+			const uint64_t right = bx + 1 < bandsX ? open & _constant.column(bx + 1)[w] & (full ^ _full.column(bx + 1)[w]) : 0;
+
+			if(up != 0 || right != 0) return groupStates();
+
+			constant |= open;
+		}
+	}
+
+	return constant != 0;
+}
+
+// The general rule: each 4-connected group of constant cells takes the state of its starts, or
+// is crossed when they disagree.
+bool CellClassifier::groupStates() {
+	_constant.starts(_starts);
+	_groups.build(_constant);
 	_states.assign(_groups.groupCount(), CellState::Crossed);
 	_disagree.assign(_groups.groupCount(), 0);
 
-	// A start is the first cell of its run. Only curves of a row's list can cross the horizontal
-	// line through it (one along it adds nothing).
+	bool constant = false;
+
+	// A start is the first cell of its run.
 	for(std::size_t r = 0; r < _groups.runs().size(); r++) {
 		const CellRun& run = _groups.runs()[r];
 
 		if(!_starts.test(run.x, run.first)) continue;
 
-		const double x = bandCenter(bands.x, run.x);
-		const double y = bandCenter(bands.y, run.first);
-		int winding = 0;
-
-		for(const uint32_t curve : bands.horizontal.band(run.first)) winding += windingPart(localCurves[curve], x, y);
-
-		const CellState state = constantState(winding, rule);
+		const CellState state = _full.test(run.x, run.first) ? CellState::Full : CellState::Empty;
 		const uint32_t g = _groups.groupOf(r);
 
 		if(_states[g] == CellState::Crossed) _states[g] = state;
 		else if(_states[g] != state) _disagree[g] = 1;
 	}
 
-	uint32_t constant = 0;
-
 	for(std::size_t r = 0; r < _groups.runs().size(); r++) {
 		const CellRun& run = _groups.runs()[r];
 		const uint32_t g = _groups.groupOf(r);
 
-		if(_disagree[g]) continue;
+		for(uint32_t by = run.first; by <= run.last; by++) {
+			if(_disagree[g]) _constant.clear(run.x, by);
 
-		for(uint32_t by = run.first; by <= run.last; by++) cells[std::size_t(run.x) * bandsY + by] = _states[g];
+			if(!_disagree[g] && _states[g] == CellState::Full) _full.set(run.x, by);
+			else _full.clear(run.x, by);
+		}
 
-		constant += run.last - run.first + 1;
+		constant = constant || !_disagree[g];
 	}
 
 	return constant;
+}
+
+void CellClassifier::writeTable(uint16_t* table) const {
+	// Cell k's two bits (constant, and full) at bits 2k and 2k + 1 of a little-endian stream of
+	// channels: 32 cells of a column at a time, their bits interleaved.
+	const auto spread = [](uint64_t bits) {
+		bits = (bits | bits << 16) & 0x0000FFFF0000FFFFu;
+		bits = (bits | bits << 8) & 0x00FF00FF00FF00FFu;
+		bits = (bits | bits << 4) & 0x0F0F0F0F0F0F0F0Fu;
+		bits = (bits | bits << 2) & 0x3333333333333333u;
+
+		return (bits | bits << 1) & 0x5555555555555555u;
+	};
+	constexpr uint32_t STEP = 32;
+	// Bits not yet written: fewer than 16 between pushes, so a push of 32 fits.
+	uint64_t pending = 0;
+	uint32_t pendingBits = 0;
+	const auto push = [&](uint64_t bits, uint32_t count) {
+		pending |= bits << pendingBits;
+		pendingBits += count;
+
+		for(; pendingBits >= 16; pendingBits -= 16, pending >>= 16) *table++ = static_cast<uint16_t>(pending);
+	};
+
+	for(uint32_t bx = 0; bx < _constant.bandsX(); bx++) {
+		for(uint32_t by = 0; by < _constant.bandsY(); by += STEP) {
+			const uint32_t w = by / WORD_BITS;
+			const uint32_t shift = by % WORD_BITS;
+			const uint32_t cells = std::min(STEP, _constant.bandsY() - by);
+			const uint64_t keep = (uint64_t(1) << cells) - 1;
+			const uint64_t pairs = spread((_constant.column(bx)[w] >> shift) & keep) | spread((_full.column(bx)[w] >> shift) & keep) << 1;
+
+			push(pairs & 0xFFFFFFFFu, std::min(2 * cells, 32u));
+
+			if(cells > 16) push(pairs >> 32, 2 * cells - 32);
+		}
+	}
+
+	if(pendingBits > 0) *table = static_cast<uint16_t>(pending);
 }
 
 } // namespace slughorn

@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "bands/band_builder.hpp"
@@ -37,6 +38,7 @@ public:
 	// Sets bands firstY..lastY of columns firstX..lastX; sets band bandY of column bandX.
 	void setRect(uint32_t firstX, uint32_t lastX, uint32_t firstY, uint32_t lastY);
 	void set(uint32_t bandX, uint32_t bandY) { _bits[std::size_t(bandX) * _words + bandY / WORD_BITS] |= uint64_t(1) << (bandY % WORD_BITS); }
+	void clear(uint32_t bandX, uint32_t bandY) { _bits[std::size_t(bandX) * _words + bandY / WORD_BITS] &= ~(uint64_t(1) << (bandY % WORD_BITS)); }
 
 	// Words per column of `bandsY` bands.
 	static constexpr uint32_t wordsFor(uint32_t bandsY) { return (bandsY + WORD_BITS - 1) / WORD_BITS; }
@@ -121,17 +123,32 @@ inline CellState constantState(int winding, FillRule rule) {
 	return filled ? CellState::Full : CellState::Empty;
 }
 
+// Classifies the cells of a shape's band grid into two masks: the constant cells, and the
+// constant cells of coverage 1.
 class CellClassifier {
 public:
-	// Sets cells[bandX * bandsY + bandY] for every cell of `bands` (built from `localCurves`)
-	// and returns how many are constant (Empty or Full). A group is constant when the winding
-	// numbers at its starts agree (always for closed contours); else its cells stay Crossed.
-	uint32_t classify(const Curves& localCurves, const ShapeBands& bands, FillRule rule, std::vector<CellState>& cells);
+	// Classifies every cell of `bands` (built from `localCurves`); true when some cell is
+	// constant. Each cell that no curve reaches gets the state of the winding number at its
+	// center; when some neighbouring constant cells then disagree (only open contours do that),
+	// a group is constant only when the winding numbers at its starts agree, and takes theirs.
+	bool classify(const Curves& localCurves, const ShapeBands& bands, FillRule rule);
+
+	// The cell table (FORMAT.md): cell bandX * bandsY + bandY in bits 2k, 2k + 1 of the channels
+	// (k = the cell's index), CELLS_PER_CHANNEL cells per channel; `table` is zero-filled and holds
+	// every cell's channel.
+	void writeTable(uint16_t* table) const;
 
 private:
-	CellMask _open;
+	// Returns whether some cell stays constant.
+	bool groupStates();
+
+	CellMask _constant;
+	CellMask _full;
 	CellMask _starts;
 	CellGroups _groups;
+	// Per curve of a row's list that crosses the row's center line: its first vertical band
+	// (the winding number left of it includes its part) and its part.
+	std::vector<std::pair<uint32_t, int>> _steps;
 	// Per group: its state, Crossed until a start gives it one, or when its starts disagree.
 	std::vector<CellState> _states;
 	std::vector<uint8_t> _disagree;

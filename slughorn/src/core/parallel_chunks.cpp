@@ -8,7 +8,13 @@
 namespace slughorn {
 
 std::size_t chunkCount(std::size_t work, std::size_t minPerChunk) {
-	return std::max<std::size_t>(1, std::min<std::size_t>(std::thread::hardware_concurrency(), work / minPerChunk));
+	if(work / minPerChunk <= 1) return 1;
+
+	// Asked once: glibc reads it from /sys on every call (three system calls), and a load asks
+	// several times.
+	static const std::size_t threads = std::thread::hardware_concurrency();
+
+	return std::max<std::size_t>(1, std::min<std::size_t>(threads, work / minPerChunk));
 }
 
 void runChunks(std::size_t count, const std::function<void(std::size_t)>& task) {
