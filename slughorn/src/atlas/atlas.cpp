@@ -309,6 +309,15 @@ std::vector<std::optional<Transform>> Atlas::addShapes(std::vector<std::pair<Key
 
 	results.reserve(entries.size());
 
+	// A batch larger than what is stored (a charmap's thousands of shapes) gets its room up front,
+	// so the index is not rehashed nor the shapes moved while it is stored on this one thread;
+	// growth stays geometric for one shape at a time.
+	if(entries.size() > _shapes.size()) {
+		_shapes.reserve(_shapes.size() + entries.size());
+		_bandRequests.reserve(_bandRequests.size() + entries.size());
+		_shapeIndex.reserve(_shapeIndex.size() + entries.size());
+	}
+
 	for(std::size_t i = 0; i < entries.size(); i++) {
 		const Key& key = entries[i].first;
 

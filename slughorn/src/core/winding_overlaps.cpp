@@ -133,7 +133,7 @@ private:
 		else if(atBA && !atAB) {
 			if(conesDisjoint(endCone(b.curve), startCone(a.curve))) return false;
 		}
-		else if(!atAB) {
+		else if(!atAB && mayBeFlat(a.curve) && mayBeFlat(b.curve)) {
 			const double deviationA = chordDeviation(a.curve);
 			const double deviationB = chordDeviation(b.curve);
 
@@ -153,6 +153,14 @@ private:
 
 		return meet(a0, boxA0, b0, boxB0, joinAB, joinBA, depth + 1) || meet(a0, boxA0, b1, boxB1, joinAB, joinBA, depth + 1) ||
 			meet(a1, boxA1, b0, boxB0, joinAB, joinBA, depth + 1) || meet(a1, boxA1, b1, boxB1, joinAB, joinBA, depth + 1);
+	}
+
+	// Whether chordDeviation(q) may be within the tolerance: the length it takes is at least the
+	// larger component, so most pieces are ruled out without the square root.
+	bool mayBeFlat(const Quadratic& q) const {
+		const Point d = secondDifference(q);
+
+		return 0.25 * std::max(std::fabs(d.x), std::fabs(d.y)) <= _tolerance;
 	}
 
 	double _tolerance;
