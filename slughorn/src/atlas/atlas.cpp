@@ -177,7 +177,13 @@ struct Atlas::CheckedShape {
 };
 
 Atlas::CheckedShape Atlas::check(const Key& key, ShapeInfo info) {
-	for(std::size_t i = 0; i < info.curves.size(); i++) {
+	// A sum of floats cannot overflow a double, so it is finite exactly when every coordinate is;
+	// only then is each curve looked at, for the message.
+	double sum = 0;
+
+	for(const Curve& c : info.curves) sum += double(c.x1) + double(c.y1) + double(c.x2) + double(c.y2) + double(c.x3) + double(c.y3);
+
+	for(std::size_t i = 0; !std::isfinite(sum) && i < info.curves.size(); i++) {
 		if(!isFinite(info.curves[i])) {
 			throw std::invalid_argument("Atlas::addShape: shape " + describe(key) + " curve " + std::to_string(i) +
 				" has a non-finite coordinate");

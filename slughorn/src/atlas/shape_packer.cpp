@@ -26,13 +26,12 @@ uint16_t u16(uint32_t v) {
 	return static_cast<uint16_t>(v);
 }
 
-// FNV-1a over the curve indices: identical lists of a shape are found by hash first.
+// A list's length and three of its curves, mixed: lists of one shape rarely agree on all of
+// them, and a match is compared in full anyway, so hashing every index would not pay.
 uint64_t listHash(std::span<const uint32_t> list) {
-	uint64_t hash = 0xcbf29ce484222325ull;
+	const uint64_t key = uint64_t(list.size()) << 48 ^ uint64_t(list.front()) << 32 ^ uint64_t(list[list.size() / 2]) << 16 ^ list.back();
 
-	for(const uint32_t curve : list) hash = (hash ^ curve) * 0x100000001b3ull;
-
-	return hash;
+	return (key * 0x9E3779B97F4A7C15ull) >> 32;
 }
 
 } // namespace

@@ -178,7 +178,12 @@ bool CellClassifier::classify(const Curves& localCurves, const ShapeBands& bands
 
 		_steps.clear();
 
-		for(const uint32_t i : bands.horizontal.band(by)) {
+		// Backwards: the list runs by descending right end, so the first bands come out nearly
+		// ascending for the sort below.
+		const std::span<const uint32_t> list = bands.horizontal.band(by);
+
+		for(auto it = list.rbegin(); it != list.rend(); ++it) {
+			const uint32_t i = *it;
 			const Curve& c = localCurves[i];
 			const int part = int(double(c.y3) >= y) - int(double(c.y1) >= y);
 
@@ -188,7 +193,7 @@ bool CellClassifier::classify(const Curves& localCurves, const ShapeBands& bands
 			_steps.push_back({bands.vertical.reach[i].first, part});
 		}
 
-		// Few steps per row: an insertion sort by column.
+		// Few steps per row, nearly sorted: an insertion sort by column.
 		for(std::size_t k = 1; k < _steps.size(); k++) {
 			const std::pair<uint32_t, int> step = _steps[k];
 			std::size_t j = k;

@@ -95,10 +95,9 @@ std::size_t exactEntries(uint32_t n, AxisRange span, const std::vector<AxisRange
 	return entries;
 }
 
-// Candidates handled side by side: n u for n .. n + 7 advance by 8 u per step, so the loop needs
-// only additions (SSE2 has no 32-bit multiply) and vectorizes (one AVX2 register per array).
+// Candidates handled side by side: one AVX2 register per array (the SSE2 clone emulates the
+// 32-bit multiply, which SSE2 lacks).
 constexpr std::size_t LANES = 8;
-constexpr int32_t LANE_COUNT = int32_t(LANES);
 static_assert(MAX_AUTO_BANDS % LANES == 0);
 
 // Estimates for every candidate: entries[n - 1] curve references, uncertain[n - 1] nonzero when
@@ -117,35 +116,43 @@ struct Estimates {
 #define SLUGHORN_AVX2_CLONE
 #endif
 
-// The ranges are scaled here, one at a time, so no buffer of scaled ranges is needed.
-SLUGHORN_AVX2_CLONE Estimates estimateEntries(AxisRange span, const std::vector<AxisRange>& ranges) {
+// The ranges are scaled once into `scaled`; then each group of LANES candidates takes one pass
+// over them, its sums held in registers throughout.
+SLUGHORN_AVX2_CLONE Estimates estimateEntries(AxisRange span, const std::vector<AxisRange>& ranges, std::vector<ScaledRange>& scaled) {
 	const double size = span.hi - span.lo;
 	Estimates estimates;
 
-	for(const AxisRange& range : ranges) {
-		const ScaledRange r{toFixed(std::max((range.lo - BAND_OVERLAP - span.lo) / size, LOWEST_SCALED_START)),
+	scaled.resize(ranges.size());
+
+	for(std::size_t i = 0; i < ranges.size(); i++) {
+		const AxisRange& range = ranges[i];
+
+		scaled[i] = {toFixed(std::max((range.lo - BAND_OVERLAP - span.lo) / size, LOWEST_SCALED_START)),
 			toFixed((range.hi + BAND_OVERLAP - span.lo) / size)};
-		// n u and n v of the lanes' current candidates.
-		std::array<int32_t, LANES> nu;
-		std::array<int32_t, LANES> nv;
+	}
 
-		for(std::size_t l = 0; l < LANES; l++) {
-			nu[l] = r.u * int32_t(l + 1);
-			nv[l] = r.v * int32_t(l + 1);
-		}
+	for(std::size_t base = 0; base < MAX_AUTO_BANDS; base += LANES) {
+		std::array<int32_t, LANES> entries{};
+		std::array<int32_t, LANES> uncertain{};
 
-		for(std::size_t base = 0; base < MAX_AUTO_BANDS; base += LANES) {
+		for(const ScaledRange& r : scaled) {
 			for(std::size_t l = 0; l < LANES; l++) {
 				const int32_t n = int32_t(base + l + 1);
+				// n u and n v of this lane's candidate.
+				const int32_t nu = r.u * n;
+				const int32_t nv = r.v * n;
 				// first < n: u < 1 since lo <= span.hi. last + 1 may pass n: v > 1 near span.hi.
-				const int32_t first = nu[l] >> FRACTION_BITS;
-				const int32_t last = nv[l] >> FRACTION_BITS;
+				const int32_t first = nu >> FRACTION_BITS;
+				const int32_t last = nv >> FRACTION_BITS;
 
-				estimates.uncertain[base + l] |= nearInteger(nu[l]) | nearInteger(nv[l]);
-				estimates.entries[base + l] += std::min(last + 1, n) - first;
-				nu[l] += LANE_COUNT * r.u;
-				nv[l] += LANE_COUNT * r.v;
+				uncertain[l] |= nearInteger(nu) | nearInteger(nv);
+				entries[l] += std::min(last + 1, n) - first;
 			}
+		}
+
+		for(std::size_t l = 0; l < LANES; l++) {
+			estimates.entries[base + l] = entries[l];
+			estimates.uncertain[base + l] = uncertain[l];
 		}
 	}
 
@@ -162,7 +169,10 @@ uint32_t autoBandCount(AxisRange span, const std::vector<AxisRange>& ranges) {
 
 	estimates.uncertain.fill(1);
 
-	if(estimable) estimates = estimateEntries(span, ranges);
+	// Kept per thread, so that building thousands of shapes allocates it once.
+	thread_local std::vector<ScaledRange> scaled;
+
+	if(estimable) estimates = estimateEntries(span, ranges, scaled);
 
 	const auto entries = [&](uint32_t n) {
 		return estimates.uncertain[n - 1] ? exactEntries(n, span, ranges) : std::size_t(estimates.entries[n - 1]);
