@@ -71,35 +71,49 @@ void validateSplits(const Key& key, const char* axis, const std::vector<slug_t>&
 	}
 }
 
-// Writes the chunks' curve texels back to back into `bytes` from byte `at`.
-void writeCurveTexels(const std::vector<PackedChunk>& chunks, std::vector<uint8_t>& bytes, std::size_t at) {
-	for(const PackedChunk& chunk : chunks) {
-		if(!chunk.curveBytes.empty()) std::memcpy(bytes.data() + at, chunk.curveBytes.data(), chunk.curveBytes.size());
+// Writes `count` bytes at byte `at` (<= bytes.size()): over what is there, then on past the end.
+void writeAt(std::vector<uint8_t>& bytes, std::size_t& at, const uint8_t* data, std::size_t count) {
+	const std::size_t over = std::min(count, bytes.size() - at);
 
-		at += chunk.curveBytes.size();
-	}
+	if(over > 0) std::memcpy(bytes.data() + at, data, over);
+
+	bytes.insert(bytes.end(), data + over, data + count);
+	at += count;
 }
 
-// Writes the chunks' u16 band channels back to back into `bytes` from byte `at`, as RGBA16UI
-// bytes (little-endian: a plain copy on little-endian hosts).
-void writeBandTexels(const std::vector<PackedChunk>& chunks, std::vector<uint8_t>& bytes, std::size_t at) {
-	uint8_t* out = bytes.data() + at;
+// Makes `bytes` hold `total` bytes, the chunks' bytes back to back from byte `at` (`write`
+// writes one chunk's), zeros after them past the old end. Each new byte is written once (no
+// zero fill first, then a copy over it), and the one allocation comes before any change.
+template<class Write>
+void writeTexels(std::vector<uint8_t>& bytes, std::size_t at, std::size_t total, const std::vector<PackedChunk>& chunks, const Write& write) {
+	bytes.reserve(total);
 
-	for(const PackedChunk& chunk : chunks) {
-		const std::vector<uint16_t>& channels = chunk.bandChannels;
+	for(const PackedChunk& chunk : chunks) write(chunk, bytes, at);
 
-		if constexpr(std::endian::native == std::endian::little) {
-			if(!channels.empty()) std::memcpy(out, channels.data(), channels.size() * 2);
+	bytes.resize(total, 0);
+}
+
+void writeCurveBytes(const PackedChunk& chunk, std::vector<uint8_t>& bytes, std::size_t& at) {
+	writeAt(bytes, at, chunk.curveBytes.data(), chunk.curveBytes.size());
+}
+
+// The u16 band channels as RGBA16UI bytes (little-endian: a plain copy on little-endian hosts).
+void writeBandBytes(const PackedChunk& chunk, std::vector<uint8_t>& bytes, std::size_t& at) {
+	const std::vector<uint16_t>& channels = chunk.bandChannels;
+
+	if constexpr(std::endian::native == std::endian::little) {
+		writeAt(bytes, at, reinterpret_cast<const uint8_t*>(channels.data()), channels.size() * 2);
+	}
+
+	else {
+		std::vector<uint8_t> little(channels.size() * 2);
+
+		for(std::size_t i = 0; i < channels.size(); i++) {
+			little[2 * i] = static_cast<uint8_t>(channels[i] & 0xFF);
+			little[2 * i + 1] = static_cast<uint8_t>(channels[i] >> 8);
 		}
 
-		else {
-			for(std::size_t i = 0; i < channels.size(); i++) {
-				out[2 * i] = static_cast<uint8_t>(channels[i] & 0xFF);
-				out[2 * i + 1] = static_cast<uint8_t>(channels[i] >> 8);
-			}
-		}
-
-		out += channels.size() * 2;
+		writeAt(bytes, at, little.data(), little.size());
 	}
 }
 
@@ -508,10 +522,10 @@ void Atlas::buildPending() {
 	textures.bandTexture.format = TextureFormat::RGBA16UI;
 	textures.curveTexture.height = curveHeight;
 	textures.bandTexture.height = bandHeight;
-	textures.curveTexture.bytes.resize(std::size_t(_width) * curveHeight * CURVE_TEXEL_BYTES, 0);
-	textures.bandTexture.bytes.resize(std::size_t(_width) * bandHeight * layout::CHANNELS * 2, 0);
-	writeCurveTexels(chunks, textures.curveTexture.bytes, builtCurveTexels * CURVE_TEXEL_BYTES);
-	writeBandTexels(chunks, textures.bandTexture.bytes, builtBandTexels * layout::CHANNELS * 2);
+	writeTexels(textures.curveTexture.bytes, builtCurveTexels * CURVE_TEXEL_BYTES, std::size_t(_width) * curveHeight * CURVE_TEXEL_BYTES,
+		chunks, writeCurveBytes);
+	writeTexels(textures.bandTexture.bytes, builtBandTexels * layout::CHANNELS * 2, std::size_t(_width) * bandHeight * layout::CHANNELS * 2,
+		chunks, writeBandBytes);
 
 	textures.gradientTexture.width = GRADIENT_RAMP_WIDTH;
 	textures.gradientTexture.height = static_cast<uint32_t>(_gradients.size());

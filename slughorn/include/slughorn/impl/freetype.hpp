@@ -290,26 +290,39 @@ std::optional<FT_Open_Args> siblingSource(FT_Face face) {
 	return args;
 }
 
-// A requested glyph as read, with the reason when it failed (logged later, in request order).
+// A requested glyph as read, with the reason when it failed (logged later, in request order),
+// and its curves when it was converted as it was read.
 struct GlyphRead {
 	LoadedGlyph glyph;
 	std::optional<std::string> failure;
+	Curves curves;
 };
 
 // Reads the requested glyphs in `chunks` contiguous runs: run 0 with `face` on the calling
 // thread, each other on a thread with a face of its own (siblingSource); a run whose face cannot
-// be opened is read with `face` afterwards. One run when the font has no sibling source.
-std::vector<GlyphRead> readGlyphs(FT_Face face, const std::vector<IndexedGlyph>& requested, std::size_t chunks) {
+// be opened is read with `face` afterwards. One run when the font has no sibling source. With
+// `convert`, each glyph is converted in place (no shift) as soon as it is read and its commands'
+// buffer goes on to the next glyph, so a run holds one glyph's commands at a time.
+std::vector<GlyphRead> readGlyphs(FT_Face face, const std::vector<IndexedGlyph>& requested, std::size_t chunks, bool convert) {
 	std::vector<GlyphRead> reads(requested.size());
+	const double unitsPerEm = static_cast<double>(face->units_per_EM);
 	const auto readRun = [&](FT_Face from, std::size_t c) {
 		const auto [begin, end] = chunkRange(requested.size(), chunks, c);
+		OutlineCommands spare;
 
 		for(std::size_t i = begin; i < end; i++) {
 			const IndexedGlyph& request = requested[i];
 			const auto label = [&request] { return request.key.str(); };
+			GlyphRead& read = reads[i];
 
-			reads[i].glyph.key = request.key;
-			reads[i].failure = outlineFailure(from, FT_UInt(request.glyphIndex), label, reads[i].glyph);
+			read.glyph.key = request.key;
+			read.glyph.commands = std::move(spare);
+			read.failure = outlineFailure(from, FT_UInt(request.glyphIndex), label, read.glyph);
+
+			if(convert && !read.failure) {
+				read.curves = CurveBuilder(unitsPerEm, 0.0).build(read.glyph.commands);
+				spare = std::move(read.glyph.commands);
+			}
 		}
 	};
 	const std::optional<FT_Open_Args> sibling = chunks > 1 ? siblingSource(face) : std::nullopt;
@@ -356,6 +369,8 @@ std::vector<IndexedGlyph> newGlyphs(const std::vector<IndexedGlyph>& requested, 
 	std::vector<IndexedGlyph> glyphs;
 	std::unordered_set<Key> seen;
 
+	// Sized once: a charmap's thousands of keys would otherwise rehash it again and again.
+	seen.reserve(requested.size());
 	glyphs.reserve(requested.size());
 
 	for(const IndexedGlyph& glyph : requested) {
@@ -375,14 +390,22 @@ std::vector<IndexedGlyph> newGlyphs(const std::vector<IndexedGlyph>& requested, 
 // the strategy and the atlas are called on the calling thread in request order, so the result
 // and the log lines are those of a load on one thread.
 std::size_t loadBatch(FT_Face face, const std::vector<IndexedGlyph>& requested, Atlas& atlas, const LoadConfig& config) {
-	std::vector<GlyphRead> reads = readGlyphs(face, requested, chunkCount(requested.size(), MIN_GLYPHS_PER_THREAD));
+	// The uniform box needs every glyph's box before any is converted; otherwise each glyph is
+	// converted as it is read.
+	const bool convertWhileReading = !config.uniform;
+	std::vector<GlyphRead> reads = readGlyphs(face, requested, chunkCount(requested.size(), MIN_GLYPHS_PER_THREAD), convertWhileReading);
 	std::vector<LoadedGlyph> glyphs;
+	std::vector<Curves> curves;
 
 	glyphs.reserve(reads.size());
+	curves.reserve(reads.size());
 
 	for(GlyphRead& read : reads) {
 		if(read.failure) report(config, LOG_WARN, *read.failure);
-		else glyphs.push_back(std::move(read.glyph));
+		else {
+			glyphs.push_back(std::move(read.glyph));
+			curves.push_back(std::move(read.curves));
+		}
 	}
 
 	// Uniform mode: the union of the outlined glyphs' boxes, and whether advances are tabular.
@@ -407,20 +430,22 @@ std::size_t loadBatch(FT_Face face, const std::vector<IndexedGlyph>& requested, 
 
 	const double unitsPerEm = static_cast<double>(face->units_per_EM);
 	const auto em = [unitsPerEm](FT_Pos value) { return cv(static_cast<double>(value) / unitsPerEm); };
-	const std::size_t chunks = chunkCount(glyphs.size(), MIN_GLYPHS_PER_THREAD);
-	std::vector<Curves> curves(glyphs.size());
 
 	// The conversion touches only its own glyph: contiguous runs on several threads.
-	runChunks(chunks, [&](std::size_t c) {
-		const auto [begin, end] = chunkRange(glyphs.size(), chunks, c);
+	if(!convertWhileReading) {
+		const std::size_t chunks = chunkCount(glyphs.size(), MIN_GLYPHS_PER_THREAD);
 
-		for(std::size_t i = begin; i < end; i++) {
-			const GlyphBox& glyphBox = glyphs[i].box;
-			const double shiftX = centered && !glyphBox.empty() ? shared->centerX() - glyphBox.centerX() : 0.0;
+		runChunks(chunks, [&](std::size_t c) {
+			const auto [begin, end] = chunkRange(glyphs.size(), chunks, c);
 
-			curves[i] = CurveBuilder(unitsPerEm, shiftX).build(glyphs[i].commands);
-		}
-	});
+			for(std::size_t i = begin; i < end; i++) {
+				const GlyphBox& glyphBox = glyphs[i].box;
+				const double shiftX = centered && !glyphBox.empty() ? shared->centerX() - glyphBox.centerX() : 0.0;
+
+				curves[i] = CurveBuilder(unitsPerEm, shiftX).build(glyphs[i].commands);
+			}
+		});
+	}
 
 	std::vector<std::pair<Key, Atlas::ShapeInfo>> entries;
 	std::exception_ptr strategyFailure;
