@@ -1,7 +1,6 @@
 #include "slughorn/atlas.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <cstring>
 #include <exception>
@@ -71,50 +70,36 @@ void validateSplits(const Key& key, const char* axis, const std::vector<slug_t>&
 	}
 }
 
-// Writes `count` bytes at byte `at` (<= bytes.size()): over what is there, then on past the end.
-void writeAt(std::vector<uint8_t>& bytes, std::size_t& at, const uint8_t* data, std::size_t count) {
-	const std::size_t over = std::min(count, bytes.size() - at);
+// Makes `bytes` hold `total` bytes: the chunks' bytes (`chunkBytes` of each) back to back from
+// byte `at` (<= bytes.size()), over what is there and on past the end, then zeros. Each new
+// byte is written once (no zero fill under a copy), and the one allocation comes before any
+// change. Into a texture with nothing built, the first chunk's buffer is moved, not copied.
+void writeTexels(std::vector<uint8_t>& bytes, std::size_t at, std::size_t total, std::vector<PackedChunk>& chunks,
+	std::vector<uint8_t> PackedChunk::*chunkBytes) {
+	std::size_t first = 0;
 
-	if(over > 0) std::memcpy(bytes.data() + at, data, over);
+	if(bytes.empty()) {
+		std::vector<uint8_t>& moved = chunks.front().*chunkBytes;
 
-	bytes.insert(bytes.end(), data + over, data + count);
-	at += count;
-}
+		moved.reserve(total);
+		bytes = std::move(moved);
+		at = bytes.size();
+		first = 1;
+	}
 
-// Makes `bytes` hold `total` bytes, the chunks' bytes back to back from byte `at` (`write`
-// writes one chunk's), zeros after them past the old end. Each new byte is written once (no
-// zero fill first, then a copy over it), and the one allocation comes before any change.
-template<class Write>
-void writeTexels(std::vector<uint8_t>& bytes, std::size_t at, std::size_t total, const std::vector<PackedChunk>& chunks, const Write& write) {
 	bytes.reserve(total);
 
-	for(const PackedChunk& chunk : chunks) write(chunk, bytes, at);
+	for(std::size_t c = first; c < chunks.size(); c++) {
+		const std::vector<uint8_t>& data = chunks[c].*chunkBytes;
+		const std::size_t over = std::min(data.size(), bytes.size() - at);
+
+		if(over > 0) std::memcpy(bytes.data() + at, data.data(), over);
+
+		bytes.insert(bytes.end(), data.begin() + std::ptrdiff_t(over), data.end());
+		at += data.size();
+	}
 
 	bytes.resize(total, 0);
-}
-
-void writeCurveBytes(const PackedChunk& chunk, std::vector<uint8_t>& bytes, std::size_t& at) {
-	writeAt(bytes, at, chunk.curveBytes.data(), chunk.curveBytes.size());
-}
-
-// The u16 band channels as RGBA16UI bytes (little-endian: a plain copy on little-endian hosts).
-void writeBandBytes(const PackedChunk& chunk, std::vector<uint8_t>& bytes, std::size_t& at) {
-	const std::vector<uint16_t>& channels = chunk.bandChannels;
-
-	if constexpr(std::endian::native == std::endian::little) {
-		writeAt(bytes, at, reinterpret_cast<const uint8_t*>(channels.data()), channels.size() * 2);
-	}
-
-	else {
-		std::vector<uint8_t> little(channels.size() * 2);
-
-		for(std::size_t i = 0; i < channels.size(); i++) {
-			little[2 * i] = static_cast<uint8_t>(channels[i] & 0xFF);
-			little[2 * i + 1] = static_cast<uint8_t>(channels[i] >> 8);
-		}
-
-		writeAt(bytes, at, little.data(), little.size());
-	}
 }
 
 // The first of the chunks' shapes (counted over all chunks) whose texels, starting at `start`
@@ -465,7 +450,7 @@ void Atlas::buildPending() {
 		}
 
 		curveTexels += chunk.curveBytes.size() / CURVE_TEXEL_BYTES;
-		bandTexels += chunk.bandChannels.size() / layout::CHANNELS;
+		bandTexels += chunk.bandBytes.size() / (layout::CHANNELS * 2);
 	}
 
 	// Whole rows; at least one so every texture is valid to upload, and never fewer than built. A
@@ -523,9 +508,9 @@ void Atlas::buildPending() {
 	textures.curveTexture.height = curveHeight;
 	textures.bandTexture.height = bandHeight;
 	writeTexels(textures.curveTexture.bytes, builtCurveTexels * CURVE_TEXEL_BYTES, std::size_t(_width) * curveHeight * CURVE_TEXEL_BYTES,
-		chunks, writeCurveBytes);
+		chunks, &PackedChunk::curveBytes);
 	writeTexels(textures.bandTexture.bytes, builtBandTexels * layout::CHANNELS * 2, std::size_t(_width) * bandHeight * layout::CHANNELS * 2,
-		chunks, writeBandBytes);
+		chunks, &PackedChunk::bandBytes);
 
 	textures.gradientTexture.width = GRADIENT_RAMP_WIDTH;
 	textures.gradientTexture.height = static_cast<uint32_t>(_gradients.size());

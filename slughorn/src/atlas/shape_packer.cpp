@@ -15,6 +15,9 @@ namespace {
 // Largest count or offset a 16-bit band header holds.
 constexpr std::size_t MAX_HEADER_VALUE = 0xFFFF;
 
+// Bytes of an RGBA16UI texel.
+constexpr std::size_t BAND_TEXEL_BYTES = layout::CHANNELS * 2;
+
 // An empty slot of the stored-list table.
 constexpr uint32_t NO_LIST = ~uint32_t(0);
 
@@ -158,7 +161,19 @@ bool ShapePacker::packBandBlock(const Shape& shape, const ShapeBands& bands, Pac
 		for(std::size_t k = 0; k < stored.curves.size(); k++) refs[k] = u16(_curveRef[stored.curves[k]]);
 	}
 
-	chunk.bandChannels.insert(chunk.bandChannels.end(), block, block + channelCount);
+	// As texture bytes, so that a chunk's bytes can become the texture itself.
+	if constexpr(std::endian::native == std::endian::little) {
+		const auto* bytes = reinterpret_cast<const uint8_t*>(block);
+
+		chunk.bandBytes.insert(chunk.bandBytes.end(), bytes, bytes + channelCount * 2);
+	}
+
+	else {
+		for(std::size_t i = 0; i < channelCount; i++) {
+			chunk.bandBytes.push_back(static_cast<uint8_t>(block[i] & 0xFF));
+			chunk.bandBytes.push_back(static_cast<uint8_t>(block[i] >> 8));
+		}
+	}
 
 	chunk.stats.bands += bandCount;
 	chunk.stats.bandHeaderTexels += layout::headerTexels(bandCount);
@@ -183,7 +198,7 @@ void ShapePacker::pack(const Shape& shape, uint32_t numBandsX, uint32_t numBands
 	ShapePlacement placement;
 
 	placement.curveStart = static_cast<uint32_t>(chunk.curveBytes.size() / CURVE_TEXEL_BYTES);
-	placement.bandStart = static_cast<uint32_t>(chunk.bandChannels.size() / layout::CHANNELS);
+	placement.bandStart = static_cast<uint32_t>(chunk.bandBytes.size() / BAND_TEXEL_BYTES);
 
 	packCurves(shape, chunk);
 

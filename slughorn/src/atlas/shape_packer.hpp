@@ -36,7 +36,7 @@ struct ShapePlacement {
 // Consecutive shapes packed together: their texels in order and one placement per shape.
 struct PackedChunk {
 	std::vector<uint8_t> curveBytes;    // RGBA32F texels
-	std::vector<uint16_t> bandChannels; // RGBA16UI channels
+	std::vector<uint8_t> bandBytes;     // RGBA16UI texels (little-endian channels)
 	std::vector<ShapePlacement> placements;
 	// The per-shape counters (contour runs, curves, bands, lists, ...); the rest stay 0.
 	Atlas::PackingStats stats;
