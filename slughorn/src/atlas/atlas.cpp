@@ -132,6 +132,10 @@ std::string alreadyPresent(const Key& key) {
 // calling thread.
 constexpr std::size_t MIN_CURVES_PER_THREAD = 16384;
 
+// Band texels to make room for per curve: the DejaVu atlases use 3.2 (charmap) to 3.7 (ASCII).
+// Curve texels are at most 2 per curve (one per curve and one per contour run).
+constexpr std::size_t BAND_TEXELS_PER_CURVE = 4;
+
 // Shape index bounds of contiguous chunks with about equal curve counts, one per hardware
 // thread the curve count justifies: chunk c is [bounds[c], bounds[c + 1]).
 std::vector<std::size_t> chunkBounds(std::span<const Shape> shapes) {
@@ -431,6 +435,18 @@ void Atlas::buildPending() {
 
 	runChunks(chunks.size(), [&](std::size_t c) {
 		ShapePacker packer;
+		// Room up front: a buffer that grows copies itself at each doubling, and a large one
+		// touches fresh pages each time. The first chunk's buffers become the textures of an
+		// atlas with nothing built, so they get room for every chunk; pages never written cost
+		// nothing.
+		const std::size_t from = c == 0 && _builtShapes == 0 ? 0 : bounds[c];
+		const std::size_t to = c == 0 && _builtShapes == 0 ? pending.size() : bounds[c + 1];
+		std::size_t curves = 0;
+
+		for(std::size_t s = from; s < to; s++) curves += pending[s].curves.size();
+
+		chunks[c].curveBytes.reserve((2 * curves + _width) * CURVE_TEXEL_BYTES);
+		chunks[c].bandBytes.reserve((BAND_TEXELS_PER_CURVE * curves + _width) * layout::CHANNELS * 2);
 
 		for(std::size_t s = bounds[c]; s < bounds[c + 1]; s++)
 			packer.pack(pending[s], _bandRequests[s].numBandsX, _bandRequests[s].numBandsY, chunks[c]);
