@@ -1,7 +1,6 @@
 #include "slughorn/atlas.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <cstring>
 #include <exception>
@@ -71,36 +70,36 @@ void validateSplits(const Key& key, const char* axis, const std::vector<slug_t>&
 	}
 }
 
-// Writes the chunks' curve texels back to back into `bytes` from byte `at`.
-void writeCurveTexels(const std::vector<PackedChunk>& chunks, std::vector<uint8_t>& bytes, std::size_t at) {
-	for(const PackedChunk& chunk : chunks) {
-		if(!chunk.curveBytes.empty()) std::memcpy(bytes.data() + at, chunk.curveBytes.data(), chunk.curveBytes.size());
+// Makes `bytes` hold `total` bytes: the chunks' bytes (`chunkBytes` of each) back to back from
+// byte `at` (<= bytes.size()), over what is there and on past the end, then zeros. Each new
+// byte is written once (no zero fill under a copy), and the one allocation comes before any
+// change. Into a texture with nothing built, the first chunk's buffer is moved, not copied.
+void writeTexels(std::vector<uint8_t>& bytes, std::size_t at, std::size_t total, std::vector<PackedChunk>& chunks,
+	std::vector<uint8_t> PackedChunk::*chunkBytes) {
+	std::size_t first = 0;
 
-		at += chunk.curveBytes.size();
+	if(bytes.empty()) {
+		std::vector<uint8_t>& moved = chunks.front().*chunkBytes;
+
+		moved.reserve(total);
+		bytes = std::move(moved);
+		at = bytes.size();
+		first = 1;
 	}
-}
 
-// Writes the chunks' u16 band channels back to back into `bytes` from byte `at`, as RGBA16UI
-// bytes (little-endian: a plain copy on little-endian hosts).
-void writeBandTexels(const std::vector<PackedChunk>& chunks, std::vector<uint8_t>& bytes, std::size_t at) {
-	uint8_t* out = bytes.data() + at;
+	bytes.reserve(total);
 
-	for(const PackedChunk& chunk : chunks) {
-		const std::vector<uint16_t>& channels = chunk.bandChannels;
+	for(std::size_t c = first; c < chunks.size(); c++) {
+		const std::vector<uint8_t>& data = chunks[c].*chunkBytes;
+		const std::size_t over = std::min(data.size(), bytes.size() - at);
 
-		if constexpr(std::endian::native == std::endian::little) {
-			if(!channels.empty()) std::memcpy(out, channels.data(), channels.size() * 2);
-		}
+		if(over > 0) std::memcpy(bytes.data() + at, data.data(), over);
 
-		else {
-			for(std::size_t i = 0; i < channels.size(); i++) {
-				out[2 * i] = static_cast<uint8_t>(channels[i] & 0xFF);
-				out[2 * i + 1] = static_cast<uint8_t>(channels[i] >> 8);
-			}
-		}
-
-		out += channels.size() * 2;
+		bytes.insert(bytes.end(), data.begin() + std::ptrdiff_t(over), data.end());
+		at += data.size();
 	}
+
+	bytes.resize(total, 0);
 }
 
 // The first of the chunks' shapes (counted over all chunks) whose texels, starting at `start`
@@ -132,6 +131,10 @@ std::string alreadyPresent(const Key& key) {
 // as packing a few hundred curves or checking a few thousand, so small atlases stay on the
 // calling thread.
 constexpr std::size_t MIN_CURVES_PER_THREAD = 16384;
+
+// Band texels to make room for per curve: the DejaVu atlases use 3.2 (charmap) to 3.7 (ASCII).
+// Curve texels are at most 2 per curve (one per curve and one per contour run).
+constexpr std::size_t BAND_TEXELS_PER_CURVE = 4;
 
 // Shape index bounds of contiguous chunks with about equal curve counts, one per hardware
 // thread the curve count justifies: chunk c is [bounds[c], bounds[c + 1]).
@@ -177,7 +180,13 @@ struct Atlas::CheckedShape {
 };
 
 Atlas::CheckedShape Atlas::check(const Key& key, ShapeInfo info) {
-	for(std::size_t i = 0; i < info.curves.size(); i++) {
+	// A sum of floats cannot overflow a double, so it is finite exactly when every coordinate is;
+	// only then is each curve looked at, for the message.
+	double sum = 0;
+
+	for(const Curve& c : info.curves) sum += double(c.x1) + double(c.y1) + double(c.x2) + double(c.y2) + double(c.x3) + double(c.y3);
+
+	for(std::size_t i = 0; !std::isfinite(sum) && i < info.curves.size(); i++) {
 		if(!isFinite(info.curves[i])) {
 			throw std::invalid_argument("Atlas::addShape: shape " + describe(key) + " curve " + std::to_string(i) +
 				" has a non-finite coordinate");
@@ -309,6 +318,15 @@ std::vector<std::optional<Transform>> Atlas::addShapes(std::vector<std::pair<Key
 
 	results.reserve(entries.size());
 
+	// A batch larger than what is stored (a charmap's thousands of shapes) gets its room up front,
+	// so the index is not rehashed nor the shapes moved while it is stored on this one thread;
+	// growth stays geometric for one shape at a time.
+	if(entries.size() > _shapes.size()) {
+		_shapes.reserve(_shapes.size() + entries.size());
+		_bandRequests.reserve(_bandRequests.size() + entries.size());
+		_shapeIndex.reserve(_shapeIndex.size() + entries.size());
+	}
+
 	for(std::size_t i = 0; i < entries.size(); i++) {
 		const Key& key = entries[i].first;
 
@@ -417,6 +435,18 @@ void Atlas::buildPending() {
 
 	runChunks(chunks.size(), [&](std::size_t c) {
 		ShapePacker packer;
+		// Room up front: a buffer that grows copies itself at each doubling, and a large one
+		// touches fresh pages each time. The first chunk's buffers become the textures of an
+		// atlas with nothing built, so they get room for every chunk; pages never written cost
+		// nothing.
+		const std::size_t from = c == 0 && _builtShapes == 0 ? 0 : bounds[c];
+		const std::size_t to = c == 0 && _builtShapes == 0 ? pending.size() : bounds[c + 1];
+		std::size_t curves = 0;
+
+		for(std::size_t s = from; s < to; s++) curves += pending[s].curves.size();
+
+		chunks[c].curveBytes.reserve((2 * curves + _width) * CURVE_TEXEL_BYTES);
+		chunks[c].bandBytes.reserve((BAND_TEXELS_PER_CURVE * curves + _width) * layout::CHANNELS * 2);
 
 		for(std::size_t s = bounds[c]; s < bounds[c + 1]; s++)
 			packer.pack(pending[s], _bandRequests[s].numBandsX, _bandRequests[s].numBandsY, chunks[c]);
@@ -436,7 +466,7 @@ void Atlas::buildPending() {
 		}
 
 		curveTexels += chunk.curveBytes.size() / CURVE_TEXEL_BYTES;
-		bandTexels += chunk.bandChannels.size() / layout::CHANNELS;
+		bandTexels += chunk.bandBytes.size() / (layout::CHANNELS * 2);
 	}
 
 	// Whole rows; at least one so every texture is valid to upload, and never fewer than built. A
@@ -493,10 +523,10 @@ void Atlas::buildPending() {
 	textures.bandTexture.format = TextureFormat::RGBA16UI;
 	textures.curveTexture.height = curveHeight;
 	textures.bandTexture.height = bandHeight;
-	textures.curveTexture.bytes.resize(std::size_t(_width) * curveHeight * CURVE_TEXEL_BYTES, 0);
-	textures.bandTexture.bytes.resize(std::size_t(_width) * bandHeight * layout::CHANNELS * 2, 0);
-	writeCurveTexels(chunks, textures.curveTexture.bytes, builtCurveTexels * CURVE_TEXEL_BYTES);
-	writeBandTexels(chunks, textures.bandTexture.bytes, builtBandTexels * layout::CHANNELS * 2);
+	writeTexels(textures.curveTexture.bytes, builtCurveTexels * CURVE_TEXEL_BYTES, std::size_t(_width) * curveHeight * CURVE_TEXEL_BYTES,
+		chunks, &PackedChunk::curveBytes);
+	writeTexels(textures.bandTexture.bytes, builtBandTexels * layout::CHANNELS * 2, std::size_t(_width) * bandHeight * layout::CHANNELS * 2,
+		chunks, &PackedChunk::bandBytes);
 
 	textures.gradientTexture.width = GRADIENT_RAMP_WIDTH;
 	textures.gradientTexture.height = static_cast<uint32_t>(_gradients.size());

@@ -15,6 +15,9 @@ namespace {
 // Largest count or offset a 16-bit band header holds.
 constexpr std::size_t MAX_HEADER_VALUE = 0xFFFF;
 
+// Bytes of an RGBA16UI texel.
+constexpr std::size_t BAND_TEXEL_BYTES = layout::CHANNELS * 2;
+
 // An empty slot of the stored-list table.
 constexpr uint32_t NO_LIST = ~uint32_t(0);
 
@@ -26,13 +29,12 @@ uint16_t u16(uint32_t v) {
 	return static_cast<uint16_t>(v);
 }
 
-// FNV-1a over the curve indices: identical lists of a shape are found by hash first.
+// A list's length and three of its curves, mixed: lists of one shape rarely agree on all of
+// them, and a match is compared in full anyway, so hashing every index would not pay.
 uint64_t listHash(std::span<const uint32_t> list) {
-	uint64_t hash = 0xcbf29ce484222325ull;
+	const uint64_t key = uint64_t(list.size()) << 48 ^ uint64_t(list.front()) << 32 ^ uint64_t(list[list.size() / 2]) << 16 ^ list.back();
 
-	for(const uint32_t curve : list) hash = (hash ^ curve) * 0x100000001b3ull;
-
-	return hash;
+	return (key * 0x9E3779B97F4A7C15ull) >> 32;
 }
 
 } // namespace
@@ -97,8 +99,8 @@ bool ShapePacker::packBandBlock(const Shape& shape, const ShapeBands& bands, Pac
 	const uint32_t bandCount = bands.y.count + bands.x.count;
 	const uint32_t headerBase = layout::headerStart(bands.x.indirect, bands.y.indirect);
 	const uint32_t cellBase = headerBase + layout::headerTexels(bandCount);
-	const uint32_t constantCells = _cellClassifier.classify(_local, bands, shape.fillRule, _cells);
-	const uint32_t cellTexels = constantCells > 0 ? layout::cellTexels(static_cast<uint32_t>(_cells.size())) : 0;
+	const bool constantCells = _cellClassifier.classify(_local, bands, shape.fillRule);
+	const uint32_t cellTexels = constantCells ? layout::cellTexels(bands.x.count * bands.y.count) : 0;
 
 	_stored.clear();
 	_slots.assign(std::bit_ceil(std::size_t(2) * bandCount), NO_LIST);
@@ -108,8 +110,12 @@ bool ShapePacker::packBandBlock(const Shape& shape, const ShapeBands& bands, Pac
 	for(const BandLists* lists : {&bands.horizontal, &bands.vertical}) {
 		for(uint32_t band = 0; band < lists->bandCount(); band++) {
 			const std::span<const uint32_t> list = lists->band(band);
+			// Neighbouring bands often hold the same curves: that list is found without a hash.
+			const bool repeated = band > 0 && !list.empty() && std::ranges::equal(list, lists->band(band - 1));
 
-			_headers.push_back({static_cast<uint32_t>(list.size()), placeList(shape, list, chunk)});
+			if(repeated) chunk.stats.sharedBandLists++;
+
+			_headers.push_back({static_cast<uint32_t>(list.size()), repeated ? _headers.back().offset : placeList(shape, list, chunk)});
 		}
 	}
 
@@ -147,19 +153,7 @@ bool ShapePacker::packBandBlock(const Shape& shape, const ShapeBands& bands, Pac
 		header[1] = u16(_headers[h].offset);
 	}
 
-	if(cellTexels > 0) {
-		uint16_t* table = block + std::size_t(cellBase) * layout::CHANNELS;
-
-		// One channel at a time, its cells shifted in from the last.
-		for(std::size_t c = 0; c < _cells.size(); c += layout::CELLS_PER_CHANNEL) {
-			uint32_t channel = 0;
-
-			for(std::size_t k = std::min<std::size_t>(_cells.size() - c, layout::CELLS_PER_CHANNEL); k-- > 0;)
-				channel = channel << 2 | uint32_t(_cells[c + k]);
-
-			table[c / layout::CELLS_PER_CHANNEL] = u16(channel);
-		}
-	}
+	if(cellTexels > 0) _cellClassifier.writeTable(block + std::size_t(cellBase) * layout::CHANNELS);
 
 	for(const StoredList& stored : _stored) {
 		uint16_t* refs = block + std::size_t(stored.offset) * layout::CHANNELS;
@@ -167,7 +161,19 @@ bool ShapePacker::packBandBlock(const Shape& shape, const ShapeBands& bands, Pac
 		for(std::size_t k = 0; k < stored.curves.size(); k++) refs[k] = u16(_curveRef[stored.curves[k]]);
 	}
 
-	chunk.bandChannels.insert(chunk.bandChannels.end(), block, block + channelCount);
+	// As texture bytes, so that a chunk's bytes can become the texture itself.
+	if constexpr(std::endian::native == std::endian::little) {
+		const auto* bytes = reinterpret_cast<const uint8_t*>(block);
+
+		chunk.bandBytes.insert(chunk.bandBytes.end(), bytes, bytes + channelCount * 2);
+	}
+
+	else {
+		for(std::size_t i = 0; i < channelCount; i++) {
+			chunk.bandBytes.push_back(static_cast<uint8_t>(block[i] & 0xFF));
+			chunk.bandBytes.push_back(static_cast<uint8_t>(block[i] >> 8));
+		}
+	}
 
 	chunk.stats.bands += bandCount;
 	chunk.stats.bandHeaderTexels += layout::headerTexels(bandCount);
@@ -192,7 +198,7 @@ void ShapePacker::pack(const Shape& shape, uint32_t numBandsX, uint32_t numBands
 	ShapePlacement placement;
 
 	placement.curveStart = static_cast<uint32_t>(chunk.curveBytes.size() / CURVE_TEXEL_BYTES);
-	placement.bandStart = static_cast<uint32_t>(chunk.bandChannels.size() / layout::CHANNELS);
+	placement.bandStart = static_cast<uint32_t>(chunk.bandBytes.size() / BAND_TEXEL_BYTES);
 
 	packCurves(shape, chunk);
 
