@@ -13,33 +13,17 @@
 #include <slughorn/composite_render.hpp>
 
 #include "gl_harness.hpp"
+#include "sans_font.hpp"
 
 namespace {
 
 using namespace osgSlug::test;
 
-const std::string SANS = SLUGHORN_DATA_DIR "/DejaVuSans.ttf";
-
-osgSlug::Font* sansFont() {
-	static osg::ref_ptr<osgSlug::Font> font = [] {
-		osg::ref_ptr<osgSlug::Atlas> atlas = new osgSlug::Atlas(512);
-		osg::ref_ptr<osgSlug::Font> f = new osgSlug::Font(SANS, atlas.get());
-
-		f->load();
-		atlas->build();
-		atlas->packTextures();
-
-		return f;
-	}();
-
-	return font.get();
-}
-
 osg::ref_ptr<osgSlug::Text> paragraph(osgSlug::ShapeDrawable::DrawPath path) {
 	osg::ref_ptr<osgSlug::Text> text = new osgSlug::Text;
 
 	text->setDrawPath(path);
-	text->setFont(sansFont());
+	text->setFont(sharedSans());
 	text->setCharacterSize(20);
 	text->setText("Paths: SSBO & GL3\nthe same pixels");
 	text->addColorRange(0, 6, {1, 0.5f, 0.1f, 1});
@@ -102,7 +86,7 @@ TEST(DrawPath, TextDrawsTheSamePixelsThroughBothPaths) {
 // The StateSets hold no storage-buffer bindings (the drawables bind them when they draw), so a
 // context without them never sees one; the SSBO drawables share one program attribute.
 TEST(DrawPath, StateSetsCarryNoStorageBufferBindings) {
-	osgSlug::Atlas* atlas = sansFont()->getAtlas();
+	osgSlug::Atlas* atlas = sharedSans()->getAtlas();
 	osg::ref_ptr<osgSlug::Text> a = paragraph(osgSlug::ShapeDrawable::SSBO);
 	osg::ref_ptr<osgSlug::Text> b = paragraph(osgSlug::ShapeDrawable::SSBO);
 	osg::ref_ptr<osgSlug::Text> c = paragraph(osgSlug::ShapeDrawable::GL3);
@@ -191,17 +175,17 @@ TEST(DrawPathFallback, SSBODrawablesDrawThroughGL3WithoutStorageBuffers) {
 	osg::setNotifyLevel(osg::NOTICE);
 
 	osg::ref_ptr<osgSlug::Text> text = paragraph(osgSlug::ShapeDrawable::SSBO);
-	slughorn::CompositeShape at = osgSlug::ShapeDrawable::compositeFor(*sansFont()->getAtlas(), sansFont()->codepointKey(U'@'));
+	slughorn::CompositeShape at = osgSlug::ShapeDrawable::compositeFor(*sharedSans()->getAtlas(), sharedSans()->codepointKey(U'@'));
 
 	at.layers[0].transform = {100, -10, 0};
 	at.layers[0].scale = 40;
 
-	osg::ref_ptr<osgSlug::SSBOShapeDrawable> glyph = new osgSlug::SSBOShapeDrawable(sansFont()->getAtlas(), at);
+	osg::ref_ptr<osgSlug::SSBOShapeDrawable> glyph = new osgSlug::SSBOShapeDrawable(sharedSans()->getAtlas(), at);
 	const View view = View::ortho(TEXT_FRAME);
 	osg::ref_ptr<osg::Image> image;
 
 	glyph->compile();
-	glyph->getOrCreateStateSet()->merge(*sansFont()->getAtlas()->createDefaultStateSet());
+	glyph->getOrCreateStateSet()->merge(*sharedSans()->getAtlas()->createDefaultStateSet());
 
 	renderer.camera()->setViewMatrix(view.view);
 	renderer.camera()->setProjectionMatrix(view.projection);

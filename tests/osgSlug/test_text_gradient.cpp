@@ -15,31 +15,15 @@
 #include <slughorn/composite_render.hpp>
 
 #include "gl_harness.hpp"
+#include "sans_font.hpp"
 
 namespace {
 
 using namespace osgSlug::test;
 using osgSlug::Text;
 
-const std::string SANS = SLUGHORN_DATA_DIR "/DejaVuSans.ttf";
-
-osgSlug::Font* sharedFont() {
-	static osg::ref_ptr<osgSlug::Font> font = [] {
-		osg::ref_ptr<osgSlug::Atlas> atlas = new osgSlug::Atlas(512);
-		osg::ref_ptr<osgSlug::Font> f = new osgSlug::Font(SANS, atlas.get());
-
-		f->load();
-		atlas->build();
-		atlas->packTextures();
-
-		return f;
-	}();
-
-	return font.get();
-}
-
 osg::ref_ptr<Text> makeText(Path path, const std::string& words) {
-	osg::ref_ptr<Text> text = new Text(sharedFont());
+	osg::ref_ptr<Text> text = new Text(sharedSans());
 
 	text->setDrawPath(path == Path::SSBO ? osgSlug::ShapeDrawable::SSBO : osgSlug::ShapeDrawable::GL3);
 	text->setCharacterSize(24);
@@ -121,7 +105,7 @@ TEST(TextColorGradient, OnlyTextsWithAGradientCompileIt) {
 TEST(TextColorGradient, PixelsAreCoverageTimesTheBilinearColor) {
 	const slughorn::GridFrame frame{-6.13, 30.37, 1, 112, 44};
 	const std::array<osg::Vec4, 4> corners{osg::Vec4(1, 0, 0, 1), osg::Vec4(0, 1, 0, 1), osg::Vec4(0, 0, 1, 0.6f), osg::Vec4(1, 1, 0.5f, 1)};
-	const slughorn::Atlas& atlas = *sharedFont()->getAtlas();
+	const slughorn::Atlas& atlas = *sharedSans()->getAtlas();
 
 	for(Path path : {Path::SSBO, Path::GL3}) {
 		for(Text::ColorGradientMode mode : {Text::PER_CHARACTER, Text::OVERALL}) {

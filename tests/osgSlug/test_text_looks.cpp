@@ -22,31 +22,12 @@
 #include <slughorn/utf8.hpp>
 
 #include "gl_harness.hpp"
+#include "sans_font.hpp"
 
 namespace {
 
 using namespace osgSlug::test;
 using osgSlug::Text;
-
-const std::string SANS = SLUGHORN_DATA_DIR "/DejaVuSans.ttf";
-
-// A font of its own atlas (tests count what the atlas holds), ASCII loaded and packed.
-osg::ref_ptr<osgSlug::Font> packedFont() {
-	osg::ref_ptr<osgSlug::Atlas> atlas = new osgSlug::Atlas(512);
-	osg::ref_ptr<osgSlug::Font> font = new osgSlug::Font(SANS, atlas.get());
-
-	font->load();
-	atlas->build();
-	atlas->packTextures();
-
-	return font;
-}
-
-osgSlug::Font* sharedFont() {
-	static osg::ref_ptr<osgSlug::Font> font = packedFont();
-
-	return font.get();
-}
 
 osg::ref_ptr<Text> makeText(Path path, osgSlug::Font* font, const std::string& words, float height) {
 	osg::ref_ptr<Text> text = new Text(font);
@@ -104,7 +85,7 @@ TEST(TextBackdrop, DropShadowsAreTheGlyphsShiftedUnderThem) {
 
 	for(Path path : {Path::SSBO, Path::GL3}) {
 		for(int type = Text::DROP_SHADOW_BOTTOM_RIGHT; type <= Text::DROP_SHADOW_TOP_LEFT; type++) {
-			osg::ref_ptr<Text> text = makeText(path, sharedFont(), "Wg y", SIZE);
+			osg::ref_ptr<Text> text = makeText(path, sharedSans(), "Wg y", SIZE);
 			const std::vector<slughorn::Layer> glyphs = text->getComposite().layers;
 
 			text->setBackdropOffset(0.1f, 0.15f);
@@ -126,7 +107,7 @@ TEST(TextBackdrop, DropShadowsAreTheGlyphsShiftedUnderThem) {
 				EXPECT_FLOAT_EQ(shadow.transform.y, slughorn::cv(double(glyphs[i].transform.y) + directions[type][1] * double(0.15f) * SIZE)) << "type " << type;
 			}
 
-			const slughorn::render::ColorGrid expected = slughorn::render::renderComposite(*sharedFont()->getAtlas(), text->getComposite(), frame);
+			const slughorn::render::ColorGrid expected = slughorn::render::renderComposite(*sharedSans()->getAtlas(), text->getComposite(), frame);
 			osg::ref_ptr<osg::Image> image = render(geodeOf(text.get()).get(), View::ortho(frame));
 
 			ASSERT_GT(lit(expected), 300u);
@@ -283,7 +264,7 @@ TEST(TextBackdrop, OutlineIsTheExactOffsetOfTheCurvesAt1000PixelsPerEm) {
 	constexpr double PPEM = 1000;
 	constexpr float OFFSET = 0.07f;
 	const double distance = double(OFFSET);
-	osg::ref_ptr<osgSlug::Font> font = packedFont();
+	osg::ref_ptr<osgSlug::Font> font = packedSans();
 	const osgSlug::Atlas& atlas = *font->getAtlas();
 	double worstEdge = 0;
 	std::size_t edgePixels = 0;
@@ -349,7 +330,7 @@ TEST(TextBackdrop, OutlineDrawsAsTheCpuRenderer) {
 	const slughorn::GridFrame frame{-6.13, 36.37, 1, 168, 52};
 
 	for(Path path : {Path::SSBO, Path::GL3}) {
-		osg::ref_ptr<Text> text = makeText(path, sharedFont(), "Out line", 32);
+		osg::ref_ptr<Text> text = makeText(path, sharedSans(), "Out line", 32);
 		const std::vector<slughorn::Layer> glyphs = text->getComposite().layers;
 
 		text->setBackdropColor({0.1f, 0.2f, 0.6f, 1});
@@ -366,7 +347,7 @@ TEST(TextBackdrop, OutlineDrawsAsTheCpuRenderer) {
 			EXPECT_EQ(layers[glyphs.size() + i], glyphs[i]);
 		}
 
-		const slughorn::render::ColorGrid expected = slughorn::render::renderComposite(*sharedFont()->getAtlas(), text->getComposite(), frame);
+		const slughorn::render::ColorGrid expected = slughorn::render::renderComposite(*sharedSans()->getAtlas(), text->getComposite(), frame);
 		osg::ref_ptr<osg::Image> image = render(geodeOf(text.get()).get(), View::ortho(frame));
 		const std::size_t outlinePixels = std::size_t(std::count_if(expected.pixels.begin(), expected.pixels.end(),
 			[](const slughorn::Color& c) { return c.a > 0.99f && c.b > 0.55f && c.r < 0.15f; }));
@@ -379,7 +360,7 @@ TEST(TextBackdrop, OutlineDrawsAsTheCpuRenderer) {
 // Outlines load on demand into a packed atlas, once per glyph and width for every Text, under
 // keys apart from the glyphs'.
 TEST(TextBackdrop, OutlinesLoadOnDemandAndAreShared) {
-	osg::ref_ptr<osgSlug::Font> font = packedFont();
+	osg::ref_ptr<osgSlug::Font> font = packedSans();
 	osgSlug::Atlas& atlas = *font->getAtlas();
 	const std::size_t glyphs = atlas.shapes().size();
 	osg::ref_ptr<Text> a = makeText(Path::SSBO, font.get(), "abca", 20);
@@ -448,7 +429,7 @@ TEST(TextDrawMode, BoxFrameAndCrossDrawAsTheCpuRenderer) {
 	for(Path path : {Path::SSBO, Path::GL3}) {
 		for(const unsigned int mode : modes) {
 			for(const bool shadow : {false, true}) {
-				osg::ref_ptr<Text> text = makeText(path, sharedFont(), "Box gy", SIZE);
+				osg::ref_ptr<Text> text = makeText(path, sharedSans(), "Box gy", SIZE);
 				const std::string what = std::string(pathName(path)) + " mode " + std::to_string(mode) + (shadow ? " with a shadow" : "");
 
 				text->setAlignment(Text::CENTER_CENTER);
@@ -507,7 +488,7 @@ TEST(TextDrawMode, BoxFrameAndCrossDrawAsTheCpuRenderer) {
 					i++;
 				}
 
-				const slughorn::render::ColorGrid expected = slughorn::render::renderComposite(*sharedFont()->getAtlas(), text->getComposite(), frame);
+				const slughorn::render::ColorGrid expected = slughorn::render::renderComposite(*sharedSans()->getAtlas(), text->getComposite(), frame);
 				osg::ref_ptr<osg::Image> image = render(geodeOf(text.get()).get(), View::ortho(frame));
 
 				ASSERT_GT(std::count_if(expected.pixels.begin(), expected.pixels.end(), [](const slughorn::Color& c) { return c.a > 0.1f; }), 40) << what;
@@ -534,7 +515,7 @@ std::string warningsOf(const std::function<void()>& call) {
 // osgText's input forms all become UTF-8 text; values that are no scalar value draw U+FFFD and
 // are named.
 TEST(TextInput, OsgTextEncodingsWideCharactersAndStrings) {
-	osg::ref_ptr<Text> text = new Text(sharedFont());
+	osg::ref_ptr<Text> text = new Text(sharedSans());
 	const std::string fffd = "\xEF\xBF\xBD";
 
 	// Latin-1 bytes as osgText's ASCII takes them, UTF-16 little-endian, UTF-32 big-endian.
@@ -605,7 +586,7 @@ osg::Vec2d inkCenter(const Text& text, const slughorn::Layer& layer) {
 // mixed-direction line its own, through a placement.
 TEST(TextPicking, IntersectorHitsAnswerTheClusterOfTheGlyph) {
 	for(Path path : {Path::SSBO, Path::GL3}) {
-		osg::ref_ptr<Text> text = makeText(path, sharedFont(), "fi x", 20);
+		osg::ref_ptr<Text> text = makeText(path, sharedSans(), "fi x", 20);
 
 		text->setPosition({10, 20, 30});
 		text->setAxisAlignment(Text::XZ_PLANE);
@@ -619,7 +600,7 @@ TEST(TextPicking, IntersectorHitsAnswerTheClusterOfTheGlyph) {
 		ASSERT_EQ(layers.size(), 5u);
 		ASSERT_EQ(layers[3].key, slughorn::Key(0xFB01u));
 
-		const double ligatureEnd = double(layers[3].transform.x) + double(sharedFont()->getAtlas()->getShape(layers[3].key)->advance) * 20;
+		const double ligatureEnd = double(layers[3].transform.x) + double(sharedSans()->getAtlas()->getShape(layers[3].key)->advance) * 20;
 		const double y = inkCenter(*text, layers[4]).y();
 
 		EXPECT_EQ(pick(*text, inkCenter(*text, layers[3]).x(), y), 0u) << pathName(path);
@@ -632,7 +613,7 @@ TEST(TextPicking, IntersectorHitsAnswerTheClusterOfTheGlyph) {
 
 	// Mixed directions: each glyph of "abc <alef bet gimel> 123 def", wherever bidi puts it.
 	const std::string mixed = "abc \xD7\x90\xD7\x91\xD7\x92 123 def";
-	osg::ref_ptr<Text> text = makeText(Path::SSBO, sharedFont(), mixed, 20);
+	osg::ref_ptr<Text> text = makeText(Path::SSBO, sharedSans(), mixed, 20);
 	std::size_t checked = 0;
 
 	for(const slughorn::Layer& layer : text->getComposite().layers) {
@@ -658,7 +639,7 @@ TEST(TextPicking, ScreenAlignedTextsPickWhereEachCameraDrawsThem) {
 	const osg::Vec3d position(10, 20, 30);
 
 	for(Text::CharacterSizeMode mode : {Text::SCREEN_COORDS, Text::OBJECT_COORDS}) {
-		osg::ref_ptr<Text> text = makeText(Path::SSBO, sharedFont(), "abc def", float(SIZE));
+		osg::ref_ptr<Text> text = makeText(Path::SSBO, sharedSans(), "abc def", float(SIZE));
 
 		text->setPosition(position);
 		text->setAxisAlignment(Text::SCREEN);

@@ -16,31 +16,15 @@
 #include <slughorn/composite_render.hpp>
 
 #include "gl_harness.hpp"
+#include "sans_font.hpp"
 
 namespace {
 
 using namespace osgSlug::test;
 using osgSlug::Text;
 
-const std::string SANS = SLUGHORN_DATA_DIR "/DejaVuSans.ttf";
-
-osgSlug::Font* sharedFont() {
-	static osg::ref_ptr<osgSlug::Font> font = [] {
-		osg::ref_ptr<osgSlug::Atlas> atlas = new osgSlug::Atlas(512);
-		osg::ref_ptr<osgSlug::Font> f = new osgSlug::Font(SANS, atlas.get());
-
-		f->load();
-		atlas->build();
-		atlas->packTextures();
-
-		return f;
-	}();
-
-	return font.get();
-}
-
 osg::ref_ptr<Text> makeVertical(Path path, const std::string& words, float height) {
-	osg::ref_ptr<Text> text = new Text(sharedFont());
+	osg::ref_ptr<Text> text = new Text(sharedSans());
 
 	text->setDrawPath(path == Path::SSBO ? osgSlug::ShapeDrawable::SSBO : osgSlug::ShapeDrawable::GL3);
 	text->setCharacterSize(height);
@@ -112,7 +96,7 @@ TEST(TextVertical, GlyphsFollowHarfBuzzVerticalAdvances) {
 	double pen = 0;
 
 	for(std::size_t i = 0; i < expected.size(); i++) {
-		EXPECT_EQ(text->getComposite().layers[i].key, sharedFont()->glyphKey(expected[i].glyphIndex)) << i;
+		EXPECT_EQ(text->getComposite().layers[i].key, sharedSans()->glyphKey(expected[i].glyphIndex)) << i;
 		// The column's center line is where the first glyph's origin lies less its offset.
 		EXPECT_NEAR(got[i].x() - got[0].x(), (expected[i].xOffset - expected[0].xOffset) * SIZE, 1e-3) << i;
 		EXPECT_NEAR(got[i].y(), (pen + expected[i].yOffset) * SIZE, 1e-3) << i;
@@ -188,7 +172,7 @@ TEST(TextVertical, PickingAnswersEachGlyphOfAColumn) {
 	ASSERT_EQ(layers.size(), 4u);
 
 	for(const slughorn::Layer& layer : layers) {
-		const slughorn::Quad q = sharedFont()->getAtlas()->getShape(layer.key)->computeQuad(layer.transform, layer.scale, 0);
+		const slughorn::Quad q = sharedSans()->getAtlas()->getShape(layer.key)->computeQuad(layer.transform, layer.scale, 0);
 
 		EXPECT_EQ(pick(0.5 * (double(q.x0) + double(q.x1)), 0.5 * (double(q.y0) + double(q.y1))), words.find(char(layer.key.codepoint()))) << layer.key.str();
 	}
@@ -207,7 +191,7 @@ TEST(TextVertical, PixelsMatchTheCpuRendererOnBothPaths) {
 		text->setColor({1, 0.8f, 0.2f, 1});
 		ASSERT_EQ(text->getLineCount(), 2u);
 
-		const slughorn::render::ColorGrid expected = slughorn::render::renderComposite(*sharedFont()->getAtlas(), text->getComposite(), frame);
+		const slughorn::render::ColorGrid expected = slughorn::render::renderComposite(*sharedSans()->getAtlas(), text->getComposite(), frame);
 		osg::ref_ptr<osg::Image> image = render(geodeOf(text.get()).get(), View::ortho(frame));
 		const auto lit = std::count_if(expected.pixels.begin(), expected.pixels.end(), [](const slughorn::Color& c) { return c.a > 0.5f; });
 
