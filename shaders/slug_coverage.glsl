@@ -313,12 +313,19 @@ void slug_walkList(vec2 at, float ppu, float offset, bool pair, bool horizontal,
 	float first = horizontal ? dir : -dir;
 	float window = 0.5 + offset;
 
-	// One loop over the curves, each fetching its reference (four share a texel, which stays in
-	// cache): fewer instructions on llvmpipe than a loop over texels with an inner one over
-	// their four references, whose partly used last texel a backward walk meets first.
+	// One loop over the curves, fetching a texel of four references where the walk enters one
+	// (a backward walk enters the partly used last texel first): fewer instructions on llvmpipe
+	// than a loop over texels with an inner one over their references, and only one fetch in
+	// four on the chain from curve to curve (fetching each curve's reference is 2% cheaper on
+	// llvmpipe but puts a fetch before every curve).
+	uvec4 refs = uvec4(0u);
+
 	for(uint i = 0u; i < list.x; i++) {
 		uint entry = back ? list.x - 1u - i : i;
-		uint ref = slug_component(slug_bandTexel(base, list.y + entry / 4u), entry & 3u);
+
+		if(i == 0u || (entry & 3u) == (back ? 3u : 0u)) refs = slug_bandTexel(base, list.y + entry / 4u);
+
+		uint ref = slug_component(refs, entry & 3u);
 		vec4 p12 = slug_curveTexel(curveBase, ref) - vec4(at, at);
 		vec2 p3 = slug_curveTexel(curveBase, ref + 1u).xy - at;
 		float reach = horizontal ? max(max(p12.x, p12.z), p3.x) : max(max(p12.y, p12.w), p3.y);

@@ -62,10 +62,9 @@ struct Square {
 
 } // namespace
 
-// One band per axis: each ray reads its header and the two edges across it, each edge after the
-// list texel holding its reference (the near edge evaluated, the far one fetched and found
-// behind the ray). Chain: header -> reference -> near edge -> reference -> far edge (fetched only
-// because the near edge was not behind).
+// One band per axis: each ray reads its header, one list texel and the two edges across it
+// (the near edge evaluated, the far one fetched and found behind the ray). Chain: header ->
+// list -> near edge -> far edge (fetched only because the near edge was not behind).
 TEST(ShaderTraffic, OneBandPerAxisReadsHeaderListAndBothEdges) {
 	const Square square(1, 1);
 
@@ -74,12 +73,12 @@ TEST(ShaderTraffic, OneBandPerAxisReadsHeaderListAndBothEdges) {
 
 	const ShaderTrafficModel model(square.atlas);
 
-	expectTraffic(model.coverage(*square.shape, 0.5f, 0.5f, 10.0f, 10.0f), {.headers = 2, .lists = 4, .curveTexels = 8, .curves = 2, .chain = 5});
+	expectTraffic(model.coverage(*square.shape, 0.5f, 0.5f, 10.0f, 10.0f), {.headers = 2, .lists = 2, .curveTexels = 8, .curves = 2, .chain = 4});
 
 	// 0.2 px from the left edge, left of the split (RayWalk): the horizontal ray walks backwards
 	// from the left edge, evaluates it, and stops at the right one, which starts 9.8 px ahead.
 	// Forwards it would have evaluated both.
-	expectTraffic(model.coverage(*square.shape, 0.02f, 0.5f, 10.0f, 10.0f), {.headers = 2, .lists = 4, .curveTexels = 8, .curves = 2, .chain = 5});
+	expectTraffic(model.coverage(*square.shape, 0.02f, 0.5f, 10.0f, 10.0f), {.headers = 2, .lists = 2, .curveTexels = 8, .curves = 2, .chain = 4});
 }
 
 // 4 x 4 uniform bands: the inner cells are constant, so a sample whose half-pixel window stays in
@@ -94,13 +93,13 @@ TEST(ShaderTraffic, ConstantCellReadsOneTexel) {
 	expectTraffic(model.coverage(*square.shape, 0.375f, 0.375f, 100.0f, 100.0f), {.cells = 1, .chain = 1});
 
 	// 4 px per unit: the window reaches half a band, so both lists are walked as with one band.
-	expectTraffic(model.coverage(*square.shape, 0.375f, 0.375f, 4.0f, 4.0f), {.headers = 2, .lists = 4, .curveTexels = 8, .curves = 2, .chain = 5});
+	expectTraffic(model.coverage(*square.shape, 0.375f, 0.375f, 4.0f, 4.0f), {.headers = 2, .lists = 2, .curveTexels = 8, .curves = 2, .chain = 4});
 
 	// Text mode: the pixel's window in the constant cell answers for its four samples.
 	expectTraffic(model.fragment(*square.shape, 0.375f, 0.375f, 100.0f, true), {.cells = 1, .chain = 1});
 
 	// At 4 px per unit: two rows and two columns, each walking its band's two curves.
-	expectTraffic(model.fragment(*square.shape, 0.375f, 0.375f, 4.0f, true), {.headers = 4, .lists = 8, .curveTexels = 16, .curves = 4, .chain = 5});
+	expectTraffic(model.fragment(*square.shape, 0.375f, 0.375f, 4.0f, true), {.headers = 4, .lists = 4, .curveTexels = 16, .curves = 4, .chain = 4});
 }
 
 // Splits at 1/4 and 1/2 on x make that axis indirect (32 slots -> 3 bands): the band of a sample

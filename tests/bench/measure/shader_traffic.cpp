@@ -196,16 +196,19 @@ Traffic ShaderTrafficModel::traverse(const Shape& shape, slug_t localX, slug_t l
 		// The level of the value that decided the walk goes on: the count, then each curve.
 		uint32_t decided = headerLevel;
 
-		// slug_walkList: each curve fetches its reference's texel once the walk goes on, then
-		// the curve's two texels.
+		// slug_walkList: a texel of four references where the walk enters it (once the walk goes
+		// on), then each curve's two texels.
+		uint32_t refsLevel = 0;
+
 		for(uint32_t i = 0; i < count; i++) {
 			const uint32_t entry = back ? count - 1 - i : i;
 			const std::size_t curve = curveBase + bandChannel(block + list + entry / layout::REFS_PER_TEXEL, entry % layout::REFS_PER_TEXEL);
 			const uint32_t first = horizontal ? 0u : 1u;
-			const uint32_t refLevel = fetch(Fetch::CurveList, decided);
+
+			if(i == 0 || entry % layout::REFS_PER_TEXEL == (back ? layout::REFS_PER_TEXEL - 1 : 0)) refsLevel = fetch(Fetch::CurveList, decided);
 
 			// (p1, p2) and p3: two fetches, side by side.
-			decided = fetch(Fetch::CurveTexel, refLevel);
+			decided = fetch(Fetch::CurveTexel, std::max(refsLevel, decided));
 			fetch(Fetch::CurveTexel, decided - 1);
 
 			// coverage::behindRay (aheadOfRay backwards) on max(p1, p2, p3) along the ray, relative to its origin.

@@ -31,7 +31,7 @@ enum class Fetch : uint8_t {
 	IndirectionSlot, // a band index from an axis' 32-slot table
 	CellState,       // a texel of the constant-cell table
 	BandHeader,      // a band's (count, list offset)
-	CurveList,       // a texel of four curve references (each curve fetches the one holding its own)
+	CurveList,       // a texel of four curve references
 	CurveTexel,      // (p1, p2) or p3 of a curve: two per curve
 	GradientRamp,    // the gradient texture (a layer with a gradient)
 	Count
