@@ -8,7 +8,7 @@ find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osg osgDB)
 set(OSGDB_SLUG_PLUGIN_DIR osgPlugins-${OPENSCENEGRAPH_VERSION})
 set(OSGDB_SLUG_OUTPUT_DIR ${CMAKE_BINARY_DIR}/lib/${OSGDB_SLUG_PLUGIN_DIR})
 
-add_library(osgdb_slug MODULE ReaderWriterSlug.cpp PluginOptions.cpp SceneLayout.cpp)
+add_library(osgdb_slug MODULE ReaderWriterSlug.cpp OptionWords.cpp PluginOptions.cpp SceneLayout.cpp)
 target_include_directories(osgdb_slug PRIVATE ${OPENSCENEGRAPH_INCLUDE_DIRS})
 target_link_libraries(osgdb_slug PRIVATE osgSlug ${OPENSCENEGRAPH_LIBRARIES} $<BUILD_INTERFACE:slughorn_warnings>)
 set_target_properties(osgdb_slug PROPERTIES

@@ -1,11 +1,14 @@
 #include "PluginOptions.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
 
 #include <slughorn/key_text.hpp>
 #include <slughorn/utf8.hpp>
+
+#include "OptionWords.hpp"
 
 namespace osgSlugPlugin {
 
@@ -14,82 +17,128 @@ namespace {
 // Most grid columns accepted: more than any atlas has shapes in a row that can be looked at.
 constexpr uint32_t MAX_GRID_COLUMNS = 65536;
 
+// osgSlug::setDebugMode's modes.
+constexpr int MAX_DEBUG_MODE = 6;
+
+const char* const COLOR_FORMS = "wants #rrggbb, #rrggbbaa (hex) or r,g,b or r,g,b,a (each 0 to 1)";
+
 [[noreturn]] void badValue(std::string_view name, std::string_view value, const std::string& why) {
 	throw std::invalid_argument("option " + std::string(name) + "=" + std::string(value) + ": " + why);
 }
 
-uint32_t parseColumns(std::string_view value) {
-	uint32_t columns = 0;
-	const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), columns);
+// `text` as a number when all of it is one, else nothing.
+template<typename Number>
+std::optional<Number> numberOf(std::string_view text) {
+	Number number{};
+	const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), number);
 
-	if(error != std::errc() || end != value.data() + value.size() || columns == 0 || columns > MAX_GRID_COLUMNS)
+	if(error != std::errc() || end != text.data() + text.size()) return std::nullopt;
+
+	return number;
+}
+
+uint32_t parseColumns(std::string_view value) {
+	const std::optional<uint32_t> columns = numberOf<uint32_t>(value);
+
+	if(!columns || *columns == 0 || *columns > MAX_GRID_COLUMNS)
 		badValue("grid", value, "wants a whole number of columns, 1 to " + std::to_string(MAX_GRID_COLUMNS));
 
-	return columns;
+	return *columns;
 }
 
 double parseSize(std::string_view value) {
-	double size = 0;
-	const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), size);
+	const std::optional<double> size = numberOf<double>(value);
 
-	if(error != std::errc() || end != value.data() + value.size() || !std::isfinite(size) || size <= 0)
-		badValue("size", value, "wants a positive number of world units per em");
+	if(!size || !std::isfinite(*size) || *size <= 0) badValue("size", value, "wants a positive number of world units per em");
 
-	return size;
+	return *size;
+}
+
+// #rrggbb[aa] as 0..1 channels, or nothing.
+std::optional<slughorn::Color> hexColor(std::string_view hex) {
+	if(hex.size() != 6 && hex.size() != 8) return std::nullopt;
+
+	float channels[4] = {1, 1, 1, 1};
+
+	for(std::size_t i = 0; i < hex.size() / 2; i++) {
+		uint32_t byte = 0;
+		const char* first = hex.data() + 2 * i;
+		const auto [end, error] = std::from_chars(first, first + 2, byte, 16);
+
+		if(error != std::errc() || end != first + 2) return std::nullopt;
+
+		channels[i] = float(byte) / 255.0f;
+	}
+
+	return slughorn::Color{channels[0], channels[1], channels[2], channels[3]};
+}
+
+// r,g,b[,a] with each channel in 0..1 (osgviewer's --clear-color form), or nothing.
+std::optional<slughorn::Color> listColor(std::string_view list) {
+	float channels[4] = {1, 1, 1, 1};
+	std::size_t count = 0;
+
+	for(std::size_t start = 0; start <= list.size(); count++) {
+		const std::size_t comma = std::min(list.find(',', start), list.size());
+		const std::optional<float> channel = numberOf<float>(list.substr(start, comma - start));
+
+		if(count == 4 || !channel || !(*channel >= 0.0f && *channel <= 1.0f)) return std::nullopt;
+
+		channels[count] = *channel;
+		start = comma + 1;
+	}
+
+	if(count < 3) return std::nullopt;
+
+	return slughorn::Color{channels[0], channels[1], channels[2], channels[3]};
+}
+
+slughorn::Color parseColor(std::string_view name, std::string_view value) {
+	const std::optional<slughorn::Color> color = value.starts_with('#') ? hexColor(value.substr(1)) : listColor(value);
+
+	if(!color) badValue(name, value, COLOR_FORMS);
+
+	return *color;
+}
+
+bool parseSwitch(std::string_view name, std::string_view value) {
+	if(value == "on") return true;
+	if(value == "off") return false;
+
+	badValue(name, value, "wants on or off");
+}
+
+int parseDebugMode(std::string_view value) {
+	const std::optional<int> mode = numberOf<int>(value);
+
+	if(!mode || *mode < 0 || *mode > MAX_DEBUG_MODE)
+		badValue("debug", value,
+			"wants a debug mode 0 to 6 (0 none, 1 checkerboard bands, 2 band edges, 3 quad borders, 4 heatmap, 5 heatmap and band edges, 6 quads)");
+
+	return *mode;
+}
+
+DrawPath parsePath(std::string_view value) {
+	if(value == "auto") return DrawPath::Auto;
+	if(value == "ssbo") return DrawPath::SSBO;
+	if(value == "gl3") return DrawPath::GL3;
+
+	badValue("path", value, "wants auto (SSBO where a context has GL 4.3, else GL3), ssbo or gl3 (GL 3.3)");
 }
 
 } // namespace
-
-std::vector<std::string> splitOptionWords(std::string_view options) {
-	std::vector<std::string> words;
-	std::string word;
-	bool inWord = false;
-	bool quoted = false;
-
-	for(std::size_t i = 0; i < options.size(); i++) {
-		const char c = options[i];
-		const char next = i + 1 < options.size() ? options[i + 1] : '\0';
-
-		if(c == '"') {
-			quoted = !quoted;
-			inWord = true;
-		} else if(c == '\\' && (next == '"' || next == '\\')) {
-			word += next;
-			inWord = true;
-			i++;
-		} else if(c == '\\' && next == 'n') {
-			word += '\n';
-			inWord = true;
-			i++;
-		} else if(!quoted && (c == ' ' || c == '\t')) {
-			if(inWord) words.push_back(std::move(word));
-
-			word.clear();
-			inWord = false;
-		} else {
-			word += c;
-			inWord = true;
-		}
-	}
-
-	if(quoted) throw std::invalid_argument("options '" + std::string(options) + "': a double quote is not closed");
-	if(inWord) words.push_back(std::move(word));
-
-	return words;
-}
 
 PluginOptions parseOptions(std::string_view options) {
 	PluginOptions parsed;
 
 	for(const std::string& word : splitOptionWords(options)) {
 		const std::size_t equals = word.find('=');
-
-		if(equals == std::string::npos) continue;
-
 		const std::string_view name = std::string_view(word).substr(0, equals);
-		const std::string_view value = std::string_view(word).substr(equals + 1);
+		const std::string_view value = equals == std::string::npos ? std::string_view() : std::string_view(word).substr(equals + 1);
 
-		if(name == "composite") {
+		if(equals == std::string::npos) {
+			parsed.unknownWords.push_back(word);
+		} else if(name == "composite") {
 			try {
 				parsed.composite = slughorn::parseKeyText(value);
 			} catch(const std::invalid_argument& e) {
@@ -104,17 +153,27 @@ PluginOptions parseOptions(std::string_view options) {
 				badValue(name, value, e.what());
 			}
 		} else if(name == "path") {
-			if(value == "ssbo") parsed.path = DrawPath::SSBO;
-			else if(value == "gl3") parsed.path = DrawPath::GL3;
-			else badValue(name, value, "wants ssbo (GL 4.3) or gl3 (GL 3.3)");
+			parsed.path = parsePath(value);
 		} else if(name == "grid") {
 			parsed.gridColumns = parseColumns(value);
 		} else if(name == "size") {
 			parsed.size = parseSize(value);
+		} else if(name == "color") {
+			parsed.color = parseColor(name, value);
+		} else if(name == "background") {
+			parsed.background = parseColor(name, value);
+		} else if(name == "textmode") {
+			parsed.textMode = parseSwitch(name, value);
+		} else if(name == "debug") {
+			parsed.debugMode = parseDebugMode(value);
+		} else if(name == "upright") {
+			parsed.upright = parseSwitch(name, value);
 		} else if(name == "format") {
 			if(value == "slugb") parsed.streamFormat = StreamFormat::Binary;
 			else if(value == "slug") parsed.streamFormat = StreamFormat::JSON;
 			else badValue(name, value, "wants slug (JSON) or slugb (binary)");
+		} else {
+			parsed.unknownWords.push_back(word);
 		}
 	}
 

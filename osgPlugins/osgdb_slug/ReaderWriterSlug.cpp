@@ -3,8 +3,11 @@
 // .slug and as osgdb_slugb.so (a second name of the same file) for .slugb.
 //
 // The scene read: a MatrixTransform that stands the z = 0 plane up into the x-z plane (OSG's
-// models are z-up, and osgviewer's home view looks along +y), over one Geode holding the atlas's
-// StateSet and one osgSlug drawable per composite placed by SceneLayout.
+// models are z-up, and osgviewer's home view looks along +y; upright=off leaves it out), over one
+// Geode holding the atlas's StateSet and one osgSlug drawable per composite placed by
+// SceneLayout. background= puts an osg::ClearNode on top: a loaded file cannot reach the
+// viewer's camera, and a ClearNode is how a scene graph sets the clear color of the stage it is
+// drawn in.
 
 #include <algorithm>
 #include <functional>
@@ -12,14 +15,17 @@
 #include <stdexcept>
 #include <vector>
 
+#include <osg/ClearNode>
 #include <osg/Geode>
 #include <osg/MatrixTransform>
+#include <osg/Notify>
 #include <osgDB/FileNameUtils>
 #include <osgDB/FileUtils>
 #include <osgDB/Registry>
 #include <osgDB/fstream>
 #include <osgSlug/GL3ShapeDrawable.hpp>
 #include <osgSlug/SSBOShapeDrawable.hpp>
+#include <osgSlug/ShapeDrawable.hpp>
 #include <slughorn/serial.hpp>
 
 #include "PluginOptions.hpp"
@@ -37,7 +43,9 @@ osg::ref_ptr<osgSlug::ShapeDrawable> makeDrawable(osgSlug::Atlas* atlas, const P
 	osg::ref_ptr<osgSlug::ShapeDrawable> drawable;
 
 	if(path == DrawPath::GL3) drawable = new osgSlug::GL3ShapeDrawable(atlas, placed.composite);
-	else drawable = new osgSlug::SSBOShapeDrawable(atlas, placed.composite);
+	else if(path == DrawPath::SSBO) drawable = new osgSlug::SSBOShapeDrawable(atlas, placed.composite);
+	// The base class preferring SSBO is what decides per context (ShapeDrawable::DrawPath).
+	else drawable = new osgSlug::ShapeDrawable(atlas, placed.composite, osgSlug::ShapeDrawable::SSBO);
 
 	drawable->setName(placed.name);
 	drawable->compile();
@@ -55,14 +63,45 @@ osg::ref_ptr<osg::Node> buildScene(osgSlug::Atlas* atlas, const PluginOptions& o
 	geode->setName("slughorn atlas");
 	geode->setStateSet(atlas->createDefaultStateSet());
 
+	if(options.textMode) osgSlug::setTextMode(geode->getStateSet(), true);
+	if(options.debugMode) osgSlug::setDebugMode(geode->getStateSet(), *options.debugMode);
+
 	for(const PlacedComposite& placed : layout) geode->addDrawable(makeDrawable(atlas, placed, options.path));
 
-	osg::ref_ptr<osg::MatrixTransform> upright = new osg::MatrixTransform(osg::Matrix::rotate(osg::PI_2, osg::X_AXIS));
+	osg::ref_ptr<osg::Node> root = geode;
 
-	upright->setName("slughorn atlas, x-z plane");
-	upright->addChild(geode);
+	if(options.upright) {
+		osg::ref_ptr<osg::MatrixTransform> upright = new osg::MatrixTransform(osg::Matrix::rotate(osg::PI_2, osg::X_AXIS));
 
-	return upright;
+		upright->setName("slughorn atlas, x-z plane");
+		upright->addChild(root);
+		root = upright;
+	}
+
+	if(options.background) {
+		const slughorn::Color& c = *options.background;
+		osg::ref_ptr<osg::ClearNode> clear = new osg::ClearNode;
+
+		clear->setName("slughorn atlas background");
+		clear->setClearColor(osg::Vec4(c.r, c.g, c.b, c.a));
+		clear->addChild(root);
+		root = clear;
+	}
+
+	return root;
+}
+
+// One warning per read or write for the words that are not this plugin's options: the usual
+// cause is a value with spaces that osgDB split (text=Hello, world shows "Hello," alone).
+void warnAboutUnknownWords(const PluginOptions& options, const std::string& source) {
+	if(options.unknownWords.empty()) return;
+
+	std::string words;
+
+	for(const std::string& word : options.unknownWords) words += (words.empty() ? "'" : " '") + word + "'";
+
+	OSG_WARN << "osgdb_slug: '" << source << "': ignoring " << words << ": not an option of this plugin (a value with spaces wants quotes, "
+		 << "text='a b' or text=\"a b\", or %20: text=a%20b)" << std::endl;
 }
 
 // The one osgSlug atlas every osgSlug drawable of a scene draws from.
@@ -112,10 +151,15 @@ public:
 		supportsExtension("slug", "slughorn atlas (JSON, buffers in base64)");
 		supportsExtension("slugb", "slughorn atlas (binary container)");
 		supportsOption("composite=<key>", "Read: show only this composite, or this shape (U+XXXX, one character, or a name)");
-		supportsOption("text=<utf8>", "Read: lay out this text from the atlas's glyphs; double quotes keep spaces, \\n starts a line (1.2 em down)");
-		supportsOption("path=ssbo|gl3", "Read: SSBOShapeDrawable (GL 4.3, the default) or GL3ShapeDrawable (GL 3.3)");
+		supportsOption("text=<utf8>", "Read: lay out this text from the atlas's glyphs; '...', \"...\" or %20 keep spaces, \\n starts a line (1.2 em down)");
+		supportsOption("path=auto|ssbo|gl3", "Read: auto (the default) and ssbo draw through SSBO on GL 4.3 contexts, else GL3, per context; gl3: GL 3.3 everywhere");
 		supportsOption("grid=<columns>", "Read: columns of the grid of composites or shapes (default: about as many as rows)");
 		supportsOption("size=<units>", "Read: world units per em (default 1)");
+		supportsOption("color=<color>", "Read: multiplies every layer's color (glyphs are white): #rrggbb, #rrggbbaa or r,g,b[,a] in 0..1");
+		supportsOption("background=<color>", "Read: clear color of the view (an osg::ClearNode over the scene), as color=");
+		supportsOption("textmode=on|off", "Read: osgSlug text mode (2x2 samples per pixel; default off)");
+		supportsOption("debug=<0..6>", "Read: osgSlug debug mode: 1 bands, 2 band edges, 3 quad borders, 4 heatmap, 5 heatmap + edges, 6 quads (default 0, or OSGSLUG_DEBUG)");
+		supportsOption("upright=on|off", "Read: stand the atlas plane up into the x-z plane (default on); off keeps it in x-y");
 		supportsOption("format=slug|slugb", "Write to a stream: JSON (slug) or binary (slugb, the default)");
 	}
 
@@ -172,7 +216,11 @@ public:
 
 	WriteResult writeNode(const osg::Node& node, std::ostream& out, const Options* options) const override {
 		try {
-			const std::string bytes = encode(atlasOf(node), parseOptions(optionString(options)).streamFormat);
+			const PluginOptions parsed = parseOptions(optionString(options));
+
+			warnAboutUnknownWords(parsed, "<stream>");
+
+			const std::string bytes = encode(atlasOf(node), parsed.streamFormat);
 
 			out.write(bytes.data(), std::streamsize(bytes.size()));
 
@@ -190,6 +238,9 @@ private:
 	static ReadResult readScene(const std::function<slughorn::Atlas()>& read, const std::string& source, const Options* options) {
 		try {
 			const PluginOptions parsed = parseOptions(optionString(options));
+
+			warnAboutUnknownWords(parsed, source);
+
 			osg::ref_ptr<osgSlug::Atlas> atlas = new osgSlug::Atlas(read());
 
 			return ReadResult(buildScene(atlas.get(), parsed).get());

@@ -174,9 +174,7 @@ std::vector<PlacedComposite> textLine(const slughorn::Atlas& atlas, const Plugin
 	return {std::move(text)};
 }
 
-} // namespace
-
-std::vector<PlacedComposite> layoutScene(const slughorn::Atlas& atlas, const PluginOptions& options) {
+std::vector<PlacedComposite> placedComposites(const slughorn::Atlas& atlas, const PluginOptions& options) {
 	if(options.text) return textLine(atlas, options);
 
 	if(options.composite) {
@@ -190,6 +188,19 @@ std::vector<PlacedComposite> layoutScene(const slughorn::Atlas& atlas, const Plu
 	if(!atlas.compositeKeys().empty()) return compositeGrid(atlas, options);
 
 	return shapeGrid(atlas, options);
+}
+
+} // namespace
+
+std::vector<PlacedComposite> layoutScene(const slughorn::Atlas& atlas, const PluginOptions& options) {
+	std::vector<PlacedComposite> placed = placedComposites(atlas, options);
+	const slughorn::Color& tint = options.color;
+
+	for(PlacedComposite& one : placed) {
+		for(slughorn::Layer& layer : one.composite.layers) layer.color = {layer.color.r * tint.r, layer.color.g * tint.g, layer.color.b * tint.b, layer.color.a * tint.a};
+	}
+
+	return placed;
 }
 
 } // namespace osgSlugPlugin

@@ -30,7 +30,8 @@ struct PlacedComposite {
 // quad; otherwise every composite of the atlas in a grid, each in its own cell; an atlas without
 // composites (a font, say): its non-empty shapes in key order as one composite, in a grid of
 // cells sharing each row's baseline. Grids fill rows left to right from the top, `gridColumns`
-// wide or about as wide as high. Everything is scaled by `size` world units per em. Characters
+// wide or about as wide as high. Everything is scaled by `size` world units per em, and every
+// layer's color is multiplied by `color` (a gradient layer's only by its alpha). Characters
 // of text= that the atlas lacks are skipped with a warning. Throws std::out_of_range for an
 // unknown composite= key and std::invalid_argument when nothing would be drawn (no character of
 // text= in the atlas, an atlas whose shapes are all empty).
