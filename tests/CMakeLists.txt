@@ -225,8 +225,9 @@ if(SLUGHORN_BUILD_TESTS AND TARGET osgSlug)
     DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS gl TIMEOUT 300 RESOURCE_LOCK gl)
   # The drawable-path fallback on a GL 3.3 compatibility context without storage buffers
-  # (llvmpipe told to offer only that); the test skips itself without these variables.
-  add_test(NAME osgSlug_gl33_fallback COMMAND osgSlug_tests --gtest_filter=DrawPathFallback.*)
+  # (llvmpipe told to offer only that), in the library and through the plugin's path=auto; the
+  # tests skip themselves without these variables.
+  add_test(NAME osgSlug_gl33_fallback COMMAND osgSlug_tests --gtest_filter=DrawPathFallback.*:PluginPathFallback.*)
   set_tests_properties(osgSlug_gl33_fallback PROPERTIES
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     ENVIRONMENT "MESA_GL_VERSION_OVERRIDE=3.3COMPAT;MESA_GLSL_VERSION_OVERRIDE=330;MESA_EXTENSION_OVERRIDE=-GL_ARB_shader_storage_buffer_object"

@@ -18,6 +18,7 @@
 #include <map>
 #include <sstream>
 
+#include <osg/ClearNode>
 #include <osg/MatrixTransform>
 #include <osgDB/ReadFile>
 #include <osgDB/Registry>
@@ -37,6 +38,10 @@ using ReadStatus = osgDB::ReaderWriter::ReadResult::ReadStatus;
 
 const std::string UPSTREAM_JSON = SLUGHORN_DATA_DIR "/slughorn1/dejavu-ascii.slug";
 const std::string UPSTREAM_BINARY = SLUGHORN_DATA_DIR "/slughorn1/dejavu-ascii.slugb";
+
+// Every option supportedOptions() lists, as it lists them.
+const std::vector<const char*> PLUGIN_OPTIONS = {"composite=<key>", "text=<utf8>", "path=auto|ssbo|gl3", "grid=<columns>", "size=<units>", "color=<color>",
+	"background=<color>", "textmode=on|off", "debug=<0..6>", "upright=on|off", "format=slug|slugb"};
 
 // What the plugin's scene turns the atlas's z = 0 plane into: the x-z plane (osgviewer's home view).
 const osg::Matrixd UPRIGHT = osg::Matrixd::rotate(osg::PI_2, osg::X_AXIS);
@@ -138,9 +143,11 @@ const ProjectFiles& projectFiles() {
 	return files;
 }
 
-// A scene as the plugin builds it: the upright transform over one Geode of osgSlug drawables.
+// A scene as the plugin builds it: the background's ClearNode (background=), over the upright
+// transform (unless upright=off), over one Geode of osgSlug drawables.
 struct Scene {
 	osg::ref_ptr<osg::Node> root;
+	osg::ClearNode* background = nullptr;
 	osg::MatrixTransform* upright = nullptr;
 	osg::Geode* geode = nullptr;
 	std::vector<osgSlug::ShapeDrawable*> drawables;
@@ -154,9 +161,18 @@ Scene readScene(const std::string& file, const std::string& options = "") {
 	osg::ref_ptr<osgDB::Options> o = new osgDB::Options(options);
 
 	s.root = osgDB::readRefNodeFile(file, o.get());
-	s.upright = s.root ? dynamic_cast<osg::MatrixTransform*>(s.root.get()) : nullptr;
 
-	if(s.upright && s.upright->getNumChildren() == 1) s.geode = s.upright->getChild(0)->asGeode();
+	osg::Node* node = s.root.get();
+
+	s.background = dynamic_cast<osg::ClearNode*>(node);
+
+	if(s.background) node = s.background->getNumChildren() == 1 ? s.background->getChild(0) : nullptr;
+
+	s.upright = dynamic_cast<osg::MatrixTransform*>(node);
+
+	if(s.upright) node = s.upright->getNumChildren() == 1 ? s.upright->getChild(0) : nullptr;
+
+	s.geode = node ? node->asGeode() : nullptr;
 
 	for(unsigned i = 0; s.geode && i < s.geode->getNumDrawables(); i++) {
 		if(auto* d = dynamic_cast<osgSlug::ShapeDrawable*>(s.geode->getDrawable(i))) s.drawables.push_back(d);
@@ -277,10 +293,9 @@ TEST(PluginRegistration, BothExtensionsFindTheSamePlugin) {
 	EXPECT_EQ(binary, json);
 	EXPECT_STREQ(binary->className(), "slughorn atlas reader/writer (osgSlug)");
 
-	EXPECT_EQ(binary->supportedOptions().size(), 6u);
+	EXPECT_EQ(binary->supportedOptions().size(), PLUGIN_OPTIONS.size());
 
-	for(const char* option : {"composite=<key>", "text=<utf8>", "path=ssbo|gl3", "grid=<columns>", "size=<units>", "format=slug|slugb"})
-		EXPECT_EQ(binary->supportedOptions().count(option), 1u) << option;
+	for(const char* option : PLUGIN_OPTIONS) EXPECT_EQ(binary->supportedOptions().count(option), 1u) << option;
 
 	const std::filesystem::path dir = std::filesystem::path(OSGDB_SLUG_LIBRARY_PATH) / ("osgPlugins-" + std::string(osgGetVersion()));
 
@@ -318,8 +333,10 @@ TEST_P(AtlasFile, ReadsIntoASceneThatRendersAsTheCpuRenderer) {
 
 	const osgSlug::Atlas* atlas = scene.drawables.front()->getAtlas();
 
+	// path=auto: the base class preferring SSBO, which each context's first draw settles.
 	for(const osgSlug::ShapeDrawable* d : scene.drawables) {
-		EXPECT_NE(dynamic_cast<const osgSlug::SSBOShapeDrawable*>(d), nullptr);
+		EXPECT_STREQ(d->className(), "ShapeDrawable");
+		EXPECT_EQ(d->getDrawPath(), osgSlug::ShapeDrawable::SSBO);
 		EXPECT_EQ(d->getAtlas(), atlas);
 		EXPECT_TRUE(d->isCompiled());
 	}
@@ -547,6 +564,297 @@ TEST(PluginOptions, PathGl3MakesGl3Drawables) {
 	expectPixelsMatchCpu(scene, frameAround(all, 24));
 }
 
+// path=auto (the default) and path=ssbo both draw through SSBO where a context has GL 4.3 and
+// through GL3 elsewhere (PluginPathFallback); ssbo makes the class named for that path.
+TEST(PluginOptions, PathAutoAndSsboPreferSsbo) {
+	for(const char* options : {"", "path=auto"}) {
+		const Scene scene = readScene(projectFiles().json, options);
+
+		ASSERT_EQ(scene.drawables.size(), 2u) << options;
+
+		for(const osgSlug::ShapeDrawable* d : scene.drawables) {
+			EXPECT_STREQ(d->className(), "ShapeDrawable") << options;
+			EXPECT_EQ(d->getDrawPath(), osgSlug::ShapeDrawable::SSBO) << options;
+		}
+	}
+
+	const Scene ssbo = readScene(projectFiles().json, "path=ssbo");
+
+	ASSERT_EQ(ssbo.drawables.size(), 2u);
+
+	for(const osgSlug::ShapeDrawable* d : ssbo.drawables) EXPECT_NE(dynamic_cast<const osgSlug::SSBOShapeDrawable*>(d), nullptr);
+}
+
+// Installs a NoticeLog for as long as it lives.
+class CapturedNotices {
+public:
+	CapturedNotices(): _previous(osg::getNotifyHandler()), _level(osg::getNotifyLevel()) {
+		osg::setNotifyHandler(_log.get());
+		osg::setNotifyLevel(osg::NOTICE);
+	}
+
+	~CapturedNotices() {
+		osg::setNotifyHandler(_previous.get());
+		osg::setNotifyLevel(_level);
+	}
+
+	std::string text() { return _log->text(); }
+
+private:
+	osg::ref_ptr<NoticeLog> _log = new NoticeLog;
+	osg::ref_ptr<osg::NotifyHandler> _previous;
+	osg::NotifySeverity _level;
+};
+
+std::size_t occurrences(const std::string& text, const std::string& part) {
+	std::size_t count = 0;
+
+	for(std::size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) count++;
+
+	return count;
+}
+
+// Values keep their spaces in single quotes, double quotes or as %20 (osgDB splits at spaces);
+// \' and %25 are a single quote and a percent sign.
+TEST(PluginOptions, QuotesAndPercentEscapesKeepSpaces) {
+	const Scene plain = readScene(UPSTREAM_BINARY, "text=\"A V\"");
+
+	ASSERT_EQ(plain.drawables.size(), 1u);
+	ASSERT_EQ(plain.drawables[0]->getNumLayers(), 2u);
+
+	const osgSlug::Atlas& atlas = *plain.drawables[0]->getAtlas();
+	const auto advance = [&](char c) { return atlas.getShape(slughorn::Key(uint32_t(c)))->advance; };
+
+	EXPECT_FLOAT_EQ(plain.drawables[0]->getComposite().layers[1].transform.x, advance('A') + advance(' '));
+
+	for(const char* options : {"text='A V'", "text=A%20V", "size=1 'text=A V' grid=2", "text=\"A\"' 'V"}) {
+		const Scene scene = readScene(UPSTREAM_BINARY, options);
+
+		ASSERT_EQ(scene.drawables.size(), 1u) << options;
+		EXPECT_EQ(scene.drawables[0]->getComposite(), plain.drawables[0]->getComposite()) << options;
+	}
+
+	const std::vector<std::pair<std::string, std::vector<char>>> literal = {
+		{"text=\"don't\"", {'d', 'o', 'n', '\'', 't'}},
+		{"text=don\\'t", {'d', 'o', 'n', '\'', 't'}},
+		{"text='say \"hi\"'", {'s', 'a', 'y', '"', 'h', 'i', '"'}},
+		{"text=100%25", {'1', '0', '0', '%'}},
+		{"text=%2520", {'%', '2', '0'}},
+	};
+
+	for(const auto& [options, keys] : literal) {
+		const Scene scene = readScene(UPSTREAM_BINARY, options);
+
+		ASSERT_EQ(scene.drawables.size(), 1u) << options;
+
+		const std::vector<slughorn::Layer>& layers = scene.drawables[0]->getComposite().layers;
+
+		ASSERT_EQ(layers.size(), keys.size()) << options;
+
+		for(std::size_t i = 0; i < keys.size(); i++) EXPECT_EQ(layers[i].key, slughorn::Key(uint32_t(keys[i]))) << options << " " << i;
+	}
+}
+
+// Words that are none of this plugin's options are named in one warning per read, which says
+// how to keep a value's spaces; a read without such words warns about nothing.
+TEST(PluginOptions, UnknownWordsAreWarnedAboutByName) {
+	CapturedNotices notices;
+	const Scene split = readScene(UPSTREAM_BINARY, "text=Hello, world noTriStripPolygons other=3");
+
+	ASSERT_EQ(split.drawables.size(), 1u);
+	EXPECT_EQ(split.drawables[0]->getNumLayers(), 6u); // "Hello,"
+
+	const std::string text = notices.text();
+
+	EXPECT_EQ(occurrences(text, "osgdb_slug: '"), 1u) << text;
+	EXPECT_NE(text.find("dejavu-ascii.slugb': ignoring 'world' 'noTriStripPolygons' 'other=3': not an option of this plugin"), std::string::npos) << text;
+	EXPECT_NE(text.find("text='a b' or text=\"a b\", or %20: text=a%20b"), std::string::npos) << text;
+
+	readScene(UPSTREAM_BINARY, "text='Hello, world' size=2");
+	EXPECT_EQ(notices.text(), text);
+
+	// Writing to a stream warns the same way.
+	std::ostringstream out;
+	osg::ref_ptr<osgDB::Options> stray = new osgDB::Options("format=slug compressed");
+
+	ASSERT_TRUE(plugin()->writeNode(*split.root, out, stray.get()).success());
+	EXPECT_NE(notices.text().find("osgdb_slug: '<stream>': ignoring 'compressed'"), std::string::npos) << notices.text();
+}
+
+// color= multiplies every layer's color: the white glyphs take it, composites are tinted. The
+// pixels: each channel is the color times the CPU renderer's coverage (premultiplied output).
+TEST(PluginOptions, ColorMultipliesEveryLayersColor) {
+	const Scene orange = readScene(UPSTREAM_BINARY, "text=Slug color=#ff8000");
+
+	ASSERT_EQ(orange.drawables.size(), 1u);
+
+	for(const slughorn::Layer& l : orange.drawables[0]->getComposite().layers) EXPECT_EQ(l.color, (slughorn::Color{1, 128.0f / 255.0f, 0, 1}));
+
+	const Scene half = readScene(projectFiles().binary, "composite=OK color=0.5,1,1,0.5");
+
+	ASSERT_EQ(half.drawables.size(), 1u);
+
+	const std::vector<slughorn::Layer>& tinted = half.drawables[0]->getComposite().layers;
+
+	ASSERT_EQ(tinted.size(), 2u);
+	EXPECT_EQ(tinted[0].color, (slughorn::Color{0.5f, 0, 0, 0.5f}));
+	EXPECT_EQ(tinted[1].color, (slughorn::Color{0, 0, 1, 0.25f}));
+
+	EXPECT_EQ(readScene(UPSTREAM_BINARY, "text=A color=#00ff0080").drawables[0]->getComposite().layers[0].color, (slughorn::Color{0, 1, 0, 128.0f / 255.0f}));
+
+	const slughorn::GridFrame frame = frameAround(orange.drawables[0]->getBoundingBox(), 24);
+	View camera = View::ortho(frame);
+	const slughorn::render::Grid coverage = expectedAlpha(orange.drawables, camera);
+
+	camera.view = osg::Matrixd::inverse(UPRIGHT);
+
+	osg::ref_ptr<osg::Image> image = render(orange.root.get(), camera);
+	const float gains[4] = {1.0f, 128.0f / 255.0f, 0.0f, 1.0f};
+
+	for(int c = 0; c < 4; c++) {
+		const Difference d = compare(*image, coverage, c, gains[c]);
+
+		EXPECT_GT(d.litPixels, 200) << c;
+		EXPECT_LE(d.max, 2) << "channel " << c << ": " << d.summary();
+	}
+}
+
+// background= puts a ClearNode over the scene: its clear color is the background behind the
+// glyphs, and a scene without one leaves the viewer's clear color alone.
+TEST(PluginOptions, BackgroundClearsTheViewBehindTheScene) {
+	const Scene scene = readScene(UPSTREAM_BINARY, "text=Slug color=1,1,0 background=#204060");
+
+	ASSERT_NE(scene.background, nullptr);
+	ASSERT_NE(scene.upright, nullptr);
+	ASSERT_EQ(scene.drawables.size(), 1u);
+
+	const osg::Vec4 background(32.0f / 255.0f, 64.0f / 255.0f, 96.0f / 255.0f, 1.0f);
+
+	EXPECT_EQ(scene.background->getClearColor(), background);
+	EXPECT_TRUE(scene.background->getRequiresClear());
+	EXPECT_EQ(readScene(UPSTREAM_BINARY, "background=0,0.5,1").background->getClearColor(), osg::Vec4(0, 0.5f, 1, 1));
+	EXPECT_EQ(readScene(UPSTREAM_BINARY).background, nullptr);
+
+	const slughorn::GridFrame frame = frameAround(scene.drawables[0]->getBoundingBox(), 24);
+	View camera = View::ortho(frame);
+	const slughorn::render::Grid coverage = expectedAlpha(scene.drawables, camera);
+
+	camera.view = osg::Matrixd::inverse(UPRIGHT);
+
+	osg::ref_ptr<osg::Image> image = render(scene.root.get(), camera);
+	const osg::Vec4 yellow(1, 1, 0, 1);
+	int worst = 0, backgroundPixels = 0, glyphPixels = 0;
+
+	// Premultiplied over the clear color: background * (1 - coverage) + color * coverage.
+	for(uint32_t row = 0; row < coverage.height; row++) {
+		for(uint32_t col = 0; col < coverage.width; col++) {
+			const float a = coverage.at(row, col);
+
+			backgroundPixels += a == 0.0f;
+			glyphPixels += a >= 0.99f;
+
+			for(int c = 0; c < 4; c++) {
+				const float want = background[c] * (1.0f - a) + yellow[c] * a;
+
+				worst = std::max(worst, int(std::abs(std::lround(want * 255.0f) - long(image->data(int(col), image->t() - 1 - int(row))[c]))));
+			}
+		}
+	}
+
+	std::printf("    %d background pixels, %d glyph pixels, max |difference| %d/255\n", backgroundPixels, glyphPixels, worst);
+
+	EXPECT_GT(backgroundPixels, 1000);
+	EXPECT_GT(glyphPixels, 100);
+	EXPECT_LE(worst, 3);
+
+	// The same renderer without a ClearNode in the scene clears to its camera's transparent black.
+	const Scene plain = readScene(UPSTREAM_BINARY, "text=Slug");
+	osg::ref_ptr<osg::Image> after = render(plain.root.get(), camera);
+
+	EXPECT_EQ(channel(*after, 0, 0, 3), 0.0f);
+	EXPECT_EQ(channel(*after, 0, 0, 2), 0.0f);
+}
+
+// textmode=on and debug=N switch the scene's StateSet as osgSlug::setTextMode and setDebugMode
+// do; the pictures change accordingly.
+TEST(PluginOptions, TextModeAndDebugModeSwitchTheSceneState) {
+	const Scene normal = readScene(UPSTREAM_BINARY, "text=Slug");
+	const Scene text = readScene(UPSTREAM_BINARY, "text=Slug textmode=on");
+	const Scene quads = readScene(UPSTREAM_BINARY, "text=Slug debug=6");
+
+	ASSERT_EQ(text.drawables.size(), 1u);
+	ASSERT_EQ(quads.drawables.size(), 1u);
+
+	const osg::StateSet* textState = text.geode->getStateSet();
+	const osg::StateSet* quadState = quads.geode->getStateSet();
+	int mode = 0;
+
+	EXPECT_NE(textState->getDefinePair("OSGSLUG_TEXT"), nullptr);
+	EXPECT_EQ(readScene(UPSTREAM_BINARY, "textmode=off").geode->getStateSet()->getDefinePair("OSGSLUG_TEXT"), nullptr);
+	EXPECT_EQ(normal.geode->getStateSet()->getDefinePair("OSGSLUG_TEXT"), nullptr);
+	EXPECT_NE(quadState->getDefinePair("OSGSLUG_DEBUG"), nullptr);
+	ASSERT_NE(quadState->getUniform("osgSlug_debugMode"), nullptr);
+	EXPECT_TRUE(quadState->getUniform("osgSlug_debugMode")->get(mode));
+	EXPECT_EQ(mode, 6);
+	EXPECT_EQ(readScene(UPSTREAM_BINARY, "debug=0").geode->getStateSet()->getDefinePair("OSGSLUG_DEBUG"), nullptr);
+
+	const slughorn::GridFrame frame = frameAround(normal.drawables[0]->getBoundingBox(), 24);
+	View camera = View::ortho(frame);
+	const slughorn::render::Grid coverage = expectedAlpha(normal.drawables, camera);
+
+	camera.view = osg::Matrixd::inverse(UPRIGHT);
+
+	osg::ref_ptr<osg::Image> plainImage = render(normal.root.get(), camera);
+	osg::ref_ptr<osg::Image> textImage = render(text.root.get(), camera);
+	osg::ref_ptr<osg::Image> quadImage = render(quads.root.get(), camera);
+
+	// Text mode: 2 x 2 samples per pixel, close to the CPU renderer's coverage but not its pixels.
+	const Difference textDifference = compare(*textImage, coverage);
+	const Difference plainDifference = compare(*plainImage, coverage);
+
+	std::printf("    text mode: %s\n", textDifference.summary().c_str());
+	EXPECT_LE(plainDifference.max, 2);
+	EXPECT_GT(textDifference.max, plainDifference.max);
+	EXPECT_LT(textDifference.mean, 2.0);
+
+	// Debug mode 6: every quad pixel the glyphs leave empty shows half white.
+	int halfWhite = 0;
+
+	for(uint32_t row = 0; row < coverage.height; row++) {
+		for(uint32_t col = 0; col < coverage.width; col++) {
+			if(coverage.at(row, col) == 0.0f && std::abs(channel(*quadImage, int(row), int(col), 3) - 0.5f) < 0.01f) halfWhite++;
+		}
+	}
+
+	std::printf("    debug=6: %d empty pixels inside quads\n", halfWhite);
+	EXPECT_GT(halfWhite, 200);
+}
+
+// upright=off leaves the atlas plane in x-y: the Geode is the scene.
+TEST(PluginOptions, UprightOffKeepsTheAtlasPlane) {
+	const Scene flat = readScene(UPSTREAM_BINARY, "text=Slug upright=off");
+	const Scene standing = readScene(UPSTREAM_BINARY, "text=Slug upright=on");
+
+	ASSERT_NE(flat.geode, nullptr);
+	EXPECT_EQ(flat.root.get(), flat.geode);
+	EXPECT_EQ(flat.upright, nullptr);
+	ASSERT_NE(standing.upright, nullptr);
+	EXPECT_TRUE(standing.upright->getMatrix() == UPRIGHT);
+
+	const osg::BoundingSphere bound = flat.root->getBound();
+	const osg::BoundingBox box = flat.drawables[0]->getBoundingBox();
+
+	EXPECT_NEAR(bound.center().y(), box.center().y(), 1e-5);
+	EXPECT_NEAR(bound.center().z(), 0.0, 1e-5);
+	EXPECT_NEAR(standing.root->getBound().center().z(), box.center().y(), 1e-5);
+
+	// With background=: the ClearNode over the Geode.
+	const Scene both = readScene(UPSTREAM_BINARY, "upright=off background=0,0,0");
+
+	ASSERT_NE(both.background, nullptr);
+	EXPECT_EQ(both.background->getChild(0), both.geode);
+}
+
 // Words of other plugins are left alone; a bad value of this plugin's options is an error naming
 // the option.
 TEST(PluginOptions, BadValuesAreErrorsNamingTheOption) {
@@ -558,7 +866,21 @@ TEST(PluginOptions, BadValuesAreErrorsNamingTheOption) {
 		{"size=inf", "option size=inf: wants a positive number"},
 		{"grid=0", "option grid=0: wants a whole number of columns"},
 		{"grid=2.5", "option grid=2.5: wants a whole number of columns"},
-		{"path=gl2", "option path=gl2: wants ssbo (GL 4.3) or gl3 (GL 3.3)"},
+		{"path=gl2", "option path=gl2: wants auto (SSBO where a context has GL 4.3, else GL3), ssbo or gl3 (GL 3.3)"},
+		{"color=red", "option color=red: wants #rrggbb, #rrggbbaa (hex) or r,g,b or r,g,b,a (each 0 to 1)"},
+		{"color=#12345", "option color=#12345: wants #rrggbb"},
+		{"color=#12345g", "option color=#12345g: wants #rrggbb"},
+		{"color=1,1", "option color=1,1: wants #rrggbb"},
+		{"color=1,1,1,1,1", "option color=1,1,1,1,1: wants #rrggbb"},
+		{"color=2,0,0", "option color=2,0,0: wants #rrggbb"},
+		{"color=1,,0", "option color=1,,0: wants #rrggbb"},
+		{"background=nan,0,0", "option background=nan,0,0: wants #rrggbb"},
+		{"textmode=yes", "option textmode=yes: wants on or off"},
+		{"upright=1", "option upright=1: wants on or off"},
+		{"debug=7", "option debug=7: wants a debug mode 0 to 6 (0 none, 1 checkerboard bands"},
+		{"debug=-1", "option debug=-1: wants a debug mode 0 to 6"},
+		{"debug=two", "option debug=two: wants a debug mode 0 to 6"},
+		{"text='open", "a single quote is not closed (\\' is a literal one)"},
 		{"format=svg", "option format=svg: wants slug (JSON) or slugb (binary)"},
 		{"composite=U+D800", "option composite=U+D800: "},
 		{"text=", "option text=: the text is empty"},
@@ -575,6 +897,41 @@ TEST(PluginOptions, BadValuesAreErrorsNamingTheOption) {
 		EXPECT_EQ(result.status(), ReadStatus::ERROR_IN_READING_FILE) << options;
 		EXPECT_NE(result.message().find(message), std::string::npos) << options << ": " << result.message();
 		EXPECT_NE(result.message().find("dejavu-ascii.slugb"), std::string::npos) << options << ": " << result.message();
+	}
+}
+
+// ---------------------------------------------------------------------------------------------
+// path=auto on a context without storage buffers (ctest -R osgSlug_gl33_fallback)
+
+// The default path and path=ssbo draw through GL3 there, the same pixels as the CPU renderer
+// (an SSBO draw would leave the view empty).
+TEST(PluginPathFallback, AutoAndSsboDrawThroughGl3WithoutStorageBuffers) {
+	if(!std::getenv("MESA_GL_VERSION_OVERRIDE")) GTEST_SKIP() << "needs a GL 3.3 context: ctest -R osgSlug_gl33_fallback";
+
+	for(const char* options : {"text=Slug", "text=Slug path=auto", "text=Slug path=ssbo"}) {
+		const Scene scene = readScene(UPSTREAM_BINARY, options);
+
+		ASSERT_EQ(scene.drawables.size(), 1u) << options;
+
+		const slughorn::GridFrame frame = frameAround(scene.drawables[0]->getBoundingBox(), 24);
+		View camera = View::ortho(frame);
+		const slughorn::render::Grid coverage = expectedAlpha(scene.drawables, camera);
+		osgSlug::HeadlessRenderer gl33(camera.width, camera.height, 3.3);
+
+		ASSERT_LT(gl33.context()->glVersion(), 4.3) << "MESA_GL_VERSION_OVERRIDE did not give a GL 3.3 context";
+
+		camera.view = osg::Matrixd::inverse(UPRIGHT);
+		gl33.camera()->setViewMatrix(camera.view);
+		gl33.camera()->setProjectionMatrix(camera.projection);
+		gl33.setSceneData(scene.root.get());
+
+		osg::ref_ptr<osg::Image> image = gl33.render();
+		const Difference d = compare(*image, coverage);
+
+		gl33.setSceneData(nullptr);
+		std::printf("    %s on GL %.1f: %s\n", options, gl33.context()->glVersion(), d.summary().c_str());
+		EXPECT_GT(d.litPixels, 200) << options;
+		EXPECT_LE(d.max, 2) << options << ": " << d.summary();
 	}
 }
 
@@ -743,6 +1100,24 @@ TEST(Osgconv, ConvertsASlugbToOsgtAndToSlug) {
 
 	EXPECT_NE(failed.status, 0);
 	EXPECT_NE(failed.output.find("starts with neither"), std::string::npos) << failed.output;
+}
+
+// osgconv --formats shows every option with its description, as osgDB lists plugins.
+TEST(Osgconv, FormatsListsEveryOption) {
+	const RunResult formats = runCommand(withPlugins(OSGDB_SLUG_LIBRARY_PATH, quoted(OSGCONV_PROGRAM) + " --formats"));
+
+	ASSERT_EQ(formats.status, 0) << formats.output;
+
+	const std::size_t plugin = formats.output.find("osgdb_slug.so");
+
+	ASSERT_NE(plugin, std::string::npos) << formats.output;
+
+	const std::string ours = formats.output.substr(plugin, formats.output.find("Plugin ", plugin + 1) - plugin);
+
+	for(const auto& [option, description] : osgDB::Registry::instance()->getReaderWriterForExtension("slugb")->supportedOptions()) {
+		EXPECT_NE(ours.find(option), std::string::npos) << option << "\n" << ours;
+		EXPECT_NE(ours.find(description), std::string::npos) << description << "\n" << ours;
+	}
 }
 
 // `cmake --install` puts osgdb_slug.so and its second name under <prefix>/<libdir>/osgPlugins-*,
