@@ -1108,11 +1108,12 @@ TEST(Osgconv, FormatsListsEveryOption) {
 
 	ASSERT_EQ(formats.status, 0) << formats.output;
 
-	const std::size_t plugin = formats.output.find("osgdb_slug.so");
+	// Under whichever of its two names osgDB loaded it first (the other lists nothing).
+	const std::size_t start = formats.output.find("ReaderWriter : slughorn atlas reader/writer (osgSlug)");
 
-	ASSERT_NE(plugin, std::string::npos) << formats.output;
+	ASSERT_NE(start, std::string::npos) << formats.output;
 
-	const std::string ours = formats.output.substr(plugin, formats.output.find("Plugin ", plugin + 1) - plugin);
+	const std::string ours = formats.output.substr(start, formats.output.find("\n    }", start) - start);
 
 	for(const auto& [option, description] : osgDB::Registry::instance()->getReaderWriterForExtension("slugb")->supportedOptions()) {
 		EXPECT_NE(ours.find(option), std::string::npos) << option << "\n" << ours;
