@@ -1115,7 +1115,9 @@ TEST(Osgconv, FormatsListsEveryOption) {
 
 	const std::string ours = formats.output.substr(start, formats.output.find("\n    }", start) - start);
 
-	for(const auto& [option, description] : osgDB::Registry::instance()->getReaderWriterForExtension("slugb")->supportedOptions()) {
+	ASSERT_NE(plugin(), nullptr);
+
+	for(const auto& [option, description] : plugin()->supportedOptions()) {
 		EXPECT_NE(ours.find(option), std::string::npos) << option << "\n" << ours;
 		EXPECT_NE(ours.find(description), std::string::npos) << description << "\n" << ours;
 	}
