@@ -179,6 +179,8 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/FORMAT.md)
   install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/FORMAT.md
     DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/slughorn)
 endif()
+# MIT asks that the notice travel with every copy, installed ones included.
+install(FILES ${PROJECT_SOURCE_DIR}/LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/slughorn)
 
 set(SLUGHORN_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/slughorn)
 

@@ -2,6 +2,7 @@
 #   slughorn_tests    GoogleTest suite from tests/slughorn/*.cpp
 #   install_consumer  installs the build and compiles tests/consumer against it
 #   public_headers_standalone  compiles each public header alone (tests/headers)
+#   readme_tests      README.md's names against the real ones (tests/readme)
 #   tests/bench       benchmarks (SLUGHORN_BUILD_BENCHMARKS)
 #
 #   slughorn_stress   numerical stability stress families, CPU (tests/stress/*.cpp)
@@ -62,6 +63,7 @@ if(SLUGHORN_BUILD_TESTS)
   endif()
 
   add_subdirectory(headers)
+  add_subdirectory(readme)
 
   # The committed test fonts are exactly what data/make_test_fonts.py generates (it needs
   # Debian's python3 with python3-fonttools).

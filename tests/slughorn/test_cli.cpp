@@ -1,10 +1,7 @@
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -15,6 +12,7 @@
 #include "key_argument.hpp"
 #include "slughorn/key.hpp"
 #include "png_writer.hpp"
+#include "run_cli.hpp"
 #include "usage_error.hpp"
 
 using slughorn::cli::parseKeyArgument;
@@ -27,30 +25,6 @@ constexpr int EXIT_FAILURE_CODE = 1;
 constexpr int EXIT_USAGE_CODE = 2;
 
 const std::string FONT = SLUGHORN_DATA_DIR "/DejaVuSans.ttf";
-
-struct RunResult {
-	int exitCode = -1;
-	std::string output; // stdout and stderr together
-};
-
-// Runs the built CLI with `arguments` (already shell-quoted where needed).
-RunResult runCli(const std::string& arguments) {
-	const std::string command = std::string("'") + SLUGHORN_CLI_PATH + "' " + arguments + " 2>&1";
-	RunResult result;
-	FILE* pipe = popen(command.c_str(), "r");
-
-	if(!pipe) return result;
-
-	char buffer[512];
-
-	while(const std::size_t n = fread(buffer, 1, sizeof(buffer), pipe)) result.output.append(buffer, n);
-
-	const int status = pclose(pipe);
-
-	result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-
-	return result;
-}
 
 bool contains(const std::string& text, const std::string& fragment) {
 	return text.find(fragment) != std::string::npos;
