@@ -507,17 +507,17 @@ TEST(Readme, NamesOnlyCliOptionsThatExist) {
 		if(!namesCommand && (code.line < section->first || code.line >= section->second)) continue;
 
 		std::set<std::string> valid = all;
-		std::string source = "no slughorn <command> --help";
+		std::string source = "no `slughorn <command> --help` lists";
 
 		if(namesCommand) {
 			valid = cli->usageOptions;
 			valid.insert(cli->commands.at(command[1].str()).begin(), cli->commands.at(command[1].str()).end());
-			source = "slughorn " + command[1].str() + " --help does not";
+			source = "`slughorn " + command[1].str() + " --help` does not list";
 		}
 
 		for(const std::string& option : captures(code.text, LONG_OPTION)) {
 			checked++;
-			EXPECT_TRUE(valid.contains(option)) << readme().where(code.line) << " names " << option << ", which " << source << " lists";
+			EXPECT_TRUE(valid.contains(option)) << readme().where(code.line) << " names " << option << ", which " << source;
 		}
 	}
 
