@@ -1,11 +1,12 @@
 // README.md checked against the project (issue 17): every build.sh mode, CMake option, CLI command
-// and option and osgdb_slug option that it names exists, and every CLI command and CMake option is
-// in it. The real sets are read at test time (build.sh, the CMakeLists.txt files, the built CLI's
-// help, the loaded plugin's supportedOptions()), so a new mode, option or command needs no change
-// here, only its words in the README.
+// and option and osgdb_slug option that it names exists, and every CLI command, CMake option and
+// plugin option is in it. The real sets are read at test time (build.sh, the CMakeLists.txt
+// files, the built CLI's help, the loaded plugin's supportedOptions()), so a new mode, option or
+// command needs no change here, only its words in the README.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstddef>
 #include <cstdint>
@@ -525,8 +526,9 @@ TEST(Readme, NamesOnlyCliOptionsThatExist) {
 }
 
 // The options table of the plugin's section (rows "| `name=...` | meaning |") and every -O '...'
-// option string in the README's code.
-TEST(Readme, NamesOnlyPluginOptionsThatExist) {
+// option string in the README's code name only options the plugin has, and the table has a row
+// for each of them.
+TEST(Readme, PluginOptionsTableMatchesThePlugin) {
 	const std::optional<std::map<std::string, std::string>> options = pluginOptions();
 
 	if(!options) GTEST_SKIP() << "the osgdb_slug plugin is not built (SLUGHORN_BUILD_OSGSLUG=OFF)";
@@ -537,8 +539,10 @@ TEST(Readme, NamesOnlyPluginOptionsThatExist) {
 	const auto section = readme().section("The osgDB plugin");
 	ASSERT_TRUE(section) << "README.md has no \"## The osgDB plugin\" section";
 
-	std::vector<Mention> named = lineMentions(std::regex(R"(^\|\s*`([a-z][a-z0-9_-]*)=)"), section->first, section->second);
-	ASSERT_GE(named.size(), 4u) << "README.md's plugin section has no options table (rows \"| `name=...` | meaning |\")";
+	const std::vector<Mention> rows = lineMentions(std::regex(R"(^\|\s*`([a-z][a-z0-9_-]*)=)"), section->first, section->second);
+	ASSERT_GE(rows.size(), 4u) << "README.md's plugin section has no options table (rows \"| `name=...` | meaning |\")";
+
+	std::vector<Mention> named = rows;
 
 	for(const Mention& given : codeMentions(std::regex(R"(-O\s+'([^']*)')"))) {
 		for(std::string& name : captures(given.name, std::regex(R"((?:^|\s)([a-z][a-z0-9_-]*)=)"))) named.push_back({std::move(name), given.where});
@@ -548,5 +552,10 @@ TEST(Readme, NamesOnlyPluginOptionsThatExist) {
 		EXPECT_TRUE(options->contains(mention.name))
 			<< mention.where << " names the plugin option " << mention.name << "=, which osgdb_slug's supportedOptions() does not list; it lists "
 			<< keys(*options);
+	}
+
+	for(const auto& [name, entry] : *options) {
+		EXPECT_TRUE(std::any_of(rows.begin(), rows.end(), [&](const Mention& row) { return row.name == name; }))
+			<< "osgdb_slug's supportedOptions() lists " << entry << ", which README.md's plugin options table has no row for";
 	}
 }
