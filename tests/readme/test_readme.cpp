@@ -554,8 +554,8 @@ TEST(Readme, PluginOptionsTableMatchesThePlugin) {
 			<< keys(*options);
 	}
 
-	for(const auto& [name, entry] : *options) {
-		EXPECT_TRUE(std::any_of(rows.begin(), rows.end(), [&](const Mention& row) { return row.name == name; }))
-			<< "osgdb_slug's supportedOptions() lists " << entry << ", which README.md's plugin options table has no row for";
+	for(const auto& option : *options) {
+		EXPECT_TRUE(std::any_of(rows.begin(), rows.end(), [&](const Mention& row) { return row.name == option.first; }))
+			<< "osgdb_slug's supportedOptions() lists " << option.second << ", which README.md's plugin options table has no row for";
 	}
 }
