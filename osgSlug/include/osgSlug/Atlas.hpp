@@ -103,7 +103,7 @@ private:
 	osg::ref_ptr<AtlasTexture> _curveTexture;
 	osg::ref_ptr<AtlasTexture> _bandTexture;
 	osg::ref_ptr<AtlasTexture> _gradientTexture;
-	// 12 uints per built shape: what the shape buffer holds.
+	// SHAPE_RECORD_BYTES per built shape (as uints): what the shape buffer holds.
 	std::vector<uint32_t> _shapeRecords;
 	osg::ref_ptr<AtlasShapeBuffer> _shapeBuffer;
 	mutable osg::ref_ptr<osg::StateSet> _sharedStateSet;
