@@ -28,10 +28,9 @@ void Atlas::packTextures() {
 
 		if(hasPendingChanges()) build();
 
-		_shapeRecords.reserve(shapes().size() * records::SHAPE_UINTS);
+		_shapeRecords.reserve(shapes().size());
 
-		for(std::size_t s = _shapeRecords.size() / records::SHAPE_UINTS; s < shapes().size(); s++)
-			records::appendShape(_shapeRecords, shapes()[s], *this);
+		for(std::size_t s = _shapeRecords.size(); s < shapes().size(); s++) _shapeRecords.push_back(records::shapeRecord(shapes()[s], *this));
 
 		_revision.fetch_add(1, std::memory_order_release);
 	}
@@ -42,6 +41,16 @@ void Atlas::packTextures() {
 	_bandTexture = new AtlasTexture(*this, AtlasTexture::Source::Bands);
 	_gradientTexture = new AtlasTexture(*this, AtlasTexture::Source::Gradients);
 	_shapeBuffer = new AtlasShapeBuffer(*this);
+}
+
+bool Atlas::packedShapeRecord(std::size_t index, records::ShapeRecord& record) const {
+	std::lock_guard<std::mutex> lock(_growMutex);
+
+	if(index >= _shapeRecords.size()) return false;
+
+	record = _shapeRecords[index];
+
+	return true;
 }
 
 osg::Texture2D* Atlas::getCurveTexture() const {

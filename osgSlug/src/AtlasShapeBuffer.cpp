@@ -6,6 +6,7 @@
 #include <osg/GLExtensions>
 
 #include "osgSlug/Atlas.hpp"
+#include "ShaderRecords.hpp"
 
 namespace osgSlug {
 
@@ -20,8 +21,8 @@ void AtlasShapeBuffer::bind(osg::State& state, unsigned int index) const {
 
 	if(_atlas.lock(atlas) && upload.revision != atlas->_revision.load(std::memory_order_acquire)) {
 		std::lock_guard<std::mutex> lock(atlas->_growMutex);
-		const std::vector<uint32_t>& shapes = atlas->_shapeRecords;
-		const std::size_t bytes = shapes.size() * sizeof(uint32_t);
+		const std::vector<records::ShapeRecord>& shapes = atlas->_shapeRecords;
+		const std::size_t bytes = shapes.size() * sizeof(records::ShapeRecord);
 		// An atlas without shapes still binds a valid buffer (one record, which nothing reads).
 		const std::size_t needed = std::max<std::size_t>(bytes, Atlas::SHAPE_RECORD_BYTES);
 

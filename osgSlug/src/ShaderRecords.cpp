@@ -1,17 +1,13 @@
 #include "ShaderRecords.hpp"
 
-#include <bit>
 #include <stdexcept>
 #include <string>
 
 #include <slughorn/detail/texture_layout.hpp>
 #include <slughorn/ray_walk.hpp>
 
-#include "osgSlug/Atlas.hpp"
 
 namespace osgSlug::records {
-
-static_assert(SHAPE_UINTS * sizeof(uint32_t) == Atlas::SHAPE_RECORD_BYTES, "the shape buffer's record size");
 
 namespace {
 
@@ -29,17 +25,16 @@ uint32_t bandValue(const slughorn::Atlas::TextureData& bands, std::size_t texel,
 ShapeRecord shapeRecord(const slughorn::Shape& shape, const slughorn::Atlas& atlas) {
 	const slughorn::Atlas::TextureData& bandTexture = atlas.getBandTextureData();
 	const uint32_t bandBase = shape.bandTexY * bandTexture.width + shape.bandTexX;
-	// An indirect axis' band count is its table's last slot + 1; the Y table comes first.
-	const uint32_t tableX = shape.bandIndirectY ? slughorn::layout::INDIRECTION_TEXELS : 0u;
+	// An empty shape has no block to read its tables from.
+	const auto blockChannel = [&](uint32_t texel, uint32_t channel) { return bandValue(bandTexture, bandBase + texel, channel); };
 	const auto bands = [&](bool indirect, uint32_t bandMax, uint32_t table) {
-		if(!indirect || shape.empty()) return bandMax + 1;
-
-		return bandValue(bandTexture, bandBase + table + slughorn::layout::INDIRECTION_TEXELS - 1, slughorn::layout::CHANNELS - 1) + 1;
+		return slughorn::layout::bandCount(indirect && !shape.empty(), bandMax, table, blockChannel);
 	};
 	const uint32_t bandsY = bands(shape.bandIndirectY, shape.bandMaxY, 0);
+	const uint32_t bandsX = bands(shape.bandIndirectX, shape.bandMaxX, slughorn::layout::tableXStart(shape.bandIndirectY));
 	const uint32_t headerBase = slughorn::layout::headerStart(shape.bandIndirectX, shape.bandIndirectY);
-	// The cell table follows the headers; 0 = none.
-	const uint32_t cellBase = shape.bandCells ? headerBase + slughorn::layout::headerTexels(bandsY + bands(shape.bandIndirectX, shape.bandMaxX, tableX)) : 0u;
+	// 0 = no cell table.
+	const uint32_t cellBase = shape.bandCells ? slughorn::layout::cellTableStart(shape.bandIndirectX, shape.bandIndirectY, bandsX, bandsY) : 0u;
 	const uint32_t flags = (shape.bandIndirectX ? FLAG_INDIRECT_X : 0u) | (shape.bandIndirectY ? FLAG_INDIRECT_Y : 0u) |
 		(shape.fillRule == slughorn::FillRule::EvenOdd ? FLAG_EVEN_ODD : 0u) | (shape.windingOverlaps ? FLAG_OVERLAPS : 0u);
 
@@ -49,15 +44,6 @@ ShapeRecord shapeRecord(const slughorn::Shape& shape, const slughorn::Atlas& atl
 		osg::Vec4(shape.bandScaleX, shape.bandScaleY, shape.bandOffsetX, shape.bandOffsetY),
 		osg::Vec4ui(bandBase, shape.curveTexY * bandTexture.width + shape.curveTexX, shape.bandMaxX | shape.bandMaxY << 8 | cellBase << 16, flags | headerBase << 8 | bandsY << 16),
 		osg::Vec4(shape.frameX, shape.frameY, shape.frameSize, 0.0f), osg::Vec4(walk.splitX, walk.splitY, walk.spanX, walk.spanY)};
-}
-
-void appendShape(std::vector<uint32_t>& buffer, const slughorn::Shape& shape, const slughorn::Atlas& atlas) {
-	const ShapeRecord r = shapeRecord(shape, atlas);
-
-	for(int i = 0; i < 4; i++) buffer.push_back(std::bit_cast<uint32_t>(r.bandXform[i]));
-	for(int i = 0; i < 4; i++) buffer.push_back(r.data[i]);
-	for(int i = 0; i < 4; i++) buffer.push_back(std::bit_cast<uint32_t>(r.frame[i]));
-	for(int i = 0; i < 4; i++) buffer.push_back(std::bit_cast<uint32_t>(r.walk[i]));
 }
 
 LayerRecord layerRecord(const slughorn::Atlas& atlas, const slughorn::Layer& layer, const slughorn::Shape& shape) {

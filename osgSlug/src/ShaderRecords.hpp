@@ -5,20 +5,17 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <vector>
+#include <type_traits>
 
 #include <osg/Array>
 #include <osg/Vec4>
 #include <osg/Vec4ui>
 #include <slughorn/atlas.hpp>
 
+#include "osgSlug/Atlas.hpp"
 #include "osgSlug/LayerRecord.hpp"
 
 namespace osgSlug::records {
-
-// uints per shape record: bandXform (4 floats as bits), data (4 uints), frame and walk (4 floats
-// each).
-inline constexpr std::size_t SHAPE_UINTS = 16;
 
 // slug_coverage.glsl's flag bits and gradient kinds of slug_fragment.glsl.
 inline constexpr uint32_t FLAG_INDIRECT_X = 1;
@@ -35,11 +32,11 @@ struct ShapeRecord {
 	osg::Vec4 walk;  // slughorn::RayWalk: (splitX, splitY, spanX, spanY)
 };
 
+// The shape buffer holds these records as they are in memory.
+static_assert(sizeof(ShapeRecord) == Atlas::SHAPE_RECORD_BYTES && std::is_standard_layout_v<ShapeRecord>, "the shape buffer's record layout");
+
 // The record of a built shape of `atlas`.
 ShapeRecord shapeRecord(const slughorn::Shape& shape, const slughorn::Atlas& atlas);
-
-// Appends the shape's record as SHAPE_UINTS uints (what the SSBO path's shape buffer holds).
-void appendShape(std::vector<uint32_t>& buffer, const slughorn::Shape& shape, const slughorn::Atlas& atlas);
 
 // Throws std::out_of_range naming the layer's key when its gradient id is not in the atlas.
 LayerRecord layerRecord(const slughorn::Atlas& atlas, const slughorn::Layer& layer, const slughorn::Shape& shape);

@@ -211,12 +211,16 @@ const slughorn::Shape* ShapeDrawable::shapeOf(std::size_t i) const {
 }
 
 void ShapeDrawable::takeShape(std::size_t i) {
-	const slughorn::Shape* found = _atlas->getShape(_composite.layers[i].key);
-	// A shape added since the atlas was last built has no place in its textures yet.
-	const slughorn::Shape* shape = found && found->index < _atlas->builtShapeCount() ? found : nullptr;
+	const slughorn::Shape* shape = _atlas->getShape(_composite.layers[i].key);
 
-	_shapeIndices[i] = shape ? shape->index : shaders::NO_SHAPE;
-	_shapeRecords[i] = shape ? records::shapeRecord(*shape, *_atlas) : records::ShapeRecord{};
+	// A shape added since the atlas was last packed has no place on the GPU yet.
+	if(!shape || !_atlas->packedShapeRecord(shape->index, _shapeRecords[i])) {
+		_shapeIndices[i] = shaders::NO_SHAPE;
+		_shapeRecords[i] = records::ShapeRecord{};
+		return;
+	}
+
+	_shapeIndices[i] = shape->index;
 }
 
 LayerRecord ShapeDrawable::recordOf(std::size_t i) const {

@@ -20,6 +20,11 @@ namespace osgSlug {
 
 class AtlasShapeBuffer;
 class AtlasTexture;
+class ShapeDrawable;
+
+namespace records {
+struct ShapeRecord;
+}
 
 class Atlas: public osg::Referenced, public slughorn::Atlas {
 public:
@@ -94,6 +99,11 @@ protected:
 private:
 	friend class AtlasShapeBuffer;
 	friend class AtlasTexture;
+	friend class ShapeDrawable;
+
+	// Copies the record of shape `index` into `record`; false while packTextures() has not packed
+	// that shape (its texels and record are not on the GPU yet).
+	bool packedShapeRecord(std::size_t index, records::ShapeRecord& record) const;
 
 	// Taken by packTextures() while it builds and by the uploads while they read.
 	mutable std::mutex _growMutex;
@@ -103,8 +113,8 @@ private:
 	osg::ref_ptr<AtlasTexture> _curveTexture;
 	osg::ref_ptr<AtlasTexture> _bandTexture;
 	osg::ref_ptr<AtlasTexture> _gradientTexture;
-	// SHAPE_RECORD_BYTES per built shape (as uints): what the shape buffer holds.
-	std::vector<uint32_t> _shapeRecords;
+	// One per packed shape, by Shape::index: what the shape buffer holds.
+	std::vector<records::ShapeRecord> _shapeRecords;
 	osg::ref_ptr<AtlasShapeBuffer> _shapeBuffer;
 	mutable osg::ref_ptr<osg::StateSet> _sharedStateSet;
 };

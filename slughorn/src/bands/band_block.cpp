@@ -471,7 +471,7 @@ BandBlockLayout decodeBandBlock(const Shape& s, const Atlas::TextureData& curveT
 
 	const BlockReader block(s, bandTexture, out.blockBase);
 
-	out.tableX = s.bandIndirectY ? layout::INDIRECTION_TEXELS : 0;
+	out.tableX = layout::tableXStart(s.bandIndirectY);
 	out.headerBase = layout::headerStart(s.bandIndirectX, s.bandIndirectY);
 
 	const AxisBands y = axisOf(block, s, false, 0);
@@ -508,7 +508,7 @@ BandBlockLayout decodeBandBlock(const Shape& s, const Atlas::TextureData& curveT
 	if(s.bandCells) {
 		const uint32_t cells = out.bandsX * out.bandsY;
 
-		out.cellBase = out.headerBase + layout::headerTexels(headers);
+		out.cellBase = layout::cellTableStart(s.bandIndirectX, s.bandIndirectY, out.bandsX, out.bandsY);
 
 		for(uint32_t k = 0; k * layout::CELLS_PER_CHANNEL < cells; k++) {
 			const int bad = layout::invalidCell(block.channel(out.cellBase + k / layout::CHANNELS, k % layout::CHANNELS));

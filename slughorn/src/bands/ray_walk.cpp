@@ -111,12 +111,9 @@ RayWalk rayWalk(const Shape& shape, const Atlas::TextureData& curveTexture, cons
 
 		return uint32_t(bandTexture.bytes[at]) | uint32_t(bandTexture.bytes[at + 1]) << 8;
 	};
-	// An indirect axis' band count is its table's last slot + 1; the Y table comes first.
-	const auto bands = [&](bool indirect, uint32_t bandMax, uint32_t table) {
-		return indirect ? channel(block + table + layout::INDIRECTION_TEXELS - 1, layout::CHANNELS - 1) + 1 : bandMax + 1;
-	};
-	const uint32_t headers = bands(shape.bandIndirectY, shape.bandMaxY, 0) +
-		bands(shape.bandIndirectX, shape.bandMaxX, shape.bandIndirectY ? layout::INDIRECTION_TEXELS : 0);
+	const auto blockChannel = [&](uint32_t texel, uint32_t c) { return channel(block + texel, c); };
+	const uint32_t headers = layout::bandCount(shape.bandIndirectY, shape.bandMaxY, 0, blockChannel) +
+		layout::bandCount(shape.bandIndirectX, shape.bandMaxX, layout::tableXStart(shape.bandIndirectY), blockChannel);
 	const std::size_t headerBase = block + layout::headerStart(shape.bandIndirectX, shape.bandIndirectY);
 	std::vector<uint32_t> refs;
 

@@ -112,9 +112,10 @@ Traffic ShaderTrafficModel::traverse(const Shape& shape, slug_t localX, slug_t l
 
 	const std::size_t block = std::size_t(shape.bandTexY) * _atlas.getBandTextureData().width + shape.bandTexX;
 	const std::size_t curveBase = std::size_t(shape.curveTexY) * _atlas.getCurveTextureData().width + shape.curveTexX;
-	const uint32_t tableX = shape.bandIndirectY ? layout::INDIRECTION_TEXELS : 0u;
+	const uint32_t tableX = layout::tableXStart(shape.bandIndirectY);
 	const uint32_t headerBase = layout::headerStart(shape.bandIndirectX, shape.bandIndirectY);
-	const auto slotBand = [&](uint32_t tableTexel, uint32_t slot) { return bandChannel(block + tableTexel + slot / layout::CHANNELS, slot % layout::CHANNELS); };
+	const auto blockChannel = [&](uint32_t texel, uint32_t channel) { return bandChannel(block + texel, channel); };
+	const auto slotBand = [&](uint32_t tableTexel, uint32_t slot) { return blockChannel(tableTexel + slot / layout::CHANNELS, slot % layout::CHANNELS); };
 
 	// Counts a fetch that waits for values of level `after` (0: none fetched) and returns its level.
 	const auto fetch = [&](Fetch kind, uint32_t after) {
@@ -157,11 +158,9 @@ Traffic ShaderTrafficModel::traverse(const Shape& shape, slug_t localX, slug_t l
 			const bool inY = inCell(localY, shape.bandScaleY, shape.bandOffsetY, reachY, shape.bandMaxY, shape.bandIndirectY, 0);
 
 			if(inX && inY) {
-				const auto bands = [&](bool indirect, uint32_t max, uint32_t tableTexel) {
-					return indirect ? slotBand(tableTexel, layout::INDIRECTION_SLOTS - 1) + 1 : max + 1;
-				};
-				const uint32_t bandsY = bands(shape.bandIndirectY, shape.bandMaxY, 0);
-				const uint32_t cellBase = headerBase + layout::headerTexels(bandsY + bands(shape.bandIndirectX, shape.bandMaxX, tableX));
+				const uint32_t bandsY = layout::bandCount(shape.bandIndirectY, shape.bandMaxY, 0, blockChannel);
+				const uint32_t bandsX = layout::bandCount(shape.bandIndirectX, shape.bandMaxX, tableX, blockChannel);
+				const uint32_t cellBase = layout::cellTableStart(shape.bandIndirectX, shape.bandIndirectY, bandsX, bandsY);
 				const uint32_t cell = bandX * bandsY + bandY;
 				const uint32_t state = (bandChannel(block + cellBase + cell / layout::CELLS_PER_TEXEL, cell / layout::CELLS_PER_CHANNEL % layout::CHANNELS) >>
 					(cell % layout::CELLS_PER_CHANNEL * 2)) & 3u;
@@ -173,7 +172,7 @@ Traffic ShaderTrafficModel::traverse(const Shape& shape, slug_t localX, slug_t l
 		}
 	}
 
-	const uint32_t bandsY = shape.bandIndirectY ? slotBand(0, layout::INDIRECTION_SLOTS - 1) + 1 : shape.bandMaxY + 1;
+	const uint32_t bandsY = layout::bandCount(shape.bandIndirectY, shape.bandMaxY, 0, blockChannel);
 	// Text mode's rays are filtered over half a pixel and shared by two samples half a pixel
 	// apart: a curve is behind them both a whole filter unit behind the ray's origin.
 	const slug_t walkPpuX = textGrid ? ppuX * 2.0f : ppuX;

@@ -32,6 +32,23 @@ constexpr uint32_t headerTexels(uint32_t bandCount) {
 	return (bandCount + HEADERS_PER_TEXEL - 1) / HEADERS_PER_TEXEL;
 }
 
+// The texel of a block's X table: after the Y table when that is used.
+constexpr uint32_t tableXStart(bool indirectY) {
+	return indirectY ? INDIRECTION_TEXELS : 0;
+}
+
+// An axis' band count: bandMax + 1, or on an indirect axis its table's last slot + 1 (the table
+// at block texel `tableTexel`). `blockChannel(texel, channel)` reads a u16 of the block.
+template <class BlockChannel>
+uint32_t bandCount(bool indirect, uint32_t bandMax, uint32_t tableTexel, BlockChannel&& blockChannel) {
+	return indirect ? uint32_t(blockChannel(tableTexel + INDIRECTION_TEXELS - 1, CHANNELS - 1)) + 1 : bandMax + 1;
+}
+
+// The texel of a block's cell table: after the tables and all headers.
+constexpr uint32_t cellTableStart(bool indirectX, bool indirectY, uint32_t bandsX, uint32_t bandsY) {
+	return headerStart(indirectX, indirectY) + headerTexels(bandsX + bandsY);
+}
+
 // Band texture: the cell table's 2-bit states, 8 per channel, 32 per texel.
 inline constexpr uint32_t CELLS_PER_CHANNEL = 8;
 inline constexpr uint32_t CELLS_PER_TEXEL = CELLS_PER_CHANNEL * CHANNELS;
