@@ -190,16 +190,32 @@ configure_fuzz() {
 }
 
 # run_fuzzers <seconds>: each harness for <seconds>; new inputs go to a scratch corpus per
-# harness, the committed seeds stay as they are.
+# harness, the committed seeds stay as they are. Every harness runs even when one fails; a
+# failing input is kept in $FUZZ_DIR/artifacts/ and printed in base64, so that a finding on a
+# machine that is gone (CI) can be reproduced: base64 -d > input; <harness> input.
 run_fuzzers() {
-  local seconds="$1" fuzzer seeds
+  local seconds="$1" fuzzer seeds status=0 found artifact
+  mkdir -p "$FUZZ_DIR/artifacts"
   for fuzzer in "${FUZZERS[@]}"; do
     mkdir -p "$FUZZ_DIR/corpus/$fuzzer"
     read -r -a seeds <<<"${FUZZ_SEEDS[$fuzzer]}"
     log "fuzzing $fuzzer for $seconds s"
+    found=0
+    rm -f -- "$FUZZ_DIR/artifacts/$fuzzer-"*
     "$FUZZ_DIR/bin/$fuzzer" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \
-      "$FUZZ_DIR/corpus/$fuzzer" "${seeds[@]}"
+      -artifact_prefix="$FUZZ_DIR/artifacts/$fuzzer-" "$FUZZ_DIR/corpus/$fuzzer" "${seeds[@]}" || found=$?
+    if ((found != 0)); then
+      status=$found
+      log "$fuzzer failed with status $found"
+      for artifact in "$FUZZ_DIR/artifacts/$fuzzer-"*; do
+        [[ -f "$artifact" ]] || continue
+        log "input $artifact ($(stat -c %s "$artifact") bytes), base64 (first 6000 characters):"
+        base64 -w 120 "$artifact" | head -c 6000 >&2
+        echo >&2
+      done
+    fi
   done
+  return "$status"
 }
 
 mode_fuzz() {
