@@ -9,7 +9,8 @@
 #   ./build.sh sanitize      ASan+UBSan Debug build in build-asan/, run the tests there
 #   ./build.sh fuzz [secs]   clang libFuzzer build in build-fuzz/, run each fuzzer (default 60 s)
 #   ./build.sh ci-sanitize [secs]  clang ASan+UBSan in build-fuzz/: the library's unit tests, then
-#                            each fuzzer for a few seconds (default 10 s); what CI runs beside `test`
+#                            each fuzzer for a few seconds (default 10 s) from a fixed seed; what
+#                            CI runs beside `test`
 #   ./build.sh deps          only install missing Debian packages
 #   ./build.sh clean         remove build/, build-asan/, build-fuzz/, out/
 #
@@ -189,12 +190,13 @@ configure_fuzz() {
     -DSLUGHORN_BUILD_TOOLS=ON -DSLUGHORN_BUILD_OSGSLUG=OFF "-DCMAKE_CXX_FLAGS=$flags" "-DCMAKE_C_FLAGS=$flags"
 }
 
-# run_fuzzers <seconds>: each harness for <seconds>; new inputs go to a scratch corpus per
+# run_fuzzers <seconds> [libFuzzer flag...]: each harness for <seconds>; new inputs go to a scratch corpus per
 # harness, the committed seeds stay as they are. Every harness runs even when one fails; a
 # failing input is kept in $FUZZ_DIR/artifacts/ and printed in base64, so that a finding on a
 # machine that is gone (CI) can be reproduced: base64 -d > input; <harness> input.
 run_fuzzers() {
   local seconds="$1" fuzzer seeds status=0 found artifact
+  shift
   mkdir -p "$FUZZ_DIR/artifacts"
   for fuzzer in "${FUZZERS[@]}"; do
     mkdir -p "$FUZZ_DIR/corpus/$fuzzer"
@@ -203,7 +205,7 @@ run_fuzzers() {
     found=0
     rm -f -- "$FUZZ_DIR/artifacts/$fuzzer-"*
     "$FUZZ_DIR/bin/$fuzzer" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \
-      -artifact_prefix="$FUZZ_DIR/artifacts/$fuzzer-" "$FUZZ_DIR/corpus/$fuzzer" "${seeds[@]}" || found=$?
+      "$@" -artifact_prefix="$FUZZ_DIR/artifacts/$fuzzer-" "$FUZZ_DIR/corpus/$fuzzer" "${seeds[@]}" || found=$?
     if ((found != 0)); then
       status=$found
       log "$fuzzer failed with status $found"
@@ -226,13 +228,15 @@ mode_fuzz() {
 }
 
 # The library's own tests (label unit; osgSlug's GL tests stay in `sanitize`) under clang's ASan
-# and UBSan, then a short run of every fuzzer: CI's sanitized step.
+# and UBSan, then a short run of every fuzzer: CI's sanitized step. CI is a gate, not a search:
+# its fuzzers start from a fixed seed, so what a CI run tries, a local run of as many seconds tries
+# too (searching with fresh seeds is `fuzz`'s job).
 mode_ci_sanitize() {
   local seconds="${1:-10}"
   configure_fuzz
   compile "$FUZZ_DIR"
   run_ctest "$FUZZ_DIR" -j"$JOBS" -L unit
-  run_fuzzers "$seconds"
+  run_fuzzers "$seconds" -seed=1
 }
 
 mode_clean() {
