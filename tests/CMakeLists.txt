@@ -189,20 +189,21 @@ endif()
 if(SLUGHORN_BUILD_TESTS AND TARGET osgSlug)
   file(GLOB OSGSLUG_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/osgSlug/*.cpp)
   if(NOT TARGET osgdb_slug)
-    list(FILTER OSGSLUG_TEST_SOURCES EXCLUDE REGEX "/test_plugin\\.cpp$")
+    list(FILTER OSGSLUG_TEST_SOURCES EXCLUDE REGEX "/test_(plugin|scene_files)\\.cpp$")
   endif()
   # osgText: test_text_placement.cpp lays the same words out with it to compare positions.
   find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osgText)
   add_executable(osgSlug_tests ${OSGSLUG_TEST_SOURCES})
   target_link_libraries(osgSlug_tests PRIVATE
     osgSlug PkgConfig::HARFBUZZ GTest::gtest_main ${OPENSCENEGRAPH_LIBRARIES} $<BUILD_INTERFACE:slughorn_warnings>)
-  target_compile_definitions(osgSlug_tests PRIVATE SLUGHORN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  target_compile_definitions(osgSlug_tests PRIVATE SLUGHORN_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+    SLUGHORN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/osgSlug/data")
   if(TARGET osgdb_slug)
     # test_plugin.cpp: the built plugin through osgDB, and the osgviewer / osgconv programs on it.
     find_program(OSGVIEWER_PROGRAM osgviewer)
     find_program(OSGCONV_PROGRAM osgconv)
     find_program(XVFB_RUN_PROGRAM xvfb-run)
-    add_dependencies(osgSlug_tests osgdb_slug)
+    add_dependencies(osgSlug_tests osgdb_slug osgdb_serializers_osgslug)
     # Programs not built with sanitizers load the sanitized plugin only with the ASan runtime
     # preloaded (and their own leaks are not ours to report).
     set(OSGDB_SLUG_PROGRAM_ENV "")

@@ -1,12 +1,5 @@
-# osgdb_slug: the osgDB ReaderWriter for .slug and .slugb. osgDB looks for
-# <dir>/osgPlugins-<OSG version>/osgdb_<extension>.so in every directory of OSG_LIBRARY_PATH, so
-# the module goes to build/lib/osgPlugins-3.6.5/ (and <prefix>/<libdir>/osgPlugins-3.6.5/ when
-# installed), with osgdb_slugb.so as a second name (a symbolic link) for the .slugb extension.
-
-find_package(OpenSceneGraph 3.6 REQUIRED COMPONENTS osg osgDB)
-
-set(OSGDB_SLUG_PLUGIN_DIR osgPlugins-${OPENSCENEGRAPH_VERSION})
-set(OSGDB_SLUG_OUTPUT_DIR ${CMAKE_BINARY_DIR}/lib/${OSGDB_SLUG_PLUGIN_DIR})
+# osgdb_slug: the osgDB ReaderWriter for .slug and .slugb, with osgdb_slugb.so as a second name
+# (a symbolic link) for the .slugb extension.
 
 add_library(osgdb_slug MODULE ReaderWriterSlug.cpp OptionWords.cpp PluginOptions.cpp SceneLayout.cpp)
 target_include_directories(osgdb_slug PRIVATE ${OPENSCENEGRAPH_INCLUDE_DIRS})
@@ -23,7 +16,6 @@ add_custom_command(TARGET osgdb_slug POST_BUILD
   COMMENT "osgdb_slugb.so -> osgdb_slug.so"
   VERBATIM)
 
-set(OSGDB_SLUG_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/${OSGDB_SLUG_PLUGIN_DIR})
 install(TARGETS osgdb_slug LIBRARY DESTINATION ${OSGDB_SLUG_INSTALL_DIR} COMPONENT osgdb_slug)
 install(CODE "file(CREATE_LINK osgdb_slug.so \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${OSGDB_SLUG_INSTALL_DIR}/osgdb_slugb.so\" SYMBOLIC)"
   COMPONENT osgdb_slug)

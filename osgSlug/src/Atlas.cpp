@@ -20,6 +20,19 @@ Atlas::Atlas(uint32_t width): slughorn::Atlas(width) {}
 
 Atlas::Atlas(slughorn::Atlas&& atlas): slughorn::Atlas(std::move(atlas)) {}
 
+namespace {
+
+// The CPU side of `atlas` as it is between two packTextures().
+slughorn::Atlas lockedCopy(const slughorn::Atlas& atlas, std::mutex& growMutex) {
+	std::lock_guard<std::mutex> lock(growMutex);
+
+	return atlas;
+}
+
+} // namespace
+
+Atlas::Atlas(const Atlas& other, const osg::CopyOp& copyop): osg::Object(other, copyop), slughorn::Atlas(lockedCopy(other, other._growMutex)) {}
+
 Atlas::~Atlas() = default;
 
 void Atlas::packTextures() {

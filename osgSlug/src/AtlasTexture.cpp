@@ -61,7 +61,18 @@ std::size_t usedTexels(const Atlas& atlas, AtlasTexture::Source source) {
 
 AtlasTexture::AtlasTexture() = default;
 
-AtlasTexture::AtlasTexture(Atlas& atlas, Source source): _atlas(&atlas), _source(source) {
+AtlasTexture::AtlasTexture(Atlas& atlas, Source source) {
+	setSource(atlas, source);
+}
+
+AtlasTexture::AtlasTexture(const AtlasTexture& other, const osg::CopyOp& copyop):
+osg::Texture2D(other, copyop), _atlas(other._atlas), _source(other._source) {}
+
+void AtlasTexture::setSource(Atlas& atlas, Source source) {
+	_atlas = &atlas;
+	_source = source;
+	_uploads.setAllElementsTo({});
+
 	const Format format = formatOf(source);
 	const FilterMode filter = format.linear ? LINEAR : NEAREST;
 
@@ -77,8 +88,11 @@ AtlasTexture::AtlasTexture(Atlas& atlas, Source source): _atlas(&atlas), _source
 	setUseHardwareMipMapGeneration(false);
 }
 
-AtlasTexture::AtlasTexture(const AtlasTexture& other, const osg::CopyOp& copyop):
-osg::Texture2D(other, copyop), _atlas(other._atlas), _source(other._source) {}
+Atlas* AtlasTexture::getAtlas() const {
+	osg::ref_ptr<Atlas> atlas;
+
+	return _atlas.lock(atlas) ? atlas.get() : nullptr;
+}
 
 int AtlasTexture::compare(const osg::StateAttribute& sa) const {
 	COMPARE_StateAttribute_Types(AtlasTexture, sa)

@@ -27,6 +27,12 @@ public:
 
 	META_StateAttribute(osgSlug, AtlasTexture, TEXTURE)
 
+	// Makes this texture `source` of `atlas` (what a scene file's reader does after cloneType()).
+	void setSource(Atlas& atlas, Source source);
+	// Null once the atlas is gone.
+	Atlas* getAtlas() const;
+	Source getSource() const { return _source; }
+
 	// Equal only for the same texture of the same atlas (Texture2D compares images, and these
 	// have none).
 	int compare(const osg::StateAttribute& other) const override;

@@ -53,10 +53,13 @@ std::string source(const std::string& name) {
 
 namespace {
 
-// The SSBO program, which on a context without storage buffers applies the GL3 program instead
-// (drawPathOn() decides, as it does for the drawables' data). Applying the chosen program is what
-// a Program attribute does (it makes that program the one uniforms go to), so OSG's state
-// tracking and uniforms work unchanged; to anything that inspects it, it is the SSBO program.
+// The program of a drawable path. The SSBO program, on a context without storage buffers,
+// applies the GL3 program instead (drawPathOn() decides, as it does for the drawables' data).
+// Applying the chosen program is what a Program attribute does (it makes that program the one
+// uniforms go to), so OSG's state tracking and uniforms work unchanged; to anything that inspects
+// it, it is the SSBO program. Its own class also tells scene files (osgdb_serializers_osgslug) that
+// it is the library's program, which they do not hold: a drawable read back compiles with the
+// library's program of that time.
 class PathProgram: public osg::Program {
 public:
 	PathProgram() = default;
@@ -116,7 +119,7 @@ osg::Program* linked(ShapeDrawable::DrawPath path) {
 		const bool ssbo = path == ShapeDrawable::SSBO;
 		const char* version = ssbo ? "430" : "330";
 
-		slot = ssbo ? new PathProgram(linked(ShapeDrawable::GL3)) : new osg::Program;
+		slot = ssbo ? new PathProgram(linked(ShapeDrawable::GL3)) : new PathProgram;
 		slot->setName(ssbo ? "osgSlug SSBO path" : "osgSlug GL3 path");
 		slot->addShader(new osg::Shader(osg::Shader::VERTEX, assemble(version, {"slug_vertex.glsl", ssbo ? "slug_ssbo.vert.glsl" : "slug_gl3.vert.glsl"})));
 		slot->addShader(new osg::Shader(osg::Shader::FRAGMENT, assemble(version, {"slug_coverage.glsl", "slug_fragment.glsl"})));

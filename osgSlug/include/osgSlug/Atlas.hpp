@@ -10,7 +10,8 @@
 #include <mutex>
 #include <vector>
 
-#include <osg/Referenced>
+#include <osg/CopyOp>
+#include <osg/Object>
 #include <osg/State>
 #include <osg/StateSet>
 #include <osg/Texture2D>
@@ -26,7 +27,7 @@ namespace records {
 struct ShapeRecord;
 }
 
-class Atlas: public osg::Referenced, public slughorn::Atlas {
+class Atlas: public osg::Object, public slughorn::Atlas {
 public:
 	// Texture units of the atlas textures.
 	static constexpr unsigned int CURVE_TEXTURE_UNIT = 0;
@@ -43,6 +44,14 @@ public:
 
 	// Takes over an atlas built elsewhere (read from a .slug file, say).
 	explicit Atlas(slughorn::Atlas&& atlas);
+
+	// A copy of the shapes, composites and gradients (built as the original is); its GPU side
+	// is its own, made by its own packTextures().
+	Atlas(const Atlas& other, const osg::CopyOp& copyop = osg::CopyOp::SHALLOW_COPY);
+
+	// An osg::Object so that scene files (osgdb_serializers_osgslug) write an atlas once and
+	// every drawable and texture of it refers to that one.
+	META_Object(osgSlug, Atlas)
 
 	// Builds what was added since the last build() (everything, the first time) and brings the
 	// GPU side up to date: the first call makes the textures (curve RGBA32F and band RGBA16UI,
@@ -82,8 +91,8 @@ public:
 	void bindShapeBuffer(osg::State& state, unsigned int index) const;
 
 	// The shape buffer's GL objects (the textures are the StateSets').
-	void resizeGLObjectBuffers(unsigned int maxSize);
-	void releaseGLObjects(osg::State* state = nullptr) const;
+	void resizeGLObjectBuffers(unsigned int maxSize) override;
+	void releaseGLObjects(osg::State* state = nullptr) const override;
 
 	// True when some shape fills by the even-odd rule.
 	bool usesEvenOdd() const;

@@ -185,6 +185,15 @@ public:
 	void addColorRange(std::size_t begin, std::size_t end, const osg::Vec4& color);
 	void clearColorRanges();
 
+	struct ColorRange {
+		std::size_t begin;
+		std::size_t end;
+		slughorn::Color color;
+	};
+
+	// In the order added.
+	const std::vector<ColorRange>& getColorRanges() const { return _colorRanges; }
+
 	// Not SOLID: each glyph is drawn in the bilinear interpolation of the corner colors over the
 	// union of all glyphs' ink boxes (OVERALL) or over its own ink box (PER_CHARACTER; a color
 	// glyph's box holds all its layers), evaluated at every pixel. As in osgText the gradient
@@ -342,12 +351,6 @@ protected:
 	~Text() override = default;
 
 private:
-	struct ColorRange {
-		std::size_t begin;
-		std::size_t end;
-		slughorn::Color color;
-	};
-
 	void layout();
 	// The layers and, with a color gradient, each layer's gradient box (ShapeDrawable::setColorGradient).
 	slughorn::CompositeShape buildComposite(std::vector<osg::Vec4>& gradientBoxes);
