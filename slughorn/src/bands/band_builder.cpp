@@ -43,17 +43,24 @@ void uniformBands(uint32_t n, AxisRange span, AxisBands& bands) {
 	bands.scale = size > 0 ? cv(double(n) / size) : 0;
 	bands.offset = size > 0 ? cv(-span.lo * double(n) / size) : 0;
 
-	// Each boundary once: a band's upper edge is the next one's lower edge.
-	double lower = uniformBoundary(span, n, 0);
+	// Sized once and written in place (no capacity check per band); each boundary computed
+	// once: a band's upper edge is the next one's lower edge.
+	bands.lower.resize(n);
+	bands.upper.resize(n);
+	bands.splits.resize(n - 1);
+
+	double* lower = bands.lower.data();
+	double* upper = bands.upper.data();
+
+	lower[0] = uniformBoundary(span, n, 0);
 
 	for(uint32_t j = 0; j < n; j++) {
-		const double upper = uniformBoundary(span, n, j + 1);
+		upper[j] = uniformBoundary(span, n, j + 1);
 
-		bands.lower.push_back(lower);
-		bands.upper.push_back(upper);
-		lower = upper;
-
-		if(j > 0) bands.splits.push_back(cv(double(j) / double(n)));
+		if(j + 1 < n) {
+			lower[j + 1] = upper[j];
+			bands.splits[j] = cv(double(j + 1) / double(n));
+		}
 	}
 }
 
@@ -101,26 +108,35 @@ double bandsPerUnit(const AxisBands& bands) {
 	return std::isfinite(perUnit) ? perUnit : 0;
 }
 
-// The bands (first, last) of `bands` that the range [lo, hi] overlaps, margin included
-// (first > last when none): estimated from the band size, then moved to the exact boundary
-// comparisons (the band ranges are sorted).
-std::pair<uint32_t, uint32_t> overlappedBands(const AxisBands& bands, double perUnit, double lo, double hi) {
-	const uint32_t n = bands.count;
-	const double origin = bands.lower.front();
+// One axis's band edges with the overlap margin applied (upper + margin, lower - margin), as
+// the search below compares them: computed once per axis, not once per comparison.
+struct MarginEdges {
+	uint32_t count = 0;
+	double origin = 0;
+	double perUnit = 0;
+	const double* upper = nullptr;
+	const double* lower = nullptr;
+};
+
+// The bands (first, last) that the range [lo, hi] overlaps, margin included (first > last
+// when none): estimated from the band size, then moved to the exact boundary comparisons (the
+// band ranges are sorted).
+std::pair<uint32_t, uint32_t> overlappedBands(const MarginEdges& edges, double lo, double hi) {
+	const uint32_t n = edges.count;
 	const auto clampedIndex = [n](double estimate) {
 		return estimate >= double(n) ? n : static_cast<uint32_t>(std::max(estimate, 0.0));
 	};
 	// first: the lowest band whose upper edge (plus margin) reaches lo.
-	uint32_t first = clampedIndex((lo - origin) * perUnit);
+	uint32_t first = clampedIndex((lo - edges.origin) * edges.perUnit);
 
-	while(first > 0 && !(bands.upper[first - 1] + BAND_OVERLAP < lo)) first--;
-	while(first < n && bands.upper[first] + BAND_OVERLAP < lo) first++;
+	while(first > 0 && !(edges.upper[first - 1] < lo)) first--;
+	while(first < n && edges.upper[first] < lo) first++;
 
 	// end: one past the highest band whose lower edge (minus margin) is at or below hi.
-	uint32_t end = clampedIndex((hi - origin) * perUnit + 1);
+	uint32_t end = clampedIndex((hi - edges.origin) * edges.perUnit + 1);
 
-	while(end > 0 && hi < bands.lower[end - 1] - BAND_OVERLAP) end--;
-	while(end < n && !(hi < bands.lower[end] - BAND_OVERLAP)) end++;
+	while(end > 0 && hi < edges.lower[end - 1]) end--;
+	while(end < n && !(hi < edges.lower[end])) end++;
 
 	if(end == 0) return {1, 0};
 
@@ -167,10 +183,19 @@ void BandBuilder::fillLists(const Curves& curves, const AxisBands& bands, int ba
 	lists.reach.resize(curveCount);
 	_order.clear();
 
-	const double perUnit = bandsPerUnit(bands);
+	_marginUpper.resize(bands.count);
+	_marginLower.resize(bands.count);
+
+	for(uint32_t j = 0; j < bands.count; j++) {
+		_marginUpper[j] = bands.upper[j] + BAND_OVERLAP;
+		_marginLower[j] = bands.lower[j] - BAND_OVERLAP;
+	}
+
+	const MarginEdges edges{bands.count, bands.lower.front(), bandsPerUnit(bands), _marginUpper.data(), _marginLower.data()};
+	uint32_t* counts = lists.begin.data() + 1;
 
 	for(uint32_t i = 0; i < curveCount; i++) {
-		const auto [first, last] = overlappedBands(bands, perUnit, along.lo(_extents[i]), along.hi(_extents[i]));
+		const auto [first, last] = overlappedBands(edges, along.lo(_extents[i]), along.hi(_extents[i]));
 
 		lists.reach[i] = {first, last};
 
@@ -181,7 +206,7 @@ void BandBuilder::fillLists(const Curves& curves, const AxisBands& bands, int ba
 			continue;
 		}
 
-		for(uint32_t j = first; j <= last; j++) lists.begin[j + 1]++;
+		for(uint32_t j = first; j <= last; j++) counts[j]++;
 
 		_order.push_back(listOrderKey(maxControl(curves[i], ray), i));
 	}
@@ -193,10 +218,15 @@ void BandBuilder::fillLists(const Curves& curves, const AxisBands& bands, int ba
 	lists.curves.resize(lists.begin[bands.count]);
 	_cursor.assign(lists.begin.begin(), lists.begin.end() - 1);
 
+	// Raw pointers: the stores into the lists would otherwise reload every vector's data.
+	uint32_t* listed = lists.curves.data();
+	uint32_t* cursor = _cursor.data();
+	const std::pair<uint32_t, uint32_t>* reach = lists.reach.data();
+
 	for(const uint64_t key : _order) {
 		const auto i = static_cast<uint32_t>(key);
 
-		for(uint32_t j = lists.reach[i].first; j <= lists.reach[i].second; j++) lists.curves[_cursor[j]++] = i;
+		for(uint32_t j = reach[i].first; j <= reach[i].second; j++) listed[cursor[j]++] = i;
 	}
 }
 

@@ -84,9 +84,12 @@ private:
 	// Extents of the curves that can cross each axis's rays (the automatic count's input).
 	std::vector<AxisRange> _rangesX;
 	std::vector<AxisRange> _rangesY;
-	// fillLists() scratch: curves in list order (sort keys), band cursors.
+	// fillLists() scratch: curves in list order (sort keys), band cursors, band edges with the
+	// overlap margin applied.
 	std::vector<uint64_t> _order;
 	std::vector<uint32_t> _cursor;
+	std::vector<double> _marginUpper;
+	std::vector<double> _marginLower;
 };
 
 // Snaps normalized splits to indirection slots (1..31), sorted and without repeats.

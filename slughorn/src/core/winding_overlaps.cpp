@@ -23,14 +23,6 @@ constexpr std::size_t NO_NEXT = std::numeric_limits<std::size_t>::max();
 
 using namespace geometry;
 
-// A piece of one curve during the pair subdivision; it remembers whether it still holds the
-// curve's start or end, where a neighbouring curve of the contour legitimately meets it.
-struct CurvePiece {
-	Quadratic curve;
-	bool hasStart = true;
-	bool hasEnd = true;
-};
-
 // The halves of a piece.
 std::pair<CurvePiece, CurvePiece> splitPiece(const CurvePiece& piece) {
 	const auto [first, second] = splitHalf(piece.curve);
@@ -187,7 +179,9 @@ bool WindingOverlapTest::anyCurvesMeet(double tolerance) {
 	for(std::size_t i = 0; i < count; i++) {
 		const Box& box = _boxes[i];
 
-		_entries[i] = heights < widths ? Entry{box.minY, box.maxY, box.minX, box.maxX, i} : Entry{box.minX, box.maxX, box.minY, box.maxY, i};
+		// The far ends with the tolerance added once, not per pair.
+		_entries[i] = heights < widths ? Entry{box.minY, box.maxY + tolerance, box.minX, box.maxX + tolerance, i}
+			: Entry{box.minX, box.maxX + tolerance, box.minY, box.maxY + tolerance, i};
 	}
 
 	std::sort(_entries.begin(), _entries.end(), [](const Entry& a, const Entry& b) { return a.lo < b.lo; });
@@ -199,11 +193,11 @@ bool WindingOverlapTest::anyCurvesMeet(double tolerance) {
 
 		// Sorted by lo, the boxes overlap along the sweep axis exactly while this loop runs, so
 		// only the other axis is left of boxesOverlap().
-		for(std::size_t j = i + 1; j < count && _entries[j].lo <= a.hi + tolerance; j++) {
+		for(std::size_t j = i + 1; j < count && _entries[j].lo <= a.hiTolerant; j++) {
 			const Entry& b = _entries[j];
 
-			if(!(a.otherLo <= b.otherHi + tolerance && b.otherLo <= a.otherHi + tolerance)) continue;
-			if(test.meetOverlapping({_curves[a.curve]}, {_curves[b.curve]}, _next[a.curve] == b.curve, _next[b.curve] == a.curve))
+			if(!(a.otherLo <= b.otherHiTolerant && b.otherLo <= a.otherHiTolerant)) continue;
+			if(test.meetOverlapping(_curves[a.curve], _curves[b.curve], _next[a.curve] == b.curve, _next[b.curve] == a.curve))
 				return true;
 		}
 	}
@@ -232,13 +226,33 @@ bool WindingOverlapTest::regionWindingsUniform(const Curves& curves) {
 
 	const auto contourEnd = [&](std::size_t c) { return c + 1 < contours ? _contourStart[c + 1] : _curves.size(); };
 
+	// Each contour's box holds its curves' boxes: a ray that misses it misses all of them.
+	_contourBoxes.resize(contours);
+
+	for(std::size_t c = 0; c < contours; c++) {
+		Box& box = _contourBoxes[c];
+
+		box = _boxes[_contourStart[c]];
+
+		for(std::size_t i = _contourStart[c] + 1; i < contourEnd(c); i++) {
+			box.minY = std::min(box.minY, _boxes[i].minY);
+			box.maxX = std::max(box.maxX, _boxes[i].maxX);
+			box.maxY = std::max(box.maxY, _boxes[i].maxY);
+		}
+	}
+
+	// Whether the ray towards +x from `origin` may meet `box`.
+	const auto rayMeets = [](const Box& box, Point origin) {
+		return !(origin.y < box.minY || origin.y > box.maxY || origin.x > box.maxX);
+	};
+
 	for(std::size_t c = 0; c < contours; c++) {
 		const std::size_t begin = _contourStart[c];
 		const std::size_t end = contourEnd(c);
-		const Point origin = _curves[begin].p0;
+		const Point origin = _curves[begin].curve.p0;
 		double area = 0;
 
-		for(std::size_t i = begin; i < end; i++) area += areaTerm(_curves[i], origin);
+		for(std::size_t i = begin; i < end; i++) area += areaTerm(_curves[i].curve, origin);
 
 		if(area == 0.0) continue;
 
@@ -246,15 +260,10 @@ bool WindingOverlapTest::regionWindingsUniform(const Curves& curves) {
 		_crossing.clear();
 
 		for(std::size_t other = 0; other < contours; other++) {
-			if(other == c) continue;
+			if(other == c || !rayMeets(_contourBoxes[other], origin)) continue;
 
-			for(std::size_t i = _contourStart[other]; i < contourEnd(other); i++) {
-				const Box& box = _boxes[i];
-
-				if(origin.y < box.minY || origin.y > box.maxY || origin.x > box.maxX) continue;
-
-				_crossing.push_back(curves[i]);
-			}
+			for(std::size_t i = _contourStart[other]; i < contourEnd(other); i++)
+				if(rayMeets(_boxes[i], origin)) _crossing.push_back(curves[i]);
 		}
 
 		const int outside = exact::windingNumber(_crossing, origin.x, origin.y);
@@ -283,9 +292,11 @@ bool WindingOverlapTest::overlaps(const Curves& localCurves, const CurveExtent& 
 
 		if(i == 0 || localCurves[i - 1].x3 != c.x1 || localCurves[i - 1].y3 != c.y1) _contourStart.push_back(i);
 
-		_curves[i] = toEm(c);
-		_boxes[i] = controlBox(_curves[i]);
-		sum += _curves[i].p0.x + _curves[i].p0.y + _curves[i].p1.x + _curves[i].p1.y + _curves[i].p2.x + _curves[i].p2.y;
+		const Quadratic q = toEm(c);
+
+		_curves[i] = {q};
+		_boxes[i] = controlBox(q);
+		sum += q.p0.x + q.p0.y + q.p1.x + q.p1.y + q.p2.x + q.p2.y;
 	}
 
 	// A non-finite curve leaves the windings undefined: take the path that is right for any shape.

@@ -12,6 +12,14 @@
 
 namespace slughorn {
 
+// A piece of one curve during the pair subdivision; it remembers whether it still holds the
+// curve's start or end, where a neighbouring curve of the contour legitimately meets it.
+struct CurvePiece {
+	geometry::Quadratic curve;
+	bool hasStart = true;
+	bool hasEnd = true;
+};
+
 class WindingOverlapTest {
 public:
 	// Whether some region of the local curves has a winding number other than 0 and one common
@@ -24,18 +32,22 @@ private:
 	bool anyCurvesMeet(double tolerance);
 	bool regionWindingsUniform(const Curves& curves);
 
-	// Sweep entry: a curve's box extent along the sweep axis and the other one.
+	// Sweep entry: a curve's box extent along the sweep axis and the other one, the upper ends
+	// grown by the tolerance.
 	struct Entry {
 		double lo;
-		double hi;
+		double hiTolerant;
 		double otherLo;
-		double otherHi;
+		double otherHiTolerant;
 		std::size_t curve;
 	};
 
-	std::vector<geometry::Quadratic> _curves;
+	// The whole curves, as the first pieces of their pair tests.
+	std::vector<CurvePiece> _curves;
 	std::vector<geometry::Box> _boxes;
 	std::vector<std::size_t> _contourStart;
+	// regionWindingsUniform() scratch: the union of each contour's curve boxes (minX unused).
+	std::vector<geometry::Box> _contourBoxes;
 	std::vector<std::size_t> _next;
 	std::vector<Entry> _entries;
 	Curves _crossing;
