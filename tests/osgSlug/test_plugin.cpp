@@ -1086,6 +1086,21 @@ TEST(Osgconv, ConvertsASlugbToOsgtAndToSlug) {
 
 	EXPECT_NE(text.find("osg::MatrixTransform"), std::string::npos);
 	EXPECT_NE(text.find("osg::Geode"), std::string::npos);
+	// The drawables and their atlas too (osgdb_serializers_osgslug), with nothing osgDB cannot write.
+	EXPECT_NE(text.find("osgSlug::ShapeDrawable"), std::string::npos);
+	EXPECT_NE(text.find("osgSlug::Atlas"), std::string::npos);
+	EXPECT_EQ(toOsgt.output.find("Unsupported wrapper"), std::string::npos) << toOsgt.output;
+
+	// The .osgt scene holds the atlas: converted on to .slug it is the atlas the .slugb gives directly.
+	const std::string direct = tempPath("direct.slug");
+	const std::string viaOsgt = tempPath("via-osgt.slug");
+	const RunResult toDirect = runCommand(withPlugins(OSGDB_SLUG_LIBRARY_PATH, quoted(OSGCONV_PROGRAM) + " " + quoted(UPSTREAM_BINARY) + " " + quoted(direct)));
+	const RunResult fromOsgt = runCommand(withPlugins(OSGDB_SLUG_LIBRARY_PATH, quoted(OSGCONV_PROGRAM) + " " + quoted(osgt) + " " + quoted(viaOsgt)));
+
+	ASSERT_EQ(toDirect.status, 0) << toDirect.output;
+	ASSERT_EQ(fromOsgt.status, 0) << fromOsgt.output;
+	EXPECT_EQ(fromOsgt.output.find("Unsupported wrapper"), std::string::npos) << fromOsgt.output;
+	EXPECT_EQ(canonicalBinary(viaOsgt), canonicalBinary(direct));
 
 	const RunResult toSlug = runCommand(withPlugins(OSGDB_SLUG_LIBRARY_PATH, quoted(OSGCONV_PROGRAM) + " " + quoted(projectFiles().binary) + " " + quoted(slug)));
 
