@@ -2,7 +2,8 @@
 add_library(osgslug_example_view STATIC headless_view.cpp)
 target_link_libraries(osgslug_example_view PUBLIC osgSlug PRIVATE $<BUILD_INTERFACE:slughorn_warnings>)
 
-foreach(_example osgslug-demo osgslug-render osgslug-text-port)
+foreach(_example osgslug-demo osgslug-render osgslug-text-port osgslug-simple osgslug-canvas osgslug-emoji
+    osgslug-debug osgslug-clock osgslug-ssbo)
   add_executable(${_example} ${_example}.cpp)
   target_link_libraries(${_example} PRIVATE osgslug_example_view $<BUILD_INTERFACE:slughorn_warnings>)
   target_compile_definitions(${_example} PRIVATE SLUGHORN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
@@ -12,4 +13,12 @@ endforeach()
 if(SLUGHORN_BUILD_TESTS)
   add_test(NAME example_osgslug_text_port COMMAND osgslug-text-port ${CMAKE_CURRENT_BINARY_DIR}/text-port.png --size 256)
   set_tests_properties(example_osgslug_text_port PROPERTIES LABELS gl TIMEOUT 300 RESOURCE_LOCK gl)
+endif()
+
+# The raw-GL example links no OSG: slughorn, EGL, libOpenGL, and Cairo for the PNG.
+if(SLUGHORN_FREETYPE AND SLUGHORN_CAIRO)
+  pkg_check_modules(SLUGHORN_GL_EXAMPLE REQUIRED IMPORTED_TARGET egl opengl)
+  add_executable(slughorn-gl slughorn-gl.cpp)
+  target_link_libraries(slughorn-gl PRIVATE slughorn PkgConfig::SLUGHORN_GL_EXAMPLE $<BUILD_INTERFACE:slughorn_warnings>)
+  target_compile_definitions(slughorn-gl PRIVATE SLUGHORN_DATA_DIR="${PROJECT_SOURCE_DIR}/data" SLUGHORN_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 endif()

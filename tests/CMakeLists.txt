@@ -64,6 +64,9 @@ if(SLUGHORN_BUILD_TESTS)
 
   add_subdirectory(headers)
   add_subdirectory(readme)
+  if(TARGET osgslug-simple)
+    add_subdirectory(examples)
+  endif()
 
   # The committed test fonts are exactly what data/make_test_fonts.py generates (it needs
   # Debian's python3 with python3-fonttools).
