@@ -3,7 +3,7 @@ add_library(osgslug_example_view STATIC headless_view.cpp)
 target_link_libraries(osgslug_example_view PUBLIC osgSlug PRIVATE $<BUILD_INTERFACE:slughorn_warnings>)
 
 foreach(_example osgslug-demo osgslug-render osgslug-text-port osgslug-simple osgslug-canvas osgslug-emoji
-    osgslug-debug osgslug-clock osgslug-ssbo)
+    osgslug-debug osgslug-clock osgslug-ssbo osgslug-text osgslug-subdivided osgslug-perspective)
   add_executable(${_example} ${_example}.cpp)
   target_link_libraries(${_example} PRIVATE osgslug_example_view $<BUILD_INTERFACE:slughorn_warnings>)
   target_compile_definitions(${_example} PRIVATE SLUGHORN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
