@@ -17,6 +17,7 @@ endif()
 
 # The raw-GL example links no OSG: slughorn, EGL, libOpenGL, and Cairo for the PNG.
 if(SLUGHORN_FREETYPE AND SLUGHORN_CAIRO)
+  find_package(PkgConfig REQUIRED)
   pkg_check_modules(SLUGHORN_GL_EXAMPLE REQUIRED IMPORTED_TARGET egl opengl)
   add_executable(slughorn-gl slughorn-gl.cpp)
   target_link_libraries(slughorn-gl PRIVATE slughorn PkgConfig::SLUGHORN_GL_EXAMPLE $<BUILD_INTERFACE:slughorn_warnings>)

@@ -38,13 +38,14 @@ bool check(const std::string& gotPath, const std::string& wantPath, int toleranc
 		return false;
 	}
 
-	if(got->s() != want->s() || got->t() != want->t() || got->getPixelFormat() != GL_RGBA || want->getPixelFormat() != GL_RGBA) {
+	if(got->s() != want->s() || got->t() != want->t() || got->getPixelFormat() != want->getPixelFormat() || got->getDataType() != GL_UNSIGNED_BYTE || want->getDataType() != GL_UNSIGNED_BYTE) {
 		std::printf("FAIL %s: %dx%d (format 0x%x) vs %s %dx%d (format 0x%x)\n", gotPath.c_str(), got->s(), got->t(), got->getPixelFormat(), wantPath.c_str(), want->s(),
 			want->t(), want->getPixelFormat());
 
 		return false;
 	}
 
+	const unsigned int channels = osg::Image::computeNumComponents(got->getPixelFormat());
 	int worst = 0;
 	long over = 0;
 	long ink = 0;
@@ -57,7 +58,7 @@ bool check(const std::string& gotPath, const std::string& wantPath, int toleranc
 			int pixelWorst = 0;
 			int fromBackground = 0;
 
-			for(int c = 0; c < 4; c++) {
+			for(unsigned int c = 0; c < channels; c++) {
 				pixelWorst = std::max(pixelWorst, std::abs(int(g[c]) - int(w[c])));
 				fromBackground = std::max(fromBackground, std::abs(int(g[c]) - int(corner[c])));
 			}
