@@ -26,11 +26,14 @@ std::optional<long> wholeNumber(const char* text, long lo, long hi) {
 	return value;
 }
 
-// The orthographic window (center, half height) that holds the scene's (rotated) bounds with the
-// margin at the image aspect; the perspective view backs off from the same half height.
+// How the camera sees the scene: the view's rotation about the scene's center, and the half
+// height of the window (at the image aspect, with the margin) that holds the scene's rotated
+// bounds; a perspective camera stands back so that the bounds' nearest face fits that window.
 struct Window {
 	osg::Vec3d center;
+	osg::Matrixd rotation;
 	double halfHeight = 1;
+	double halfDepth = 0;
 	double aspect = 1;
 };
 
@@ -47,12 +50,16 @@ Window windowFor(osg::Node* scene, const ViewOptions& options) {
 
 	w.aspect = double(options.width) / options.height;
 	w.center = box.center();
+	w.rotation = osg::Matrixd::rotate(osg::DegreesToRadians(options.angleDegrees), osg::Vec3d(0, 0, 1));
 
-	const double radius = std::hypot(box.xMax() - box.xMin(), box.yMax() - box.yMin()) * 0.5;
-	const double spanX = options.angleDegrees != 0 ? radius : (box.xMax() - box.xMin()) * 0.5;
-	const double spanY = options.angleDegrees != 0 ? radius : (box.yMax() - box.yMin()) * 0.5;
+	if(options.perspective) w.rotation = w.rotation * osg::Matrixd::rotate(osg::DegreesToRadians(-options.tiltDegrees), osg::Vec3d(1, 0, 0));
 
-	w.halfHeight = std::max(spanY, spanX / w.aspect) * (1.0 + 2.0 * options.margin);
+	osg::BoundingBoxd turned;
+
+	for(unsigned int i = 0; i < 8; i++) turned.expandBy((osg::Vec3d(box.corner(i)) - w.center) * w.rotation);
+
+	w.halfHeight = std::max(turned.yMax(), turned.xMax() / w.aspect) * (1.0 + 2.0 * options.margin);
+	w.halfDepth = turned.zMax();
 
 	return w;
 }
@@ -60,18 +67,18 @@ Window windowFor(osg::Node* scene, const ViewOptions& options) {
 // Aims `camera` at the scene as `options` say and clears to the background.
 void aim(osg::Camera* camera, osg::Node* scene, const ViewOptions& options) {
 	const Window w = windowFor(scene, options);
-	const osg::Matrixd spin = osg::Matrixd::translate(-w.center) * osg::Matrixd::rotate(osg::DegreesToRadians(options.angleDegrees), osg::Vec3d(0, 0, 1));
+	const osg::Matrixd view = osg::Matrixd::translate(-w.center) * w.rotation;
 
 	if(options.perspective) {
 		const double fovy = 40.0;
-		const double distance = w.halfHeight / std::tan(osg::DegreesToRadians(fovy * 0.5)) * 1.15;
+		const double distance = w.halfHeight / std::tan(osg::DegreesToRadians(fovy * 0.5)) + w.halfDepth;
 
-		camera->setViewMatrix(spin * osg::Matrixd::rotate(osg::DegreesToRadians(-options.tiltDegrees), osg::Vec3d(1, 0, 0)) * osg::Matrixd::translate(0, 0, -distance));
-		camera->setProjectionMatrixAsPerspective(fovy, w.aspect, distance * 0.05, distance * 4.0);
+		camera->setViewMatrix(view * osg::Matrixd::translate(0, 0, -distance));
+		camera->setProjectionMatrixAsPerspective(fovy, w.aspect, std::max(distance - w.halfDepth, 1e-6) * 0.5, (distance + w.halfDepth) * 2.0);
 	}
 
 	else {
-		camera->setViewMatrix(spin);
+		camera->setViewMatrix(view);
 		camera->setProjectionMatrixAsOrtho(-w.halfHeight * w.aspect, w.halfHeight * w.aspect, -w.halfHeight, w.halfHeight, -1.0, 1.0);
 	}
 

@@ -84,7 +84,7 @@ int main(int argc, char** argv) {
 		double along = 0;
 
 		for(const char c : phrase) {
-			const slughorn::PathSample at = wave.sample(along / wave.arcLength());
+			const slughorn::canvas::PathSample at = wave.sample(along / wave.arcLength());
 			const slughorn::Shape* glyph = atlas->getShape(slughorn::Key(uint32_t(c)));
 
 			canvas.text(std::string(1, c), size, at.x, at.y, INK, metrics);

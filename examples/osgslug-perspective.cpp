@@ -28,7 +28,7 @@ osg::ref_ptr<osg::Geode> page(osgSlug::Font* font, float x) {
 	osg::ref_ptr<osg::Geode> geode = new osg::Geode;
 
 	text->setCharacterSize(1.0f);
-	text->setMaximumWidth(30);
+	text->setMaximumWidth(16);
 	text->setColor(osg::Vec4(0.95f, 0.95f, 0.9f, 1));
 	text->setPosition(osg::Vec3(x, 0, 0));
 	text->setText(PAGE);
@@ -51,9 +51,11 @@ int main(int argc, char** argv) {
 	try {
 		osg::ref_ptr<osgSlug::Atlas> atlas = new osgSlug::Atlas;
 		osg::ref_ptr<osgSlug::Font> sans = new osgSlug::Font(SLUGHORN_DATA_DIR "/DejaVuSans.ttf", atlas.get());
+		// Packed once here (empty); each setText then loads its glyphs and packs only those.
+		atlas->packTextures();
 		osg::ref_ptr<osg::Group> scene = new osg::Group;
 		osg::ref_ptr<osg::Geode> plain = page(sans.get(), 0);
-		osg::ref_ptr<osg::Geode> pieces = page(sans.get(), 32);
+		osg::ref_ptr<osg::Geode> pieces = page(sans.get(), 17);
 
 		osgSlug::setFootprintPieces(pieces->getOrCreateStateSet(), 8);
 		scene->addChild(plain.get());
@@ -62,7 +64,7 @@ int main(int argc, char** argv) {
 		example::ViewOptions view;
 
 		view.width = args->size;
-		view.height = args->size / 2;
+		view.height = args->size / 3;
 		view.perspective = true;
 		view.tiltDegrees = 80;
 		view.margin = 0;

@@ -69,16 +69,16 @@ int main(int argc, char** argv) {
 
 		geode->setStateSet(atlas->createDefaultStateSet());
 
-		// Half of a cylinder of radius 2 at x = -3, the text's width around 200 degrees of it, facing +z.
+		// A cylinder of radius 2 at x = -3 (axis y): the text's width around 126 degrees of it, facing +z.
 		geode->addDrawable(wrapped(atlas.get(), band, [](slughorn::slug_t u, slughorn::slug_t v) {
-			const double a = PI * (1.1 * u - 0.55);
+			const double a = PI * (0.7 * u - 0.35);
 
 			return osgSlug::Vec3(slughorn::cv(-3 + 2 * std::sin(a)), slughorn::cv(1.2 * v), slughorn::cv(2 * std::cos(a)));
 		}).get());
 
-		// A band of latitude on a sphere of radius 2 at x = 3: u around 160 degrees, v 30 degrees up.
+		// A band of latitude on a sphere of radius 2 at x = 3: u around 108 degrees, v 30 degrees up.
 		geode->addDrawable(wrapped(atlas.get(), cap, [](slughorn::slug_t u, slughorn::slug_t v) {
-			const double lon = PI * (0.9 * u - 0.45);
+			const double lon = PI * (0.6 * u - 0.3);
 			const double lat = PI * (v / 6.0 - 1.0 / 12);
 
 			return osgSlug::Vec3(slughorn::cv(3 + 2 * std::cos(lat) * std::sin(lon)), slughorn::cv(2 * std::sin(lat)), slughorn::cv(2 * std::cos(lat) * std::cos(lon)));

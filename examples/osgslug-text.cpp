@@ -37,17 +37,19 @@ int main(int argc, char** argv) {
 		osg::ref_ptr<osgSlug::Font> color = new osgSlug::Font(SLUGHORN_DATA_DIR "/SlughornTestCOLRv1.ttf", atlas.get(), 0x110000);
 
 		sans->addFallback(color.get());
+		// Packed once here (empty); each setText then loads its glyphs and packs only those.
+		atlas->packTextures();
 
 		osg::ref_ptr<osg::Geode> geode = new osg::Geode;
 		const float sizes[] = {1.0f, 0.7f, 0.45f};
 		float top = 0;
 
-		// The same paragraph at each size, wrapped to 40 units, stacked downwards.
+		// The same paragraph at each size, wrapped to 24 units, stacked downwards.
 		for(const float size : sizes) {
 			osg::ref_ptr<osgSlug::Text> text = new osgSlug::Text(sans.get());
 
 			text->setCharacterSize(size);
-			text->setMaximumWidth(40);
+			text->setMaximumWidth(24);
 			text->setColor(osg::Vec4(0.95f, 0.95f, 0.9f, 1));
 			text->setPosition(osg::Vec3(0, top, 0));
 			text->setAlignment(osgSlug::Text::LEFT_TOP);
@@ -63,7 +65,7 @@ int main(int argc, char** argv) {
 		osg::ref_ptr<osgSlug::Text> tilted = new osgSlug::Text(sans.get());
 
 		tilted->setCharacterSize(1.0f);
-		tilted->setMaximumWidth(40);
+		tilted->setMaximumWidth(24);
 		tilted->setColor(osg::Vec4(0.55f, 0.85f, 1.0f, 1));
 		tilted->setPosition(osg::Vec3(0, top, 0));
 		tilted->setAlignment(osgSlug::Text::LEFT_TOP);
@@ -74,7 +76,9 @@ int main(int argc, char** argv) {
 		example::ViewOptions view;
 
 		view.width = args->size;
-		view.height = args->size * 3 / 4;
+		view.height = args->size / 2;
+		view.perspective = true; // looking straight at the page: only the tilted copy recedes
+		view.tiltDegrees = 0;
 		example::present(geode.get(), view, *args);
 	} catch(const std::exception& e) {
 		std::fprintf(stderr, "osgslug-text: %s\n", e.what());
