@@ -559,3 +559,52 @@ TEST(Readme, PluginOptionsTableMatchesThePlugin) {
 			<< "osgdb_slug's supportedOptions() lists " << option.second << ", which README.md's plugin options table has no row for";
 	}
 }
+
+// The demos table of "## Demos" (rows "| `name` | what it shows | command |") against the
+// programs of examples/ (each .cpp with a main()) both ways; each option a row's command passes
+// is one that program's source names.
+TEST(Readme, DemosTableMatchesTheExamples) {
+	std::map<std::string, std::string> programs; // name -> source text
+
+	for(const fs::directory_entry& entry : fs::directory_iterator(SOURCE_DIR / "examples")) {
+		if(entry.path().extension() != ".cpp") continue;
+
+		std::ostringstream text;
+
+		text << std::ifstream(entry.path()).rdbuf();
+
+		if(text.str().find("int main(") != std::string::npos) programs[entry.path().stem().string()] = text.str();
+	}
+
+	ASSERT_GE(programs.size(), 4u) << "examples/ has too few programs: " << keys(programs);
+
+	const auto section = readme().section("Demos");
+	ASSERT_TRUE(section) << "README.md has no \"## Demos\" section";
+
+	const std::regex row(R"(^\|\s*`([a-z][a-z0-9-]*)`\s*\|.*\|\s*(`[^|]*`)\s*\|\s*$)");
+	std::set<std::string> listed;
+
+	for(std::size_t number = section->first; number < section->second; number++) {
+		const std::string& line = readme().lines[number - 1];
+		std::smatch match;
+
+		if(!std::regex_match(line, match, row)) continue;
+
+		const std::string name = match[1];
+
+		listed.insert(name);
+
+		if(!programs.contains(name)) {
+			ADD_FAILURE() << readme().where(number) << " lists the demo " << name << ", which is no program in examples/ (" << keys(programs) << ")";
+			continue;
+		}
+
+		for(const std::string& option : captures(match[2], LONG_OPTION)) {
+			EXPECT_NE(programs[name].find(option), std::string::npos) << readme().where(number) << " runs " << name << " with " << option << ", which examples/" << name << ".cpp does not name";
+		}
+	}
+
+	for(const auto& program : programs) {
+		EXPECT_TRUE(listed.contains(program.first)) << "examples/" << program.first << ".cpp is not in README.md's demos table (\"## Demos\")";
+	}
+}
