@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
+#include <string_view>
 
 #include <osg/ComputeBoundsVisitor>
 #include <osg/Image>
@@ -108,6 +109,9 @@ std::optional<DemoArgs> parseArgs(int argc, char** argv, const char* usage, Demo
 		const std::string arg = argv[i];
 		const char* value = i + 1 < argc ? argv[i + 1] : nullptr;
 
+		// A demo takes the options its usage line names.
+		if(arg.starts_with("-") && std::string_view(usage).find(arg) == std::string_view::npos) return fail("unknown option " + arg);
+
 		if(arg == "--window") args.window = true;
 		else if(arg == "--size" && value) {
 			const std::optional<long> n = wholeNumber(value, 16, 8192);
@@ -126,7 +130,7 @@ std::optional<DemoArgs> parseArgs(int argc, char** argv, const char* usage, Demo
 			i++;
 		}
 		else if(arg == "--cpu" && value) args.cpuOut = argv[++i];
-		else if(arg.starts_with("-")) return fail("unknown or incomplete option " + arg);
+		else if(arg.starts_with("-")) return fail("option " + arg + " needs a value");
 		else args.out = arg;
 	}
 

@@ -35,8 +35,8 @@ struct DemoArgs {
 	std::string cpuOut;  // also write the CPU renderer's image of the same scene here
 };
 
-// Parses argv over `defaults`; prints why and the usage line (which names the options the demo
-// takes) to stderr and returns nothing for a bad command line.
+// Parses argv over `defaults`, taking only the options that `usage` names; prints why and the
+// usage line to stderr and returns nothing for a bad command line.
 std::optional<DemoArgs> parseArgs(int argc, char** argv, const char* usage, DemoArgs defaults);
 
 // Renders `scene` fitted into the view and writes `path`; throws std::runtime_error saying why.

@@ -80,7 +80,11 @@ GLuint compile(GLenum stage, const std::string& defines, std::initializer_list<c
 	glCompileShader(shader);
 	glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
 
-	if(!ok) throw std::runtime_error((glGetShaderInfoLog(shader, sizeof log, nullptr, log), std::string("shader: ") + log));
+	if(!ok) {
+		glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+
+		throw std::runtime_error(std::string("shader: ") + log);
+	}
 
 	return shader;
 }
@@ -97,7 +101,8 @@ GLuint uploadTexture(const slughorn::Atlas::TextureData& t, GLint internalFormat
 	return texture;
 }
 
-// 3. What slug_gl3.vert.glsl reads per vertex (the same for a quad's four corners but the first two).
+// 3. What slug_gl3.vert.glsl reads per vertex (the same for a quad's four corners but the first
+// two). Flat colors only: a gradient layer also needs gradientMeta/Xform (osgSlug's layerRecord).
 struct Vertex {
 	float position[4]; // object-space corner, w = 1-based layer index
 	float em[4];       // shape-local coordinate, corner uv
@@ -163,8 +168,18 @@ void writePNG(const std::vector<unsigned char>& rgba, const std::string& path) {
 } // namespace
 
 int main(int argc, char** argv) {
-	const std::string out = argc > 1 && argv[1][0] != '-' ? argv[1] : "out/slughorn-gl.png";
-	const std::string cpu = argc > 3 && std::string(argv[2]) == "--cpu" ? argv[3] : "";
+	std::string out = "out/slughorn-gl.png";
+	std::string cpu;
+
+	for(int i = 1; i < argc; i++) {
+		if(std::string(argv[i]) == "--cpu" && i + 1 < argc) cpu = argv[++i];
+		else if(argv[i][0] != '-') out = argv[i];
+		else {
+			std::fprintf(stderr, "usage: slughorn-gl [out.png] [--cpu ref.png]\n");
+
+			return 2;
+		}
+	}
 
 	try {
 		// The atlas: glyph outlines from FreeType, text laid out by the Canvas in pixel units.
@@ -192,6 +207,12 @@ int main(int argc, char** argv) {
 		glAttachShader(program, compile(GL_VERTEX_SHADER, defines, {"slug_vertex.glsl", "slug_gl3.vert.glsl"}));
 		glAttachShader(program, compile(GL_FRAGMENT_SHADER, defines, {"slug_coverage.glsl", "slug_fragment.glsl"}));
 		glLinkProgram(program);
+
+		GLint linked = 0;
+
+		glGetProgramiv(program, GL_LINK_STATUS, &linked);
+
+		if(!linked) throw std::runtime_error("the shaders do not link");
 
 		// One quad per layer: the shape's em box grown by the layer's expand, placed by its
 		// transform and scale; the shader dilates it by the pixel fringe.
