@@ -105,12 +105,23 @@ std::optional<DemoArgs> parseArgs(int argc, char** argv, const char* usage, Demo
 		return std::nullopt;
 	};
 
+	// A demo takes the options its usage line names (whole words: "--s" is not "--size").
+	const std::string_view names(usage);
+	const auto named = [&](const std::string& option) {
+		for(std::size_t at = names.find(option); at != std::string_view::npos; at = names.find(option, at + 1)) {
+			const std::size_t end = at + option.size();
+
+			if(end == names.size() || names[end] == ' ' || names[end] == ']') return true;
+		}
+
+		return false;
+	};
+
 	for(int i = 1; i < argc; i++) {
 		const std::string arg = argv[i];
 		const char* value = i + 1 < argc ? argv[i + 1] : nullptr;
 
-		// A demo takes the options its usage line names.
-		if(arg.starts_with("-") && std::string_view(usage).find(arg) == std::string_view::npos) return fail("unknown option " + arg);
+		if(arg.starts_with("-") && !named(arg)) return fail("unknown option " + arg);
 
 		if(arg == "--window") args.window = true;
 		else if(arg == "--size" && value) {
@@ -130,7 +141,8 @@ std::optional<DemoArgs> parseArgs(int argc, char** argv, const char* usage, Demo
 			i++;
 		}
 		else if(arg == "--cpu" && value) args.cpuOut = argv[++i];
-		else if(arg.starts_with("-")) return fail("option " + arg + " needs a value");
+		else if(arg == "--size" || arg == "--frames" || arg == "--cpu") return fail("option " + arg + " needs a value");
+		else if(arg.starts_with("-")) args.flags.push_back(arg);
 		else args.out = arg;
 	}
 

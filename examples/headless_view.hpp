@@ -3,6 +3,7 @@
 // The examples' shared set-up: the options every demo takes, aiming a camera at a scene, and
 // writing what it sees as a PNG (headless, EGL pbuffer) or showing it in a window.
 
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <utility>
@@ -25,7 +26,8 @@ struct ViewOptions {
 	osg::Vec4 background{0.08f, 0.09f, 0.11f, 1.0f};
 };
 
-// What a demo's command line chose: `[out.png] [--size N] [--window] [--frames N] [--cpu ref.png]`.
+// What a demo's command line chose: `[out.png] [--size N] [--window] [--frames N] [--cpu ref.png]`
+// and the demo's own switches.
 struct DemoArgs {
 	std::string out;     // the PNG (with --frames N: out-0.png ... out-(N-1).png)
 	int size = 1024;     // image width in pixels
@@ -33,10 +35,14 @@ struct DemoArgs {
 	unsigned frames = 1; // frames rendered headless, `frameSeconds` of simulation time apart
 	double frameSeconds = 0.25;
 	std::string cpuOut;  // also write the CPU renderer's image of the same scene here
+	std::vector<std::string> flags; // the demo's own switches (options without a value) that were given
+
+	bool has(const std::string& flag) const { return std::find(flags.begin(), flags.end(), flag) != flags.end(); }
 };
 
-// Parses argv over `defaults`, taking only the options that `usage` names; prints why and the
-// usage line to stderr and returns nothing for a bad command line.
+// Parses argv over `defaults`, taking only the options that `usage` names (any other than the
+// shared ones is a switch of the demo's own, collected in `flags`); prints why and the usage line
+// to stderr and returns nothing for a bad command line.
 std::optional<DemoArgs> parseArgs(int argc, char** argv, const char* usage, DemoArgs defaults);
 
 // Renders `scene` fitted into the view and writes `path`; throws std::runtime_error saying why.

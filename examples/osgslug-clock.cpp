@@ -39,9 +39,8 @@ int main(int argc, char** argv) {
 		osg::ref_ptr<osgSlug::Atlas> atlas = new osgSlug::Atlas;
 		slughorn::canvas::Canvas canvas(*atlas);
 
-		// The face: a disc with a rim.
+		// The face.
 		canvas.beginPath().circle(CX, CY, 0.45_cv).fill({0.93f, 0.92f, 0.86f, 1}, 1_cv, "clock_face", Origin(Origin::Type::Centered));
-		canvas.beginPath().circle(CX, CY, 0.45_cv).stroke(0.025_cv, {0.2f, 0.22f, 0.28f, 1}, 1_cv, "clock_rim", Origin(Origin::Type::Centered));
 
 		// Pattern 7: twelve ticks stroked under a rotated CTM, all committed as one shape.
 		canvas.beginPath();

@@ -1,11 +1,10 @@
 // The main demo: a headless osgSlug scene, a Canvas card (gradient fills, round-joined strokes,
 // a star) with DejaVu text placed by Canvas::text, rendered through EGL into a PNG.
 //
-//   osgslug-demo [out.png] [--gl3] [--size N]
+//   osgslug-demo [out.png] [--gl3] [--size N] [--window] [--cpu ref.png]
 
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <numbers>
 #include <string>
 
@@ -45,19 +44,15 @@ void starPath(slughorn::canvas::Canvas& canvas, slug_t cx, slug_t cy, slug_t r) 
 } // namespace
 
 int main(int argc, char** argv) {
-	std::string out = "out/demo.png";
-	bool gl3 = false;
-	int size = 1024;
+	example::DemoArgs defaults;
 
-	for(int i = 1; i < argc; i++) {
-		if(!std::strcmp(argv[i], "--gl3")) gl3 = true;
-		else if(!std::strcmp(argv[i], "--size") && i + 1 < argc) size = std::atoi(argv[++i]);
-		else if(argv[i][0] == '-') {
-			std::fprintf(stderr, "usage: osgslug-demo [out.png] [--gl3] [--size N]\n");
-			return 2;
-		}
-		else out = argv[i];
-	}
+	defaults.out = "out/demo.png";
+
+	const auto args = example::parseArgs(argc, argv, "osgslug-demo [out.png] [--gl3] [--size N] [--window] [--cpu ref.png]", defaults);
+
+	if(!args) return 2;
+
+	const bool gl3 = args->has("--gl3");
 
 	try {
 		osg::ref_ptr<osgSlug::Atlas> atlas = new osgSlug::Atlas(512);
@@ -111,11 +106,12 @@ int main(int argc, char** argv) {
 
 		example::ViewOptions view;
 
-		view.width = size;
-		view.height = size * 3 / 10;
-		example::renderToPNG(geode.get(), view, out);
-		std::printf("wrote %s (%dx%d, %s path, %zu layers, %zu gradients)\n", out.c_str(), view.width, view.height,
-			gl3 ? "GL3" : "SSBO", card.layers.size(), atlas->gradients().size());
+		view.width = args->size;
+		view.height = args->size * 3 / 10;
+		example::present(geode.get(), view, *args);
+
+		if(!args->cpuOut.empty()) example::writeCpuPNG(geode.get(), view, {{atlas.get(), &card}}, args->cpuOut);
+		std::printf("%s path, %zu layers, %zu gradients\n", gl3 ? "GL3" : "SSBO", card.layers.size(), atlas->gradients().size());
 	} catch(const std::exception& e) {
 		std::fprintf(stderr, "osgslug-demo: %s\n", e.what());
 		return 1;
