@@ -35,16 +35,34 @@ constexpr int H = 128;
 // The background, as 8-bit values (what the clear stores): the text is blended over it.
 constexpr float BG[3] = {20 / 255.0f, 23 / 255.0f, 28 / 255.0f};
 
-// 1. A GL 3.3 core context on a pbuffer, with no window system (Mesa's surfaceless platform).
-void createContext() {
+// An EGL display with no window system: Mesa's surfaceless platform (llvmpipe, Mesa's GPU
+// drivers), else the first EGL device (NVIDIA's driver has no surfaceless platform).
+EGLDisplay headlessDisplay() {
 	EGLDisplay display = eglGetPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+
+	if(display != EGL_NO_DISPLAY && eglInitialize(display, nullptr, nullptr)) return display;
+
+	const auto queryDevices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
+	EGLDeviceEXT device = nullptr;
+	EGLint devices = 0;
+
+	if(!queryDevices || !queryDevices(1, &device, &devices) || devices == 0) return EGL_NO_DISPLAY;
+
+	display = eglGetPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, device, nullptr);
+
+	return display != EGL_NO_DISPLAY && eglInitialize(display, nullptr, nullptr) ? display : EGL_NO_DISPLAY;
+}
+
+// 1. A GL 3.3 core context on a pbuffer.
+void createContext() {
+	EGLDisplay display = headlessDisplay();
 	const EGLint configAttributes[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8, EGL_NONE};
 	const EGLint surfaceAttributes[] = {EGL_WIDTH, W, EGL_HEIGHT, H, EGL_NONE};
 	const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3, EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
 	EGLConfig config = nullptr;
 	EGLint configs = 0;
 
-	if(display == EGL_NO_DISPLAY || !eglInitialize(display, nullptr, nullptr)) throw std::runtime_error("no EGL display");
+	if(display == EGL_NO_DISPLAY) throw std::runtime_error("no headless EGL display (surfaceless or device platform)");
 	if(!eglChooseConfig(display, configAttributes, &config, 1, &configs) || configs == 0 || !eglBindAPI(EGL_OPENGL_API)) throw std::runtime_error("no EGL config for OpenGL");
 
 	EGLSurface surface = eglCreatePbufferSurface(display, config, surfaceAttributes);
