@@ -139,18 +139,15 @@ void shapeRecord(const slughorn::Atlas& atlas, const slughorn::Shape& s, Vertex&
 	namespace layout = slughorn::layout;
 	const slughorn::Atlas::TextureData& bands = atlas.getBandTextureData();
 	const GLuint base = s.bandTexY * bands.width + s.bandTexX;
-	// An indirect axis' band count is its table's last slot + 1 (the Y table first).
-	const auto count = [&](bool indirect, GLuint bandMax, GLuint table) -> GLuint {
-		if(!indirect) return bandMax + 1;
+	const auto channel = [&](GLuint texel, GLuint c) {
+		const std::size_t at = (std::size_t(base + texel) * layout::CHANNELS + c) * 2;
 
-		const std::size_t at = ((base + table + layout::INDIRECTION_TEXELS - 1) * layout::CHANNELS + layout::CHANNELS - 1) * 2;
-
-		return GLuint(bands.bytes[at] | bands.bytes[at + 1] << 8) + 1;
+		return GLuint(bands.bytes[at] | bands.bytes[at + 1] << 8);
 	};
-	const GLuint bandsY = count(s.bandIndirectY, s.bandMaxY, 0);
-	const GLuint bandsX = count(s.bandIndirectX, s.bandMaxX, s.bandIndirectY ? layout::INDIRECTION_TEXELS : 0);
+	const GLuint bandsY = layout::bandCount(s.bandIndirectY, s.bandMaxY, 0, channel);
+	const GLuint bandsX = layout::bandCount(s.bandIndirectX, s.bandMaxX, layout::tableXStart(s.bandIndirectY), channel);
 	const GLuint headers = layout::headerStart(s.bandIndirectX, s.bandIndirectY);
-	const GLuint cells = s.bandCells ? headers + layout::headerTexels(bandsY + bandsX) : 0;
+	const GLuint cells = s.bandCells ? layout::cellTableStart(s.bandIndirectX, s.bandIndirectY, bandsX, bandsY) : 0;
 	const GLuint flags = (s.bandIndirectX ? 1u : 0u) | (s.bandIndirectY ? 2u : 0u) | (s.fillRule == slughorn::FillRule::EvenOdd ? 4u : 0u) | (s.windingOverlaps ? 8u : 0u);
 	const slughorn::RayWalk walk = slughorn::rayWalk(s, atlas.getCurveTextureData(), bands);
 
