@@ -416,10 +416,13 @@ slughorn::CompositeShape Text::buildComposite(std::vector<osg::Vec4>& gradientBo
 	const slughorn::text::Layout laid = font.layout(_text, options, _kerning);
 
 	// Glyphs on demand: those the layout draws and the atlas lacks load (and, in a packed atlas,
-	// pack) now. A full atlas leaves them out, said once per setter call: a frame callback that
+	// pack) now; an atlas nobody has packed yet is packed here, so that a Text draws from its first
+	// layout on. A full atlas leaves them out, said once per setter call: a frame callback that
 	// sets text must not throw.
 	try {
 		font.loadGlyphs(laid);
+
+		if(!font.getAtlas()->isPacked()) font.getAtlas()->packTextures();
 	} catch(const std::exception& error) {
 		OSG_WARN << "osgSlug::Text: glyphs of '" << _text << "' could not be loaded: " << error.what() << std::endl;
 	}

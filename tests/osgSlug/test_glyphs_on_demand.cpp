@@ -73,6 +73,24 @@ TEST_P(OnDemand, NeverPreloadedScriptsShowOnTheFirstFrame) {
 }
 
 // COLR glyphs of a color font load as their layers (gradients included), under a key offset.
+// A font on an atlas that nobody packed: the Text packs it at its first layout and draws.
+TEST_P(OnDemand, ATextPacksAnAtlasNobodyPacked) {
+	osg::ref_ptr<osgSlug::Atlas> atlas = new osgSlug::Atlas(512);
+	osg::ref_ptr<osgSlug::Font> font = new osgSlug::Font(SANS, atlas.get());
+	osg::ref_ptr<osgSlug::Text> text = textOf(font.get(), GetParam());
+
+	text->setText("Unpacked");
+
+	EXPECT_TRUE(atlas->isPacked());
+	EXPECT_TRUE(text->isCompiled());
+
+	osg::ref_ptr<osg::Image> image = render(geodeOf(text.get()).get(), View::ortho(FRAME));
+	const slughorn::render::ColorGrid expected = slughorn::render::renderComposite(*atlas, text->getComposite(), FRAME);
+
+	EXPECT_GT(std::count_if(expected.pixels.begin(), expected.pixels.end(), [](const slughorn::Color& c) { return c.a > 0.5f; }), 150);
+	EXPECT_LE(worstChannelDifference(*image, expected), 3);
+}
+
 TEST_P(OnDemand, ColorGlyphsLoadAsTheirLayers) {
 	osg::ref_ptr<osgSlug::Font> font = emptyPackedFont(COLOR_FONT, 0x110000);
 	osg::ref_ptr<osgSlug::Text> text = textOf(font.get(), GetParam());

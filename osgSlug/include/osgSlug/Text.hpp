@@ -37,8 +37,8 @@
 // DrawThreadPerContext needs (set STATIC yourself for text that no longer changes). Placement
 // setters change no layer. The atlas state is Atlas::getSharedStateSet()'s, merged by reference
 // at each (re)compile: flags such as setTextMode() go on a parent or on the Text's own StateSet.
-// Before the atlas is packed only the layout is built; the first setter call after
-// packTextures() compiles. A Text draws through either drawable path (setDrawPath; SSBO by
+// A layout packs the font's atlas when nobody has yet (Atlas::packTextures()), so a Text draws
+// from its first setText() on. A Text draws through either drawable path (setDrawPath; SSBO by
 // default, GL3 on contexts without GL 4.3).
 
 #include <array>
