@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <vector>
 
 #include "scalar.hpp"
@@ -36,8 +37,11 @@ CurveExtent exactExtent(const Curve& curve);
 // The union of the exact extents of all curves; all zeros for an empty list.
 CurveExtent exactExtent(const Curves& curves);
 
-// True when all six coordinates are finite.
-bool isFinite(const Curve& curve);
+// True when all six coordinates are finite. Inline: Atlas::restore() checks every curve it is given.
+inline bool isFinite(const Curve& curve) {
+	return std::isfinite(curve.x1) && std::isfinite(curve.y1) && std::isfinite(curve.x2) && std::isfinite(curve.y2) &&
+		std::isfinite(curve.x3) && std::isfinite(curve.y3);
+}
 
 // Splits a curve list into contours: a new contour starts wherever the end of one curve is not
 // exactly the start of the next.

@@ -66,6 +66,47 @@ public:
 		return largest;
 	}
 
+	// How many of `headers` band headers from block texel `headerBase` lie inside the block.
+	uint32_t headersInside(uint32_t headerBase, uint32_t headers) const {
+		if(headerBase >= _limit) return 0;
+
+		return static_cast<uint32_t>(std::min<std::size_t>(headers, (_limit - headerBase) * layout::HEADERS_PER_TEXEL));
+	}
+
+	// The first of `cells` cell states from block texel `base` that is the unknown state 2, or
+	// -1; the channels holding them must lie inside the block (else it fails as channel() does,
+	// after the states inside are checked). Four channels (32 cells) per load.
+	int64_t firstInvalidCell(std::size_t base, uint32_t cells) const {
+		constexpr uint64_t LOW_BITS = 0x5555555555555555u;
+		const std::size_t channels = (std::size_t(cells) + layout::CELLS_PER_CHANNEL - 1) / layout::CELLS_PER_CHANNEL;
+		const std::size_t inside = base >= _limit ? 0 : std::min(channels, (_limit - base) * layout::CHANNELS);
+		const uint8_t* states = _data + base * BAND_TEXEL_BYTES;
+
+		// The cells in state 2 (high bit set, low bit clear) as their low bits.
+		const auto invalid = [](uint64_t four) { return (four >> 1) & ~four & LOW_BITS; };
+		std::size_t c = 0;
+
+		for(; c + layout::CHANNELS <= inside; c += layout::CHANNELS) {
+			uint64_t four;
+
+			std::memcpy(&four, states + 2 * c, sizeof(four));
+
+			if(const uint64_t bad = invalid(four)) return int64_t(c * layout::CELLS_PER_CHANNEL) + std::countr_zero(bad) / 2;
+		}
+
+		if(c < inside) {
+			uint64_t four = 0;
+
+			std::memcpy(&four, states + 2 * c, 2 * (inside - c));
+
+			if(const uint64_t bad = invalid(four)) return int64_t(c * layout::CELLS_PER_CHANNEL) + std::countr_zero(bad) / 2;
+		}
+
+		if(inside < channels) failPast(base + inside / layout::CHANNELS);
+
+		return -1;
+	}
+
 	// Channel `channelIndex` of the block, unchecked: for data already checked to fit.
 	uint16_t at(std::size_t channelIndex) const {
 		uint16_t value;
@@ -100,11 +141,23 @@ struct Header {
 	uint32_t offset;
 };
 
+// Header h of the headers from block texel `headerBase`, checked to lie in the block (failing
+// as BlockReader::channel() does).
 Header header(const BlockReader& block, uint32_t headerBase, uint32_t h) {
 	const std::size_t at = headerBase + h / layout::HEADERS_PER_TEXEL;
 	const uint32_t component = (h % layout::HEADERS_PER_TEXEL) * 2;
 
 	return {block.channel(at, component), block.channel(at, component + 1)};
+}
+
+// The same, unchecked: for headers that BlockReader::headersInside() counts. A header is two
+// channels, so header h starts at channel 2h of the headers.
+Header headerInBlock(const BlockReader& block, uint32_t headerBase, uint32_t h) {
+	static_assert(layout::CHANNELS == 2 * layout::HEADERS_PER_TEXEL);
+
+	const std::size_t at = std::size_t(headerBase) * layout::CHANNELS + 2 * std::size_t(h);
+
+	return {block.at(at), block.at(at + 1)};
 }
 
 void checkFrame(const Shape& s) {
@@ -189,12 +242,21 @@ uint64_t evenBits(uint64_t pairs) {
 	return (v | v >> 16) & 0x00000000FFFFFFFFu;
 }
 
+// CellCheckScratch::lineRows values besides rows (which are below Atlas::MAX_BANDS).
+constexpr uint16_t UNKNOWN_ROW = 0xFFFF;
+constexpr uint16_t NOT_A_LINE = 0xFFFE;
+
+static_assert(Atlas::MAX_BANDS < NOT_A_LINE);
+
 // What the cell-table check needs per shape, kept per thread so that reading thousands of shapes
 // allocates once.
 struct CellCheckScratch {
 	// Per curve texel: the rows whose lists hold it (CellMask words), and whether a column's does.
 	std::vector<uint64_t> rows;
 	std::vector<uint8_t> inColumns;
+	// Per curve texel met in a column list and no row list: the row a horizontal line lies in
+	// (UNKNOWN_ROW until first met, NOT_A_LINE), found once though the line is in many columns.
+	std::vector<uint16_t> lineRows;
 	// The cell table's bytes, zero-padded.
 	std::vector<uint8_t> table;
 	CellMask constant;
@@ -369,11 +431,13 @@ private:
 
 		scratch.rows.assign(std::size_t(_layout.curveTexels) * words, 0);
 		scratch.inColumns.assign(_layout.curveTexels, 0);
+		scratch.lineRows.assign(_layout.curveTexels, UNKNOWN_ROW);
 		scratch.reached.reset(_layout.bandsX, bandsY);
 
 		// Locals, not members: the byte stores below could alias members and force reloads.
 		uint64_t* rows = scratch.rows.data();
 		uint8_t* inColumns = scratch.inColumns.data();
+		uint16_t* lineRows = scratch.lineRows.data();
 
 		for(uint32_t by = 0; by < bandsY; by++) {
 			const Header h = storedHeader(by);
@@ -404,9 +468,15 @@ private:
 
 				// A horizontal line is left out of the row lists: it reaches the row its y lies in.
 				if(any == 0) {
-					const Curve c = curve(ref);
+					uint16_t& row = lineRows[ref];
 
-					if(c.y1 == c.y2 && c.y2 == c.y3) scratch.reached.set(bx, bandOf(_y, c.y1));
+					if(row == UNKNOWN_ROW) {
+						const Curve c = curve(ref);
+
+						row = c.y1 == c.y2 && c.y2 == c.y3 ? static_cast<uint16_t>(bandOf(_y, c.y1)) : NOT_A_LINE;
+					}
+
+					if(row != NOT_A_LINE) scratch.reached.set(bx, row);
 				}
 			}
 		}
@@ -428,11 +498,7 @@ private:
 	}
 
 	// Header h of the block, whose headers are checked.
-	Header storedHeader(uint32_t h) const {
-		const std::size_t at = (_layout.headerBase + h / layout::HEADERS_PER_TEXEL) * layout::CHANNELS + (h % layout::HEADERS_PER_TEXEL) * 2;
-
-		return {_block.at(at), _block.at(at + 1)};
-	}
+	Header storedHeader(uint32_t h) const { return headerInBlock(_block, _layout.headerBase, h); }
 
 	const Shape& _shape;
 	const BlockReader& _block;
@@ -487,8 +553,10 @@ BandBlockLayout decodeBandBlock(const Shape& s, const Atlas::TextureData& curveT
 	bool referenced = false;
 	uint32_t largest = 0;
 
-	for(uint32_t h = 0; h < headers; h++) {
-		const Header list = header(block, out.headerBase, h);
+	const uint32_t inside = block.headersInside(out.headerBase, headers);
+
+	for(uint32_t h = 0; h < inside; h++) {
+		const Header list = headerInBlock(block, out.headerBase, h);
 
 		if(list.count == 0) continue;
 
@@ -503,6 +571,9 @@ BandBlockLayout decodeBandBlock(const Shape& s, const Atlas::TextureData& curveT
 		texels = std::max(texels, std::size_t(list.offset) + (list.count + layout::REFS_PER_TEXEL - 1) / layout::REFS_PER_TEXEL);
 	}
 
+	// The first header past the block fails here, after the lists before it were checked.
+	if(inside < headers) header(block, out.headerBase, inside);
+
 	out.curveTexels = referenced ? largest + 2 : 0;
 
 	if(s.bandCells) {
@@ -510,12 +581,9 @@ BandBlockLayout decodeBandBlock(const Shape& s, const Atlas::TextureData& curveT
 
 		out.cellBase = out.headerBase + layout::headerTexels(headers);
 
-		for(uint32_t k = 0; k * layout::CELLS_PER_CHANNEL < cells; k++) {
-			const int bad = layout::invalidCell(block.channel(out.cellBase + k / layout::CHANNELS, k % layout::CHANNELS));
+		const int64_t bad = block.firstInvalidCell(out.cellBase, cells);
 
-			if(bad >= 0)
-				fail(s, "band_cells", "cell " + std::to_string(k * layout::CELLS_PER_CHANNEL + uint32_t(bad)) + " of the cell table holds the unknown state 2");
-		}
+		if(bad >= 0) fail(s, "band_cells", "cell " + std::to_string(bad) + " of the cell table holds the unknown state 2");
 
 		texels = std::max(texels, std::size_t(out.cellBase) + layout::cellTexels(cells));
 	}

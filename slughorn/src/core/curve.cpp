@@ -56,11 +56,6 @@ CurveExtent exactExtent(const Curves& curves) {
 	return total;
 }
 
-bool isFinite(const Curve& curve) {
-	return std::isfinite(curve.x1) && std::isfinite(curve.y1) && std::isfinite(curve.x2) &&
-		std::isfinite(curve.y2) && std::isfinite(curve.x3) && std::isfinite(curve.y3);
-}
-
 Contours splitContours(const Curves& curves) {
 	Contours contours;
 

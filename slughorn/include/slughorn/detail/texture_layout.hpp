@@ -4,7 +4,6 @@
 // file readers) and osgSlug's shader records; slughorn/FORMAT.md describes it in full and
 // shaders/ mirror it.
 
-#include <bit>
 #include <cstdint>
 
 namespace slughorn::layout {
@@ -39,14 +38,6 @@ inline constexpr uint32_t CELLS_PER_TEXEL = CELLS_PER_CHANNEL * CHANNELS;
 // Texels holding the states of `cellCount` cells.
 constexpr uint32_t cellTexels(uint32_t cellCount) {
 	return (cellCount + CELLS_PER_TEXEL - 1) / CELLS_PER_TEXEL;
-}
-
-// The first cell (0..7) of a cell-table channel holding the invalid state 2 (high bit set, low
-// bit clear), or -1.
-constexpr int invalidCell(uint16_t channel) {
-	const uint32_t bad = (uint32_t(channel) >> 1) & ~uint32_t(channel) & 0x5555u;
-
-	return bad == 0 ? -1 : std::countr_zero(bad) / 2;
 }
 
 // log2 of a power-of-two texture width.
