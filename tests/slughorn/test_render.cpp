@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <iostream>
@@ -341,6 +342,44 @@ TEST(Render, DecodeValidatesTextures) {
 	ASSERT_TRUE(cells.bandCells);
 	std::memcpy(badCell.bytes.data() + ((std::size_t(cells.bandTexY) * 64 + cells.bandTexX + 8) * 4 + 1) * 2, &state2, 2);
 	expectError(cells, framed.getCurveTextureData(), badCell, "band_cells: cell 11 of the cell table holds the unknown state 2");
+
+	// The states are checked 32 at a time: cell 45 is in the table's second texel.
+	const uint16_t state2At45 = 0x0800; // cell 45: 0b10 at bits 10..11 of channel 5
+
+	badCell = framed.getBandTextureData();
+	std::memcpy(badCell.bytes.data() + ((std::size_t(cells.bandTexY) * 64 + cells.bandTexX + 9) * 4 + 1) * 2, &state2At45, 2);
+	expectError(cells, framed.getCurveTextureData(), badCell, "band_cells: cell 45 of the cell table holds the unknown state 2");
+
+	// 8 x 5 bands: 40 cells, five channels (one past the last whole texel) after 7 header texels;
+	// cell 39 is the last of the fifth channel.
+	Atlas uneven(64);
+
+	info.numBandsY = 5;
+	uneven.addShape("sq", info);
+	uneven.build();
+
+	const Shape& unevenCells = *uneven.getShape("sq");
+	Atlas::TextureData badLast = uneven.getBandTextureData();
+	const uint16_t state2At39 = 0x8000;
+
+	ASSERT_TRUE(unevenCells.bandCells);
+	ASSERT_EQ(unevenCells.bandMaxY, 4u);
+	std::memcpy(badLast.bytes.data() + (std::size_t(unevenCells.bandTexY) * 64 + unevenCells.bandTexX + 8) * 4 * 2, &state2At39, 2);
+	expectError(unevenCells, uneven.getCurveTextureData(), badLast, "band_cells: cell 39 of the cell table holds the unknown state 2");
+
+	// The block of the 8 x 8 shape moved to the end of the band texture, there with empty band
+	// headers: at 4 texels from its end the headers run past it (header 8 at block texel 4), at 9
+	// its cell table does (the second of its two texels).
+	for(const auto& [left, what] : {std::pair{4u, "band data at block texel 4 is past the band texture or the block limit (4 texels"},
+			std::pair{9u, "band data at block texel 9 is past the band texture or the block limit (9 texels"}}) {
+		Shape atEnd = cells;
+		Atlas::TextureData emptyHeaders = framed.getBandTextureData();
+
+		atEnd.bandTexX = 64 - left;
+		atEnd.bandTexY = emptyHeaders.height - 1;
+		std::fill_n(emptyHeaders.bytes.end() - std::ptrdiff_t(left) * 8, left * 8, uint8_t(0));
+		expectError(atEnd, framed.getCurveTextureData(), emptyHeaders, what);
+	}
 }
 
 // The decoder checks a stored cell table against the band lists, lines along an axis included:
