@@ -210,6 +210,11 @@ TEST(Serial, ErrorsNameTheFileTheFieldAndTheValue) {
 
 	EXPECT_TRUE(contains(negative, "shapes[0].band_max_y: is -7, not an integer in [0, 255]")) << negative;
 
+	// Stored splits (the ring's, shapes[1]) are checked; a second one is put before the first.
+	const std::string split = readError(replaced(json, "\"splits_x\": [", "\"splits_x\": [0.25, 0,"));
+
+	EXPECT_TRUE(contains(split, "shapes[1].splits_x[1]: is 0.000000, outside (0, 1)")) << split;
+
 	EXPECT_TRUE(contains(readError(replaced(json, "\"fill_rule\": \"nonzero\"", "\"fill_rule\": \"winding\"")),
 		"shapes[0].fill_rule: is 'winding', not one of nonzero, evenodd"));
 	EXPECT_TRUE(contains(readError(replaced(json, "\"gradient_id\": 2", "\"gradient_id\": 9")), "composites[0].layers[0].gradient_id: is 9"));

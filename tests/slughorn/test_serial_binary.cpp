@@ -176,6 +176,17 @@ TEST(SerialBinary, ShapeTableErrorsNameTheShapeTheFieldAndTheValue) {
 	const std::string name = readError(file.with<uint32_t>(record0 + 72, 1000));
 
 	EXPECT_TRUE(contains(name, "bufferViews[3]: a name needs 1000 bytes")) << name;
+
+	// The stored splits follow the records; the first is the ring's first splits_x (the square's
+	// direct axes store none).
+	const Atlas atlas = test::featureAtlas();
+
+	ASSERT_FALSE(atlas.shapes()[0].bandIndirectX || atlas.shapes()[0].bandIndirectY);
+	ASSERT_FALSE(atlas.shapes()[1].splitsX.empty());
+
+	const std::string split = readError(file.with<float>(record0 + 72 * atlas.shapes().size(), 1.5f));
+
+	EXPECT_TRUE(contains(split, "shapes[1].splits_x[0]: is 1.500000, outside (0, 1)")) << split;
 }
 
 TEST(SerialBinary, CurveRunErrorsSayWhichShapeAndWhatIsWrong) {

@@ -40,8 +40,8 @@ Color colorOf(const Field& field) {
 	return {field.at(0).f32(), field.at(1).f32(), field.at(2).f32(), field.at(3).f32()};
 }
 
-// Splits as stored, or (left out) the uniform splits of the axis's bands.
-std::vector<slug_t> splitsOf(const Field& f, const char* key, uint32_t bandMax) {
+// Splits as stored (checked), or (left out) the uniform splits of the axis's bands.
+std::vector<slug_t> splitsOf(const Field& f, const char* key, uint32_t bandMax, uint32_t index) {
 	if(!f.has(key)) return uniformSplits(bandMax);
 
 	const Field field = f[key];
@@ -50,10 +50,12 @@ std::vector<slug_t> splitsOf(const Field& f, const char* key, uint32_t bandMax) 
 
 	for(std::size_t i = 0; i < n; i++) splits.push_back(field.at(i).f32());
 
+	checkSplits(splits, index, key, f.source());
+
 	return splits;
 }
 
-// A shape of the JSON form (curves come from the curve runs; checkShape() checks the rest).
+// A shape of the JSON form (curves come from the curve runs).
 Shape shapeOf(const Field& f, uint32_t index) {
 	Shape s;
 
@@ -82,8 +84,8 @@ Shape shapeOf(const Field& f, uint32_t index) {
 	s.bandIndirectY = f["band_indirect_y"].boolean();
 	s.bandCells = f["band_cells"].boolean();
 	s.windingOverlaps = f["winding_overlaps"].boolean();
-	s.splitsX = splitsOf(f, "splits_x", s.bandMaxX);
-	s.splitsY = splitsOf(f, "splits_y", s.bandMaxY);
+	s.splitsX = splitsOf(f, "splits_x", s.bandMaxX, index);
+	s.splitsY = splitsOf(f, "splits_y", s.bandMaxY, index);
 
 	return s;
 }
@@ -249,7 +251,6 @@ Atlas decodeAtlas(const Document& document, const std::string& source) {
 
 		shape.curveTexX = static_cast<uint32_t>(bases[i] & (parts.width - 1));
 		shape.curveTexY = static_cast<uint32_t>(bases[i] >> shift);
-		checkShape(shape, i, source);
 	}
 
 	const Field composites = root["composites"];

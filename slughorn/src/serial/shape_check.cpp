@@ -4,15 +4,13 @@
 
 namespace slughorn::serial::detail {
 
-void checkShape(const Shape& s, std::size_t index, const std::string& source) {
-	for(const auto& [splits, field] : {std::pair{&s.splitsX, "splits_x"}, std::pair{&s.splitsY, "splits_y"}}) {
-		for(std::size_t i = 0; i < splits->size(); i++) {
-			const slug_t split = (*splits)[i];
+void checkSplits(const std::vector<slug_t>& splits, std::size_t index, const char* field, const std::string& source) {
+	for(std::size_t i = 0; i < splits.size(); i++) {
+		const slug_t split = splits[i];
 
-			if(!(split > 0 && split < 1))
-				throw ReadError(source, "shapes[" + std::to_string(index) + "]." + field + "[" + std::to_string(i) + "]",
-					"is " + std::to_string(split) + ", outside (0, 1)");
-		}
+		if(!(split > 0 && split < 1))
+			throw ReadError(source, "shapes[" + std::to_string(index) + "]." + field + "[" + std::to_string(i) + "]",
+				"is " + std::to_string(split) + ", outside (0, 1)");
 	}
 }
 

@@ -5,12 +5,15 @@
 
 #include <cstddef>
 #include <string>
+#include <vector>
 
-#include "slughorn/shape.hpp"
+#include "slughorn/scalar.hpp"
 
 namespace slughorn::serial::detail {
 
-// Throws ReadError naming `source` and "shapes[index].splits_x/y[i]" for a split outside (0, 1).
-void checkShape(const Shape& shape, std::size_t index, const std::string& source);
+// Throws ReadError naming `source` and "shapes[index].<field>[i]" (field "splits_x" or
+// "splits_y") for a split outside (0, 1). For stored splits only: the uniform splits a reader
+// rebuilds lie inside by construction.
+void checkSplits(const std::vector<slug_t>& splits, std::size_t index, const char* field, const std::string& source);
 
 } // namespace slughorn::serial::detail

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "serial/bytes.hpp"
+#include "serial/shape_check.hpp"
 #include "serial/splits.hpp"
 #include "slughorn/serial.hpp"
 
@@ -188,6 +189,7 @@ std::vector<Shape> decodeShapeTable(std::span<const uint8_t> bytes, uint32_t cou
 			else if(stored) {
 				out.resize(stored);
 				std::memcpy(out.data(), splits.take(out.size() * sizeof(slug_t), "the splits").data(), out.size() * sizeof(slug_t));
+				checkSplits(out, i, name, source);
 			}
 		};
 

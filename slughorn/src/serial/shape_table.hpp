@@ -18,7 +18,7 @@ std::vector<uint8_t> encodeShapeTable(const std::vector<Shape>& shapes);
 
 // `count` shapes from a table (curves and curve texture positions are the caller's); `view`
 // (the bufferView's metadata) names the buffer, "shapes[i].<field>" a bad record. Values are
-// range-checked; checkShape() does the rest.
+// range-checked, stored splits included (checkSplits()).
 std::vector<Shape> decodeShapeTable(std::span<const uint8_t> bytes, uint32_t count, const Field& view, const std::string& source);
 
 } // namespace slughorn::serial::detail
