@@ -1,7 +1,7 @@
 # osgdb_slug: the osgDB ReaderWriter for .slug and .slugb, with osgdb_slugb.so as a second name
 # (a symbolic link) for the .slugb extension.
 
-add_library(osgdb_slug MODULE ReaderWriterSlug.cpp OptionWords.cpp PluginOptions.cpp SceneLayout.cpp)
+add_library(osgdb_slug MODULE ReaderWriterSlug.cpp AtlasPicture.cpp OptionWords.cpp PluginOptions.cpp SceneLayout.cpp)
 target_include_directories(osgdb_slug PRIVATE ${OPENSCENEGRAPH_INCLUDE_DIRS})
 target_link_libraries(osgdb_slug PRIVATE osgSlug ${OPENSCENEGRAPH_LIBRARIES} $<BUILD_INTERFACE:slughorn_warnings>)
 set_target_properties(osgdb_slug PROPERTIES

@@ -17,6 +17,9 @@ namespace {
 // Most grid columns accepted: more than any atlas has shapes in a row that can be looked at.
 constexpr uint32_t MAX_GRID_COLUMNS = 65536;
 
+// Most pixels per em of readImage: a glyph then fills a 4096-pixel square.
+constexpr double MAX_PIXELS_PER_EM = 4096;
+
 // osgSlug::setDebugMode's modes.
 constexpr int MAX_DEBUG_MODE = 6;
 
@@ -44,6 +47,15 @@ uint32_t parseColumns(std::string_view value) {
 		badValue("grid", value, "wants a whole number of columns, 1 to " + std::to_string(MAX_GRID_COLUMNS));
 
 	return *columns;
+}
+
+double parsePixelsPerEm(std::string_view value) {
+	const std::optional<double> ppem = numberOf<double>(value);
+
+	if(!ppem || !std::isfinite(*ppem) || *ppem <= 0 || *ppem > MAX_PIXELS_PER_EM)
+		badValue("ppem", value, "wants pixels per em, more than 0 and at most " + std::to_string(int(MAX_PIXELS_PER_EM)));
+
+	return *ppem;
 }
 
 double parseSize(std::string_view value) {
@@ -158,6 +170,8 @@ PluginOptions parseOptions(std::string_view options) {
 			parsed.gridColumns = parseColumns(value);
 		} else if(name == "size") {
 			parsed.size = parseSize(value);
+		} else if(name == "ppem") {
+			parsed.pixelsPerEm = parsePixelsPerEm(value);
 		} else if(name == "color") {
 			parsed.color = parseColor(name, value);
 		} else if(name == "background") {

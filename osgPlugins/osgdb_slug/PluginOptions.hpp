@@ -43,6 +43,8 @@ struct PluginOptions {
 	std::optional<uint32_t> gridColumns;
 	// World units per em: scales every layer (and its position) of what is shown.
 	double size = 1.0;
+	// readImage: pixels per em of the picture.
+	double pixelsPerEm = 64.0;
 	// Multiplies every layer's color (straight RGBA), so the white shapes of a font take it.
 	slughorn::Color color{1, 1, 1, 1};
 	// The clear color of the scene's render stage (an osg::ClearNode); nothing: the viewer's own.

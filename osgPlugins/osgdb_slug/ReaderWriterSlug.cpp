@@ -1,5 +1,6 @@
-// osgdb_slug: slughorn atlas files (.slug JSON, .slugb binary) as OpenSceneGraph scenes, and
-// scenes holding an osgSlug atlas back into atlas files. Loaded by osgDB as osgdb_slug.so for
+// osgdb_slug: slughorn atlas files (.slug JSON, .slugb binary) as OpenSceneGraph scenes (and, by
+// readImage, as the CPU renderer's picture of the same scene), and scenes holding an osgSlug atlas
+// back into atlas files. Loaded by osgDB as osgdb_slug.so for
 // .slug and as osgdb_slugb.so (a second name of the same file) for .slugb.
 //
 // The scene read: a MatrixTransform that stands the z = 0 plane up into the x-z plane (OSG's
@@ -28,6 +29,7 @@
 #include <osgSlug/ShapeDrawable.hpp>
 #include <slughorn/serial.hpp>
 
+#include "AtlasPicture.hpp"
 #include "PluginOptions.hpp"
 #include "SceneLayout.hpp"
 
@@ -155,6 +157,7 @@ public:
 		supportsOption("path=auto|ssbo|gl3", "Read: auto (the default) and ssbo draw through SSBO on GL 4.3 contexts, else GL3, per context; gl3: GL 3.3 everywhere");
 		supportsOption("grid=<columns>", "Read: columns of the grid of composites or shapes (default: about as many as rows)");
 		supportsOption("size=<units>", "Read: world units per em (default 1)");
+		supportsOption("ppem=<pixels>", "readImage: pixels per em of the CPU renderer's picture (default 64)");
 		supportsOption("color=<color>", "Read: multiplies every layer's color (glyphs are white): #rrggbb, #rrggbbaa or r,g,b[,a] in 0..1");
 		supportsOption("background=<color>", "Read: clear color of the view (an osg::ClearNode over the scene), as color=");
 		supportsOption("textmode=on|off", "Read: osgSlug text mode (2x2 samples per pixel; default off)");
@@ -180,6 +183,20 @@ public:
 
 	ReadResult readNode(std::istream& in, const Options* options) const override {
 		return readScene([&] { return slughorn::serial::read(in, "<stream>"); }, "<stream>", options);
+	}
+
+	ReadResult readImage(const std::string& file, const Options* options) const override {
+		if(!acceptsExtension(osgDB::getLowerCaseFileExtension(file))) return ReadResult::FILE_NOT_HANDLED;
+
+		const std::string path = osgDB::findDataFile(file, options);
+
+		if(path.empty()) return ReadResult::FILE_NOT_FOUND;
+
+		return readPicture([&] { return slughorn::serial::read(path); }, path, options);
+	}
+
+	ReadResult readImage(std::istream& in, const Options* options) const override {
+		return readPicture([&] { return slughorn::serial::read(in, "<stream>"); }, "<stream>", options);
 	}
 
 	WriteResult writeObject(const osg::Object& object, const std::string& file, const Options* options) const override {
@@ -233,22 +250,33 @@ public:
 	}
 
 private:
-	// Reads the atlas and builds the scene; every failure becomes an error with a message
-	// (serial::ReadError messages already name the file and the field).
-	static ReadResult readScene(const std::function<slughorn::Atlas()>& read, const std::string& source, const Options* options) {
+	// Reads the atlas and makes what `make` makes of it; every failure becomes an error with a
+	// message (serial::ReadError messages already name the file and the field).
+	template<class Make>
+	static ReadResult readAtlasAs(const std::function<slughorn::Atlas()>& read, const std::string& source, const Options* options, Make make) {
 		try {
 			const PluginOptions parsed = parseOptions(optionString(options));
 
 			warnAboutUnknownWords(parsed, source);
 
-			osg::ref_ptr<osgSlug::Atlas> atlas = new osgSlug::Atlas(read());
-
-			return ReadResult(buildScene(atlas.get(), parsed).get());
+			return ReadResult(make(read(), parsed).get());
 		} catch(const slughorn::serial::ReadError& e) {
 			return ReadResult(std::string(e.what()));
 		} catch(const std::exception& e) {
 			return ReadResult("osgdb_slug: '" + source + "': " + e.what());
 		}
+	}
+
+	static ReadResult readScene(const std::function<slughorn::Atlas()>& read, const std::string& source, const Options* options) {
+		return readAtlasAs(read, source, options, [](slughorn::Atlas&& atlas, const PluginOptions& parsed) {
+			osg::ref_ptr<osgSlug::Atlas> gpuAtlas = new osgSlug::Atlas(std::move(atlas));
+
+			return buildScene(gpuAtlas.get(), parsed);
+		});
+	}
+
+	static ReadResult readPicture(const std::function<slughorn::Atlas()>& read, const std::string& source, const Options* options) {
+		return readAtlasAs(read, source, options, [](slughorn::Atlas&& atlas, const PluginOptions& parsed) { return atlasPicture(atlas, parsed); });
 	}
 };
 

@@ -1304,3 +1304,78 @@ TEST(Osgviewer, ShowsTheGlyphsOfASlugbWhereTheCpuRendererDoes) {
 }
 
 } // namespace
+
+namespace {
+
+// readImage: the CPU renderer's picture of what readNode shows, framed by its box and a pixel of
+// margin, rows from the bottom as osg::Image keeps them, straight alpha.
+TEST(PluginImage, ReadImageIsTheCpuRenderersPicture) {
+	osg::ref_ptr<osgDB::Options> options = new osgDB::Options("composite=A ppem=40");
+
+	plugin();
+
+	const osg::ref_ptr<osg::Image> image = osgDB::readImageFile(UPSTREAM_BINARY, options.get());
+
+	ASSERT_TRUE(image.valid());
+
+	const slughorn::Atlas atlas = slughorn::serial::read(UPSTREAM_BINARY);
+	const slughorn::CompositeShape a = osgSlug::ShapeDrawable::compositeFor(atlas, 'A');
+	const slughorn::Quad box = *a.boundingBox(atlas);
+	const slughorn::GridFrame frame{box.x0 - 1.0 / 40, box.y1 + 1.0 / 40, 40, uint32_t(std::ceil(box.width() * 40.0)) + 2, uint32_t(std::ceil(box.height() * 40.0)) + 2};
+	const slughorn::render::ColorGrid expected = slughorn::render::renderComposite(atlas, a, frame);
+
+	ASSERT_EQ(image->s(), int(frame.width));
+	ASSERT_EQ(image->t(), int(frame.height));
+	EXPECT_EQ(image->getPixelFormat(), GLenum(GL_RGBA));
+
+	int worst = 0;
+	std::size_t inked = 0;
+
+	for(uint32_t row = 0; row < frame.height; row++) {
+		for(uint32_t col = 0; col < frame.width; col++) {
+			const unsigned char* p = image->data(int(col), int(frame.height - 1 - row));
+			const float alpha = expected.at(row, col).a;
+
+			worst = std::max(worst, std::abs(int(p[3]) - int(std::lround(alpha * 255.0f))));
+			inked += alpha > 0.5f;
+
+			// The glyph is white: straight color stays white wherever it covers.
+			if(p[3] > 0) EXPECT_EQ(int(p[0]), 255) << row << "," << col;
+		}
+	}
+
+	EXPECT_GT(inked, std::size_t(300));
+	EXPECT_LE(worst, 1);
+
+	// Over background=, opaque: the red channel is the coverage over black.
+	options = new osgDB::Options("composite=A ppem=40 background=#000000");
+
+	const osg::ref_ptr<osg::Image> over = osgDB::readImageFile(UPSTREAM_BINARY, options.get());
+
+	ASSERT_TRUE(over.valid());
+
+	for(uint32_t row = 0; row < frame.height; row += 7) {
+		for(uint32_t col = 0; col < frame.width; col += 5) {
+			const unsigned char* p = over->data(int(col), int(frame.height - 1 - row));
+
+			EXPECT_EQ(int(p[3]), 255);
+			EXPECT_LE(std::abs(int(p[0]) - int(std::lround(expected.at(row, col).a * 255.0f))), 1);
+		}
+	}
+}
+
+TEST(PluginImage, APictureTooLargeIsRefusedByOption) {
+	const osg::ref_ptr<osgDB::Options> huge = new osgDB::Options("ppem=4000");
+	const osg::ref_ptr<osgDB::Options> zero = new osgDB::Options("ppem=0");
+	const osgDB::ReaderWriter::ReadResult result = plugin()->readImage(UPSTREAM_BINARY, huge.get());
+
+	EXPECT_FALSE(result.validImage());
+	EXPECT_NE(result.message().find("ppem=4000"), std::string::npos) << result.message();
+	EXPECT_NE(result.message().find("16384"), std::string::npos) << result.message();
+
+	const osgDB::ReaderWriter::ReadResult bad = plugin()->readImage(UPSTREAM_BINARY, zero.get());
+
+	EXPECT_NE(bad.message().find("ppem"), std::string::npos) << bad.message();
+}
+
+} // namespace
