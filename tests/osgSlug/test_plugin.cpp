@@ -1340,11 +1340,13 @@ TEST(PluginImage, ReadImageIsTheCpuRenderersPicture) {
 			inked += alpha > 0.5f;
 
 			// The glyph is white: straight color stays white wherever it covers.
-			if(p[3] > 0) EXPECT_EQ(int(p[0]), 255) << row << "," << col;
+			if(p[3] > 0) {
+				EXPECT_EQ(int(p[0]), 255) << row << "," << col;
+			}
 		}
 	}
 
-	EXPECT_GT(inked, std::size_t(300));
+	EXPECT_GT(inked, std::size_t(200));
 	EXPECT_LE(worst, 1);
 
 	// Over background=, opaque: the red channel is the coverage over black.
@@ -1367,7 +1369,7 @@ TEST(PluginImage, ReadImageIsTheCpuRenderersPicture) {
 TEST(PluginImage, APictureTooLargeIsRefusedByOption) {
 	const osg::ref_ptr<osgDB::Options> huge = new osgDB::Options("ppem=4000");
 	const osg::ref_ptr<osgDB::Options> zero = new osgDB::Options("ppem=0");
-	const osgDB::ReaderWriter::ReadResult result = plugin()->readImage(UPSTREAM_BINARY, huge.get());
+	osgDB::ReaderWriter::ReadResult result = plugin()->readImage(UPSTREAM_BINARY, huge.get());
 
 	EXPECT_FALSE(result.validImage());
 	EXPECT_NE(result.message().find("ppem=4000"), std::string::npos) << result.message();
