@@ -3,6 +3,9 @@
 // back into atlas files. Loaded by osgDB as osgdb_slug.so for
 // .slug and as osgdb_slugb.so (a second name of the same file) for .slugb.
 //
+// A name "<font file>.slug" (or .slugb) for which no such file exists reads as the atlas of that
+// font, built as it is read: the pseudo-loader form of OSG's own .trans and .scale.
+//
 // The scene read: a MatrixTransform that stands the z = 0 plane up into the x-z plane (OSG's
 // models are z-up, and osgviewer's home view looks along +y; upright=off leaves it out), over one
 // Geode holding the atlas's StateSet and one osgSlug drawable per composite placed by
@@ -25,8 +28,10 @@
 #include <osgDB/Registry>
 #include <osgDB/fstream>
 #include <osgSlug/GL3ShapeDrawable.hpp>
+#include <osgSlug/Font.hpp>
 #include <osgSlug/SSBOShapeDrawable.hpp>
 #include <osgSlug/ShapeDrawable.hpp>
+#include <slughorn/freetype.hpp>
 #include <slughorn/serial.hpp>
 
 #include "AtlasPicture.hpp"
@@ -174,11 +179,10 @@ public:
 	ReadResult readNode(const std::string& file, const Options* options) const override {
 		if(!acceptsExtension(osgDB::getLowerCaseFileExtension(file))) return ReadResult::FILE_NOT_HANDLED;
 
-		const std::string path = osgDB::findDataFile(file, options);
+		std::string source;
+		const std::function<slughorn::Atlas()> read = atlasReader(file, options, source);
 
-		if(path.empty()) return ReadResult::FILE_NOT_FOUND;
-
-		return readScene([&] { return slughorn::serial::read(path); }, path, options);
+		return read ? readScene(read, source, options) : ReadResult(ReadResult::FILE_NOT_FOUND);
 	}
 
 	ReadResult readNode(std::istream& in, const Options* options) const override {
@@ -188,11 +192,10 @@ public:
 	ReadResult readImage(const std::string& file, const Options* options) const override {
 		if(!acceptsExtension(osgDB::getLowerCaseFileExtension(file))) return ReadResult::FILE_NOT_HANDLED;
 
-		const std::string path = osgDB::findDataFile(file, options);
+		std::string source;
+		const std::function<slughorn::Atlas()> read = atlasReader(file, options, source);
 
-		if(path.empty()) return ReadResult::FILE_NOT_FOUND;
-
-		return readPicture([&] { return slughorn::serial::read(path); }, path, options);
+		return read ? readPicture(read, source, options) : ReadResult(ReadResult::FILE_NOT_FOUND);
 	}
 
 	ReadResult readImage(std::istream& in, const Options* options) const override {
@@ -250,6 +253,39 @@ public:
 	}
 
 private:
+	// What reads the atlas `file` names, and its name for messages: the atlas file on osgDB's data
+	// path, or, as a pseudo-loader, for "<font file>.slug" or ".slugb" with no such file, an atlas
+	// of that font's printable ASCII (or of the glyphs of text=) built when read; the font is found
+	// as osgSlug::readFontFile finds fonts. Empty when `file` is neither.
+	static std::function<slughorn::Atlas()> atlasReader(const std::string& file, const Options* options, std::string& source) {
+		if(const std::string path = osgDB::findDataFile(file, options); !path.empty()) {
+			source = path;
+			return [path] { return slughorn::serial::read(path); };
+		}
+
+		const std::string fontName = osgDB::getNameLessExtension(file);
+
+		if(osgDB::getFileExtension(fontName).empty()) return {};
+
+		source = file;
+
+		return [fontName, options] {
+			const osg::ref_ptr<osgSlug::Font> font = osgSlug::readFontFile(fontName);
+
+			if(!font) throw std::runtime_error("neither an atlas file nor, as a pseudo-loader name, a font file '" + fontName + "' (looked for as osgSlug::readFontFile looks)");
+
+			const PluginOptions parsed = parseOptions(optionString(options));
+			slughorn::Atlas atlas;
+
+			if(parsed.text) slughorn::freetype::loadFontGlyphs(font->path(), *parsed.text, atlas, font->loadConfig());
+			else slughorn::freetype::loadAsciiFont(font->path(), atlas, font->loadConfig());
+
+			atlas.build();
+
+			return atlas;
+		};
+	}
+
 	// Reads the atlas and makes what `make` makes of it; every failure becomes an error with a
 	// message (serial::ReadError messages already name the file and the field).
 	template<class Make>

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -1378,6 +1379,45 @@ TEST(PluginImage, APictureTooLargeIsRefusedByOption) {
 	const osgDB::ReaderWriter::ReadResult bad = plugin()->readImage(UPSTREAM_BINARY, zero.get());
 
 	EXPECT_NE(bad.message().find("ppem"), std::string::npos) << bad.message();
+}
+
+} // namespace
+
+namespace {
+
+// "<font>.slug" with no such file: the font's atlas, built when read (OSG's pseudo-loader form).
+TEST(PluginPseudoLoader, AFontNameWithTheExtensionReadsAsItsAtlas) {
+	const std::string font = SLUGHORN_DATA_DIR "/DejaVuSans.ttf";
+	const std::string file = tempPath("DejaVuSans-ascii.slugb");
+	slughorn::Atlas atlas;
+
+	slughorn::freetype::loadAsciiFont(font, atlas);
+	atlas.build();
+	slughorn::serial::write(atlas, file);
+	plugin();
+
+	const osg::ref_ptr<osgDB::Options> options = new osgDB::Options("composite=g ppem=48");
+	const osg::ref_ptr<osg::Image> fromFont = osgDB::readImageFile(font + ".slug", options.get());
+	const osg::ref_ptr<osg::Image> fromFile = osgDB::readImageFile(file, options.get());
+
+	ASSERT_TRUE(fromFont.valid());
+	ASSERT_TRUE(fromFile.valid());
+	ASSERT_EQ(fromFont->getTotalSizeInBytes(), fromFile->getTotalSizeInBytes());
+	EXPECT_EQ(std::memcmp(fromFont->data(), fromFile->data(), fromFile->getTotalSizeInBytes()), 0) << "the same atlas, so the same picture";
+
+	// text= loads just the glyphs it draws.
+	const Scene scene = readScene(font + ".slugb", "text=Hi");
+
+	ASSERT_NE(scene.root, nullptr);
+	ASSERT_EQ(scene.drawables.size(), 1u);
+	EXPECT_EQ(scene.drawables[0]->getNumLayers(), 2u);
+	EXPECT_EQ(scene.drawables[0]->getAtlas()->shapes().size(), 2u);
+
+	osgDB::ReaderWriter::ReadResult missing = readResult("NoSuchFont.ttf.slug");
+
+	EXPECT_FALSE(missing.validNode());
+	EXPECT_NE(missing.message().find("NoSuchFont.ttf"), std::string::npos) << missing.message();
+	EXPECT_EQ(readResult("no-such-atlas.slug").status(), osgDB::ReaderWriter::ReadResult::FILE_NOT_FOUND);
 }
 
 } // namespace
