@@ -25,30 +25,40 @@ Sample finish(const coverage::RayState& state, bool evenOdd) {
 	return {coverage::combine(xcov, ycov, state), xcov, ycov, state.x.wgt, state.y.wgt, state.iters};
 }
 
-// The end of a list's walk: its first curve more than half a pixel behind the ray (every later
-// one is too). On the curves' precomputed maxima: rounding is monotonic, so max(p) - at is
-// exactly the shader's max(p - at).
-uint32_t walkEnd(const slug_t* reach, uint32_t begin, uint32_t end, slug_t at, slug_t ppu) {
-	while(begin != end && !coverage::behindRay(reach[begin] - at, ppu)) begin++;
-
-	return begin;
-}
-
-// The start of a backward walk (from the list's end down to here): the curves before it start
-// more than half a pixel ahead of the ray.
-uint32_t walkStart(const slug_t* reach, uint32_t begin, uint32_t end, slug_t at, slug_t span, slug_t ppu) {
-	while(begin != end && coverage::aheadOfRay(reach[begin] - at, span, ppu)) begin++;
-
-	return begin;
-}
-
-// The curves of a band list one ray walks: [begin, end), from begin on, or with `back` from
-// end - 1 down (RayWalk).
-struct Walk {
-	const Curve* begin;
-	const Curve* end;
+// One band list as a ray walks it: its curves [begin, end) of `curves`, with their reach (the
+// precomputed max(p) along the ray: rounding is monotonic, so max(p) - at is exactly the shader's
+// max(p - at)), from `at` along the ray; `back`: from the list's end (RayWalk), `span` then the
+// longest curve extent along the axis.
+struct List {
+	const Curve* curves;
+	const slug_t* reach;
+	uint32_t begin;
+	uint32_t end;
+	slug_t at;
+	slug_t span;
 	bool back;
 };
+
+// The shader's walk of a list (slug_walkList): `add` gets each curve in turn until the first more
+// than half a pixel behind the ray (every later one is too), or walking back, until the first
+// whose reach less `span` is more than half a pixel ahead (every earlier one starts ahead too).
+// Returns how many it got.
+template <class Add>
+[[gnu::always_inline]] inline uint32_t walkList(const List& l, slug_t ppu, Add add) {
+	if(l.back) {
+		uint32_t i = l.end;
+
+		for(; i != l.begin && !coverage::aheadOfRay(l.reach[i - 1] - l.at, l.span, ppu); i--) add(l.curves[i - 1]);
+
+		return l.end - i;
+	}
+
+	uint32_t i = l.begin;
+
+	for(; i != l.end && !coverage::behindRay(l.reach[i] - l.at, ppu); i++) add(l.curves[i]);
+
+	return i - l.begin;
+}
 
 // A curve of a band list that crosses the ray line of a frame's row (horizontal list) or
 // column (vertical list): what addHorizontal() or addVertical() finds across that line, the
@@ -87,41 +97,37 @@ struct LineRoots {
 // shapes have none, and their loops then carry no crossing slots. Flattened: every call
 // inlined, so that the constant reaches the slot code.
 template <bool Keep>
-[[gnu::flatten]] Sample listCoverage(Walk h, Walk v, bool solved, const LineCurve* hs, const LineCurve* hsEnd, const LineCurve* vs, const LineCurve* vsEnd,
+[[gnu::flatten]] Sample listCoverage(const List& h, const List& v, bool solved, const LineCurve* hs, const LineCurve* hsEnd, const LineCurve* vs, const LineCurve* vsEnd,
 	vec2 at, slug_t ppu, bool evenOdd) {
 	coverage::RayState state;
 
 	state.keep = Keep;
-	state.iters = uint32_t((h.end - h.begin) + (v.end - v.begin));
-
-	const auto horizontal = [&](const LineCurve* c) {
-		coverage::addHorizontal(state, c->q, c->curve->x1 - at.x, c->curve->x2 - at.x, c->curve->x3 - at.x, ppu, h.back, LineRoots{c});
-	};
-	const auto vertical = [&](const LineCurve* c) {
-		coverage::addVertical(state, c->q, c->curve->y1 - at.y, c->curve->y2 - at.y, c->curve->y3 - at.y, ppu, v.back, LineRoots{c});
-	};
 
 	if(solved) {
-		if(h.back) for(; hsEnd != hs && (hsEnd - 1)->curve >= h.begin; hsEnd--) horizontal(hsEnd - 1);
+		// The walks' last curves, from their counts: the solved ones up to there are visited.
+		const uint32_t hn = walkList(h, ppu, [](const Curve&) {});
+		const uint32_t vn = walkList(v, ppu, [](const Curve&) {});
+		const auto horizontal = [&](const LineCurve* c) {
+			coverage::addHorizontal(state, c->q, c->curve->x1 - at.x, c->curve->x2 - at.x, c->curve->x3 - at.x, ppu, h.back, LineRoots{c});
+		};
+		const auto vertical = [&](const LineCurve* c) {
+			coverage::addVertical(state, c->q, c->curve->y1 - at.y, c->curve->y2 - at.y, c->curve->y3 - at.y, ppu, v.back, LineRoots{c});
+		};
 
-		else for(; hs != hsEnd && hs->curve < h.end; hs++) horizontal(hs);
+		state.iters = hn + vn;
 
-		if(v.back) for(; vsEnd != vs && (vsEnd - 1)->curve >= v.begin; vsEnd--) vertical(vsEnd - 1);
+		if(h.back) for(const Curve* first = h.curves + (h.end - hn); hsEnd != hs && (hsEnd - 1)->curve >= first; hsEnd--) horizontal(hsEnd - 1);
 
-		else for(; vs != vsEnd && vs->curve < v.end; vs++) vertical(vs);
+		else for(const Curve* last = h.curves + (h.begin + hn); hs != hsEnd && hs->curve < last; hs++) horizontal(hs);
+
+		if(v.back) for(const Curve* first = v.curves + (v.end - vn); vsEnd != vs && (vsEnd - 1)->curve >= first; vsEnd--) vertical(vsEnd - 1);
+
+		else for(const Curve* last = v.curves + (v.begin + vn); vs != vsEnd && vs->curve < last; vs++) vertical(vs);
 	}
 
 	else {
-		const auto addH = [&](const Curve* c) { coverage::addHorizontal(state, vec4(c->x1, c->y1, c->x2, c->y2) - vec4(at, at), vec2(c->x3, c->y3) - at, ppu, h.back); };
-		const auto addV = [&](const Curve* c) { coverage::addVertical(state, vec4(c->x1, c->y1, c->x2, c->y2) - vec4(at, at), vec2(c->x3, c->y3) - at, ppu, v.back); };
-
-		if(h.back) for(const Curve* c = h.end; c != h.begin;) addH(--c);
-
-		else for(const Curve* c = h.begin; c != h.end; c++) addH(c);
-
-		if(v.back) for(const Curve* c = v.end; c != v.begin;) addV(--c);
-
-		else for(const Curve* c = v.begin; c != v.end; c++) addV(c);
+		state.iters = walkList(h, ppu, [&](const Curve& c) { coverage::addHorizontal(state, vec4(c.x1, c.y1, c.x2, c.y2) - vec4(at, at), vec2(c.x3, c.y3) - at, ppu, h.back); });
+		state.iters += walkList(v, ppu, [&](const Curve& c) { coverage::addVertical(state, vec4(c.x1, c.y1, c.x2, c.y2) - vec4(at, at), vec2(c.x3, c.y3) - at, ppu, v.back); });
 	}
 
 	return finish(state, evenOdd);
@@ -303,17 +309,11 @@ struct Sampler::Line {
 	if(fill >= 0) return {fill, fill, fill, 0, 0, 0};
 
 	const bool evenOdd = _shape.fillRule == FillRule::EvenOdd;
-	const Curve* const list = _listCurves.data();
-	const slug_t* const reach = _listReach.data();
-	const auto walk = [&](uint32_t band, slug_t at, slug_t split, slug_t span) {
-		const uint32_t begin = _listStart[band];
-		const uint32_t end = _listStart[band + 1];
-
-		return at < split ? Walk{list + walkStart(reach, begin, end, at, span, pixelsPerUnit), list + end, true} :
-			Walk{list + begin, list + walkEnd(reach, begin, end, at, pixelsPerUnit), false};
+	const auto list = [&](uint32_t band, slug_t at, slug_t split, slug_t span) {
+		return List{_listCurves.data(), _listReach.data(), _listStart[band], _listStart[band + 1], at, span, at < split};
 	};
-	const Walk h = walk(row.band, localX, _walk.splitX, _walk.spanX);
-	const Walk v = walk(_bandsY + column.band, localY, _walk.splitY, _walk.spanY);
+	const List h = list(row.band, localX, _walk.splitX, _walk.spanX);
+	const List v = list(_bandsY + column.band, localY, _walk.splitY, _walk.spanY);
 	const bool solved = row.solved && column.solved;
 	const vec2 at(localX, localY);
 
