@@ -212,13 +212,14 @@ Sampler decode(const Shape& shape, const Atlas::TextureData& curveTexture, const
 	return sampler;
 }
 
-uint32_t Sampler::bandIndex(slug_t local, slug_t scale, slug_t offset, uint32_t max, bool indirect, uint32_t tableTexel) const {
+// The per-sample helpers are inlined into the flattened sample bodies.
+[[gnu::always_inline]] inline uint32_t Sampler::bandIndex(slug_t local, slug_t scale, slug_t offset, uint32_t max, bool indirect, uint32_t tableTexel) const {
 	const uint32_t index = static_cast<uint32_t>(glm::clamp(local * scale + offset, 0.0f, cv(max)));
 
 	return indirect ? slotBand(index, tableTexel) : index;
 }
 
-uint32_t Sampler::slotBand(uint32_t slot, uint32_t tableTexel) const {
+[[gnu::always_inline]] inline uint32_t Sampler::slotBand(uint32_t slot, uint32_t tableTexel) const {
 	return _bands[tableTexel * layout::CHANNELS + slot];
 }
 
@@ -228,7 +229,7 @@ Sampler::BandHeader Sampler::header(uint32_t index) const {
 	return {_bands[at], _bands[at + 1]};
 }
 
-slug_t Sampler::constantCell(uint32_t bandX, uint32_t bandY) const {
+[[gnu::always_inline]] inline slug_t Sampler::constantCell(uint32_t bandX, uint32_t bandY) const {
 	const uint32_t cell = bandX * _bandsY + bandY;
 	const uint32_t state = uint32_t(_bands[_cellBase * layout::CHANNELS + cell / layout::CELLS_PER_CHANNEL]) >> (cell % layout::CELLS_PER_CHANNEL * 2) & 3u;
 
