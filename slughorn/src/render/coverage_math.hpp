@@ -154,6 +154,15 @@ inline Across across(float p1, float p2, float p3) {
 	return {calcRootCode(p1, p2, p3), p1 - p2 * 2.0f + p3, p1 - p2, p1};
 }
 
+// (min, max) of p1, p2, p3, or with `back` of -p1, -p2, -p3: found on the values as given, as
+// glm::min of negations is the negated glm::max ((b > a) ? -b : -a either way, NaN included).
+inline vec2 extent(float p1, float p2, float p3, bool back) {
+	const float lo = glm::min(glm::min(p1, p2), p3);
+	const float hi = glm::max(glm::max(p1, p2), p3);
+
+	return back ? vec2(-hi, -lo) : vec2(lo, hi);
+}
+
 // The positions, in pixels along the ray, of the roots t: p1, p2, p3 are the control
 // coordinates along it, relative to the sample.
 inline vec2 alongRay(vec2 t, float p1, float p2, float p3, float ppu) {
@@ -165,14 +174,14 @@ inline vec2 alongRay(vec2 t, float p1, float p2, float p3, float ppu) {
 
 // Adds one curve's crossings to a ray: q across it, p1, p2, p3 along it; the crossing at root t1
 // changes the winding by `side`, at t2 by -side. `roots(t)` is solveRoots() on q, or the roots a
-// row of samples solved once; a curve past the pixel needs none.
+// row of samples solved once; a curve past the pixel needs none. `extent`: (min, max) of p1, p2, p3.
 template <class Roots>
-inline void addCurve(Ray& ray, const Across& q, float p1, float p2, float p3, float ppu, float side, bool keep, Roots roots) {
+inline void addCurve(Ray& ray, const Across& q, float p1, float p2, float p3, vec2 extent, float ppu, float side, bool keep, Roots roots) {
 	if(q.code == 0u) return;
 
 	vec2 r = vec2(1.0f);
 
-	if(pastPixel(glm::min(glm::min(p1, p2), p3), glm::max(glm::max(p1, p2), p3), ppu)) {
+	if(pastPixel(extent.x, extent.y, ppu)) {
 		if(!crossesRay(q.code, discriminant(q.a, q.b, q.c))) return;
 	}
 
@@ -194,9 +203,11 @@ inline void addCurve(Ray& ray, const Across& q, float p1, float p2, float p3, fl
 // negates the solved positions, which gives the same bits).
 template <class Roots>
 inline void addHorizontal(RayState& s, const Across& q, float x1, float x2, float x3, float ppu, bool back, Roots roots) {
-	if(back) addCurve(s.x, q, -x1, -x2, -x3, ppu, -1.0f, s.keep, roots);
+	const vec2 e = extent(x1, x2, x3, back);
 
-	else addCurve(s.x, q, x1, x2, x3, ppu, 1.0f, s.keep, roots);
+	if(back) addCurve(s.x, q, -x1, -x2, -x3, e, ppu, -1.0f, s.keep, roots);
+
+	else addCurve(s.x, q, x1, x2, x3, e, ppu, 1.0f, s.keep, roots);
 }
 
 // Adds one curve to the horizontal ray of a sample at the origin: p12 = (p1, p2), p3, all
@@ -211,9 +222,11 @@ inline void addHorizontal(RayState& s, vec4 p12, vec2 p3, float ppu, bool back) 
 // both rays agree on the winding's sign.
 template <class Roots>
 inline void addVertical(RayState& s, const Across& q, float y1, float y2, float y3, float ppu, bool back, Roots roots) {
-	if(back) addCurve(s.y, q, -y1, -y2, -y3, ppu, 1.0f, s.keep, roots);
+	const vec2 e = extent(y1, y2, y3, back);
 
-	else addCurve(s.y, q, y1, y2, y3, ppu, -1.0f, s.keep, roots);
+	if(back) addCurve(s.y, q, -y1, -y2, -y3, e, ppu, 1.0f, s.keep, roots);
+
+	else addCurve(s.y, q, y1, y2, y3, e, ppu, -1.0f, s.keep, roots);
 }
 
 inline void addVertical(RayState& s, vec4 p12, vec2 p3, float ppu, bool back) {
