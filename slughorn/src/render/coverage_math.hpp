@@ -8,6 +8,8 @@
 // (slug_addRoot, slug_solveRoots): the same operations on every value that is used. Any other
 // change here is a change there.
 
+#include <cmath>
+
 #include <glm/glm.hpp>
 
 namespace slughorn::coverage {
@@ -43,6 +45,13 @@ struct RayState {
 	uint iters = 0u;
 	bool keep = true;
 };
+
+// glm::abs (x >= 0 ? x : -x) as a sign-bit clear, which the compiler keeps branch-free: the same
+// value but for a NaN's sign, which no result here depends on (its every use compares it or
+// carries the NaN on).
+inline float absOf(float x) {
+	return std::fabs(x);
+}
 
 inline float saturate(float v) {
 	return glm::clamp(v, 0.0f, 1.0f);
@@ -98,7 +107,7 @@ inline void addCrossing(Ray& ray, float r, float side, bool keep) {
 		}
 	}
 
-	ray.wgt = glm::max(ray.wgt, saturate(1.0f - glm::abs(r) * 2.0f));
+	ray.wgt = glm::max(ray.wgt, saturate(1.0f - absOf(r) * 2.0f));
 }
 
 // The discriminant of y(t) = a t^2 - 2 b t + c, over 4.
@@ -252,7 +261,7 @@ inline bool aheadOfRay(float maxAlong, float span, float ppu) {
 // Whether a winding number (a whole number) is inside under the fill rule: 1 or 0; a filtered
 // winding in [-1, 1] (crossings not kept) is its own coverage under both rules.
 inline float filled(float winding, bool evenOdd) {
-	return evenOdd ? glm::mod(glm::abs(winding), 2.0f) : glm::min(glm::abs(winding), 1.0f);
+	return evenOdd ? glm::mod(absOf(winding), 2.0f) : glm::min(absOf(winding), 1.0f);
 }
 
 // Orders two kept crossings by descending position.
