@@ -188,22 +188,22 @@ template <class Roots>
 inline void addCurve(Ray& ray, const Across& q, float p1, float p2, float p3, vec2 extent, float ppu, float side, bool keep, Roots roots) {
 	if(q.code == 0u) return;
 
-	vec2 r = vec2(1.0f);
+	// Its crossings at r along the ray, as `code` marks them.
+	const auto add = [&](vec2 r) {
+		if((q.code & 1u) != 0u) addCrossing(ray, r.x, side, keep);
+		if(q.code > 1u) addCrossing(ray, r.y, -side, keep);
+	};
 
+	// Past the pixel: at a constant r, which the compiler folds into addCrossing.
 	if(pastPixel(extent.x, extent.y, ppu)) {
-		if(!crossesRay(q.code, discriminant(q.a, q.b, q.c))) return;
+		if(crossesRay(q.code, discriminant(q.a, q.b, q.c))) add(vec2(1.0f));
+
+		return;
 	}
 
-	else {
-		vec2 t;
+	vec2 t;
 
-		if(!roots(t)) return;
-
-		r = alongRay(t, p1, p2, p3, ppu);
-	}
-
-	if((q.code & 1u) != 0u) addCrossing(ray, r.x, side, keep);
-	if(q.code > 1u) addCrossing(ray, r.y, -side, keep);
+	if(roots(t)) add(alongRay(t, p1, p2, p3, ppu));
 }
 
 // Adds one curve to the horizontal ray (toward +x, or with `back` toward -x): q across it, x1,
