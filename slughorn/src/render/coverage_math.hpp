@@ -163,11 +163,16 @@ inline Across across(float p1, float p2, float p3) {
 	return {calcRootCode(p1, p2, p3), p1 - p2 * 2.0f + p3, p1 - p2, p1};
 }
 
-// (min, max) of p1, p2, p3, or with `back` of -p1, -p2, -p3: found on the values as given, as
-// glm::min of negations is the negated glm::max ((b > a) ? -b : -a either way, NaN included).
-inline vec2 extent(float p1, float p2, float p3, bool back) {
+// The largest of a curve's coordinates along a ray (relative to the sample).
+inline float alongMax(float p1, float p2, float p3) {
+	return glm::max(glm::max(p1, p2), p3);
+}
+
+// (min, max) of p1, p2, p3, given their max `hi` (alongMax()), or with `back` of -p1, -p2, -p3:
+// found on the values as given, as glm::min of negations is the negated glm::max ((b > a) ? -b :
+// -a either way, NaN included).
+inline vec2 extent(float p1, float p2, float p3, float hi, bool back) {
 	const float lo = glm::min(glm::min(p1, p2), p3);
-	const float hi = glm::max(glm::max(p1, p2), p3);
 
 	return back ? vec2(-hi, -lo) : vec2(lo, hi);
 }
@@ -211,8 +216,8 @@ inline void addCurve(Ray& ray, const Across& q, float p1, float p2, float p3, ve
 // toward +x of the mirrored outline: positions and winding changes negate (exactly; the shader
 // negates the solved positions, which gives the same bits).
 template <class Roots>
-inline void addHorizontal(RayState& s, const Across& q, float x1, float x2, float x3, float ppu, bool back, Roots roots) {
-	const vec2 e = extent(x1, x2, x3, back);
+inline void addHorizontal(RayState& s, const Across& q, float x1, float x2, float x3, float hi, float ppu, bool back, Roots roots) {
+	const vec2 e = extent(x1, x2, x3, hi, back);
 
 	if(back) addCurve(s.x, q, -x1, -x2, -x3, e, ppu, -1.0f, s.keep, roots);
 
@@ -221,27 +226,27 @@ inline void addHorizontal(RayState& s, const Across& q, float x1, float x2, floa
 
 // Adds one curve to the horizontal ray of a sample at the origin: p12 = (p1, p2), p3, all
 // relative to the sample, in local units; ppu = pixels per local unit along x.
-inline void addHorizontal(RayState& s, vec4 p12, vec2 p3, float ppu, bool back) {
+inline void addHorizontal(RayState& s, vec4 p12, vec2 p3, float hi, float ppu, bool back) {
 	const Across q = across(p12.y, p12.w, p3.y);
 
-	addHorizontal(s, q, p12.x, p12.z, p3.x, ppu, back, [&](vec2& t) { return solveRoots(q.a, q.b, q.c, q.code, t); });
+	addHorizontal(s, q, p12.x, p12.z, p3.x, hi, ppu, back, [&](vec2& t) { return solveRoots(q.a, q.b, q.c, q.code, t); });
 }
 
 // The vertical ray (toward +y, or -y): the same with the axes swapped and the opposite sign, so
 // both rays agree on the winding's sign.
 template <class Roots>
-inline void addVertical(RayState& s, const Across& q, float y1, float y2, float y3, float ppu, bool back, Roots roots) {
-	const vec2 e = extent(y1, y2, y3, back);
+inline void addVertical(RayState& s, const Across& q, float y1, float y2, float y3, float hi, float ppu, bool back, Roots roots) {
+	const vec2 e = extent(y1, y2, y3, hi, back);
 
 	if(back) addCurve(s.y, q, -y1, -y2, -y3, e, ppu, 1.0f, s.keep, roots);
 
 	else addCurve(s.y, q, y1, y2, y3, e, ppu, -1.0f, s.keep, roots);
 }
 
-inline void addVertical(RayState& s, vec4 p12, vec2 p3, float ppu, bool back) {
+inline void addVertical(RayState& s, vec4 p12, vec2 p3, float hi, float ppu, bool back) {
 	const Across q = across(p12.x, p12.z, p3.x);
 
-	addVertical(s, q, p12.y, p12.w, p3.y, ppu, back, [&](vec2& t) { return solveRoots(q.a, q.b, q.c, q.code, t); });
+	addVertical(s, q, p12.y, p12.w, p3.y, hi, ppu, back, [&](vec2& t) { return solveRoots(q.a, q.b, q.c, q.code, t); });
 }
 
 // True when a curve (relative to the sample) lies entirely more than half a pixel behind the

@@ -39,23 +39,36 @@ struct List {
 	bool back;
 };
 
-// The shader's walk of a list (slug_walkList): `add` gets each curve in turn until the first more
-// than half a pixel behind the ray (every later one is too), or walking back, until the first
-// whose reach less `span` is more than half a pixel ahead (every earlier one starts ahead too).
-// Returns how many it got.
+// The shader's walk of a list (slug_walkList): `add` gets each curve in turn, with its reach
+// relative to the sample (alongMax() of its coordinates there), until the first more than half
+// a pixel behind the ray (every later one is too), or walking back, until the first whose reach
+// less `span` is more than half a pixel ahead (every earlier one starts ahead too). Returns how
+// many it got.
 template <class Add>
 [[gnu::always_inline]] inline uint32_t walkList(const List& l, slug_t ppu, Add add) {
 	if(l.back) {
 		uint32_t i = l.end;
 
-		for(; i != l.begin && !coverage::aheadOfRay(l.reach[i - 1] - l.at, l.span, ppu); i--) add(l.curves[i - 1]);
+		for(; i != l.begin; i--) {
+			const slug_t along = l.reach[i - 1] - l.at;
+
+			if(coverage::aheadOfRay(along, l.span, ppu)) break;
+
+			add(l.curves[i - 1], along);
+		}
 
 		return l.end - i;
 	}
 
 	uint32_t i = l.begin;
 
-	for(; i != l.end && !coverage::behindRay(l.reach[i] - l.at, ppu); i++) add(l.curves[i]);
+	for(; i != l.end; i++) {
+		const slug_t along = l.reach[i] - l.at;
+
+		if(coverage::behindRay(along, ppu)) break;
+
+		add(l.curves[i], along);
+	}
 
 	return i - l.begin;
 }
@@ -105,13 +118,21 @@ template <bool Keep>
 
 	if(solved) {
 		// The walks' last curves, from their counts: the solved ones up to there are visited.
-		const uint32_t hn = walkList(h, ppu, [](const Curve&) {});
-		const uint32_t vn = walkList(v, ppu, [](const Curve&) {});
+		const uint32_t hn = walkList(h, ppu, [](const Curve&, slug_t) {});
+		const uint32_t vn = walkList(v, ppu, [](const Curve&, slug_t) {});
 		const auto horizontal = [&](const LineCurve* c) {
-			coverage::addHorizontal(state, c->q, c->curve->x1 - at.x, c->curve->x2 - at.x, c->curve->x3 - at.x, ppu, h.back, LineRoots{c});
+			const slug_t x1 = c->curve->x1 - at.x;
+			const slug_t x2 = c->curve->x2 - at.x;
+			const slug_t x3 = c->curve->x3 - at.x;
+
+			coverage::addHorizontal(state, c->q, x1, x2, x3, coverage::alongMax(x1, x2, x3), ppu, h.back, LineRoots{c});
 		};
 		const auto vertical = [&](const LineCurve* c) {
-			coverage::addVertical(state, c->q, c->curve->y1 - at.y, c->curve->y2 - at.y, c->curve->y3 - at.y, ppu, v.back, LineRoots{c});
+			const slug_t y1 = c->curve->y1 - at.y;
+			const slug_t y2 = c->curve->y2 - at.y;
+			const slug_t y3 = c->curve->y3 - at.y;
+
+			coverage::addVertical(state, c->q, y1, y2, y3, coverage::alongMax(y1, y2, y3), ppu, v.back, LineRoots{c});
 		};
 
 		state.iters = hn + vn;
@@ -126,8 +147,12 @@ template <bool Keep>
 	}
 
 	else {
-		state.iters = walkList(h, ppu, [&](const Curve& c) { coverage::addHorizontal(state, vec4(c.x1, c.y1, c.x2, c.y2) - vec4(at, at), vec2(c.x3, c.y3) - at, ppu, h.back); });
-		state.iters += walkList(v, ppu, [&](const Curve& c) { coverage::addVertical(state, vec4(c.x1, c.y1, c.x2, c.y2) - vec4(at, at), vec2(c.x3, c.y3) - at, ppu, v.back); });
+		state.iters = walkList(h, ppu, [&](const Curve& c, slug_t hi) {
+			coverage::addHorizontal(state, vec4(c.x1, c.y1, c.x2, c.y2) - vec4(at, at), vec2(c.x3, c.y3) - at, hi, ppu, h.back);
+		});
+		state.iters += walkList(v, ppu, [&](const Curve& c, slug_t hi) {
+			coverage::addVertical(state, vec4(c.x1, c.y1, c.x2, c.y2) - vec4(at, at), vec2(c.x3, c.y3) - at, hi, ppu, v.back);
+		});
 	}
 
 	return finish(state, evenOdd);
@@ -199,7 +224,7 @@ Sampler decode(const Shape& shape, const Atlas::TextureData& curveTexture, const
 
 			refs.insert(ref);
 			sampler._listCurves.push_back(c);
-			sampler._listReach.push_back(h < block.bandsY ? glm::max(glm::max(c.x1, c.x2), c.x3) : glm::max(glm::max(c.y1, c.y2), c.y3));
+			sampler._listReach.push_back(h < block.bandsY ? coverage::alongMax(c.x1, c.x2, c.x3) : coverage::alongMax(c.y1, c.y2, c.y3));
 		}
 
 		sampler._listStart.push_back(uint32_t(sampler._listCurves.size()));
@@ -251,8 +276,8 @@ Sample Sampler::renderLocal(slug_t localX, slug_t localY, slug_t pixelsPerUnit) 
 		const vec4 p12 = vec4(c.x1, c.y1, c.x2, c.y2) - at;
 		const vec2 p3 = vec2(c.x3, c.y3) - vec2(localX, localY);
 
-		coverage::addHorizontal(state, p12, p3, pixelsPerUnit, false);
-		coverage::addVertical(state, p12, p3, pixelsPerUnit, false);
+		coverage::addHorizontal(state, p12, p3, coverage::alongMax(p12.x, p12.z, p3.x), pixelsPerUnit, false);
+		coverage::addVertical(state, p12, p3, coverage::alongMax(p12.y, p12.w, p3.y), pixelsPerUnit, false);
 		state.iters += 2;
 	}
 
