@@ -212,7 +212,8 @@ inline void addCurve(Ray& ray, const Across& q, float p1, float p2, float p3, ve
 }
 
 // Adds one curve to the horizontal ray (toward +x, or with `back` toward -x): q across it, x1,
-// x2, x3 along it (relative to the sample), roots as for addCurve(). The ray toward -x is the one
+// x2, x3 along it (relative to the sample), hi their alongMax() (a banded walk has it from its
+// stop test), roots as for addCurve(). The ray toward -x is the one
 // toward +x of the mirrored outline: positions and winding changes negate (exactly; the shader
 // negates the solved positions, which gives the same bits).
 template <class Roots>
