@@ -8,6 +8,8 @@
 // (slug_addRoot, slug_solveRoots): the same operations on every value that is used. Any other
 // change here is a change there.
 
+#include <cmath>
+
 #include <glm/glm.hpp>
 
 namespace slughorn::coverage {
@@ -43,6 +45,13 @@ struct RayState {
 	uint iters = 0u;
 	bool keep = true;
 };
+
+// glm::abs (x >= 0 ? x : -x) as a sign-bit clear, which the compiler keeps branch-free: the same
+// value but for a NaN's sign, which no result here depends on (its every use compares it or
+// carries the NaN on).
+inline float absOf(float x) {
+	return std::fabs(x);
+}
 
 inline float saturate(float v) {
 	return glm::clamp(v, 0.0f, 1.0f);
@@ -98,7 +107,7 @@ inline void addCrossing(Ray& ray, float r, float side, bool keep) {
 		}
 	}
 
-	ray.wgt = glm::max(ray.wgt, saturate(1.0f - glm::abs(r) * 2.0f));
+	ray.wgt = glm::max(ray.wgt, saturate(1.0f - absOf(r) * 2.0f));
 }
 
 // The discriminant of y(t) = a t^2 - 2 b t + c, over 4.
@@ -154,6 +163,20 @@ inline Across across(float p1, float p2, float p3) {
 	return {calcRootCode(p1, p2, p3), p1 - p2 * 2.0f + p3, p1 - p2, p1};
 }
 
+// The largest of a curve's coordinates along a ray (relative to the sample).
+inline float alongMax(float p1, float p2, float p3) {
+	return glm::max(glm::max(p1, p2), p3);
+}
+
+// (min, max) of p1, p2, p3, given their max `hi` (alongMax()), or with `back` of -p1, -p2, -p3:
+// found on the values as given, as glm::min of negations is the negated glm::max ((b > a) ? -b :
+// -a either way, NaN included).
+inline vec2 extent(float p1, float p2, float p3, float hi, bool back) {
+	const float lo = glm::min(glm::min(p1, p2), p3);
+
+	return back ? vec2(-hi, -lo) : vec2(lo, hi);
+}
+
 // The positions, in pixels along the ray, of the roots t: p1, p2, p3 are the control
 // coordinates along it, relative to the sample.
 inline vec2 alongRay(vec2 t, float p1, float p2, float p3, float ppu) {
@@ -165,61 +188,66 @@ inline vec2 alongRay(vec2 t, float p1, float p2, float p3, float ppu) {
 
 // Adds one curve's crossings to a ray: q across it, p1, p2, p3 along it; the crossing at root t1
 // changes the winding by `side`, at t2 by -side. `roots(t)` is solveRoots() on q, or the roots a
-// row of samples solved once; a curve past the pixel needs none.
+// row of samples solved once; a curve past the pixel needs none. `extent`: (min, max) of p1, p2, p3.
 template <class Roots>
-inline void addCurve(Ray& ray, const Across& q, float p1, float p2, float p3, float ppu, float side, bool keep, Roots roots) {
+inline void addCurve(Ray& ray, const Across& q, float p1, float p2, float p3, vec2 extent, float ppu, float side, bool keep, Roots roots) {
 	if(q.code == 0u) return;
 
-	vec2 r = vec2(1.0f);
+	// Its crossings at r along the ray, as `code` marks them.
+	const auto add = [&](vec2 r) {
+		if((q.code & 1u) != 0u) addCrossing(ray, r.x, side, keep);
+		if(q.code > 1u) addCrossing(ray, r.y, -side, keep);
+	};
 
-	if(pastPixel(glm::min(glm::min(p1, p2), p3), glm::max(glm::max(p1, p2), p3), ppu)) {
-		if(!crossesRay(q.code, discriminant(q.a, q.b, q.c))) return;
+	// Past the pixel: at a constant r, which the compiler folds into addCrossing.
+	if(pastPixel(extent.x, extent.y, ppu)) {
+		if(crossesRay(q.code, discriminant(q.a, q.b, q.c))) add(vec2(1.0f));
+
+		return;
 	}
 
-	else {
-		vec2 t;
+	vec2 t;
 
-		if(!roots(t)) return;
-
-		r = alongRay(t, p1, p2, p3, ppu);
-	}
-
-	if((q.code & 1u) != 0u) addCrossing(ray, r.x, side, keep);
-	if(q.code > 1u) addCrossing(ray, r.y, -side, keep);
+	if(roots(t)) add(alongRay(t, p1, p2, p3, ppu));
 }
 
 // Adds one curve to the horizontal ray (toward +x, or with `back` toward -x): q across it, x1,
-// x2, x3 along it (relative to the sample), roots as for addCurve(). The ray toward -x is the one
+// x2, x3 along it (relative to the sample), hi their alongMax() (a banded walk has it from its
+// stop test), roots as for addCurve(). The ray toward -x is the one
 // toward +x of the mirrored outline: positions and winding changes negate (exactly; the shader
 // negates the solved positions, which gives the same bits).
 template <class Roots>
-inline void addHorizontal(RayState& s, const Across& q, float x1, float x2, float x3, float ppu, bool back, Roots roots) {
-	if(back) addCurve(s.x, q, -x1, -x2, -x3, ppu, -1.0f, s.keep, roots);
+inline void addHorizontal(RayState& s, const Across& q, float x1, float x2, float x3, float hi, float ppu, bool back, Roots roots) {
+	const vec2 e = extent(x1, x2, x3, hi, back);
 
-	else addCurve(s.x, q, x1, x2, x3, ppu, 1.0f, s.keep, roots);
+	if(back) addCurve(s.x, q, -x1, -x2, -x3, e, ppu, -1.0f, s.keep, roots);
+
+	else addCurve(s.x, q, x1, x2, x3, e, ppu, 1.0f, s.keep, roots);
 }
 
 // Adds one curve to the horizontal ray of a sample at the origin: p12 = (p1, p2), p3, all
 // relative to the sample, in local units; ppu = pixels per local unit along x.
-inline void addHorizontal(RayState& s, vec4 p12, vec2 p3, float ppu, bool back) {
+inline void addHorizontal(RayState& s, vec4 p12, vec2 p3, float hi, float ppu, bool back) {
 	const Across q = across(p12.y, p12.w, p3.y);
 
-	addHorizontal(s, q, p12.x, p12.z, p3.x, ppu, back, [&](vec2& t) { return solveRoots(q.a, q.b, q.c, q.code, t); });
+	addHorizontal(s, q, p12.x, p12.z, p3.x, hi, ppu, back, [&](vec2& t) { return solveRoots(q.a, q.b, q.c, q.code, t); });
 }
 
 // The vertical ray (toward +y, or -y): the same with the axes swapped and the opposite sign, so
 // both rays agree on the winding's sign.
 template <class Roots>
-inline void addVertical(RayState& s, const Across& q, float y1, float y2, float y3, float ppu, bool back, Roots roots) {
-	if(back) addCurve(s.y, q, -y1, -y2, -y3, ppu, 1.0f, s.keep, roots);
+inline void addVertical(RayState& s, const Across& q, float y1, float y2, float y3, float hi, float ppu, bool back, Roots roots) {
+	const vec2 e = extent(y1, y2, y3, hi, back);
 
-	else addCurve(s.y, q, y1, y2, y3, ppu, -1.0f, s.keep, roots);
+	if(back) addCurve(s.y, q, -y1, -y2, -y3, e, ppu, 1.0f, s.keep, roots);
+
+	else addCurve(s.y, q, y1, y2, y3, e, ppu, -1.0f, s.keep, roots);
 }
 
-inline void addVertical(RayState& s, vec4 p12, vec2 p3, float ppu, bool back) {
+inline void addVertical(RayState& s, vec4 p12, vec2 p3, float hi, float ppu, bool back) {
 	const Across q = across(p12.x, p12.z, p3.x);
 
-	addVertical(s, q, p12.y, p12.w, p3.y, ppu, back, [&](vec2& t) { return solveRoots(q.a, q.b, q.c, q.code, t); });
+	addVertical(s, q, p12.y, p12.w, p3.y, hi, ppu, back, [&](vec2& t) { return solveRoots(q.a, q.b, q.c, q.code, t); });
 }
 
 // True when a curve (relative to the sample) lies entirely more than half a pixel behind the
@@ -239,7 +267,7 @@ inline bool aheadOfRay(float maxAlong, float span, float ppu) {
 // Whether a winding number (a whole number) is inside under the fill rule: 1 or 0; a filtered
 // winding in [-1, 1] (crossings not kept) is its own coverage under both rules.
 inline float filled(float winding, bool evenOdd) {
-	return evenOdd ? glm::mod(glm::abs(winding), 2.0f) : glm::min(glm::abs(winding), 1.0f);
+	return evenOdd ? glm::mod(absOf(winding), 2.0f) : glm::min(absOf(winding), 1.0f);
 }
 
 // Orders two kept crossings by descending position.
