@@ -8,8 +8,10 @@
 #include <string_view>
 
 #include <osg/ComputeBoundsVisitor>
+#include <osg/Geode>
 #include <osg/Image>
 #include <osgSlug/HeadlessRenderer.hpp>
+#include <osgSlug/SSBOShapeDrawable.hpp>
 #include <osgViewer/Viewer>
 #include <slughorn/composite_render.hpp>
 
@@ -183,6 +185,22 @@ void present(osg::Node* scene, const ViewOptions& options, const DemoArgs& args)
 		osgSlug::writePNG(*renderer.render(1, frame * args.frameSeconds), path);
 		std::printf("wrote %s (%dx%d)\n", path.c_str(), options.width, options.height);
 	}
+}
+
+osg::ref_ptr<osg::Node> compositeScene(osgSlug::Atlas& atlas, const slughorn::CompositeShape& composite) {
+	atlas.build();
+	atlas.packTextures();
+
+	osg::ref_ptr<osgSlug::SSBOShapeDrawable> drawable = new osgSlug::SSBOShapeDrawable(&atlas, composite);
+
+	drawable->compile();
+
+	osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+
+	geode->addDrawable(drawable.get());
+	geode->setStateSet(atlas.createDefaultStateSet());
+
+	return geode;
 }
 
 slughorn::CompositeShape placed(const slughorn::CompositeShape& composite, slughorn::slug_t x, slughorn::slug_t y, slughorn::slug_t scale) {

@@ -11,6 +11,7 @@
 
 #include <osg/Node>
 #include <osg/Vec4>
+#include <osgSlug/Atlas.hpp>
 #include <slughorn/atlas.hpp>
 #include <slughorn/composite_shape.hpp>
 
@@ -55,6 +56,10 @@ void present(osg::Node* scene, const ViewOptions& options, const DemoArgs& args)
 // `composite` scaled by `scale` about the origin, then moved to (x, y): how a demo lays out
 // composites that were authored at the origin (glyphs, emoji) in one scene.
 slughorn::CompositeShape placed(const slughorn::CompositeShape& composite, slughorn::slug_t x, slughorn::slug_t y, slughorn::slug_t scale);
+
+// The scene of one composite: `atlas` built and packed, one SSBO drawable of `composite` compiled
+// under the atlas' default state (osgslug-simple spells these steps out).
+osg::ref_ptr<osg::Node> compositeScene(osgSlug::Atlas& atlas, const slughorn::CompositeShape& composite);
 
 // One composite of the scene as the CPU renderer draws it: its atlas and its layers, placed in
 // the scene's own coordinates (no transform above the drawable).

@@ -8,8 +8,6 @@
 #include <numbers>
 #include <string>
 
-#include <osg/Geode>
-#include <osgSlug/SSBOShapeDrawable.hpp>
 #include <slughorn/canvas.hpp>
 #include <slughorn/freetype.hpp>
 
@@ -93,25 +91,15 @@ int main(int argc, char** argv) {
 
 		const slughorn::CompositeShape card = canvas.finalize("card");
 
-		atlas->build();
-		atlas->packTextures();
-
-		osg::ref_ptr<osgSlug::SSBOShapeDrawable> drawable = new osgSlug::SSBOShapeDrawable(atlas.get(), card);
-
-		drawable->compile();
-
-		osg::ref_ptr<osg::Geode> geode = new osg::Geode;
-
-		geode->addDrawable(drawable.get());
-		geode->setStateSet(atlas->createDefaultStateSet());
+		const osg::ref_ptr<osg::Node> scene = example::compositeScene(*atlas, card);
 
 		example::ViewOptions view;
 
 		view.width = args->size;
 		view.height = args->size * 7 / 10;
-		example::present(geode.get(), view, *args);
+		example::present(scene.get(), view, *args);
 
-		if(!args->cpuOut.empty()) example::writeCpuPNG(geode.get(), view, {{atlas.get(), &card}}, args->cpuOut);
+		if(!args->cpuOut.empty()) example::writeCpuPNG(scene.get(), view, {{atlas.get(), &card}}, args->cpuOut);
 		std::printf("%zu layers, %zu gradients\n", card.layers.size(), atlas->gradients().size());
 	} catch(const std::exception& e) {
 		std::fprintf(stderr, "osgslug-canvas: %s\n", e.what());

@@ -8,8 +8,7 @@
 #include <cstdio>
 #include <numbers>
 
-#include <osg/Geode>
-#include <osgSlug/SSBOShapeDrawable.hpp>
+#include <osgSlug/ShapeDrawable.hpp>
 #include <slughorn/canvas.hpp>
 
 #include "headless_view.hpp"
@@ -64,22 +63,12 @@ int main(int argc, char** argv) {
 		clock.layer(hand.key).effectId = osgSlug::ShapeDrawable::EFFECT_SPIN;
 		clock.layer(hand.key).effectParam = HAND_SPEED;
 
-		atlas->build();
-		atlas->packTextures();
-
-		osg::ref_ptr<osgSlug::SSBOShapeDrawable> drawable = new osgSlug::SSBOShapeDrawable(atlas.get(), clock);
-
-		drawable->compile();
-
-		osg::ref_ptr<osg::Geode> geode = new osg::Geode;
-
-		geode->addDrawable(drawable.get());
-		geode->setStateSet(atlas->createDefaultStateSet());
+		const osg::ref_ptr<osg::Node> scene = example::compositeScene(*atlas, clock);
 
 		example::ViewOptions view;
 
 		view.width = view.height = args->size;
-		example::present(geode.get(), view, *args);
+		example::present(scene.get(), view, *args);
 	} catch(const std::exception& e) {
 		std::fprintf(stderr, "osgslug-clock: %s\n", e.what());
 

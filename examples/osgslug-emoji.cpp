@@ -7,8 +7,6 @@
 #include <map>
 #include <vector>
 
-#include <osg/Geode>
-#include <osgSlug/SSBOShapeDrawable.hpp>
 #include <slughorn/freetype_color.hpp>
 
 #include "headless_view.hpp"
@@ -46,25 +44,15 @@ int main(int argc, char** argv) {
 			cell++;
 		}
 
-		atlas->build();
-		atlas->packTextures();
-
-		osg::ref_ptr<osgSlug::SSBOShapeDrawable> drawable = new osgSlug::SSBOShapeDrawable(atlas.get(), grid);
-
-		drawable->compile();
-
-		osg::ref_ptr<osg::Geode> geode = new osg::Geode;
-
-		geode->addDrawable(drawable.get());
-		geode->setStateSet(atlas->createDefaultStateSet());
+		const osg::ref_ptr<osg::Node> scene = example::compositeScene(*atlas, grid);
 
 		example::ViewOptions view;
 
 		view.width = args->size;
 		view.height = args->size * 3 / 4;
-		example::present(geode.get(), view, *args);
+		example::present(scene.get(), view, *args);
 
-		if(!args->cpuOut.empty()) example::writeCpuPNG(geode.get(), view, {{atlas.get(), &grid}}, args->cpuOut);
+		if(!args->cpuOut.empty()) example::writeCpuPNG(scene.get(), view, {{atlas.get(), &grid}}, args->cpuOut);
 		std::printf("%zu color glyphs, %zu layers, %zu gradients\n", glyphs.size(), grid.layers.size(), atlas->gradients().size());
 	} catch(const std::exception& e) {
 		std::fprintf(stderr, "osgslug-emoji: %s\n", e.what());

@@ -4,8 +4,6 @@
 // osg::Geometry wrapper's fields are not written; the StateSet is (its program is replaced by the
 // library's own when the drawable compiles).
 
-#include <exception>
-
 #include <osg/Notify>
 #include <osgDB/InputStream>
 #include <osgDB/ObjectWrapper>
@@ -14,6 +12,7 @@
 #include <osgSlug/GL3ShapeDrawable.hpp>
 #include <osgSlug/SSBOShapeDrawable.hpp>
 
+#include "CompileOnRead.hpp"
 #include "StreamValues.hpp"
 
 namespace {
@@ -75,14 +74,7 @@ bool readCompiled(osgDB::InputStream& is, osgSlug::ShapeDrawable& drawable) {
 		return true;
 	}
 
-	try {
-		drawable.compile();
-	} catch(const std::exception& error) {
-		is.throwException(std::string(drawable.className()) + " '" + drawable.getName() + "' in a scene file: " + error.what());
-		return false;
-	}
-
-	return true;
+	return osgSlug::serializers::compileOnRead(is, drawable);
 }
 
 } // namespace

@@ -6,7 +6,6 @@
 // nearest saved position, with a warning.
 
 #include <bit>
-#include <exception>
 #include <string>
 #include <cstdint>
 #include <limits>
@@ -22,6 +21,7 @@
 #include <osgDB/Serializer>
 #include <osgSlug/SubdividedDrawable.hpp>
 
+#include "CompileOnRead.hpp"
 #include "StreamValues.hpp"
 
 namespace {
@@ -90,18 +90,8 @@ osgSlug::PositionCallback savedMesh(std::vector<MeshPoint> points, const std::st
 }
 
 // Compiles a drawable that was compiled again, after a change of its mesh.
-template<class Drawable>
-bool recompile(osgDB::InputStream& is, Drawable& drawable) {
-	if(!drawable.isCompiled()) return true;
-
-	try {
-		drawable.compile();
-	} catch(const std::exception& error) {
-		is.throwException(std::string(drawable.className()) + " '" + drawable.getName() + "' in a scene file: " + error.what());
-		return false;
-	}
-
-	return true;
+bool recompile(osgDB::InputStream& is, osgSlug::ShapeDrawable& drawable) {
+	return !drawable.isCompiled() || osgSlug::serializers::compileOnRead(is, drawable);
 }
 
 template<class Drawable>

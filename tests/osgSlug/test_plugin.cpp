@@ -41,7 +41,7 @@ const std::string UPSTREAM_JSON = SLUGHORN_DATA_DIR "/slughorn1/dejavu-ascii.slu
 const std::string UPSTREAM_BINARY = SLUGHORN_DATA_DIR "/slughorn1/dejavu-ascii.slugb";
 
 // Every option supportedOptions() lists, as it lists them.
-const std::vector<const char*> PLUGIN_OPTIONS = {"composite=<key>", "text=<utf8>", "path=auto|ssbo|gl3", "grid=<columns>", "size=<units>", "color=<color>",
+const std::vector<const char*> PLUGIN_OPTIONS = {"composite=<key>", "text=<utf8>", "path=auto|ssbo|gl3", "grid=<columns>", "size=<units>", "ppem=<pixels>", "color=<color>",
 	"background=<color>", "textmode=on|off", "debug=<0..6>", "upright=on|off", "format=slug|slugb"};
 
 // What the plugin's scene turns the atlas's z = 0 plane into: the x-z plane (osgviewer's home view).
