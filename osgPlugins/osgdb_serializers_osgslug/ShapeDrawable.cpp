@@ -93,10 +93,14 @@ REGISTER_OBJECT_WRAPPER(osgSlug_ShapeDrawable, new osgSlug::ShapeDrawable, osgSl
 // Each wrapper in a namespace of its own: the macro declares MyClass where it stands.
 namespace ssbo {
 REGISTER_OBJECT_WRAPPER(osgSlug_SSBOShapeDrawable, new osgSlug::SSBOShapeDrawable, osgSlug::SSBOShapeDrawable,
-	"osg::Object osg::Node osg::Drawable osgSlug::ShapeDrawable osgSlug::SSBOShapeDrawable") {}
+	"osg::Object osg::Node osg::Drawable osgSlug::ShapeDrawable osgSlug::SSBOShapeDrawable") {
+	(void)wrapper;
+}
 } // namespace ssbo
 
 namespace gl3 {
 REGISTER_OBJECT_WRAPPER(osgSlug_GL3ShapeDrawable, new osgSlug::GL3ShapeDrawable, osgSlug::GL3ShapeDrawable,
-	"osg::Object osg::Node osg::Drawable osgSlug::ShapeDrawable osgSlug::GL3ShapeDrawable") {}
+	"osg::Object osg::Node osg::Drawable osgSlug::ShapeDrawable osgSlug::GL3ShapeDrawable") {
+	(void)wrapper;
+}
 } // namespace gl3

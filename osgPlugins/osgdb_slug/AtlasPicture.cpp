@@ -55,7 +55,7 @@ osg::ref_ptr<osg::Image> atlasPicture(const slughorn::Atlas& atlas, const Plugin
 
 	for(uint32_t row = 0; row < frame.height; row++) {
 		// osg::Image rows go up from the bottom.
-		unsigned char* out = image->data(0, int(frame.height - 1 - row));
+		unsigned char* out = image->data(0, frame.height - 1 - row);
 
 		for(uint32_t col = 0; col < frame.width; col++, out += 4) {
 			slughorn::Color c = grid.at(row, col);

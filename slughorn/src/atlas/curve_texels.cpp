@@ -48,7 +48,7 @@ void appendCurveTexels(const Curves& localCurves, uint32_t runs, std::vector<uin
 
 		if(i > 0 && !continues(curves[i - 1], c)) put(curves[i - 1].x3, curves[i - 1].y3, 0, 0);
 
-		if(curveTexel) (*curveTexel)[i] = static_cast<uint32_t>((out - first) / CURVE_TEXEL_BYTES);
+		if(curveTexel) (*curveTexel)[i] = static_cast<uint32_t>(static_cast<std::size_t>(out - first) / CURVE_TEXEL_BYTES);
 
 		put(c.x1, c.y1, c.x2, c.y2);
 	}
