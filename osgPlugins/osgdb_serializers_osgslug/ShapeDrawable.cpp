@@ -4,6 +4,9 @@
 // osg::Geometry wrapper's fields are not written; the StateSet is (its program is replaced by the
 // library's own when the drawable compiles).
 
+#include <exception>
+#include <string>
+
 #include <osg/Notify>
 #include <osgDB/InputStream>
 #include <osgDB/ObjectWrapper>
@@ -12,7 +15,7 @@
 #include <osgSlug/GL3ShapeDrawable.hpp>
 #include <osgSlug/SSBOShapeDrawable.hpp>
 
-#include "CompileOnRead.hpp"
+#include "ShapeDrawableFields.hpp"
 #include "StreamValues.hpp"
 
 namespace {
@@ -74,20 +77,40 @@ bool readCompiled(osgDB::InputStream& is, osgSlug::ShapeDrawable& drawable) {
 		return true;
 	}
 
-	return osgSlug::serializers::compileOnRead(is, drawable);
+	try {
+		drawable.compile();
+	} catch(const std::exception& error) {
+		is.throwException(std::string(drawable.className()) + " '" + drawable.getName() + "' in a scene file: " + error.what());
+		return false;
+	}
+
+	return true;
 }
 
 } // namespace
 
+void osgSlug::serializers::addShapeDrawableFields(osgDB::ObjectWrapper* wrapper, const std::function<void(osgDB::ObjectWrapper*)>& extra) {
+	using osgSlug::ShapeDrawable;
+	using Fields = osgDB::UserSerializer<ShapeDrawable>;
+	using DrawPathField = osgDB::EnumSerializer<ShapeDrawable, ShapeDrawable::DrawPath, void>;
+
+	wrapper->addSerializer(new Fields("Atlas", &checkAtlas, &readAtlas, &writeAtlas), osgDB::BaseSerializer::RW_USER);
+	wrapper->addSerializer(new Fields("Composite", &::checkComposite, &::readComposite, &::writeComposite), osgDB::BaseSerializer::RW_USER);
+
+	osg::ref_ptr<DrawPathField> drawPath = new DrawPathField("DrawPath", ShapeDrawable::SSBO, &ShapeDrawable::getDrawPath, &ShapeDrawable::setDrawPath);
+
+	drawPath->add("SSBO", ShapeDrawable::SSBO);
+	drawPath->add("GL3", ShapeDrawable::GL3);
+	wrapper->addSerializer(drawPath.get(), osgDB::BaseSerializer::RW_ENUM);
+
+	if(extra) extra(wrapper);
+
+	wrapper->addSerializer(new Fields("Compiled", &checkCompiled, &readCompiled, &writeCompiled), osgDB::BaseSerializer::RW_USER);
+}
+
 REGISTER_OBJECT_WRAPPER(osgSlug_ShapeDrawable, new osgSlug::ShapeDrawable, osgSlug::ShapeDrawable,
 	"osg::Object osg::Node osg::Drawable osgSlug::ShapeDrawable") {
-	ADD_USER_SERIALIZER(Atlas);
-	ADD_USER_SERIALIZER(Composite);
-	BEGIN_ENUM_SERIALIZER(DrawPath, SSBO);
-	ADD_ENUM_VALUE(SSBO);
-	ADD_ENUM_VALUE(GL3);
-	END_ENUM_SERIALIZER();
-	ADD_USER_SERIALIZER(Compiled);
+	osgSlug::serializers::addShapeDrawableFields(wrapper);
 }
 
 // Each wrapper in a namespace of its own: the macro declares MyClass where it stands.

@@ -1,9 +1,10 @@
-// The subdivided drawables in scene files: the ShapeDrawable fields, the mesh steps, and the
-// displaced mesh. A PositionCallback is code, which a file cannot hold: what is written is every
-// position the callback gave while the drawable compiled ((u, v) and the point), and what is read
-// back is a callback that gives those positions again, so the saved layers draw the same mesh.
-// A (u, v) the saved drawable never asked for (its layers changed after the read) takes the
-// nearest saved position, with a warning.
+// The subdivided drawables in scene files: the ShapeDrawable fields with the mesh steps and the
+// displaced mesh before `Compiled`, so that a drawable read compiles once, over its mesh. A
+// PositionCallback is code, which a file cannot hold: what is written is every position the
+// callback gave while the drawable compiled ((u, v) and the point), and what is read back is a
+// callback that gives those positions again, so the saved layers draw the same mesh. A (u, v) the
+// saved drawable never asked for (its layers changed after the read) takes the nearest saved
+// position, with a warning.
 
 #include <bit>
 #include <string>
@@ -21,7 +22,7 @@
 #include <osgDB/Serializer>
 #include <osgSlug/SubdividedDrawable.hpp>
 
-#include "CompileOnRead.hpp"
+#include "ShapeDrawableFields.hpp"
 #include "StreamValues.hpp"
 
 namespace {
@@ -89,11 +90,6 @@ osgSlug::PositionCallback savedMesh(std::vector<MeshPoint> points, const std::st
 	};
 }
 
-// Compiles a drawable that was compiled again, after a change of its mesh.
-bool recompile(osgDB::InputStream& is, osgSlug::ShapeDrawable& drawable) {
-	return !drawable.isCompiled() || osgSlug::serializers::compileOnRead(is, drawable);
-}
-
 template<class Drawable>
 bool checkSteps(const Drawable&) {
 	return true;
@@ -123,7 +119,7 @@ bool readSteps(osgDB::InputStream& is, Drawable& drawable) {
 	drawable.setStepsU(u);
 	drawable.setStepsV(v);
 
-	return recompile(is, drawable);
+	return true;
 }
 
 template<class Drawable>
@@ -151,7 +147,6 @@ bool writeMesh(osgDB::OutputStream& os, const Drawable& drawable) {
 	return true;
 }
 
-// The mesh, then the drawable compiled again over it.
 template<class Drawable>
 bool readMesh(osgDB::InputStream& is, Drawable& drawable) {
 	unsigned int count = 0;
@@ -175,7 +170,7 @@ bool readMesh(osgDB::InputStream& is, Drawable& drawable) {
 
 	drawable.setPositionCallback(savedMesh(std::move(points), drawable.getName()));
 
-	return recompile(is, drawable);
+	return true;
 }
 
 } // namespace
@@ -183,16 +178,20 @@ bool readMesh(osgDB::InputStream& is, Drawable& drawable) {
 // Each wrapper in a namespace of its own: the macro declares MyClass where it stands.
 namespace ssbo {
 REGISTER_OBJECT_WRAPPER(osgSlug_SSBOSubdividedDrawable, new osgSlug::SSBOSubdividedDrawable, osgSlug::SSBOSubdividedDrawable,
-	"osg::Object osg::Node osg::Drawable osgSlug::ShapeDrawable osgSlug::SSBOSubdividedDrawable") {
-	ADD_USER_SERIALIZER(Steps);
-	ADD_USER_SERIALIZER(Mesh);
+	"osg::Object osg::Node osg::Drawable osgSlug::SSBOSubdividedDrawable") {
+	osgSlug::serializers::addShapeDrawableFields(wrapper, [](osgDB::ObjectWrapper* wrapper) {
+		ADD_USER_SERIALIZER(Steps);
+		ADD_USER_SERIALIZER(Mesh);
+	});
 }
 } // namespace ssbo
 
 namespace gl3 {
 REGISTER_OBJECT_WRAPPER(osgSlug_GL3SubdividedDrawable, new osgSlug::GL3SubdividedDrawable, osgSlug::GL3SubdividedDrawable,
-	"osg::Object osg::Node osg::Drawable osgSlug::ShapeDrawable osgSlug::GL3SubdividedDrawable") {
-	ADD_USER_SERIALIZER(Steps);
-	ADD_USER_SERIALIZER(Mesh);
+	"osg::Object osg::Node osg::Drawable osgSlug::GL3SubdividedDrawable") {
+	osgSlug::serializers::addShapeDrawableFields(wrapper, [](osgDB::ObjectWrapper* wrapper) {
+		ADD_USER_SERIALIZER(Steps);
+		ADD_USER_SERIALIZER(Mesh);
+	});
 }
 } // namespace gl3

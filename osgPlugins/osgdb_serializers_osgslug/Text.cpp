@@ -34,10 +34,14 @@ osg::ref_ptr<Font> openFont(const std::string& path, osgSlug::Atlas* atlas, uint
 	static std::mutex mutex;
 	static std::map<Id, osg::observer_ptr<Font>> fonts;
 	std::lock_guard<std::mutex> lock(mutex);
-	osg::observer_ptr<Font>& known = fonts[Id(atlas, path, keyOffset, face)];
 	osg::ref_ptr<Font> font;
 
-	if(known.lock(font)) return font;
+	if(const auto found = fonts.find(Id(atlas, path, keyOffset, face)); found != fonts.end() && found->second.lock(font)) return font;
+
+	// Fonts no scene holds any more leave the map.
+	std::erase_if(fonts, [](const auto& entry) { return !entry.second.valid(); });
+
+	osg::observer_ptr<Font>& known = fonts[Id(atlas, path, keyOffset, face)];
 
 	font = new Font(path, atlas, keyOffset, face);
 	known = font;

@@ -177,12 +177,7 @@ public:
 	ReadResult readObject(std::istream& in, const Options* options) const override { return readNode(in, options); }
 
 	ReadResult readNode(const std::string& file, const Options* options) const override {
-		if(!acceptsExtension(osgDB::getLowerCaseFileExtension(file))) return ReadResult::FILE_NOT_HANDLED;
-
-		std::string source;
-		const std::function<slughorn::Atlas()> read = atlasReader(file, options, source);
-
-		return read ? readScene(read, source, options) : ReadResult(ReadResult::FILE_NOT_FOUND);
+		return readNamed(file, options, &readScene);
 	}
 
 	ReadResult readNode(std::istream& in, const Options* options) const override {
@@ -190,12 +185,7 @@ public:
 	}
 
 	ReadResult readImage(const std::string& file, const Options* options) const override {
-		if(!acceptsExtension(osgDB::getLowerCaseFileExtension(file))) return ReadResult::FILE_NOT_HANDLED;
-
-		std::string source;
-		const std::function<slughorn::Atlas()> read = atlasReader(file, options, source);
-
-		return read ? readPicture(read, source, options) : ReadResult(ReadResult::FILE_NOT_FOUND);
+		return readNamed(file, options, &readPicture);
 	}
 
 	ReadResult readImage(std::istream& in, const Options* options) const override {
@@ -253,6 +243,18 @@ public:
 	}
 
 private:
+	using ReadAs = ReadResult (*)(const std::function<slughorn::Atlas()>&, const std::string&, const Options*);
+
+	// The atlas `file` names (atlasReader) read as `readAs` reads it.
+	ReadResult readNamed(const std::string& file, const Options* options, ReadAs readAs) const {
+		if(!acceptsExtension(osgDB::getLowerCaseFileExtension(file))) return ReadResult::FILE_NOT_HANDLED;
+
+		std::string source;
+		const std::function<slughorn::Atlas()> read = atlasReader(file, options, source);
+
+		return read ? readAs(read, source, options) : ReadResult(ReadResult::FILE_NOT_FOUND);
+	}
+
 	// What reads the atlas `file` names, and its name for messages: the atlas file on osgDB's data
 	// path, or, as a pseudo-loader, for "<font file>.slug" or ".slugb" with no such file, an atlas
 	// of that font's printable ASCII (or of the glyphs of text=) built when read; the font is found
