@@ -36,6 +36,7 @@ set(SLUGHORN_SERIAL_SOURCES
   src/serial/atlas_writer.cpp
   src/serial/base64.cpp
   src/serial/container.cpp
+  src/serial/content_digest.cpp
   src/serial/curve_runs.cpp
   src/serial/curve_texture.cpp
   src/serial/field.cpp

@@ -84,6 +84,38 @@ void expectSameCurveBits(const Atlas& a, const Atlas& b) {
 	}
 }
 
+// The parts restore() takes, as `atlas` holds them.
+Atlas::BuiltParts partsOf(const Atlas& atlas) {
+	Atlas::BuiltParts parts;
+
+	parts.width = atlas.width();
+	parts.shapes = atlas.shapes();
+	parts.gradients = atlas.gradients();
+	parts.textures = atlas.textures();
+	parts.stats = atlas.getPackingStats();
+
+	for(const Key& key : atlas.compositeKeys()) parts.composites.emplace_back(key, *atlas.getComposite(key));
+
+	return parts;
+}
+
+// `file` with its JSON chunk replaced by `json` (padded with spaces, lengths updated).
+std::string withJsonChunk(const std::string& file, std::string json) {
+	uint32_t oldLength = 0;
+
+	std::memcpy(&oldLength, file.data() + 12, 4);
+	json.resize((json.size() + 3) / 4 * 4, ' ');
+
+	std::string out = file.substr(0, 20) + json + file.substr(20 + oldLength);
+	const auto total = static_cast<uint32_t>(out.size());
+	const auto length = static_cast<uint32_t>(json.size());
+
+	std::memcpy(out.data() + 8, &total, 4);
+	std::memcpy(out.data() + 12, &length, 4);
+
+	return out;
+}
+
 Atlas::ShapeInfo given(Curves curves) {
 	Atlas::ShapeInfo info;
 
@@ -312,15 +344,7 @@ TEST(SerialBinary, TheCurveTextureIsRebuiltFromTheCurves) {
 	EXPECT_EQ(fromString(binary).getCurveTextureData(), atlas.getCurveTextureData());
 
 	// An atlas whose curve texture is not the documented packing of its curves cannot be written.
-	Atlas::BuiltParts parts;
-
-	parts.width = atlas.width();
-	parts.shapes = atlas.shapes();
-	parts.gradients = atlas.gradients();
-	parts.textures = atlas.textures();
-	parts.stats = atlas.getPackingStats();
-
-	for(const Key& key : atlas.compositeKeys()) parts.composites.emplace_back(key, *atlas.getComposite(key));
+	Atlas::BuiltParts parts = partsOf(atlas);
 
 	parts.textures.curveTexture.bytes[0] ^= 1;
 
@@ -328,4 +352,51 @@ TEST(SerialBinary, TheCurveTextureIsRebuiltFromTheCurves) {
 
 	EXPECT_THROW(toBinary(altered), std::logic_error);
 	EXPECT_THROW(toJSON(altered), std::logic_error);
+}
+
+// A .slugb file carries the digest of its width and bufferViews. A changed byte that every other
+// check accepts (a gradient ramp texel here) is refused by it; a file without one (written before
+// it existed) reads with every check; the cell tables of a file whose digest matches are trusted.
+TEST(SerialBinary, TheContentDigestCatchesChangedBytes) {
+	const Atlas atlas = test::featureAtlas();
+	const BinaryFile file(atlas);
+	const std::string digest = file.json.value("content_digest", "");
+
+	ASSERT_EQ(digest.size(), 16u);
+	EXPECT_EQ(digest.find_first_not_of("0123456789abcdef"), std::string::npos) << digest;
+	EXPECT_FALSE(contains(toJSON(atlas), "content_digest"));
+
+	const std::size_t ramp = file.offset("gradient_texture", 4 * 256 + 4 * 17);
+	const std::string changed = readError(file.with<uint8_t>(ramp, uint8_t(file.get<uint8_t>(ramp) ^ 0x40)));
+
+	EXPECT_TRUE(contains(changed, "content_digest: is '" + digest + "', but the file's width and bufferViews give '")) << changed;
+	EXPECT_TRUE(contains(changed, "': its bytes changed after it was written")) << changed;
+
+	nlohmann::json without = file.json;
+
+	without.erase("content_digest");
+
+	const std::string old = withJsonChunk(file.bytes, without.dump());
+	const Atlas read = fromString(old);
+
+	test::expectSameAtlas(atlas, read);
+	EXPECT_EQ(toBinary(read), file.bytes);
+
+	nlohmann::json number = file.json;
+
+	number["content_digest"] = 7;
+	EXPECT_TRUE(contains(readError(withJsonChunk(file.bytes, number.dump())), "content_digest: ")) << readError(withJsonChunk(file.bytes, number.dump()));
+
+	// What the digest lets a reader leave out: a cell table that contradicts its lists.
+	Atlas::BuiltParts parts = partsOf(atlas);
+	const Shape& ring = atlas.shapes()[1];
+	const std::size_t table = 8 * (std::size_t(ring.bandTexY) * atlas.width() + ring.bandTexX + 8 + 4);
+
+	ASSERT_TRUE(ring.bandCells);
+
+	for(std::size_t i = 0; i < 4; i++) parts.textures.bandTexture.bytes[table + i] = 0xFF;
+
+	EXPECT_THROW(Atlas::restore(parts), std::invalid_argument);
+	parts.checkCellTables = false;
+	EXPECT_NO_THROW(Atlas::restore(std::move(parts)));
 }

@@ -159,13 +159,17 @@ public:
 		std::vector<GradientInfo> gradients;
 		Textures textures;
 		PackingStats stats;
+		// Whether restore() checks each cell table against its band lists and curves (FORMAT.md,
+		// "Reading untrusted files"). Only a reader that has matched the parts' bytes with the
+		// digest their writer stored may clear it: the check is half of a .slugb read.
+		bool checkCellTables = true;
 	};
 
 	// A built, immutable atlas from its parts. Checks what the parts must agree on (width,
 	// texture sizes and formats, unique keys, shape indices, gradient rows, and per shape its
 	// frame, band parameters, positions inside the textures and band block: tables, headers,
-	// lists, curve references and cell table, as render::decode checks them) and throws
-	// std::invalid_argument saying which part is wrong.
+	// lists, curve references and, unless parts.checkCellTables is false, cell table, as
+	// render::decode checks them) and throws std::invalid_argument saying which part is wrong.
 	static Atlas restore(BuiltParts parts);
 
 	// `width` is the texture width in texels: a power of two in [16, MAX_TEXTURE_WIDTH],

@@ -605,7 +605,8 @@ Atlas Atlas::restore(BuiltParts parts) {
 			if(!isFinite(c)) fail(name() + " has a non-finite curve");
 
 		try {
-			const BandBlockLayout block = decodeBandBlock(shape, parts.textures.curveTexture, parts.textures.bandTexture);
+			const BandBlockLayout block = decodeBandBlock(shape, parts.textures.curveTexture, parts.textures.bandTexture,
+				parts.checkCellTables ? CellTables::Check : CellTables::Trust);
 
 			curveEnd = std::max(curveEnd, block.curveBase + block.curveTexels);
 			bandEnd = std::max(bandEnd, block.blockBase + block.texels);

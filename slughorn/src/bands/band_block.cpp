@@ -525,7 +525,8 @@ std::string textureProblem(const Atlas::TextureData& texture, Atlas::TextureForm
 	return {};
 }
 
-BandBlockLayout decodeBandBlock(const Shape& s, const Atlas::TextureData& curveTexture, const Atlas::TextureData& bandTexture) {
+BandBlockLayout decodeBandBlock(const Shape& s, const Atlas::TextureData& curveTexture, const Atlas::TextureData& bandTexture,
+	CellTables cellTables) {
 	checkFrame(s);
 	checkBandParameters(s);
 	checkPositions(s, curveTexture, bandTexture);
@@ -590,7 +591,7 @@ BandBlockLayout decodeBandBlock(const Shape& s, const Atlas::TextureData& curveT
 
 	out.texels = static_cast<uint32_t>(texels);
 
-	if(s.bandCells) CellTableCheck(s, block, out, x, y, curveTexture).run();
+	if(s.bandCells && cellTables == CellTables::Check) CellTableCheck(s, block, out, x, y, curveTexture).run();
 
 	return out;
 }

@@ -5,7 +5,7 @@
 // and so by the file readers. It checks, in one pass over the block, everything the renderers
 // and shaders rely on: the frame, the band parameters, the positions, the indirection tables,
 // every header and list (inside the texture and the block limit), every curve reference (inside
-// the curve texture) and the cell table against the lists.
+// the curve texture) and (unless told to trust it) the cell table against the lists.
 
 #include <cstddef>
 #include <cstdint>
@@ -51,8 +51,14 @@ struct BandBlockLayout {
 // height texels of bytes), naming it `name` ("band"); empty when nothing is.
 std::string textureProblem(const Atlas::TextureData& texture, Atlas::TextureFormat format, const char* name);
 
+// Whether decodeBandBlock checks a cell table against the band lists and curves (about half of
+// a .slugb read) or only that it lies inside the block and holds no unknown state: a table is
+// trusted only where its bytes are known to be the builder's (a file whose content digest matched).
+enum class CellTables { Check, Trust };
+
 // The layout of `shape`'s band block in textures that textureProblem() accepts. Throws
 // BandBlockError for the first field that disagrees with them.
-BandBlockLayout decodeBandBlock(const Shape& shape, const Atlas::TextureData& curveTexture, const Atlas::TextureData& bandTexture);
+BandBlockLayout decodeBandBlock(const Shape& shape, const Atlas::TextureData& curveTexture, const Atlas::TextureData& bandTexture,
+	CellTables cellTables = CellTables::Check);
 
 } // namespace slughorn

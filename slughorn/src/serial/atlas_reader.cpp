@@ -1,11 +1,12 @@
 // A document of this library's layout back into a built atlas (FORMAT.md, "Atlas files").
 // Every count, index and offset is checked before use; Atlas::restore() then checks what the
-// parts must agree on, down to every band list, curve reference and cell (its errors name the
-// shape's field).
+// parts must agree on, down to every band list, curve reference and (unless the file's content
+// digest vouches for them) cell (its errors name the shape's field).
 
 #include <stdexcept>
 
 #include "bands/band_block.hpp"
+#include "serial/content_digest.hpp"
 #include "serial/curve_runs.hpp"
 #include "serial/curve_texture.hpp"
 #include "serial/document.hpp"
@@ -169,6 +170,17 @@ Atlas::TextureData textureOf(const Document& document, const Field& index, const
 	return {view.width, view.height, type, std::vector<uint8_t>(view.bytes.begin(), view.bytes.end())};
 }
 
+// Atlas::restore(), its errors as ReadErrors naming the shape's field.
+Atlas restoreChecked(Atlas::BuiltParts parts, const std::string& source) {
+	try {
+		return Atlas::restore(std::move(parts));
+	} catch(const BandBlockError& error) {
+		throw ReadError(source, "shapes[" + std::to_string(error.shapeIndex()) + "]" + (error.field().empty() ? "" : "." + error.field()), error.problem());
+	} catch(const std::invalid_argument& error) {
+		throw ReadError(source, "", error.what());
+	}
+}
+
 } // namespace
 
 uint32_t viewIndex(const Document& document, const Field& indexField) {
@@ -259,13 +271,22 @@ Atlas decodeAtlas(const Document& document, const std::string& source) {
 	for(std::size_t i = 0; i < compositeCount; i++)
 		parts.composites.emplace_back(composites.at(i)["key"].key(), compositeOf(composites.at(i), gradientCount));
 
-	try {
-		return Atlas::restore(std::move(parts));
-	} catch(const BandBlockError& error) {
-		throw ReadError(source, "shapes[" + std::to_string(error.shapeIndex()) + "]" + (error.field().empty() ? "" : "." + error.field()), error.problem());
-	} catch(const std::invalid_argument& error) {
-		throw ReadError(source, "", error.what());
-	}
+	// A digest that matches vouches for the bytes the cell tables are checked against (a binary
+	// shape table included), so that check is left out. One that does not is refused, after the
+	// full checks had their chance to name the field that changed.
+	const bool digestStored = root.has(CONTENT_DIGEST_FIELD);
+	const std::string computed = digestStored ? digestText(contentDigest(parts.width, document.views)) : std::string();
+	const bool digestMatches = digestStored && root[CONTENT_DIGEST_FIELD].str() == computed;
+
+	parts.checkCellTables = !(digestMatches && !root["shapes"].json().is_array());
+
+	Atlas atlas = restoreChecked(std::move(parts), source);
+
+	if(digestStored && !digestMatches)
+		root[CONTENT_DIGEST_FIELD].fail("is '" + root[CONTENT_DIGEST_FIELD].str() + "', but the file's width and bufferViews give '" + computed +
+			"': its bytes changed after it was written");
+
+	return atlas;
 }
 
 } // namespace slughorn::serial::detail

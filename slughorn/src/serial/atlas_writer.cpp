@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "serial/content_digest.hpp"
 #include "serial/curve_runs.hpp"
 #include "serial/curve_texture.hpp"
 #include "serial/document.hpp"
@@ -155,6 +156,8 @@ Encoded encodeAtlas(const Atlas& atlas, ShapeForm shapeForm) {
 	if(shapeForm == ShapeForm::Table) {
 		json["shapes"] = 3;
 		json["bufferViews"].push_back(builtView(encoded, encodeShapeTable(shapes), {{"format", SHAPE_TABLE_FORMAT}, {"count", shapes.size()}}));
+		// Every byte the band blocks are checked against is now in a view.
+		json[CONTENT_DIGEST_FIELD] = digestText(contentDigest(atlas.width(), encoded.views));
 	}
 
 	else {

@@ -18,6 +18,9 @@ inline constexpr const char* CURVE_RUNS_FORMAT = "CURVE_RUNS";
 // The binary shape table of .slugb files (serial/shape_table.hpp).
 inline constexpr const char* SHAPE_TABLE_FORMAT = "SHAPES";
 
+// The optional digest of a .slugb file's views (serial/content_digest.hpp).
+inline constexpr const char* CONTENT_DIGEST_FIELD = "content_digest";
+
 // asset.version of this library's layout; "1.0" is slughorn 1.x.
 inline constexpr const char* ASSET_VERSION = "2.0";
 inline constexpr const char* UPSTREAM_ASSET_VERSION = "1.0";
