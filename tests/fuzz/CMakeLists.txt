@@ -12,3 +12,11 @@ target_link_options(slughorn_fuzz_read PRIVATE -fsanitize=fuzzer)
 add_executable(slughorn_fuzz_text_layout fuzz_text_layout.cpp)
 target_link_libraries(slughorn_fuzz_text_layout PRIVATE slughorn $<BUILD_INTERFACE:slughorn_warnings>)
 target_link_options(slughorn_fuzz_text_layout PRIVATE -fsanitize=fuzzer)
+
+add_executable(slughorn_fuzz_font fuzz_font.cpp)
+target_link_libraries(slughorn_fuzz_font PRIVATE slughorn $<BUILD_INTERFACE:slughorn_warnings>)
+target_link_options(slughorn_fuzz_font PRIVATE -fsanitize=fuzzer)
+
+add_executable(slughorn_fuzz_canvas fuzz_canvas.cpp)
+target_link_libraries(slughorn_fuzz_canvas PRIVATE slughorn $<BUILD_INTERFACE:slughorn_warnings>)
+target_link_options(slughorn_fuzz_canvas PRIVATE -fsanitize=fuzzer)
