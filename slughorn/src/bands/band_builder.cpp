@@ -20,9 +20,10 @@ struct AxisView {
 };
 
 // A line along the other axis never crosses this axis's rays: y1 == y2 == y3 for horizontal
-// bands, x1 == x2 == x3 for vertical ones.
+// bands, x1 == x2 == x3 for vertical ones. Both comparisons always (& rather than &&): whether
+// a glyph's next curve is such a line is a coin toss the branch predictor loses.
 bool parallelToBands(const Curve& c, AxisView bandAxis) {
-	return bandAxis.p1(c) == bandAxis.p2(c) && bandAxis.p2(c) == bandAxis.p3(c);
+	return (bandAxis.p1(c) == bandAxis.p2(c)) & (bandAxis.p2(c) == bandAxis.p3(c));
 }
 
 // Clears `bands` for reuse (keeping the buffers) and sets its count.
@@ -181,7 +182,6 @@ void BandBuilder::fillLists(const Curves& curves, const AxisBands& bands, int ba
 
 	lists.begin.assign(bands.count + 1, 0);
 	lists.reach.resize(curveCount);
-	_order.clear();
 
 	_marginUpper.resize(bands.count);
 	_marginLower.resize(bands.count);
@@ -192,28 +192,41 @@ void BandBuilder::fillLists(const Curves& curves, const AxisBands& bands, int ba
 	}
 
 	const MarginEdges edges{bands.count, bands.lower.front(), bandsPerUnit(bands), _marginUpper.data(), _marginLower.data()};
-	uint32_t* counts = lists.begin.data() + 1;
+	// Each listed curve adds 1 to its bands' list lengths as a difference (+1 at its first band,
+	// -1 past its last), summed up below: no loop of data-dependent length per curve.
+	_lengthSteps.assign(bands.count + 1, 0);
+	_order.resize(curveCount);
+
+	int32_t* steps = _lengthSteps.data();
+	uint64_t* order = _order.data();
+	uint32_t listedCurves = 0;
+	uint32_t dropped = 0;
 
 	for(uint32_t i = 0; i < curveCount; i++) {
 		const auto [first, last] = overlappedBands(edges, along.lo(_extents[i]), along.hi(_extents[i]));
+		const uint32_t reached = first <= last ? last - first + 1 : 0;
+		const bool parallel = parallelToBands(curves[i], along);
+		// Written whether or not the curve is listed; only a listed one moves on.
+		const uint32_t inList = reached > 0 && !parallel;
 
 		lists.reach[i] = {first, last};
-
-		if(first > last) continue;
-
-		if(parallelToBands(curves[i], along)) {
-			_bands.axisParallelDropped += last - first + 1;
-			continue;
-		}
-
-		for(uint32_t j = first; j <= last; j++) counts[j]++;
-
-		_order.push_back(listOrderKey(maxControl(curves[i], ray), i));
+		dropped += parallel ? reached : 0;
+		steps[std::min(first, bands.count)] += int32_t(inList);
+		steps[std::min(last + 1, bands.count)] -= int32_t(inList);
+		order[listedCurves] = listOrderKey(maxControl(curves[i], ray), i);
+		listedCurves += inList;
 	}
 
+	_bands.axisParallelDropped += dropped;
+	_order.resize(listedCurves);
 	std::sort(_order.begin(), _order.end());
 
-	for(uint32_t j = 0; j < bands.count; j++) lists.begin[j + 1] += lists.begin[j];
+	int32_t length = 0;
+
+	for(uint32_t j = 0; j < bands.count; j++) {
+		length += steps[j];
+		lists.begin[j + 1] = lists.begin[j] + uint32_t(length);
+	}
 
 	lists.curves.resize(lists.begin[bands.count]);
 	_cursor.assign(lists.begin.begin(), lists.begin.end() - 1);

@@ -84,9 +84,10 @@ private:
 	// Extents of the curves that can cross each axis's rays (the automatic count's input).
 	std::vector<AxisRange> _rangesX;
 	std::vector<AxisRange> _rangesY;
-	// fillLists() scratch: curves in list order (sort keys), band cursors, band edges with the
-	// overlap margin applied.
+	// fillLists() scratch: curves in list order (sort keys), the list lengths as differences from
+	// band to band, band cursors, band edges with the overlap margin applied.
 	std::vector<uint64_t> _order;
+	std::vector<int32_t> _lengthSteps;
 	std::vector<uint32_t> _cursor;
 	std::vector<double> _marginUpper;
 	std::vector<double> _marginLower;

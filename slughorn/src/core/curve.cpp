@@ -8,24 +8,19 @@ namespace slughorn {
 namespace {
 
 // Extent of one coordinate of a quadratic: the endpoints and, when the derivative vanishes
-// inside (0, 1), the extremum there.
+// inside (0, 1), the extremum there. Computed and then selected, not branched on: lines (zero
+// denominator: t is infinite or NaN, so not inside) and curves alternate unpredictably.
 void axisExtent(double p1, double p2, double p3, double& lo, double& hi) {
+	const double denominator = p1 - 2.0 * p2 + p3;
+	const double t = (p1 - p2) / denominator;
+	const bool inside = (t > 0.0) & (t < 1.0);
+	const double s = 1.0 - t;
+	const double value = s * s * p1 + 2.0 * s * t * p2 + t * t * p3;
+
 	lo = std::min(p1, p3);
 	hi = std::max(p1, p3);
-
-	const double denominator = p1 - 2.0 * p2 + p3;
-
-	if(denominator == 0.0) return;
-
-	const double t = (p1 - p2) / denominator;
-
-	if(t > 0.0 && t < 1.0) {
-		const double s = 1.0 - t;
-		const double value = s * s * p1 + 2.0 * s * t * p2 + t * t * p3;
-
-		lo = std::min(lo, value);
-		hi = std::max(hi, value);
-	}
+	lo = inside ? std::min(lo, value) : lo;
+	hi = inside ? std::max(hi, value) : hi;
 }
 
 } // namespace
