@@ -46,12 +46,12 @@ int32_t toFixed(double value) {
 	return static_cast<int32_t>(value * double(ONE));
 }
 
-// 1 when a fixed-point value lies within ESTIMATE_GUARD of an integer; branch-free (| rather
-// than ||) so that the candidate loop vectorizes.
+// 1 when a fixed-point value (>= 0) lies within ESTIMATE_GUARD of an integer: a fraction below
+// ESTIMATE_GUARD or above ONE - ESTIMATE_GUARD. Moved on by ESTIMATE_GUARD - 1 (mod ONE), those
+// are exactly the fractions below 2 ESTIMATE_GUARD - 1: one comparison, and no branch, so that
+// the candidate loop vectorizes.
 int32_t nearInteger(int32_t value) {
-	const int32_t fraction = value & (ONE - 1);
-
-	return int32_t(fraction < ESTIMATE_GUARD) | int32_t(fraction > ONE - ESTIMATE_GUARD);
+	return int32_t(((value + (ESTIMATE_GUARD - 1)) & (ONE - 1)) < 2 * ESTIMATE_GUARD - 1);
 }
 
 // Curve references of n uniform bands, counted against the boundary values that
