@@ -44,8 +44,35 @@ double parseNumber(const std::string& text, std::string_view option) {
 	return value;
 }
 
+Color parseColor(const std::string& text, std::string_view option) {
+	const std::string_view hex = std::string_view(text).substr(text.starts_with('#') ? 1 : 0);
+	const auto bad = [&]() { return UsageError(std::string(option) + " wants a color RRGGBB or RRGGBBAA, not '" + text + "'"); };
+
+	if(hex.size() != 6 && hex.size() != 8) throw bad();
+
+	slug_t channels[4] = {0, 0, 0, 1};
+
+	for(std::size_t c = 0; c < hex.size() / 2; c++) {
+		unsigned value = 0;
+		const char* first = hex.data() + 2 * c;
+		const auto [stop, error] = std::from_chars(first, first + 2, value, 16);
+
+		if(error != std::errc() || stop != first + 2) throw bad();
+
+		channels[c] = cv(value / 255.0);
+	}
+
+	return {channels[0], channels[1], channels[2], channels[3]};
+}
+
 bool isOption(const std::string& arg) {
 	return arg.size() > 1 && arg[0] == '-';
+}
+
+void rejectOption(const std::string& arg) {
+	if(arg == "-h" || arg == "--help") throw HelpRequested();
+
+	throw UsageError("unknown option '" + arg + "'");
 }
 
 void expectPositional(const std::vector<std::string>& positional, std::size_t min, std::size_t max, std::string_view expected) {

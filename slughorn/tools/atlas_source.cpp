@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <iostream>
+#include <map>
 #include <stdexcept>
 #include <string_view>
 
@@ -25,7 +26,7 @@ bool isAtlasPath(const std::string& path) {
 	return endsWithNoCase(path, ".slug") || endsWithNoCase(path, ".slugb");
 }
 
-Atlas openAtlas(const std::string& path, const std::optional<Key>& glyph) {
+Atlas openAtlas(const std::string& path, const std::optional<Key>& glyph, GlyphForm form) {
 	if(isAtlasPath(path)) return serial::read(path);
 
 	if(!glyph) throw std::runtime_error("'" + path + "' is not an atlas file (.slug or .slugb)");
@@ -38,9 +39,12 @@ Atlas openAtlas(const std::string& path, const std::optional<Key>& glyph) {
 		if(level >= freetype::LOG_WARN) std::cerr << "warning: " << message << "\n";
 	};
 
-	freetype::loadFontGlyphs(path, {glyph->codepoint()}, atlas, config);
+	std::map<uint32_t, CompositeShape> colored;
 
-	if(!atlas.getShape(*glyph)) throw std::runtime_error("font '" + path + "' has no glyph for " + glyph->str());
+	if(form == GlyphForm::Outline || freetype::loadEmojiFont(path, {glyph->codepoint()}, atlas, colored, config) == 0)
+		freetype::loadFontGlyphs(path, {glyph->codepoint()}, atlas, config);
+
+	if(!atlas.getShape(*glyph) && !atlas.getComposite(*glyph)) throw std::runtime_error("font '" + path + "' has no glyph for " + glyph->str());
 
 	atlas.build();
 

@@ -11,7 +11,7 @@ namespace slughorn::cli {
 
 int runConvert(const std::vector<std::string>& args) {
 	for(const std::string& arg : args)
-		if(isOption(arg)) throw UsageError("unknown option '" + arg + "'");
+		if(isOption(arg)) rejectOption(arg);
 
 	expectPositional(args, 2, 2, "<in> <out.slug|out.slugb>");
 

@@ -1,15 +1,14 @@
 #include "font_command.hpp"
 
-#include <unistd.h>
-
 #include <iostream>
-#include <memory>
 #include <optional>
 #include <stdexcept>
 
 #include "arguments.hpp"
 #include "atlas_source.hpp"
+#include "font_face.hpp"
 #include "key_argument.hpp"
+#include "progress.hpp"
 #include "slughorn/freetype.hpp"
 #include "slughorn/harfbuzz.hpp"
 #include "slughorn/key_text.hpp"
@@ -23,7 +22,6 @@ namespace {
 
 constexpr uint32_t FIRST_PRINTABLE = 0x20;
 constexpr uint32_t LAST_PRINTABLE = 0x7E;
-constexpr int PROGRESS_WIDTH = 40;
 
 struct FontOptions {
 	std::string font;
@@ -33,7 +31,7 @@ struct FontOptions {
 	std::optional<std::string> append; // the atlas file that the glyphs are added to
 	std::optional<uint32_t> maxRows;
 	bool all = false;
-	bool progress = false;
+	std::optional<bool> progress; // --progress / --quiet
 };
 
 std::vector<uint32_t> printableAscii() {
@@ -98,8 +96,8 @@ FontOptions parseOptions(const std::vector<std::string>& args) {
 		} else if(arg == "--all") {
 			options.all = true;
 			selections++;
-		} else if(arg == "--progress") options.progress = true;
-		else if(isOption(arg)) throw UsageError("unknown option '" + arg + "'");
+		} else if(progressOption(arg, options.progress)) {
+		} else if(isOption(arg)) rejectOption(arg);
 		else positional.push_back(arg);
 	}
 
@@ -116,22 +114,6 @@ FontOptions parseOptions(const std::vector<std::string>& args) {
 	if(!isAtlasPath(options.output)) throw UsageError("the output '" + options.output + "' must end in .slug or .slugb");
 
 	return options;
-}
-
-struct LibraryRelease {
-	void operator()(FT_Library library) const { FT_Done_FreeType(library); }
-};
-
-struct FaceRelease {
-	void operator()(FT_Face face) const { FT_Done_Face(face); }
-};
-
-// A one-line bar redrawn in place with '\r'.
-void drawProgress(std::size_t done, std::size_t total) {
-	const int filled = total ? static_cast<int>(PROGRESS_WIDTH * done / total) : PROGRESS_WIDTH;
-
-	std::cerr << "\r[" << std::string(std::size_t(filled), '#') << std::string(std::size_t(PROGRESS_WIDTH - filled), ' ') << "] "
-			  << done << "/" << total << " glyphs" << std::flush;
 }
 
 // The glyphs that laying each text out takes (ligatures, contextual forms, bidi), under the keys
@@ -154,20 +136,7 @@ std::vector<freetype::IndexedGlyph> textGlyphs(FT_Face face, const std::vector<s
 
 int runFont(const std::vector<std::string>& args) {
 	FontOptions options = parseOptions(args);
-	FT_Library rawLibrary = nullptr;
-
-	if(FT_Init_FreeType(&rawLibrary) != 0) throw std::runtime_error("cannot initialize FreeType");
-
-	const std::unique_ptr<FT_LibraryRec_, LibraryRelease> library(rawLibrary);
-	FT_Face rawFace = nullptr;
-
-	if(const FT_Error error = FT_New_Face(library.get(), options.font.c_str(), 0, &rawFace); error != 0) {
-		const char* text = FT_Error_String(error);
-
-		throw std::runtime_error("cannot open font '" + options.font + "': " + (text ? text : "FreeType error " + std::to_string(error)));
-	}
-
-	const std::unique_ptr<FT_FaceRec_, FaceRelease> face(rawFace);
+	const FontFace face(options.font);
 
 	if(options.all) {
 		FT_UInt glyphIndex = 0;
@@ -176,7 +145,7 @@ int runFont(const std::vector<std::string>& args) {
 			options.codepoints.push_back(static_cast<uint32_t>(cp));
 	}
 
-	const bool progress = options.progress || isatty(STDERR_FILENO);
+	Progress progress(options.progress);
 	// An appended file's shapes keep their texels; build() packs the new glyphs after them.
 	Atlas atlas = options.append ? serial::read(*options.append) : Atlas();
 	const std::size_t before = atlas.shapes().size();
@@ -191,10 +160,10 @@ int runFont(const std::vector<std::string>& args) {
 	for(uint32_t cp : options.codepoints) {
 		freetype::loadGlyph(face.get(), cp, atlas, config);
 
-		if(progress && (++done % step == 0 || done == options.codepoints.size())) drawProgress(done, options.codepoints.size());
+		if(++done % step == 0 || done == options.codepoints.size()) progress.count(done, options.codepoints.size(), "glyphs");
 	}
 
-	if(progress && !options.codepoints.empty()) std::cerr << "\n";
+	if(!options.texts.empty()) progress.stage("loading the glyphs of the text");
 
 	freetype::loadGlyphIndices(face.get(), textGlyphs(face.get(), options.texts), atlas, config);
 
@@ -203,11 +172,13 @@ int runFont(const std::vector<std::string>& args) {
 	try {
 		if(options.maxRows) atlas.setMaxTextureHeight(*options.maxRows);
 
+		progress.stage("building the atlas of " + std::to_string(atlas.shapes().size()) + " glyphs");
 		atlas.build();
 	} catch(const std::exception& error) {
 		throw std::runtime_error("cannot add the glyphs to '" + target + "': " + error.what());
 	}
 
+	progress.stage("writing " + options.output);
 	serial::write(atlas, options.output);
 
 	std::cout << options.output << ": " << atlas.shapes().size() << " glyphs";

@@ -3,14 +3,16 @@
 #include <string>
 #include <vector>
 
+#include "progress.hpp"
+
 namespace slughorn::cli {
 
 inline constexpr const char* FONT_SYNOPSIS =
 	"font <font> <out.slug|out.slugb> [--ascii | --range U+XXXX-U+YYYY | --chars STR | --all] [--text STR]... "
-	"[--max-rows N] [--progress]\n"
+	"[--max-rows N] [--progress | --quiet]\n"
 	"       slughorn font <font> --append <atlas> [out.slug|out.slugb] [selection] [--text STR]...";
 inline constexpr const char* FONT_HELP =
-	"usage: slughorn font <font> <out.slug|out.slugb> [selection] [--text STR]... [--max-rows N] [--progress]\n"
+	"usage: slughorn font <font> <out.slug|out.slugb> [selection] [--text STR]... [--max-rows N] [--progress | --quiet]\n"
 	"       slughorn font <font> --append <atlas> [out.slug|out.slugb] [selection] [--text STR]...\n"
 	"\n"
 	"Loads glyphs with the FreeType backend, builds an atlas and writes it (format by extension).\n"
@@ -27,7 +29,7 @@ inline constexpr const char* FONT_HELP =
 	"                          Writes ATLAS back, or the output when one is given\n"
 	"  --max-rows N            fail rather than let a texture grow past N rows (the target GPU's\n"
 	"                          GL_MAX_TEXTURE_SIZE; 16384 by default)\n"
-	"  --progress              a progress bar on stderr (shown anyway when stderr is a terminal)\n";
+	SLUGHORN_CLI_PROGRESS_HELP;
 
 int runFont(const std::vector<std::string>& args);
 

@@ -83,7 +83,7 @@ void printComposite(const Key& key, const CompositeShape& c) {
 
 int runInfo(const std::vector<std::string>& args) {
 	for(const std::string& arg : args)
-		if(isOption(arg)) throw UsageError("unknown option '" + arg + "'");
+		if(isOption(arg)) rejectOption(arg);
 
 	expectPositional(args, 1, 2, "<atlas> [key]");
 

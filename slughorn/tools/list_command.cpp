@@ -16,7 +16,7 @@ int runList(const std::vector<std::string>& args) {
 	for(const std::string& arg : args) {
 		if(arg == "--shapes") composites = false;
 		else if(arg == "--composites") shapes = false;
-		else if(isOption(arg)) throw UsageError("unknown option '" + arg + "'");
+		else if(isOption(arg)) rejectOption(arg);
 		else positional.push_back(arg);
 	}
 

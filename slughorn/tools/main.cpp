@@ -12,7 +12,9 @@
 #include "info_command.hpp"
 #include "list_command.hpp"
 #include "render_command.hpp"
+#include "sheet_command.hpp"
 #include "svg_command.hpp"
+#include "text_command.hpp"
 #include "usage_error.hpp"
 
 namespace {
@@ -33,6 +35,10 @@ const Subcommand SUBCOMMANDS[] = {
 	{"list", "list the keys of shapes and composites", slughorn::cli::LIST_SYNOPSIS, slughorn::cli::LIST_HELP, slughorn::cli::runList},
 	{"render", "render a shape or composite to a PNG", slughorn::cli::RENDER_SYNOPSIS, slughorn::cli::RENDER_HELP,
 		slughorn::cli::runRender},
+	{"text", "shaped text rendered to a PNG (or its curves as SVG)", slughorn::cli::TEXT_SYNOPSIS, slughorn::cli::TEXT_HELP,
+		slughorn::cli::runText},
+	{"sheet", "every shape of an atlas in a labelled grid (PNG)", slughorn::cli::SHEET_SYNOPSIS, slughorn::cli::SHEET_HELP,
+		slughorn::cli::runSheet},
 	{"svg", "a shape's decoded curves and bands as SVG", slughorn::cli::SVG_SYNOPSIS, slughorn::cli::SVG_HELP, slughorn::cli::runSvg},
 	{"font", "pack font glyphs into a new atlas file or append them to one", slughorn::cli::FONT_SYNOPSIS, slughorn::cli::FONT_HELP, slughorn::cli::runFont},
 	{"convert", "any readable atlas to .slug or .slugb", slughorn::cli::CONVERT_SYNOPSIS, slughorn::cli::CONVERT_HELP,
@@ -41,7 +47,8 @@ const Subcommand SUBCOMMANDS[] = {
 
 void printUsage(std::ostream& out) {
 	out << "usage: slughorn <command> [arguments]\n"
-		   "       slughorn <command> --help\n\n"
+		   "       slughorn <command> --help\n"
+		   "       slughorn --version\n\n"
 		   "commands:\n";
 
 	for(const Subcommand& command : SUBCOMMANDS) out << "  " << command.name << std::string(10 - command.name.size(), ' ') << command.summary << "\n";
@@ -69,12 +76,26 @@ int main(int argc, char** argv) {
 		return EXIT_USAGE;
 	}
 
+	if(args[0] == "--version") {
+		std::cout << "slughorn " SLUGHORN_VERSION "\n";
+		return EXIT_SUCCESS;
+	}
+
 	if(isHelp(args[0]) || args[0] == "help") {
-		const Subcommand* topic = args.size() > 1 ? findSubcommand(args[1]) : nullptr;
+		if(args.size() == 1) {
+			printUsage(std::cout);
+			return EXIT_SUCCESS;
+		}
 
-		if(topic) std::cout << topic->help;
-		else printUsage(std::cout);
+		const Subcommand* topic = findSubcommand(args[1]);
 
+		if(!topic || args.size() > 2) {
+			std::cerr << "slughorn: " << (topic ? "help takes one command" : "no command '" + args[1] + "' to help with") << "\n";
+			printUsage(std::cerr);
+			return EXIT_USAGE;
+		}
+
+		std::cout << topic->help;
 		return EXIT_SUCCESS;
 	}
 
@@ -86,17 +107,12 @@ int main(int argc, char** argv) {
 		return EXIT_USAGE;
 	}
 
-	const std::vector<std::string> rest(args.begin() + 1, args.end());
-
-	for(const std::string& arg : rest) {
-		if(isHelp(arg)) {
-			std::cout << command->help;
-			return EXIT_SUCCESS;
-		}
-	}
-
+	// A command's parser throws HelpRequested where -h or --help stands as an option.
 	try {
-		return command->run(rest);
+		return command->run({args.begin() + 1, args.end()});
+	} catch(const slughorn::cli::HelpRequested&) {
+		std::cout << command->help;
+		return EXIT_SUCCESS;
 	} catch(const slughorn::cli::UsageError& error) {
 		std::cerr << "slughorn " << command->name << ": " << error.what() << "\n"
 				  << "usage: slughorn " << command->synopsis << "\n";

@@ -1,11 +1,8 @@
 #include "png_writer.hpp"
 
-#include <cairo.h>
-
 #include <cmath>
 #include <cstddef>
 #include <cstring>
-#include <memory>
 #include <stdexcept>
 
 namespace slughorn::cli {
@@ -16,14 +13,21 @@ namespace {
 constexpr double INK_LEVELS = 255.0;
 constexpr uint8_t WHITE = 255;
 
-struct SurfaceRelease {
-	void operator()(cairo_surface_t* surface) const { cairo_surface_destroy(surface); }
-};
+[[noreturn]] void fail(const std::string& what, const std::string& path, cairo_status_t status) {
+	throw std::runtime_error("cannot " + what + " PNG '" + path + "': " + cairo_status_to_string(status));
+}
 
-using Surface = std::unique_ptr<cairo_surface_t, SurfaceRelease>;
+// A new image surface of `format`, checked.
+Surface createSurface(cairo_format_t format, uint32_t width, uint32_t height) {
+	Surface surface(cairo_image_surface_create(format, static_cast<int>(width), static_cast<int>(height)));
 
-[[noreturn]] void fail(const std::string& path, cairo_status_t status) {
-	throw std::runtime_error("cannot write PNG '" + path + "': " + cairo_status_to_string(status));
+	if(const cairo_status_t status = cairo_surface_status(surface.get()); status != CAIRO_STATUS_SUCCESS)
+		throw std::runtime_error(std::string("cannot make a ") + std::to_string(width) + " x " + std::to_string(height) + " image: " +
+			cairo_status_to_string(status));
+
+	cairo_surface_flush(surface.get());
+
+	return surface;
 }
 
 } // namespace
@@ -39,13 +43,7 @@ void writeCoveragePng(const render::Grid& grid, const std::string& path) {
 	if(grid.width == 0 || grid.height == 0 || grid.pixels.size() != std::size_t(grid.width) * grid.height)
 		throw std::runtime_error("cannot write PNG '" + path + "': the coverage grid is empty or malformed");
 
-	const Surface surface(cairo_image_surface_create(
-		CAIRO_FORMAT_A8, static_cast<int>(grid.width), static_cast<int>(grid.height)));
-
-	if(const cairo_status_t status = cairo_surface_status(surface.get()); status != CAIRO_STATUS_SUCCESS) fail(path, status);
-
-	cairo_surface_flush(surface.get());
-
+	const Surface surface = createSurface(CAIRO_FORMAT_A8, grid.width, grid.height);
 	unsigned char* data = cairo_image_surface_get_data(surface.get());
 	const auto stride = static_cast<std::size_t>(cairo_image_surface_get_stride(surface.get()));
 
@@ -55,32 +53,27 @@ void writeCoveragePng(const render::Grid& grid, const std::string& path) {
 	}
 
 	cairo_surface_mark_dirty(surface.get());
-
-	if(const cairo_status_t status = cairo_surface_write_to_png(surface.get(), path.c_str()); status != CAIRO_STATUS_SUCCESS)
-		fail(path, status);
+	writePng(surface.get(), path);
 }
 
-void writeColorPng(const ColorImage& image, const std::string& path) {
-	if(image.width == 0 || image.height == 0 || image.rgb.size() != std::size_t(image.width) * image.height * 3)
-		throw std::runtime_error("cannot write PNG '" + path + "': the image is empty or malformed");
+Surface colorSurface(const render::ColorGrid& image, const Color& background) {
+	if(image.width == 0 || image.height == 0 || image.pixels.size() != std::size_t(image.width) * image.height)
+		throw std::runtime_error("the image to write is empty or malformed");
 
-	const Surface surface(cairo_image_surface_create(
-		CAIRO_FORMAT_RGB24, static_cast<int>(image.width), static_cast<int>(image.height)));
-
-	if(const cairo_status_t status = cairo_surface_status(surface.get()); status != CAIRO_STATUS_SUCCESS) fail(path, status);
-
-	cairo_surface_flush(surface.get());
-
+	Surface surface = createSurface(CAIRO_FORMAT_ARGB32, image.width, image.height);
 	unsigned char* data = cairo_image_surface_get_data(surface.get());
 	const auto stride = static_cast<std::size_t>(cairo_image_surface_get_stride(surface.get()));
+	const slug_t under[4] = {background.a, background.r * background.a, background.g * background.a, background.b * background.a};
 
 	for(uint32_t row = 0; row < image.height; row++) {
 		for(uint32_t col = 0; col < image.width; col++) {
-			const std::size_t at = (std::size_t(row) * image.width + col) * 3;
+			const Color& c = image.at(row, col);
+			const slug_t keep = 1 - c.a;
+			const slug_t over[4] = {c.a + under[0] * keep, c.r + under[1] * keep, c.g + under[2] * keep, c.b + under[3] * keep};
 			uint32_t pixel = 0;
 
-			// CAIRO_FORMAT_RGB24: native-endian 0x00RRGGBB words.
-			for(std::size_t c = 0; c < 3; c++) pixel = pixel << 8 | coverageToInk(image.rgb[at + c]);
+			// CAIRO_FORMAT_ARGB32: native-endian premultiplied 0xAARRGGBB words.
+			for(slug_t channel : over) pixel = pixel << 8 | coverageToInk(channel);
 
 			std::memcpy(data + row * stride + col * 4, &pixel, sizeof(pixel));
 		}
@@ -88,8 +81,20 @@ void writeColorPng(const ColorImage& image, const std::string& path) {
 
 	cairo_surface_mark_dirty(surface.get());
 
-	if(const cairo_status_t status = cairo_surface_write_to_png(surface.get(), path.c_str()); status != CAIRO_STATUS_SUCCESS)
-		fail(path, status);
+	return surface;
+}
+
+void writePng(cairo_surface_t* surface, const std::string& path) {
+	if(const cairo_status_t status = cairo_surface_write_to_png(surface, path.c_str()); status != CAIRO_STATUS_SUCCESS)
+		fail("write", path, status);
+}
+
+Surface readPng(const std::string& path) {
+	Surface surface(cairo_image_surface_create_from_png(path.c_str()));
+
+	if(const cairo_status_t status = cairo_surface_status(surface.get()); status != CAIRO_STATUS_SUCCESS) fail("read", path, status);
+
+	return surface;
 }
 
 } // namespace slughorn::cli

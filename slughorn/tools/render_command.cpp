@@ -15,6 +15,7 @@
 #include "key_argument.hpp"
 #include "png_writer.hpp"
 #include "slughorn/atlas.hpp"
+#include "slughorn/composite_render.hpp"
 #include "slughorn/render.hpp"
 #include "usage_error.hpp"
 
@@ -28,6 +29,8 @@ constexpr uint32_t MAX_SIZE = 16384;
 constexpr double DEFAULT_MARGIN = 0.05;
 // Margins of half the size or more leave no room for the glyph.
 constexpr double MAX_MARGIN = 0.5;
+// What a composite is drawn over.
+constexpr Color WHITE{1, 1, 1, 1};
 
 // The em-space window an N x N image covers.
 struct EmWindow {
@@ -90,7 +93,7 @@ RenderOptions parseOptions(const std::vector<std::string>& args) {
 			options.emBox = box;
 			i += 4;
 		}
-		else if(isOption(arg)) throw UsageError("unknown option '" + arg + "'");
+		else if(isOption(arg)) rejectOption(arg);
 		else positional.push_back(arg);
 	}
 
@@ -123,22 +126,20 @@ Quad emBox(const Shape& shape) {
 	return {shape.bearingX, shape.bearingY - shape.height, shape.bearingX + shape.width, shape.bearingY};
 }
 
-// Coverage of one shape placed at (tx, ty) with `scale`, per pixel of the window; adds the curves
-// evaluated to `iterations`.
-std::vector<slug_t> coverage(const render::Sampler& sampler, const EmWindow& window, double tx, double ty, double scale, bool banded,
-	uint64_t& iterations) {
+// Coverage of one shape per pixel of the window; adds the curves evaluated to `iterations`.
+std::vector<slug_t> coverage(const render::Sampler& sampler, const EmWindow& window, bool banded, uint64_t& iterations) {
 	const Shape& shape = sampler.shape();
-	const slug_t pixelsPerUnit = cv(window.pixelsPerEm() * scale * double(shape.frameSize));
+	const slug_t pixelsPerUnit = cv(window.pixelsPerEm() * double(shape.frameSize));
 	std::vector<slug_t> out(std::size_t(window.size) * window.size);
 
 	for(uint32_t row = 0; row < window.size; row++) {
-		const double y = (window.pixelY(row) - ty) / scale;
+		const double y = window.pixelY(row);
 
 		for(uint32_t col = 0; col < window.size; col++) {
 			slug_t localX = 0;
 			slug_t localY = 0;
 
-			shape.toLocal((window.pixelX(col) - tx) / scale, y, localX, localY);
+			shape.toLocal(window.pixelX(col), y, localX, localY);
 
 			const render::Sample sample = banded ? sampler.renderLocalBanded(localX, localY, pixelsPerUnit)
 												 : sampler.renderLocal(localX, localY, pixelsPerUnit);
@@ -167,14 +168,13 @@ void writeRaw(const std::vector<slug_t>& pixels, const std::string& path) {
 
 int runRender(const std::vector<std::string>& args) {
 	const RenderOptions options = parseOptions(args);
-	const Atlas atlas = openAtlas(options.source, options.key);
+	const Atlas atlas = openAtlas(options.source, options.key, GlyphForm::Color);
 	const bool banded = !options.reference;
 	const Shape* shape = atlas.getShape(options.key);
 	const CompositeShape* composite = shape ? nullptr : atlas.getComposite(options.key);
-	uint64_t iterations = 0;
-	std::size_t curves = 0;
 	std::vector<slug_t> alpha;
 	EmWindow window;
+	std::ostringstream stats;
 
 	if(!shape && !composite) throw std::runtime_error("'" + options.source + "' has no shape or composite " + options.key.str());
 
@@ -182,56 +182,47 @@ int runRender(const std::vector<std::string>& args) {
 		window = options.emBox ? *options.emBox : windowAround(emBox(*shape), options.size, options.margin);
 
 		const render::Sampler sampler = render::decode(atlas, options.key);
+		uint64_t iterations = 0;
 
-		alpha = coverage(sampler, window, 0, 0, 1, banded, iterations);
-		curves = shape->curves.size();
+		alpha = coverage(sampler, window, banded, iterations);
 
 		if(!options.png.empty()) writeCoveragePng({window.size, window.size, alpha}, options.png);
+
+		stats << shape->curves.size() << " curves, " << std::fixed << std::setprecision(2) << double(iterations) / double(alpha.size()) << " curves/pixel ("
+			  << (banded ? "banded" : "reference") << ")";
 	}
 
 	else {
+		// renderComposite evaluates the banded shader path, with gradients, on a square pixel grid.
+		if(options.reference) throw std::runtime_error("--reference evaluates shapes; " + options.key.str() + " is a composite");
+
 		const std::optional<Quad> box = composite->boundingBox(atlas);
 
 		window = options.emBox ? *options.emBox : windowAround(box ? *box : Quad{0, 0, 1, 1}, options.size, options.margin);
 
-		const std::size_t pixels = std::size_t(window.size) * window.size;
-		ColorImage image{window.size, window.size, std::vector<slug_t>(pixels * 3, 1)};
+		if(window.x1 - window.x0 != window.y1 - window.y0)
+			throw std::runtime_error("a composite renders into a square --em-box (x1 - x0 = y1 - y0)");
 
-		alpha.assign(pixels, 0);
+		const render::ColorGrid image =
+			render::renderComposite(atlas, *composite, GridFrame{window.x0, window.y1, window.pixelsPerEm(), window.size, window.size});
+		std::size_t curves = 0;
 
-		// Straight "over" compositing onto white, first layer at the bottom.
+		for(const Color& pixel : image.pixels) alpha.push_back(pixel.a);
+
 		for(const Layer& layer : composite->layers) {
-			const Shape* layerShape = atlas.getShape(layer.key);
-
-			if(!layer.visible || !layerShape || layerShape->empty()) continue;
-
-			const render::Sampler sampler = render::decode(atlas, layer.key);
-			const std::vector<slug_t> cover = coverage(sampler, window, layer.transform.x, layer.transform.y, layer.scale, banded, iterations);
-			const slug_t rgb[3] = {layer.color.r, layer.color.g, layer.color.b};
-
-			curves += layerShape->curves.size();
-
-			for(std::size_t p = 0; p < pixels; p++) {
-				const slug_t a = std::clamp(cover[p], 0.0f, 1.0f) * layer.color.a;
-
-				for(std::size_t c = 0; c < 3; c++) image.rgb[p * 3 + c] = image.rgb[p * 3 + c] * (1 - a) + rgb[c] * a;
-
-				alpha[p] = alpha[p] * (1 - a) + a;
-			}
+			if(const Shape* layerShape = atlas.getShape(layer.key); layer.visible && layerShape) curves += layerShape->curves.size();
 		}
 
-		if(!options.png.empty()) writeColorPng(image, options.png);
+		if(!options.png.empty()) writePng(colorSurface(image, WHITE).get(), options.png);
+
+		stats << composite->size() << " layers, " << curves << " curves";
 	}
 
 	if(!options.raw.empty()) writeRaw(alpha, options.raw);
 
-	std::ostringstream line;
-	line << (options.png.empty() ? options.raw : options.png) << ": " << options.key.str() << " from " << options.source << ", "
-		 << window.size << "x" << window.size << " px, " << std::fixed << std::setprecision(1) << window.pixelsPerEm() << " px/em, "
-		 << curves << " curves, " << std::setprecision(2) << double(iterations) / double(alpha.size()) << " curves/pixel ("
-		 << (banded ? "banded" : "reference") << ")";
-
-	std::cout << line.str() << "\n";
+	std::cout << (options.png.empty() ? options.raw : options.png) << ": " << options.key.str() << " from " << options.source << ", "
+			  << window.size << "x" << window.size << " px, " << std::fixed << std::setprecision(1) << window.pixelsPerEm() << " px/em, "
+			  << stats.str() << "\n";
 
 	return 0;
 }

@@ -11,19 +11,24 @@ inline constexpr const char* RENDER_HELP =
 	"usage: slughorn render <atlas|font> <key> [out.png] [options]\n"
 	"\n"
 	"Renders a shape's coverage on the CPU (the shader's math, through the band lists) into a\n"
-	"grayscale PNG, dark on white; a composite renders all its visible layers in their colors.\n"
-	"<atlas> is a .slug or .slugb file; any other path is a font whose glyph for <key> is loaded.\n"
+	"grayscale PNG, dark on white; a composite renders all its visible layers in their colors and\n"
+	"gradients (render::renderComposite), composited over white.\n"
+	"<atlas> is a .slug or .slugb file; any other path is a font whose glyph for <key> is loaded:\n"
+	"its color layers (COLRv1 or COLRv0, first palette) where it has them, else its outline.\n"
 	"\n"
 	"  <key>              U+XXXX, one character (its codepoint), or a name\n"
 	"  out.png            the PNG (default: <key>.png; none when only --raw is given)\n"
 	"  --size N           image width and height in pixels (default 256)\n"
 	"  --margin M         empty border on each side, as a fraction of the size (default 0.05)\n"
-	"  --reference        evaluate every curve per pixel instead of the band lists\n"
+	"  --reference        evaluate every curve per pixel instead of the band lists (shapes only)\n"
 	"  --raw out.f32      also write the coverage as little-endian float32, row-major, top row first\n"
 	"  --em-box x0 y0 x1 y1  the N x N grid covers exactly this em-space window: pixel (i, j) is\n"
-	"                     centered at (x0 + (j + 0.5)(x1 - x0)/N, y1 - (i + 0.5)(y1 - y0)/N)\n"
+	"                     centered at (x0 + (j + 0.5)(x1 - x0)/N, y1 - (i + 0.5)(y1 - y0)/N);\n"
+	"                     square for a composite\n"
 	"\n"
-	"Prints one line: image size, pixels per em, curve count and curves evaluated per pixel.\n";
+	"Prints one line: image size, pixels per em, and for a shape its curve count and the curves\n"
+	"evaluated per pixel, for a composite its layer and curve counts. --raw holds a composite's\n"
+	"alpha.\n";
 
 // Runs `slughorn render` with the arguments after the subcommand; returns the exit code.
 // Throws UsageError for a malformed command line and std::exception for failures.

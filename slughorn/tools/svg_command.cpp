@@ -1,7 +1,6 @@
 #include "svg_command.hpp"
 
 #include <algorithm>
-#include <fstream>
 #include <iostream>
 #include <stdexcept>
 
@@ -9,6 +8,7 @@
 #include "atlas_source.hpp"
 #include "key_argument.hpp"
 #include "slughorn/render.hpp"
+#include "svg_writer.hpp"
 #include "usage_error.hpp"
 
 namespace slughorn::cli {
@@ -43,7 +43,7 @@ int runSvg(const std::vector<std::string>& args) {
 
 	for(std::size_t i = 0; i < args.size(); i++) {
 		if(const auto value = optionValue(args, i, "--size")) size = parseInteger(*value, "--size", 1, MAX_SIZE);
-		else if(isOption(args[i])) throw UsageError("unknown option '" + args[i] + "'");
+		else if(isOption(args[i])) rejectOption(args[i]);
 		else positional.push_back(args[i]);
 	}
 
@@ -70,15 +70,11 @@ int runSvg(const std::vector<std::string>& args) {
 	const double viewW = boxW + 2 * pad;
 	const double viewH = boxH + 2 * pad;
 	const double pixel = std::max(viewW, viewH) / size; // one screen pixel in em units
-	std::ofstream svg(output, std::ios::trunc);
+	SvgDocument document(output, left, top - viewH, viewW, viewH, pixel, key.str() + ": " + std::to_string(sampler.curves().size()) + " curves",
+		Color{1, 1, 1, 1});
+	std::ostream& svg = document.out();
 
-	// y is up in em space and down in SVG: the group flips it, the viewBox spans [-top, -top + viewH].
-	svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << viewW / pixel << "\" height=\"" << viewH / pixel << "\" viewBox=\""
-		<< left << " " << -top << " " << viewW << " " << viewH << "\">\n"
-		<< "<!-- " << key.str() << ": " << sampler.curves().size() << " curves -->\n"
-		<< "<rect x=\"" << left << "\" y=\"" << -top << "\" width=\"" << viewW << "\" height=\"" << viewH << "\" fill=\"white\"/>\n"
-		<< "<g transform=\"scale(1,-1)\">\n"
-		<< "<rect x=\"" << s.bearingX << "\" y=\"" << double(s.bearingY) - double(s.height) << "\" width=\"" << s.width << "\" height=\""
+	svg << "<rect x=\"" << s.bearingX << "\" y=\"" << double(s.bearingY) - double(s.height) << "\" width=\"" << s.width << "\" height=\""
 		<< s.height << "\" fill=\"none\" stroke=\"#999\" stroke-width=\"" << pixel << "\"/>\n";
 
 	for(double y : bandBoundaries(s.bandMaxY, s.bandScaleY, s.bandOffsetY, s.bandIndirectY, s.splitsY))
@@ -90,17 +86,13 @@ int runSvg(const std::vector<std::string>& args) {
 			<< "\" stroke=\"red\" stroke-dasharray=\"" << 4 * pixel << "\" stroke-width=\"" << pixel << "\"/>\n";
 
 	for(const Curve& c : sampler.curves()) {
-		svg << "<path d=\"M " << emX(c.x1) << " " << emY(c.y1) << " Q " << emX(c.x2) << " " << emY(c.y2) << " " << emX(c.x3) << " "
-			<< emY(c.y3) << "\" fill=\"none\" stroke=\"#06c\" stroke-width=\"" << 1.5 * pixel << "\"/>\n"
+		svg << "<path d=\"" << pathData({c}, fx, fy, fs) << "\" fill=\"none\" stroke=\"#06c\" stroke-width=\"" << 1.5 * pixel << "\"/>\n"
 			<< "<circle cx=\"" << emX(c.x1) << "\" cy=\"" << emY(c.y1) << "\" r=\"" << 2 * pixel << "\"/>\n"
 			<< "<rect x=\"" << emX(c.x2) - 1.5 * pixel << "\" y=\"" << emY(c.y2) - 1.5 * pixel << "\" width=\"" << 3 * pixel
 			<< "\" height=\"" << 3 * pixel << "\" fill=\"#f80\"/>\n";
 	}
 
-	svg << "</g>\n</svg>\n";
-	svg.close();
-
-	if(!svg) throw std::runtime_error("cannot write '" + output + "'");
+	document.close();
 
 	std::cout << output << ": " << key.str() << ", " << sampler.curves().size() << " curves, " << s.bandMaxY + 1 << " x "
 			  << s.bandMaxX + 1 << " band slots\n";

@@ -11,4 +11,8 @@ public:
 	using std::runtime_error::runtime_error;
 };
 
+// -h or --help where the command line has an option (not an option's value): the subcommand's
+// help is printed instead of running it (exit code 0).
+class HelpRequested {};
+
 } // namespace slughorn::cli

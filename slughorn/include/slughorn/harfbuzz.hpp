@@ -30,6 +30,12 @@ public:
 
 	bool getKerning() const noexcept { return _kerning; }
 
+	// OpenType features for every run, as hb-view's --features takes them: a comma-separated
+	// list of HarfBuzz feature strings ("liga", "-kern", "smcp=1", "aalt[3:5]=2"), applied after
+	// the kerning switch; an empty list clears them. Throws std::invalid_argument naming the
+	// first entry HarfBuzz cannot read.
+	void setFeatures(std::string_view list);
+
 	// Fonts for the characters this one lacks: each character takes the first of this font and
 	// then `fallbacks` that has a glyph for it (marks and format characters stay with the
 	// character before them), and each stretch of one font is shaped with that font (its glyphs'

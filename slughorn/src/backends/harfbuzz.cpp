@@ -1,6 +1,8 @@
 #include "slughorn/harfbuzz.hpp"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 #include <hb-ft.h>
 #include <hb.h>
@@ -35,6 +37,7 @@ struct Shaper::Font {
 	// every glyph).
 	hb_font_t* vertical = nullptr;
 	double positionsPerEm = 1;
+	std::vector<hb_feature_t> features; // setFeatures(), after the kerning switch
 
 	explicit Font(FT_Face face) {
 		const auto unitsPerEm = int(face->units_per_EM);
@@ -65,10 +68,13 @@ struct Shaper::Font {
 
 	// Shapes `buffer` (its text and segment properties set) and reads the glyphs out in ems.
 	std::vector<text::ShapedGlyph> shape(hb_buffer_t* buffer, bool kerning) const {
-		const hb_feature_t noKerning{HB_TAG('k', 'e', 'r', 'n'), 0, HB_FEATURE_GLOBAL_START, HB_FEATURE_GLOBAL_END};
+		std::vector<hb_feature_t> all;
 		hb_font_t* shaping = HB_DIRECTION_IS_VERTICAL(hb_buffer_get_direction(buffer)) ? vertical : font;
 
-		hb_shape(shaping, buffer, kerning ? nullptr : &noKerning, kerning ? 0 : 1);
+		if(!kerning) all.push_back({HB_TAG('k', 'e', 'r', 'n'), 0, HB_FEATURE_GLOBAL_START, HB_FEATURE_GLOBAL_END});
+
+		all.insert(all.end(), features.begin(), features.end());
+		hb_shape(shaping, buffer, all.data(), unsigned(all.size()));
 
 		unsigned int count = 0;
 		const hb_glyph_info_t* infos = hb_buffer_get_glyph_infos(buffer, &count);
@@ -94,6 +100,24 @@ Shaper::~Shaper() = default;
 
 uint32_t Shaper::script(uint32_t codepoint) const {
 	return uint32_t(hb_unicode_script(hb_unicode_funcs_get_default(), codepoint));
+}
+
+void Shaper::setFeatures(std::string_view list) {
+	std::vector<hb_feature_t> features;
+
+	for(std::size_t begin = 0; begin < list.size();) {
+		const std::size_t comma = std::min(list.find(',', begin), list.size());
+		const std::string_view entry = list.substr(begin, comma - begin);
+		hb_feature_t feature{};
+
+		if(!hb_feature_from_string(entry.data(), int(entry.size()), &feature))
+			throw std::invalid_argument("harfbuzz::Shaper: '" + std::string(entry) + "' is no OpenType feature (liga, -kern, smcp=1, ...)");
+
+		features.push_back(feature);
+		begin = comma + 1;
+	}
+
+	_font->features = std::move(features);
 }
 
 void Shaper::setFallbacks(std::vector<const Shaper*> fallbacks) {
