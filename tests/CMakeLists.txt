@@ -29,7 +29,7 @@ if(SLUGHORN_BUILD_TESTS)
     list(FILTER SLUGHORN_TEST_SOURCES EXCLUDE REGEX "/test_cairo\\.cpp$")
   endif()
   if(NOT TARGET slughorn_cli)
-    list(FILTER SLUGHORN_TEST_SOURCES EXCLUDE REGEX "/test_cli\\.cpp$")
+    list(FILTER SLUGHORN_TEST_SOURCES EXCLUDE REGEX "/test_cli[^/]*\\.cpp$")
   endif()
   if(SLUGHORN_TEST_SOURCES)
     add_executable(slughorn_tests ${SLUGHORN_TEST_SOURCES})
@@ -38,8 +38,10 @@ if(SLUGHORN_BUILD_TESTS)
     target_compile_definitions(slughorn_tests PRIVATE
       SLUGHORN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
     if(TARGET slughorn_cli)
-      # test_cli.cpp: the CLI's pure parts compiled in, and the built binary run.
+      # test_cli*.cpp: the CLI's pure parts compiled in, and the built binary run.
       target_sources(slughorn_tests PRIVATE
+        ${PROJECT_SOURCE_DIR}/slughorn/tools/contact_sheet.cpp
+        ${PROJECT_SOURCE_DIR}/slughorn/tools/font_face.cpp
         ${PROJECT_SOURCE_DIR}/slughorn/tools/key_argument.cpp
         ${PROJECT_SOURCE_DIR}/slughorn/tools/png_writer.cpp)
       target_include_directories(slughorn_tests PRIVATE ${PROJECT_SOURCE_DIR}/slughorn/tools)

@@ -4,7 +4,9 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <algorithm>
 #include <iterator>
+#include <regex>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -98,17 +100,88 @@ TEST(Cli, UsageErrorsExitWithTwo) {
 			"info", "info a.slug g extra", "list a.slug --shapes --composites", "svg a.slug", "font f.ttf out.png",
 			"font f.ttf out.slug --ascii --all", "font f.ttf out.slug --range U+0050-U+0040", "font f.ttf out.slug --max-rows 0",
 			"font f.ttf --append a.slug b.slug c.slug", "font f.ttf --append a.slug --append b.slug", "font f.ttf --append a.slug out.png",
-			"convert a.slug", "convert a.slug b.txt"}) {
+			"convert a.slug", "convert a.slug b.txt", "help bogus", "help render info", "text f.ttf hi", "sheet a.slug",
+			"font f.ttf out.slug --progress --quiet"}) {
 		EXPECT_EQ(runCli(arguments).exitCode, EXIT_USAGE_CODE) << "slughorn " << arguments;
 	}
 
 	EXPECT_EQ(runCli("--help").exitCode, 0);
-	for(const char* command : {"render", "info", "list", "svg", "font", "convert"}) {
-		const RunResult help = runCli(std::string(command) + " --help");
+	for(const char* command : {"render", "info", "list", "svg", "font", "convert", "text", "sheet"}) {
+		for(const std::string& asked : {std::string(command) + " --help", std::string(command) + " a.slug -h", "help " + std::string(command)}) {
+			const RunResult help = runCli(asked);
 
-		EXPECT_EQ(help.exitCode, 0) << command;
-		EXPECT_TRUE(contains(help.output, std::string("usage: slughorn ") + command)) << help.output;
+			EXPECT_EQ(help.exitCode, 0) << asked;
+			EXPECT_TRUE(contains(help.output, std::string("usage: slughorn ") + command)) << asked << ": " << help.output;
+		}
 	}
+}
+
+TEST(Cli, VersionAndHelpTopics) {
+	const RunResult version = runCli("--version");
+
+	EXPECT_EQ(version.exitCode, 0);
+	EXPECT_TRUE(std::regex_match(version.output, std::regex("slughorn [0-9]+\\.[0-9]+\\.[0-9]+\n"))) << version.output;
+
+	const RunResult unknown = runCli("help bogus");
+
+	EXPECT_EQ(unknown.exitCode, EXIT_USAGE_CODE);
+	EXPECT_TRUE(contains(unknown.output, "slughorn: no command 'bogus' to help with")) << unknown.output;
+	EXPECT_TRUE(contains(unknown.output, "commands:")) << unknown.output;
+
+	const RunResult usage = runCli("help");
+
+	EXPECT_EQ(usage.exitCode, 0);
+	EXPECT_TRUE(contains(usage.output, "slughorn --version")) << usage.output;
+}
+
+TEST(Cli, HelpIsAnOptionOnlyWhereAnOptionStands) {
+	const std::string atlas = testing::TempDir() + "cli_help_text.slugb";
+
+	// The value of --text: the glyphs of "--help" are loaded, no help is printed.
+	const RunResult font = runCli("font '" + FONT + "' '" + atlas + "' --text --help");
+
+	ASSERT_EQ(font.exitCode, 0) << font.output;
+	EXPECT_FALSE(contains(font.output, "usage:")) << font.output;
+	EXPECT_EQ(runCli("list '" + atlas + "' --shapes").output, "U+002D\nU+0068\nU+0065\nU+006C\nU+0070\n");
+
+	// As an option it asks for help, wherever it stands, and nothing runs.
+	const std::string png = testing::TempDir() + "cli_help_render.png";
+	const RunResult render = runCli("render '" + FONT + "' g '" + png + "' --size 16 --help");
+
+	EXPECT_EQ(render.exitCode, 0);
+	EXPECT_TRUE(contains(render.output, "usage: slughorn render")) << render.output;
+	EXPECT_FALSE(std::ifstream(png).good()) << "render ran";
+}
+
+TEST(Cli, ProgressCoversLoadingBuildingAndWritingAndQuietHidesIt) {
+	const std::string atlas = testing::TempDir() + "cli_progress.slugb";
+	const RunResult loud = runCli("font '" + FONT + "' '" + atlas + "' --chars abc --text fi --progress");
+
+	ASSERT_EQ(loud.exitCode, 0) << loud.output;
+	EXPECT_TRUE(contains(loud.output, "3/3 glyphs\n")) << loud.output;
+	EXPECT_TRUE(contains(loud.output, "loading the glyphs of the text\nbuilding the atlas of 4 glyphs\nwriting " + atlas + "\n")) << loud.output;
+
+	// stderr is a pipe here: without --progress nothing but the result, as with --quiet.
+	const std::string result = atlas + ": 4 glyphs, ";
+
+	for(const char* option : {"", " --quiet"}) {
+		const RunResult quiet = runCli("font '" + FONT + "' '" + atlas + "' --chars abc --text fi" + option);
+
+		ASSERT_EQ(quiet.exitCode, 0) << quiet.output;
+		EXPECT_EQ(quiet.output.rfind(result, 0), 0u) << option << ": " << quiet.output;
+		EXPECT_EQ(std::count(quiet.output.begin(), quiet.output.end(), '\n'), 1) << option << ": " << quiet.output;
+	}
+
+	const std::string png = testing::TempDir() + "cli_progress.png";
+	const RunResult text = runCli("text '" + FONT + "' hi '" + png + "' --progress");
+
+	EXPECT_TRUE(contains(text.output, "building the atlas of 2 shapes\nrendering ")) << text.output;
+	EXPECT_TRUE(contains(text.output, "writing " + png + "\n")) << text.output;
+
+	const RunResult sheet = runCli("sheet '" + atlas + "' '" + png + "' --progress");
+
+	EXPECT_TRUE(contains(sheet.output, "4/4 shapes\nwriting " + png + "\n")) << sheet.output;
+	EXPECT_FALSE(contains(runCli("sheet '" + atlas + "' '" + png + "' --quiet").output, "shapes\nwriting")) << "--quiet";
 }
 
 TEST(Cli, FailuresExitWithOneAndSayWhy) {
