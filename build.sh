@@ -2,6 +2,7 @@
 # slughorn set-up / build / run / test entry point.
 #
 #   ./build.sh demo          install deps, build, render the headless osgSlug demo to out/demo.png
+#   ./build.sh gallery       build, run every demo headless, compose out/gallery.png (a contact sheet)
 #   ./build.sh test          install deps, build, run all tests (except stress/bench labels)
 #   ./build.sh build         install deps, configure and build into build/
 #   ./build.sh stress        build, run the tests labelled "stress"
@@ -45,7 +46,7 @@ log() { printf '==> %s\n' "$*" >&2; }
 die() { printf 'build.sh: error: %s\n' "$*" >&2; exit 1; }
 
 usage() {
-  sed -n '2,16p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+  sed -n '2,17p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
 }
 
 # Run as root directly, otherwise through sudo.
@@ -129,6 +130,47 @@ mode_demo() {
   "$demo" "$OUT_DIR/demo.png"
   log "wrote $ROOT/$OUT_DIR/demo.png"
   echo "$ROOT/$OUT_DIR/demo.png"
+}
+
+# The gallery: every program of examples/ with its arguments, OUT standing for its PNG
+# (out/gallery/<program>.png). readme_tests checks that the list names every program.
+GALLERY_DEMOS=(
+  "slughorn-gl OUT"
+  "osgslug-simple OUT --size 256"
+  "osgslug-canvas OUT --size 256"
+  "osgslug-emoji OUT --size 256"
+  "osgslug-text OUT --size 256"
+  "osgslug-ssbo OUT --size 256"
+  "osgslug-clock OUT --size 256"
+  "osgslug-subdivided OUT --size 256"
+  "osgslug-perspective OUT --size 256"
+  "osgslug-debug OUT --size 256"
+  "osgslug-demo OUT --size 256"
+  "osgslug-render data/slughorn1/dejavu-ascii.slugb & --out OUT --size 256"
+  "osgslug-text-port OUT --size 256"
+)
+
+mode_gallery() {
+  mode_build
+  local dir="$OUT_DIR/gallery" entry word exe name args images=()
+  mkdir -p "$dir"
+  for entry in "${GALLERY_DEMOS[@]}"; do
+    read -r -a args <<<"$entry"
+    name="${args[0]}"
+    exe="$BUILD_DIR/bin/$name"
+    [[ -x "$exe" ]] || die "$exe was not built (osgSlug, FreeType and Cairo are needed)"
+    local run=()
+    for word in "${args[@]:1}"; do
+      [[ "$word" == OUT ]] && word="$dir/$name.png"
+      run+=("$word")
+    done
+    log "running $name"
+    "$exe" "${run[@]}" >/dev/null
+    images+=("$dir/$name.png")
+  done
+  "$BUILD_DIR/bin/slughorn-gallery" "$OUT_DIR/gallery.png" "${images[@]}" --cell 192 --columns 5
+  log "wrote $ROOT/$OUT_DIR/gallery.png"
+  echo "$ROOT/$OUT_DIR/gallery.png"
 }
 
 mode_test() {

@@ -23,3 +23,9 @@ if(SLUGHORN_FREETYPE AND SLUGHORN_CAIRO)
   target_link_libraries(slughorn-gl PRIVATE slughorn PkgConfig::SLUGHORN_GL_EXAMPLE $<BUILD_INTERFACE:slughorn_warnings>)
   target_compile_definitions(slughorn-gl PRIVATE SLUGHORN_DATA_DIR="${PROJECT_SOURCE_DIR}/data" SLUGHORN_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 endif()
+
+# The gallery's contact sheet (./build.sh gallery): the demos' PNGs in the CLI's labelled grid.
+set(_tools ${PROJECT_SOURCE_DIR}/slughorn/tools)
+add_executable(slughorn-gallery gallery/gallery.cpp ${_tools}/arguments.cpp ${_tools}/contact_sheet.cpp ${_tools}/png_writer.cpp)
+target_include_directories(slughorn-gallery PRIVATE ${_tools})
+target_link_libraries(slughorn-gallery PRIVATE slughorn $<BUILD_INTERFACE:slughorn_warnings>)

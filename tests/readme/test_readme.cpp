@@ -1,6 +1,7 @@
 // README.md checked against the project (issue 17): every build.sh mode, CMake option, CLI command
-// and option and osgdb_slug option that it names exists, and every CLI command, CMake option and
-// plugin option is in it. The real sets are read at test time (build.sh, the CMakeLists.txt
+// and option and osgdb_slug option that it names exists, and every build.sh mode, CLI command,
+// CMake option and plugin option is in it; the gallery (./build.sh gallery) runs every program of
+// examples/ and the README opens with its picture. The real sets are read at test time (build.sh, the CMakeLists.txt
 // files, the built CLI's help, the loaded plugin's supportedOptions()), so a new mode, option or
 // command needs no change here, only its words in the README.
 
@@ -402,7 +403,7 @@ std::optional<std::map<std::string, std::string>> pluginOptions() {
 
 TEST(Readme, NamesOnlyBuildShModesThatExist) {
 	const std::map<std::string, std::string> modes = buildShModes();
-	// build, demo, test, stress, bench, sanitize, fuzz, ci-sanitize, deps, clean at the time of writing.
+	// build, demo, gallery, test, stress, bench, sanitize, fuzz, ci-sanitize, deps, clean at the time of writing.
 	ASSERT_GE(modes.size(), 8u) << "build.sh's mode_<name> functions were not found: " << keys(modes);
 
 	const std::vector<Mention> named = codeMentions(std::regex(R"(\./build\.sh\s+([a-z][a-z0-9-]*))"));
@@ -412,6 +413,21 @@ TEST(Readme, NamesOnlyBuildShModesThatExist) {
 		EXPECT_TRUE(modes.contains(mention.name))
 			<< mention.where << " names `./build.sh " << mention.name << "`, but build.sh has no such mode (no mode_"
 			<< std::regex_replace(mention.name, std::regex("-"), "_") << " function); its modes: " << keys(modes);
+	}
+}
+
+// The table of "## build.sh modes" (rows "| `./build.sh <mode> ...` | what it does |") has a row
+// for every mode.
+TEST(Readme, BuildShModesTableListsEveryMode) {
+	const auto section = readme().section("build.sh modes");
+	ASSERT_TRUE(section) << "README.md has no \"## build.sh modes\" section";
+
+	std::set<std::string> rows;
+
+	for(const Mention& row : lineMentions(std::regex(R"(^\|\s*`\./build\.sh\s+([a-z][a-z0-9-]*))"), section->first, section->second)) rows.insert(row.name);
+
+	for(const auto& [mode, where] : buildShModes()) {
+		EXPECT_TRUE(rows.contains(mode)) << where << ": build.sh's mode " << mode << " has no row in README.md's \"## build.sh modes\" table";
 	}
 }
 
@@ -466,7 +482,7 @@ TEST(Readme, CliCommandsMatchTheCli) {
 
 	if(!cli) GTEST_SKIP() << "the slughorn CLI is not built (SLUGHORN_BUILD_TOOLS, FreeType, HarfBuzz and Cairo are needed)";
 
-	// info, list, render, svg, font, convert at the time of writing.
+	// info, list, render, text, sheet, svg, font, convert at the time of writing.
 	ASSERT_GE(cli->commands.size(), 4u) << "slughorn --help listed too few commands: " << keys(cli->commands);
 
 	const std::vector<Mention> named = codeMentions(CLI_COMMAND);
@@ -560,11 +576,9 @@ TEST(Readme, PluginOptionsTableMatchesThePlugin) {
 	}
 }
 
-// The demos table of "## Demos" (rows "| `name` | what it shows | command |") against the
-// programs of examples/ (each .cpp with a main()) both ways; each option a row's command passes
-// is one that program's source names.
-TEST(Readme, DemosTableMatchesTheExamples) {
-	std::map<std::string, std::string> programs; // name -> source text
+// The programs of examples/ (each .cpp there with a main()): name -> source text.
+std::map<std::string, std::string> examplePrograms() {
+	std::map<std::string, std::string> programs;
 
 	for(const fs::directory_entry& entry : fs::directory_iterator(SOURCE_DIR / "examples")) {
 		if(entry.path().extension() != ".cpp") continue;
@@ -575,6 +589,55 @@ TEST(Readme, DemosTableMatchesTheExamples) {
 
 		if(text.str().find("int main(") != std::string::npos) programs[entry.path().stem().string()] = text.str();
 	}
+
+	return programs;
+}
+
+// `./build.sh gallery` runs every demo: its GALLERY_DEMOS list names each program of examples/
+// once, and no other; the README opens with the gallery's committed picture, a small PNG.
+TEST(Readme, GalleryRunsEveryDemoAndTheReadmeShowsIt) {
+	const fs::path script = SOURCE_DIR / "build.sh";
+	const std::vector<std::string> lines = readLines(script);
+	const std::map<std::string, std::string> programs = examplePrograms();
+	std::map<std::string, std::string> listed; // program -> where
+	bool inList = false;
+
+	for(std::size_t i = 0; i < lines.size(); i++) {
+		std::smatch entry;
+
+		if(lines[i].starts_with("GALLERY_DEMOS=(")) inList = true;
+		else if(inList && lines[i] == ")") inList = false;
+		else if(inList && std::regex_search(lines[i], entry, std::regex(R"(^\s*"([a-z][a-z0-9-]*)\s)"))) {
+			EXPECT_FALSE(listed.contains(entry[1])) << place(script, i + 1) << ": " << entry[1] << " is in GALLERY_DEMOS twice";
+			listed[entry[1]] = place(script, i + 1);
+		}
+	}
+
+	ASSERT_GE(listed.size(), 4u) << "build.sh has no GALLERY_DEMOS=( ... ) list";
+
+	for(const auto& [program, where] : listed)
+		EXPECT_TRUE(programs.contains(program)) << where << ": GALLERY_DEMOS runs " << program << ", which is no program in examples/";
+
+	for(const auto& program : programs)
+		EXPECT_TRUE(listed.contains(program.first)) << "examples/" << program.first << ".cpp is not in build.sh's GALLERY_DEMOS (the gallery)";
+
+	std::smatch image;
+	const std::string first = readme().lines.size() > 2 ? readme().lines[2] : "";
+
+	ASSERT_TRUE(std::regex_match(first, image, std::regex(R"(!\[[^\]]+\]\(([^)]+\.png)\))")))
+		<< "README.md's third line is not the gallery's image (![...](docs/gallery.png)): " << first;
+
+	const fs::path picture = SOURCE_DIR / image[1].str();
+
+	ASSERT_TRUE(fs::exists(picture)) << "README.md:3 shows " << image[1] << ", which does not exist";
+	EXPECT_LT(fs::file_size(picture), 300u * 1024u) << image[1] << " is too large for the repository";
+}
+
+// The demos table of "## Demos" (rows "| `name` | what it shows | command |") against the
+// programs of examples/ (each .cpp with a main()) both ways; each option a row's command passes
+// is one that program's source names.
+TEST(Readme, DemosTableMatchesTheExamples) {
+	std::map<std::string, std::string> programs = examplePrograms();
 
 	ASSERT_GE(programs.size(), 4u) << "examples/ has too few programs: " << keys(programs);
 
