@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <iostream>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 
 #include "arguments.hpp"
@@ -80,7 +82,14 @@ TextOptions parseOptions(const std::vector<std::string>& args) {
 uint32_t wholePixels(double pixels, const char* what) {
 	const double whole = std::ceil(pixels);
 
-	if(!(whole <= MAX_SIDE)) throw std::runtime_error(std::string("the image would be ") + std::to_string(whole) + " pixels " + what + ", more than 16384");
+	if(!(whole <= MAX_SIDE)) {
+		std::ostringstream message;
+
+		message << "the image would be " << std::fixed << std::setprecision(0) << whole << " pixels " << what << ", more than " << MAX_SIDE
+				<< " (a smaller --size, or --width)";
+
+		throw std::runtime_error(message.str());
+	}
 
 	return std::max(1u, static_cast<uint32_t>(whole));
 }
