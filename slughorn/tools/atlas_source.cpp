@@ -22,6 +22,16 @@ bool endsWithNoCase(std::string_view text, std::string_view suffix) {
 
 } // namespace
 
+freetype::LoadConfig warningConfig() {
+	freetype::LoadConfig config;
+
+	config.log = [](int level, const std::string& message) {
+		if(level >= freetype::LOG_WARN) std::cerr << "warning: " << message << "\n";
+	};
+
+	return config;
+}
+
 bool isAtlasPath(const std::string& path) {
 	return endsWithNoCase(path, ".slug") || endsWithNoCase(path, ".slugb");
 }
@@ -33,12 +43,7 @@ Atlas openAtlas(const std::string& path, const std::optional<Key>& glyph, GlyphF
 	if(!glyph->isCodepoint()) throw std::runtime_error("a font has glyphs for codepoints only, not for the name '" + glyph->name() + "'");
 
 	Atlas atlas;
-	freetype::LoadConfig config;
-
-	config.log = [](int level, const std::string& message) {
-		if(level >= freetype::LOG_WARN) std::cerr << "warning: " << message << "\n";
-	};
-
+	const freetype::LoadConfig config = warningConfig();
 	std::map<uint32_t, CompositeShape> colored;
 
 	if(form == GlyphForm::Outline || freetype::loadEmojiFont(path, {glyph->codepoint()}, atlas, colored, config) == 0)

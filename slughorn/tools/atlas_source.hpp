@@ -4,12 +4,16 @@
 #include <string>
 
 #include "slughorn/atlas.hpp"
+#include "slughorn/freetype_load_config.hpp"
 #include "slughorn/key.hpp"
 
 namespace slughorn::cli {
 
 // True for a path ending in .slug or .slugb (any case).
 bool isAtlasPath(const std::string& path);
+
+// The FreeType loaders' settings for the CLI: their warnings on stderr, the rest dropped.
+freetype::LoadConfig warningConfig();
 
 // What of a font's glyph openAtlas() loads.
 enum class GlyphForm {

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "arguments.hpp"
+#include "atlas_source.hpp"
 #include "font_face.hpp"
 #include "pixel_composite.hpp"
 #include "png_writer.hpp"
@@ -164,13 +165,9 @@ int runText(const std::vector<std::string>& args) {
 
 	// Color layers where the font has them, outlines for the rest.
 	Atlas atlas;
-	freetype::LoadConfig config;
+	const freetype::LoadConfig config = warningConfig();
 	FT_Color* palette = nullptr;
 	std::vector<freetype::IndexedGlyph> uncolored;
-
-	config.log = [](int level, const std::string& message) {
-		if(level >= freetype::LOG_WARN) std::cerr << "warning: " << message << "\n";
-	};
 
 	if(FT_Palette_Select(face.get(), 0, &palette) != 0) palette = nullptr;
 
