@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <iostream>
+#include <map>
 #include <stdexcept>
 #include <string_view>
 
@@ -21,26 +22,34 @@ bool endsWithNoCase(std::string_view text, std::string_view suffix) {
 
 } // namespace
 
-bool isAtlasPath(const std::string& path) {
-	return endsWithNoCase(path, ".slug") || endsWithNoCase(path, ".slugb");
-}
-
-Atlas openAtlas(const std::string& path, const std::optional<Key>& glyph) {
-	if(isAtlasPath(path)) return serial::read(path);
-
-	if(!glyph) throw std::runtime_error("'" + path + "' is not an atlas file (.slug or .slugb)");
-	if(!glyph->isCodepoint()) throw std::runtime_error("a font has glyphs for codepoints only, not for the name '" + glyph->name() + "'");
-
-	Atlas atlas;
+freetype::LoadConfig warningConfig() {
 	freetype::LoadConfig config;
 
 	config.log = [](int level, const std::string& message) {
 		if(level >= freetype::LOG_WARN) std::cerr << "warning: " << message << "\n";
 	};
 
-	freetype::loadFontGlyphs(path, {glyph->codepoint()}, atlas, config);
+	return config;
+}
 
-	if(!atlas.getShape(*glyph)) throw std::runtime_error("font '" + path + "' has no glyph for " + glyph->str());
+bool isAtlasPath(const std::string& path) {
+	return endsWithNoCase(path, ".slug") || endsWithNoCase(path, ".slugb");
+}
+
+Atlas openAtlas(const std::string& path, const std::optional<Key>& glyph, GlyphForm form) {
+	if(isAtlasPath(path)) return serial::read(path);
+
+	if(!glyph) throw std::runtime_error("'" + path + "' is not an atlas file (.slug or .slugb)");
+	if(!glyph->isCodepoint()) throw std::runtime_error("a font has glyphs for codepoints only, not for the name '" + glyph->name() + "'");
+
+	Atlas atlas;
+	const freetype::LoadConfig config = warningConfig();
+	std::map<uint32_t, CompositeShape> colored;
+
+	if(form == GlyphForm::Outline || freetype::loadEmojiFont(path, {glyph->codepoint()}, atlas, colored, config) == 0)
+		freetype::loadFontGlyphs(path, {glyph->codepoint()}, atlas, config);
+
+	if(!atlas.getShape(*glyph) && !atlas.getComposite(*glyph)) throw std::runtime_error("font '" + path + "' has no glyph for " + glyph->str());
 
 	atlas.build();
 
