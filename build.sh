@@ -28,6 +28,7 @@ PACKAGES=(
   libopenscenegraph-dev openscenegraph
   libegl-dev libegl1-mesa-dev libgl1-mesa-dri
   xvfb xauth xdotool clang
+  libpugixml-dev librsvg2-bin adwaita-icon-theme
 )
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"

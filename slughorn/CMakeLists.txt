@@ -142,6 +142,32 @@ if(SLUGHORN_CAIRO)
   target_compile_definitions(slughorn PUBLIC SLUGHORN_HAS_CAIRO=1)
 endif()
 
+# --- SVG importer (src/svg/) ------------------------------------------------------
+# PRIVATE: slughorn/svg.hpp keeps pugixml out; a static slughorn still links it, so
+# slughornConfig finds it too.
+if(SLUGHORN_SVG)
+  find_package(pugixml REQUIRED)
+  target_sources(slughorn PRIVATE
+    src/svg/color_value.cpp
+    src/svg/dash_pattern.cpp
+    src/svg/elliptical_arc.cpp
+    src/svg/gradient_paint.cpp
+    src/svg/length_value.cpp
+    src/svg/number_scanner.cpp
+    src/svg/path_data.cpp
+    src/svg/path_replay.cpp
+    src/svg/shape_paths.cpp
+    src/svg/source_lines.cpp
+    src/svg/style_cascade.cpp
+    src/svg/style_sheet.cpp
+    src/svg/svg_import.cpp
+    src/svg/transform_list.cpp
+    src/svg/viewport.cpp
+    src/svg/tree_walker.cpp)
+  target_link_libraries(slughorn PRIVATE pugixml::pugixml)
+  target_compile_definitions(slughorn PUBLIC SLUGHORN_HAS_SVG=1)
+endif()
+
 # --- Units that depend on values being rounded to float -------------------------
 # g++ 12 at -O2 can delete double -> float -> double round trips during SLP
 # vectorization (e.g. Vec{double(float(x)), double(float(y))} loses the rounding).

@@ -12,6 +12,9 @@ set(SLUGHORN_CLI_SOURCES
   png_writer.cpp
   render_command.cpp
   svg_command.cpp)
+if(SLUGHORN_SVG)
+  list(APPEND SLUGHORN_CLI_SOURCES svg_import_command.cpp)
+endif()
 
 # The CLI loads fonts (FreeType), shapes text (HarfBuzz) and writes PNGs (Cairo).
 if(SLUGHORN_FREETYPE AND SLUGHORN_HARFBUZZ AND SLUGHORN_CAIRO)

@@ -13,6 +13,9 @@
 #include "list_command.hpp"
 #include "render_command.hpp"
 #include "svg_command.hpp"
+#ifdef SLUGHORN_HAS_SVG
+#include "svg_import_command.hpp"
+#endif
 #include "usage_error.hpp"
 
 namespace {
@@ -37,6 +40,10 @@ const Subcommand SUBCOMMANDS[] = {
 	{"font", "pack font glyphs into a new atlas file or append them to one", slughorn::cli::FONT_SYNOPSIS, slughorn::cli::FONT_HELP, slughorn::cli::runFont},
 	{"convert", "any readable atlas to .slug or .slugb", slughorn::cli::CONVERT_SYNOPSIS, slughorn::cli::CONVERT_HELP,
 		slughorn::cli::runConvert},
+#ifdef SLUGHORN_HAS_SVG
+	{"svg-import", "SVG files into a new atlas file, one composite each", slughorn::cli::SVG_IMPORT_SYNOPSIS,
+		slughorn::cli::SVG_IMPORT_HELP, slughorn::cli::runSvgImport},
+#endif
 };
 
 void printUsage(std::ostream& out) {
@@ -44,7 +51,7 @@ void printUsage(std::ostream& out) {
 		   "       slughorn <command> --help\n\n"
 		   "commands:\n";
 
-	for(const Subcommand& command : SUBCOMMANDS) out << "  " << command.name << std::string(10 - command.name.size(), ' ') << command.summary << "\n";
+	for(const Subcommand& command : SUBCOMMANDS) out << "  " << command.name << std::string(command.name.size() < 10 ? 10 - command.name.size() : 1, ' ') << command.summary << "\n";
 }
 
 const Subcommand* findSubcommand(std::string_view name) {
