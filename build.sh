@@ -180,8 +180,8 @@ mode_sanitize() {
 }
 
 # libFuzzer harnesses and the seed directories of each (tests/fuzz/).
-FUZZERS=(slughorn_fuzz_read slughorn_fuzz_text_layout)
-declare -A FUZZ_SEEDS=([slughorn_fuzz_read]="tests/fuzz/corpus data/slughorn1" [slughorn_fuzz_text_layout]="tests/fuzz/corpus_text")
+FUZZERS=(slughorn_fuzz_read slughorn_fuzz_text_layout slughorn_fuzz_svg)
+declare -A FUZZ_SEEDS=([slughorn_fuzz_read]="tests/fuzz/corpus data/slughorn1" [slughorn_fuzz_text_layout]="tests/fuzz/corpus_text" [slughorn_fuzz_svg]="tests/fuzz/corpus_svg")
 
 # The clang build in build-fuzz/: everything instrumented for libFuzzer, ASan and UBSan (a UBSan
 # finding aborts). `fuzz` builds the harnesses from it, `ci-sanitize` also the unit tests.

@@ -19,7 +19,7 @@ namespace {
 const std::set<std::string> SUPPORTED = {"fill", "fill-opacity", "fill-rule", "stroke", "stroke-width",
 	"stroke-opacity", "stroke-linecap", "stroke-linejoin", "stroke-miterlimit", "stroke-dasharray",
 	"stroke-dashoffset", "color", "visibility", "display", "opacity", "stop-color", "stop-opacity", "clip-path",
-	"mask", "filter"};
+	"mask", "filter", "marker", "marker-start", "marker-mid", "marker-end"};
 
 // Properties that change nothing a filled-and-stroked outline shows (text, rendering hints,
 // interpolation spaces): accepted silently.
@@ -29,8 +29,7 @@ const std::set<std::string> WITHOUT_EFFECT = {"font", "font-family", "font-size"
 	"text-decoration", "text-indent", "text-transform", "text-orientation", "writing-mode", "direction",
 	"unicode-bidi", "baseline-shift", "dominant-baseline", "alignment-baseline", "white-space", "overflow",
 	"clip-rule", "color-interpolation", "color-interpolation-filters", "color-rendering", "shape-rendering",
-	"text-rendering", "image-rendering", "enable-background", "marker", "marker-start", "marker-mid",
-	"marker-end", "isolation", "mix-blend-mode", "paint-order", "vector-effect", "solid-color", "solid-opacity",
+	"text-rendering", "image-rendering", "enable-background", "isolation", "mix-blend-mode", "paint-order", "vector-effect", "solid-color", "solid-opacity",
 	"flood-color", "flood-opacity", "lighting-color", "inline-size", "shape-inside", "shape-padding",
 	"shape-margin", "cursor", "pointer-events", "mask-type", "block-progression", "font-variant-ligatures",
 	"font-variant-position", "font-variant-caps", "font-variant-numeric", "font-variant-alternates",
@@ -83,6 +82,7 @@ std::optional<Paint> parsePaint(std::string_view text) {
 			if(!fallback || fallback->kind == Paint::Kind::Url) return std::nullopt;
 
 			paint.fallback = fallback->kind;
+			paint.hasFallback = true;
 			paint.fallbackColor = fallback->color;
 		}
 
@@ -280,7 +280,7 @@ ComputedStyle computeStyle(const ComputedStyle& parent, const PropertyMap& speci
 		} else if(name == "display") {
 			s.displayed = word != "none";
 		} else if(word != "none") {
-			// clip-path, mask, filter.
+			// clip-path, mask, filter, markers.
 			s.unsupportedReferences.push_back(name + " '" + value + "'");
 		}
 	}

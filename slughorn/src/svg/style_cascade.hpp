@@ -35,11 +35,12 @@ struct Paint {
 	std::string url;          // the id a url(#id) names
 	Kind fallback = Kind::None; // what a url that resolves to nothing paints: None, Color or CurrentColor
 	Color fallbackColor;
+	bool hasFallback = false;   // the fallback was written (no warning when it is taken)
 };
 
 struct ComputedStyle {
 	// Inherited.
-	Paint fill{Paint::Kind::Color, Color{0, 0, 0, 1}, {}, Paint::Kind::None, {}};
+	Paint fill{Paint::Kind::Color, Color{0, 0, 0, 1}, {}, Paint::Kind::None, {}, false};
 	double fillOpacity = 1;
 	FillRule fillRule = FillRule::NonZero;
 	Paint stroke;
@@ -57,7 +58,7 @@ struct ComputedStyle {
 	double opacity = 1;
 	Color stopColor{0, 0, 0, 1};
 	double stopOpacity = 1;
-	// Non-"none" clip-path, mask and filter values (reported, not applied).
+	// Non-"none" clip-path, mask, filter and marker values (reported, not applied).
 	std::vector<std::string> unsupportedReferences;
 };
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <stdexcept>
 #include <string_view>
 #include <unordered_map>
 
@@ -230,30 +231,35 @@ void TreeWalker::drawContent(const pugi::xml_node& node, const State& state) {
 		return drawChildren(node, inner);
 	}
 
-	canvas::Path user;
+	// Coordinates that overflow float (1e39, say) are refused by the Path and the Atlas.
+	try {
+		canvas::Path user;
 
-	if(name == "path") {
-		const std::optional<PathDataError> error = parsePathData(node.attribute("d").value(), user);
+		if(name == "path") {
+			const std::optional<PathDataError> error = parsePathData(node.attribute("d").value(), user);
 
-		if(error) {
-			_reporter.warn(node, "path data error at offset " + std::to_string(error->offset) + ": " + error->message +
-				"; drawn up to there");
+			if(error) {
+				_reporter.warn(node, "path data error at offset " + std::to_string(error->offset) + ": " + error->message +
+					"; drawn up to there");
+			}
+		} else {
+			ShapeInput input;
+
+			input.attribute = [&node](const char* attribute) -> std::optional<std::string_view> {
+				const pugi::xml_attribute a = node.attribute(attribute);
+
+				return a ? std::optional<std::string_view>(a.value()) : std::nullopt;
+			};
+			input.viewportWidth = _viewportWidth;
+			input.viewportHeight = _viewportHeight;
+
+			if(const std::optional<std::string> error = shapePath(name, input, user)) _reporter.warn(node, *error);
 		}
-	} else {
-		ShapeInput input;
 
-		input.attribute = [&node](const char* attribute) -> std::optional<std::string_view> {
-			const pugi::xml_attribute a = node.attribute(attribute);
-
-			return a ? std::optional<std::string_view>(a.value()) : std::nullopt;
-		};
-		input.viewportWidth = _viewportWidth;
-		input.viewportHeight = _viewportHeight;
-
-		if(const std::optional<std::string> error = shapePath(name, input, user)) _reporter.warn(node, *error);
+		if(state.style.visible && !user.empty()) paint(node, user, state);
+	} catch(const std::invalid_argument& e) {
+		_reporter.warn(node, std::string("not drawn: ") + e.what());
 	}
-
-	if(state.style.visible && !user.empty()) paint(node, user, state);
 }
 
 void TreeWalker::drawUse(const pugi::xml_node& node, const State& state) {
@@ -267,8 +273,12 @@ void TreeWalker::drawUse(const pugi::xml_node& node, const State& state) {
 
 	const pugi::xml_node& referenced = target->second;
 
-	if(std::find(_activeUses.begin(), _activeUses.end(), referenced.internal_object()) != _activeUses.end() ||
-		state.useDepth >= MAX_USE_DEPTH) {
+	// A reference to an ancestor (or to a use being expanded) would draw itself forever.
+	bool cyclic = std::find(_activeUses.begin(), _activeUses.end(), referenced.internal_object()) != _activeUses.end();
+
+	for(pugi::xml_node up = node; up && !cyclic; up = up.parent()) cyclic = up == referenced;
+
+	if(cyclic || state.useDepth >= MAX_USE_DEPTH) {
 		_reporter.warn(node, "href '" + href + "' refers to itself or nests too deep; nothing drawn");
 		return;
 	}
@@ -316,7 +326,8 @@ void TreeWalker::paint(const pugi::xml_node& node, const canvas::Path& user, con
 	const ComputedStyle& style = state.style;
 	const BoundingBox box = boundingBox(user);
 
-	if(style.fill.kind != Paint::Kind::None)
+	// A line encloses nothing: SVG never fills it.
+	if(style.fill.kind != Paint::Kind::None && std::string_view(node.name()) != "line")
 		commit(node, user, style.fillRule, style.fill, style.fillOpacity * state.opacity, box, state);
 
 	if(style.stroke.kind == Paint::Kind::None || !(style.strokeWidth > 0)) return;
@@ -355,7 +366,7 @@ void TreeWalker::commit(const pugi::xml_node& node, const canvas::Path& userOutl
 
 			for(const std::string& p : problems) _reporter.warn(node, "paint 'url(#" + paintSpec.url + ")': " + p);
 		} else {
-			if(paintSpec.fallback == Paint::Kind::None) {
+			if(!paintSpec.hasFallback) {
 				_reporter.warn(node, "paint 'url(#" + paintSpec.url + ")' names no gradient" +
 					(name.empty() ? "" : " (<" + std::string(name) + "> is not supported)") + "; not painted");
 			}

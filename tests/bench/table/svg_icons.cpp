@@ -116,7 +116,8 @@ std::vector<std::string> findIcons(const Options& options) {
 	std::vector<std::string> icons;
 
 	for(const auto& entry : std::filesystem::recursive_directory_iterator(options.dir)) {
-		if(entry.is_regular_file() && entry.path().extension() == ".svg") icons.push_back(entry.path().string());
+		// Themes link one picture under many names: each file once.
+		if(entry.is_regular_file() && !entry.is_symlink() && entry.path().extension() == ".svg") icons.push_back(entry.path().string());
 	}
 
 	std::sort(icons.begin(), icons.end());
