@@ -45,22 +45,23 @@ double strokeArea(const std::string& element) {
 	return svg.composite().empty() ? 0.0 : std::fabs(exact::signedArea(svg.layerCurves(0))) * 1e4;
 }
 
-double strokeAreaCoverage(const std::string& element) {
+double strokeAreaCoverage(const std::string& element, uint32_t pixelsPerEm = 200) {
 	// Where outline pieces overlap (inner sides of joins) signed areas count twice: integrate the
-	// nonzero coverage instead, on a fine grid (1 px = 0.1 user unit).
+	// nonzero coverage instead (exact per pixel; supersampled only where pieces overlap).
 	const auto svg = importBody(element);
 	GridFrame frame;
 	frame.left = 0;
 	frame.top = 1;
-	frame.pixelsPerEm = 1000;
-	frame.width = 1000;
-	frame.height = 1000;
+	frame.pixelsPerEm = pixelsPerEm;
+	frame.width = pixelsPerEm;
+	frame.height = pixelsPerEm;
 
 	double sum = 0;
 
 	for(double c : exact::coverage(svg.layerCurves(0), frame)) sum += c;
 
-	return sum / 100;
+	// Pixels to user units^2 (1 em = 100 user units).
+	return sum * 1e4 / (double(pixelsPerEm) * pixelsPerEm);
 }
 
 } // namespace
@@ -216,4 +217,16 @@ TEST(SvgPaint, DashesCutTheCenterline) {
 
 	EXPECT_TRUE(warned(fine, "dashes; stroked solid"));
 	EXPECT_NEAR(std::fabs(exact::signedArea(fine.layerCurves(0))) * 1e4, 200, 1e-3);
+}
+
+TEST(SvgPaint, StrokesOfCubicsWithAControlPointOnAnEnd) {
+	// Editors write "c 0,0 ..." (the first control point on the start): the stroke has a finite
+	// outline (it had NaN centers of curvature there) that matches a nudged control point's
+	// (round caps, which do not depend on the end tangent).
+	const std::string style = "fill=\"none\" stroke=\"black\" stroke-width=\"11\" stroke-linecap=\"round\"";
+	const double cusp = strokeAreaCoverage("<path " + style + " d=\"M30 30 c0 0 12.5559 -1.0064 12.5559 10.0412\"/>", 400);
+	const double nudged = strokeAreaCoverage("<path " + style + " d=\"M30 30 c0.001 0 12.5559 -1.0064 12.5559 10.0412\"/>", 400);
+
+	EXPECT_GT(cusp, 100);
+	EXPECT_NEAR(cusp, nudged, 0.005 * nudged);
 }

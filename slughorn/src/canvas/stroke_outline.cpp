@@ -489,6 +489,10 @@ private:
 	PathPoint evolute(const Piece& piece, double t) const {
 		const PathPoint d1 = piece.derivative(t);
 		const double speed = length(d1);
+
+		// Where the derivative vanishes (a cubic's control point on its end: "c 0,0 ..." in SVG)
+		// the radius, speed^3 / cross, goes to 0 like speed^2: the center is the point itself.
+		if(!(speed > _tiny)) return piece.at(t);
 		const double radius = speed * speed * speed / cross(d1, piece.secondDerivative(t));
 
 		return piece.at(t) + leftNormal(piece.direction(t, _tiny)) * radius;
