@@ -18,8 +18,6 @@ struct Affine {
 			b * o.e + d * o.f + f};
 	}
 
-	double determinant() const { return a * d - b * c; }
-
 	Matrix toMatrix() const { return {cv(a), cv(b), cv(c), cv(d), cv(e), cv(f)}; }
 
 	static Affine translation(double x, double y) { return {1, 0, 0, 1, x, y}; }

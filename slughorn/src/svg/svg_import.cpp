@@ -3,6 +3,7 @@
 
 #include "slughorn/svg.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
