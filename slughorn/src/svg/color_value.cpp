@@ -170,7 +170,7 @@ std::optional<Color> parseFunction(const std::string& name, std::string_view ins
 
 		double c[3];
 
-		for(int i = 0; i < 3; i++) c[i] = clamp01(a[i].percent ? a[i].value / 100 : a[i].value / 255);
+		for(std::size_t i = 0; i < 3; i++) c[i] = clamp01(a[i].percent ? a[i].value / 100 : a[i].value / 255);
 
 		return Color{cv(c[0]), cv(c[1]), cv(c[2]), cv(opacity)};
 	}
