@@ -29,6 +29,7 @@ PACKAGES=(
   libopenscenegraph-dev openscenegraph
   libegl-dev libegl1-mesa-dev libgl1-mesa-dri
   xvfb xauth xdotool clang
+  libpugixml-dev librsvg2-bin adwaita-icon-theme
 )
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -221,9 +222,9 @@ mode_sanitize() {
 }
 
 # libFuzzer harnesses and the seed directories of each (tests/fuzz/).
-FUZZERS=(slughorn_fuzz_read slughorn_fuzz_text_layout slughorn_fuzz_font slughorn_fuzz_canvas)
+FUZZERS=(slughorn_fuzz_read slughorn_fuzz_text_layout slughorn_fuzz_font slughorn_fuzz_canvas slughorn_fuzz_svg)
 declare -A FUZZ_SEEDS=([slughorn_fuzz_read]="tests/fuzz/corpus data/slughorn1" [slughorn_fuzz_text_layout]="tests/fuzz/corpus_text"
-  [slughorn_fuzz_font]="tests/fuzz/corpus_font" [slughorn_fuzz_canvas]="tests/fuzz/corpus_canvas")
+  [slughorn_fuzz_font]="tests/fuzz/corpus_font" [slughorn_fuzz_canvas]="tests/fuzz/corpus_canvas" [slughorn_fuzz_svg]="tests/fuzz/corpus_svg")
 
 # The clang build in build-fuzz/: everything instrumented for libFuzzer, ASan and UBSan (a UBSan
 # finding aborts). `fuzz` builds the harnesses from it, `ci-sanitize` also the unit tests.
