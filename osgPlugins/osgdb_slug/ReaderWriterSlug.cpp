@@ -4,7 +4,8 @@
 // .slug and as osgdb_slugb.so (a second name of the same file) for .slugb.
 //
 // A name "<font file>.slug" (or .slugb) for which no such file exists reads as the atlas of that
-// font, built as it is read: the pseudo-loader form of OSG's own .trans and .scale.
+// font, and "<icon>.svg.slug" as the atlas of that SVG file, built as it is read: the
+// pseudo-loader form of OSG's own .trans and .scale.
 //
 // The scene read: a MatrixTransform that stands the z = 0 plane up into the x-z plane (OSG's
 // models are z-up, and osgviewer's home view looks along +y; upright=off leaves it out), over one
@@ -33,6 +34,9 @@
 #include <osgSlug/ShapeDrawable.hpp>
 #include <slughorn/freetype.hpp>
 #include <slughorn/serial.hpp>
+#ifdef SLUGHORN_HAS_SVG
+#include <slughorn/svg.hpp>
+#endif
 
 #include "AtlasPicture.hpp"
 #include "PluginOptions.hpp"
@@ -243,40 +247,63 @@ public:
 	}
 
 private:
-	using ReadAs = ReadResult (*)(const std::function<slughorn::Atlas()>&, const std::string&, const Options*);
+	// Reads the atlas; a pseudo-loader may choose what is shown when the options do not.
+	using AtlasRead = std::function<slughorn::Atlas(PluginOptions&)>;
+	using ReadAs = ReadResult (*)(const AtlasRead&, const std::string&, const Options*);
 
 	// The atlas `file` names (atlasReader) read as `readAs` reads it.
 	ReadResult readNamed(const std::string& file, const Options* options, ReadAs readAs) const {
 		if(!acceptsExtension(osgDB::getLowerCaseFileExtension(file))) return ReadResult::FILE_NOT_HANDLED;
 
 		std::string source;
-		const std::function<slughorn::Atlas()> read = atlasReader(file, options, source);
+		const AtlasRead read = atlasReader(file, options, source);
 
 		return read ? readAs(read, source, options) : ReadResult(ReadResult::FILE_NOT_FOUND);
 	}
 
 	// What reads the atlas `file` names, and its name for messages: the atlas file on osgDB's data
-	// path, or, as a pseudo-loader, for "<font file>.slug" or ".slugb" with no such file, an atlas
-	// of that font's printable ASCII (or of the glyphs of text=) built when read; the font is found
-	// as osgSlug::readFontFile finds fonts. Empty when `file` is neither.
-	static std::function<slughorn::Atlas()> atlasReader(const std::string& file, const Options* options, std::string& source) {
+	// path, or, as a pseudo-loader, for "<file>.slug" or ".slugb" with no such file, an atlas built
+	// when read: of an SVG file (showing its composite unless composite= or text= says otherwise),
+	// or of a font's printable ASCII (or the glyphs of text=), the font found as
+	// osgSlug::readFontFile finds fonts. Empty when `file` is neither.
+	static AtlasRead atlasReader(const std::string& file, const Options* options, std::string& source) {
 		if(const std::string path = osgDB::findDataFile(file, options); !path.empty()) {
 			source = path;
-			return [path] { return slughorn::serial::read(path); };
+			return [path](PluginOptions&) { return slughorn::serial::read(path); };
 		}
 
-		const std::string fontName = osgDB::getNameLessExtension(file);
+		const std::string name = osgDB::getNameLessExtension(file);
 
-		if(osgDB::getFileExtension(fontName).empty()) return {};
+		if(osgDB::getFileExtension(name).empty()) return {};
 
 		source = file;
 
-		return [fontName, options] {
-			const osg::ref_ptr<osgSlug::Font> font = osgSlug::readFontFile(fontName);
+#ifdef SLUGHORN_HAS_SVG
+		if(osgDB::getLowerCaseFileExtension(name) == "svg") {
+			return [name, options, file](PluginOptions& parsed) {
+				const std::string path = osgDB::findDataFile(name, options);
 
-			if(!font) throw std::runtime_error("neither an atlas file nor, as a pseudo-loader name, a font file '" + fontName + "' (looked for as osgSlug::readFontFile looks)");
+				if(path.empty()) throw std::runtime_error("neither an atlas file nor, as a pseudo-loader name, an SVG file '" + name + "' on the data path");
 
-			const PluginOptions parsed = parseOptions(optionString(options));
+				slughorn::Atlas atlas;
+				const slughorn::svg::ImportResult imported = slughorn::svg::importSvgFile(atlas, path);
+
+				for(const std::string& warning : imported.warnings) OSG_WARN << "osgdb_slug: '" << file << "': " << warning << std::endl;
+
+				if(!parsed.composite && !parsed.text) parsed.composite = imported.key;
+
+				atlas.build();
+
+				return atlas;
+			};
+		}
+#endif
+
+		return [name](PluginOptions& parsed) {
+			const osg::ref_ptr<osgSlug::Font> font = osgSlug::readFontFile(name);
+
+			if(!font) throw std::runtime_error("neither an atlas file nor, as a pseudo-loader name, a font file '" + name + "' (looked for as osgSlug::readFontFile looks)");
+
 			slughorn::Atlas atlas;
 
 			if(parsed.text) slughorn::freetype::loadFontGlyphs(font->path(), *parsed.text, atlas, font->loadConfig());
@@ -291,13 +318,15 @@ private:
 	// Reads the atlas and makes what `make` makes of it; every failure becomes an error with a
 	// message (serial::ReadError messages already name the file and the field).
 	template<class Make>
-	static ReadResult readAtlasAs(const std::function<slughorn::Atlas()>& read, const std::string& source, const Options* options, Make make) {
+	static ReadResult readAtlasAs(const AtlasRead& read, const std::string& source, const Options* options, Make make) {
 		try {
-			const PluginOptions parsed = parseOptions(optionString(options));
+			PluginOptions parsed = parseOptions(optionString(options));
 
 			warnAboutUnknownWords(parsed, source);
 
-			return ReadResult(make(read(), parsed).get());
+			slughorn::Atlas atlas = read(parsed);
+
+			return ReadResult(make(std::move(atlas), parsed).get());
 		} catch(const slughorn::serial::ReadError& e) {
 			return ReadResult(std::string(e.what()));
 		} catch(const std::exception& e) {
@@ -305,7 +334,7 @@ private:
 		}
 	}
 
-	static ReadResult readScene(const std::function<slughorn::Atlas()>& read, const std::string& source, const Options* options) {
+	static ReadResult readScene(const AtlasRead& read, const std::string& source, const Options* options) {
 		return readAtlasAs(read, source, options, [](slughorn::Atlas&& atlas, const PluginOptions& parsed) {
 			osg::ref_ptr<osgSlug::Atlas> gpuAtlas = new osgSlug::Atlas(std::move(atlas));
 
@@ -313,7 +342,7 @@ private:
 		});
 	}
 
-	static ReadResult readPicture(const std::function<slughorn::Atlas()>& read, const std::string& source, const Options* options) {
+	static ReadResult readPicture(const AtlasRead& read, const std::string& source, const Options* options) {
 		return readAtlasAs(read, source, options, [](slughorn::Atlas&& atlas, const PluginOptions& parsed) { return atlasPicture(atlas, parsed); });
 	}
 };

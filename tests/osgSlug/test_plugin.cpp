@@ -29,6 +29,9 @@
 #include <osgSlug/SSBOShapeDrawable.hpp>
 #include <slughorn/freetype.hpp>
 #include <slughorn/serial.hpp>
+#ifdef SLUGHORN_HAS_SVG
+#include <slughorn/svg.hpp>
+#endif
 
 #include "gl_harness.hpp"
 
@@ -1419,5 +1422,49 @@ TEST(PluginPseudoLoader, AFontNameWithTheExtensionReadsAsItsAtlas) {
 	EXPECT_NE(missing.message().find("NoSuchFont.ttf"), std::string::npos) << missing.message();
 	EXPECT_EQ(readResult("no-such-atlas.slug").status(), osgDB::ReaderWriter::ReadResult::FILE_NOT_FOUND);
 }
+
+#ifdef SLUGHORN_HAS_SVG
+// "<icon>.svg.slug": the SVG file's atlas, showing the file's composite (not its "#id" parts).
+TEST(PluginPseudoLoader, AnSvgNameWithTheExtensionReadsAsItsComposite) {
+	const std::string svg = tempPath("badge.svg");
+	const std::string text = "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 20 10'>"
+		"<rect id='left' width='8' height='10' fill='#ff0000'/><circle id='right' cx='15' cy='5' r='4' fill='blue'/></svg>";
+
+	std::ofstream(svg) << text;
+	plugin();
+
+	slughorn::Atlas atlas;
+	const slughorn::svg::ImportResult imported = slughorn::svg::importSvgFile(atlas, svg);
+
+	atlas.build();
+	ASSERT_EQ(imported.elementKeys.size(), 2u);
+
+	const Scene scene = readScene(svg + ".slug");
+
+	ASSERT_NE(scene.root, nullptr);
+	ASSERT_EQ(scene.drawables.size(), 1u) << "the file's composite alone";
+	EXPECT_EQ(scene.drawables[0]->getNumLayers(), atlas.getComposite(imported.key)->size());
+
+	// Its picture is the picture of the same composite in an atlas file.
+	const std::string file = tempPath("badge-atlas.slugb");
+
+	slughorn::serial::write(atlas, file);
+
+	const osg::ref_ptr<osgDB::Options> options = new osgDB::Options("ppem=32 composite=" + imported.key.str());
+	const osg::ref_ptr<osgDB::Options> ppem = new osgDB::Options("ppem=32");
+	const osg::ref_ptr<osg::Image> fromSvg = osgDB::readImageFile(svg + ".slugb", ppem.get());
+	const osg::ref_ptr<osg::Image> fromFile = osgDB::readImageFile(file, options.get());
+
+	ASSERT_TRUE(fromSvg.valid());
+	ASSERT_TRUE(fromFile.valid());
+	ASSERT_EQ(fromSvg->getTotalSizeInBytes(), fromFile->getTotalSizeInBytes());
+	EXPECT_EQ(std::memcmp(fromSvg->data(), fromFile->data(), fromFile->getTotalSizeInBytes()), 0);
+
+	const osgDB::ReaderWriter::ReadResult missing = readResult("no-such-icon.svg.slug");
+
+	EXPECT_FALSE(missing.validNode());
+	EXPECT_NE(missing.message().find("an SVG file 'no-such-icon.svg'"), std::string::npos) << missing.message();
+}
+#endif
 
 } // namespace
