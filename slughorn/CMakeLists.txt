@@ -43,7 +43,8 @@ set(SLUGHORN_SERIAL_SOURCES
   src/serial/serial.cpp
   src/serial/shape_check.cpp
   src/serial/shape_table.cpp
-  src/serial/upstream.cpp)
+  src/serial/upstream.cpp
+  src/serial/upstream_gradient.cpp)
 set(SLUGHORN_CANVAS_SOURCES
   src/canvas/arc_quadratics.cpp
   src/canvas/canvas.cpp

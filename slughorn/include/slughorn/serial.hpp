@@ -14,6 +14,7 @@
 #include <string>
 
 #include "atlas.hpp"
+#include "log.hpp"
 
 namespace slughorn::serial {
 
@@ -48,16 +49,21 @@ void writeJSON(const Atlas& atlas, std::ostream& out);
 // The binary form (.slugb) to a stream; same exceptions as write().
 void writeBinary(const Atlas& atlas, std::ostream& out);
 
+// Writes warnings (level LOG_WARN and up) to std::cerr, one line each: read()'s default log.
+void warnToStderr(int level, const std::string& message);
+
 // Reads an atlas file of this library or of slughorn 1.x (whose shapes are rebuilt from its
 // textures in this library's layout). The format comes from the first byte ('{' JSON, 'S'
 // binary). The result is built (is_built()) and needs no backend. Throws ReadError for anything
-// missing, malformed, inconsistent or too new; never reads outside the input.
-Atlas read(const std::string& path);
+// missing, malformed, inconsistent or too new; never reads outside the input. What a 1.x file
+// holds that has no equivalent here (FORMAT.md, "slughorn 1.x import") is left out, each part
+// with a LOG_WARN message to `log` in ReadError's form, naming its field; {} discards them.
+Atlas read(const std::string& path, const LogCallback& log = warnToStderr);
 
 // The same from a stream; `source` names it in errors.
-Atlas read(std::istream& in, const std::string& source = "<stream>");
+Atlas read(std::istream& in, const std::string& source = "<stream>", const LogCallback& log = warnToStderr);
 
 // The same from bytes in memory.
-Atlas read(std::span<const uint8_t> bytes, const std::string& source = "<memory>");
+Atlas read(std::span<const uint8_t> bytes, const std::string& source = "<memory>", const LogCallback& log = warnToStderr);
 
 } // namespace slughorn::serial

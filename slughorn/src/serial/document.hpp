@@ -50,8 +50,9 @@ Document parseContainer(std::span<const uint8_t> bytes, const std::string& sourc
 // An atlas from a document of this library's layout (format_version checked by the caller).
 Atlas decodeAtlas(const Document& document, const std::string& source);
 
-// An atlas from a slughorn 1.x document: curves recovered from its textures, rebuilt here.
-Atlas importUpstream(const Document& document, const std::string& source);
+// An atlas from a slughorn 1.x document: curves recovered from its textures, rebuilt here; what
+// has no equivalent here is left out with a warning to `log`.
+Atlas importUpstream(const Document& document, const std::string& source, const LogCallback& log);
 
 // The bufferView a JSON field refers to, checked to exist.
 uint32_t viewIndex(const Document& document, const Field& indexField);

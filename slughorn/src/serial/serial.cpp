@@ -7,6 +7,7 @@
 #include <cctype>
 #include <cstring>
 #include <fstream>
+#include <iostream>
 #include <memory>
 #include <sstream>
 
@@ -74,7 +75,7 @@ void write(const Atlas& atlas, const std::string& path) {
 	if(!file) throw std::runtime_error("slughorn::serial::write: cannot write '" + path + "'");
 }
 
-Atlas read(std::span<const uint8_t> bytes, const std::string& source) {
+Atlas read(std::span<const uint8_t> bytes, const std::string& source, const LogCallback& log) {
 	if(bytes.empty()) throw ReadError(source, "", "is empty");
 
 	const bool json = bytes[0] == '{';
@@ -86,7 +87,7 @@ Atlas read(std::span<const uint8_t> bytes, const std::string& source) {
 	const detail::Field asset = root["asset"];
 	const std::string& version = asset["version"].str();
 
-	if(version == detail::UPSTREAM_ASSET_VERSION) return detail::importUpstream(document, source);
+	if(version == detail::UPSTREAM_ASSET_VERSION) return detail::importUpstream(document, source, log);
 	if(version != detail::ASSET_VERSION)
 		asset["version"].fail("is '" + version + "', not " + detail::ASSET_VERSION + " (this library) or " +
 			detail::UPSTREAM_ASSET_VERSION + " (slughorn 1.x)");
@@ -104,7 +105,7 @@ Atlas read(std::span<const uint8_t> bytes, const std::string& source) {
 	return detail::decodeAtlas(document, source);
 }
 
-Atlas read(std::istream& in, const std::string& source) {
+Atlas read(std::istream& in, const std::string& source, const LogCallback& log) {
 	// From the stream's buffer, as istreambuf_iterator reads (no stream state or exceptions), but
 	// in one read of what is left when the buffer can tell its length (a file), else chunk by
 	// chunk. The length only sizes the first chunk, up to MAX_FIRST_CHUNK_BYTES: a wrong one (a
@@ -155,16 +156,20 @@ Atlas read(std::istream& in, const std::string& source) {
 
 	if(in.bad() || (length > 0 && size == 0)) throw ReadError(source, "", "cannot be read");
 
-	return read(std::span<const uint8_t>(bytes.get(), size), source);
+	return read(std::span<const uint8_t>(bytes.get(), size), source, log);
 }
 
 // Through the stream path, so that files and streams are read alike.
-Atlas read(const std::string& path) {
+Atlas read(const std::string& path, const LogCallback& log) {
 	std::ifstream file(path, std::ios::binary);
 
 	if(!file) throw ReadError(path, "", "cannot be opened");
 
-	return read(file, path);
+	return read(file, path, log);
+}
+
+void warnToStderr(int level, const std::string& message) {
+	if(level >= LOG_WARN) std::cerr << "warning: " << message << "\n";
 }
 
 } // namespace slughorn::serial

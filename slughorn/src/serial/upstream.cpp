@@ -1,14 +1,17 @@
-// Import of slughorn 1.x atlas files (../shared/docs/upstream-format.md; FORMAT.md, "Atlas
-// files"): 1.x stores no curves, so they are recovered from its band lists and curve texture,
-// then packed again in this library's layout.
+// Import of slughorn 1.x atlas files (../shared/docs/upstream-format.md; FORMAT.md, "slughorn
+// 1.x import"): 1.x stores no curves, so they are recovered from its band lists and curve
+// texture, then packed again in this library's layout; its gradients and composites are mapped
+// onto this library's, and what has no equivalent is left out with a warning.
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <set>
 #include <stdexcept>
+#include <variant>
 
 #include "serial/document.hpp"
+#include "serial/upstream_gradient.hpp"
 #include "slughorn/serial.hpp"
 
 namespace slughorn::serial::detail {
@@ -100,7 +103,18 @@ Curves recoverCurves(const Field& f, const TextureView& band, const TextureView&
 	return out;
 }
 
-CompositeShape compositeOf(const Field& f) {
+// 1.x draw modes: Visible 0, Hidden 1 (no draw call), Geometry 2 (a path source, never drawn),
+// Mask 3 (reserved in 1.x).
+constexpr uint32_t DRAW_VISIBLE = 0, DRAW_GEOMETRY = 2, DRAW_MASK = 3;
+// 1.x blend mode SrcOver (its default; the only one composited here).
+constexpr uint32_t BLEND_SRC_OVER = 0;
+
+// Logs a warning about `field` of file `source`, worded as a ReadError.
+void warn(const LogCallback& log, const std::string& source, const std::string& field, const std::string& message) {
+	if(log) log(LOG_WARN, ReadError(source, field, message).what());
+}
+
+CompositeShape compositeOf(const Field& f, const std::vector<uint32_t>& gradients, const LogCallback& log) {
 	CompositeShape composite;
 	const Field layers = f["layers"];
 	const std::size_t n = layers.size();
@@ -116,29 +130,70 @@ CompositeShape compositeOf(const Field& f) {
 		if(transform.size() != 3) transform.fail("has " + std::to_string(transform.size()) + " components, not 3");
 
 		Layer layer;
+		const uint32_t gradientId = l["gradient_id"].u32(static_cast<uint32_t>(gradients.size()));
+		const uint32_t drawMode = l.has("draw_mode") ? l["draw_mode"].u32() : DRAW_VISIBLE;
+		const uint32_t blendMode = l.has("blend_mode") ? l["blend_mode"].u32() : BLEND_SRC_OVER;
 
 		layer.key = l["key"].key();
 		layer.color = {color.at(0).f32(), color.at(1).f32(), color.at(2).f32(), color.at(3).f32()};
 		layer.transform = {transform.at(0).f32(), transform.at(1).f32(), transform.at(2).f32()};
 		layer.effectId = l["effect_id"].u32();
 		layer.effectParam = l["effect_param"].f32();
-		layer.gradientId = l["gradient_id"].u32(0);
+		layer.gradientId = gradientId ? gradients[gradientId - 1] : 0;
+		layer.visible = drawMode == DRAW_VISIBLE;
+
+		if(gradientId && !layer.gradientId) {
+			warn(log, l.source(), l.path(), "left out: its gradient " + std::to_string(gradientId) + " is not imported");
+			continue;
+		}
+		if(drawMode > DRAW_GEOMETRY) {
+			warn(log, l.source(), l["draw_mode"].path(), "is " + std::to_string(drawMode) + (drawMode == DRAW_MASK ? " (Mask)" : "") +
+				", which has no equivalent here; the layer is left out");
+			continue;
+		}
+		if(blendMode != BLEND_SRC_OVER) {
+			warn(log, l.source(), l["blend_mode"].path(), "is " + std::to_string(blendMode) +
+				": layers composite source over here, nothing else; the layer is left out");
+			continue;
+		}
+
 		composite.layers.push_back(layer);
 	}
 
 	return composite;
 }
 
+// Adds the 1.x gradients that have an equivalent to `atlas` and warns about the others; returns
+// the id here of each 1.x gradient, 0 where it is not imported.
+std::vector<uint32_t> importGradients(const Field& root, Atlas& atlas, const LogCallback& log) {
+	std::vector<uint32_t> imported;
+
+	if(!root.has("gradients")) return imported;
+
+	const Field gradients = root["gradients"];
+	const std::size_t n = gradients.size(Atlas::MAX_TEXTURE_HEIGHT);
+
+	for(std::size_t i = 0; i < n; i++) {
+		auto gradient = importGradient(gradients.at(i));
+
+		if(const NoEquivalent* refused = std::get_if<NoEquivalent>(&gradient)) {
+			warn(log, root.source(), refused->field, refused->problem + "; gradient " + std::to_string(i + 1) + " is not imported");
+			imported.push_back(0);
+		} else {
+			imported.push_back(atlas.addGradient(std::get<GradientInfo>(std::move(gradient))));
+		}
+	}
+
+	return imported;
+}
+
 } // namespace
 
-Atlas importUpstream(const Document& document, const std::string& source) {
+Atlas importUpstream(const Document& document, const std::string& source, const LogCallback& log) {
 	const Field root(document.json, source);
 	const uint32_t width = root["tex_width"].u32(Atlas::MAX_TEXTURE_WIDTH);
 
 	if(width < 16 || (width & (width - 1)) != 0) root["tex_width"].fail("is " + std::to_string(width) + ", not a power of two in [16, 16384]");
-
-	if(root.has("gradients") && root["gradients"].size() > 0)
-		root["gradients"].fail("slughorn 1.x gradients are not imported (their sweep angles and ramp layout have no equivalent here)");
 
 	const TextureView curves = textureView(document, root["curve_texture"], "RGBA32F", CURVE_TEXEL_BYTES, width);
 	const TextureView band = textureView(document, root["band_texture"], "RGBA16UI", BAND_TEXEL_BYTES, width);
@@ -172,13 +227,14 @@ Atlas importUpstream(const Document& document, const std::string& source) {
 		if(!atlas.addShape(key, std::move(info))) f["key"].fail("'" + key.str() + "' appears twice");
 	}
 
+	const std::vector<uint32_t> gradients = importGradients(root, atlas, log);
 	const Field composites = root["composites"];
 	const std::size_t compositeCount = composites.size();
 
 	for(std::size_t i = 0; i < compositeCount; i++) {
 		const Key key = composites.at(i)["key"].key();
 
-		if(!atlas.addComposite(key, compositeOf(composites.at(i)))) composites.at(i)["key"].fail("'" + key.str() + "' appears twice");
+		if(!atlas.addComposite(key, compositeOf(composites.at(i), gradients, log))) composites.at(i)["key"].fail("'" + key.str() + "' appears twice");
 	}
 
 	try {
