@@ -221,6 +221,65 @@ TEST(UpstreamGradients, LinearAndRadialKeepTheirStops) {
 	EXPECT_EQ(atlas.gradients()[2].innerRadius, cv(double(0.1f) / double(0.42f)));
 }
 
+// The parameters the fixtures' canvas cannot make (an elliptical radial with an inner radius, a
+// clockwise sweep starting off an axis), against 1.x's formulas and its straight ramp.
+TEST(UpstreamGradients, AffineRadialAndClockwiseSweepPaintWhatUpstreamPaints) {
+	nlohmann::json document = nlohmann::json::parse(fileBytes(FIXTURE_JSON));
+	nlohmann::json& affine = document["gradients"][2];
+	nlohmann::json& sweep = document["gradients"][6];
+	const double b00 = 2.5, b01 = 0.7, b10 = -0.4, b11 = 1.6, cx = 0.4, cy = 0.55, r0 = 0.3;
+	const double start = 2.0, span = -4.0, sx = 0.5, sy = 0.45;
+
+	affine["type"] = "affine_radial";
+	affine["transform"] = {b00, b10, b01, b11, cx, cy};
+	affine["inner_radius"] = r0;
+	sweep["transform"] = {start, 0, span, 1, sx, sy};
+
+	std::string warnings;
+	const Atlas atlas = readJson(document, "edited.slug", warnings);
+
+	EXPECT_EQ(warnings, "");
+
+	// 1.x's color of gradient `index` (opaque stops: straight and premultiplied agree) at t1.
+	const auto upstream = [&](std::size_t index, double t1, std::size_t channel) {
+		const nlohmann::json& stops = document["gradients"][index]["stops"];
+		t1 = std::clamp(t1, 0.0, 1.0);
+
+		for(std::size_t s = 0; s + 1 < stops.size(); s++) {
+			const double t0 = stops[s]["t"], t2 = stops[s + 1]["t"];
+
+			if(t1 <= t2) {
+				const double f = t1 <= t0 ? 0 : (t1 - t0) / (t2 - t0);
+				const double c0 = stops[s]["color"][channel], c1 = stops[s + 1]["color"][channel];
+				return c0 + (c1 - c0) * f;
+			}
+		}
+
+		return stops.back()["color"][channel].get<double>();
+	};
+	const auto channelOf = [](const Color& color, std::size_t channel) { return double(channel == 0 ? color.r : channel == 1 ? color.g : color.b); };
+	double worst = 0;
+
+	for(int i = 0; i < 40; i++) {
+		for(int j = 0; j < 40; j++) {
+			const double x = (i + 0.37) / 40, y = (j + 0.61) / 40;
+			const double qx = b00 * (x - cx) + b01 * (y - cy), qy = b10 * (x - cx) + b11 * (y - cy);
+			const double affineT = std::hypot(qx, qy) - r0;
+			const double sweepT = (std::atan2(y - sy, x - sx) - start) / span;
+			const Color gotAffine = render::sampleGradient(atlas, 3, x, y);
+			const Color gotSweep = render::sampleGradient(atlas, 7, x, y);
+
+			for(std::size_t c = 0; c < 3; c++) {
+				worst = std::max(worst, std::fabs(channelOf(gotAffine, c) - upstream(2, affineT, c)));
+				worst = std::max(worst, std::fabs(channelOf(gotSweep, c) - upstream(6, sweepT, c)));
+			}
+		}
+	}
+
+	// Two 8-bit ramps sampled linearly: their roundings and the texels across a knot.
+	EXPECT_LT(worst, 2.0 / 255) << worst * 255 << "/255";
+}
+
 TEST(UpstreamGradients, WhatHasNoEquivalentIsLeftOutWithAWarningAndTheRestLoads) {
 	nlohmann::json document = nlohmann::json::parse(fileBytes(FIXTURE_JSON));
 	const auto layerIndex = [&](const std::string& composite, const std::string& shape) {
