@@ -10,7 +10,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
 	try {
-		const slughorn::Atlas atlas = slughorn::serial::read(std::span<const uint8_t>(data, size), "fuzz input");
+		const slughorn::Atlas atlas = slughorn::serial::read(std::span<const uint8_t>(data, size), "fuzz input", {});
 
 		// What a reader accepts is built and consistent.
 		if(!atlas.is_built()) std::abort();

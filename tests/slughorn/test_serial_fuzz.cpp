@@ -101,7 +101,9 @@ Outcome fuzz(const std::string& seed, std::size_t mutations, uint32_t rngSeed) {
 		trackAllocations = true;
 
 		try {
-			slughorn::serial::read(std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()), source);
+			// Warnings about what a (mutated) 1.x file holds without an equivalent name the file, as errors do.
+			slughorn::serial::read(std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()), source,
+				[&source](int, const std::string& warning) { EXPECT_NE(warning.find("'" + source + "'"), std::string::npos) << warning; });
 			outcome.read++;
 		} catch(const slughorn::serial::ReadError& error) {
 			EXPECT_NE(std::string(error.what()).find("'" + source + "'"), std::string::npos) << error.what();
@@ -181,7 +183,7 @@ TEST(SerialFuzz, MutatedFilesReadOrFailCleanly) {
 }
 
 TEST(SerialFuzz, MutatedUpstreamFilesReadOrFailCleanly) {
-	for(const char* name : {"dejavu-ascii.slug", "dejavu-ascii.slugb"}) {
+	for(const char* name : {"dejavu-ascii.slug", "dejavu-ascii.slugb", "gradients.slug", "gradients.slugb"}) {
 		const Outcome outcome = fuzz(fileBytes(SLUGHORN_DATA_DIR "/slughorn1/" + std::string(name)), 150, 99);
 
 		EXPECT_GT(outcome.rejected, 0u) << name;
