@@ -25,6 +25,8 @@ namespace {
 constexpr double PI = std::numbers::pi;
 // Our ramp's texel spacing in t.
 constexpr double RAMP_STEP = 1.0 / double(GRADIENT_RAMP_WIDTH - 1);
+// 1.x's rasterizeGradients gives a segment between stops closer than this its first color.
+constexpr double UPSTREAM_MIN_SEGMENT = 1e-9;
 
 struct Straight {
 	double r, g, b, a;
@@ -52,7 +54,7 @@ Straight upstreamColor(const std::vector<GradientStop>& stops, double t) {
 
 	const double range = double(stops[s + 1].t) - double(stops[s].t);
 
-	return mix(straight(stops[s].color), straight(stops[s + 1].color), range > 1e-9 ? (t - stops[s].t) / range : 0);
+	return mix(straight(stops[s].color), straight(stops[s + 1].color), range > UPSTREAM_MIN_SEGMENT ? (t - stops[s].t) / range : 0);
 }
 
 // Our stops for the 1.x ramp `stops` (sorted by t) seen through t1 = a t + b (t ours, a != 0).
