@@ -32,6 +32,7 @@ set(OSGSLUG_SOURCES
   src/FontCache.cpp
   src/GL3LayerStore.cpp
   src/HeadlessRenderer.cpp
+  src/Notify.cpp
   src/SSBOLayerStore.cpp
   src/ShaderFeatures.cpp
   src/ShaderLibrary.cpp

@@ -17,6 +17,7 @@
 #include <osgDB/OutputStream>
 #include <osgDB/Serializer>
 #include <osgSlug/Atlas.hpp>
+#include <osgSlug/Notify.hpp>
 #include <slughorn/serial.hpp>
 
 namespace {
@@ -87,7 +88,7 @@ bool readData(osgDB::InputStream& is, osgSlug::Atlas& atlas) {
 
 	try {
 		static_cast<slughorn::Atlas&>(atlas) = slughorn::serial::read(std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()),
-			"osgSlug::Atlas '" + atlas.getName() + "' in a scene file");
+			"osgSlug::Atlas '" + atlas.getName() + "' in a scene file", osgSlug::notify);
 		atlas.packTextures();
 	} catch(const std::exception& error) {
 		is.throwException(error.what());

@@ -30,6 +30,7 @@
 #include <osgDB/fstream>
 #include <osgSlug/GL3ShapeDrawable.hpp>
 #include <osgSlug/Font.hpp>
+#include <osgSlug/Notify.hpp>
 #include <osgSlug/SSBOShapeDrawable.hpp>
 #include <osgSlug/ShapeDrawable.hpp>
 #include <slughorn/freetype.hpp>
@@ -185,7 +186,7 @@ public:
 	}
 
 	ReadResult readNode(std::istream& in, const Options* options) const override {
-		return readScene([&] { return slughorn::serial::read(in, "<stream>"); }, "<stream>", options);
+		return readScene([&](PluginOptions&) { return slughorn::serial::read(in, "<stream>", osgSlug::notify); }, "<stream>", options);
 	}
 
 	ReadResult readImage(const std::string& file, const Options* options) const override {
@@ -193,7 +194,7 @@ public:
 	}
 
 	ReadResult readImage(std::istream& in, const Options* options) const override {
-		return readPicture([&] { return slughorn::serial::read(in, "<stream>"); }, "<stream>", options);
+		return readPicture([&](PluginOptions&) { return slughorn::serial::read(in, "<stream>", osgSlug::notify); }, "<stream>", options);
 	}
 
 	WriteResult writeObject(const osg::Object& object, const std::string& file, const Options* options) const override {
@@ -269,7 +270,7 @@ private:
 	static AtlasRead atlasReader(const std::string& file, const Options* options, std::string& source) {
 		if(const std::string path = osgDB::findDataFile(file, options); !path.empty()) {
 			source = path;
-			return [path](PluginOptions&) { return slughorn::serial::read(path); };
+			return [path](PluginOptions&) { return slughorn::serial::read(path, osgSlug::notify); };
 		}
 
 		const std::string name = osgDB::getNameLessExtension(file);
