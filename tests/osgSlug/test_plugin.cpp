@@ -1460,7 +1460,7 @@ TEST(PluginPseudoLoader, AnSvgNameWithTheExtensionReadsAsItsComposite) {
 	ASSERT_EQ(fromSvg->getTotalSizeInBytes(), fromFile->getTotalSizeInBytes());
 	EXPECT_EQ(std::memcmp(fromSvg->data(), fromFile->data(), fromFile->getTotalSizeInBytes()), 0);
 
-	const osgDB::ReaderWriter::ReadResult missing = readResult("no-such-icon.svg.slug");
+	osgDB::ReaderWriter::ReadResult missing = readResult("no-such-icon.svg.slug");
 
 	EXPECT_FALSE(missing.validNode());
 	EXPECT_NE(missing.message().find("an SVG file 'no-such-icon.svg'"), std::string::npos) << missing.message();
