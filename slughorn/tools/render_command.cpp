@@ -174,6 +174,10 @@ int runRender(const std::vector<std::string>& args) {
 	const CompositeShape* composite = shape ? nullptr : atlas.getComposite(options.key);
 	std::vector<slug_t> alpha;
 	EmWindow window;
+	// The image: window.size square for a shape; a composite keeps the window's aspect.
+	uint32_t imageWidth = 0;
+	uint32_t imageHeight = 0;
+	double pixelsPerEm = 0;
 	std::ostringstream stats;
 
 	if(!shape && !composite) throw std::runtime_error("'" + options.source + "' has no shape or composite " + options.key.str());
@@ -185,6 +189,8 @@ int runRender(const std::vector<std::string>& args) {
 		uint64_t iterations = 0;
 
 		alpha = coverage(sampler, window, banded, iterations);
+		imageWidth = imageHeight = window.size;
+		pixelsPerEm = window.pixelsPerEm();
 
 		if(!options.png.empty()) writeCoveragePng({window.size, window.size, alpha}, options.png);
 
@@ -193,18 +199,18 @@ int runRender(const std::vector<std::string>& args) {
 	}
 
 	else {
-		// renderComposite evaluates the banded shader path, with gradients, on a square pixel grid.
+		// renderComposite evaluates the banded shader path, with gradients, on square pixels: the
+		// window's longer side spans --size pixels, so `--em-box 0 0 1 H/W` frames an SVG's viewport.
 		if(options.reference) throw std::runtime_error("--reference evaluates shapes; " + options.key.str() + " is a composite");
 
 		const std::optional<Quad> box = composite->boundingBox(atlas);
 
 		window = options.emBox ? *options.emBox : windowAround(box ? *box : Quad{0, 0, 1, 1}, options.size, options.margin);
+		pixelsPerEm = window.size / std::max(window.x1 - window.x0, window.y1 - window.y0);
+		imageWidth = static_cast<uint32_t>(std::max(1.0, std::round((window.x1 - window.x0) * pixelsPerEm)));
+		imageHeight = static_cast<uint32_t>(std::max(1.0, std::round((window.y1 - window.y0) * pixelsPerEm)));
 
-		if(window.x1 - window.x0 != window.y1 - window.y0)
-			throw std::runtime_error("a composite renders into a square --em-box (x1 - x0 = y1 - y0)");
-
-		const render::ColorGrid image =
-			render::renderComposite(atlas, *composite, GridFrame{window.x0, window.y1, window.pixelsPerEm(), window.size, window.size});
+		const render::ColorGrid image = render::renderComposite(atlas, *composite, GridFrame{window.x0, window.y1, pixelsPerEm, imageWidth, imageHeight});
 		std::size_t curves = 0;
 
 		for(const Color& pixel : image.pixels) alpha.push_back(pixel.a);
@@ -221,7 +227,7 @@ int runRender(const std::vector<std::string>& args) {
 	if(!options.raw.empty()) writeRaw(alpha, options.raw);
 
 	std::cout << (options.png.empty() ? options.raw : options.png) << ": " << options.key.str() << " from " << options.source << ", "
-			  << window.size << "x" << window.size << " px, " << std::fixed << std::setprecision(1) << window.pixelsPerEm() << " px/em, "
+			  << imageWidth << "x" << imageHeight << " px, " << std::fixed << std::setprecision(1) << pixelsPerEm << " px/em, "
 			  << stats.str() << "\n";
 
 	return 0;

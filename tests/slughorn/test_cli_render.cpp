@@ -89,7 +89,7 @@ TEST(CliRender, GradientCompositesAreRenderCompositesImage) {
 	EXPECT_GT(PngPixels::channel(linear.at(32, 55), 0), 200);
 }
 
-TEST(CliRender, CompositesRefuseWhatOnlyShapesHave) {
+TEST(CliRender, CompositesRefuseWhatOnlyShapesHaveAndKeepTheWindowsAspect) {
 	const std::string out = testing::TempDir() + "cli_render_refused.png";
 
 	const RunResult reference = runCli("render '" + COLRV1_FONT + "' U+E101 '" + out + "' --reference");
@@ -97,10 +97,13 @@ TEST(CliRender, CompositesRefuseWhatOnlyShapesHave) {
 	EXPECT_EQ(reference.exitCode, 1);
 	EXPECT_TRUE(contains(reference.output, "--reference evaluates shapes; U+E101 is a composite")) << reference.output;
 
-	const RunResult stretched = runCli("render '" + COLRV1_FONT + "' U+E101 '" + out + "' --em-box 0 0 1 2");
+	// A composite keeps the window's aspect (an SVG's viewport): the longer side spans --size.
+	const RunResult tall = runCli("render '" + COLRV1_FONT + "' U+E101 '" + out + "' --em-box 0 0 1 2 --size 64");
 
-	EXPECT_EQ(stretched.exitCode, 1);
-	EXPECT_TRUE(contains(stretched.output, "a composite renders into a square --em-box")) << stretched.output;
+	EXPECT_EQ(tall.exitCode, 0) << tall.output;
+	EXPECT_TRUE(contains(tall.output, "32x64 px, 32.0 px/em")) << tall.output;
+	EXPECT_EQ(readPixels(out).width, 32u);
+	EXPECT_EQ(readPixels(out).height, 64u);
 
 	// A glyph without color layers renders its outline.
 	const RunResult outline = runCli(std::string("render '") + SLUGHORN_DATA_DIR "/DejaVuSans.ttf' g '" + out + "' --size 32");
