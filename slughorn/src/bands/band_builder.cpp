@@ -23,7 +23,7 @@ struct AxisView {
 // bands, x1 == x2 == x3 for vertical ones. Both comparisons always (& rather than &&): whether
 // a glyph's next curve is such a line is a coin toss the branch predictor loses.
 bool parallelToBands(const Curve& c, AxisView bandAxis) {
-	return (bandAxis.p1(c) == bandAxis.p2(c)) & (bandAxis.p2(c) == bandAxis.p3(c));
+	return (int(bandAxis.p1(c) == bandAxis.p2(c)) & int(bandAxis.p2(c) == bandAxis.p3(c))) != 0;
 }
 
 // Clears `bands` for reuse (keeping the buffers) and sets its count.
