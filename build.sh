@@ -112,6 +112,10 @@ run_ctest() {
   ctest --test-dir "$dir" --output-on-failure "$@"
 }
 
+# LeakSanitizer's suppressions (system libraries' process-lifetime caches; each entry justified
+# in the file) for every sanitized run: tests and fuzzers.
+export LSAN_OPTIONS="suppressions=$ROOT/tests/sanitizers/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
+
 # ---------------------------------------------------------------------------
 # Modes
 # ---------------------------------------------------------------------------
