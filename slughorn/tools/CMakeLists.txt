@@ -11,7 +11,6 @@ set(SLUGHORN_CLI_SOURCES
   key_argument.cpp
   list_command.cpp
   main.cpp
-  pixel_composite.cpp
   png_writer.cpp
   progress.cpp
   render_command.cpp

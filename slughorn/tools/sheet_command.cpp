@@ -9,8 +9,8 @@
 
 #include "arguments.hpp"
 #include "contact_sheet.hpp"
-#include "pixel_composite.hpp"
 #include "png_writer.hpp"
+#include "slughorn/composite_render.hpp"
 #include "slughorn/serial.hpp"
 #include "usage_error.hpp"
 
@@ -71,7 +71,7 @@ int runSheet(const std::vector<std::string>& args) {
 		CompositeShape one;
 
 		one.layers.push_back({shape.key, INK, {cv(middle - centerX * pixelsPerEm), cv(middle - centerY * pixelsPerEm), 0}, cv(pixelsPerEm)});
-		cells.push_back({shape.key.str(), colorSurface(renderPixelComposite(atlas, one, cell, cell), PAPER)});
+		cells.push_back({shape.key.str(), colorSurface(render::renderComposite(atlas, one, GridFrame{0, double(cell), 1, cell, cell}), PAPER)});
 		progress.count(cells.size(), shapes.size(), "shapes");
 	}
 

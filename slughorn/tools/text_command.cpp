@@ -11,7 +11,6 @@
 #include "arguments.hpp"
 #include "atlas_source.hpp"
 #include "font_face.hpp"
-#include "pixel_composite.hpp"
 #include "png_writer.hpp"
 #include "slughorn/composite_render.hpp"
 #include "slughorn/freetype.hpp"
@@ -210,7 +209,7 @@ int runText(const std::vector<std::string>& args) {
 	} else {
 		progress.stage("rendering " + std::to_string(width) + " x " + std::to_string(height) + " pixels");
 
-		const Surface image = colorSurface(renderPixelComposite(atlas, composite, width, height), options.background);
+		const Surface image = colorSurface(render::renderComposite(atlas, composite, GridFrame{0, double(height), 1, width, height}), options.background);
 
 		progress.stage("writing " + options.output);
 		writePng(image.get(), options.output);

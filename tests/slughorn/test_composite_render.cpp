@@ -8,10 +8,12 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <slughorn/composite_render.hpp>
 #include <slughorn/exact_coverage.hpp>
+#include <slughorn/render.hpp>
 #include <slughorn/slughorn.hpp>
 
 #include "test_shapes.hpp"
@@ -118,6 +120,54 @@ TEST(CompositeRender, LayersArePlacedScaledAndComposited) {
 
 	// Straight edges: the coverage is exact but for float rounding.
 	EXPECT_LT(worst, 1e-3);
+}
+
+// Each layer is evaluated only over the pixels its frame square reaches: the result must be the
+// one every pixel of the grid gives, for glyphs placed inside, across the edges and outside the
+// grid, at sizes from a few pixels to larger than the grid, with curves and an oblique edge.
+TEST(CompositeRender, OnlyTheLayersReachIsEvaluatedWithTheSamePixels) {
+	Atlas atlas(64);
+	Atlas::ShapeInfo info;
+	info.curves = test::circle(0.4, 0.3, 0.25, 9);
+	info.autoMetrics = false;
+	atlas.addShape("dot", info);
+	info.curves = {test::line(0, 0, 0.9, 0.1), test::line(0.9, 0.1, 0.2, 0.8), test::line(0.2, 0.8, 0, 0)};
+	atlas.addShape("wedge", info);
+	atlas.build();
+
+	const GridFrame frame{-1.0, 3.0, 12, 40, 36};
+	std::size_t drawn = 0;
+
+	for(const char* key : {"dot", "wedge"}) {
+		for(const auto& [x, y, scale] : {std::tuple{0.5, 1.0, 1.0}, {-1.3, 2.6, 0.8}, {1.9, -0.1, 1.5}, {0.1, 0.4, 0.15}, {-2.0, 4.0, 6.0},
+				std::tuple{5.0, 5.0, 1.0}}) {
+			CompositeShape composite;
+			Layer layer;
+
+			layer.key = key;
+			layer.color = {0.2_cv, 0.6_cv, 1, 0.8_cv};
+			layer.transform = {cv(x), cv(y), 0};
+			layer.scale = cv(scale);
+			composite.layers = {layer};
+
+			const render::ColorGrid image = render::renderComposite(atlas, composite, frame);
+			const render::Sampler sampler = render::decode(atlas, layer.key);
+
+			for(uint32_t row = 0; row < frame.height; row++) {
+				for(uint32_t col = 0; col < frame.width; col++) {
+					const double emX = (frame.left + (col + 0.5) / frame.pixelsPerEm - double(layer.transform.x)) / double(layer.scale);
+					const double emY = (frame.top - (row + 0.5) / frame.pixelsPerEm - double(layer.transform.y)) / double(layer.scale);
+					const slug_t coverage = sampler.renderSampleBanded(cv(emX), cv(emY), cv(frame.pixelsPerEm * double(layer.scale))).fill;
+					const slug_t alpha = coverage > 0 ? coverage * layer.color.a : 0;
+
+					ASSERT_EQ(image.at(row, col).a, alpha) << key << " at " << x << ", " << y << " x " << scale << ", pixel " << row << ", " << col;
+					drawn += alpha > 0;
+				}
+			}
+		}
+	}
+
+	EXPECT_GT(drawn, 150u); // 209 drawn pixels: the placements are not all off the grid
 }
 
 // A gradient layer: ramp color times coverage times color.a, over a flat layer below.

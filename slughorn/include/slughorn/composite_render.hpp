@@ -34,7 +34,9 @@ Color sampleGradient(const Atlas& atlas, uint32_t gradientId, double x, double y
 // The visible layers of `composite` drawn into `frame` (world space): each layer's shape placed
 // by its transform and scale, its coverage from the banded sampler at the pixel center, its color
 // flat or from its gradient (times color.a), composited source over in layer order onto
-// transparent black. Throws like decode() and sampleGradient().
+// transparent black. Each layer is evaluated only over the pixels its frame square (and two
+// pixels around it) covers, so a page of glyphs costs its glyphs' area, not layers x pixels.
+// Throws like decode() and sampleGradient().
 ColorGrid renderComposite(const Atlas& atlas, const CompositeShape& composite, const GridFrame& frame);
 
 } // namespace slughorn::render

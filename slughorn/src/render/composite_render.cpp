@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "atlas/gradient_ramp.hpp"
 #include "slughorn/render.hpp"
@@ -18,6 +19,19 @@ using namespace slughorn::literals;
 constexpr double BYTE_MAX = 255.0;
 
 Color premultiplied(const Color& c) { return {c.r * c.a, c.g * c.a, c.b * c.a, c.a}; }
+
+// Pixels a layer's reach is grown by, past its frame square: coverage reaches half a pixel past
+// the curves, so pixels further out are left as they are.
+constexpr double REACH_MARGIN_PIXELS = 2;
+
+// The pixels [first, last) of a grid `size` long whose centers may lie in [low, high] (in pixels
+// from the grid's edge), grown by REACH_MARGIN_PIXELS.
+std::pair<uint32_t, uint32_t> pixelSpan(double low, double high, uint32_t size) {
+	const double first = std::clamp(std::floor(low - REACH_MARGIN_PIXELS), 0.0, double(size));
+	const double last = std::clamp(std::ceil(high + REACH_MARGIN_PIXELS), first, double(size));
+
+	return {static_cast<uint32_t>(first), static_cast<uint32_t>(last)};
+}
 
 Color scaled(const Color& c, slug_t k) { return {c.r * k, c.g * k, c.b * k, c.a * k}; }
 
@@ -85,12 +99,19 @@ ColorGrid renderComposite(const Atlas& atlas, const CompositeShape& composite, c
 		if(!layer.visible || (shape && shape->empty())) continue;
 
 		const Sampler sampler = decode(atlas, layer.key);
+		const Shape& placed = sampler.shape();
 		const double scale = layer.scale;
 		const slug_t pixelsPerEm = cv(frame.pixelsPerEm * scale);
 		const Color flat = premultiplied(layer.color);
+		// Only the pixels the layer can reach: its frame square (which holds its curves) in the grid.
+		const double x0 = double(layer.transform.x) + double(placed.frameX) * scale;
+		const double y0 = double(layer.transform.y) + double(placed.frameY) * scale;
+		const double side = double(placed.frameSize) * scale;
+		const auto [col0, col1] = pixelSpan((x0 - frame.left) * frame.pixelsPerEm, (x0 + side - frame.left) * frame.pixelsPerEm, frame.width);
+		const auto [row0, row1] = pixelSpan((frame.top - (y0 + side)) * frame.pixelsPerEm, (frame.top - y0) * frame.pixelsPerEm, frame.height);
 
-		for(uint32_t row = 0; row < frame.height; row++) {
-			for(uint32_t col = 0; col < frame.width; col++) {
+		for(uint32_t row = row0; row < row1; row++) {
+			for(uint32_t col = col0; col < col1; col++) {
 				const double worldX = frame.left + (col + 0.5) / frame.pixelsPerEm;
 				const double worldY = frame.top - (row + 0.5) / frame.pixelsPerEm;
 				const double emX = (worldX - double(layer.transform.x)) / scale;
