@@ -75,17 +75,28 @@ vec4 slug_gradientColor(vec2 local) {
 #ifdef OSGSLUG_TEXT
 uniform bool osgSlug_stemDarken;
 uniform float osgSlug_gamma;
+#endif
 
-// Text mode: four samples per pixel (or piece of one; slug_textGridCoverage), then stem
-// darkening (thickens partially covered edges: c + c (1 - c) / 2) and the gamma exponent.
-float slug_textCoverage(vec2 local, vec2 ppu, out uint iters) {
+// One sample's coverage under the StateSet's modes: the exact area (OSGSLUG_EXACT), text mode's
+// four samples (slug_textGridCoverage), or the two rays; in text mode then stem darkening
+// (thickens partially covered edges: c + c (1 - c) / 2) and the gamma exponent.
+float slug_sampleCoverage(vec2 local, vec2 ppu, out uint iters) {
+#if defined(OSGSLUG_EXACT)
+	float c = slug_exactCoverage(local, ppu, v_bandXform, v_shapeData, v_walk, iters);
+#elif defined(OSGSLUG_TEXT)
 	float c = slug_textGridCoverage(local, ppu, v_bandXform, v_shapeData, v_walk, iters);
+#else
+	float c = slug_coverage(local, ppu, v_bandXform, v_shapeData, v_walk, iters);
+#endif
 
+#ifdef OSGSLUG_TEXT
 	if(osgSlug_stemDarken) c = c + c * (1.0 - c) * 0.5;
 
-	return pow(c, osgSlug_gamma);
-}
+	c = pow(c, osgSlug_gamma);
 #endif
+
+	return c;
+}
 
 // Pixels per local unit along each axis of a footprint spanned by stepX and stepY (the local
 // steps of one pixel along screen x and y): the length of the coordinate's screen gradient,
@@ -122,11 +133,8 @@ float slug_footprintCoverage(vec2 local, vec2 stepX, vec2 stepY, out uint iters)
 	for(float i = 0.0; i < pieces; i += 1.0) {
 		vec2 at = local + major * ((i + 0.5) / pieces - 0.5);
 		uint n;
-#ifdef OSGSLUG_TEXT
-		sum += slug_textCoverage(at, ppu, n);
-#else
-		sum += slug_coverage(at, ppu, v_bandXform, v_shapeData, v_walk, n);
-#endif
+
+		sum += slug_sampleCoverage(at, ppu, n);
 		iters += n;
 	}
 
@@ -169,12 +177,10 @@ void main() {
 	vec2 stepY = dFdy(v_local);
 	vec2 ppu = slug_pixelsPerUnit(stepX, stepY);
 	uint iters;
-#if defined(OSGSLUG_FOOTPRINT)
+#ifdef OSGSLUG_FOOTPRINT
 	float coverage = slug_footprintCoverage(v_local, stepX, stepY, iters);
-#elif defined(OSGSLUG_TEXT)
-	float coverage = slug_textCoverage(v_local, ppu, iters);
 #else
-	float coverage = slug_coverage(v_local, ppu, v_bandXform, v_shapeData, v_walk, iters);
+	float coverage = slug_sampleCoverage(v_local, ppu, iters);
 #endif
 
 #ifdef OSGSLUG_GRADIENTS

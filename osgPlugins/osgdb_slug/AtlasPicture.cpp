@@ -48,7 +48,8 @@ osg::ref_ptr<osg::Image> atlasPicture(const slughorn::Atlas& atlas, const Plugin
 	}
 
 	const slughorn::GridFrame frame{double(box->x0) - 1.0 / ppem, double(box->y1) + 1.0 / ppem, ppem, uint32_t(width), uint32_t(height)};
-	const slughorn::render::ColorGrid grid = slughorn::render::renderComposite(atlas, all, frame);
+	const slughorn::render::ColorGrid grid =
+		slughorn::render::renderComposite(atlas, all, frame, options.exact ? slughorn::render::Quality::Exact : slughorn::render::Quality::Rays);
 	osg::ref_ptr<osg::Image> image = new osg::Image;
 
 	image->allocateImage(int(frame.width), int(frame.height), 1, GL_RGBA, GL_UNSIGNED_BYTE);

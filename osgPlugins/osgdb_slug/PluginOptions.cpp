@@ -178,6 +178,10 @@ PluginOptions parseOptions(std::string_view options) {
 			parsed.background = parseColor(name, value);
 		} else if(name == "textmode") {
 			parsed.textMode = parseSwitch(name, value);
+		} else if(name == "quality") {
+			if(value == "exact") parsed.exact = true;
+			else if(value == "rays") parsed.exact = false;
+			else badValue(name, value, "wants rays (two rays per pixel, the default) or exact (the area inside each pixel)");
 		} else if(name == "debug") {
 			parsed.debugMode = parseDebugMode(value);
 		} else if(name == "upright") {

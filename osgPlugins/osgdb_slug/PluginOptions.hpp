@@ -51,6 +51,8 @@ struct PluginOptions {
 	std::optional<slughorn::Color> background;
 	// osgSlug::setTextMode on the scene's StateSet.
 	bool textMode = false;
+	// osgSlug::setQualityMode on the scene's StateSet; readImage: the CPU renderer's quality.
+	bool exact = false;
 	// osgSlug::setDebugMode on the scene's StateSet; nothing: as OSGSLUG_DEBUG leaves it.
 	std::optional<int> debugMode;
 	// Stand the atlas plane up into the x-z plane (a rotation above the Geode); off: leave it in x-y.

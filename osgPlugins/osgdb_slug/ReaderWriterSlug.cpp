@@ -76,6 +76,7 @@ osg::ref_ptr<osg::Node> buildScene(osgSlug::Atlas* atlas, const PluginOptions& o
 	geode->setStateSet(atlas->createDefaultStateSet());
 
 	if(options.textMode) osgSlug::setTextMode(geode->getStateSet(), true);
+	if(options.exact) osgSlug::setQualityMode(geode->getStateSet(), osgSlug::QualityMode::Exact);
 	if(options.debugMode) osgSlug::setDebugMode(geode->getStateSet(), *options.debugMode);
 
 	for(const PlacedComposite& placed : layout) geode->addDrawable(makeDrawable(atlas, placed, options.path));
@@ -171,6 +172,7 @@ public:
 		supportsOption("color=<color>", "Read: multiplies every layer's color (glyphs are white): #rrggbb, #rrggbbaa or r,g,b[,a] in 0..1");
 		supportsOption("background=<color>", "Read: clear color of the view (an osg::ClearNode over the scene), as color=");
 		supportsOption("textmode=on|off", "Read: osgSlug text mode (2x2 samples per pixel; default off)");
+		supportsOption("quality=rays|exact", "Read: osgSlug quality mode: rays (default) or exact (the area inside each pixel; readImage too)");
 		supportsOption("debug=<0..6>", "Read: osgSlug debug mode: 1 bands, 2 band edges, 3 quad borders, 4 heatmap, 5 heatmap + edges, 6 quads (default 0, or OSGSLUG_DEBUG)");
 		supportsOption("upright=on|off", "Read: stand the atlas plane up into the x-z plane (default on); off keeps it in x-y");
 		supportsOption("format=slug|slugb", "Write to a stream: JSON (slug) or binary (slugb, the default)");

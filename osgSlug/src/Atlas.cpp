@@ -175,6 +175,16 @@ void setTextMode(osg::StateSet* stateSet, bool enabled, bool stemDarken, float g
 	stateSet->setDefine("OSGSLUG_TEXT");
 }
 
+void setQualityMode(osg::StateSet* stateSet, QualityMode mode) {
+	if(mode == QualityMode::Exact) stateSet->setDefine("OSGSLUG_EXACT");
+
+	else stateSet->removeDefine("OSGSLUG_EXACT");
+}
+
+QualityMode getQualityMode(const osg::StateSet* stateSet) {
+	return stateSet->getDefinePair("OSGSLUG_EXACT") ? QualityMode::Exact : QualityMode::Rays;
+}
+
 void setFootprintPieces(osg::StateSet* stateSet, int maxPieces) {
 	if(maxPieces < 1 || maxPieces > 16) throw std::invalid_argument("osgSlug::setFootprintPieces: " + std::to_string(maxPieces) + " pieces is not 1..16");
 

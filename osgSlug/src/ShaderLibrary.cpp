@@ -19,7 +19,7 @@ namespace {
 // per-StateSet modes, and the atlas' texture width.
 const char* const FEATURE_DEFINES =
 	"#pragma import_defines(OSGSLUG_GRADIENTS, OSGSLUG_EVEN_ODD, OSGSLUG_OVERLAPS, OSGSLUG_CELLS, OSGSLUG_INDIRECT, OSGSLUG_EFFECTS, "
-	"OSGSLUG_SUBDIVIDED, OSGSLUG_COLOR_GRADIENT, OSGSLUG_DEBUG, OSGSLUG_LAYER_MASK, OSGSLUG_TEXT, OSGSLUG_FOOTPRINT, OSGSLUG_WIDTH_SHIFT)\n";
+	"OSGSLUG_SUBDIVIDED, OSGSLUG_COLOR_GRADIENT, OSGSLUG_DEBUG, OSGSLUG_LAYER_MASK, OSGSLUG_TEXT, OSGSLUG_EXACT, OSGSLUG_FOOTPRINT, OSGSLUG_WIDTH_SHIFT)\n";
 
 std::string assemble(const char* version, std::initializer_list<const char*> files) {
 	std::string text = std::string("#version ") + version + "\n" + FEATURE_DEFINES;
@@ -122,7 +122,7 @@ osg::Program* linked(ShapeDrawable::DrawPath path) {
 		slot = ssbo ? new PathProgram(linked(ShapeDrawable::GL3)) : new PathProgram;
 		slot->setName(ssbo ? "osgSlug SSBO path" : "osgSlug GL3 path");
 		slot->addShader(new osg::Shader(osg::Shader::VERTEX, assemble(version, {"slug_vertex.glsl", ssbo ? "slug_ssbo.vert.glsl" : "slug_gl3.vert.glsl"})));
-		slot->addShader(new osg::Shader(osg::Shader::FRAGMENT, assemble(version, {"slug_coverage.glsl", "slug_fragment.glsl"})));
+		slot->addShader(new osg::Shader(osg::Shader::FRAGMENT, assemble(version, {"slug_coverage.glsl", "slug_exact_area.glsl", "slug_fragment.glsl"})));
 	}
 
 	return slot.get();

@@ -44,6 +44,13 @@ double parseNumber(const std::string& text, std::string_view option) {
 	return value;
 }
 
+render::Quality parseQuality(const std::string& text) {
+	if(text == "rays") return render::Quality::Rays;
+	if(text == "exact") return render::Quality::Exact;
+
+	throw UsageError("--quality wants rays (two rays per pixel) or exact (the area inside each pixel), not '" + text + "'");
+}
+
 Color parseColor(const std::string& text, std::string_view option) {
 	const std::string_view hex = std::string_view(text).substr(text.starts_with('#') ? 1 : 0);
 	const auto bad = [&]() { return UsageError(std::string(option) + " wants a color RRGGBB or RRGGBBAA, not '" + text + "'"); };

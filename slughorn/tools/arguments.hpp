@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "slughorn/color.hpp"
+#include "slughorn/render.hpp"
 
 namespace slughorn::cli {
 
@@ -24,6 +25,9 @@ double parseNumber(const std::string& text, std::string_view option);
 
 // A color given to `option` as RRGGBB or RRGGBBAA (hex, '#' allowed before it), straight alpha.
 Color parseColor(const std::string& text, std::string_view option);
+
+// The value of --quality: "rays" (two rays per pixel) or "exact" (the area inside each pixel).
+render::Quality parseQuality(const std::string& text);
 
 // True for an argument that looks like an option ("-x", "--x"; "-" alone is not one).
 bool isOption(const std::string& arg);

@@ -54,6 +54,7 @@ struct RenderOptions {
 	uint32_t size = DEFAULT_SIZE;
 	double margin = DEFAULT_MARGIN;
 	bool reference = false;
+	render::Quality quality = render::Quality::Rays;
 	std::optional<EmWindow> emBox;
 };
 
@@ -82,6 +83,7 @@ RenderOptions parseOptions(const std::vector<std::string>& args) {
 		}
 		else if(const auto raw = optionValue(args, i, "--raw")) options.raw = *raw;
 		else if(arg == "--reference") options.reference = true;
+		else if(const auto quality = optionValue(args, i, "--quality")) options.quality = parseQuality(*quality);
 		else if(arg == "--em-box") {
 			if(i + 4 >= args.size()) throw UsageError("--em-box needs four numbers: x0 y0 x1 y1");
 
@@ -126,8 +128,9 @@ Quad emBox(const Shape& shape) {
 	return {shape.bearingX, shape.bearingY - shape.height, shape.bearingX + shape.width, shape.bearingY};
 }
 
-// Coverage of one shape per pixel of the window; adds the curves evaluated to `iterations`.
-std::vector<slug_t> coverage(const render::Sampler& sampler, const EmWindow& window, bool banded, uint64_t& iterations) {
+// Coverage of one shape per pixel of the window in `quality`; adds the curves evaluated to
+// `iterations`.
+std::vector<slug_t> coverage(const render::Sampler& sampler, const EmWindow& window, bool banded, render::Quality quality, uint64_t& iterations) {
 	const Shape& shape = sampler.shape();
 	const slug_t pixelsPerUnit = cv(window.pixelsPerEm() * double(shape.frameSize));
 	std::vector<slug_t> out(std::size_t(window.size) * window.size);
@@ -141,8 +144,8 @@ std::vector<slug_t> coverage(const render::Sampler& sampler, const EmWindow& win
 
 			shape.toLocal(window.pixelX(col), y, localX, localY);
 
-			const render::Sample sample = banded ? sampler.renderLocalBanded(localX, localY, pixelsPerUnit)
-												 : sampler.renderLocal(localX, localY, pixelsPerUnit);
+			const render::Sample sample = quality == render::Quality::Exact ? sampler.renderLocalExact(localX, localY, pixelsPerUnit, banded) :
+				(banded ? sampler.renderLocalBanded(localX, localY, pixelsPerUnit) : sampler.renderLocal(localX, localY, pixelsPerUnit));
 
 			out[std::size_t(row) * window.size + col] = sample.fill;
 			iterations += sample.iters;
@@ -188,14 +191,14 @@ int runRender(const std::vector<std::string>& args) {
 		const render::Sampler sampler = render::decode(atlas, options.key);
 		uint64_t iterations = 0;
 
-		alpha = coverage(sampler, window, banded, iterations);
+		alpha = coverage(sampler, window, banded, options.quality, iterations);
 		imageWidth = imageHeight = window.size;
 		pixelsPerEm = window.pixelsPerEm();
 
 		if(!options.png.empty()) writeCoveragePng({window.size, window.size, alpha}, options.png);
 
 		stats << shape->curves.size() << " curves, " << std::fixed << std::setprecision(2) << double(iterations) / double(alpha.size()) << " curves/pixel ("
-			  << (banded ? "banded" : "reference") << ")";
+			  << (banded ? "banded" : "reference") << (options.quality == render::Quality::Exact ? ", exact" : "") << ")";
 	}
 
 	else {
@@ -210,7 +213,8 @@ int runRender(const std::vector<std::string>& args) {
 		imageWidth = static_cast<uint32_t>(std::max(1.0, std::round((window.x1 - window.x0) * pixelsPerEm)));
 		imageHeight = static_cast<uint32_t>(std::max(1.0, std::round((window.y1 - window.y0) * pixelsPerEm)));
 
-		const render::ColorGrid image = render::renderComposite(atlas, *composite, GridFrame{window.x0, window.y1, pixelsPerEm, imageWidth, imageHeight});
+		const render::ColorGrid image =
+			render::renderComposite(atlas, *composite, GridFrame{window.x0, window.y1, pixelsPerEm, imageWidth, imageHeight}, options.quality);
 		std::size_t curves = 0;
 
 		for(const Color& pixel : image.pixels) alpha.push_back(pixel.a);

@@ -6,7 +6,7 @@
 namespace slughorn::cli {
 
 inline constexpr const char* RENDER_SYNOPSIS =
-	"render <atlas|font> <key> [out.png] [--size N] [--margin M] [--reference] [--raw out.f32] [--em-box x0 y0 x1 y1]";
+	"render <atlas|font> <key> [out.png] [--size N] [--margin M] [--reference] [--quality rays|exact] [--raw out.f32] [--em-box x0 y0 x1 y1]";
 inline constexpr const char* RENDER_HELP =
 	"usage: slughorn render <atlas|font> <key> [out.png] [options]\n"
 	"\n"
@@ -21,6 +21,8 @@ inline constexpr const char* RENDER_HELP =
 	"  --size N           image width and height in pixels (default 256)\n"
 	"  --margin M         empty border on each side, as a fraction of the size (default 0.05)\n"
 	"  --reference        evaluate every curve per pixel instead of the band lists (shapes only)\n"
+	"  --quality Q        rays (default: two rays through each pixel's center, the shader's) or\n"
+	"                     exact (the area of the outline inside each pixel's square)\n"
 	"  --raw out.f32      also write the coverage as little-endian float32, row-major, top row first\n"
 	"  --em-box x0 y0 x1 y1  the N x N grid covers exactly this em-space window: pixel (i, j) is\n"
 	"                     centered at (x0 + (j + 0.5)(x1 - x0)/N, y1 - (i + 0.5)(y1 - y0)/N);\n"

@@ -39,6 +39,7 @@ struct TextOptions {
 	Color color{0, 0, 0, 1};
 	Color background{1, 1, 1, 1};
 	std::string features;
+	render::Quality quality = render::Quality::Rays;
 	bool svg = false;
 	std::optional<bool> progress;
 };
@@ -58,6 +59,7 @@ TextOptions parseOptions(const std::vector<std::string>& args) {
 		else if(const auto color = optionValue(args, i, "--color")) options.color = parseColor(*color, "--color");
 		else if(const auto background = optionValue(args, i, "--background")) options.background = parseColor(*background, "--background");
 		else if(const auto features = optionValue(args, i, "--features")) options.features = *features;
+		else if(const auto quality = optionValue(args, i, "--quality")) options.quality = parseQuality(*quality);
 		else if(arg == "--svg") options.svg = true;
 		else if(progressOption(arg, options.progress)) continue;
 		else if(isOption(arg)) rejectOption(arg);
@@ -209,7 +211,7 @@ int runText(const std::vector<std::string>& args) {
 	} else {
 		progress.stage("rendering " + std::to_string(width) + " x " + std::to_string(height) + " pixels");
 
-		const Surface image = colorSurface(render::renderComposite(atlas, composite, GridFrame{0, double(height), 1, width, height}), options.background);
+		const Surface image = colorSurface(render::renderComposite(atlas, composite, GridFrame{0, double(height), 1, width, height}, options.quality), options.background);
 
 		progress.stage("writing " + options.output);
 		writePng(image.get(), options.output);

@@ -9,7 +9,7 @@ namespace slughorn::cli {
 
 inline constexpr const char* TEXT_SYNOPSIS =
 	"text <font> <string> <out.png|out.svg> [--size PX] [--width PX] [--color RRGGBB[AA]] [--background RRGGBB[AA]] "
-	"[--features LIST] [--svg] [--progress | --quiet]";
+	"[--features LIST] [--quality rays|exact] [--svg] [--progress | --quiet]";
 inline constexpr const char* TEXT_HELP =
 	"usage: slughorn text <font> <string> <out.png|out.svg> [options]\n"
 	"\n"
@@ -26,6 +26,8 @@ inline constexpr const char* TEXT_HELP =
 	"  --color RRGGBB[AA]      the text's color (default 000000)\n"
 	"  --background RRGGBB[AA] what the text is drawn over (default ffffff; alpha 00: transparent)\n"
 	"  --features LIST         OpenType features, as hb-view's: liga,-kern,smcp=1,...\n"
+	"  --quality Q             rays (default: two rays through each pixel's center) or exact\n"
+	"                          (the area of the outline inside each pixel's square)\n"
 	"  --svg                   write the glyphs' curves as filled SVG paths in pixel units instead\n"
 	"                          of rendering them (a gradient layer takes its gradient's color at\n"
 	"                          the middle of its shape)\n"

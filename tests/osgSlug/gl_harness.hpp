@@ -152,8 +152,10 @@ inline osg::Vec3d unproject(const View& view, int rowFromTop, int col) {
 }
 
 // The CPU renderer's banded coverage of a shape placed at `origin` with `scale`, at every pixel
-// of `view` (row 0 at the top). Pixels per em come from the local screen scale at each pixel.
-inline slughorn::render::Grid cpuCoverage(const slughorn::render::Sampler& sampler, const View& view, osg::Vec2d origin, double scale) {
+// of `view` (row 0 at the top), in `quality`. Pixels per em come from the local screen scale at
+// each pixel.
+inline slughorn::render::Grid cpuCoverage(const slughorn::render::Sampler& sampler, const View& view, osg::Vec2d origin, double scale,
+	slughorn::render::Quality quality = slughorn::render::Quality::Rays) {
 	slughorn::render::Grid grid;
 
 	grid.width = uint32_t(view.width);
@@ -170,7 +172,12 @@ inline slughorn::render::Grid cpuCoverage(const slughorn::render::Sampler& sampl
 			const double emX = (p.x() - origin.x()) / scale;
 			const double emY = (p.y() - origin.y()) / scale;
 
-			grid.at(uint32_t(row), uint32_t(col)) = sampler.renderSampleBanded(slughorn::cv(emX), slughorn::cv(emY), slughorn::cv(1.0 / emPerPixel)).fill;
+			const slughorn::slug_t x = slughorn::cv(emX);
+			const slughorn::slug_t y = slughorn::cv(emY);
+			const slughorn::slug_t ppem = slughorn::cv(1.0 / emPerPixel);
+
+			grid.at(uint32_t(row), uint32_t(col)) =
+				(quality == slughorn::render::Quality::Exact ? sampler.renderSampleExact(x, y, ppem) : sampler.renderSampleBanded(x, y, ppem)).fill;
 		}
 	}
 

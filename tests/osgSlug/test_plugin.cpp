@@ -45,7 +45,7 @@ const std::string UPSTREAM_BINARY = SLUGHORN_DATA_DIR "/slughorn1/dejavu-ascii.s
 
 // Every option supportedOptions() lists, as it lists them.
 const std::vector<const char*> PLUGIN_OPTIONS = {"composite=<key>", "text=<utf8>", "path=auto|ssbo|gl3", "grid=<columns>", "size=<units>", "ppem=<pixels>", "color=<color>",
-	"background=<color>", "textmode=on|off", "debug=<0..6>", "upright=on|off", "format=slug|slugb"};
+	"background=<color>", "textmode=on|off", "quality=rays|exact", "debug=<0..6>", "upright=on|off", "format=slug|slugb"};
 
 // What the plugin's scene turns the atlas's z = 0 plane into: the x-z plane (osgviewer's home view).
 const osg::Matrixd UPRIGHT = osg::Matrixd::rotate(osg::PI_2, osg::X_AXIS);
@@ -779,8 +779,8 @@ TEST(PluginOptions, BackgroundClearsTheViewBehindTheScene) {
 	EXPECT_EQ(channel(*after, 0, 0, 2), 0.0f);
 }
 
-// textmode=on and debug=N switch the scene's StateSet as osgSlug::setTextMode and setDebugMode
-// do; the pictures change accordingly.
+// textmode=on, quality=exact and debug=N switch the scene's StateSet as osgSlug::setTextMode,
+// setQualityMode and setDebugMode do; the pictures change accordingly.
 TEST(PluginOptions, TextModeAndDebugModeSwitchTheSceneState) {
 	const Scene normal = readScene(UPSTREAM_BINARY, "text=Slug");
 	const Scene text = readScene(UPSTREAM_BINARY, "text=Slug textmode=on");
@@ -801,6 +801,8 @@ TEST(PluginOptions, TextModeAndDebugModeSwitchTheSceneState) {
 	EXPECT_TRUE(quadState->getUniform("osgSlug_debugMode")->get(mode));
 	EXPECT_EQ(mode, 6);
 	EXPECT_EQ(readScene(UPSTREAM_BINARY, "debug=0").geode->getStateSet()->getDefinePair("OSGSLUG_DEBUG"), nullptr);
+	EXPECT_EQ(osgSlug::getQualityMode(readScene(UPSTREAM_BINARY, "quality=exact").geode->getStateSet()), osgSlug::QualityMode::Exact);
+	EXPECT_EQ(osgSlug::getQualityMode(readScene(UPSTREAM_BINARY, "quality=rays").geode->getStateSet()), osgSlug::QualityMode::Rays);
 
 	const slughorn::GridFrame frame = frameAround(normal.drawables[0]->getBoundingBox(), 24);
 	View camera = View::ortho(frame);
@@ -880,6 +882,7 @@ TEST(PluginOptions, BadValuesAreErrorsNamingTheOption) {
 		{"color=1,,0", "option color=1,,0: wants #rrggbb"},
 		{"background=nan,0,0", "option background=nan,0,0: wants #rrggbb"},
 		{"textmode=yes", "option textmode=yes: wants on or off"},
+		{"quality=best", "option quality=best: wants rays (two rays per pixel, the default) or exact (the area inside each pixel)"},
 		{"upright=1", "option upright=1: wants on or off"},
 		{"debug=7", "option debug=7: wants a debug mode 0 to 6 (0 none, 1 checkerboard bands"},
 		{"debug=-1", "option debug=-1: wants a debug mode 0 to 6"},
@@ -1352,6 +1355,28 @@ TEST(PluginImage, ReadImageIsTheCpuRenderersPicture) {
 
 	EXPECT_GT(inked, std::size_t(200));
 	EXPECT_LE(worst, 1);
+
+	// quality=exact: the exact area of each pixel, as renderComposite gives it in Quality::Exact
+	// (pixels that differ from the rays' picture).
+	const osg::ref_ptr<osgDB::Options> exactOptions = new osgDB::Options("composite=A ppem=40 quality=exact");
+	const osg::ref_ptr<osg::Image> exactImage = osgDB::readImageFile(UPSTREAM_BINARY, exactOptions.get());
+	const slughorn::render::ColorGrid exact = slughorn::render::renderComposite(atlas, a, frame, slughorn::render::Quality::Exact);
+	int exactWorst = 0;
+	int changed = 0;
+
+	ASSERT_TRUE(exactImage.valid());
+
+	for(uint32_t row = 0; row < frame.height; row++) {
+		for(uint32_t col = 0; col < frame.width; col++) {
+			const int alpha = exactImage->data(int(col), int(frame.height - 1 - row))[3];
+
+			exactWorst = std::max(exactWorst, std::abs(alpha - int(std::lround(exact.at(row, col).a * 255.0f))));
+			changed += alpha != image->data(int(col), int(frame.height - 1 - row))[3];
+		}
+	}
+
+	EXPECT_LE(exactWorst, 1);
+	EXPECT_GT(changed, 20);
 
 	// Over background=, opaque: the red channel is the coverage over black.
 	options = new osgDB::Options("composite=A ppem=40 background=#000000");

@@ -28,3 +28,21 @@ TEST(StressQuickGpu, SteepPerspective) {
 	EXPECT_EQ(e.exact.streaks, 0u) << e.streaking;
 	slughorn::test::expectWithin(e.exact, {0.00143, 0.0112}, "perspective (quick)");
 }
+
+// The same subsets in the exact-area mode, against exact coverage and the CPU renderer's exact
+// area: the 8-bit channel's rounding on the shapes it integrates, the rays' errors on the
+// degenerate and alignment cases whose windings overlap.
+TEST(StressQuickGpu, ExactArea) {
+	using slughorn::render::Quality;
+#if SLUGHORN_HAS_FREETYPE
+	checkGpu("glyphs (quick)", subset(glyphFamily(), 97, 11), GpuPath::SSBO, {1, 1}, Quality::Exact);
+#endif
+	checkGpu("canvas shapes (quick)", subset(canvasFamily(), 11, 4), GpuPath::GL3, {1, 1}, Quality::Exact);
+	checkGpu("degenerate (quick)", subset(degenerateFamily(), 9, 2), GpuPath::SSBO, {1, 1}, Quality::Exact);
+	checkGpu("alignment (quick)", subset(alignmentFamily(), 7, 3), GpuPath::GL3, {1, 1}, Quality::Exact);
+
+	const PerspectiveErrors e = perspectiveErrors("perspective (quick)", subset(canvasFamily(), 1000, 2 * 20 + 5), 85.0, GpuPath::SSBO, 8, Quality::Exact);
+
+	EXPECT_EQ(e.exact.streaks, 0u) << e.streaking;
+	slughorn::test::expectWithin(e.exact, {1, 1}, "perspective (quick), exact");
+}

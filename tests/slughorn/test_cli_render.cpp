@@ -1,8 +1,10 @@
 // `slughorn render` of composites: gradient layers and a font's COLR glyphs drawn as
-// render::renderComposite draws them, from an atlas file and from the font.
+// render::renderComposite draws them, from an atlas file and from the font; --quality exact.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -13,6 +15,7 @@
 #include "cli_png.hpp"
 #include "run_cli.hpp"
 #include "slughorn/composite_render.hpp"
+#include "slughorn/exact_coverage.hpp"
 #include "slughorn/freetype.hpp"
 #include "slughorn/serial.hpp"
 
@@ -110,4 +113,42 @@ TEST(CliRender, CompositesRefuseWhatOnlyShapesHaveAndKeepTheWindowsAspect) {
 
 	EXPECT_EQ(outline.exitCode, 0) << outline.output;
 	EXPECT_TRUE(contains(outline.output, "curves/pixel (banded)")) << outline.output;
+}
+
+// --quality exact: each pixel is the area of the glyph inside it, what exact coverage gives to
+// float rounding (the rays are up to a third off at edges); a bad value is a usage error.
+TEST(CliRender, QualityExactIsTheAreaInsideEachPixel) {
+	const std::string font = SLUGHORN_DATA_DIR "/DejaVuSans.ttf";
+	const std::string raw = testing::TempDir() + "cli_exact.f32";
+	Atlas atlas;
+
+	freetype::loadAsciiFont(font, atlas);
+
+	const Shape& g = *atlas.getShape(Key('g'));
+	const std::vector<double> exact = exact::coverage(g.curves, GridFrame{-0.05, 0.8, 24 / 0.9, 24, 24});
+
+	for(const char* quality : {"exact", "rays"}) {
+		const RunResult run = runCli("render '" + font + "' g --raw '" + raw + "' --size 24 --em-box -0.05 -0.1 0.85 0.8 --quality " + quality);
+
+		ASSERT_EQ(run.exitCode, 0) << run.output;
+
+		const std::string bytes = fileText(raw);
+
+		ASSERT_EQ(bytes.size(), exact.size() * 4);
+
+		std::vector<float> pixels(exact.size());
+		double worst = 0;
+
+		std::memcpy(pixels.data(), bytes.data(), bytes.size());
+
+		for(std::size_t i = 0; i < exact.size(); i++) worst = std::max(worst, std::fabs(double(pixels[i]) - exact[i]));
+
+		if(std::string(quality) == "exact") EXPECT_LT(worst, 1e-5) << run.output;
+		else EXPECT_GT(worst, 0.05);
+	}
+
+	const RunResult bad = runCli("render '" + font + "' g --raw '" + raw + "' --quality best");
+
+	EXPECT_EQ(bad.exitCode, 2);
+	EXPECT_TRUE(contains(bad.output, "--quality wants rays (two rays per pixel) or exact (the area inside each pixel), not 'best'")) << bad.output;
 }

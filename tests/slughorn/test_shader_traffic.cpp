@@ -14,6 +14,7 @@
 
 using namespace slughorn;
 using bench::Fetch;
+using bench::FragmentMode;
 using bench::ShaderTrafficModel;
 using bench::Traffic;
 
@@ -96,10 +97,10 @@ TEST(ShaderTraffic, ConstantCellReadsOneTexel) {
 	expectTraffic(model.coverage(*square.shape, 0.375f, 0.375f, 4.0f, 4.0f), {.headers = 2, .lists = 2, .curveTexels = 8, .curves = 2, .chain = 4});
 
 	// Text mode: the pixel's window in the constant cell answers for its four samples.
-	expectTraffic(model.fragment(*square.shape, 0.375f, 0.375f, 100.0f, true), {.cells = 1, .chain = 1});
+	expectTraffic(model.fragment(*square.shape, 0.375f, 0.375f, 100.0f, FragmentMode::Text), {.cells = 1, .chain = 1});
 
 	// At 4 px per unit: two rows and two columns, each walking its band's two curves.
-	expectTraffic(model.fragment(*square.shape, 0.375f, 0.375f, 4.0f, true), {.headers = 4, .lists = 4, .curveTexels = 16, .curves = 4, .chain = 4});
+	expectTraffic(model.fragment(*square.shape, 0.375f, 0.375f, 4.0f, FragmentMode::Text), {.headers = 4, .lists = 4, .curveTexels = 16, .curves = 4, .chain = 4});
 }
 
 // Splits at 1/4 and 1/2 on x make that axis indirect (32 slots -> 3 bands): the band of a sample
@@ -137,23 +138,24 @@ TEST(ShaderTraffic, CompositeShadesTheDilatedQuad) {
 
 	bench::SceneTraffic scene;
 
-	model.addComposite(scene, composite, 0, 0, 64, 64, false);
+	model.addComposite(scene, composite, 0, 0, 64, 64, FragmentMode::Plain);
 	EXPECT_EQ(scene.fragments, 144u);
 
 	bench::SceneTraffic text;
 
-	model.addComposite(text, composite, 0, 0, 64, 64, true);
+	model.addComposite(text, composite, 0, 0, 64, 64, FragmentMode::Text);
 	EXPECT_EQ(text.fragments, 144u);
 
 	// Clipped by the viewport: 8 columns (4.5 .. 11.5) remain.
 	bench::SceneTraffic clipped;
 
-	model.addComposite(clipped, composite, 0, 0, 12, 64, false);
+	model.addComposite(clipped, composite, 0, 0, 12, 64, FragmentMode::Plain);
 	EXPECT_EQ(clipped.fragments, 8u * 12u);
 }
 
 // The model walks the same lists as the CPU renderer (which mirrors the shader): the same
-// curves evaluated at every pixel of curved shapes with automatic bands and cells.
+// curves evaluated at every pixel of curved shapes with automatic bands and cells, for the two
+// rays and for the exact area (a walk per band the pixel's rows overlap).
 TEST(ShaderTraffic, CurvesEvaluatedMatchTheCpuRenderer) {
 	Atlas atlas(256);
 	const std::vector<std::pair<Key, Curves>> shapes = {{Key("ring"), test::joined(test::circle(0.5, 0.5, 0.45, 16), test::circle(0.5, 0.5, 0.3, 16, true))},
@@ -178,19 +180,25 @@ TEST(ShaderTraffic, CurvesEvaluatedMatchTheCpuRenderer) {
 
 		for(const slug_t ppu : {8.0f, 40.0f, 300.0f}) {
 			uint64_t evaluated = 0;
+			uint64_t evaluatedExact = 0;
 
 			for(int row = 0; row < 50; row++) {
 				for(int col = 0; col < 50; col++) {
 					const slug_t x = cv((col + 0.5) / 50.0);
 					const slug_t y = cv((row + 0.5) / 50.0);
 					const uint32_t expected = sampler.renderLocalBanded(x, y, ppu).iters;
+					const uint32_t expectedExact = sampler.renderLocalExact(x, y, ppu).iters;
 
 					ASSERT_EQ(model.coverage(sampler.shape(), x, y, ppu, ppu).curves, expected) << key.str() << " at (" << x << ", " << y << "), " << ppu << " px/unit";
+					ASSERT_EQ(model.fragment(sampler.shape(), x, y, ppu, FragmentMode::Exact).curves, expectedExact)
+						<< key.str() << " exact at (" << x << ", " << y << "), " << ppu << " px/unit";
 					evaluated += expected;
+					evaluatedExact += expectedExact;
 				}
 			}
 
 			EXPECT_GT(evaluated, 0u) << key.str();
+			EXPECT_GT(evaluatedExact, 0u) << key.str();
 		}
 	}
 }

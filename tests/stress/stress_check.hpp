@@ -28,10 +28,10 @@ inline std::vector<std::vector<double>> exactCoverage(const Family& family) {
 }
 
 // The CPU renderer's banded coverage of every case of a built atlas made by addCases().
-inline std::vector<render::Grid> cpuCoverage(const Atlas& atlas, const Family& family) {
+inline std::vector<render::Grid> cpuCoverage(const Atlas& atlas, const Family& family, render::Quality quality = render::Quality::Rays) {
 	std::vector<render::Grid> grids;
 
-	for(std::size_t i = 0; i < family.size(); i++) grids.push_back(render::decode(atlas, "case" + std::to_string(i)).renderFrame(family[i].frame));
+	for(std::size_t i = 0; i < family.size(); i++) grids.push_back(render::decode(atlas, "case" + std::to_string(i)).renderFrame(family[i].frame, true, quality));
 
 	return grids;
 }
@@ -75,19 +75,21 @@ inline std::string describe(const FamilyErrors& errors) {
 	return text;
 }
 
-// Builds the family into one atlas, renders it with the CPU renderer and checks that no case
-// streaks against exact coverage and that the totals are within `bounds`; prints the totals.
-inline void checkCpu(const std::string& name, const Family& family, const test::ErrorBounds& bounds) {
+// Builds the family into one atlas, renders it with the CPU renderer in `quality` and checks
+// that no case streaks against exact coverage and that the totals are within `bounds`; prints
+// the totals.
+inline void checkCpu(const std::string& name, const Family& family, const test::ErrorBounds& bounds, render::Quality quality = render::Quality::Rays) {
 	Atlas atlas(1024);
 
 	addCases(atlas, family);
 	atlas.build();
 
-	const FamilyErrors errors = compareFamily(family, cpuCoverage(atlas, family), exactCoverage(family));
+	const FamilyErrors errors = compareFamily(family, cpuCoverage(atlas, family, quality), exactCoverage(family));
+	const std::string what = "CPU " + name + (quality == render::Quality::Exact ? " exact" : "");
 
-	test::report(("CPU " + name).c_str(), errors.total);
+	test::report(what.c_str(), errors.total);
 	EXPECT_EQ(errors.total.streaks, 0u) << describe(errors);
-	test::expectWithin(errors.total, bounds, "CPU " + name);
+	test::expectWithin(errors.total, bounds, what);
 }
 
 } // namespace slughorn::stress

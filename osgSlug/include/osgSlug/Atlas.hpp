@@ -145,6 +145,21 @@ void setDebugMode(osg::StateSet* stateSet, int mode);
 // only while on; `enabled = false` removes it. Throws std::invalid_argument unless gamma > 0.
 void setTextMode(osg::StateSet* stateSet, bool enabled, bool stemDarken = false, float gamma = 1.0f);
 
+// How drawables find a pixel's coverage (slughorn::render::Quality is the CPU renderer's).
+enum class QualityMode : uint8_t {
+	Rays, // two rays through the pixel's center, each filtering the pixel's span along it (default)
+	Exact // the area of the outline inside the pixel's square (a box filter), in closed form
+};
+
+// The quality mode of every drawable under `stateSet`. Exact compiles its code in
+// (OSGSLUG_EXACT) only while set and replaces text mode's four samples (its stem darkening and
+// gamma still apply); a shape whose windings overlap still gets the rays, whose fill rule it
+// needs. Footprint pieces are each integrated exactly.
+void setQualityMode(osg::StateSet* stateSet, QualityMode mode);
+
+// The mode setQualityMode() set on `stateSet` itself (Rays if none).
+QualityMode getQualityMode(const osg::StateSet* stateSet);
+
 // Anisotropic footprints for every drawable under `stateSet`, like a texture's maximum
 // anisotropy: a pixel whose footprint on the shape is more than 4 times longer than wide (steep
 // perspective, past about 75 degrees) is cut along its long side into up to `maxPieces` pieces,

@@ -8,6 +8,7 @@
 #include "composite_shape.hpp"
 #include "gradient.hpp"
 #include "grid_frame.hpp"
+#include "render.hpp"
 
 // The CPU renderer for color: gradients evaluated as the shaders evaluate them and the layers of
 // a CompositeShape composited (source over, in order) from the coverage math of render.hpp.
@@ -32,11 +33,11 @@ double gradientParameter(const GradientInfo& gradient, double x, double y);
 Color sampleGradient(const Atlas& atlas, uint32_t gradientId, double x, double y);
 
 // The visible layers of `composite` drawn into `frame` (world space): each layer's shape placed
-// by its transform and scale, its coverage from the banded sampler at the pixel center, its color
-// flat or from its gradient (times color.a), composited source over in layer order onto
-// transparent black. Each layer is evaluated only over the pixels its frame square (and two
+// by its transform and scale, its coverage from the banded sampler at the pixel center (in
+// Quality::Exact the area inside the pixel's square), its color flat or from its gradient
+// (times color.a), composited source over in layer order onto transparent black. Each layer is evaluated only over the pixels its frame square (and two
 // pixels around it) covers, so a page of glyphs costs its glyphs' area, not layers x pixels.
 // Throws like decode() and sampleGradient().
-ColorGrid renderComposite(const Atlas& atlas, const CompositeShape& composite, const GridFrame& frame);
+ColorGrid renderComposite(const Atlas& atlas, const CompositeShape& composite, const GridFrame& frame, Quality quality = Quality::Rays);
 
 } // namespace slughorn::render

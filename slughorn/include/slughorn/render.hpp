@@ -18,6 +18,13 @@ namespace slughorn::render {
 // Pixels per em assumed by the single-sample calls when none is given.
 inline constexpr slug_t DEFAULT_PIXELS_PER_EM = 64;
 
+// How a pixel's coverage is found; osgSlug::setQualityMode() picks the same on the GPU.
+enum class Quality : uint8_t {
+	Rays,  // two rays through the pixel's center, each filtering the pixel's span along it
+	Exact, // the area of the outline inside the pixel's square (a box filter); a shape whose
+	       // windings overlap (Shape::windingOverlaps) gets Rays, as its fill rule needs them
+};
+
 // Coverage at one point, with the intermediate values of both rays.
 struct Sample {
 	slug_t fill = 0; // final coverage in [0, 1]
@@ -60,11 +67,20 @@ public:
 	Sample renderLocal(slug_t localX, slug_t localY, slug_t pixelsPerUnit) const;
 	Sample renderLocalBanded(slug_t localX, slug_t localY, slug_t pixelsPerUnit) const;
 
+	// Quality::Exact at a shape-local point: the area of the outline inside the pixel square
+	// around it, 1 / pixelsPerUnit local units on a side, through the band lists as the shader
+	// sums it, or `banded` false from every curve (the reference path). Only fill and iters
+	// are set.
+	Sample renderLocalExact(slug_t localX, slug_t localY, slug_t pixelsPerUnit, bool banded = true) const;
+
+	// The same at em-space (x, y).
+	Sample renderSampleExact(slug_t x, slug_t y, slug_t pixelsPerEm = DEFAULT_PIXELS_PER_EM) const;
+
 	// The shape's em box fitted (aspect kept, centered) into width x height pixels.
-	Grid renderGrid(uint32_t width, uint32_t height, bool banded = true) const;
+	Grid renderGrid(uint32_t width, uint32_t height, bool banded = true, Quality quality = Quality::Rays) const;
 
 	// Any region of em-space (pixel centers computed in double, so far translations stay exact).
-	Grid renderFrame(const GridFrame& frame, bool banded = true) const;
+	Grid renderFrame(const GridFrame& frame, bool banded = true, Quality quality = Quality::Rays) const;
 
 	// The frame renderGrid() uses.
 	GridFrame fitFrame(uint32_t width, uint32_t height) const;
@@ -90,6 +106,8 @@ private:
 
 	// The band of a local coordinate on one axis, as the shader finds it.
 	uint32_t bandIndex(slug_t local, slug_t scale, slug_t offset, uint32_t max, bool indirect, uint32_t tableTexel) const;
+	// The horizontal band of slot (or, without an indirection table, band) `slot`.
+	uint32_t rowBand(uint32_t slot) const;
 	// The band of an indirection slot, from the table at `tableTexel`.
 	uint32_t slotBand(uint32_t slot, uint32_t tableTexel) const;
 	BandHeader header(uint32_t index) const;

@@ -90,7 +90,7 @@ Color sampleGradient(const Atlas& atlas, uint32_t gradientId, double x, double y
 	return {channel(0), channel(1), channel(2), channel(3)};
 }
 
-ColorGrid renderComposite(const Atlas& atlas, const CompositeShape& composite, const GridFrame& frame) {
+ColorGrid renderComposite(const Atlas& atlas, const CompositeShape& composite, const GridFrame& frame, Quality quality) {
 	ColorGrid image{frame.width, frame.height, std::vector<Color>(std::size_t(frame.width) * frame.height, Color{0, 0, 0, 0})};
 
 	for(const Layer& layer : composite.layers) {
@@ -116,7 +116,8 @@ ColorGrid renderComposite(const Atlas& atlas, const CompositeShape& composite, c
 				const double worldY = frame.top - (row + 0.5) / frame.pixelsPerEm;
 				const double emX = (worldX - double(layer.transform.x)) / scale;
 				const double emY = (worldY - double(layer.transform.y)) / scale;
-				const slug_t coverage = sampler.renderSampleBanded(cv(emX), cv(emY), pixelsPerEm).fill;
+				const slug_t coverage = (quality == Quality::Exact ? sampler.renderSampleExact(cv(emX), cv(emY), pixelsPerEm) :
+					sampler.renderSampleBanded(cv(emX), cv(emY), pixelsPerEm)).fill;
 
 				if(coverage <= 0) continue;
 

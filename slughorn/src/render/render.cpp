@@ -8,6 +8,7 @@
 
 #include "bands/band_block.hpp"
 #include "render/coverage_math.hpp"
+#include "render/exact_area_math.hpp"
 #include "slughorn/detail/texture_layout.hpp"
 
 namespace slughorn::render {
@@ -158,6 +159,19 @@ template <bool Keep>
 	return finish(state, evenOdd);
 }
 
+// The exact mode's sample: the summed area (of either sign: the winding's, 0 or one common +-1).
+Sample exactSample(slug_t area, uint32_t iters) {
+	const slug_t fill = glm::min(coverage::absOf(area), 1.0f);
+
+	return {fill, fill, fill, 0, 0, iters};
+}
+
+// One curve's term of the exact sum (exact_area_math.hpp): its points from `at`, times `scale`
+// (pixels per unit, x negated for a list walked backwards).
+slug_t exactTerm(const Curve& c, vec2 at, vec2 scale, slug_t ya, slug_t yb) {
+	return exact_area::curveArea((vec2(c.x1, c.y1) - at) * scale, (vec2(c.x2, c.y2) - at) * scale, (vec2(c.x3, c.y3) - at) * scale, ya, yb);
+}
+
 uint16_t readU16(const std::vector<uint8_t>& bytes, std::size_t channel) {
 	return static_cast<uint16_t>(bytes[2 * channel] | (bytes[2 * channel + 1] << 8));
 }
@@ -261,6 +275,10 @@ Sampler::BandHeader Sampler::header(uint32_t index) const {
 	return state == 0 ? -1.0f : cv(state >> 1);
 }
 
+[[gnu::always_inline]] inline uint32_t Sampler::rowBand(uint32_t slot) const {
+	return _shape.bandIndirectY ? slotBand(slot, 0) : slot;
+}
+
 uint32_t Sampler::curveRef(uint32_t listTexel, uint32_t i) const {
 	return _bands[(listTexel + i / layout::REFS_PER_TEXEL) * layout::CHANNELS + i % layout::REFS_PER_TEXEL];
 }
@@ -347,6 +365,66 @@ struct Sampler::Line {
 		listCoverage<false>(h, v, solved, row.begin, row.end, column.begin, column.end, at, pixelsPerUnit, evenOdd);
 }
 
+// shaders/slug_exact_area.glsl's slug_exactCoverage: the pixel's rows cut by the horizontal
+// bands (runs of slots of one band) they overlap, each band's list walked over its rows.
+Sample Sampler::renderLocalExact(slug_t localX, slug_t localY, slug_t pixelsPerUnit, bool banded) const {
+	if(_shape.windingOverlaps) return banded ? renderLocalBanded(localX, localY, pixelsPerUnit) : renderLocal(localX, localY, pixelsPerUnit);
+
+	const vec2 at(localX, localY);
+
+	if(!banded) {
+		slug_t area = 0;
+
+		for(const Curve& c : _curves) area += exactTerm(c, at, vec2(pixelsPerUnit), -0.5f, 0.5f);
+
+		return exactSample(area, uint32_t(_curves.size()));
+	}
+
+	if(_shape.empty()) return {};
+
+	const Line row = line(localY, pixelsPerUnit, false);
+	const Line column = line(localX, pixelsPerUnit, true);
+	const slug_t fill = row.inCell && column.inCell ? constantCell(column.band, row.band) : -1.0f;
+
+	if(fill >= 0) return {fill, fill, fill, 0, 0, 0};
+
+	const slug_t half = 0.5f / pixelsPerUnit;
+	const auto slotOf = [&](slug_t y) { return static_cast<uint32_t>(glm::clamp(y * _shape.bandScaleY + _shape.bandOffsetY, 0.0f, cv(_shape.bandMaxY))); };
+	const uint32_t last = slotOf(localY + half);
+	const bool back = localX < _walk.splitX;
+	const vec2 scale = vec2(back ? -pixelsPerUnit : pixelsPerUnit, pixelsPerUnit);
+	slug_t area = 0;
+	slug_t ya = -0.5f;
+	uint32_t iters = 0;
+
+	for(uint32_t slot = slotOf(localY - half); slot <= last;) {
+		const uint32_t band = rowBand(slot);
+		uint32_t end = slot;
+
+		while(end < last && rowBand(end + 1) == band) end++;
+
+		const slug_t yb = end == last ? 0.5f : ((cv(end + 1) - _shape.bandOffsetY) / _shape.bandScaleY - localY) * pixelsPerUnit;
+		const List l{_listCurves.data(), _listReach.data(), _listStart[band], _listStart[band + 1], localX, _walk.spanX, back};
+		slug_t bandArea = 0;
+
+		iters += walkList(l, pixelsPerUnit, [&](const Curve& c, slug_t) { bandArea += exactTerm(c, at, scale, ya, yb); });
+		area += back ? -bandArea : bandArea;
+		ya = yb;
+		slot = end + 1;
+	}
+
+	return exactSample(area, iters);
+}
+
+Sample Sampler::renderSampleExact(slug_t x, slug_t y, slug_t pixelsPerEm) const {
+	slug_t lx = 0;
+	slug_t ly = 0;
+
+	_shape.toLocal(x, y, lx, ly);
+
+	return renderLocalExact(lx, ly, pixelsPerEm * _shape.frameSize);
+}
+
 Sample Sampler::renderSample(slug_t x, slug_t y, slug_t pixelsPerEm) const {
 	slug_t lx = 0;
 	slug_t ly = 0;
@@ -382,11 +460,11 @@ GridFrame Sampler::fitFrame(uint32_t width, uint32_t height) const {
 	return {x0 - (double(width) / ppem - w) * 0.5, y1 + (double(height) / ppem - h) * 0.5, ppem, width, height};
 }
 
-Grid Sampler::renderGrid(uint32_t width, uint32_t height, bool banded) const {
-	return renderFrame(fitFrame(width, height), banded);
+Grid Sampler::renderGrid(uint32_t width, uint32_t height, bool banded, Quality quality) const {
+	return renderFrame(fitFrame(width, height), banded, quality);
 }
 
-Grid Sampler::renderFrame(const GridFrame& frame, bool banded) const {
+Grid Sampler::renderFrame(const GridFrame& frame, bool banded, Quality quality) const {
 	Grid grid;
 
 	grid.width = frame.width;
@@ -398,14 +476,14 @@ Grid Sampler::renderFrame(const GridFrame& frame, bool banded) const {
 
 	const auto pixelY = [&](uint32_t row) { return frame.top - (double(row) + 0.5) / frame.pixelsPerEm; };
 
-	if(!banded) {
+	if(!banded || quality == Quality::Exact) {
 		for(uint32_t row = 0; row < frame.height; row++) {
 			for(uint32_t col = 0; col < frame.width; col++) {
 				slug_t lx = 0;
 				slug_t ly = 0;
 
 				_shape.toLocal(pixelX(col), pixelY(row), lx, ly);
-				grid.at(row, col) = renderLocal(lx, ly, ppu).fill;
+				grid.at(row, col) = quality == Quality::Exact ? renderLocalExact(lx, ly, ppu, banded).fill : renderLocal(lx, ly, ppu).fill;
 			}
 		}
 

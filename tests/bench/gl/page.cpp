@@ -23,6 +23,7 @@
 #include <osg/Geode>
 #include <osg/MatrixTransform>
 #include <osg/Program>
+#include <osgSlug/Atlas.hpp>
 #include <osgSlug/Font.hpp>
 #include <osgSlug/GL3ShapeDrawable.hpp>
 #include <osgSlug/HeadlessRenderer.hpp>
@@ -105,7 +106,8 @@ Timings frameTimes(osgSlug::HeadlessRenderer& renderer, osg::Node* scene, int fr
 
 enum class Path { SSBO, GL3 };
 
-osg::ref_ptr<osgSlug::ShapeDrawable> slugDrawable(osgSlug::Atlas* atlas, Path path, const slughorn::CompositeShape& composite, bool textMode) {
+osg::ref_ptr<osgSlug::ShapeDrawable> slugDrawable(osgSlug::Atlas* atlas, Path path, const slughorn::CompositeShape& composite, bool textMode,
+	osgSlug::QualityMode quality = osgSlug::QualityMode::Rays) {
 	osg::ref_ptr<osgSlug::ShapeDrawable> drawable;
 
 	if(path == Path::GL3) drawable = new osgSlug::GL3ShapeDrawable(atlas, composite);
@@ -115,6 +117,8 @@ osg::ref_ptr<osgSlug::ShapeDrawable> slugDrawable(osgSlug::Atlas* atlas, Path pa
 	drawable->getOrCreateStateSet()->merge(*atlas->createDefaultStateSet());
 
 	if(textMode) osgSlug::setTextMode(drawable->getOrCreateStateSet(), true);
+
+	osgSlug::setQualityMode(drawable->getOrCreateStateSet(), quality);
 
 	return drawable;
 }
@@ -329,6 +333,7 @@ int main(int argc, char** argv) {
 		const Row pageSSBO = measure("page: osgSlug SSBO", geodeOf(ssboPage.get()).get());
 		const Row pageGL3 = measure("page: osgSlug GL3", geodeOf(slugDrawable(atlas.get(), Path::GL3, page, false).get()).get());
 		const Row pageText = measure("page: osgSlug SSBO text mode", geodeOf(slugDrawable(atlas.get(), Path::SSBO, page, true).get()).get());
+		const Row pageExact = measure("page: osgSlug SSBO exact", geodeOf(slugDrawable(atlas.get(), Path::SSBO, page, false, osgSlug::QualityMode::Exact).get()).get());
 		const Row pageOsgText = measure("page: osgText", geodeOf(osgTextPage.get()).get());
 		const Row atFloor = measure("'@': empty pass (SSBO quad)", emptyPass(geodeOf(ssboAt.get()).get(), vertexShader).get());
 		const Row atSSBO = measure("'@': osgSlug SSBO", geodeOf(ssboAt.get()).get());
@@ -341,6 +346,7 @@ int main(int argc, char** argv) {
 		printRatio(pageSSBO, pageOsgText);
 		printRatio(pageGL3, pageSSBO);
 		printRatio(pageText, pageSSBO);
+		printRatio(pageExact, pageSSBO);
 		printRatio(pageSSBO, pageFloor);
 		printRatio(atGL3, atSSBO);
 		printRatio(atSSBO, atFloor);
@@ -350,6 +356,7 @@ int main(int argc, char** argv) {
 		printDifference(pageSSBO, pageFloor);
 		printDifference(pageGL3, pageFloor);
 		printDifference(pageText, pageFloor);
+		printDifference(pageExact, pageFloor);
 		printDifference(pageFloor, clear);
 		printDifference(atSSBO, atFloor);
 		printDifference(labelSlug, labelFloor);
@@ -358,18 +365,20 @@ int main(int argc, char** argv) {
 		const slughorn::bench::ShaderTrafficModel model(*atlas);
 		slughorn::bench::SceneTraffic pagePlain;
 		slughorn::bench::SceneTraffic pageTextMode;
+		slughorn::bench::SceneTraffic pageExactMode;
 		slughorn::bench::SceneTraffic atPlain;
 		slughorn::bench::SceneTraffic labelPlain;
 		const auto w = uint32_t(size);
 
-		model.addComposite(pagePlain, page, 0, 0, w, w, false);
-		model.addComposite(pageTextMode, page, 0, 0, w, w, true);
-		model.addComposite(atPlain, at, 0, 0, w, w, false);
+		model.addComposite(pagePlain, page, 0, 0, w, w, slughorn::bench::FragmentMode::Plain);
+		model.addComposite(pageTextMode, page, 0, 0, w, w, slughorn::bench::FragmentMode::Text);
+		model.addComposite(pageExactMode, page, 0, 0, w, w, slughorn::bench::FragmentMode::Exact);
+		model.addComposite(atPlain, at, 0, 0, w, w, slughorn::bench::FragmentMode::Plain);
 
 		for(int i = 0; i < LABELS; i++) {
 			const osg::Vec3 origin = labelPosition(i, size);
 
-			model.addComposite(labelPlain, labelTexts[std::size_t(i)]->getComposite(), origin.x(), origin.y(), w, w, false);
+			model.addComposite(labelPlain, labelTexts[std::size_t(i)]->getComposite(), origin.x(), origin.y(), w, w, slughorn::bench::FragmentMode::Plain);
 		}
 
 		std::printf("\n  shader traffic per fragment (CPU model; fetches = texelFetch calls; chain = dependent fetches in sequence)\n");
@@ -377,6 +386,7 @@ int main(int argc, char** argv) {
 			"chain", "max", "curves");
 		printTraffic("page", pagePlain);
 		printTraffic("page, text mode", pageTextMode);
+		printTraffic("page, exact", pageExactMode);
 		printTraffic("'@'", atPlain);
 		printTraffic("1,000 labels", labelPlain);
 	} catch(const std::exception& e) {

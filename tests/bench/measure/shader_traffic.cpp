@@ -102,13 +102,18 @@ float ShaderTrafficModel::curveChannel(std::size_t texel, uint32_t channel) cons
 }
 
 Traffic ShaderTrafficModel::coverage(const Shape& shape, slug_t localX, slug_t localY, slug_t ppuX, slug_t ppuY) const {
-	return traverse(shape, localX, localY, ppuX, ppuY, false);
+	return traverse(shape, localX, localY, ppuX, ppuY, FragmentMode::Plain);
 }
 
-Traffic ShaderTrafficModel::traverse(const Shape& shape, slug_t localX, slug_t localY, slug_t ppuX, slug_t ppuY, bool textGrid) const {
+Traffic ShaderTrafficModel::traverse(const Shape& shape, slug_t localX, slug_t localY, slug_t ppuX, slug_t ppuY, FragmentMode mode) const {
 	Traffic traffic;
 
 	if(shape.empty()) return traffic;
+
+	// slug_exactCoverage gives a shape whose windings overlap to slug_coverage first thing.
+	if(mode == FragmentMode::Exact && shape.windingOverlaps) mode = FragmentMode::Plain;
+
+	const bool textGrid = mode == FragmentMode::Text;
 
 	const std::size_t block = std::size_t(shape.bandTexY) * _atlas.getBandTextureData().width + shape.bandTexX;
 	const std::size_t curveBase = std::size_t(shape.curveTexY) * _atlas.getCurveTextureData().width + shape.curveTexX;
@@ -219,9 +224,37 @@ Traffic ShaderTrafficModel::traverse(const Shape& shape, slug_t localX, slug_t l
 		}
 	};
 
-	if(!textGrid) {
+	if(mode == FragmentMode::Plain) {
 		walk(bandY, levelY, true, localX);
 		walk(bandsY + bandX, levelX, false, localY);
+
+		return traffic;
+	}
+
+	// slug_exactCoverage: the slots the pixel's rows overlap in runs of one band (each slot's
+	// band looked up as the shader does: once to start a run, once per comparison extending it),
+	// a horizontal walk per run.
+	if(mode == FragmentMode::Exact) {
+		const slug_t half = 0.5f / ppuY;
+		const uint32_t last = indexOf(localY + half, shape.bandScaleY, shape.bandOffsetY, shape.bandMaxY);
+		const auto rowBand = [&](uint32_t slot, uint32_t& level) {
+			if(!shape.bandIndirectY) return slot;
+
+			level = std::max(level, fetch(Fetch::IndirectionSlot, 0));
+
+			return slotBand(0, slot);
+		};
+
+		for(uint32_t slot = indexOf(localY - half, shape.bandScaleY, shape.bandOffsetY, shape.bandMaxY); slot <= last;) {
+			uint32_t level = 0;
+			const uint32_t band = rowBand(slot, level);
+			uint32_t end = slot;
+
+			while(end < last && rowBand(end + 1, level) == band) end++;
+
+			walk(band, level, true, localX);
+			slot = end + 1;
+		}
 
 		return traffic;
 	}
@@ -246,12 +279,12 @@ Traffic ShaderTrafficModel::traverse(const Shape& shape, slug_t localX, slug_t l
 	return traffic;
 }
 
-Traffic ShaderTrafficModel::fragment(const Shape& shape, slug_t localX, slug_t localY, slug_t ppu, bool textMode) const {
-	return traverse(shape, localX, localY, ppu, ppu, textMode);
+Traffic ShaderTrafficModel::fragment(const Shape& shape, slug_t localX, slug_t localY, slug_t ppu, FragmentMode mode) const {
+	return traverse(shape, localX, localY, ppu, ppu, mode);
 }
 
 void ShaderTrafficModel::addComposite(SceneTraffic& scene, const CompositeShape& composite, double originX, double originY, uint32_t width,
-	uint32_t height, bool textMode) const {
+	uint32_t height, FragmentMode mode) const {
 	for(const Layer& layer : composite.layers) {
 		const Shape* shape = _atlas.getShape(layer.key);
 
@@ -276,7 +309,7 @@ void ShaderTrafficModel::addComposite(SceneTraffic& scene, const CompositeShape&
 				shape->toLocal((double(col) + 0.5 - originX - double(layer.transform.x)) / scale, (double(row) + 0.5 - originY - double(layer.transform.y)) / scale,
 					localX, localY);
 
-				Traffic traffic = fragment(*shape, localX, localY, ppu, textMode);
+				Traffic traffic = fragment(*shape, localX, localY, ppu, mode);
 
 				if(layer.gradientId != 0) {
 					traffic.fetches[std::size_t(Fetch::GradientRamp)]++;

@@ -1,8 +1,8 @@
 #pragma once
 
 // A CPU model of the fragment shader's texture traffic: it replays the band traversal of
-// shaders/slug_coverage.glsl (slug_coverage) and slug_fragment.glsl (plain and text mode) on a
-// built atlas' bytes and counts what each fragment fetches, without the coverage arithmetic.
+// shaders/slug_coverage.glsl (slug_coverage), slug_fragment.glsl (plain and text mode) and
+// slug_exact_area.glsl (the exact-area mode) on a built atlas' bytes and counts what each fragment fetches, without the coverage arithmetic.
 // These counters do not depend on the GPU; llvmpipe's frame times do (its ALU / memory balance is
 // not a real GPU's), so benches print both.
 //
@@ -41,6 +41,13 @@ inline constexpr std::size_t FETCH_KINDS = std::size_t(Fetch::Count);
 
 // Short label of a fetch kind, for tables.
 std::string_view fetchName(Fetch kind);
+
+// Which coverage code a fragment runs (osgSlug::setTextMode, osgSlug::setQualityMode).
+enum class FragmentMode : uint8_t {
+	Plain, // slug_coverage
+	Text,  // slug_textGridCoverage
+	Exact  // slug_exactCoverage
+};
 
 // The traffic of one coverage evaluation or one fragment.
 struct Traffic {
@@ -84,9 +91,10 @@ public:
 	Traffic coverage(const Shape& shape, slug_t localX, slug_t localY, slug_t ppuX, slug_t ppuY) const;
 
 	// One fragment of an unrotated, unskewed layer (ppu pixels per local unit on both axes):
-	// one coverage call, or text mode's grid (slug_textGridCoverage: one constant-cell test,
-	// two horizontal and two vertical band walks).
-	Traffic fragment(const Shape& shape, slug_t localX, slug_t localY, slug_t ppu, bool textMode) const;
+	// one coverage call, text mode's grid (slug_textGridCoverage: one constant-cell test, two
+	// horizontal and two vertical band walks), or the exact area (slug_exactCoverage: one
+	// constant-cell test, a horizontal walk per band the pixel's rows overlap).
+	Traffic fragment(const Shape& shape, slug_t localX, slug_t localY, slug_t ppu, FragmentMode mode) const;
 
 	// Every fragment the quads of `composite` shade when it is drawn 2D, one object unit per
 	// pixel, y up, its origin at pixel position (originX, originY), into a width x height
@@ -94,11 +102,11 @@ public:
 	// each shade their own). Layers without a shape in the atlas, empty or hidden ones shade
 	// none; effects (rotations) are not applied.
 	void addComposite(SceneTraffic& scene, const CompositeShape& composite, double originX, double originY, uint32_t width, uint32_t height,
-		bool textMode) const;
+		FragmentMode mode) const;
 
 private:
-	// slug_coverage, or with `textGrid` slug_textGridCoverage, at a shape-local point.
-	Traffic traverse(const Shape& shape, slug_t localX, slug_t localY, slug_t ppuX, slug_t ppuY, bool textGrid) const;
+	// The coverage code of `mode` at a shape-local point.
+	Traffic traverse(const Shape& shape, slug_t localX, slug_t localY, slug_t ppuX, slug_t ppuY, FragmentMode mode) const;
 	uint32_t bandChannel(std::size_t texel, uint32_t channel) const;
 	float curveChannel(std::size_t texel, uint32_t channel) const;
 

@@ -5,11 +5,12 @@
 //
 //   slughorn_bench_accuracy [--out DIR] [--sizes 8,16,...] [--frames N]
 //
-// Renderers: the CPU renderer banded (automatic, uniform, adaptive and cost-based splits) and
-// evaluating all curves; FreeType's anti-aliased rasterizer (FT_Outline_Render on the unhinted
-// outline slughorn loaded with FT_LOAD_NO_HINTING, in 26.6 on the same grid); Cairo's
-// rasterizer (default and best antialiasing); with osgSlug, the GPU shader on this machine's GL
-// (llvmpipe here) through both drawables with text mode off and on, and osgText (texture
+// Renderers: the CPU renderer banded (automatic, uniform, adaptive and cost-based splits),
+// evaluating all curves, and in the exact-area mode (render::Quality::Exact); FreeType's
+// anti-aliased rasterizer (FT_Outline_Render on the unhinted outline slughorn loaded with
+// FT_LOAD_NO_HINTING, in 26.6 on the same grid); Cairo's rasterizer (default and best
+// antialiasing); with osgSlug, the GPU shader on this machine's GL (llvmpipe here) through both
+// drawables with text mode off and on and in the exact-area mode, and osgText (texture
 // glyphs at a font resolution of 1x and 1/8 of the pixel size, that is 8x magnified), whose
 // layout differs from ours, so its error is taken after aligning each glyph by its ink
 // centroid and ink area. CPU times: best of 3 runs, one thread; GPU: ns/pixel from each page's
@@ -49,6 +50,7 @@
 
 #if SLUGHORN_BENCH_GL
 #include <osg/Geode>
+#include <osgSlug/Atlas.hpp>
 #include <osgSlug/GL3ShapeDrawable.hpp>
 #include <osgSlug/HeadlessRenderer.hpp>
 #include <osgSlug/SSBOShapeDrawable.hpp>
@@ -152,7 +154,7 @@ render::Grid emptyGrid(const GridFrame& f) {
 
 using Placement = std::function<std::pair<std::vector<slug_t>, std::vector<slug_t>>(const Curves&)>;
 
-Point cpuPoint(const Set& set, const std::string& name, const Placement& place, bool banded) {
+Point cpuPoint(const Set& set, const std::string& name, const Placement& place, bool banded, render::Quality quality = render::Quality::Rays) {
 	Atlas atlas(1024);
 
 	for(const Item& item : set.items) {
@@ -175,7 +177,7 @@ Point cpuPoint(const Set& set, const std::string& name, const Placement& place, 
 
 	std::vector<render::Grid> grids(set.items.size());
 	const double seconds = bestSeconds([&] {
-		for(std::size_t i = 0; i < set.items.size(); i++) grids[i] = samplers[i].renderFrame(set.items[i].frame, banded);
+		for(std::size_t i = 0; i < set.items.size(); i++) grids[i] = samplers[i].renderFrame(set.items[i].frame, banded, quality);
 	});
 
 	return {set.name, name, set.items[0].frame.pixelsPerEm, seconds * 1e9 / double(set.pixels), 0, errorOf(set, grids)};
@@ -476,7 +478,8 @@ Point timedPoint(const Set& set, const std::string& name, const PageTimes& times
 	return {set.name, name, set.items[0].frame.pixelsPerEm, resolved ? times.drawMs.value * 1e6 / double(set.pixels) : 0.0, times.ms, error, resolved};
 }
 
-Point gpuPoint(const Set& set, osgSlug::Atlas* atlas, osgSlug::HeadlessRenderer& renderer, osg::Node* emptyScene, bool gl3, bool textMode, int frames) {
+Point gpuPoint(const Set& set, osgSlug::Atlas* atlas, osgSlug::HeadlessRenderer& renderer, osg::Node* emptyScene, bool gl3, bool textMode,
+	osgSlug::QualityMode quality, int frames) {
 	const std::vector<Cell> cells = layout(set);
 	std::vector<render::Grid> grids;
 	const PageTimes times = renderPages(set, cells, renderer, frames, emptyScene, [&](const std::vector<std::size_t>& items) {
@@ -500,6 +503,7 @@ Point gpuPoint(const Set& set, osgSlug::Atlas* atlas, osgSlug::HeadlessRenderer&
 		drawable->compile();
 		drawable->getOrCreateStateSet()->merge(*atlas->createDefaultStateSet());
 		osgSlug::setTextMode(drawable->getOrCreateStateSet(), textMode);
+		osgSlug::setQualityMode(drawable->getOrCreateStateSet(), quality);
 
 		osg::ref_ptr<osg::Geode> geode = new osg::Geode;
 
@@ -507,7 +511,7 @@ Point gpuPoint(const Set& set, osgSlug::Atlas* atlas, osgSlug::HeadlessRenderer&
 
 		return osg::ref_ptr<osg::Node>(geode);
 	}, grids);
-	const std::string name = std::string("GPU ") + (gl3 ? "GL3" : "SSBO") + (textMode ? " text mode" : "");
+	const std::string name = std::string("GPU ") + (gl3 ? "GL3" : "SSBO") + (quality == osgSlug::QualityMode::Exact ? " exact" : (textMode ? " text mode" : ""));
 
 	return timedPoint(set, name, times, errorOf(set, grids));
 }
@@ -797,6 +801,7 @@ int main(int argc, char** argv) {
 			for(const auto& [name, place] : placements) add(cpuPoint(set, name, place, true));
 
 			add(cpuPoint(set, "CPU all curves", {}, false));
+			add(cpuPoint(set, "CPU exact", {}, true, render::Quality::Exact));
 			add(freetypePoint(set));
 			add(cairoPoint(set, CAIRO_ANTIALIAS_DEFAULT, "Cairo (default AA)"));
 			add(cairoPoint(set, CAIRO_ANTIALIAS_BEST, "Cairo (best AA)"));
@@ -804,7 +809,9 @@ int main(int argc, char** argv) {
 			const osg::ref_ptr<osgSlug::Atlas> atlas = gpuAtlas(set);
 
 			for(bool gl3 : {false, true}) {
-				for(bool textMode : {false, true}) add(gpuPoint(set, atlas.get(), *renderer, emptyScene.get(), gl3, textMode, frames));
+				for(bool textMode : {false, true}) add(gpuPoint(set, atlas.get(), *renderer, emptyScene.get(), gl3, textMode, osgSlug::QualityMode::Rays, frames));
+
+				add(gpuPoint(set, atlas.get(), *renderer, emptyScene.get(), gl3, false, osgSlug::QualityMode::Exact, frames));
 			}
 
 			if(setName == "DejaVu ASCII") {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <osg/Geode>
+#include <osgSlug/Atlas.hpp>
 #include <osgSlug/GL3ShapeDrawable.hpp>
 #include <osgSlug/SSBOShapeDrawable.hpp>
 
@@ -24,8 +25,8 @@ inline const char* pathName(GpuPath path) {
 	return path == GpuPath::SSBO ? "SSBO" : "GL3";
 }
 
-// A scene of one drawable of `path` drawing `composite`.
-inline osg::ref_ptr<osg::Geode> sceneOf(GpuPath path, osgSlug::Atlas* atlas, const CompositeShape& composite) {
+// A scene of one drawable of `path` drawing `composite` in `quality`.
+inline osg::ref_ptr<osg::Geode> sceneOf(GpuPath path, osgSlug::Atlas* atlas, const CompositeShape& composite, render::Quality quality = render::Quality::Rays) {
 	osg::ref_ptr<osgSlug::ShapeDrawable> drawable;
 
 	if(path == GpuPath::SSBO) drawable = new osgSlug::SSBOShapeDrawable(atlas, composite);
@@ -33,6 +34,7 @@ inline osg::ref_ptr<osg::Geode> sceneOf(GpuPath path, osgSlug::Atlas* atlas, con
 
 	drawable->compile();
 	drawable->getOrCreateStateSet()->merge(*atlas->createDefaultStateSet());
+	osgSlug::setQualityMode(drawable->getOrCreateStateSet(), quality == render::Quality::Exact ? osgSlug::QualityMode::Exact : osgSlug::QualityMode::Rays);
 
 	osg::ref_ptr<osg::Geode> geode = new osg::Geode;
 
@@ -41,13 +43,13 @@ inline osg::ref_ptr<osg::Geode> sceneOf(GpuPath path, osgSlug::Atlas* atlas, con
 	return geode;
 }
 
-// Renders every case of the family with the GPU path and checks that no case streaks against
+// Renders every case of the family with the GPU path in `quality` and checks that no case streaks against
 // exact coverage (beyond the 8-bit channel's rounding), that the totals against exact coverage
 // are within `bounds` and that it agrees with the CPU renderer on average within one 8-bit
 // step; prints both totals. (A pixel whose center is exactly a vertex may differ between the two
 // by 0.5 where the GPU's interpolated sample position is an ulp off the CPU's: both answers are
 // within 0.25 of exact.)
-inline void checkGpu(const std::string& name, const Family& family, GpuPath path, const test::ErrorBounds& bounds) {
+inline void checkGpu(const std::string& name, const Family& family, GpuPath path, const test::ErrorBounds& bounds, render::Quality quality = render::Quality::Rays) {
 	osg::ref_ptr<osgSlug::Atlas> atlas = new osgSlug::Atlas(1024);
 
 	addCases(*atlas, family);
@@ -58,14 +60,15 @@ inline void checkGpu(const std::string& name, const Family& family, GpuPath path
 
 	for(std::size_t i = 0; i < family.size(); i++) {
 		const osg::ref_ptr<osg::Image> image =
-			osgSlug::test::render(sceneOf(path, atlas.get(), osgSlug::ShapeDrawable::compositeFor(*atlas, "case" + std::to_string(i))).get(), osgSlug::test::View::ortho(family[i].frame));
+			osgSlug::test::render(sceneOf(path, atlas.get(), osgSlug::ShapeDrawable::compositeFor(*atlas, "case" + std::to_string(i)), quality).get(),
+				osgSlug::test::View::ortho(family[i].frame));
 
 		gpu.push_back(osgSlug::test::alphaGrid(*image, family[i].frame.width, family[i].frame.height));
 	}
 
 	const FamilyErrors exact = compareFamily(family, gpu, exactCoverage(family), test::STREAK_8BIT);
-	const FamilyErrors cpu = compareFamily(family, gpu, asReference(cpuCoverage(*atlas, family)), test::STREAK_8BIT);
-	const std::string label = std::string("GPU ") + pathName(path) + " " + name;
+	const FamilyErrors cpu = compareFamily(family, gpu, asReference(cpuCoverage(*atlas, family, quality)), test::STREAK_8BIT);
+	const std::string label = std::string("GPU ") + pathName(path) + " " + name + (quality == render::Quality::Exact ? " exact" : "");
 
 	test::report(label.c_str(), exact.total);
 	test::report((label + " vs CPU").c_str(), cpu.total);
@@ -111,9 +114,10 @@ struct PerspectiveErrors {
 
 // Shapes on a plane tilted away from the camera by `tilt` degrees (and turned about the view
 // axis), through a perspective camera, with footprints cut into up to `maxPieces` pieces
-// (osgSlug::setFootprintPieces; 1 = off): GPU against the supersampled footprint coverage and
-// against the CPU renderer at the unprojected pixel centers; prints both totals.
-inline PerspectiveErrors perspectiveErrors(const std::string& name, const Family& shapes, double tilt, GpuPath path, int maxPieces = 1) {
+// (osgSlug::setFootprintPieces; 1 = off), in `quality`: GPU against the supersampled footprint
+// coverage and against the CPU renderer at the unprojected pixel centers; prints both totals.
+inline PerspectiveErrors perspectiveErrors(const std::string& name, const Family& shapes, double tilt, GpuPath path, int maxPieces = 1,
+	render::Quality quality = render::Quality::Rays) {
 	osg::ref_ptr<osgSlug::Atlas> atlas = new osgSlug::Atlas(1024);
 
 	addCases(*atlas, shapes);
@@ -140,14 +144,14 @@ inline PerspectiveErrors perspectiveErrors(const std::string& name, const Family
 		composite.layers[0].scale = slug_t(scale);
 		composite.layers[0].transform = {slug_t(origin.x()), slug_t(origin.y()), 0};
 
-		const osg::ref_ptr<osg::Geode> scene = sceneOf(path, atlas.get(), composite);
+		const osg::ref_ptr<osg::Geode> scene = sceneOf(path, atlas.get(), composite, quality);
 
 		osgSlug::setFootprintPieces(scene->getOrCreateStateSet(), maxPieces);
 
 		const osg::ref_ptr<osg::Image> image = osgSlug::test::render(scene.get(), view);
 		const render::Grid gpu = osgSlug::test::alphaGrid(*image, uint32_t(view.width), uint32_t(view.height));
 		const render::Sampler sampler = render::decode(*atlas, key);
-		const render::Grid cpu = osgSlug::test::cpuCoverage(sampler, view, origin, scale);
+		const render::Grid cpu = osgSlug::test::cpuCoverage(sampler, view, origin, scale, quality);
 		const std::vector<double> reference = projectedCoverage(shapes[i].curves, shapes[i].rule, view, origin, scale, 8);
 		const test::ErrorStats againstExact = test::compare(gpu, reference, test::STREAK_8BIT);
 		const test::ErrorStats againstCpu = test::compare(gpu, std::vector<double>(cpu.pixels.begin(), cpu.pixels.end()), test::STREAK_8BIT);
@@ -161,7 +165,7 @@ inline PerspectiveErrors perspectiveErrors(const std::string& name, const Family
 	}
 
 	const std::string label = std::string("GPU ") + pathName(path) + " " + name + " tilted " + std::to_string(int(tilt)) + " deg" +
-		(maxPieces > 1 ? ", up to " + std::to_string(maxPieces) + " pieces" : "");
+		(maxPieces > 1 ? ", up to " + std::to_string(maxPieces) + " pieces" : "") + (quality == render::Quality::Exact ? ", exact" : "");
 
 	test::report(label.c_str(), errors.exact);
 	test::report((label + " vs CPU").c_str(), errors.cpu);

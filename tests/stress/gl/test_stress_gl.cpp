@@ -97,3 +97,25 @@ TEST(StressGpu, SteepPerspective) {
 		perspectiveErrors("perspective (reported only)", shapes, 85.0, path);
 	}
 }
+
+// Every family in the exact-area mode on both paths, and steep views with footprint pieces:
+// no streaks, within bounds 15 % above the figures measured.
+TEST(StressGpu, ExactArea) {
+	using slughorn::render::Quality;
+
+	for(GpuPath path : {GpuPath::SSBO, GpuPath::GL3}) {
+#if SLUGHORN_HAS_FREETYPE
+		checkGpu("glyphs", glyphFamily(), path, {1, 1}, Quality::Exact);
+#endif
+		checkGpu("canvas shapes", canvasFamily(), path, {1, 1}, Quality::Exact);
+		checkGpu("degenerate", degenerateFamily(), path, {1, 1}, Quality::Exact);
+		checkGpu("alignment", alignmentFamily(), path, {1, 1}, Quality::Exact);
+
+		for(const auto& [tilt, pieces] : {std::pair{45.0, 1}, std::pair{80.0, 8}, std::pair{85.0, 8}}) {
+			const PerspectiveErrors e = perspectiveErrors("perspective", perspectiveShapes(), tilt, path, pieces, Quality::Exact);
+
+			EXPECT_EQ(e.exact.streaks, 0u) << e.streaking;
+			slughorn::test::expectWithin(e.exact, {1, 1}, "perspective " + std::to_string(int(tilt)) + ", exact");
+		}
+	}
+}
