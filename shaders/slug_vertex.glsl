@@ -63,9 +63,9 @@ void slug_colorGradientVertex(vec3 position) {
 
 // How far outside a shape's box a sample can still see it, per axis, in units of the pixel's
 // extent along that local axis (|grad local|, the fragment stage's 1 / ppu): half a pixel for
-// the plain filter, and for text mode's samples (a quarter pixel from the center along each
-// axis, with windows a quarter wide along their rays); footprint pieces up to half a pixel apart
-// with windows up to half wide.
+// the plain filter, for the exact area's box (half a pixel each way along both axes) and for
+// text mode's samples (a quarter pixel from the center along each axis, with windows a quarter
+// wide along their rays); footprint pieces up to half a pixel apart with windows up to half wide.
 #if defined(OSGSLUG_FOOTPRINT)
 const float SLUG_FRINGE = 1.0;
 #else

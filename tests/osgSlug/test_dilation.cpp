@@ -110,10 +110,17 @@ struct Sweep {
 
 // The compiled drawable of one layer drawing `key` at the origin (scale 1, em units).
 // The variants whose fringes differ (slug_vertex.glsl's SLUG_FRINGE).
-enum class Mode { Plain, Text, Footprint };
+enum class Mode { Plain, Text, Exact, Footprint };
 
 const char* modeName(Mode mode) {
-	return mode == Mode::Plain ? "" : (mode == Mode::Text ? " (text mode)" : " (footprint pieces)");
+	switch(mode) {
+	case Mode::Plain: return "";
+	case Mode::Text: return " (text mode)";
+	case Mode::Exact: return " (exact area)";
+	case Mode::Footprint: return " (footprint pieces)";
+	}
+
+	return "";
 }
 
 osg::ref_ptr<osgSlug::ShapeDrawable> glyphDrawable(Path path, const slughorn::Key& key, slughorn::slug_t expand, Mode mode, bool showQuads) {
@@ -127,6 +134,7 @@ osg::ref_ptr<osgSlug::ShapeDrawable> glyphDrawable(Path path, const slughorn::Ke
 	osg::ref_ptr<osgSlug::ShapeDrawable> drawable = makeDrawable(path, glyphAtlas(), composite);
 
 	if(mode == Mode::Text) osgSlug::setTextMode(drawable->getOrCreateStateSet(), true);
+	if(mode == Mode::Exact) osgSlug::setQualityMode(drawable->getOrCreateStateSet(), osgSlug::QualityMode::Exact);
 	if(mode == Mode::Footprint) osgSlug::setFootprintPieces(drawable->getOrCreateStateSet(), 8);
 
 	// Debug mode 6: every drawn pixel is visible (gray where its coverage is 0).
@@ -181,7 +189,7 @@ Sweep sweep(Path path, const slughorn::Key& key, Mode mode) {
 class Dilation: public testing::TestWithParam<Path> {};
 
 TEST_P(Dilation, EveryCoveredPixelIsDrawn) {
-	for(Mode mode : {Mode::Plain, Mode::Text, Mode::Footprint}) {
+	for(Mode mode : {Mode::Plain, Mode::Text, Mode::Exact, Mode::Footprint}) {
 		for(uint32_t c : {uint32_t('g'), uint32_t('W')}) {
 			const Sweep s = sweep(GetParam(), slughorn::Key(c), mode);
 			const std::string what = std::string(1, char(c)) + modeName(mode);

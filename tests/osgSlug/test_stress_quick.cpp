@@ -29,20 +29,21 @@ TEST(StressQuickGpu, SteepPerspective) {
 	slughorn::test::expectWithin(e.exact, {0.00143, 0.0112}, "perspective (quick)");
 }
 
-// The same subsets in the exact-area mode, against exact coverage and the CPU renderer's exact
-// area: the 8-bit channel's rounding on the shapes it integrates, the rays' errors on the
-// degenerate and alignment cases whose windings overlap.
+// The same subsets in the exact-area mode, within bounds 15 % above the figures measured: the
+// 8-bit channel's rounding on the shapes it integrates, and the rays' errors on the degenerate
+// and alignment cases whose windings overlap. (Against the CPU renderer the far-translated cases
+// differ by up to 0.08: there the drawn positions, 1e4 em from the origin, carry float's 1e-3 em.)
 TEST(StressQuickGpu, ExactArea) {
 	using slughorn::render::Quality;
 #if SLUGHORN_HAS_FREETYPE
-	checkGpu("glyphs (quick)", subset(glyphFamily(), 97, 11), GpuPath::SSBO, {1, 1}, Quality::Exact);
+	checkGpu("glyphs (quick)", subset(glyphFamily(), 97, 11), GpuPath::SSBO, {4.8e-4, 3.05e-3}, Quality::Exact);
 #endif
-	checkGpu("canvas shapes (quick)", subset(canvasFamily(), 11, 4), GpuPath::GL3, {1, 1}, Quality::Exact);
-	checkGpu("degenerate (quick)", subset(degenerateFamily(), 9, 2), GpuPath::SSBO, {1, 1}, Quality::Exact);
-	checkGpu("alignment (quick)", subset(alignmentFamily(), 7, 3), GpuPath::GL3, {1, 1}, Quality::Exact);
+	checkGpu("canvas shapes (quick)", subset(canvasFamily(), 11, 4), GpuPath::GL3, {7.8e-4, 5.4e-3}, Quality::Exact);
+	checkGpu("degenerate (quick)", subset(degenerateFamily(), 9, 2), GpuPath::SSBO, {1.9e-4, 3.07e-3}, Quality::Exact);
+	checkGpu("alignment (quick)", subset(alignmentFamily(), 7, 3), GpuPath::GL3, {3.08e-3, 1.63e-2}, Quality::Exact);
 
 	const PerspectiveErrors e = perspectiveErrors("perspective (quick)", subset(canvasFamily(), 1000, 2 * 20 + 5), 85.0, GpuPath::SSBO, 8, Quality::Exact);
 
 	EXPECT_EQ(e.exact.streaks, 0u) << e.streaking;
-	slughorn::test::expectWithin(e.exact, {1, 1}, "perspective (quick), exact");
+	slughorn::test::expectWithin(e.exact, {1.56e-3, 1.14e-2}, "perspective (quick), exact");
 }

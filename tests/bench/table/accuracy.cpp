@@ -67,6 +67,9 @@ constexpr double MARGIN = 2;
 constexpr double SHIFT_X = 0.37;
 constexpr double SHIFT_Y = 0.21;
 
+// The smallest mean error the plot's log axis shows (the CPU's exact area is about 3e-8).
+constexpr double MIN_PLOTTED_ERROR = 1e-9;
+
 // How many times the requested frames a GPU page may take to resolve its draw time.
 constexpr int MAX_FRAME_FACTOR = 8;
 
@@ -583,7 +586,7 @@ void printPoint(const Point& p) {
 
 	if(p.timeResolved) std::snprintf(time, sizeof time, "%.2f", p.nsPerPixel);
 
-	std::printf("  %-12s %5.0f  %-26s %12s %9s %9.5f %9.5f %7.4f %8zu\n", p.set.c_str(), p.pixelsPerEm, p.renderer.c_str(), time,
+	std::printf("  %-12s %5.0f  %-26s %12s %9s %9.3g %9.3g %8.3g %8zu\n", p.set.c_str(), p.pixelsPerEm, p.renderer.c_str(), time,
 		p.msPerFrame > 0 ? std::to_string(p.msPerFrame).substr(0, 8).c_str() : "-", p.error.meanAbs, p.error.rms, p.error.max, p.error.streaks);
 }
 
@@ -618,7 +621,7 @@ void writePlot(const std::string& path, const std::vector<Point>& points) {
 	for(const Point& p : plotted) {
 		x0 = std::min(x0, p.nsPerPixel);
 		x1 = std::max(x1, p.nsPerPixel);
-		y0 = std::min(y0, std::max(p.error.meanAbs, 1e-6));
+		y0 = std::min(y0, std::max(p.error.meanAbs, MIN_PLOTTED_ERROR));
 		y1 = std::max(y1, p.error.meanAbs);
 	}
 
@@ -628,7 +631,7 @@ void writePlot(const std::string& path, const std::vector<Point>& points) {
 	y1 = std::pow(10, std::ceil(std::log10(y1)));
 
 	const auto sx = [&](double v) { return LEFT + (std::log10(v) - std::log10(x0)) / (std::log10(x1) - std::log10(x0)) * (W - LEFT - RIGHT); };
-	const auto sy = [&](double v) { return H - BOTTOM - (std::log10(std::max(v, 1e-6)) - std::log10(y0)) / (std::log10(y1) - std::log10(y0)) * (H - TOP - BOTTOM); };
+	const auto sy = [&](double v) { return H - BOTTOM - (std::log10(std::max(v, MIN_PLOTTED_ERROR)) - std::log10(y0)) / (std::log10(y1) - std::log10(y0)) * (H - TOP - BOTTOM); };
 
 	cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, W, H);
 	cairo_t* cr = cairo_create(surface);
@@ -787,7 +790,7 @@ int main(int argc, char** argv) {
 		renderer->context()->eglPlatform().c_str(), PAGE, PAGE, emptyPage.medianAndSpread().c_str(), emptyPage.count());
 #endif
 
-	std::printf("  %-12s %5s  %-26s %12s %9s %9s %9s %7s %8s\n", "set", "px/em", "renderer", "ns/pixel", "ms/frame", "MAE", "RMS", "max", "streaks");
+	std::printf("  %-12s %5s  %-26s %12s %9s %9s %9s %8s %8s\n", "set", "px/em", "renderer", "ns/pixel", "ms/frame", "MAE", "RMS", "max", "streaks");
 
 	for(double ppem : sizes) {
 		for(const auto& [setName, shapes] : {std::pair{std::string("DejaVu ASCII"), glyphs}, std::pair{std::string("Canvas set"), canvas}}) {

@@ -99,23 +99,31 @@ TEST(StressGpu, SteepPerspective) {
 }
 
 // Every family in the exact-area mode on both paths, and steep views with footprint pieces:
-// no streaks, within bounds 15 % above the figures measured.
+// no streaks, within bounds 15 % above the figures measured (the 8-bit channel's rounding and
+// the far-translated cases' float positions on the shapes it integrates, the rays' errors on the
+// degenerate and alignment cases whose windings overlap; under perspective each piece's box is
+// the shape-axis square of its size, not its footprint's exact parallelogram).
 TEST(StressGpu, ExactArea) {
 	using slughorn::render::Quality;
+	struct Tilt {
+		double degrees;
+		int pieces;
+		slughorn::test::ErrorBounds bounds;
+	};
 
 	for(GpuPath path : {GpuPath::SSBO, GpuPath::GL3}) {
 #if SLUGHORN_HAS_FREETYPE
-		checkGpu("glyphs", glyphFamily(), path, {1, 1}, Quality::Exact);
+		checkGpu("glyphs", glyphFamily(), path, {4.5e-4, 3.55e-3}, Quality::Exact);
 #endif
-		checkGpu("canvas shapes", canvasFamily(), path, {1, 1}, Quality::Exact);
-		checkGpu("degenerate", degenerateFamily(), path, {1, 1}, Quality::Exact);
-		checkGpu("alignment", alignmentFamily(), path, {1, 1}, Quality::Exact);
+		checkGpu("canvas shapes", canvasFamily(), path, {5.2e-4, 3.4e-3}, Quality::Exact);
+		checkGpu("degenerate", degenerateFamily(), path, {3.0e-4, 4.27e-3}, Quality::Exact);
+		checkGpu("alignment", alignmentFamily(), path, {4.39e-3, 2.11e-2}, Quality::Exact);
 
-		for(const auto& [tilt, pieces] : {std::pair{45.0, 1}, std::pair{80.0, 8}, std::pair{85.0, 8}}) {
-			const PerspectiveErrors e = perspectiveErrors("perspective", perspectiveShapes(), tilt, path, pieces, Quality::Exact);
+		for(const Tilt& tilt : {Tilt{45.0, 1, {1.2e-3, 6.9e-3}}, Tilt{80.0, 8, {1.15e-3, 8.1e-3}}, Tilt{85.0, 8, {1.39e-3, 1.01e-2}}}) {
+			const PerspectiveErrors e = perspectiveErrors("perspective", perspectiveShapes(), tilt.degrees, path, tilt.pieces, Quality::Exact);
 
 			EXPECT_EQ(e.exact.streaks, 0u) << e.streaking;
-			slughorn::test::expectWithin(e.exact, {1, 1}, "perspective " + std::to_string(int(tilt)) + ", exact");
+			slughorn::test::expectWithin(e.exact, tilt.bounds, "perspective " + std::to_string(int(tilt.degrees)) + ", exact");
 		}
 	}
 }
