@@ -3,7 +3,7 @@
 // The shader variant of a drawable: which optional code its fragment and vertex stages compile,
 // chosen from the drawable's own layers and shapes (not the atlas'), so one glyph with
 // overlapping windings or a gradient elsewhere in a shared atlas costs other drawables nothing.
-// Per-StateSet modes (text mode, footprint pieces, debug, layer mask) are #defines that
+// Per-StateSet modes (text mode, exact area, footprint pieces, debug, layer mask) are #defines that
 // osgSlug::setTextMode() and its siblings set; the atlas' StateSet defines the texture width
 // (OSGSLUG_WIDTH_SHIFT). Drawables whose features and modes are equal run one program.
 

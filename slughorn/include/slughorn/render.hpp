@@ -69,8 +69,8 @@ public:
 
 	// Quality::Exact at a shape-local point: the area of the outline inside the pixel square
 	// around it, 1 / pixelsPerUnit local units on a side, through the band lists as the shader
-	// sums it, or `banded` false from every curve (the reference path). Only fill and iters
-	// are set.
+	// sums it, or `banded` false from every curve (the reference path). The coverage is in fill
+	// (and xcov, ycov), the curves visited in iters; the weights stay 0.
 	Sample renderLocalExact(slug_t localX, slug_t localY, slug_t pixelsPerUnit, bool banded = true) const;
 
 	// The same at em-space (x, y).
