@@ -198,7 +198,8 @@ if(SLUGHORN_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench)
   endif()
 endif()
 
-# GL tests: osgSlug rendered headless through EGL (llvmpipe in CI), compared with the CPU renderer.
+# GL tests: osgSlug rendered headless through EGL (llvmpipe in CI), compared with the CPU renderer,
+# on debug contexts: a KHR_debug error message fails the test (osgSlug/gl_debug_check.hpp).
 if(SLUGHORN_BUILD_TESTS AND TARGET osgSlug)
   file(GLOB OSGSLUG_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/osgSlug/*.cpp)
   if(NOT TARGET osgdb_slug)
@@ -210,7 +211,8 @@ if(SLUGHORN_BUILD_TESTS AND TARGET osgSlug)
   target_link_libraries(osgSlug_tests PRIVATE
     osgSlug PkgConfig::HARFBUZZ GTest::gtest_main ${OPENSCENEGRAPH_LIBRARIES} $<BUILD_INTERFACE:slughorn_warnings>)
   target_compile_definitions(osgSlug_tests PRIVATE SLUGHORN_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
-    SLUGHORN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/osgSlug/data")
+    SLUGHORN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/osgSlug/data"
+    OSGSLUG_GL_DEBUG_ALLOWLIST="${CMAKE_CURRENT_SOURCE_DIR}/osgSlug/gl_debug_allowlist.txt")
   if(TARGET osgdb_slug)
     # test_plugin.cpp: the built plugin through osgDB, and the osgviewer / osgconv programs on it.
     find_program(OSGVIEWER_PROGRAM osgviewer)

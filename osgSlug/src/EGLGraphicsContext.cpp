@@ -153,7 +153,7 @@ EGLGraphicsContext::~EGLGraphicsContext() {
 	close(true);
 }
 
-osg::ref_ptr<osg::GraphicsContext::Traits> EGLGraphicsContext::defaultTraits(int width, int height) {
+osg::ref_ptr<osg::GraphicsContext::Traits> EGLGraphicsContext::defaultTraits(int width, int height, bool debugContext) {
 	osg::ref_ptr<osg::GraphicsContext::Traits> traits = new osg::GraphicsContext::Traits;
 
 	traits->x = 0;
@@ -166,6 +166,8 @@ osg::ref_ptr<osg::GraphicsContext::Traits> EGLGraphicsContext::defaultTraits(int
 	traits->doubleBuffer = true;
 	traits->pbuffer = true;
 	traits->windowingSystemPreference = "EGL";
+
+	if(debugContext) traits->glContextFlags |= EGL_CONTEXT_OPENGL_DEBUG_BIT_KHR;
 
 	return traits;
 }
@@ -232,16 +234,26 @@ bool EGLGraphicsContext::realizeImplementation() {
 	if(_surface == EGL_NO_SURFACE) return fail("cannot create a " + std::to_string(_traits->width) + "x" + std::to_string(_traits->height) + " pbuffer");
 
 	// A compatibility context: Debian's OSG is a GL2 build (fixed-function state, gl_Vertex).
-	const EGLint contextAttributes[] = {EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT, EGL_NONE};
+	std::vector<EGLint> contextAttributes = {EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT};
+
+	if(_traits->glContextFlags != 0) contextAttributes.insert(contextAttributes.end(), {EGL_CONTEXT_FLAGS_KHR, EGLint(_traits->glContextFlags)});
+
+	contextAttributes.push_back(EGL_NONE);
 	EGLContext shared = EGL_NO_CONTEXT;
 
 	if(_traits->sharedContext.valid()) {
 		if(auto* other = dynamic_cast<EGLGraphicsContext*>(_traits->sharedContext.get())) shared = other->_context;
 	}
 
-	_context = eglCreateContext(display, config, shared, contextAttributes);
+	_context = eglCreateContext(display, config, shared, contextAttributes.data());
 
-	if(_context == EGL_NO_CONTEXT) return fail("cannot create an OpenGL compatibility context");
+	if(_context == EGL_NO_CONTEXT) {
+		char flags[48] = "";
+
+		if(_traits->glContextFlags != 0) std::snprintf(flags, sizeof flags, " with context flags 0x%x", _traits->glContextFlags);
+
+		return fail(std::string("cannot create an OpenGL compatibility context") + flags);
+	}
 
 	if(!eglMakeCurrent(display, _surface, _surface, _context)) return fail("cannot make the context current");
 
@@ -257,6 +269,15 @@ bool EGLGraphicsContext::realizeImplementation() {
 	_glVersion = parseVersion(text(0x1F02 /* GL_VERSION */).c_str());
 	_glVendor = text(0x1F00 /* GL_VENDOR */);
 	_glRenderer = text(0x1F01 /* GL_RENDERER */);
+
+	// GL_CONTEXT_FLAGS exists from GL 3.0; an older context leaves `flags` 0, not a debug one.
+	using GetIntegerv = void (*)(unsigned int, int*);
+	const auto getIntegerv = reinterpret_cast<GetIntegerv>(eglGetProcAddress("glGetIntegerv"));
+	int flags = 0;
+
+	if(getIntegerv && _glVersion >= 3.0) getIntegerv(0x821E /* GL_CONTEXT_FLAGS */, &flags);
+
+	_debugContext = (flags & 0x2 /* GL_CONTEXT_FLAG_DEBUG_BIT */) != 0;
 
 	eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
 

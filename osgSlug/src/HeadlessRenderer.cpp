@@ -57,10 +57,10 @@ std::string versionText(double version) {
 
 } // namespace
 
-HeadlessRenderer::HeadlessRenderer(int width, int height, double minGLVersion):
+HeadlessRenderer::HeadlessRenderer(int width, int height, double minGLVersion, bool debugContext):
 _width(width),
 _height(height) {
-	_context = new EGLGraphicsContext(EGLGraphicsContext::defaultTraits(width, height).get());
+	_context = new EGLGraphicsContext(EGLGraphicsContext::defaultTraits(width, height, debugContext).get());
 
 	if(!_context->realize()) throw std::runtime_error(_context->error().empty() ? "EGLGraphicsContext: cannot realize" : _context->error());
 

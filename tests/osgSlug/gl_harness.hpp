@@ -21,6 +21,8 @@
 #include <slughorn/composite_render.hpp>
 #include <slughorn/render.hpp>
 
+#include "gl_debug_check.hpp"
+
 namespace osgSlug::test {
 
 // Collects what osg::notify says.
@@ -43,12 +45,12 @@ private:
 	std::string _text;
 };
 
-// One renderer (EGL context + viewer) per size, kept for the whole test run.
+// One renderer (EGL debug context + viewer) per size, kept for the whole test run.
 inline HeadlessRenderer& renderer(int width, int height) {
-	static std::map<std::pair<int, int>, std::unique_ptr<HeadlessRenderer>> renderers;
+	static std::map<std::pair<int, int>, std::unique_ptr<TestRenderer>> renderers;
 	auto& slot = renderers[{width, height}];
 
-	if(!slot) slot = std::make_unique<HeadlessRenderer>(width, height, 4.3);
+	if(!slot) slot = std::make_unique<TestRenderer>(width, height, 4.3);
 
 	return *slot;
 }

@@ -163,7 +163,7 @@ std::size_t occurrences(const std::string& text, const std::string& what) {
 TEST(DrawPathFallback, SSBODrawablesDrawThroughGL3WithoutStorageBuffers) {
 	if(!std::getenv("MESA_GL_VERSION_OVERRIDE")) GTEST_SKIP() << "needs a GL 3.3 context: ctest -R osgSlug_gl33_fallback";
 
-	osgSlug::HeadlessRenderer renderer(int(TEXT_FRAME.width), int(TEXT_FRAME.height), 3.3);
+	TestRenderer renderer(int(TEXT_FRAME.width), int(TEXT_FRAME.height), 3.3);
 
 	ASSERT_LT(renderer.context()->glVersion(), 4.3) << "MESA_GL_VERSION_OVERRIDE did not give a GL 3.3 context";
 

@@ -377,7 +377,7 @@ namespace {
 TEST(Threading, LayerChangesUnderDrawThreadPerContext) {
 	osgSlug::Atlas* atlas = fontAtlas();
 	const slughorn::GridFrame frame{-0.1, 0.9, 24, 24, 24};
-	osgSlug::HeadlessRenderer renderer(24, 24, 4.3);
+	TestRenderer renderer(24, 24, 4.3);
 	osg::ref_ptr<osgSlug::ShapeDrawable> drawable = makeDrawable(Path::SSBO, atlas, single(slughorn::Key('o')));
 	const View view = View::ortho(frame);
 
@@ -459,7 +459,7 @@ TEST(HeadlessRenderer, SuccessiveRenderersDrawCorrectly) {
 
 	for(int i = 0; i < 2; i++) {
 		for(Path path : {Path::SSBO, Path::GL3}) {
-			osgSlug::HeadlessRenderer renderer(20, 20, 4.3);
+			TestRenderer renderer(20, 20, 4.3);
 			const View view = View::ortho(frame);
 
 			renderer.camera()->setProjectionMatrix(view.projection);

@@ -65,7 +65,7 @@ TEST(EGLPlatform, UnknownRequestIsAnErrorNamingIt) {
 
 TEST(EGLPlatform, ContextNamesWhatItRunsOn) {
 	const ScopedPlatformRequest request("surfaceless");
-	osgSlug::HeadlessRenderer renderer(8, 8);
+	TestRenderer renderer(8, 8);
 
 	EXPECT_EQ(renderer.context()->eglPlatform(), "surfaceless (Mesa)");
 	EXPECT_FALSE(renderer.context()->eglVendor().empty());
@@ -95,7 +95,7 @@ TEST(EGLPlatform, DevicePlatformDrawsWhatSurfacelessDraws) {
 	const osg::ref_ptr<osg::Image> surfaceless = render(scene.get(), view);
 
 	const ScopedPlatformRequest request("device");
-	osgSlug::HeadlessRenderer device(view.width, view.height, 4.3);
+	TestRenderer device(view.width, view.height, 4.3);
 
 	EXPECT_EQ(device.context()->eglPlatform().rfind("device ", 0), 0u) << device.context()->eglPlatform();
 

@@ -221,7 +221,7 @@ TEST(OnDemandThreading, GrowingWhileDrawingUnderEachThreadingModel) {
 		for(std::size_t i = 0; i + 8 <= covered.size(); i += 8) strings.push_back(slughorn::encodeUtf8({covered.begin() + std::ptrdiff_t(i), covered.begin() + std::ptrdiff_t(i + 8)}).text);
 
 		osg::ref_ptr<CyclingText> cycling = new CyclingText(strings);
-		osgSlug::HeadlessRenderer renderer(FRAME.width, FRAME.height, 4.3);
+		TestRenderer renderer(FRAME.width, FRAME.height, 4.3);
 		const View view = View::ortho(FRAME);
 
 		text->setUpdateCallback(cycling.get());
@@ -248,8 +248,8 @@ TEST(OnDemandThreading, TwoContextsCatchUpOnTheirOwn) {
 	osg::ref_ptr<osgSlug::Font> font = emptyPackedFont(SANS);
 	osg::ref_ptr<osgSlug::Text> first = textOf(font.get(), Path::SSBO);
 	osg::ref_ptr<osgSlug::Text> second = textOf(font.get(), Path::GL3);
-	osgSlug::HeadlessRenderer a(FRAME.width, FRAME.height, 4.3);
-	osgSlug::HeadlessRenderer b(FRAME.width, FRAME.height, 4.3);
+	TestRenderer a(FRAME.width, FRAME.height, 4.3);
+	TestRenderer b(FRAME.width, FRAME.height, 4.3);
 	const View view = View::ortho(FRAME);
 
 	for(osgSlug::HeadlessRenderer* r : {&a, &b}) {

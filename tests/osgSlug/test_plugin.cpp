@@ -920,7 +920,7 @@ TEST(PluginPathFallback, AutoAndSsboDrawThroughGl3WithoutStorageBuffers) {
 		const slughorn::GridFrame frame = frameAround(scene.drawables[0]->getBoundingBox(), 24);
 		View camera = View::ortho(frame);
 		const slughorn::render::Grid coverage = expectedAlpha(scene.drawables, camera);
-		osgSlug::HeadlessRenderer gl33(camera.width, camera.height, 3.3);
+		TestRenderer gl33(camera.width, camera.height, 3.3);
 
 		ASSERT_LT(gl33.context()->glVersion(), 4.3) << "MESA_GL_VERSION_OVERRIDE did not give a GL 3.3 context";
 

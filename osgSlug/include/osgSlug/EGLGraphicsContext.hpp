@@ -26,11 +26,14 @@ std::vector<EGLPlatform> eglPlatformOrder(const char* request);
 
 class EGLGraphicsContext: public osg::GraphicsContext {
 public:
-	// Traits used: width, height, red/green/blue/alpha, depth, stencil, sharedContext.
+	// Traits used: width, height, red/green/blue/alpha, depth, stencil, sharedContext, and
+	// glContextFlags as EGL_CONTEXT_FLAGS_KHR (the bits GLX and WGL use too: 1 debug, 2 forward
+	// compatible, 4 robust access; 0, the default, adds no attribute).
 	explicit EGLGraphicsContext(osg::GraphicsContext::Traits* traits);
 
-	// Traits for a headless width x height RGBA8 + depth 24 context (double buffered, GL_BACK).
-	static osg::ref_ptr<osg::GraphicsContext::Traits> defaultTraits(int width, int height);
+	// Traits for a headless width x height RGBA8 + depth 24 context (double buffered, GL_BACK);
+	// `debugContext` sets the debug bit of glContextFlags.
+	static osg::ref_ptr<osg::GraphicsContext::Traits> defaultTraits(int width, int height, bool debugContext = false);
 
 	// True once realize() has created the display, surface and context.
 	bool valid() const override { return _valid; }
@@ -40,6 +43,11 @@ public:
 
 	// The GL version of the realized context, e.g. 4.5 for "4.5 (Compatibility Profile)".
 	double glVersion() const { return _glVersion; }
+
+	// True when the realized context is a debug context (GL_CONTEXT_FLAGS has
+	// GL_CONTEXT_FLAG_DEBUG_BIT): it reports errors and warnings through KHR_debug
+	// (glDebugMessageCallback) with GL_DEBUG_OUTPUT on from the start.
+	bool debugContext() const { return _debugContext; }
 
 	// What the realized context runs on: the EGL platform opened ("surfaceless (Mesa)",
 	// "device 0 of 2"), EGL_VENDOR, GL_VENDOR and GL_RENDERER.
@@ -72,6 +80,7 @@ private:
 	bool _valid = false;
 	bool _realized = false;
 	double _glVersion = 0.0;
+	bool _debugContext = false;
 	std::string _eglPlatform;
 	std::string _eglVendor;
 	std::string _glVendor;

@@ -18,8 +18,10 @@ class FrameReadBack;
 class HeadlessRenderer {
 public:
 	// A width x height RGBA8 pbuffer with depth; throws std::runtime_error saying why when EGL,
-	// the pbuffer or a GL context of at least `minGLVersion` is not available.
-	HeadlessRenderer(int width, int height, double minGLVersion = 3.3);
+	// the pbuffer or a GL context of at least `minGLVersion` is not available. `debugContext`
+	// asks for a debug context (off by default: drivers may check more, and run slower, in one);
+	// install a glDebugMessageCallback with the context current to receive its messages.
+	HeadlessRenderer(int width, int height, double minGLVersion = 3.3, bool debugContext = false);
 	~HeadlessRenderer();
 
 	// The viewer (one per context: its destructor closes it); its camera is the one to aim.
@@ -33,6 +35,9 @@ public:
 	// one: RGBA8, row 0 at the bottom (GL convention). Under any threading model it waits until
 	// that frame has been drawn and read back. Throws std::invalid_argument for 0 frames.
 	osg::ref_ptr<osg::Image> render(unsigned frames = 1, double simulationTime = 0.0);
+
+	// True when the context is a debug context (asked for, and granted by the driver).
+	bool debugContext() const { return _context->debugContext(); }
 
 	int width() const { return _width; }
 	int height() const { return _height; }
