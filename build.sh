@@ -225,28 +225,37 @@ mode_sanitize() {
   run_ctest "$ASAN_DIR" -j"$JOBS" -LE "$EXCLUDED_LABELS"
 }
 
-# libFuzzer harnesses and the seed directories of each (tests/fuzz/).
+# libFuzzer harnesses and the seed directories of each (tests/fuzz/). FUZZERS_OSGSLUG need osgSlug
+# in the sanitized build: `fuzz` builds and runs them, `ci-sanitize` leaves them out (see there).
 FUZZERS=(slughorn_fuzz_read slughorn_fuzz_text_layout slughorn_fuzz_font slughorn_fuzz_canvas slughorn_fuzz_svg)
+FUZZERS_OSGSLUG=(slughorn_fuzz_plugin)
 declare -A FUZZ_SEEDS=([slughorn_fuzz_read]="tests/fuzz/corpus data/slughorn1" [slughorn_fuzz_text_layout]="tests/fuzz/corpus_text"
-  [slughorn_fuzz_font]="tests/fuzz/corpus_font" [slughorn_fuzz_canvas]="tests/fuzz/corpus_canvas" [slughorn_fuzz_svg]="tests/fuzz/corpus_svg")
+  [slughorn_fuzz_font]="tests/fuzz/corpus_font" [slughorn_fuzz_canvas]="tests/fuzz/corpus_canvas" [slughorn_fuzz_svg]="tests/fuzz/corpus_svg"
+  [slughorn_fuzz_plugin]="tests/fuzz/corpus data/slughorn1")
 
-# The clang build in build-fuzz/: everything instrumented for libFuzzer, ASan and UBSan (a UBSan
-# finding aborts). `fuzz` builds the harnesses from it, `ci-sanitize` also the unit tests.
+# configure_fuzz ON|OFF: the clang build in build-fuzz/, everything instrumented for libFuzzer,
+# ASan and UBSan (a UBSan finding aborts), with osgSlug and the osgdb_slug plugin or without.
+# `fuzz` builds the harnesses from it, `ci-sanitize` also the unit tests.
 configure_fuzz() {
   local flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
   CC=clang-14 CXX=clang++-14 configure "$FUZZ_DIR" -DSLUGHORN_BUILD_FUZZERS=ON -DSLUGHORN_BUILD_TESTS=ON \
-    -DSLUGHORN_BUILD_TOOLS=ON -DSLUGHORN_BUILD_OSGSLUG=OFF "-DCMAKE_CXX_FLAGS=$flags" "-DCMAKE_C_FLAGS=$flags"
+    -DSLUGHORN_BUILD_TOOLS=ON "-DSLUGHORN_BUILD_OSGSLUG=$1" "-DCMAKE_CXX_FLAGS=$flags" "-DCMAKE_C_FLAGS=$flags"
 }
 
-# run_fuzzers <seconds> [libFuzzer flag...]: each harness for <seconds>; new inputs go to a scratch corpus per
-# harness, the committed seeds stay as they are. Every harness runs even when one fails; a
-# failing input is kept in $FUZZ_DIR/artifacts/ and printed in base64, so that a finding on a
-# machine that is gone (CI) can be reproduced: base64 -d > input; <harness> input.
+# run_fuzzers <seconds> <harness...> [-- libFuzzer flag...]: each harness for <seconds>; new inputs go
+# to a scratch corpus per harness, the committed seeds stay as they are. Every harness runs even
+# when one fails; a failing input is kept in $FUZZ_DIR/artifacts/ and printed in base64, so that
+# a finding on a machine that is gone (CI) can be reproduced: base64 -d > input; <harness> input.
 run_fuzzers() {
-  local seconds="$1" fuzzer seeds status=0 found artifact
+  local seconds="$1" fuzzer seeds status=0 found artifact fuzzers=()
   shift
+  while [[ $# -gt 0 && "$1" != "--" ]]; do
+    fuzzers+=("$1")
+    shift
+  done
+  [[ $# -gt 0 ]] && shift
   mkdir -p "$FUZZ_DIR/artifacts"
-  for fuzzer in "${FUZZERS[@]}"; do
+  for fuzzer in "${fuzzers[@]}"; do
     mkdir -p "$FUZZ_DIR/corpus/$fuzzer"
     read -r -a seeds <<<"${FUZZ_SEEDS[$fuzzer]}"
     log "fuzzing $fuzzer for $seconds s"
@@ -270,21 +279,23 @@ run_fuzzers() {
 
 mode_fuzz() {
   local seconds="${1:-60}"
-  configure_fuzz
-  cmake --build "$FUZZ_DIR" -j"$JOBS" --target "${FUZZERS[@]}"
-  run_fuzzers "$seconds"
+  configure_fuzz ON
+  cmake --build "$FUZZ_DIR" -j"$JOBS" --target "${FUZZERS[@]}" "${FUZZERS_OSGSLUG[@]}"
+  run_fuzzers "$seconds" "${FUZZERS[@]}" "${FUZZERS_OSGSLUG[@]}"
 }
 
 # The library's own tests (label unit; osgSlug's GL tests stay in `sanitize`) under clang's ASan
-# and UBSan, then a short run of every fuzzer: CI's sanitized step. CI is a gate, not a search:
-# its fuzzers start from a fixed seed, so what a CI run tries, a local run of as many seconds tries
-# too (searching with fresh seeds is `fuzz`'s job).
+# and UBSan, then a short run of every fuzzer but FUZZERS_OSGSLUG: CI's sanitized step. osgSlug
+# stays out of this build, as instrumenting it and the plugin would cost CI's budget; `fuzz`
+# builds and runs the plugin's harness. CI is a gate, not a search: its fuzzers start from a
+# fixed seed, so what a CI run tries, a local run of as many seconds tries too (searching with
+# fresh seeds is `fuzz`'s job).
 mode_ci_sanitize() {
   local seconds="${1:-10}"
-  configure_fuzz
+  configure_fuzz OFF
   compile "$FUZZ_DIR"
   run_ctest "$FUZZ_DIR" -j"$JOBS" -L unit
-  run_fuzzers "$seconds" -seed=1
+  run_fuzzers "$seconds" "${FUZZERS[@]}" -- -seed=1
 }
 
 mode_clean() {

@@ -1,9 +1,15 @@
 # osgdb_slug: the osgDB ReaderWriter for .slug and .slugb, with osgdb_slugb.so as a second name
 # (a symbolic link) for the .slugb extension.
 
-add_library(osgdb_slug MODULE ReaderWriterSlug.cpp AtlasPicture.cpp OptionWords.cpp PluginOptions.cpp SceneLayout.cpp)
-target_include_directories(osgdb_slug PRIVATE ${OPENSCENEGRAPH_INCLUDE_DIRS})
-target_link_libraries(osgdb_slug PRIVATE osgSlug ${OPENSCENEGRAPH_LIBRARIES} $<BUILD_INTERFACE:slughorn_warnings>)
+# The plugin's code as objects: the module, and programs that link the reader in instead of
+# loading it (tests/fuzz/fuzz_plugin.cpp; REGISTER_OSGPLUGIN registers it with osgDB's Registry
+# as the program starts).
+add_library(osgdb_slug_objects OBJECT ReaderWriterSlug.cpp AtlasPicture.cpp OptionWords.cpp PluginOptions.cpp SceneLayout.cpp)
+target_include_directories(osgdb_slug_objects PRIVATE ${OPENSCENEGRAPH_INCLUDE_DIRS})
+target_link_libraries(osgdb_slug_objects PUBLIC osgSlug ${OPENSCENEGRAPH_LIBRARIES} PRIVATE $<BUILD_INTERFACE:slughorn_warnings>)
+
+add_library(osgdb_slug MODULE)
+target_link_libraries(osgdb_slug PRIVATE osgdb_slug_objects)
 set_target_properties(osgdb_slug PROPERTIES
   PREFIX ""
   LIBRARY_OUTPUT_DIRECTORY ${OSGDB_SLUG_OUTPUT_DIR}
