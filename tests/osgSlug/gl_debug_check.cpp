@@ -171,6 +171,7 @@ std::vector<GLDebugMessage> takeGLDebugMessages() {
 }
 
 void checkGLDebugMessages() {
+	static constexpr std::size_t MAX_SHOWN = 3;
 	const std::vector<GLDebugMessage> messages = takeGLDebugMessages();
 	const GLDebugAllowlist* allowlist = nullptr;
 
@@ -188,7 +189,17 @@ void checkGLDebugMessages() {
 		else others[message.describe()]++;
 	}
 
-	for(const auto& [text, count] : others) std::cout << "GL debug message (no failure), " << count << "x: " << text << std::endl;
+	// A few of them: Mesa says the same thing with other numbers thousands of times a suite.
+	std::size_t shown = 0;
+
+	for(const auto& [text, count] : others) {
+		if(shown++ == MAX_SHOWN) {
+			std::cout << "GL debug messages (no failure): " << others.size() - MAX_SHOWN << " more distinct ones" << std::endl;
+			break;
+		}
+
+		std::cout << "GL debug message (no failure), " << count << "x: " << text << std::endl;
+	}
 
 	if(!errors.empty()) ADD_FAILURE() << "GL debug messages of error type that " << OSGSLUG_GL_DEBUG_ALLOWLIST << " does not allow:" << errors;
 }
