@@ -226,7 +226,7 @@ mode_sanitize() {
 }
 
 # libFuzzer harnesses and the seed directories of each (tests/fuzz/). FUZZERS_OSGSLUG need osgSlug
-# in the sanitized build: `fuzz` builds and runs them, `ci-sanitize` leaves them out (see there).
+# and the osgdb_slug plugin in the sanitized build.
 FUZZERS=(slughorn_fuzz_read slughorn_fuzz_text_layout slughorn_fuzz_font slughorn_fuzz_canvas slughorn_fuzz_svg)
 FUZZERS_OSGSLUG=(slughorn_fuzz_plugin)
 declare -A FUZZ_SEEDS=([slughorn_fuzz_read]="tests/fuzz/corpus data/slughorn1" [slughorn_fuzz_text_layout]="tests/fuzz/corpus_text"
@@ -285,17 +285,19 @@ mode_fuzz() {
 }
 
 # The library's own tests (label unit; osgSlug's GL tests stay in `sanitize`) under clang's ASan
-# and UBSan, then a short run of every fuzzer but FUZZERS_OSGSLUG: CI's sanitized step. osgSlug
-# stays out of this build, as instrumenting it and the plugin would cost CI's budget; `fuzz`
-# builds and runs the plugin's harness. CI is a gate, not a search: its fuzzers start from a
-# fixed seed, so what a CI run tries, a local run of as many seconds tries too (searching with
-# fresh seeds is `fuzz`'s job).
+# and UBSan, then a short run of every fuzzer: CI's sanitized step. The tests are built without
+# osgSlug (with it, "all" would be osgSlug's tests and examples too); then osgSlug and the plugin
+# are added for FUZZERS_OSGSLUG alone (about 100 s of compiling, one minute on 2 cores). CI is a
+# gate, not a search: its fuzzers start from a fixed seed, so what a CI run tries, a local run of
+# as many seconds tries too (searching with fresh seeds is `fuzz`'s job).
 mode_ci_sanitize() {
   local seconds="${1:-10}"
   configure_fuzz OFF
   compile "$FUZZ_DIR"
   run_ctest "$FUZZ_DIR" -j"$JOBS" -L unit
-  run_fuzzers "$seconds" "${FUZZERS[@]}" -- -seed=1
+  configure_fuzz ON
+  cmake --build "$FUZZ_DIR" -j"$JOBS" --target "${FUZZERS_OSGSLUG[@]}"
+  run_fuzzers "$seconds" "${FUZZERS[@]}" "${FUZZERS_OSGSLUG[@]}" -- -seed=1
 }
 
 mode_clean() {

@@ -114,12 +114,14 @@ osg::Texture::TextureObject* AtlasTexture::allocate(osg::State& state, uint32_t 
 		_textureObjectBuffer[contextID] = nullptr;
 	}
 
-	TextureObject* object = generateAndAssignTextureObject(contextID, GL_TEXTURE_2D, 1, format.internalFormat, width, GLsizei(rows), 1, 0);
+	// glTexImage2D takes the internal format as a GLint, OSG's texture objects as a GLenum.
+	const auto internalFormat = GLenum(format.internalFormat);
+	TextureObject* object = generateAndAssignTextureObject(contextID, GL_TEXTURE_2D, 1, internalFormat, width, GLsizei(rows), 1, 0);
 
 	object->bind();
 	applyTexParameters(GL_TEXTURE_2D, state);
 	glTexImage2D(GL_TEXTURE_2D, 0, format.internalFormat, width, GLsizei(rows), 0, format.pixelFormat, format.type, nullptr);
-	object->setAllocated(1, format.internalFormat, width, GLsizei(rows), 1, 0);
+	object->setAllocated(1, internalFormat, width, GLsizei(rows), 1, 0);
 
 	return object;
 }

@@ -21,8 +21,8 @@ if(SLUGHORN_SVG)
   slughorn_add_fuzzer(svg)
 endif()
 
-# The osgdb_slug plugin's readNode, its code linked in: only where osgSlug is built (`./build.sh
-# fuzz` builds it; `ci-sanitize` leaves osgSlug out of the sanitized build, see build.sh).
+# The osgdb_slug plugin's readNode, its code linked in: only where osgSlug is built
+# (SLUGHORN_BUILD_OSGSLUG; build.sh's configure_fuzz says when).
 if(TARGET osgdb_slug_objects)
   slughorn_add_fuzzer(plugin)
   target_link_libraries(slughorn_fuzz_plugin PRIVATE osgdb_slug_objects)

@@ -124,9 +124,31 @@ const GLDebugAllowlist& GLDebugAllowlist::committed() {
 	return read.first;
 }
 
+namespace {
+
+// Whether `text` contains `pattern`, each '*' of which matches any run of characters.
+bool containsPattern(std::string_view text, std::string_view pattern) {
+	std::size_t at = 0;
+
+	while(!pattern.empty()) {
+		const std::size_t star = pattern.find('*');
+		const std::string_view piece = pattern.substr(0, star);
+		const std::size_t found = text.find(piece, at);
+
+		if(found == std::string_view::npos) return false;
+
+		at = found + piece.size();
+		pattern = star == std::string_view::npos ? std::string_view() : pattern.substr(star + 1);
+	}
+
+	return true;
+}
+
+} // namespace
+
 bool GLDebugAllowlist::allows(const GLDebugMessage& message) const {
 	for(const std::string& text : _texts) {
-		if(message.text.find(text) != std::string::npos) return true;
+		if(containsPattern(message.text, text)) return true;
 	}
 
 	return false;

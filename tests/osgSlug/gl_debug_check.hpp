@@ -28,9 +28,10 @@ struct GLDebugMessage {
 	std::string describe() const;
 };
 
-// Known driver messages that do not fail a test. One entry a line, "<text> -- <why>": a message
-// whose text contains <text> is allowed; '#' starts a comment line. Throws std::runtime_error
-// naming `name` and the line of an entry without a reason or without text.
+// Known messages that do not fail a test. One entry a line, "<text> -- <why>": a message whose
+// text contains <text> is allowed, a '*' in <text> standing for any characters (an object name
+// or number); '#' starts a comment line. Throws std::runtime_error naming `name` and the line of
+// an entry without a reason or without text.
 class GLDebugAllowlist {
 public:
 	static GLDebugAllowlist parse(std::istream& in, const std::string& name);

@@ -92,6 +92,21 @@ TEST(GLDebugAllowlist, AllowsMessagesContainingAnEntry) {
 	EXPECT_FALSE(allowlist.allows(message));
 }
 
+TEST(GLDebugAllowlist, AStarMatchesAnyCharacters) {
+	std::istringstream in("glUseProgram(program * not linked) -- a reason\n");
+	const GLDebugAllowlist allowlist = GLDebugAllowlist::parse(in, "list.txt");
+	GLDebugMessage message;
+
+	message.text = "GL_INVALID_OPERATION in glUseProgram(program 4 not linked)";
+	EXPECT_TRUE(allowlist.allows(message));
+
+	message.text = "GL_INVALID_OPERATION in glUseProgram(program 4 linked)";
+	EXPECT_FALSE(allowlist.allows(message));
+
+	message.text = "not linked) glUseProgram(program 4";
+	EXPECT_FALSE(allowlist.allows(message));
+}
+
 TEST(GLDebugAllowlist, AnEntryNeedsTextAndAReason) {
 	for(const char* text : {"ok -- fine\nGL_INVALID_ENUM in glFoo\n", "ok -- fine\nGL_INVALID_ENUM in glFoo -- \n", "ok -- fine\n -- no text\n"}) {
 		std::istringstream in(text);
