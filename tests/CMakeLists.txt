@@ -253,10 +253,12 @@ if(SLUGHORN_BUILD_TESTS AND TARGET osgSlug)
 
   file(GLOB OSGSLUG_STRESS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stress/gl/*.cpp)
   if(OSGSLUG_STRESS_SOURCES)
-    add_executable(osgSlug_stress ${OSGSLUG_STRESS_SOURCES})
+    # The GL tests' renderer with its KHR_debug check (osgSlug/gl_debug_check.hpp) too.
+    add_executable(osgSlug_stress ${OSGSLUG_STRESS_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/osgSlug/gl_debug_check.cpp)
     target_link_libraries(osgSlug_stress PRIVATE
       osgSlug GTest::gtest_main $<BUILD_INTERFACE:slughorn_warnings>)
-    target_compile_definitions(osgSlug_stress PRIVATE SLUGHORN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+    target_compile_definitions(osgSlug_stress PRIVATE SLUGHORN_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+      OSGSLUG_GL_DEBUG_ALLOWLIST="${CMAKE_CURRENT_SOURCE_DIR}/osgSlug/gl_debug_allowlist.txt")
     gtest_discover_tests(osgSlug_stress
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
       DISCOVERY_TIMEOUT 60

@@ -239,6 +239,7 @@ bool EGLGraphicsContext::realizeImplementation() {
 	if(_traits->glContextFlags != 0) contextAttributes.insert(contextAttributes.end(), {EGL_CONTEXT_FLAGS_KHR, EGLint(_traits->glContextFlags)});
 
 	contextAttributes.push_back(EGL_NONE);
+
 	EGLContext shared = EGL_NO_CONTEXT;
 
 	if(_traits->sharedContext.valid()) {

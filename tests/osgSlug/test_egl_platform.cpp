@@ -73,6 +73,21 @@ TEST(EGLPlatform, ContextNamesWhatItRunsOn) {
 	EXPECT_FALSE(renderer.context()->glRenderer().empty());
 }
 
+// Traits::glContextFlags reach eglCreateContext: a bit EGL does not define is refused, and the
+// error names the flags.
+TEST(EGLPlatform, ContextFlagsReachEGL) {
+	osg::ref_ptr<osg::GraphicsContext::Traits> traits = osgSlug::EGLGraphicsContext::defaultTraits(8, 8, true);
+
+	EXPECT_EQ(traits->glContextFlags, 1u);
+
+	traits->glContextFlags = 0x80;
+
+	osg::ref_ptr<osgSlug::EGLGraphicsContext> context = new osgSlug::EGLGraphicsContext(traits.get());
+
+	EXPECT_FALSE(context->realize());
+	EXPECT_NE(context->error().find("with context flags 0x80"), std::string::npos) << context->error();
+}
+
 // A ring through the device platform: the same pixels as through the surfaceless one (the GL
 // tests' renderer), within the GPU tests' 2/255.
 TEST(EGLPlatform, DevicePlatformDrawsWhatSurfacelessDraws) {
