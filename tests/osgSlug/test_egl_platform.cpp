@@ -65,12 +65,27 @@ TEST(EGLPlatform, UnknownRequestIsAnErrorNamingIt) {
 
 TEST(EGLPlatform, ContextNamesWhatItRunsOn) {
 	const ScopedPlatformRequest request("surfaceless");
-	osgSlug::HeadlessRenderer renderer(8, 8);
+	TestRenderer renderer(8, 8);
 
 	EXPECT_EQ(renderer.context()->eglPlatform(), "surfaceless (Mesa)");
 	EXPECT_FALSE(renderer.context()->eglVendor().empty());
 	EXPECT_FALSE(renderer.context()->glVendor().empty());
 	EXPECT_FALSE(renderer.context()->glRenderer().empty());
+}
+
+// Traits::glContextFlags reach eglCreateContext: a bit EGL does not define is refused, and the
+// error names the flags.
+TEST(EGLPlatform, ContextFlagsReachEGL) {
+	osg::ref_ptr<osg::GraphicsContext::Traits> traits = osgSlug::EGLGraphicsContext::defaultTraits(8, 8, true);
+
+	EXPECT_EQ(traits->glContextFlags, 1u);
+
+	traits->glContextFlags = 0x80;
+
+	osg::ref_ptr<osgSlug::EGLGraphicsContext> context = new osgSlug::EGLGraphicsContext(traits.get());
+
+	EXPECT_FALSE(context->realize());
+	EXPECT_NE(context->error().find("with context flags 0x80"), std::string::npos) << context->error();
 }
 
 // A ring through the device platform: the same pixels as through the surfaceless one (the GL
@@ -95,7 +110,7 @@ TEST(EGLPlatform, DevicePlatformDrawsWhatSurfacelessDraws) {
 	const osg::ref_ptr<osg::Image> surfaceless = render(scene.get(), view);
 
 	const ScopedPlatformRequest request("device");
-	osgSlug::HeadlessRenderer device(view.width, view.height, 4.3);
+	TestRenderer device(view.width, view.height, 4.3);
 
 	EXPECT_EQ(device.context()->eglPlatform().rfind("device ", 0), 0u) << device.context()->eglPlatform();
 
