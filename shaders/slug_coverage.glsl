@@ -296,13 +296,37 @@ float slug_constantCell(vec2 local, vec2 ppu, vec4 bandXform, uvec4 data, SlugBa
 }
 #endif
 
+// Curve i of a band list's walk (counted from the list's end when `back`), relative to `at`:
+// (p1, p2) and p3. `refs` is the texel of four references the walk is in, fetched where the walk
+// enters one (a backward walk enters the partly used last texel first): fewer instructions on
+// llvmpipe than a loop over texels with an inner one over their references, and only one fetch
+// in four on the chain from curve to curve (fetching each curve's reference is 2% cheaper on
+// llvmpipe but puts a fetch before every curve).
+void slug_listCurve(uint i, uvec2 list, bool back, uint base, uint curveBase, vec2 at, inout uvec4 refs, out vec4 p12, out vec2 p3) {
+	uint entry = back ? list.x - 1u - i : i;
+
+	if(i == 0u || (entry & 3u) == (back ? 3u : 0u)) refs = slug_bandTexel(base, list.y + entry / 4u);
+
+	uint ref = slug_component(refs, entry & 3u);
+
+	p12 = slug_curveTexel(curveBase, ref) - vec4(at, at);
+	p3 = slug_curveTexel(curveBase, ref + 1u).xy - at;
+}
+
+// True where a walk stops, at a curve whose reach along the ray (its largest coordinate there,
+// relative to the sample) is `reach`: forward, the first curve more than `window` pixels behind
+// the ray (the lists are sorted by descending reach); backward, the first whose reach less `span`
+// is more than `window` ahead (every curve before it starts ahead too).
+bool slug_walkEnds(float reach, float span, float ppu, float window, bool back) {
+	return back ? (reach - span) * ppu > window : reach * ppu < -window;
+}
+
 // One band list (count, texel) walked by a ray from `at`, shared, when `pair`, by two samples
 // `offset` either side of it along the ray (each crossing is placed for both; else only `before`
 // gets it, at offset 0). `horizontal` picks the ray: toward +x (+y) from the list's first curve,
 // or with `back` toward -x (-y) from its last, which is the forward ray of the mirrored outline:
-// positions and winding changes negate. A forward walk stops at the first curve behind both
-// samples' windows (the lists are sorted by descending reach); a backward one at the first whose
-// reach less `span` is ahead of them (every curve before it starts ahead too).
+// positions and winding changes negate. The walk ends (slug_walkEnds) at the first curve behind
+// both samples' windows, or walking back, at the first ahead of them.
 // keep: false for a shape whose every region has winding 0 or one common +-1 (flag bit 3
 // clear), and for every shape when OSGSLUG_OVERLAPS is not defined: each crossing then just adds
 // its filtered part to `beyond`, and the compiler drops the slots.
@@ -312,25 +336,17 @@ void slug_walkList(vec2 at, float ppu, float offset, bool pair, bool horizontal,
 	// A horizontal ray's first root rises (+1), a vertical one's falls (-1).
 	float first = horizontal ? dir : -dir;
 	float window = 0.5 + offset;
-
-	// One loop over the curves, fetching a texel of four references where the walk enters one
-	// (a backward walk enters the partly used last texel first): fewer instructions on llvmpipe
-	// than a loop over texels with an inner one over their references, and only one fetch in
-	// four on the chain from curve to curve (fetching each curve's reference is 2% cheaper on
-	// llvmpipe but puts a fetch before every curve).
 	uvec4 refs = uvec4(0u);
 
 	for(uint i = 0u; i < list.x; i++) {
-		uint entry = back ? list.x - 1u - i : i;
+		vec4 p12;
+		vec2 p3;
 
-		if(i == 0u || (entry & 3u) == (back ? 3u : 0u)) refs = slug_bandTexel(base, list.y + entry / 4u);
+		slug_listCurve(i, list, back, base, curveBase, at, refs, p12, p3);
 
-		uint ref = slug_component(refs, entry & 3u);
-		vec4 p12 = slug_curveTexel(curveBase, ref) - vec4(at, at);
-		vec2 p3 = slug_curveTexel(curveBase, ref + 1u).xy - at;
 		float reach = horizontal ? max(max(p12.x, p12.z), p3.x) : max(max(p12.y, p12.w), p3.y);
 
-		if(back ? (reach - span) * ppu > window : reach * ppu < -window) break;
+		if(slug_walkEnds(reach, span, ppu, window, back)) break;
 
 		vec2 r;
 		uint code = horizontal ? slug_horizontalRoots(p12, p3, ppu, r) : slug_verticalRoots(p12, p3, ppu, r);

@@ -111,16 +111,12 @@ float slug_exactList(vec2 at, vec2 ppu, float ya, float yb, bool back, float spa
 	uvec4 refs = uvec4(0u);
 
 	for(uint i = 0u; i < list.x; i++) {
-		uint entry = back ? list.x - 1u - i : i;
+		vec4 p12;
+		vec2 p3;
 
-		if(i == 0u || (entry & 3u) == (back ? 3u : 0u)) refs = slug_bandTexel(base, list.y + entry / 4u);
+		slug_listCurve(i, list, back, base, curveBase, at, refs, p12, p3);
 
-		uint ref = slug_component(refs, entry & 3u);
-		vec4 p12 = slug_curveTexel(curveBase, ref) - vec4(at, at);
-		vec2 p3 = slug_curveTexel(curveBase, ref + 1u).xy - at;
-		float reach = max(max(p12.x, p12.z), p3.x);
-
-		if(back ? (reach - span) * ppu.x > 0.5 : reach * ppu.x < -0.5) break;
+		if(slug_walkEnds(max(max(p12.x, p12.z), p3.x), span, ppu.x, 0.5, back)) break;
 
 		area += slug_curveArea(p12.xy * scale, p12.zw * scale, p3 * scale, ya, yb);
 		iters++;

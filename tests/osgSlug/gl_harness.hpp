@@ -19,6 +19,7 @@
 #include <osgSlug/HeadlessRenderer.hpp>
 #include <osgSlug/SSBOShapeDrawable.hpp>
 #include <slughorn/composite_render.hpp>
+#include <slughorn/freetype.hpp>
 #include <slughorn/render.hpp>
 
 #include "gl_debug_check.hpp"
@@ -53,6 +54,34 @@ inline HeadlessRenderer& renderer(int width, int height) {
 	if(!slot) slot = std::make_unique<TestRenderer>(width, height, 4.3);
 
 	return *slot;
+}
+
+// DejaVu Sans printable ASCII, built and packed once for the test run.
+inline osgSlug::Atlas* asciiFontAtlas() {
+	static osg::ref_ptr<osgSlug::Atlas> atlas = [] {
+		osg::ref_ptr<osgSlug::Atlas> a = new osgSlug::Atlas(512);
+
+		slughorn::freetype::loadAsciiFont(SLUGHORN_DATA_DIR "/DejaVuSans.ttf", *a);
+		a->build();
+		a->packTextures();
+
+		return a;
+	}();
+
+	return atlas.get();
+}
+
+// A composite of one layer drawing `key` at `scale`, placed at `at`.
+inline slughorn::CompositeShape singleLayer(const slughorn::Key& key, slughorn::slug_t scale = 1, slughorn::Transform at = {}) {
+	slughorn::CompositeShape c;
+	slughorn::Layer layer;
+
+	layer.key = key;
+	layer.scale = scale;
+	layer.transform = at;
+	c.layers.push_back(layer);
+
+	return c;
 }
 
 enum class Path { SSBO, GL3 };

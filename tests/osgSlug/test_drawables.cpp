@@ -21,33 +21,6 @@ namespace {
 using namespace osgSlug::test;
 using slughorn::slug_t;
 
-// DejaVu Sans printable ASCII, built and packed once.
-osgSlug::Atlas* fontAtlas() {
-	static osg::ref_ptr<osgSlug::Atlas> atlas = [] {
-		osg::ref_ptr<osgSlug::Atlas> a = new osgSlug::Atlas(512);
-
-		slughorn::freetype::loadAsciiFont(SLUGHORN_DATA_DIR "/DejaVuSans.ttf", *a);
-		a->build();
-		a->packTextures();
-
-		return a;
-	}();
-
-	return atlas.get();
-}
-
-slughorn::CompositeShape single(const slughorn::Key& key, slug_t scale = 1, slughorn::Transform at = {}) {
-	slughorn::CompositeShape c;
-	slughorn::Layer layer;
-
-	layer.key = key;
-	layer.scale = scale;
-	layer.transform = at;
-	c.layers.push_back(layer);
-
-	return c;
-}
-
 struct GlyphCase {
 	Path path;
 	uint32_t codepoint;
@@ -63,14 +36,14 @@ class GlyphPixels: public testing::TestWithParam<GlyphCase> {};
 // Every pixel of a glyph at em scale equals the CPU renderer's coverage within 2/255.
 TEST_P(GlyphPixels, MatchTheCpuRenderer) {
 	const GlyphCase& c = GetParam();
-	osgSlug::Atlas* atlas = fontAtlas();
+	osgSlug::Atlas* atlas = asciiFontAtlas();
 	const slughorn::render::Sampler sampler = slughorn::render::decode(*atlas, slughorn::Key(c.codepoint));
 	// A window a little larger than the glyph box, at a fractional offset from the pixel grid.
 	const slughorn::Shape& shape = sampler.shape();
 	const auto size = uint32_t(std::ceil((std::max(shape.width, shape.height) + 0.2) * c.pixelsPerEm));
 	const slughorn::GridFrame frame{shape.bearingX - 0.1 - 0.37 / c.pixelsPerEm, shape.bearingY + 0.1 + 0.21 / c.pixelsPerEm, c.pixelsPerEm, size, size};
 
-	osg::ref_ptr<osgSlug::ShapeDrawable> drawable = makeDrawable(c.path, atlas, single(slughorn::Key(c.codepoint)));
+	osg::ref_ptr<osgSlug::ShapeDrawable> drawable = makeDrawable(c.path, atlas, singleLayer(slughorn::Key(c.codepoint)));
 	osg::ref_ptr<osg::Image> image = render(geodeOf(drawable.get()).get(), View::ortho(frame));
 	const Difference d = compare(*image, sampler.renderFrame(frame));
 
@@ -109,11 +82,11 @@ class ViewPixels: public testing::TestWithParam<ViewCase> {};
 // the CPU renderer sampled at the same object-space points with the local pixel scale.
 TEST_P(ViewPixels, MatchTheCpuRenderer) {
 	const ViewCase& c = GetParam();
-	osgSlug::Atlas* atlas = fontAtlas();
+	osgSlug::Atlas* atlas = asciiFontAtlas();
 	const slughorn::render::Sampler sampler = slughorn::render::decode(*atlas, slughorn::Key('R'));
 	const double scale = 40.0;
 	const slughorn::Transform at{-15.0f, -20.0f, 0.0f};
-	osg::ref_ptr<osgSlug::ShapeDrawable> drawable = makeDrawable(c.path, atlas, single(slughorn::Key('R'), slug_t(scale), at));
+	osg::ref_ptr<osgSlug::ShapeDrawable> drawable = makeDrawable(c.path, atlas, singleLayer(slughorn::Key('R'), slug_t(scale), at));
 	View view;
 
 	view.width = view.height = 64;
@@ -165,9 +138,9 @@ TEST(HeadlessRenderer, NamesTheMissingGLVersion) {
 // writePNG writes rows top-down: a shape in the upper half of the view is in the upper rows of
 // the file (read back with Cairo, which knows nothing of OSG's bottom-up images).
 TEST(HeadlessRenderer, WritesPngTopRowFirst) {
-	osgSlug::Atlas* atlas = fontAtlas();
+	osgSlug::Atlas* atlas = asciiFontAtlas();
 	const slughorn::GridFrame frame{-0.1, 2.0, 16, 32, 32};  // 'T' (em 0..0.73) sits in the lower half
-	osg::ref_ptr<osgSlug::ShapeDrawable> drawable = makeDrawable(Path::SSBO, atlas, single(slughorn::Key('T'), 1, {0, 1.05f, 0}));
+	osg::ref_ptr<osgSlug::ShapeDrawable> drawable = makeDrawable(Path::SSBO, atlas, singleLayer(slughorn::Key('T'), 1, {0, 1.05f, 0}));
 	osg::ref_ptr<osg::Image> image = render(geodeOf(drawable.get()).get(), View::ortho(frame));
 	const std::string path = testing::TempDir() + "osgslug_orientation.png";
 
@@ -199,7 +172,7 @@ namespace {
 
 // Two atlases in one Geode: each drawable merges its own atlas' state and draws correctly.
 TEST(MultipleAtlases, TwoAtlasesShareOneGeode) {
-	osgSlug::Atlas* font = fontAtlas();
+	osgSlug::Atlas* font = asciiFontAtlas();
 	osg::ref_ptr<osgSlug::Atlas> shapes = new osgSlug::Atlas(64);
 	slughorn::Atlas::ShapeInfo bar;
 
@@ -211,8 +184,8 @@ TEST(MultipleAtlases, TwoAtlasesShareOneGeode) {
 	const slughorn::GridFrame frame{-0.2, 1.1, 32, 64, 48};
 	osg::ref_ptr<osg::Geode> geode = new osg::Geode;
 
-	geode->addDrawable(makeDrawable(Path::SSBO, font, single(slughorn::Key('e'))).get());
-	geode->addDrawable(makeDrawable(Path::GL3, shapes.get(), single(slughorn::Key("bar"), 1, {1.0f, 0.0f, 0.0f})).get());
+	geode->addDrawable(makeDrawable(Path::SSBO, font, singleLayer(slughorn::Key('e'))).get());
+	geode->addDrawable(makeDrawable(Path::GL3, shapes.get(), singleLayer(slughorn::Key("bar"), 1, {1.0f, 0.0f, 0.0f})).get());
 
 	osg::ref_ptr<osg::Image> image = render(geode.get(), View::ortho(frame));
 	slughorn::render::Grid expected = slughorn::render::decode(*font, slughorn::Key('e')).renderFrame(frame);
@@ -230,7 +203,7 @@ TEST(MultipleAtlases, TwoAtlasesShareOneGeode) {
 // A 20,000-glyph drawable (32-bit indices, 80,000 vertices) renders every glyph correctly:
 // checked against the CPU renderer on a sample of 400 cells spread over the whole page.
 TEST(LargeDrawables, TwentyThousandGlyphs) {
-	osgSlug::Atlas* atlas = fontAtlas();
+	osgSlug::Atlas* atlas = asciiFontAtlas();
 	constexpr int COLUMNS = 160;
 	constexpr int ROWS = 125;
 	constexpr int CELL_W = 10;
@@ -302,7 +275,7 @@ TEST(GlyphSwap, UniformDigitsSwapInPlace) {
 	const slughorn::GridFrame frame{-0.1, 1.0, 40, 32, 48};
 
 	for(Path path : {Path::SSBO, Path::GL3}) {
-		osg::ref_ptr<osgSlug::ShapeDrawable> counter = makeDrawable(path, atlas.get(), single(slughorn::Key('0')));
+		osg::ref_ptr<osgSlug::ShapeDrawable> counter = makeDrawable(path, atlas.get(), singleLayer(slughorn::Key('0')));
 		const osg::BoundingBox before = counter->getBoundingBox();
 
 		counter->setLayerShape(0, slughorn::Key('7'));
@@ -334,7 +307,7 @@ namespace {
 // with stem darkening and gamma, which the shader applies to its average (c + c (1 - c) / 2, then
 // c^gamma), applied to the exact coverage.
 TEST(TextMode, MatchesExactCoverage) {
-	osgSlug::Atlas* atlas = fontAtlas();
+	osgSlug::Atlas* atlas = asciiFontAtlas();
 	const slughorn::Shape& shape = *atlas->getShape(slughorn::Key('a'));
 	const slughorn::GridFrame frame{-0.05, 0.65, 24, 20, 20};
 	const std::vector<double> exact = slughorn::exact::coverage(shape.curves, frame, shape.fillRule);
@@ -349,7 +322,7 @@ TEST(TextMode, MatchesExactCoverage) {
 
 	for(Path path : {Path::SSBO, Path::GL3}) {
 		for(const bool darken : {false, true}) {
-			osg::ref_ptr<osgSlug::ShapeDrawable> drawable = makeDrawable(path, atlas, single(slughorn::Key('a')));
+			osg::ref_ptr<osgSlug::ShapeDrawable> drawable = makeDrawable(path, atlas, singleLayer(slughorn::Key('a')));
 
 			osgSlug::setTextMode(drawable->getOrCreateStateSet(), true, darken, darken ? gamma : 1.0f);
 
@@ -375,10 +348,10 @@ namespace {
 // Under DrawThreadPerContext the update phase of the next frame overlaps this frame's draw:
 // layer changes made between frames (a DYNAMIC drawable) still land whole, frame by frame.
 TEST(Threading, LayerChangesUnderDrawThreadPerContext) {
-	osgSlug::Atlas* atlas = fontAtlas();
+	osgSlug::Atlas* atlas = asciiFontAtlas();
 	const slughorn::GridFrame frame{-0.1, 0.9, 24, 24, 24};
 	TestRenderer renderer(24, 24, 4.3);
-	osg::ref_ptr<osgSlug::ShapeDrawable> drawable = makeDrawable(Path::SSBO, atlas, single(slughorn::Key('o')));
+	osg::ref_ptr<osgSlug::ShapeDrawable> drawable = makeDrawable(Path::SSBO, atlas, singleLayer(slughorn::Key('o')));
 	const View view = View::ortho(frame);
 
 	renderer.viewer().setThreadingModel(osgViewer::Viewer::DrawThreadPerContext);
@@ -453,7 +426,7 @@ namespace {
 // One renderer after another in the same process (the second may get the first's context id):
 // both draw correctly, the second does not reuse the first context's program handles.
 TEST(HeadlessRenderer, SuccessiveRenderersDrawCorrectly) {
-	osgSlug::Atlas* atlas = fontAtlas();
+	osgSlug::Atlas* atlas = asciiFontAtlas();
 	const slughorn::GridFrame frame{-0.1, 0.9, 20, 20, 20};
 	const slughorn::render::Grid expected = slughorn::render::decode(*atlas, slughorn::Key('k')).renderFrame(frame);
 
@@ -463,7 +436,7 @@ TEST(HeadlessRenderer, SuccessiveRenderersDrawCorrectly) {
 			const View view = View::ortho(frame);
 
 			renderer.camera()->setProjectionMatrix(view.projection);
-			renderer.setSceneData(geodeOf(makeDrawable(path, atlas, single(slughorn::Key('k'))).get()).get());
+			renderer.setSceneData(geodeOf(makeDrawable(path, atlas, singleLayer(slughorn::Key('k'))).get()).get());
 
 			const Difference d = compare(*renderer.render(), expected);
 

@@ -22,35 +22,8 @@ using namespace osgSlug::test;
 using slughorn::render::Quality;
 using slughorn::slug_t;
 
-// DejaVu Sans printable ASCII, built and packed once.
-osgSlug::Atlas* fontAtlas() {
-	static osg::ref_ptr<osgSlug::Atlas> atlas = [] {
-		osg::ref_ptr<osgSlug::Atlas> a = new osgSlug::Atlas(512);
-
-		slughorn::freetype::loadAsciiFont(SLUGHORN_DATA_DIR "/DejaVuSans.ttf", *a);
-		a->build();
-		a->packTextures();
-
-		return a;
-	}();
-
-	return atlas.get();
-}
-
-slughorn::CompositeShape single(const slughorn::Key& key, slug_t scale = 1, slughorn::Transform at = {}) {
-	slughorn::CompositeShape c;
-	slughorn::Layer layer;
-
-	layer.key = key;
-	layer.scale = scale;
-	layer.transform = at;
-	c.layers.push_back(layer);
-
-	return c;
-}
-
 osg::ref_ptr<osgSlug::ShapeDrawable> exactDrawable(Path path, const slughorn::CompositeShape& composite) {
-	osg::ref_ptr<osgSlug::ShapeDrawable> drawable = makeDrawable(path, fontAtlas(), composite);
+	osg::ref_ptr<osgSlug::ShapeDrawable> drawable = makeDrawable(path, asciiFontAtlas(), composite);
 
 	osgSlug::setQualityMode(drawable->getOrCreateStateSet(), osgSlug::QualityMode::Exact);
 
@@ -70,7 +43,7 @@ struct GlyphCase {
 // error is several times larger.
 TEST(QualityMode, ExactGlyphsMatchTheCpuRendererAndExactCoverage) {
 	for(const GlyphCase& c : {GlyphCase{'W', 16, 0.00042}, GlyphCase{'g', 24, 0.00025}, GlyphCase{'@', 48, 0.0002}, GlyphCase{'&', 120, 0.000062}}) {
-		const slughorn::render::Sampler sampler = slughorn::render::decode(*fontAtlas(), slughorn::Key(c.codepoint));
+		const slughorn::render::Sampler sampler = slughorn::render::decode(*asciiFontAtlas(), slughorn::Key(c.codepoint));
 		const slughorn::Shape& shape = sampler.shape();
 		const auto size = uint32_t(std::ceil((std::max(shape.width, shape.height) + 0.2) * c.pixelsPerEm));
 		const slughorn::GridFrame frame{shape.bearingX - 0.1 - 0.37 / c.pixelsPerEm, shape.bearingY + 0.1 + 0.21 / c.pixelsPerEm, c.pixelsPerEm, size, size};
@@ -78,8 +51,8 @@ TEST(QualityMode, ExactGlyphsMatchTheCpuRendererAndExactCoverage) {
 
 		for(Path path : {Path::SSBO, Path::GL3}) {
 			const std::string name = std::string(pathName(path)) + " '" + char(c.codepoint) + "' at " + std::to_string(int(c.pixelsPerEm)) + " px/em";
-			osg::ref_ptr<osg::Image> image = render(geodeOf(exactDrawable(path, single(slughorn::Key(c.codepoint))).get()).get(), View::ortho(frame));
-			osg::ref_ptr<osg::Image> rays = render(geodeOf(makeDrawable(path, fontAtlas(), single(slughorn::Key(c.codepoint))).get()).get(), View::ortho(frame));
+			osg::ref_ptr<osg::Image> image = render(geodeOf(exactDrawable(path, singleLayer(slughorn::Key(c.codepoint))).get()).get(), View::ortho(frame));
+			osg::ref_ptr<osg::Image> rays = render(geodeOf(makeDrawable(path, asciiFontAtlas(), singleLayer(slughorn::Key(c.codepoint))).get()).get(), View::ortho(frame));
 			const Difference d = compare(*image, sampler.renderFrame(frame, true, Quality::Exact));
 			const slughorn::test::ErrorStats error = slughorn::test::compare(alphaGrid(*image, size, size), exact, slughorn::test::STREAK_8BIT);
 			const slughorn::test::ErrorStats raysError = slughorn::test::compare(alphaGrid(*rays, size, size), exact, slughorn::test::STREAK_8BIT);
@@ -100,7 +73,7 @@ TEST(QualityMode, ExactGlyphsMatchTheCpuRendererAndExactCoverage) {
 // Text mode over the exact area: stem darkening and gamma applied to it (c + c (1 - c) / 2, then
 // c^gamma), against the same applied to exact coverage.
 TEST(QualityMode, TextModeDarkensTheExactArea) {
-	const slughorn::Shape& shape = *fontAtlas()->getShape(slughorn::Key('a'));
+	const slughorn::Shape& shape = *asciiFontAtlas()->getShape(slughorn::Key('a'));
 	const slughorn::GridFrame frame{-0.05, 0.65, 24, 20, 20};
 	const float gamma = 0.8f;
 	std::vector<double> darkened;
@@ -108,7 +81,7 @@ TEST(QualityMode, TextModeDarkensTheExactArea) {
 	for(const double c : slughorn::exact::coverage(shape.curves, frame, shape.fillRule)) darkened.push_back(std::pow(c + c * (1 - c) * 0.5, double(gamma)));
 
 	for(Path path : {Path::SSBO, Path::GL3}) {
-		osg::ref_ptr<osgSlug::ShapeDrawable> drawable = exactDrawable(path, single(slughorn::Key('a')));
+		osg::ref_ptr<osgSlug::ShapeDrawable> drawable = exactDrawable(path, singleLayer(slughorn::Key('a')));
 
 		osgSlug::setTextMode(drawable->getOrCreateStateSet(), true, true, gamma);
 
@@ -126,13 +99,13 @@ TEST(QualityMode, TextModeDarkensTheExactArea) {
 // the same object-space points with the local pixel scale (the GPU's per-axis scale differs
 // slightly from the CPU's single one under perspective).
 TEST(QualityMode, ExactUnderRotationAndPerspective) {
-	const slughorn::render::Sampler sampler = slughorn::render::decode(*fontAtlas(), slughorn::Key('R'));
+	const slughorn::render::Sampler sampler = slughorn::render::decode(*asciiFontAtlas(), slughorn::Key('R'));
 	const double scale = 40.0;
 	const slughorn::Transform at{-15.0f, -20.0f, 0.0f};
 
 	for(const bool perspective : {false, true}) {
 		for(Path path : {Path::SSBO, Path::GL3}) {
-			osg::ref_ptr<osgSlug::ShapeDrawable> drawable = exactDrawable(path, single(slughorn::Key('R'), slug_t(scale), at));
+			osg::ref_ptr<osgSlug::ShapeDrawable> drawable = exactDrawable(path, singleLayer(slughorn::Key('R'), slug_t(scale), at));
 			View view;
 
 			view.width = view.height = 64;
