@@ -48,6 +48,8 @@ void GL3LayerStore::resize(Atlas&, const osg::Geometry& mesh, std::size_t layers
 	_geometry->setVertexAttribArray(GRADIENT_XFORM, _gradientXforms.get(), osg::Array::BIND_PER_VERTEX);
 	_geometry->setVertexAttribArray(FRAME, _frames.get(), osg::Array::BIND_PER_VERTEX);
 	_geometry->setVertexAttribArray(WALK, _walks.get(), osg::Array::BIND_PER_VERTEX);
+	// Layers change at run time (dirtyLayers() uploads their vertices' records in place).
+	_colors->getBufferObject()->setUsage(GL_DYNAMIC_DRAW);
 }
 
 void GL3LayerStore::write(std::size_t layer, const LayerRecord& record, const records::ShapeRecord& s) {

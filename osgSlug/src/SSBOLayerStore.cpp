@@ -25,6 +25,8 @@ void bindStorage(osg::State& state, const osg::BufferData& data, GLuint index, G
 void SSBOLayerStore::resize(Atlas& atlas, const osg::Geometry&, std::size_t layers, std::size_t) {
 	_atlas = &atlas;
 	_buffer = new osg::ShaderStorageBufferObject;
+	// Layers change at run time (dirtyLayers() uploads one record in place).
+	_buffer->setUsage(GL_DYNAMIC_DRAW);
 	_layerData.clear();
 
 	// A drawable without layers still binds a valid buffer; the arrays lie back to back in the
