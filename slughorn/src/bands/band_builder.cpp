@@ -124,9 +124,7 @@ struct MarginEdges {
 // band ranges are sorted).
 std::pair<uint32_t, uint32_t> overlappedBands(const MarginEdges& edges, double lo, double hi) {
 	const uint32_t n = edges.count;
-	const auto clampedIndex = [n](double estimate) {
-		return estimate >= double(n) ? n : static_cast<uint32_t>(std::max(estimate, 0.0));
-	};
+	const auto clampedIndex = [n](double estimate) { return clampedBandIndex(estimate, n); };
 	// first: the lowest band whose upper edge (plus margin) reaches lo.
 	uint32_t first = clampedIndex((lo - edges.origin) * edges.perUnit);
 

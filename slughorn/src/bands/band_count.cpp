@@ -68,10 +68,7 @@ std::size_t exactEntries(uint32_t n, AxisRange span, const std::vector<AxisRange
 	}
 
 	const double bandsPerUnit = double(n) / (span.hi - span.lo);
-	// Truncation of a non-negative estimate, clamped to [0, n] (the corrections below make it exact).
-	const auto clampedIndex = [n](double estimate) {
-		return estimate >= double(n) ? n : static_cast<uint32_t>(std::max(estimate, 0.0));
-	};
+	const auto clampedIndex = [n](double estimate) { return clampedBandIndex(estimate, n); };
 	const double firstBias = (BAND_OVERLAP + span.lo) * bandsPerUnit;
 	const double endBias = 1 + (BAND_OVERLAP - span.lo) * bandsPerUnit;
 	std::size_t entries = 0;

@@ -32,6 +32,12 @@ inline double uniformBoundary(AxisRange span, uint32_t n, uint32_t k) {
 	return span.lo + (span.hi - span.lo) * double(k) / double(n);
 }
 
+// A band search's starting index, the truncation of `estimate` clamped to [0, n]; NaN (0 * inf on
+// an axis of zero extent) gives 0. The searches that follow correct it by exact comparisons.
+inline uint32_t clampedBandIndex(double estimate, uint32_t n) {
+	return estimate >= double(n) ? n : (estimate > 0.0 ? static_cast<uint32_t>(estimate) : 0u);
+}
+
 // The count with the lowest cost for curves with these exact ranges (`ranges` inside `span`,
 // span.hi > span.lo, at least one range). Each candidate's list lengths are the exact counts
 // the built bands will have.
