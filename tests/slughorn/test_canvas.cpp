@@ -387,6 +387,13 @@ TEST(CanvasPath, ArcAppendsAndFollowsDirection) {
 	p.clear().arc(0, 0, 1, 0, 7, true);
 	EXPECT_EQ(p.subPaths().size(), 1u);
 	EXPECT_LT(relativeError(exact::signedArea(p.toCurves()), std::numbers::pi), 1e-4);
+
+	// Angles far from 0 (the canvas fuzzer's 1e22): the sweep is the exact remainder of a turn, so
+	// the arc has the pieces of at most one turn, not 1e22 / (2 pi) turns' worth.
+	p.clear().moveTo(0, 0).arc(0, 0, 1, 0, -1e22).closePath();
+	EXPECT_LE(p.toCurves().size(), 40u);
+	p.clear().moveTo(0, 0).arc(0, 0, 1, 1e22, 0).closePath();
+	EXPECT_LE(p.toCurves().size(), 40u);
 }
 
 TEST(CanvasPath, ArcToRoundsACorner) {

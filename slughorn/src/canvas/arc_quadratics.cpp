@@ -1,5 +1,6 @@
 #include "canvas/arc_quadratics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -15,6 +16,10 @@ std::vector<ArcPiece> arcQuadratics(double cx, double cy, double rx, double ry, 
 	if(sweep == 0.0 || !std::isfinite(sweep)) return pieces;
 
 	const double turn = 2.0 * std::numbers::pi;
+
+	// More than a turn would retrace the ellipse: it is drawn once.
+	sweep = std::clamp(sweep, -turn, turn);
+
 	const auto n = static_cast<std::size_t>(std::ceil(std::fabs(sweep) / turn * ARC_SEGMENTS_PER_TURN - 1e-9));
 	const std::size_t count = n == 0 ? 1 : n;
 	const double step = sweep / static_cast<double>(count);

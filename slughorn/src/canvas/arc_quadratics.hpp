@@ -20,7 +20,8 @@ PathPoint arcPoint(double cx, double cy, double rx, double ry, double angle);
 
 // The arc from `startAngle` sweeping `sweep` radians (signed) in ceil(|sweep| / (2 pi) *
 // ARC_SEGMENTS_PER_TURN) equal pieces, each the affine image of the circular quadratic whose
-// control point is the intersection of the end tangents. Empty for a zero sweep.
+// control point is the intersection of the end tangents. Empty for a zero or non-finite sweep;
+// a sweep beyond a full turn is drawn as one turn.
 std::vector<ArcPiece> arcQuadratics(double cx, double cy, double rx, double ry, double startAngle, double sweep);
 
 } // namespace slughorn::canvas

@@ -258,7 +258,10 @@ Path& Path::arc(slug_t cx, slug_t cy, slug_t r, double startAngle, double endAng
 	if(r < 0) throw std::invalid_argument("Path::arc: negative radius " + std::to_string(r));
 
 	const double delta = ccw ? endAngle - startAngle : startAngle - endAngle;
-	const double magnitude = delta >= TURN ? TURN : delta - TURN * std::floor(delta / TURN);
+	// The remainder of a turn, exact at any magnitude (delta - TURN floor(delta / TURN) is not:
+	// for angles near 1e22 it came out near 1e22 itself).
+	const double remainder = std::fmod(delta, TURN);
+	const double magnitude = delta >= TURN ? TURN : (remainder < 0 ? remainder + TURN : remainder);
 
 	appendArc(cx, cy, r, r, startAngle, ccw ? magnitude : -magnitude);
 
