@@ -11,7 +11,6 @@
 
 #include <osgSlug/Atlas.hpp>
 #include <slughorn/exact_coverage.hpp>
-#include <slughorn/freetype.hpp>
 
 #include "../slughorn/coverage_check.hpp"
 #include "gl_harness.hpp"
