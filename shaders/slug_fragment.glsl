@@ -10,6 +10,9 @@ in vec2 v_local;               // shape-local coordinate
 flat in vec4 v_gradientMeta;   // (gradientId, translation x, y, kind: see slug_gradientT)
 flat in vec4 v_gradientXform;  // column-major 2x2: shape-local -> gradient space
 #endif
+#if defined(OSGSLUG_SPREAD) || defined(OSGSLUG_FOCAL)
+flat in vec4 v_gradientMode;   // (spread: slug_spread, start circle center x: slug_focalT, 0, 0)
+#endif
 #ifdef OSGSLUG_DEBUG
 in vec2 v_uv;                  // [0, 1] across the layer's quad
 #endif
@@ -42,13 +45,51 @@ const float SLUG_GRADIENT_LINEAR = -1.0;
 const float SLUG_GRADIENT_SWEEP = -2.0;
 const float SLUG_TWO_PI = 6.28318530717958647692;
 
+#ifdef OSGSLUG_FOCAL
+// A two-circle radial's t at q, where the start circle has radius rho and center (f, 0) and the end
+// circle is the unit circle: the largest root of A t^2 + 2 B t + C = 0 whose circle's radius is
+// >= 0, `painted` false where there is none (composite_render.cpp's twoCircleParameter, line for
+// line).
+float slug_focalT(vec2 q, float f, float rho, out bool painted) {
+	float delta = 1.0 - rho;
+	vec2 p = vec2(q.x - f, q.y);
+	float a = f * f - delta * delta;
+	float b = p.x * f - rho * delta;
+	float c = dot(p, p) - rho * rho;
+
+	// The focal point on the end circle: 2 B t + C = 0.
+	if(a == 0.0) {
+		float t = -c / (2.0 * b);
+
+		painted = b != 0.0 && rho + t * delta >= 0.0;
+
+		return t;
+	}
+
+	float discriminant = b * b - a * c;
+	float s = -b - (b >= 0.0 ? 1.0 : -1.0) * sqrt(max(discriminant, 0.0));
+	float first = s / a;
+	float second = s != 0.0 ? c / s : first;
+	float high = max(first, second);
+	float low = min(first, second);
+	bool highReached = rho + high * delta >= 0.0;
+
+	painted = discriminant >= 0.0 && (highReached || rho + low * delta >= 0.0);
+
+	return highReached ? high : low;
+}
+#endif
+
 // The gradient parameter of a local point (slughorn/gradient.hpp defines each kind):
 // kind -1 linear t = q.x; kind -2 sweep t = angle(q) sqrt|det| / 2 pi; kind >= 0 radial with
-// that inner radius, t = (|q| - r0) / (1 - r0).
-float slug_gradientT(vec2 local) {
+// that start circle radius, concentric t = (|q| - r0) / (1 - r0), else slug_focalT. `painted`
+// is false where a two-circle radial reaches no circle.
+float slug_gradientT(vec2 local, out bool painted) {
 	mat2 m = mat2(v_gradientXform.xy, v_gradientXform.zw);
 	vec2 q = m * local + v_gradientMeta.yz;
 	float kind = v_gradientMeta.w;
+
+	painted = true;
 
 	if(kind == SLUG_GRADIENT_LINEAR) return q.x;
 
@@ -60,15 +101,37 @@ float slug_gradientT(vec2 local) {
 		return angle * sqrt(abs(determinant(m))) / SLUG_TWO_PI;
 	}
 
+#ifdef OSGSLUG_FOCAL
+	if(v_gradientMode.y != 0.0) return slug_focalT(q, v_gradientMode.y, kind, painted);
+#endif
+
 	return (length(q) - kind) / (1.0 - kind);
 }
 
+// t in [0, 1] for the ramp (slughorn::spreadParameter): clamped (pad), mirrored every other
+// period (reflect, mode 1) or started over (repeat, mode 2).
+float slug_spread(float t) {
+#ifdef OSGSLUG_SPREAD
+	if(v_gradientMode.x == 1.0) {
+		float period = t - 2.0 * floor(t * 0.5);
+
+		return period > 1.0 ? 2.0 - period : period;
+	}
+
+	if(v_gradientMode.x == 2.0) return t - floor(t);
+#endif
+
+	return clamp(t, 0.0, 1.0);
+}
+
 vec4 slug_gradientColor(vec2 local) {
-	float t = clamp(slug_gradientT(local), 0.0, 1.0);
+	bool painted;
+	float t = slug_spread(slug_gradientT(local, painted));
 	// Rows past the gradients are a context's spare rows (AtlasTexture): the row count is the texture's.
 	vec2 uv = vec2((t * 255.0 + 0.5) / 256.0, (v_gradientMeta.x - 0.5) / float(textureSize(osgSlug_gradientTexture, 0).y));
+	vec4 color = texture(osgSlug_gradientTexture, uv);
 
-	return texture(osgSlug_gradientTexture, uv);
+	return painted ? color : vec4(0.0);
 }
 #endif
 

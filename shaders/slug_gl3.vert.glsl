@@ -11,12 +11,16 @@ layout(location = 6) in vec4 a_gradientMeta;
 layout(location = 7) in vec4 a_gradientXform;
 layout(location = 8) in vec4 a_frame;          // (frameX, frameY, frameSize, 0) in em
 layout(location = 12) in vec4 a_walk;          // (splitX, splitY, spanX, spanY); 9 to 11 are the drawable's (slug_vertex.glsl)
+layout(location = 13) in vec4 a_gradientMode;
 
 void main() {
 	v_color = a_color;
 #ifdef OSGSLUG_GRADIENTS
 	v_gradientMeta = a_gradientMeta;
 	v_gradientXform = a_gradientXform;
+#endif
+#ifdef SLUG_GRADIENT_MODE
+	v_gradientMode = a_gradientMode;
 #endif
 	v_bandXform = a_bandXform;
 	v_shapeData = a_shapeData;

@@ -14,15 +14,15 @@ layout(std430, binding = 0) readonly buffer SlugShapeBuffer {
 	SlugShape osgSlug_shapes[];
 };
 
-// Per layer 4 vec4: color, gradientMeta, gradientXform, effectData (effectId, shape index,
-// em-to-object scale (0 hides the layer), effect param).
+// Per layer 5 vec4: color, gradientMeta, gradientXform, effectData (effectId, shape index,
+// em-to-object scale (0 hides the layer), effect param), gradientMode (osgSlug/LayerRecord.hpp).
 layout(std430, binding = 1) readonly buffer SlugLayerBuffer {
 	vec4 osgSlug_layers[];
 };
 
 void main() {
 	uint layer = uint(a_position.w);
-	uint at = (layer - 1u) * 4u;
+	uint at = (layer - 1u) * 5u;
 	vec4 effectData = osgSlug_layers[at + 3u];
 	SlugShape shape = osgSlug_shapes[uint(effectData.y)];
 
@@ -30,6 +30,9 @@ void main() {
 #ifdef OSGSLUG_GRADIENTS
 	v_gradientMeta = osgSlug_layers[at + 1u];
 	v_gradientXform = osgSlug_layers[at + 2u];
+#endif
+#ifdef SLUG_GRADIENT_MODE
+	v_gradientMode = osgSlug_layers[at + 4u];
 #endif
 	v_bandXform = shape.bandXform;
 	v_shapeData = shape.data;

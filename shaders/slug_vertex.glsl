@@ -27,6 +27,10 @@ out vec2 v_local;
 flat out vec4 v_gradientMeta;
 flat out vec4 v_gradientXform;
 #endif
+#if defined(OSGSLUG_SPREAD) || defined(OSGSLUG_FOCAL)
+#define SLUG_GRADIENT_MODE
+flat out vec4 v_gradientMode;
+#endif
 #ifdef OSGSLUG_DEBUG
 out vec2 v_uv;
 #endif

@@ -6,7 +6,7 @@ namespace osgSlug {
 namespace {
 
 // Vertex attribute locations of slug_gl3.vert.glsl; 0, 1 and the tangents are the drawable's.
-enum Attribute : unsigned int { COLOR = 2, BAND_XFORM, SHAPE_DATA, EFFECT_DATA, GRADIENT_META, GRADIENT_XFORM, FRAME, WALK = 12 };
+enum Attribute : unsigned int { COLOR = 2, BAND_XFORM, SHAPE_DATA, EFFECT_DATA, GRADIENT_META, GRADIENT_XFORM, FRAME, WALK = 12, GRADIENT_MODE };
 
 // The drawable's own arrays (ShapeDrawable.hpp: positions, em coordinates, tangents, the color
 // gradient's box), which this store's geometry draws too.
@@ -35,6 +35,7 @@ void GL3LayerStore::resize(Atlas&, const osg::Geometry& mesh, std::size_t layers
 	_effectData = new osg::Vec4Array(vertices);
 	_gradientMeta = new osg::Vec4Array(vertices);
 	_gradientXforms = new osg::Vec4Array(vertices);
+	_gradientModes = new osg::Vec4Array(vertices);
 	_frames = new osg::Vec4Array(vertices);
 	_walks = new osg::Vec4Array(vertices);
 	// Integer attribute: glVertexAttribIPointer, not converted to float.
@@ -46,6 +47,7 @@ void GL3LayerStore::resize(Atlas&, const osg::Geometry& mesh, std::size_t layers
 	_geometry->setVertexAttribArray(EFFECT_DATA, _effectData.get(), osg::Array::BIND_PER_VERTEX);
 	_geometry->setVertexAttribArray(GRADIENT_META, _gradientMeta.get(), osg::Array::BIND_PER_VERTEX);
 	_geometry->setVertexAttribArray(GRADIENT_XFORM, _gradientXforms.get(), osg::Array::BIND_PER_VERTEX);
+	_geometry->setVertexAttribArray(GRADIENT_MODE, _gradientModes.get(), osg::Array::BIND_PER_VERTEX);
 	_geometry->setVertexAttribArray(FRAME, _frames.get(), osg::Array::BIND_PER_VERTEX);
 	_geometry->setVertexAttribArray(WALK, _walks.get(), osg::Array::BIND_PER_VERTEX);
 	// Layers change at run time (dirtyLayers() uploads their vertices' records in place).
@@ -65,6 +67,7 @@ void GL3LayerStore::write(std::size_t layer, const LayerRecord& record, const re
 		(*_effectData)[at] = effect;
 		(*_gradientMeta)[at] = record.gradientMeta;
 		(*_gradientXforms)[at] = record.gradientXform;
+		(*_gradientModes)[at] = record.gradientMode;
 		(*_frames)[at] = s.frame;
 		(*_walks)[at] = s.walk;
 	}
@@ -78,7 +81,7 @@ void GL3LayerStore::dirty(std::size_t) {
 void GL3LayerStore::dirtyAll() {
 	for(osg::Array* array : {static_cast<osg::Array*>(_colors.get()), static_cast<osg::Array*>(_bandXforms.get()), static_cast<osg::Array*>(_shapeData.get()),
 		    static_cast<osg::Array*>(_effectData.get()), static_cast<osg::Array*>(_gradientMeta.get()), static_cast<osg::Array*>(_gradientXforms.get()),
-		    static_cast<osg::Array*>(_frames.get()), static_cast<osg::Array*>(_walks.get())})
+		    static_cast<osg::Array*>(_gradientModes.get()), static_cast<osg::Array*>(_frames.get()), static_cast<osg::Array*>(_walks.get())})
 		array->dirty();
 }
 

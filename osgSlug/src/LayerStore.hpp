@@ -69,7 +69,7 @@ public:
 
 private:
 	std::size_t _verticesPerLayer = 4;
-	// The drawable's arrays and triangles plus the seven per-vertex copies (locations 2..8).
+	// The drawable's arrays and triangles plus the nine per-vertex copies (locations 2..8, 12, 13).
 	osg::ref_ptr<osg::Geometry> _geometry;
 	osg::ref_ptr<osg::Vec4Array> _colors;
 	osg::ref_ptr<osg::Vec4Array> _bandXforms;
@@ -77,6 +77,7 @@ private:
 	osg::ref_ptr<osg::Vec4Array> _effectData;
 	osg::ref_ptr<osg::Vec4Array> _gradientMeta;
 	osg::ref_ptr<osg::Vec4Array> _gradientXforms;
+	osg::ref_ptr<osg::Vec4Array> _gradientModes;
 	osg::ref_ptr<osg::Vec4Array> _frames;
 	osg::ref_ptr<osg::Vec4Array> _walks;
 };

@@ -30,9 +30,9 @@ void SSBOLayerStore::resize(Atlas& atlas, const osg::Geometry&, std::size_t laye
 	_layerData.clear();
 
 	// A drawable without layers still binds a valid buffer; the arrays lie back to back in the
-	// buffer object (64 bytes each keeps them 4-aligned).
+	// buffer object (80 bytes each keeps them 4-aligned).
 	for(std::size_t i = 0; i < std::max<std::size_t>(layers, 1); i++) {
-		_layerData.push_back(new osg::Vec4Array(4));
+		_layerData.push_back(new osg::Vec4Array(5));
 		_layerData.back()->setBufferObject(_buffer.get());
 	}
 }
@@ -44,6 +44,7 @@ void SSBOLayerStore::write(std::size_t layer, const LayerRecord& record, const r
 	data[1] = record.gradientMeta;
 	data[2] = record.gradientXform;
 	data[3] = record.effectData;
+	data[4] = record.gradientMode;
 }
 
 void SSBOLayerStore::dirty(std::size_t layer) {

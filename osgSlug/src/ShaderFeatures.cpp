@@ -20,6 +20,15 @@ Features featuresOf(const slughorn::CompositeShape& composite, const slughorn::A
 		if(!shape || shape->empty()) continue;
 
 		f.gradients = f.gradients || layer.gradientId != 0;
+
+		// An unknown id draws nothing (the layer record refuses it).
+		if(layer.gradientId != 0 && layer.gradientId <= atlas.gradients().size()) {
+			const slughorn::GradientInfo& gradient = atlas.gradients()[layer.gradientId - 1];
+
+			f.spread = f.spread || gradient.spread != slughorn::GradientInfo::Spread::Pad;
+			f.focal = f.focal || gradient.focalX != 0 || gradient.focalY != 0;
+		}
+
 		f.overlaps = f.overlaps || shape->windingOverlaps;
 		f.evenOdd = f.evenOdd || shape->fillRule == slughorn::FillRule::EvenOdd;
 		f.cells = f.cells || shape->bandCells;
@@ -43,6 +52,8 @@ bool applyFeatures(osg::StateSet& stateSet, const Features& features) {
 	apply("OSGSLUG_OVERLAPS", features.overlaps);
 	apply("OSGSLUG_EVEN_ODD", features.evenOdd);
 	apply("OSGSLUG_GRADIENTS", features.gradients);
+	apply("OSGSLUG_SPREAD", features.spread);
+	apply("OSGSLUG_FOCAL", features.focal);
 	apply("OSGSLUG_CELLS", features.cells);
 	apply("OSGSLUG_INDIRECT", features.indirect);
 	apply("OSGSLUG_EFFECTS", features.effects);

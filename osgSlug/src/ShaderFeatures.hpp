@@ -20,6 +20,8 @@ struct Features {
 	bool overlaps = false;    // OSGSLUG_OVERLAPS: a shape with overlapping windings (per-crossing fill rule)
 	bool evenOdd = false;     // OSGSLUG_EVEN_ODD: a shape filled by the even-odd rule
 	bool gradients = false;   // OSGSLUG_GRADIENTS: a layer with a gradient
+	bool spread = false;      // OSGSLUG_SPREAD: a gradient that reflects or repeats
+	bool focal = false;       // OSGSLUG_FOCAL: a radial gradient whose circles are not concentric
 	bool cells = false;       // OSGSLUG_CELLS: a shape with a cell table (constant cells)
 	bool indirect = false;    // OSGSLUG_INDIRECT: a shape with an indirection table on an axis
 	bool effects = false;     // OSGSLUG_EFFECTS: a layer with an effect id

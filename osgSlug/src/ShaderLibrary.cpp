@@ -18,7 +18,7 @@ namespace {
 // The #defines that select a variant (ShaderFeatures.hpp): a drawable's features, the
 // per-StateSet modes, and the atlas' texture width.
 const char* const FEATURE_DEFINES =
-	"#pragma import_defines(OSGSLUG_GRADIENTS, OSGSLUG_EVEN_ODD, OSGSLUG_OVERLAPS, OSGSLUG_CELLS, OSGSLUG_INDIRECT, OSGSLUG_EFFECTS, "
+	"#pragma import_defines(OSGSLUG_GRADIENTS, OSGSLUG_SPREAD, OSGSLUG_FOCAL, OSGSLUG_EVEN_ODD, OSGSLUG_OVERLAPS, OSGSLUG_CELLS, OSGSLUG_INDIRECT, OSGSLUG_EFFECTS, "
 	"OSGSLUG_SUBDIVIDED, OSGSLUG_COLOR_GRADIENT, OSGSLUG_DEBUG, OSGSLUG_LAYER_MASK, OSGSLUG_TEXT, OSGSLUG_EXACT, OSGSLUG_FOOTPRINT, OSGSLUG_WIDTH_SHIFT)\n";
 
 std::string assemble(const char* version, std::initializer_list<const char*> files) {

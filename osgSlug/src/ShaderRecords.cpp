@@ -1,5 +1,6 @@
 #include "ShaderRecords.hpp"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -61,17 +62,29 @@ LayerRecord layerRecord(const slughorn::Atlas& atlas, const slughorn::Layer& lay
 	// Sweep only needs the angle of q, which any positive scale keeps, so its matrix stays M
 	// (whose determinant encodes the arc span) and q is divided by frameSize instead.
 	const slughorn::GradientInfo& gradient = atlas.gradients()[layer.gradientId - 1];
-	const slughorn::Matrix& m = gradient.transform;
 	const bool sweep = gradient.type == slughorn::GradientInfo::Type::Sweep;
+	// A radial's focal point at angle a: gradient space turned by -a puts it on +x, where the
+	// shader takes it (a turn about the end circle's center keeps both circles circles).
+	const double focal = std::hypot(double(gradient.focalX), double(gradient.focalY));
+	const double c = focal > 0 ? gradient.focalX / focal : 1.0;
+	const double s = focal > 0 ? gradient.focalY / focal : 0.0;
+	const slughorn::Matrix& g = gradient.transform;
+	const double xx = c * g.xx + s * g.yx;
+	const double xy = c * g.xy + s * g.yy;
+	const double x0 = c * g.x0 + s * g.y0;
+	const double yx = c * g.yx - s * g.xx;
+	const double yy = c * g.yy - s * g.xy;
+	const double y0 = c * g.y0 - s * g.x0;
 	const double size = shape.frameSize;
 	const double k = sweep ? 1.0 : size;
 	const double divide = sweep ? size : 1.0;
-	const double tx = (double(m.xx) * shape.frameX + double(m.xy) * shape.frameY + m.x0) / divide;
-	const double ty = (double(m.yx) * shape.frameX + double(m.yy) * shape.frameY + m.y0) / divide;
+	const double tx = (xx * shape.frameX + xy * shape.frameY + x0) / divide;
+	const double ty = (yx * shape.frameX + yy * shape.frameY + y0) / divide;
 	const float kind = gradient.type == slughorn::GradientInfo::Type::Linear ? GRADIENT_LINEAR : (sweep ? GRADIENT_SWEEP : gradient.innerRadius);
 
 	r.gradientMeta = osg::Vec4(float(layer.gradientId), float(tx), float(ty), kind);
-	r.gradientXform = osg::Vec4(float(m.xx * k), float(m.yx * k), float(m.xy * k), float(m.yy * k));
+	r.gradientXform = osg::Vec4(float(xx * k), float(yx * k), float(xy * k), float(yy * k));
+	r.gradientMode = osg::Vec4(float(gradient.spread), float(focal), 0.0f, 0.0f);
 
 	return r;
 }

@@ -5,6 +5,8 @@
 #include <numbers>
 
 #include <osgSlug/GL3ShapeDrawable.hpp>
+#include <slughorn/composite_render.hpp>
+#include <slughorn/gradient.hpp>
 #include <osgSlug/SSBOShapeDrawable.hpp>
 #include <osgUtil/IntersectionVisitor>
 #include <osgUtil/LineSegmentIntersector>
@@ -21,7 +23,8 @@ constexpr int SIZE = 64;
 constexpr double PPEM = 32; // the views below show [-0.5, 1.5]^2 em in 64 x 64 pixels
 
 // An atlas of a unit square ("square", em [0, 1]^2) and a disc ("disc"), plus gradients:
-// 1 linear along x, 2 radial about the center with an inner radius, 3 a full sweep.
+// 1 linear along x, 2 radial about the center with an inner radius, 3 a full sweep, 4 to 7
+// spreads and two-circle radials (below).
 osgSlug::Atlas* shapeAtlas() {
 	static osg::ref_ptr<osgSlug::Atlas> atlas = [] {
 		osg::ref_ptr<osgSlug::Atlas> a = new osgSlug::Atlas(256);
@@ -38,6 +41,16 @@ osgSlug::Atlas* shapeAtlas() {
 		a->addGradient({slughorn::GradientInfo::Type::Linear, stops, slughorn::buildLinearGradientMatrix(0, 0, 1, 0), 0});
 		a->addGradient({slughorn::GradientInfo::Type::Radial, stops, slughorn::buildRadialGradientMatrix(0.5f, 0.5f, 0.5f), 0.2f});
 		a->addGradient({slughorn::GradientInfo::Type::Sweep, stops, slughorn::buildSweepGradientMatrix(0.5f, 0.5f, 0.3f, slug_t(2 * std::numbers::pi)), 0});
+		// 4, 5: linear reflect and repeat over a quarter of the square; 6: a two-circle radial,
+		// focus inside, repeating; 7: one whose focus lies outside (a cone; padded).
+		a->addGradient({slughorn::GradientInfo::Type::Linear, stops, slughorn::buildLinearGradientMatrix(0.1f, 0.2f, 0.35f, 0.3f), 0, 0, 0,
+			slughorn::GradientInfo::Spread::Reflect});
+		a->addGradient({slughorn::GradientInfo::Type::Linear, stops, slughorn::buildLinearGradientMatrix(0.1f, 0.2f, 0.35f, 0.3f), 0, 0, 0,
+			slughorn::GradientInfo::Spread::Repeat});
+		a->addGradient({slughorn::GradientInfo::Type::Radial, stops, slughorn::buildRadialGradientMatrix(0.5f, 0.5f, 0.3f), 0.1f, 0.4f, -0.3f,
+			slughorn::GradientInfo::Spread::Repeat});
+		a->addGradient({slughorn::GradientInfo::Type::AffineRadial, stops,
+			slughorn::buildRadialGradientMatrix(0.4f, 0.5f, 0.25f) * slughorn::Matrix{1, 0.2f, 0, 1, 0, 0}, 0, 1.2f, 0.9f});
 		a->build();
 		a->packTextures();
 
@@ -140,6 +153,67 @@ TEST_P(Features, GradientsOfEachTypeMatchTheirDefinition) {
 		std::printf("    %s gradient %u: max %d/255 over %d pixels\n", pathName(GetParam()), id, worst, checked);
 		EXPECT_GT(checked, 700);
 		EXPECT_LE(worst, 3) << "gradient " << id;
+	}
+}
+
+// Spreads and two-circle radials: every interior pixel within 2/255 (measured 1) of the ramp at the CPU's
+// spread t (slughorn::render::sampleGradient), transparent where no circle passes; pixels
+// within a pixel of a repeat's restart or a cone's edge are left out (float and double may put
+// them on either side). The variant compiles the spread and focal code only for these layers.
+TEST_P(Features, SpreadsAndFocalRadialsMatchTheCpu) {
+	osgSlug::Atlas* atlas = shapeAtlas();
+
+	for(uint32_t id = 4; id <= 7; id++) {
+		slughorn::CompositeShape c;
+
+		c.layers.push_back(layerOf("square", {1, 1, 1, 1}, 0, 0, id));
+
+		osg::ref_ptr<osg::Drawable> drawable = makeDrawable(GetParam(), atlas, c);
+		osg::ref_ptr<osg::Image> image = draw(drawable.get());
+		const slughorn::GradientInfo& g = atlas->gradients()[id - 1];
+		const bool repeats = g.spread == slughorn::GradientInfo::Spread::Repeat;
+		const osg::StateSet* stateSet = drawable->getStateSet();
+		int worst = 0, checked = 0, unpainted = 0;
+
+		ASSERT_TRUE(stateSet);
+		EXPECT_EQ(stateSet->getDefinePair("OSGSLUG_SPREAD") != nullptr, g.spread != slughorn::GradientInfo::Spread::Pad) << id;
+		EXPECT_EQ(stateSet->getDefinePair("OSGSLUG_FOCAL") != nullptr, g.focalX != 0 || g.focalY != 0) << id;
+
+		for(int row = 0; row < SIZE; row++) {
+			for(int col = 0; col < SIZE; col++) {
+				const osg::Vec2d p = pixelCenter(row, col);
+
+				if(p.x() < 1.0 / PPEM || p.x() > 1 - 1.0 / PPEM || p.y() < 1.0 / PPEM || p.y() > 1 - 1.0 / PPEM) continue;
+
+				const double t = slughorn::render::gradientParameter(g, p.x(), p.y());
+				bool edge = false;
+
+				for(const osg::Vec2d& d : {osg::Vec2d(1, 0), osg::Vec2d(-1, 0), osg::Vec2d(0, 1), osg::Vec2d(0, -1)}) {
+					const osg::Vec2d q = p + d * (1.0 / PPEM);
+					const double u = slughorn::render::gradientParameter(g, q.x(), q.y());
+
+					edge = edge || std::isnan(u) != std::isnan(t) || (repeats && std::floor(u) != std::floor(t));
+				}
+
+				if(edge) continue;
+
+				const slughorn::Color want = slughorn::render::sampleGradient(*atlas, id, p.x(), p.y());
+				const unsigned char* got = image->data(col, SIZE - 1 - row);
+
+				const slug_t channels[] = {want.r, want.g, want.b, want.a};
+
+				for(int ch = 0; ch < 4; ch++) worst = std::max(worst, std::abs(int(std::lround(channels[ch] * 255)) - int(got[ch])));
+
+				checked++;
+				unpainted += std::isnan(t);
+			}
+		}
+
+		std::printf("    %s gradient %u: max %d/255 over %d pixels (%d unpainted)\n", pathName(GetParam()), id, worst, checked, unpainted);
+		EXPECT_GT(checked, 500) << "gradient " << id;
+		EXPECT_LE(worst, 2) << "gradient " << id;
+		// The cone leaves part of the square unpainted; the others paint it all.
+		EXPECT_EQ(unpainted > 100, id == 7) << "gradient " << id;
 	}
 }
 

@@ -226,11 +226,11 @@ TEST(Serial, ErrorsNameTheFileTheFieldAndTheValue) {
 
 TEST(Serial, NewerVersionsSaySo) {
 	const std::string json = toJSON(test::featureAtlas());
-	const std::string format = readError(replaced(json, "\"format_version\": 2", "\"format_version\": 3"));
+	const std::string format = readError(replaced(json, "\"format_version\": 2", "\"format_version\": 4"));
 
-	EXPECT_TRUE(contains(format, "asset.format_version: 3 is newer than this reader (2)")) << format;
+	EXPECT_TRUE(contains(format, "asset.format_version: 4 is newer than this reader (3)")) << format;
 	EXPECT_TRUE(contains(readError(replaced(json, "\"format_version\": 2", "\"format_version\": 1")),
-		"asset.format_version: 1 is an earlier layout than this reader's (2)"));
+		"asset.format_version: 1 is an earlier layout than this reader's oldest (2)"));
 	EXPECT_TRUE(contains(readError(replaced(json, "\"version\": \"2.0\"", "\"version\": \"3.0\"")), "asset.version: is '3.0'"));
 
 	std::string binary = toBinary(test::featureAtlas());
@@ -295,4 +295,51 @@ TEST(Serial, JsonBuffersReadWhateverTheirSpelling) {
 	test::expectSameAtlas(atlas, fromString(replaced(json, "\"data\": \"", "\"data\" \n:\t \"")));
 	test::expectSameAtlas(atlas, fromString(replaced(json, "\"data\": \"", "\"d\\u0061ta\": \"")));
 	EXPECT_TRUE(contains(readError(replaced(json, "\"data\": \"", "\"data\": \"1234")), "bufferViews[0].data: decodes to"));
+}
+
+// Format 3 holds gradient spreads and focal points; a file without them stays format 2, so that a
+// format 2 reader still reads it, and one with them is refused by such a reader rather than drawn
+// padded and concentric.
+TEST(Serial, GradientSpreadsAndFocalPointsAreFormatThree) {
+	EXPECT_TRUE(contains(toJSON(test::featureAtlas()), "\"format_version\": 2"));
+
+	Atlas atlas = test::featureAtlas();
+	GradientInfo reflected = atlas.gradients().at(0);
+	GradientInfo focal = atlas.gradients().at(1);
+
+	reflected.spread = GradientInfo::Spread::Reflect;
+	focal.focalX = 0.375f;
+	focal.focalY = -0.25f;
+	focal.spread = GradientInfo::Spread::Repeat;
+	atlas.addGradient(reflected);
+	atlas.addGradient(focal);
+	atlas.build();
+
+	for(const std::string& first : {toJSON(atlas), toBinary(atlas)}) {
+		const Atlas read = fromString(first);
+
+		EXPECT_TRUE(contains(first, "\"format_version\":3") || contains(first, "\"format_version\": 3"));
+		test::expectSameAtlas(atlas, read);
+		EXPECT_EQ(read.gradients().at(3).spread, GradientInfo::Spread::Reflect);
+		EXPECT_EQ(read.gradients().at(4).focalX, 0.375f);
+		EXPECT_EQ(read.gradients().at(4).focalY, -0.25f);
+		EXPECT_EQ(read.gradients().at(4).spread, GradientInfo::Spread::Repeat);
+		EXPECT_EQ(first.front() == '{' ? toJSON(read) : toBinary(read), first);
+	}
+
+	const std::string json = toJSON(atlas);
+
+	EXPECT_TRUE(contains(json, "\"spread\": \"reflect\""));
+	EXPECT_TRUE(contains(readError(replaced(json, "\"spread\": \"reflect\"", "\"spread\": \"sideways\"")),
+		"gradients[3].spread: is 'sideways', not one of pad, reflect, repeat"));
+	EXPECT_TRUE(contains(readError(replaced(json, "\"focal\": [", "\"focal\": [1, ")), "gradients[4].focal: has 3 entries, not 2 (x, y)"));
+
+	std::string farther = json;
+	const std::size_t focalX = farther.find("0.375", farther.find("\"focal\""));
+
+	ASSERT_NE(focalX, std::string::npos);
+
+	const std::string far = readError(farther.replace(focalX, 5, "1e9"));
+
+	EXPECT_TRUE(contains(far, "gradients[4]: its focal point (1e+09, -0.25) is not finite or beyond 10000 radii")) << far;
 }

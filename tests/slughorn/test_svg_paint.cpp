@@ -1,5 +1,5 @@
 // Paints through slughorn::svg: linear and radial gradients against their definitions
-// (gradientUnits, gradientTransform, href inheritance, stops, fr), and strokes through the
+// (gradientUnits, gradientTransform, href inheritance, stops, fr, focal points, spreadMethod), and strokes through the
 // Canvas stroker against the exact offset geometry (widths, caps, joins, miter limit, dashes,
 // non-uniform transforms).
 
@@ -8,6 +8,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <utility>
 
 #include <slughorn/composite_render.hpp>
 #include <slughorn/exact_coverage.hpp>
@@ -130,11 +131,63 @@ TEST(SvgPaint, RadialGradientsFollowTheirDefinition) {
 	EXPECT_NEAR(parameterAt(box, 90, 50), 1.0, 1e-5);
 	EXPECT_NEAR(parameterAt(box, 50, 60), 0.5, 1e-5);
 
-	// Not supported, and said so: a focal point off the center, reflect and repeat.
-	EXPECT_TRUE(warned(importBody("<radialGradient id=\"g\" fx=\"0.2\">" + STOPS + "</radialGradient><rect width=\"10\" height=\"10\" fill=\"url(#g)\"/>"),
-		"focal point (fx, fy) is not supported; drawn centered"));
-	EXPECT_TRUE(warned(importBody("<linearGradient id=\"g\" spreadMethod=\"reflect\">" + STOPS + "</linearGradient><rect width=\"10\" height=\"10\" fill=\"url(#g)\"/>"),
-		"spreadMethod 'reflect' is not supported; drawn as pad"));
+}
+
+TEST(SvgPaint, FocalRadialsAreTwoCircleGradients) {
+	// Focus (30, 50), end circle (50, 50, 40): along y = 50 the circle of parameter t has center
+	// 30 + 20 t and radius 40 t, so t = (x - 30) / 60 right of the focus and (30 - x) / 20 left of it.
+	const auto svg = importBody("<radialGradient id=\"g\" gradientUnits=\"userSpaceOnUse\" cx=\"50\" cy=\"50\" r=\"40\" fx=\"30\">" +
+		STOPS + "</radialGradient><rect width=\"100\" height=\"100\" fill=\"url(#g)\"/>");
+
+	EXPECT_TRUE(svg.result.warnings.empty());
+	EXPECT_NEAR(parameterAt(svg, 30, 50), 0.0, 1e-5);
+	EXPECT_NEAR(parameterAt(svg, 60, 50), 0.5, 1e-5);
+	EXPECT_NEAR(parameterAt(svg, 90, 50), 1.0, 1e-5);
+	EXPECT_NEAR(parameterAt(svg, 20, 50), 0.5, 1e-5);
+	EXPECT_NEAR(parameterAt(svg, 10, 50), 1.0, 1e-5);
+
+	// A focal radius: the start circle (30, 50, 10) is t = 0 (its right edge at 40).
+	const auto fr = importBody("<radialGradient id=\"g\" gradientUnits=\"userSpaceOnUse\" cx=\"50\" cy=\"50\" r=\"40\" fx=\"30\" fr=\"10\">" +
+		STOPS + "</radialGradient><rect width=\"100\" height=\"100\" fill=\"url(#g)\"/>");
+
+	EXPECT_NEAR(parameterAt(fr, 40, 50), 0.0, 1e-5);
+	EXPECT_NEAR(parameterAt(fr, 90, 50), 1.0, 1e-5);
+
+	// A focus outside the end circle makes a cone (SVG 2, as librsvg draws it): behind the focus
+	// and outside the cone no circle passes, nothing is painted.
+	const auto cone = importBody("<radialGradient id=\"g\" gradientUnits=\"userSpaceOnUse\" cx=\"50\" cy=\"50\" r=\"30\" fx=\"95\">" +
+		STOPS + "</radialGradient><rect width=\"100\" height=\"100\" fill=\"url(#g)\"/>");
+
+	// On y = 50 the circles have center 95 - 45 t and radius 30 t: x = 85 lies on those of t = 2/15
+	// and 2/3, the end circle's center on t = 0.6 and 3; the larger wins.
+	EXPECT_TRUE(std::isnan(parameterAt(cone, 99, 50)));
+	EXPECT_TRUE(std::isnan(parameterAt(cone, 50, 5)));
+	EXPECT_NEAR(parameterAt(cone, 85, 50), 2.0 / 3, 1e-5);
+	EXPECT_NEAR(parameterAt(cone, 50, 50), 3.0, 1e-5);
+}
+
+TEST(SvgPaint, SpreadMethodsReflectAndRepeat) {
+	for(const auto& [method, spread] : {std::pair{"pad", GradientInfo::Spread::Pad}, std::pair{"reflect", GradientInfo::Spread::Reflect},
+			std::pair{"repeat", GradientInfo::Spread::Repeat}}) {
+		// x1 = 20 .. x2 = 40 in user space; the rect spans 0 .. 100 (t from -1 to 4): x = 55 is t = 1.75.
+		const auto svg = importBody(std::string("<linearGradient id=\"g\" gradientUnits=\"userSpaceOnUse\" x1=\"20\" x2=\"40\" spreadMethod=\"") + method +
+			"\">" + STOPS + "</linearGradient><rect width=\"100\" height=\"100\" fill=\"url(#g)\"/>");
+		const GradientInfo& g = svg.atlas.gradients().at(svg.composite()[0].gradientId - 1);
+
+		EXPECT_TRUE(svg.result.warnings.empty()) << method;
+		EXPECT_EQ(g.spread, spread) << method;
+		EXPECT_NEAR(parameterAt(svg, 55, 50), 1.75, 1e-5) << method;
+		EXPECT_NEAR(spreadParameter(g.spread, parameterAt(svg, 55, 50)), spread == GradientInfo::Spread::Pad ? 1.0 : (spread == GradientInfo::Spread::Reflect ? 0.25 : 0.75), 1e-5)
+			<< method;
+	}
+
+	// Inherited through href like the other attributes; an unknown value is said and drawn as pad.
+	const auto inherited = importBody("<radialGradient id=\"a\" spreadMethod=\"repeat\">" + STOPS +
+		"</radialGradient><radialGradient id=\"g\" href=\"#a\" r=\"0.2\"/><rect width=\"10\" height=\"10\" fill=\"url(#g)\"/>");
+
+	EXPECT_EQ(inherited.atlas.gradients().at(inherited.composite()[0].gradientId - 1).spread, GradientInfo::Spread::Repeat);
+	EXPECT_TRUE(warned(importBody("<linearGradient id=\"g\" spreadMethod=\"mirror\">" + STOPS + "</linearGradient><rect width=\"10\" height=\"10\" fill=\"url(#g)\"/>"),
+		"spreadMethod 'mirror' is not pad, reflect or repeat; drawn as pad"));
 }
 
 TEST(SvgPaint, StrokesMatchTheExactOffset) {

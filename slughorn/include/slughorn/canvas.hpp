@@ -159,11 +159,20 @@ public:
 	// --- Gradients (coordinates go through the CTM, like path commands) ---------------------------
 
 	// Throws std::invalid_argument for coincident points, r1 <= 0, r0 outside [0, r1), a zero or
-	// over-2-pi sweep, a sweep under a CTM that is not a similarity, or bad stops.
-	GradientHandle createLinearGradient(slug_t x0, slug_t y0, slug_t x1, slug_t y1, std::vector<GradientStop> stops);
-	GradientHandle createRadialGradient(slug_t cx, slug_t cy, slug_t r0, slug_t r1, std::vector<GradientStop> stops);
+	// over-2-pi sweep, a sweep under a CTM that is not a similarity, or bad stops. `spread` says
+	// what lies past the ends (GradientInfo::Spread).
+	GradientHandle createLinearGradient(slug_t x0, slug_t y0, slug_t x1, slug_t y1, std::vector<GradientStop> stops,
+		GradientInfo::Spread spread = GradientInfo::Spread::Pad);
+	GradientHandle createRadialGradient(slug_t cx, slug_t cy, slug_t r0, slug_t r1, std::vector<GradientStop> stops,
+		GradientInfo::Spread spread = GradientInfo::Spread::Pad);
+	// The two-circle radial gradient from the circle (x0, y0, r0) (t = 0) to (x1, y1, r1) (t = 1),
+	// as the HTML canvas and SVG's focal point (fx, fy, fr) to (cx, cy, r) draw it (GradientInfo);
+	// throws unless r0 >= 0, r1 > 0, the circles differ and the start lies within
+	// MAX_FOCAL_REACH end radii.
+	GradientHandle createRadialGradient(slug_t x0, slug_t y0, slug_t r0, slug_t x1, slug_t y1, slug_t r1,
+		std::vector<GradientStop> stops, GradientInfo::Spread spread = GradientInfo::Spread::Pad);
 	GradientHandle createSweepGradient(slug_t cx, slug_t cy, double startAngle, double endAngle,
-		std::vector<GradientStop> stops);
+		std::vector<GradientStop> stops, GradientInfo::Spread spread = GradientInfo::Spread::Pad);
 
 	// --- Text (glyph shapes keyed by codepoint must already be in the atlas) --------------------
 

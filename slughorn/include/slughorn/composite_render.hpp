@@ -24,11 +24,13 @@ struct ColorGrid {
 	Color& at(uint32_t row, uint32_t col) { return pixels[static_cast<std::size_t>(row) * width + col]; }
 };
 
-// The gradient's parameter t at em-space (x, y), before clamping (the formulas of gradient.hpp).
+// The gradient's parameter t at em-space (x, y), before the spread (the formulas of
+// gradient.hpp); NaN where a two-circle radial paints nothing.
 double gradientParameter(const GradientInfo& gradient, double x, double y);
 
 // The premultiplied color of gradient `gradientId` (1-based) of a built atlas at em-space (x, y):
-// its ramp row sampled like GL_LINEAR at u = (t * 255 + 0.5) / 256 (FORMAT.md). Throws
+// its ramp row sampled like GL_LINEAR at u = (t * 255 + 0.5) / 256 (FORMAT.md), t the spread
+// parameter; transparent black where gradientParameter() is NaN. Throws
 // std::logic_error when the atlas is not built, std::out_of_range for an unknown id.
 Color sampleGradient(const Atlas& atlas, uint32_t gradientId, double x, double y);
 

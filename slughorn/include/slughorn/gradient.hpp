@@ -21,22 +21,43 @@ struct GradientStop {
 // q = transform * p, where each type takes its parameter t:
 //   Linear:        t = q.x                                  (p0 -> 0, p1 -> 1)
 //   Radial,
-//   AffineRadial:  t = (|q| - innerRadius) / (1 - innerRadius)  (outer circle = unit circle)
+//   AffineRadial:  the circles from the start circle (center (focalX, focalY), radius innerRadius;
+//                  t = 0) to the end circle (the unit circle; t = 1), center and radius linear in
+//                  t: t is the largest on whose circle q lies with a radius >= 0 (the canvas and
+//                  SVG 2 two-circle gradient). Concentric (the focal point at the origin):
+//                  t = (|q| - innerRadius) / (1 - innerRadius). Where the start circle is not
+//                  inside the end one, points on no such circle are not painted.
 //   Sweep:         t = angle(q) * sqrt(|det transform|) / (2 pi), angle(q) = atan2(q.y, q.x)
 //                  taken in [0, 2 pi): the start direction maps to +x and the matrix's scale
 //                  encodes the arc span (2 pi / span), which angles alone are blind to.
-// Colors outside [0, 1] are clamped to the end stops (pad spread).
+// `spread` maps t outside [0, 1] into it (spreadParameter()); the ramp is sampled there.
 struct GradientInfo {
 	enum class Type { Linear, Radial, AffineRadial, Sweep };
+
+	// SVG's spreadMethod: Pad takes the end stops' colors, Reflect mirrors every other period,
+	// Repeat starts each period over.
+	enum class Spread { Pad, Reflect, Repeat };
 
 	Type type = Type::Linear;
 	std::vector<GradientStop> stops;
 	Matrix transform;
-	// Inner radius as a fraction of the outer one, in [0, 1); 0 = solid center.
+	// The start circle's radius as a fraction of the end circle's (>= 0); 0 = a point.
 	slug_t innerRadius = 0;
+	// The start circle's center in gradient space (radial types only); (0, 0) = concentric.
+	slug_t focalX = 0;
+	slug_t focalY = 0;
+	Spread spread = Spread::Pad;
 
 	friend bool operator==(const GradientInfo&, const GradientInfo&) = default;
 };
+
+// The largest |focalX|, |focalY| and innerRadius validateGradient() accepts, in end-circle radii
+// (keeps the shaders' float arithmetic far from overflow).
+inline constexpr double MAX_FOCAL_REACH = 1e4;
+
+// t in [0, 1] for the ramp: t clamped (Pad), t - 2 floor(t / 2) mirrored past 1 (Reflect), or
+// t - floor(t) (Repeat).
+double spreadParameter(GradientInfo::Spread spread, double t);
 
 // Linear gradient from (x0, y0) (t = 0) to (x1, y1) (t = 1); throws std::invalid_argument when
 // the two points coincide or are not finite.

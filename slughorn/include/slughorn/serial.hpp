@@ -18,8 +18,13 @@
 
 namespace slughorn::serial {
 
-// Version of the JSON layout this library writes and the newest it reads.
-inline constexpr uint32_t FORMAT_VERSION = 2;
+// Version of the JSON layout: the newest this library reads and writes. A file is written with
+// the lowest version that holds it, so that what readers of an older version can draw stays
+// readable by them: 3 where a gradient has a spread or a focal point (a version 2 reader would
+// draw them padded and concentric), else 2.
+inline constexpr uint32_t FORMAT_VERSION = 3;
+// The oldest version this library reads (format 1 was never released).
+inline constexpr uint32_t OLDEST_FORMAT_VERSION = 2;
 // Version of the .slugb container (header and chunks), shared with slughorn 1.x.
 inline constexpr uint32_t CONTAINER_VERSION = 1;
 

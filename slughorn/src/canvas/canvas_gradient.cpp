@@ -50,11 +50,13 @@ std::string withContext(const char* verb, const std::exception& e) {
 
 } // namespace
 
-GradientHandle Canvas::createLinearGradient(slug_t x0, slug_t y0, slug_t x1, slug_t y1, std::vector<GradientStop> stops) {
+GradientHandle Canvas::createLinearGradient(slug_t x0, slug_t y0, slug_t x1, slug_t y1, std::vector<GradientStop> stops,
+	GradientInfo::Spread spread) {
 	GradientHandle handle;
 
 	handle.info.type = GradientInfo::Type::Linear;
 	handle.info.stops = std::move(stops);
+	handle.info.spread = spread;
 
 	try {
 		handle.info.transform = buildLinearGradientMatrix(x0, y0, x1, y1) * inverseOf(_path.getTransform(), "createLinearGradient");
@@ -67,10 +69,21 @@ GradientHandle Canvas::createLinearGradient(slug_t x0, slug_t y0, slug_t x1, slu
 	return handle;
 }
 
-GradientHandle Canvas::createRadialGradient(slug_t cx, slug_t cy, slug_t r0, slug_t r1, std::vector<GradientStop> stops) {
+GradientHandle Canvas::createRadialGradient(slug_t cx, slug_t cy, slug_t r0, slug_t r1, std::vector<GradientStop> stops,
+	GradientInfo::Spread spread) {
 	if(!std::isfinite(r0) || !std::isfinite(r1) || !(r1 > 0) || r0 < 0 || r0 >= r1) {
 		throw std::invalid_argument("Canvas::createRadialGradient: radii (" + std::to_string(r0) + ", " +
 			std::to_string(r1) + ") need 0 <= r0 < r1");
+	}
+
+	return createRadialGradient(cx, cy, r0, cx, cy, r1, std::move(stops), spread);
+}
+
+GradientHandle Canvas::createRadialGradient(slug_t x0, slug_t y0, slug_t r0, slug_t x1, slug_t y1, slug_t r1,
+	std::vector<GradientStop> stops, GradientInfo::Spread spread) {
+	if(!std::isfinite(r0) || !std::isfinite(r1) || !(r1 > 0) || r0 < 0) {
+		throw std::invalid_argument("Canvas::createRadialGradient: radii (" + std::to_string(r0) + ", " +
+			std::to_string(r1) + ") need r0 >= 0 and r1 > 0");
 	}
 
 	const Matrix ctm = _path.getTransform();
@@ -79,9 +92,13 @@ GradientHandle Canvas::createRadialGradient(slug_t cx, slug_t cy, slug_t r0, slu
 	handle.info.type = similarity(ctm) ? GradientInfo::Type::Radial : GradientInfo::Type::AffineRadial;
 	handle.info.stops = std::move(stops);
 	handle.info.innerRadius = cv(double(r0) / double(r1));
+	// The start circle in the end circle's units, where the end circle is the unit circle.
+	handle.info.focalX = cv((double(x0) - double(x1)) / double(r1));
+	handle.info.focalY = cv((double(y0) - double(y1)) / double(r1));
+	handle.info.spread = spread;
 
 	try {
-		handle.info.transform = buildRadialGradientMatrix(cx, cy, r1) * inverseOf(ctm, "createRadialGradient");
+		handle.info.transform = buildRadialGradientMatrix(x1, y1, r1) * inverseOf(ctm, "createRadialGradient");
 	} catch(const std::invalid_argument& e) {
 		throw std::invalid_argument(withContext("createRadialGradient", e));
 	}
@@ -92,7 +109,7 @@ GradientHandle Canvas::createRadialGradient(slug_t cx, slug_t cy, slug_t r0, slu
 }
 
 GradientHandle Canvas::createSweepGradient(slug_t cx, slug_t cy, double startAngle, double endAngle,
-	std::vector<GradientStop> stops) {
+	std::vector<GradientStop> stops, GradientInfo::Spread spread) {
 	const std::optional<Similarity> s = similarity(_path.getTransform());
 
 	if(!s) {
@@ -106,6 +123,7 @@ GradientHandle Canvas::createSweepGradient(slug_t cx, slug_t cy, double startAng
 
 	handle.info.type = GradientInfo::Type::Sweep;
 	handle.info.stops = std::move(stops);
+	handle.info.spread = spread;
 	handle.sweepCenterX = center.x;
 	handle.sweepCenterY = center.y;
 	// A reflection reverses angles.

@@ -1,5 +1,6 @@
 #include "slughorn/gradient.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -91,12 +92,40 @@ std::string validateGradient(const GradientInfo& gradient) {
 
 	if(!gradient.transform.inverse()) return "its transform is singular or not finite";
 
-	if(!std::isfinite(gradient.innerRadius) || gradient.innerRadius < 0 || gradient.innerRadius >= 1) {
-		why << "its innerRadius " << gradient.innerRadius << " is outside [0, 1)";
+	const bool radial = gradient.type == GradientInfo::Type::Radial || gradient.type == GradientInfo::Type::AffineRadial;
+
+	if(!std::isfinite(gradient.innerRadius) || gradient.innerRadius < 0 || gradient.innerRadius > MAX_FOCAL_REACH) {
+		why << "its innerRadius " << gradient.innerRadius << " is outside [0, " << MAX_FOCAL_REACH << "]";
 		return why.str();
 	}
 
+	if(!std::isfinite(gradient.focalX) || !std::isfinite(gradient.focalY) || std::fabs(gradient.focalX) > MAX_FOCAL_REACH ||
+		std::fabs(gradient.focalY) > MAX_FOCAL_REACH) {
+		why << "its focal point (" << gradient.focalX << ", " << gradient.focalY << ") is not finite or beyond " << MAX_FOCAL_REACH
+			<< " radii";
+		return why.str();
+	}
+
+	if(!radial && (gradient.focalX != 0 || gradient.focalY != 0)) return "a focal point belongs to radial gradients only";
+
+	if(radial && gradient.focalX == 0 && gradient.focalY == 0 && gradient.innerRadius == 1)
+		return "its start and end circles coincide";
+
 	return {};
+}
+
+double spreadParameter(GradientInfo::Spread spread, double t) {
+	switch(spread) {
+	case GradientInfo::Spread::Reflect: {
+		const double period = t - 2 * std::floor(t / 2);
+
+		return period > 1 ? 2 - period : period;
+	}
+	case GradientInfo::Spread::Repeat: return t - std::floor(t);
+	case GradientInfo::Spread::Pad: break;
+	}
+
+	return std::clamp(t, 0.0, 1.0);
 }
 
 } // namespace slughorn

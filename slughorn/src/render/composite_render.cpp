@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -42,6 +43,41 @@ void blendOver(Color& dst, const Color& src) {
 	dst = {src.r + dst.r * keep, src.g + dst.g * keep, src.b + dst.b * keep, src.a + dst.a * keep};
 }
 
+// t of the two-circle gradient at q (GradientInfo): the largest root of A t^2 + 2 B t + C = 0,
+// where q lies on the circle of parameter t, whose radius rho + t (1 - rho) is >= 0; NaN when
+// none. The roots are s / A and C / s with s = -B - sign(B) sqrt(B^2 - A C), free of cancellation.
+// slug_fragment.glsl's slug_focalT is the same with the focal point on +x.
+double twoCircleParameter(double qx, double qy, double fx, double fy, double rho) {
+	const double delta = 1 - rho;
+	const double px = qx - fx;
+	const double py = qy - fy;
+	const double a = fx * fx + fy * fy - delta * delta;
+	const double b = px * fx + py * fy - rho * delta;
+	const double c = px * px + py * py - rho * rho;
+	const auto reached = [&](double t) { return rho + t * delta >= 0; };
+	const double none = std::numeric_limits<double>::quiet_NaN();
+
+	// The focal point on the end circle: 2 B t + C = 0.
+	if(a == 0) {
+		const double t = -c / (2 * b);
+
+		return b != 0 && reached(t) ? t : none;
+	}
+
+	const double discriminant = b * b - a * c;
+
+	if(discriminant < 0) return none;
+
+	const double s = -b - std::copysign(std::sqrt(discriminant), b);
+	// s = 0 only where B = 0 and A C = 0, so C = 0: a double root at 0.
+	const double first = s / a;
+	const double second = s != 0 ? c / s : first;
+	const double high = std::max(first, second);
+	const double low = std::min(first, second);
+
+	return reached(high) ? high : (reached(low) ? low : none);
+}
+
 } // namespace
 
 double gradientParameter(const GradientInfo& gradient, double x, double y) {
@@ -54,6 +90,9 @@ double gradientParameter(const GradientInfo& gradient, double x, double y) {
 	case GradientInfo::Type::Radial:
 	case GradientInfo::Type::AffineRadial: {
 		const double inner = gradient.innerRadius;
+
+		if(gradient.focalX != 0 || gradient.focalY != 0) return twoCircleParameter(qx, qy, gradient.focalX, gradient.focalY, inner);
+
 		return (std::hypot(qx, qy) - inner) / (1.0 - inner);
 	}
 	case GradientInfo::Type::Sweep: {
@@ -74,7 +113,12 @@ Color sampleGradient(const Atlas& atlas, uint32_t gradientId, double x, double y
 	if(gradientId == 0 || gradientId > atlas.gradients().size())
 		throw std::out_of_range("render::sampleGradient: no gradient " + std::to_string(gradientId) + " in the atlas");
 
-	const double t = std::clamp(gradientParameter(atlas.gradients()[gradientId - 1], x, y), 0.0, 1.0);
+	const GradientInfo& gradient = atlas.gradients()[gradientId - 1];
+	const double parameter = gradientParameter(gradient, x, y);
+
+	if(std::isnan(parameter)) return {0, 0, 0, 0};
+
+	const double t = spreadParameter(gradient.spread, parameter);
 	// GL_LINEAR at u = (t * 255 + 0.5) / 256 lands on texel coordinate t * 255 exactly.
 	const double texel = t * double(GRADIENT_RAMP_WIDTH - 1);
 	const auto lo = static_cast<std::size_t>(std::floor(texel));

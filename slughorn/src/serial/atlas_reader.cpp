@@ -158,7 +158,22 @@ GradientInfo gradientOf(const Field& f) {
 	g.transform = {m.at(0).f32(), m.at(1).f32(), m.at(2).f32(), m.at(3).f32(), m.at(4).f32(), m.at(5).f32()};
 	g.innerRadius = f["inner_radius"].f32();
 
+	// Format 3 (absent: pad, concentric).
+	if(f.has("spread")) g.spread = enumOf(GRADIENT_SPREADS, f["spread"]);
+
+	if(f.has("focal")) {
+		const Field focal = f["focal"];
+
+		if(focal.size() != 2) focal.fail("has " + std::to_string(focal.size()) + " entries, not 2 (x, y)");
+
+		g.focalX = focal.at(0).f32();
+		g.focalY = focal.at(1).f32();
+	}
+
 	for(std::size_t i = 0; i < n; i++) g.stops.push_back({stops.at(i)["t"].f32(), colorOf(stops.at(i)["color"])});
+
+	// Named by its field here (Atlas::restore checks it again, by gradient number).
+	if(const std::string problem = validateGradient(g); !problem.empty()) f.fail(problem);
 
 	return g;
 }

@@ -96,10 +96,24 @@ Json gradientJson(std::size_t index, const GradientInfo& g) {
 	for(const GradientStop& stop : g.stops)
 		stops.push_back({{"t", number(stop.t, owner, "stop t")}, {"color", colorJson(stop.color, owner, "stop color")}});
 
-	return {{"type", nameOf(GRADIENT_TYPES, g.type)},
+	Json json = {{"type", nameOf(GRADIENT_TYPES, g.type)},
 		{"transform", Json::array({number(m.xx, owner, "transform"), number(m.yx, owner, "transform"), number(m.xy, owner, "transform"),
 			number(m.yy, owner, "transform"), number(m.x0, owner, "transform"), number(m.y0, owner, "transform")})},
 		{"inner_radius", number(g.innerRadius, owner, "inner_radius")}, {"stops", std::move(stops)}};
+
+	// Format 3's fields, only where they differ from what format 2 means.
+	if(g.spread != GradientInfo::Spread::Pad) json["spread"] = nameOf(GRADIENT_SPREADS, g.spread);
+	if(g.focalX != 0 || g.focalY != 0) json["focal"] = Json::array({number(g.focalX, owner, "focal"), number(g.focalY, owner, "focal")});
+
+	return json;
+}
+
+// The lowest format version that holds the atlas (serial.hpp).
+uint32_t formatVersionOf(const Atlas& atlas) {
+	for(const GradientInfo& g : atlas.gradients())
+		if(g.spread != GradientInfo::Spread::Pad || g.focalX != 0 || g.focalY != 0) return FORMAT_VERSION;
+
+	return OLDEST_FORMAT_VERSION;
 }
 
 // The reader rebuilds the curve texture from the curves; an atlas whose texture is not what that
@@ -142,7 +156,7 @@ Encoded encodeAtlas(const Atlas& atlas, ShapeForm shapeForm) {
 
 	// Views point into the buffers: no reallocation may move them.
 	encoded.buffers.reserve(2);
-	json["asset"] = {{"generator", "slughorn"}, {"version", ASSET_VERSION}, {"format_version", FORMAT_VERSION}};
+	json["asset"] = {{"generator", "slughorn"}, {"version", ASSET_VERSION}, {"format_version", formatVersionOf(atlas)}};
 	json["width"] = atlas.width();
 	json["bufferViews"] = Json::array({textureView(atlas.getBandTextureData(), BAND_TEXTURE_FORMAT),
 		textureView(atlas.getGradientTextureData(), GRADIENT_TEXTURE_FORMAT)});

@@ -32,6 +32,9 @@ inline constexpr std::array<std::pair<const char*, GradientInfo::Type>, 4> GRADI
 	{"linear", GradientInfo::Type::Linear}, {"radial", GradientInfo::Type::Radial},
 	{"affine_radial", GradientInfo::Type::AffineRadial}, {"sweep", GradientInfo::Type::Sweep}}};
 
+inline constexpr std::array<std::pair<const char*, GradientInfo::Spread>, 3> GRADIENT_SPREADS{{
+	{"pad", GradientInfo::Spread::Pad}, {"reflect", GradientInfo::Spread::Reflect}, {"repeat", GradientInfo::Spread::Repeat}}};
+
 // packing_stats members, in file order.
 using StatsField = uint32_t Atlas::PackingStats::*;
 inline constexpr std::array<std::pair<const char*, StatsField>, 17> PACKING_STATS{{

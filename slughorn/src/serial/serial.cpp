@@ -97,10 +97,9 @@ Atlas read(std::span<const uint8_t> bytes, const std::string& source, const LogC
 	if(format > FORMAT_VERSION)
 		asset["format_version"].fail(std::to_string(format) + " is newer than this reader (" + std::to_string(FORMAT_VERSION) +
 			"); the file was written by a newer slughorn");
-	// Format 1 was never released: no reader of it is kept.
-	if(format < FORMAT_VERSION)
-		asset["format_version"].fail(std::to_string(format) + " is an earlier layout than this reader's (" + std::to_string(FORMAT_VERSION) +
-			"), which it does not read; write the atlas again from its source");
+	if(format < OLDEST_FORMAT_VERSION)
+		asset["format_version"].fail(std::to_string(format) + " is an earlier layout than this reader's oldest (" +
+			std::to_string(OLDEST_FORMAT_VERSION) + "), which it does not read; write the atlas again from its source");
 
 	return detail::decodeAtlas(document, source);
 }

@@ -123,8 +123,13 @@ GradientDefinition resolveGradient(const pugi::xml_node& node, const ElementIds&
 		}
 
 		if(!haveSpread && at.attribute("spreadMethod")) {
+			const std::string_view spread = at.attribute("spreadMethod").value();
+
 			haveSpread = true;
-			g.spread = at.attribute("spreadMethod").value();
+
+			if(spread == "reflect") g.spread = GradientInfo::Spread::Reflect;
+			else if(spread == "repeat") g.spread = GradientInfo::Spread::Repeat;
+			else if(spread != "pad") problems.push_back("spreadMethod '" + std::string(spread) + "' is not pad, reflect or repeat; drawn as pad");
 		}
 
 		if(!haveStops && at.child("stop")) {
@@ -146,8 +151,6 @@ GradientDefinition resolveGradient(const pugi::xml_node& node, const ElementIds&
 
 		at = target->second;
 	}
-
-	if(g.spread != "pad") problems.push_back("spreadMethod '" + g.spread + "' is not supported; drawn as pad");
 
 	return g;
 }
@@ -184,7 +187,7 @@ GradientPaint gradientPaint(canvas::Canvas& canvas, const GradientDefinition& g,
 
 			if(x1 == x2 && y1 == y2) return solid(g);
 
-			paint.handle = canvas.createLinearGradient(cv(x1), cv(y1), cv(x2), cv(y2), g.stops);
+			paint.handle = canvas.createLinearGradient(cv(x1), cv(y1), cv(x2), cv(y2), g.stops, g.spread);
 			return paint;
 		}
 
@@ -192,22 +195,19 @@ GradientPaint gradientPaint(canvas::Canvas& canvas, const GradientDefinition& g,
 		const double cy = resolve(g, "cy", "50%", viewportHeight, problems);
 		const double r = resolve(g, "r", "50%", diagonal, problems);
 		double fr = resolve(g, "fr", "0%", diagonal, problems);
-
-		if(g.geometry.count("fx") || g.geometry.count("fy")) {
-			const double fx = g.geometry.count("fx") ? resolve(g, "fx", "50%", viewportWidth, problems) : cx;
-			const double fy = g.geometry.count("fy") ? resolve(g, "fy", "50%", viewportHeight, problems) : cy;
-
-			if(fx != cx || fy != cy) problems.push_back("focal point (fx, fy) is not supported; drawn centered");
-		}
+		// The focal point defaults to the center (SVG); outside the end circle it makes a cone, as
+		// SVG 2 and the canvas draw it (and librsvg).
+		const double fx = g.geometry.count("fx") ? resolve(g, "fx", "50%", viewportWidth, problems) : cx;
+		const double fy = g.geometry.count("fy") ? resolve(g, "fy", "50%", viewportHeight, problems) : cy;
 
 		if(!(r > 0)) return solid(g);
 
-		if(fr < 0 || fr >= r) {
-			problems.push_back("fr outside [0, r) is not supported; drawn as 0");
+		if(fr < 0) {
+			problems.push_back("fr is negative; drawn as 0");
 			fr = 0;
 		}
 
-		paint.handle = canvas.createRadialGradient(cv(cx), cv(cy), cv(fr), cv(r), g.stops);
+		paint.handle = canvas.createRadialGradient(cv(fx), cv(fy), cv(fr), cv(cx), cv(cy), cv(r), g.stops, g.spread);
 		return paint;
 	} catch(const std::invalid_argument& e) {
 		problems.push_back(std::string("gradient not drawn: ") + e.what());

@@ -29,11 +29,11 @@ struct GradientDefinition {
 	// The geometry attributes (x1 .. y2, or cx, cy, r, fx, fy, fr) as written, inherited ones included.
 	std::unordered_map<std::string, std::string> geometry;
 	std::vector<GradientStop> stops;
-	std::string spread = "pad";
+	GradientInfo::Spread spread = GradientInfo::Spread::Pad; // spreadMethod
 };
 
 // The definition of the gradient element `node`; problems (malformed attributes, href cycles,
-// unsupported spread) are appended to `problems`.
+// an unknown spreadMethod) are appended to `problems`.
 GradientDefinition resolveGradient(const pugi::xml_node& node, const ElementIds& ids, const StyleSheet& sheet,
 	std::vector<std::string>& problems);
 
