@@ -166,6 +166,39 @@ TEST(SvgPaint, FocalRadialsAreTwoCircleGradients) {
 	EXPECT_NEAR(parameterAt(cone, 50, 50), 3.0, 1e-5);
 }
 
+// Stops of different opacity blend as straight colors, as librsvg (cairo) blends them: half way
+// from opaque red to transparent blue is (0.5, 0, 0.5) at alpha 0.5, not the premultiplied
+// blend's (1, 0, 0) at 0.5. The ramp holds it at every texel.
+TEST(SvgPaint, TranslucentStopsBlendAsStraightColors) {
+	auto svg = importBody("<linearGradient id=\"g\" gradientUnits=\"userSpaceOnUse\" x1=\"0\" x2=\"100\">"
+						  "<stop offset=\"0\" stop-color=\"red\"/><stop offset=\"1\" stop-color=\"blue\" stop-opacity=\"0\"/></linearGradient>"
+						  "<rect width=\"100\" height=\"100\" fill=\"url(#g)\"/>");
+	const Layer layer = svg.composite().layers.at(0);
+	const GradientInfo& g = svg.atlas.gradients().at(layer.gradientId - 1);
+
+	svg.atlas.build();
+
+	EXPECT_EQ(g.stops.size(), 256u);
+	EXPECT_EQ(g.stops.front(), (GradientStop{0, {1, 0, 0, 1}}));
+	EXPECT_EQ(g.stops.back(), (GradientStop{1, {0, 0, 1, 0}}));
+
+	for(double x : {12.5, 50.0, 80.0}) {
+		const double f = x / 100;
+		const Color c = render::sampleGradient(svg.atlas, layer.gradientId, x / 100 - layer.transform.x, 0.5 - layer.transform.y);
+		const double alpha = 1 - f;
+
+		// Premultiplied straight blend; the ramp's 8 bits allow 1/255 and a texel's interpolation.
+		EXPECT_NEAR(c.r, (1 - f) * alpha, 2.0 / 255) << x;
+		EXPECT_NEAR(c.b, f * alpha, 2.0 / 255) << x;
+		EXPECT_NEAR(c.a, alpha, 2.0 / 255) << x;
+	}
+
+	// Equal opacities add nothing.
+	const auto opaque = importBody("<linearGradient id=\"g\">" + STOPS + "</linearGradient><rect width=\"10\" height=\"10\" fill=\"url(#g)\"/>");
+
+	EXPECT_EQ(opaque.atlas.gradients().at(opaque.composite()[0].gradientId - 1).stops.size(), 2u);
+}
+
 TEST(SvgPaint, SpreadMethodsReflectAndRepeat) {
 	for(const auto& [method, spread] : {std::pair{"pad", GradientInfo::Spread::Pad}, std::pair{"reflect", GradientInfo::Spread::Reflect},
 			std::pair{"repeat", GradientInfo::Spread::Repeat}}) {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <set>
 
+#include "atlas/gradient_ramp.hpp"
 #include "svg/length_value.hpp"
 #include "svg/style_cascade.hpp"
 #include "svg/transform_list.hpp"
@@ -50,6 +51,35 @@ std::vector<GradientStop> stopsOf(const pugi::xml_node& node, const StyleSheet& 
 	}
 
 	return stops;
+}
+
+// SVG renderers (librsvg, through cairo) blend neighbouring stops as straight colors, the atlas
+// ramp as premultiplied ones: the same wherever the two stops' opacities agree. Between stops whose
+// opacities differ, stops are added at every ramp texel (GRADIENT_RAMP_WIDTH - 1 steps over [0, 1])
+// with the straight blend, so that the ramp holds it; between texels it is linear in premultiplied
+// space, within a texel's step of the straight blend.
+std::vector<GradientStop> withStraightBlends(const std::vector<GradientStop>& stops) {
+	constexpr double STEPS = double(GRADIENT_RAMP_WIDTH - 1);
+	std::vector<GradientStop> out;
+
+	for(std::size_t i = 0; i < stops.size(); i++) {
+		out.push_back(stops[i]);
+
+		if(i + 1 == stops.size() || stops[i].color.a == stops[i + 1].color.a) continue;
+
+		const GradientStop& a = stops[i];
+		const GradientStop& b = stops[i + 1];
+
+		for(double step = std::floor(double(a.t) * STEPS) + 1; step < double(b.t) * STEPS; step++) {
+			const double f = (step / STEPS - double(a.t)) / (double(b.t) - double(a.t));
+			const auto blend = [f](slug_t x, slug_t y) { return cv(double(x) + (double(y) - double(x)) * f); };
+
+			out.push_back({cv(step / STEPS), {blend(a.color.r, b.color.r), blend(a.color.g, b.color.g), blend(a.color.b, b.color.b),
+				blend(a.color.a, b.color.a)}});
+		}
+	}
+
+	return out;
 }
 
 // A geometry value in the gradient's units: a fraction of the box, or user units.
@@ -134,7 +164,7 @@ GradientDefinition resolveGradient(const pugi::xml_node& node, const ElementIds&
 
 		if(!haveStops && at.child("stop")) {
 			haveStops = true;
-			g.stops = stopsOf(at, sheet, problems);
+			g.stops = withStraightBlends(stopsOf(at, sheet, problems));
 		}
 
 		const std::string href = hrefOf(at);
