@@ -275,7 +275,7 @@ def colrv1_paints():
                               "SourcePaint": glyph("disc", solid(1)), "BackdropPaint": glyph("square", solid(0))},
         # A clip box that cuts the square (the other glyphs' boxes contain their layers).
         "clipped": glyph("square", solid(2)),
-        # Two-point-conical (focal) radial gradient: not representable, the loader must log it.
+        # Two-point-conical (focal) radial gradient: its circles are the gradient's start and end circles.
         "radialFocal": glyph("square", {
             "Format": ot.PaintFormat.PaintRadialGradient,
             "ColorLine": color_line("pad", [(0.0, 0, 1.0), (1.0, 1, 1.0)]),

@@ -379,10 +379,11 @@ TEST_F(ColrV1, GradientIdsTypesAndStops) {
 	EXPECT_NEAR(slughorn::render::gradientParameter(g, 0.4, 0.2), 0.5, 1e-6);
 	EXPECT_NEAR(slughorn::render::gradientParameter(g, 0.7, 0.6), 1.0, 1e-6);
 
-	// Reflect and repeat are unrolled: the ramp holds several periods of the two-stop line.
-	EXPECT_GT(atlas.gradients()[1].stops.size(), 3u);
-	// A full turn of a quarter-turn line starting at 30 degrees: both ends and the two sides of
-	// four hard edges.
+	// A radial's extend is its spread: the ramp holds one period, its two stops.
+	EXPECT_EQ(atlas.gradients()[1].spread, GradientInfo::Spread::Reflect);
+	EXPECT_EQ(atlas.gradients()[1].stops, (std::vector<slughorn::GradientStop>{{0_cv, RED}, {1_cv, BLUE}}));
+	// A sweep covers one turn, unrolled: a full turn of a quarter-turn line starting at 30
+	// degrees holds both ends and the two sides of four hard edges.
 	EXPECT_EQ(atlas.gradients()[2].stops.size(), 10u);
 }
 
@@ -482,22 +483,32 @@ TEST_F(ColrV1, UnrepresentableCompositeModeIsLogged) {
 	EXPECT_EQ(layerColors(glyph), (std::vector<Color>{RED, BLUE}));
 }
 
-TEST_F(ColrV1, FocalRadialGradientIsLoggedAndDrawnAroundTheEndCircle) {
+// PaintRadialGradient's two circles, (300, 300, 0) at t = 0 and (400, 400, 300) at t = 1, are the
+// gradient's start and end circles: t at a point is the largest whose circle passes through it.
+TEST_F(ColrV1, FocalRadialGradientIsATwoCircleGradient) {
 	const CompositeShape glyph = load(RADIAL_FOCAL);
 
-	EXPECT_EQ(countLines(lines, ft::LOG_WARN, "U+E109: a radial gradient's circles are not concentric, which cannot be represented; drawn around c1"), 1u)
-		<< dump(lines);
+	EXPECT_TRUE(lines.empty()) << dump(lines);
 	ASSERT_EQ(glyph.size(), 1u);
 	ASSERT_EQ(glyph[0].gradientId, 1u);
 
-	// Around c1 = (400, 400): red at the center, blue from distance r1 = 300 on.
 	const GradientInfo& g = atlas.gradients()[0];
-	const auto blue = std::find_if(g.stops.begin(), g.stops.end(), [](const slughorn::GradientStop& s) { return s.color == BLUE; });
-	ASSERT_NE(blue, g.stops.end());
-	EXPECT_EQ(g.stops.front(), (slughorn::GradientStop{0_cv, RED}));
-	EXPECT_NEAR(slughorn::render::gradientParameter(g, 0.4, 0.4), 0.0, 1e-6);
-	EXPECT_NEAR(slughorn::render::gradientParameter(g, 0.7, 0.4), double(blue->t), 1e-5);
-	EXPECT_NEAR(slughorn::render::gradientParameter(g, 0.4, 0.1), double(blue->t), 1e-5);
+
+	EXPECT_EQ(g.stops, (std::vector<slughorn::GradientStop>{{0_cv, RED}, {1_cv, BLUE}}));
+	EXPECT_NEAR(g.focalX, -1.0 / 3, 1e-6);
+	EXPECT_NEAR(g.focalY, -1.0 / 3, 1e-6);
+	EXPECT_EQ(g.innerRadius, 0);
+
+	// The focus, the end circle, and a point between: the circle of t has center (300 + 100 t,
+	// 300 + 100 t) and radius 300 t, so (550, 550) lies on t = 0.625 (the distance 250 sqrt 2
+	// - 100 sqrt 2 t = 300 t).
+	const auto at = [&](double x, double y) { return slughorn::render::gradientParameter(g, x / UNITS_PER_EM, y / UNITS_PER_EM); };
+	const double between = 250 * std::sqrt(2.0) / (300 + 100 * std::sqrt(2.0));
+
+	EXPECT_NEAR(at(300, 300), 0.0, 1e-6);
+	EXPECT_NEAR(at(700, 400), 1.0, 1e-6);
+	EXPECT_NEAR(at(400, 100), 1.0, 1e-6);
+	EXPECT_NEAR(at(550, 550), between, 1e-6);
 }
 
 TEST_F(ColrV1, ClipBoxThatCutsALayerIsLogged) {
@@ -647,7 +658,7 @@ TEST(TestFontRender, ColrV1GradientsMatchTheirDirectEvaluation) {
 	Atlas atlas;
 	std::map<uint32_t, CompositeShape> glyphs;
 
-	ft::loadEmojiFont(COLRV1_FONT, {LINEAR_PAD, RADIAL_REFLECT, SWEEP_REPEAT, COMPOSITE_OVER}, atlas, glyphs);
+	ft::loadEmojiFont(COLRV1_FONT, {LINEAR_PAD, RADIAL_REFLECT, SWEEP_REPEAT, COMPOSITE_OVER, RADIAL_FOCAL}, atlas, glyphs);
 	atlas.build();
 
 	const std::vector<std::vector<double>> squareCoverage{slughorn::exact::coverage(square(), FRAME)};
@@ -685,6 +696,14 @@ TEST(TestFontRender, ColrV1GradientsMatchTheirDirectEvaluation) {
 		return std::min(a, quarter - a) < texel || std::hypot(x - 0.5, y - 0.4) < 1 / FRAME.pixelsPerEm;
 	});
 	expectClose(sweep, "COLRv1 sweep repeat");
+
+	// Two circles, (300, 300, 0) to (400, 400, 300): with (u, v) = p - (300, 300), the circle of t
+	// passes through p where 70000 t^2 + 200 (u + v) t - (u^2 + v^2) = 0; the larger root, padded.
+	expectClose(compare(render(RADIAL_FOCAL), squareCoverage, [&](std::size_t i, double x, double y) {
+		const double u = x * UNITS_PER_EM - 300, v = y * UNITS_PER_EM - 300;
+		const double t = (-200 * (u + v) + std::sqrt(4e4 * (u + v) * (u + v) + 2.8e5 * (u * u + v * v))) / 1.4e5;
+		return times(mix(RED, BLUE, std::clamp(t, 0.0, 1.0)), squareCoverage[0][i]);
+	}), "COLRv1 two-circle radial");
 
 	// A composite (SRC_OVER) draws like COLRv0 layers: blue disc over the red square.
 	const std::vector<std::vector<double>> both{squareCoverage[0], discCoverage[0]};

@@ -404,6 +404,28 @@ private:
 		return stops;
 	}
 
+	// A color line's own stops over [0, 1], its first stop at 0 and its last at 1, for a gradient
+	// whose geometry puts t = 0 and 1 there and whose spread is the line's extend: every period
+	// exact, however many the layer shows (resample() unrolls periods into one ramp instead).
+	static std::vector<GradientStop> ownStops(const ResolvedLine& line) {
+		const double first = line.stops.front().t, period = line.stops.back().t - first;
+		std::vector<GradientStop> stops;
+
+		for(const LineStop& s : line.stops) stops.push_back(toGradientStop(s, (s.t - first) / period));
+
+		return stops;
+	}
+
+	static GradientInfo::Spread spreadOf(colr::Extend extend) {
+		switch(extend) {
+		case colr::Extend::Repeat: return GradientInfo::Spread::Repeat;
+		case colr::Extend::Reflect: return GradientInfo::Spread::Reflect;
+		case colr::Extend::Pad: break;
+		}
+
+		return GradientInfo::Spread::Pad;
+	}
+
 	// The gradient of a fill paint, in the layer's em-space: `placement` maps paint space to
 	// font units; `domain` is the em box the layer draws in.
 	std::optional<GradientInfo> toGradient(const colr::Paint& p, const colr::Affine& placement, const EmBox& domain) const {
@@ -417,6 +439,8 @@ private:
 		const auto line = resolve(p.colorLine);
 
 		if(!line) return std::nullopt;
+
+		const double first = line->stops.front().t, last = line->stops.back().t;
 
 		// em -> paint space.
 		const colr::Affine emToPaint = *inverse * colr::Affine::scaling(_unitsPerEm, _unitsPerEm);
@@ -451,12 +475,59 @@ private:
 			if(!(hi > lo)) hi = lo + 1;
 
 			info.type = GradientInfo::Type::Linear;
-			info.stops = resample(*line, lo, hi);
-			info.transform = buildLinearGradientMatrix(cv(p.x0 + lo * d.x), cv(p.y0 + lo * d.y), cv(p.x0 + hi * d.x),
-				cv(p.y0 + hi * d.y)) * toMatrix(emToPaint);
+
+			if(last > first) {
+				// t = 0 and 1 where the line's first and last stops lie; the extend is the spread.
+				info.stops = ownStops(*line);
+				info.spread = spreadOf(line->extend);
+				info.transform = buildLinearGradientMatrix(cv(p.x0 + first * d.x), cv(p.y0 + first * d.y), cv(p.x0 + last * d.x),
+					cv(p.y0 + last * d.y)) * toMatrix(emToPaint);
+			} else {
+				// All stops at one position: a hard edge there, resampled over the layer.
+				info.stops = resample(*line, lo, hi);
+				info.transform = buildLinearGradientMatrix(cv(p.x0 + lo * d.x), cv(p.y0 + lo * d.y), cv(p.x0 + hi * d.x),
+					cv(p.y0 + hi * d.y)) * toMatrix(emToPaint);
+			}
 		} else if(p.type == colr::Paint::Type::RadialGradient) {
+			// Circles stay circles under a similarity (rotation, uniform scale, reflection).
+			const colr::Affine& m = emToPaint;
+			const double size = std::fabs(m.xx) + std::fabs(m.xy);
+			const bool similar = std::fabs(m.xx - m.yy) + std::fabs(m.xy + m.yx) <= 1e-9 * size ||
+				std::fabs(m.xx + m.yy) + std::fabs(m.xy - m.yx) <= 1e-9 * size;
+
+			info.type = similar ? GradientInfo::Type::Radial : GradientInfo::Type::AffineRadial;
+
+			if(p.r0 == p.r1 && p.x0 == p.x1 && p.y0 == p.y1) {
+				warn("a radial gradient's two circles are the same; its layer is skipped");
+				return std::nullopt;
+			}
+
+			// The circles where the line's first and last stops lie (center and radius linear in
+			// the font's t): our start and end circles, the extend the spread. Exact when both
+			// radii are >= 0 and the end one > 0; else drawn around c1 below.
+			const auto centerAt = [&](double t) { return Point{p.x0 + t * (p.x1 - p.x0), p.y0 + t * (p.y1 - p.y0)}; };
+			const auto radiusAt = [&](double t) { return p.r0 + t * (p.r1 - p.r0); };
+			const Point start = centerAt(first), end = centerAt(last);
+			const double startRadius = radiusAt(first), endRadius = radiusAt(last);
+
+			if(last > first && startRadius >= 0 && endRadius > 0) {
+				info.stops = ownStops(*line);
+				info.spread = spreadOf(line->extend);
+				info.innerRadius = cv(startRadius / endRadius);
+				info.focalX = cv((start.x - end.x) / endRadius);
+				info.focalY = cv((start.y - end.y) / endRadius);
+				info.transform = buildRadialGradientMatrix(cv(end.x), cv(end.y), cv(endRadius)) * toMatrix(emToPaint);
+
+				if(const std::string problem = validateGradient(info); !problem.empty()) {
+					warn("a gradient cannot be used (" + problem + "); its layer is skipped");
+					return std::nullopt;
+				}
+
+				return info;
+			}
+
 			if(p.x0 != p.x1 || p.y0 != p.y1)
-				warn("a radial gradient's circles are not concentric, which cannot be represented; drawn around c1");
+				warn("a radial gradient's circles are not concentric and its color line reaches a negative radius, which cannot be represented; drawn around c1");
 
 			if(p.r0 == p.r1) {
 				warn("a radial gradient has equal radii; its layer is skipped");
@@ -472,13 +543,6 @@ private:
 			// t' = distance / reach here, so the font's t = (distance - r0) / (r1 - r0) runs over:
 			info.stops = resample(*line, -p.r0 / (p.r1 - p.r0), (reach - p.r0) / (p.r1 - p.r0));
 			info.transform = buildRadialGradientMatrix(cv(p.x1), cv(p.y1), cv(reach)) * toMatrix(emToPaint);
-
-			// Circles stay circles under a similarity (rotation, uniform scale, reflection).
-			const colr::Affine& m = emToPaint;
-			const double size = std::fabs(m.xx) + std::fabs(m.xy);
-			const bool similar = std::fabs(m.xx - m.yy) + std::fabs(m.xy + m.yx) <= 1e-9 * size ||
-				std::fabs(m.xx + m.yy) + std::fabs(m.xy - m.yx) <= 1e-9 * size;
-			info.type = similar ? GradientInfo::Type::Radial : GradientInfo::Type::AffineRadial;
 		} else {
 			if(p.startAngle == p.endAngle) {
 				warn("a sweep gradient has equal start and end angles; its layer is skipped");
