@@ -238,6 +238,24 @@ float slug_combine(float xcov, float ycov, SlugRay x, SlugRay y) {
 	return clamp(max((xcov * x.wgt + ycov * y.wgt) / max(x.wgt + y.wgt, 1.0 / 65536.0), min(xcov, ycov)), 0.0, 1.0);
 }
 
+// The shape's flags as the variant compiles them: false where no shape of the drawable has the
+// flag (the #define is off), so the compiler drops the code they select.
+bool slug_keepsCrossings(uvec4 data) {
+#ifdef OSGSLUG_OVERLAPS
+	return (data.w & SLUG_OVERLAPS) != 0u;
+#else
+	return false;
+#endif
+}
+
+bool slug_evenOdd(uvec4 data) {
+#ifdef OSGSLUG_EVEN_ODD
+	return (data.w & SLUG_EVEN_ODD) != 0u;
+#else
+	return false;
+#endif
+}
+
 // Where a sample's bands are: the header texel base and both band indices.
 struct SlugBands {
 	uint headerBase;
@@ -375,16 +393,8 @@ float slug_coverage(vec2 local, vec2 ppu, vec4 bandXform, uvec4 data, vec4 walk,
 	if(cellCoverage >= 0.0) return cellCoverage;
 #endif
 
-#ifdef OSGSLUG_OVERLAPS
-	bool keep = (data.w & SLUG_OVERLAPS) != 0u;
-#else
-	bool keep = false;
-#endif
-#ifdef OSGSLUG_EVEN_ODD
-	bool evenOdd = (data.w & SLUG_EVEN_ODD) != 0u;
-#else
-	bool evenOdd = false;
-#endif
+	bool keep = slug_keepsCrossings(data);
+	bool evenOdd = slug_evenOdd(data);
 
 	SlugRay x = slug_emptyRay();
 	SlugRay y = slug_emptyRay();
@@ -416,16 +426,8 @@ float slug_textGridCoverage(vec2 local, vec2 ppu, vec4 bandXform, uvec4 data, ve
 	if(cellCoverage >= 0.0) return cellCoverage;
 #endif
 
-#ifdef OSGSLUG_OVERLAPS
-	bool keep = (data.w & SLUG_OVERLAPS) != 0u;
-#else
-	bool keep = false;
-#endif
-#ifdef OSGSLUG_EVEN_ODD
-	bool evenOdd = (data.w & SLUG_EVEN_ODD) != 0u;
-#else
-	bool evenOdd = false;
-#endif
+	bool keep = slug_keepsCrossings(data);
+	bool evenOdd = slug_evenOdd(data);
 
 	uint base = data.x;
 	uint curveBase = data.y;

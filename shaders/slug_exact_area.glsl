@@ -139,9 +139,7 @@ uint slug_rowBand(uint slot, uvec4 data) {
 // slots of one band) they overlap, each band's list summed over its rows. A shape whose windings
 // overlap gets the two rays (summed areas cannot apply its fill rule).
 float slug_exactCoverage(vec2 local, vec2 ppu, vec4 bandXform, uvec4 data, vec4 walk, out uint iters) {
-#ifdef OSGSLUG_OVERLAPS
-	if((data.w & SLUG_OVERLAPS) != 0u) return slug_coverage(local, ppu, bandXform, data, walk, iters);
-#endif
+	if(slug_keepsCrossings(data)) return slug_coverage(local, ppu, bandXform, data, walk, iters);
 
 	SlugBands b = slug_findBands(local, bandXform, data);
 
