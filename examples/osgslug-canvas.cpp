@@ -1,5 +1,6 @@
 // The Canvas patterns of the user guide in one card: a stroke with every cap and join, the three
-// gradient kinds, a stroked gradient ring, a filled glyph outline, and text set along a path.
+// gradient kinds (a reflected linear, a focal radial, a sweep), a stroked gradient ring, a filled
+// glyph outline, and text set along a path.
 //
 //   osgslug-canvas [out.png] [--size N] [--window] [--cpu ref.png]
 
@@ -64,11 +65,13 @@ int main(int argc, char** argv) {
 			canvas.text(names[i], 16_cv, x + 60_cv, 270_cv, INK, metrics, slughorn::canvas::TextAnchorY::CapCenter, slughorn::canvas::TextAlignX::Center);
 		}
 
-		// Middle row: linear, radial and sweep fills, and a ring stroked with a sweep gradient.
+		// Middle row: a linear fill reflected past its ends, a radial one lit from a focus off its
+		// center, a sweep, and a ring stroked with a sweep gradient.
 		const std::vector<slughorn::GradientStop> stops = {{0.0f, {0.25f, 0.75f, 1.0f, 1}}, {0.5f, {0.95f, 0.35f, 0.75f, 1}}, {1.0f, {1.0f, 0.85f, 0.3f, 1}}};
 
-		canvas.beginPath().roundedRect(40_cv, 140_cv, 120_cv, 90_cv, 12_cv).fillGradient(canvas.createLinearGradient(40_cv, 140_cv, 160_cv, 230_cv, stops));
-		canvas.beginPath().circle(290_cv, 185_cv, 48_cv).fillGradient(canvas.createRadialGradient(290_cv, 185_cv, 6_cv, 48_cv, stops));
+		canvas.beginPath().roundedRect(40_cv, 140_cv, 120_cv, 90_cv, 12_cv)
+			.fillGradient(canvas.createLinearGradient(40_cv, 140_cv, 80_cv, 170_cv, stops, slughorn::GradientInfo::Spread::Reflect));
+		canvas.beginPath().circle(290_cv, 185_cv, 48_cv).fillGradient(canvas.createRadialGradient(274_cv, 201_cv, 4_cv, 290_cv, 185_cv, 48_cv, stops));
 		canvas.beginPath().circle(470_cv, 185_cv, 36_cv).fillGradient(canvas.createSweepGradient(470_cv, 185_cv, 0.0, 2 * std::numbers::pi, stops));
 		canvas.beginPath().circle(470_cv, 185_cv, 50_cv).strokeGradient(8_cv, canvas.createSweepGradient(470_cv, 185_cv, 0.0, 2 * std::numbers::pi, stops));
 
