@@ -89,4 +89,28 @@ inline Atlas featureAtlas() {
 	return atlas;
 }
 
+// featureAtlas() with format 3's gradient fields: a reflected copy of its linear gradient and a
+// repeating two-circle copy of its radial one, drawn by a composite (tests/fuzz/corpus/
+// gradient-modes.slug[b] are this atlas, written).
+inline Atlas gradientModesAtlas() {
+	using namespace slughorn::literals;
+
+	Atlas atlas = featureAtlas();
+	GradientInfo reflected = atlas.gradients().at(0);
+	GradientInfo focal = atlas.gradients().at(1);
+
+	reflected.spread = GradientInfo::Spread::Reflect;
+	focal.focalX = 0.375_cv;
+	focal.focalY = -0.25_cv;
+	focal.spread = GradientInfo::Spread::Repeat;
+
+	const uint32_t reflectedId = atlas.addGradient(reflected);
+	const uint32_t focalId = atlas.addGradient(focal);
+
+	atlas.addComposite("modes", CompositeShape{{Layer{.key = 'A', .gradientId = reflectedId}, Layer{.key = "ring", .gradientId = focalId}}, 1});
+	atlas.build();
+
+	return atlas;
+}
+
 } // namespace slughorn::test

@@ -303,17 +303,7 @@ TEST(Serial, JsonBuffersReadWhateverTheirSpelling) {
 TEST(Serial, GradientSpreadsAndFocalPointsAreFormatThree) {
 	EXPECT_TRUE(contains(toJSON(test::featureAtlas()), "\"format_version\": 2"));
 
-	Atlas atlas = test::featureAtlas();
-	GradientInfo reflected = atlas.gradients().at(0);
-	GradientInfo focal = atlas.gradients().at(1);
-
-	reflected.spread = GradientInfo::Spread::Reflect;
-	focal.focalX = 0.375f;
-	focal.focalY = -0.25f;
-	focal.spread = GradientInfo::Spread::Repeat;
-	atlas.addGradient(reflected);
-	atlas.addGradient(focal);
-	atlas.build();
+	const Atlas atlas = test::gradientModesAtlas();
 
 	for(const std::string& first : {toJSON(atlas), toBinary(atlas)}) {
 		const Atlas read = fromString(first);

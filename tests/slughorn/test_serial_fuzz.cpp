@@ -13,6 +13,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include <slughorn/serial.hpp>
 
@@ -155,26 +156,27 @@ void operator delete(void* p, const std::nothrow_t&) noexcept {
 
 #pragma GCC diagnostic pop
 
-TEST(SerialFuzz, CorpusSeedsAreTheFeatureAtlasAsWritten) {
-	const slughorn::Atlas atlas = slughorn::test::featureAtlas();
-	std::ostringstream json;
-	std::ostringstream binary;
+TEST(SerialFuzz, CorpusSeedsAreTheFeatureAtlasesAsWritten) {
+	for(const auto& [stem, atlas] : {std::pair{"features", slughorn::test::featureAtlas()}, std::pair{"gradient-modes", slughorn::test::gradientModesAtlas()}}) {
+		std::ostringstream json;
+		std::ostringstream binary;
 
-	slughorn::serial::writeJSON(atlas, json);
-	slughorn::serial::writeBinary(atlas, binary);
+		slughorn::serial::writeJSON(atlas, json);
+		slughorn::serial::writeBinary(atlas, binary);
 
-	// After a format change: SLUGHORN_REGENERATE_CORPUS=1 build/bin/slughorn_tests --gtest_filter=SerialFuzz.*
-	if(std::getenv("SLUGHORN_REGENERATE_CORPUS")) {
-		std::ofstream(CORPUS + "features.slug", std::ios::binary) << json.str();
-		std::ofstream(CORPUS + "features.slugb", std::ios::binary) << binary.str();
+		// After a format change: SLUGHORN_REGENERATE_CORPUS=1 build/bin/slughorn_tests --gtest_filter=SerialFuzz.*
+		if(std::getenv("SLUGHORN_REGENERATE_CORPUS")) {
+			std::ofstream(CORPUS + stem + ".slug", std::ios::binary) << json.str();
+			std::ofstream(CORPUS + stem + ".slugb", std::ios::binary) << binary.str();
+		}
+
+		EXPECT_EQ(fileBytes(CORPUS + stem + ".slug"), json.str()) << stem;
+		EXPECT_EQ(fileBytes(CORPUS + stem + ".slugb"), binary.str()) << stem;
 	}
-
-	EXPECT_EQ(fileBytes(CORPUS + "features.slug"), json.str());
-	EXPECT_EQ(fileBytes(CORPUS + "features.slugb"), binary.str());
 }
 
 TEST(SerialFuzz, MutatedFilesReadOrFailCleanly) {
-	for(const char* name : {"features.slug", "features.slugb"}) {
+	for(const char* name : {"features.slug", "features.slugb", "gradient-modes.slug", "gradient-modes.slugb"}) {
 		const Outcome outcome = fuzz(fileBytes(CORPUS + name), 5000, 1234);
 
 		EXPECT_GT(outcome.rejected, 0u) << name;
