@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include <slughorn/canvas.hpp>
+#include <slughorn/composite_render.hpp>
 #include <slughorn/render.hpp>
 
 namespace {
@@ -63,7 +64,7 @@ void run(Program& p) {
 	canvas.beginComposite();
 
 	while(!p.done() && paints < MAX_PAINTS) {
-		switch(p.byte() % 22) {
+		switch(p.byte() % 24) {
 		case 0: canvas.moveTo(p.number(), p.number()); break;
 		case 1: canvas.lineTo(p.number(), p.number()); break;
 		case 2: canvas.quadTo(p.number(), p.number(), p.number(), p.number()); break;
@@ -94,6 +95,26 @@ void run(Program& p) {
 			canvas.fillGradient(gradient);
 			break;
 		}
+		case 22: {
+			paints++;
+
+			const auto spread = slughorn::GradientInfo::Spread(p.byte() % 3);
+			const slughorn::canvas::GradientHandle gradient = canvas.createRadialGradient(p.number(), p.number(), p.number(), p.number(), p.number(),
+				p.number(), {{p.number(), {1, 0, 1, 1}}, {p.number(), {0, 1, 0, 0.5f}}}, spread);
+
+			canvas.fillGradient(gradient);
+			break;
+		}
+		case 23: {
+			paints++;
+
+			const auto spread = slughorn::GradientInfo::Spread(p.byte() % 3);
+			const slughorn::canvas::GradientHandle gradient = canvas.createSweepGradient(p.number(), p.number(), p.number(), p.number(),
+				{{p.number(), {1, 0, 0, 1}}, {p.number(), {0, 0, 1, 1}}}, spread);
+
+			canvas.strokeGradient(p.number(), gradient);
+			break;
+		}
 		}
 	}
 
@@ -103,6 +124,11 @@ void run(Program& p) {
 	if(!atlas.is_built()) std::abort();
 
 	for(const slughorn::Shape& shape : atlas.shapes()) slughorn::render::decode(atlas, shape.key);
+
+	// Every gradient sampled where the program's numbers put it (NaN, infinities and 1e38
+	// included): spreads and two-circle roots of any input.
+	for(uint32_t id = 1; id <= atlas.gradients().size(); id++)
+		for(int i = 0; i < 4 && !p.done(); i++) slughorn::render::sampleGradient(atlas, id, p.number(), p.number());
 }
 
 } // namespace

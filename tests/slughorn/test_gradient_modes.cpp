@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <string>
 
@@ -86,6 +87,15 @@ TEST(GradientModes, SpreadParameterFollowsItsDefinition) {
 	EXPECT_DOUBLE_EQ(spreadParameter(Spread::Reflect, 2.25), 0.25);
 	EXPECT_DOUBLE_EQ(spreadParameter(Spread::Repeat, 1.25), 0.25);
 	EXPECT_DOUBLE_EQ(spreadParameter(Spread::Repeat, -0.25), 0.75);
+
+	// Infinities have no period to tell: pad takes an end, the others the first stop.
+	const double inf = std::numeric_limits<double>::infinity();
+
+	EXPECT_EQ(spreadParameter(Spread::Pad, inf), 1.0);
+	EXPECT_EQ(spreadParameter(Spread::Pad, -inf), 0.0);
+	EXPECT_EQ(spreadParameter(Spread::Repeat, inf), 0.0);
+	EXPECT_EQ(spreadParameter(Spread::Reflect, -inf), 0.0);
+	EXPECT_EQ(spreadParameter(Spread::Reflect, std::nan("")), 0.0);
 }
 
 TEST(GradientModes, TwoCircleParameterIsTheLargestCircleThroughThePoint) {

@@ -56,7 +56,7 @@ struct GradientInfo {
 inline constexpr double MAX_FOCAL_REACH = 1e4;
 
 // t in [0, 1] for the ramp: t clamped (Pad), t - 2 floor(t / 2) mirrored past 1 (Reflect), or
-// t - floor(t) (Repeat).
+// t - floor(t) (Repeat); 0 for an infinite t (or NaN) that reflects or repeats.
 double spreadParameter(GradientInfo::Spread spread, double t);
 
 // Linear gradient from (x0, y0) (t = 0) to (x1, y1) (t = 1); throws std::invalid_argument when

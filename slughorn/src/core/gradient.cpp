@@ -115,6 +115,9 @@ std::string validateGradient(const GradientInfo& gradient) {
 }
 
 double spreadParameter(GradientInfo::Spread spread, double t) {
+	// No period of an infinite t can be told (inf - floor(inf) is NaN): the first stop's.
+	if(spread != GradientInfo::Spread::Pad && !std::isfinite(t)) return 0;
+
 	switch(spread) {
 	case GradientInfo::Spread::Reflect: {
 		const double period = t - 2 * std::floor(t / 2);
