@@ -103,7 +103,7 @@ public:
 	void setLayerShape(std::size_t layer, const slughorn::Key& key);
 	void setLayerShapeIndex(std::size_t layer, uint32_t shapeIndex);
 
-	// Uploads the changes of one layer (the SSBO path re-uploads only its 64 bytes), or of all layers.
+	// Uploads the changes of one layer (the SSBO path re-uploads only its 80 bytes), or of all layers.
 	void dirtyLayers(std::size_t layer);
 	void dirtyLayers();
 
