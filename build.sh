@@ -9,6 +9,8 @@
 #   ./build.sh bench [name]  build with benchmarks, run build/bin/slughorn_bench_<name> (or all)
 #   ./build.sh sanitize      ASan+UBSan Debug build in build-asan/, run the tests there
 #   ./build.sh fuzz [secs]   clang libFuzzer build in build-fuzz/, run each fuzzer (default 60 s)
+#   ./build.sh fuzz budget   the same, to issue 19's budgets (1,000,000 runs per atlas reader,
+#                            10 min per other harness; 1 s, 256 MB per input), then a table
 #   ./build.sh ci-sanitize [secs]  clang ASan+UBSan in build-fuzz/: the library's unit tests, then
 #                            each fuzzer for a few seconds (default 10 s) from a fixed seed; what
 #                            CI runs beside `test`
@@ -47,7 +49,7 @@ log() { printf '==> %s\n' "$*" >&2; }
 die() { printf 'build.sh: error: %s\n' "$*" >&2; exit 1; }
 
 usage() {
-  sed -n '2,17p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+  sed -n '2,19p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
 }
 
 # Run as root directly, otherwise through sudo.
@@ -261,8 +263,11 @@ run_fuzzers() {
     log "fuzzing $fuzzer for $seconds s"
     found=0
     rm -f -- "$FUZZ_DIR/artifacts/$fuzzer-"*
+    mkdir -p "$FUZZ_DIR/logs"
+    # libFuzzer's output is kept per harness too: fuzz_summary reads its final stats.
     "$FUZZ_DIR/bin/$fuzzer" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \
-      "$@" -artifact_prefix="$FUZZ_DIR/artifacts/$fuzzer-" "$FUZZ_DIR/corpus/$fuzzer" "${seeds[@]}" || found=$?
+      "$@" -artifact_prefix="$FUZZ_DIR/artifacts/$fuzzer-" "$FUZZ_DIR/corpus/$fuzzer" "${seeds[@]}" \
+      2> >(tee "$FUZZ_DIR/logs/$fuzzer.log" >&2) || found=$?
     if ((found != 0)); then
       status=$found
       log "$fuzzer failed with status $found"
@@ -277,11 +282,67 @@ run_fuzzers() {
   return "$status"
 }
 
+# Issue 19's fuzz budgets: the atlas readers (the file reader, the plugin's readNode) run 1,000,000
+# inputs each, every other harness 10 minutes. A finding ends that harness's run. An input over 1 s
+# (-timeout), a process over 256 MB (-rss_limit_mb) or one allocation over 256 MB (-malloc_limit_mb)
+# is a finding; -report_slow_units=1 keeps an input of a second or more as a slow-unit artifact.
+FUZZ_ATLAS_READERS=(slughorn_fuzz_read slughorn_fuzz_plugin)
+FUZZ_LIMITS=(-rss_limit_mb=256 -malloc_limit_mb=256 -timeout=1 -report_slow_units=1)
+# ASan holds freed memory in a quarantine of 256 MB by default, which alone fills the process
+# limit above (the plugin's harness peaked at 480 MB with it, 152 MB with 16 MB); 16 MB still
+# catches a use of memory freed by the same or a recent input.
+FUZZ_BUDGET_ASAN_OPTIONS="quarantine_size_mb=16${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
+
+# fuzz_slowest_ms <harness>: the slowest input of its corpus (seeds and what fuzzing kept), in ms,
+# by running each file once: libFuzzer's own figure (stat::slowest_unit_time_sec) is whole seconds.
+fuzz_slowest_ms() {
+  local fuzzer="$1" seeds
+  read -r -a seeds <<<"${FUZZ_SEEDS[$fuzzer]}"
+  find "$FUZZ_DIR/corpus/$fuzzer" "${seeds[@]}" -type f -print0 |
+    xargs -0 -r "$FUZZ_DIR/bin/$fuzzer" "${FUZZ_LIMITS[@]}" 2>&1 |
+    awk '/^Executed .* in [0-9]+ ms$/ { ms = $(NF - 1) + 0; if (ms > max) max = ms } END { print max + 0 }'
+}
+
+# fuzz_stat <log> <name>: libFuzzer's last stat::<name> in <log> (-print_final_stats=1), or "-".
+fuzz_stat() {
+  awk -v key="stat::$2:" '$1 == key { value = $2 } END { print (value == "" ? "-" : value) }' "$1"
+}
+
+# fuzz_summary <harness...>: one row per harness from its log and artifacts: executions, crashes
+# (crash, timeout and out-of-memory artifacts), leaks, slow inputs (a second or more), libFuzzer's
+# slowest input (whole seconds), the corpus's slowest (ms) and the peak RSS.
+fuzz_summary() {
+  local fuzzer logfile crashes leaks slow
+  printf '%-26s %11s %8s %6s %5s %9s %10s %8s\n' harness executions crashes leaks slow slowest_s corpus_ms peak_MB
+  for fuzzer in "$@"; do
+    logfile="$FUZZ_DIR/logs/$fuzzer.log"
+    crashes=$(find "$FUZZ_DIR/artifacts" -name "$fuzzer-crash-*" -o -name "$fuzzer-timeout-*" -o -name "$fuzzer-oom-*" | wc -l)
+    leaks=$(find "$FUZZ_DIR/artifacts" -name "$fuzzer-leak-*" | wc -l)
+    slow=$(find "$FUZZ_DIR/artifacts" -name "$fuzzer-slow-unit-*" | wc -l)
+    printf '%-26s %11s %8s %6s %5s %9s %10s %8s\n' "$fuzzer" "$(fuzz_stat "$logfile" number_of_executed_units)" "$crashes" \
+      "$leaks" "$slow" "$(fuzz_stat "$logfile" slowest_unit_time_sec)" "$(fuzz_slowest_ms "$fuzzer")" "$(fuzz_stat "$logfile" peak_rss_mb)"
+  done
+}
+
 mode_fuzz() {
-  local seconds="${1:-60}"
+  local seconds="${1:-60}" status=0 fuzzer others=()
   configure_fuzz ON
   cmake --build "$FUZZ_DIR" -j"$JOBS" --target "${FUZZERS[@]}" "${FUZZERS_OSGSLUG[@]}"
-  run_fuzzers "$seconds" "${FUZZERS[@]}" "${FUZZERS_OSGSLUG[@]}"
+  if [[ "$seconds" != budget ]]; then
+    run_fuzzers "$seconds" "${FUZZERS[@]}" "${FUZZERS_OSGSLUG[@]}"
+    return
+  fi
+  for fuzzer in "${FUZZERS[@]}" "${FUZZERS_OSGSLUG[@]}"; do
+    [[ " ${FUZZ_ATLAS_READERS[*]} " == *" $fuzzer "* ]] || others+=("$fuzzer")
+  done
+  export ASAN_OPTIONS="$FUZZ_BUDGET_ASAN_OPTIONS"
+  # The timed runs first: their end is known. -max_total_time=0 is no time limit: -runs ends the
+  # atlas readers' runs (about an hour each on one core).
+  run_fuzzers 600 "${others[@]}" -- "${FUZZ_LIMITS[@]}" || status=$?
+  run_fuzzers 0 "${FUZZ_ATLAS_READERS[@]}" -- -runs=1000000 "${FUZZ_LIMITS[@]}" || status=$?
+  log "fuzz budget summary"
+  fuzz_summary "${others[@]}" "${FUZZ_ATLAS_READERS[@]}"
+  return "$status"
 }
 
 # The library's own tests (label unit; osgSlug's GL tests stay in `sanitize`) under clang's ASan
