@@ -563,6 +563,26 @@ TEST(CanvasStroke, CurveCountDoesNotDependOnScale) {
 	}
 }
 
+// A stroke far thinner than the float resolution of its coordinates (the canvas fuzzer's input:
+// width 6.5e-27 around a circle of radius 1.5) cannot be approximated within a tolerance relative
+// to its width; its offsets are placed to that resolution instead of bisected 12 levels deep
+// (4096 pieces per curve and side, half a second per stroke under ASan).
+TEST(CanvasStroke, WidthBelowTheCoordinatesResolutionKeepsTheCurveCount) {
+	const auto count = [](slug_t width) {
+		Path p;
+
+		p.circle(1, 0.0625_cv, 1.5_cv);
+		p.setLineJoin(LineJoin::Round).setLineCap(LineCap::Square);
+		p.strokePath(width);
+
+		return p.toCurves().size();
+	};
+	const std::size_t reference = count(0.06_cv);
+
+	EXPECT_LE(count(6.5e-27_cv), reference);
+	EXPECT_LE(count(1e-12_cv), reference);
+}
+
 TEST(CanvasStroke, CtmScalesTheWidth) {
 	Path p;
 

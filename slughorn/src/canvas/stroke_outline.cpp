@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "canvas/arc_quadratics.hpp"
@@ -456,15 +457,21 @@ private:
 			if(s > 0 && u > 0) control = from + tangent0 * s;
 		}
 
+		// The outline is stored in slug_t: an error below the resolution of its coordinates cannot
+		// be bisected away (a stroke far thinner than its coordinates' magnitude, width 1e-26 at
+		// 1.5, went to MAX_OFFSET_DEPTH on every curve: 4096 pieces each, the canvas fuzzer's slow input).
+		const double magnitude = std::max({std::fabs(from.x), std::fabs(from.y), std::fabs(control.x), std::fabs(control.y),
+			std::fabs(to.x), std::fabs(to.y)});
+		const double tolerance = std::max(_tolerance, double(std::numeric_limits<slug_t>::epsilon()) * magnitude);
 		double error = 0;
 
-		for(int k = 1; k <= OFFSET_ERROR_SAMPLES && error <= _tolerance; k++) {
+		for(int k = 1; k <= OFFSET_ERROR_SAMPLES && error <= tolerance; k++) {
 			const double f = double(k) / double(OFFSET_ERROR_SAMPLES + 1);
 
 			error = std::max(error, distanceToQuadratic(from, control, to, point(t0 + (t1 - t0) * f), f));
 		}
 
-		if(error <= _tolerance || depth >= MAX_OFFSET_DEPTH) {
+		if(error <= tolerance || depth >= MAX_OFFSET_DEPTH) {
 			b.quadTo(control, to);
 			return;
 		}
