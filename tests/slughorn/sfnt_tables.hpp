@@ -1,7 +1,7 @@
 #pragma once
 
 // Reads a font file's bytes and finds one table in its sfnt table directory, so tests can take
-// or patch raw tables (COLR) without FreeType.
+// or patch raw tables (COLR, glyf) without FreeType.
 
 #include <cstdint>
 #include <fstream>
@@ -50,6 +50,32 @@ inline std::vector<uint8_t> tableBytes(const std::vector<uint8_t>& font, const s
 	const auto begin = font.begin() + static_cast<std::ptrdiff_t>(span.offset);
 
 	return {begin, begin + static_cast<std::ptrdiff_t>(span.length)};
+}
+
+// `font` with table `tag` replaced by `bytes`, appended at the end (4-byte aligned); its directory
+// record points there. FreeType does not check table checksums.
+inline std::vector<uint8_t> replaceTable(std::vector<uint8_t> font, const std::string& tag, const std::vector<uint8_t>& bytes) {
+	const auto u16 = [&](std::size_t at) { return static_cast<uint32_t>(font.at(at) << 8 | font.at(at + 1)); };
+	const auto put32 = [&](std::size_t at, std::size_t value) {
+		for(int i = 0; i < 4; i++) font.at(at + std::size_t(i)) = static_cast<uint8_t>(value >> (24 - 8 * i));
+	};
+
+	font.resize((font.size() + 3) / 4 * 4, 0);
+
+	for(uint32_t i = 0, n = u16(4); i < n; i++) {
+		const std::size_t record = 12 + 16 * std::size_t(i);
+
+		if(std::string(font.begin() + static_cast<std::ptrdiff_t>(record), font.begin() + static_cast<std::ptrdiff_t>(record + 4)) != tag)
+			continue;
+
+		put32(record + 8, font.size());
+		put32(record + 12, bytes.size());
+		font.insert(font.end(), bytes.begin(), bytes.end());
+
+		return font;
+	}
+
+	throw std::runtime_error("no " + tag + " table");
 }
 
 } // namespace slughorn::test

@@ -43,6 +43,18 @@
 
 namespace slughorn::freetype {
 
+// Caps on what a font declares, checked before anything is sized by it. A face with more glyphs
+// than MAX_FONT_GLYPHS (num_glyphs; OpenType's glyph ids are 16-bit, other formats FreeType reads
+// may declare more) is refused: every function here that takes an FT_Face (GlyphKeys too) throws
+// std::runtime_error naming the font and the field, e.g.
+//   "slughorn::freetype: font 'X' declares 70000 glyphs (num_glyphs), more than MAX_FONT_GLYPHS (65536)".
+// A glyph outline with more points (n_points) or contours (n_contours) than below is skipped with
+// a LOG_WARN line naming the font, the glyph and the field. DejaVu Sans's largest glyph has 852
+// points and 43 contours; a shape cannot hold 65536 curve texels (Atlas::MAX_SHAPE_CURVE_TEXELS).
+inline constexpr long MAX_FONT_GLYPHS = 65536;
+inline constexpr int MAX_GLYPH_POINTS = 16384;
+inline constexpr int MAX_GLYPH_CONTOURS = 2048;
+
 // The font's metrics as em ratios: ascender/descender/lineGap from the OS/2 typo metrics
 // (hhea when OS/2 has none), capHeight/xHeight from OS/2 version 2+ (else measured from the
 // 'H' and 'x' glyph boxes, which loads those glyphs into face->glyph), underline position and

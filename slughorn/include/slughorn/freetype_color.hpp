@@ -67,6 +67,12 @@ inline constexpr std::size_t MAX_EXTEND_PERIODS = 64;
 inline constexpr int MAX_PAINT_DEPTH = 64;
 inline constexpr std::size_t MAX_PAINTS_PER_GLYPH = 65536;
 
+// Most layers of one color glyph (each one an atlas shape): a glyph with more (a COLRv0 record's
+// numLayers, checked before any layer is read; a COLRv1 graph's PaintGlyph layers, as they are
+// reached) is skipped with a LOG_WARN line naming the font, the glyph and the field. Emoji fonts
+// use tens of layers per glyph, a few hundred at most.
+inline constexpr std::size_t MAX_COLOR_GLYPH_LAYERS = 4096;
+
 // Loads the color glyph for `codepoint` into the atlas and `composite`; true when it was added.
 // Throws std::invalid_argument for a null face.
 bool loadColorGlyph(FT_Face face, uint32_t codepoint, const FT_Color* palette, Atlas& atlas,

@@ -66,8 +66,17 @@ void report(const LoadConfig& config, int level, const std::string& message) {
 	if(config.log) config.log(level, "slughorn::freetype: " + message);
 }
 
+std::string fontName(FT_Face face) {
+	return face->family_name ? std::string("font '") + face->family_name + "'" : std::string("the font");
+}
+
+// A face to read: not null, and within MAX_FONT_GLYPHS (GlyphKeys sizes a table by num_glyphs).
 void requireFace(FT_Face face) {
 	if(!face) throw std::invalid_argument("slughorn::freetype: null FT_Face");
+
+	if(face->num_glyphs < 0 || face->num_glyphs > MAX_FONT_GLYPHS)
+		throw std::runtime_error("slughorn::freetype: " + fontName(face) + " declares " + std::to_string(face->num_glyphs) +
+			" glyphs (num_glyphs), more than MAX_FONT_GLYPHS (" + std::to_string(MAX_FONT_GLYPHS) + ")");
 }
 
 // FT_Open_Face's arguments for a font file.
@@ -222,10 +231,6 @@ struct LoadedGlyph {
 	FT_Pos advance = 0;
 };
 
-std::string fontName(FT_Face face) {
-	return face->family_name ? std::string("font '") + face->family_name + "'" : std::string("the font");
-}
-
 // Reads the outline and metrics of glyph `index` into `glyph` (codepoint untouched); the reason
 // when it fails to load or is not an outline. `label()` names the glyph in the reason (called
 // only for a failure: formatting it for every glyph costs a few percent of the load time).
@@ -238,6 +243,18 @@ std::optional<std::string> outlineFailure(FT_Face face, FT_UInt index, const Lab
 	const FT_GlyphSlot slot = face->glyph;
 
 	if(slot->format != FT_GLYPH_FORMAT_OUTLINE) return label() + " has no outline (bitmap-only glyph); skipped";
+
+	// Checked before the commands are sized by them (see MAX_GLYPH_POINTS).
+	const auto beyondCap = [&](int count, int cap, const char* field, const char* capName) {
+		return fontName(face) + ": " + label() + " has " + std::to_string(count) + " outline " + field + ", more than " + capName +
+			" (" + std::to_string(cap) + "); skipped";
+	};
+
+	if(slot->outline.n_points < 0 || slot->outline.n_points > MAX_GLYPH_POINTS)
+		return beyondCap(slot->outline.n_points, MAX_GLYPH_POINTS, "points (n_points)", "MAX_GLYPH_POINTS");
+
+	if(slot->outline.n_contours < 0 || slot->outline.n_contours > MAX_GLYPH_CONTOURS)
+		return beyondCap(slot->outline.n_contours, MAX_GLYPH_CONTOURS, "contours (n_contours)", "MAX_GLYPH_CONTOURS");
 
 	glyph.commands.clear();
 	glyph.evenOdd = (slot->outline.flags & FT_OUTLINE_EVEN_ODD_FILL) != 0;

@@ -152,6 +152,9 @@ public:
 		bool any = false;
 
 		while(FT_Get_Color_Glyph_Layer(_font.face, glyphIndex, &layerGlyph, &colorIndex, &iterator)) {
+			// The first call reads the record's layer count.
+			if(!any && iterator.num_layers > MAX_COLOR_GLYPH_LAYERS) tooManyLayers(std::to_string(iterator.num_layers), "COLR numLayers");
+
 			any = true;
 			addLayer(layerGlyph, colr::Affine{}, paletteColor(static_cast<uint16_t>(colorIndex), 1.0));
 		}
@@ -163,6 +166,12 @@ public:
 
 private:
 	void warn(const std::string& message) const { report(_config, LOG_WARN, _label + ": " + message); }
+
+	// Refuses the glyph (see MAX_COLOR_GLYPH_LAYERS): `count` layers, as `field` declares them.
+	[[noreturn]] void tooManyLayers(const std::string& count, const char* field) const {
+		throw std::runtime_error(fontName(_font.face) + ": the color glyph has " + count + " layers (" + field + "), more than " +
+			"MAX_COLOR_GLYPH_LAYERS (" + std::to_string(MAX_COLOR_GLYPH_LAYERS) + ")");
+	}
 
 	Color paletteColor(uint16_t index, double alpha) const {
 		Color c = NO_PALETTE_COLOR;
@@ -275,6 +284,8 @@ private:
 
 	void addLayer(FT_UInt glyphIndex, const colr::Affine& placement, Color color, const colr::Paint* gradient = nullptr,
 		const colr::Affine* gradientPlacement = nullptr) {
+		if(_layers.size() >= MAX_COLOR_GLYPH_LAYERS) tooManyLayers("at least " + std::to_string(_layers.size() + 1), "PaintGlyph");
+
 		const std::string label = _label + " layer glyph " + std::to_string(glyphIndex);
 		LoadedGlyph glyph{0, {}, false, GlyphBox(FT_Glyph_Metrics{}), 0};
 
