@@ -14,8 +14,10 @@
 #   ./build.sh ci-sanitize [secs]  clang ASan+UBSan in build-fuzz/: the library's unit tests, then
 #                            each fuzzer for a few seconds (default 10 s) from a fixed seed; what
 #                            CI runs beside `test`
+#   ./build.sh tsan          clang ThreadSanitizer build in build-tsan/, run the GL tests there
+#                            (test_threading.cpp: every osgViewer threading model, two contexts)
 #   ./build.sh deps          only install missing Debian packages
-#   ./build.sh clean         remove build/, build-asan/, build-fuzz/, out/
+#   ./build.sh clean         remove build/, build-asan/, build-fuzz/, build-tsan/, out/
 #
 # Environment: JOBS (default 2) parallel build/test jobs.
 # To add a mode: write a mode_<name> function below (a "-" in the name is "_" there) and list it
@@ -40,6 +42,7 @@ cd "$ROOT"
 BUILD_DIR=build
 ASAN_DIR=build-asan
 FUZZ_DIR=build-fuzz
+TSAN_DIR=build-tsan
 OUT_DIR=out
 JOBS="${JOBS:-2}"
 # Labels run by their own modes, not by `test`.
@@ -49,7 +52,7 @@ log() { printf '==> %s\n' "$*" >&2; }
 die() { printf 'build.sh: error: %s\n' "$*" >&2; exit 1; }
 
 usage() {
-  sed -n '2,19p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+  sed -n '2,21p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
 }
 
 # Run as root directly, otherwise through sudo.
@@ -286,8 +289,11 @@ run_fuzzers() {
 # inputs each, every other harness 10 minutes. A finding ends that harness's run. An input over 1 s
 # (-timeout), a process over 256 MB (-rss_limit_mb) or one allocation over 256 MB (-malloc_limit_mb)
 # is a finding; -report_slow_units=1 keeps an input of a second or more as a slow-unit artifact.
+# libFuzzer's times are wall-clock: on a loaded machine (a run under nice, beside builds) a starved
+# process's 20 ms input can take seconds, so FUZZ_TIMEOUT (default 1) raises -timeout there; the
+# slow-unit artifacts and the corpus's slowest then say which inputs took a second or more.
 FUZZ_ATLAS_READERS=(slughorn_fuzz_read slughorn_fuzz_plugin)
-FUZZ_LIMITS=(-rss_limit_mb=256 -malloc_limit_mb=256 -timeout=1 -report_slow_units=1)
+FUZZ_LIMITS=(-rss_limit_mb=256 -malloc_limit_mb=256 "-timeout=${FUZZ_TIMEOUT:-1}" -report_slow_units=1)
 # ASan holds freed memory in a quarantine of 256 MB by default, which alone fills the process
 # limit above (the plugin's harness peaked at 480 MB with it, 152 MB with 16 MB); 16 MB still
 # catches a use of memory freed by the same or a recent input.
@@ -361,9 +367,22 @@ mode_ci_sanitize() {
   run_fuzzers "$seconds" "${FUZZERS[@]}" "${FUZZERS_OSGSLUG[@]}" -- -seed=1
 }
 
+# osgSlug's GL tests (ctest label gl) under clang's ThreadSanitizer: test_threading.cpp runs two
+# contexts under every osgViewer threading model while the update traversal changes text and
+# layers. Any report fails a test (TSan's exit code); Mesa, OSG and system libraries are not
+# instrumented, so the suppressions (each justified in the file) cover their frames only.
+mode_tsan() {
+  local flags="-fsanitize=thread -fno-omit-frame-pointer"
+  CC=clang-14 CXX=clang++-14 configure "$TSAN_DIR" -DSLUGHORN_BUILD_TOOLS=OFF \
+    "-DCMAKE_CXX_FLAGS=$flags" "-DCMAKE_C_FLAGS=$flags"
+  cmake --build "$TSAN_DIR" -j"$JOBS" --target osgSlug_tests
+  TSAN_OPTIONS="suppressions=$ROOT/tests/sanitizers/tsan.supp second_deadlock_stack=1${TSAN_OPTIONS:+ $TSAN_OPTIONS}" \
+    run_ctest "$TSAN_DIR" -j"$JOBS" -L gl
+}
+
 mode_clean() {
-  log "removing $BUILD_DIR $ASAN_DIR $FUZZ_DIR $OUT_DIR"
-  rm -rf -- "$BUILD_DIR" "$ASAN_DIR" "$FUZZ_DIR" "$OUT_DIR"
+  log "removing $BUILD_DIR $ASAN_DIR $FUZZ_DIR $TSAN_DIR $OUT_DIR"
+  rm -rf -- "$BUILD_DIR" "$ASAN_DIR" "$FUZZ_DIR" "$TSAN_DIR" "$OUT_DIR"
 }
 
 main() {

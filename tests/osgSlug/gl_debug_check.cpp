@@ -155,9 +155,11 @@ bool GLDebugAllowlist::allows(const GLDebugMessage& message) const {
 }
 
 void collectGLDebugMessages(HeadlessRenderer& renderer) {
-	if(!renderer.debugContext()) throw std::runtime_error("collectGLDebugMessages: the renderer's context is not a debug context");
+	collectGLDebugMessages(*renderer.context());
+}
 
-	EGLGraphicsContext& context = *renderer.context();
+void collectGLDebugMessages(EGLGraphicsContext& context) {
+	if(!context.debugContext()) throw std::runtime_error("collectGLDebugMessages: the context is not a debug context");
 
 	if(!context.makeCurrent()) throw std::runtime_error("collectGLDebugMessages: cannot make the context current");
 

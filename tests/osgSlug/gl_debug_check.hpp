@@ -52,6 +52,9 @@ private:
 // glDebugMessageCallback.
 void collectGLDebugMessages(HeadlessRenderer& renderer);
 
+// The same for a realized context of one's own (a viewer's slave camera).
+void collectGLDebugMessages(EGLGraphicsContext& context);
+
 // The messages collected since the last call (all contexts, every thread), in arrival order.
 std::vector<GLDebugMessage> takeGLDebugMessages();
 
