@@ -146,9 +146,14 @@ inline osg::ref_ptr<osg::Image> render(osg::Node* scene, const View& view, doubl
 	return image;
 }
 
+// The RGBA bytes of pixel (row from the top, col) of a GL image (row 0 at the bottom).
+inline const unsigned char* pixel(const osg::Image& image, int rowFromTop, int col) {
+	return image.data(unsigned(col), unsigned(image.t() - 1 - rowFromTop));
+}
+
 // Channel c (0 r, 1 g, 2 b, 3 a) of pixel (row from the top, col) in [0, 1].
 inline float channel(const osg::Image& image, int rowFromTop, int col, int c) {
-	return float(image.data(col, image.t() - 1 - rowFromTop)[c]) / 255.0f;
+	return float(pixel(image, rowFromTop, col)[c]) / 255.0f;
 }
 
 // The alpha channel of a rendered image as a coverage grid (row 0 at the top).
@@ -223,7 +228,7 @@ inline int worstChannelDifference(const osg::Image& image, const slughorn::rende
 	for(uint32_t row = 0; row < expected.height; row++) {
 		for(uint32_t col = 0; col < expected.width; col++) {
 			const slughorn::Color& want = expected.at(row, col);
-			const unsigned char* got = image.data(int(col), image.t() - 1 - int(row));
+			const unsigned char* got = pixel(image, int(row), int(col));
 			const float channels[4] = {want.r, want.g, want.b, want.a};
 
 			for(int c = 0; c < 4; c++) worst = std::max(worst, std::abs(int(std::lround(channels[c] * 255)) - int(got[c])));
@@ -258,7 +263,7 @@ inline Difference compare(const osg::Image& image, const slughorn::render::Grid&
 	for(uint32_t row = 0; row < expected.height; row++) {
 		for(uint32_t col = 0; col < expected.width; col++) {
 			const int want = int(std::lround(expected.at(row, col) * gain * 255.0f));
-			const int got = int(image.data(int(col), image.t() - 1 - int(row))[c]);
+			const int got = int(pixel(image, int(row), int(col))[c]);
 			const int diff = std::abs(want - got);
 
 			d.max = std::max(d.max, diff);

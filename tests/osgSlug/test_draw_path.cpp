@@ -45,7 +45,7 @@ int litPixels(const osg::Image& image) {
 	int lit = 0;
 
 	for(int row = 0; row < image.t(); row++) {
-		for(int col = 0; col < image.s(); col++) lit += image.data(col, row)[3] > 128;
+		for(int col = 0; col < image.s(); col++) lit += image.data(unsigned(col), unsigned(row))[3] > 128;
 	}
 
 	return lit;

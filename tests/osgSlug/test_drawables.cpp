@@ -245,7 +245,7 @@ TEST(LargeDrawables, TwentyThousandGlyphs) {
 		for(int row = 0; row < CELL_H; row++) {
 			for(int col = 0; col < CELL_W; col++) {
 				const int want = int(std::lround(expected.at(uint32_t(row), uint32_t(col)) * 255));
-				const int got = image->data(cellX + col, cellY + CELL_H - 1 - row)[3];
+				const int got = image->data(unsigned(cellX + col), unsigned(cellY + CELL_H - 1 - row))[3];
 
 				worst = std::max(worst, std::abs(want - got));
 				lit += want > 0;

@@ -124,8 +124,8 @@ TEST(EGLPlatform, DevicePlatformDrawsWhatSurfacelessDraws) {
 
 	for(int row = 0; row < view.height; row++) {
 		for(int col = 0; col < view.width; col++) {
-			const int a = surfaceless->data(col, row)[3];
-			const int b = image->data(col, row)[3];
+			const int a = surfaceless->data(unsigned(col), unsigned(row))[3];
+			const int b = image->data(unsigned(col), unsigned(row))[3];
 
 			lit += a > 0;
 			worst = std::max(worst, std::abs(a - b));

@@ -131,7 +131,7 @@ TEST_P(Features, GradientsOfEachTypeMatchTheirDefinition) {
 
 				const osg::Vec4d want = gradientColor(g, p);
 
-				for(int ch = 0; ch < 4; ch++) worst = std::max(worst, std::abs(int(std::lround(want[ch] * 255)) - int(image->data(col, SIZE - 1 - row)[ch])));
+				for(unsigned ch = 0; ch < 4; ch++) worst = std::max(worst, std::abs(int(std::lround(want[ch] * 255)) - int(image->data(unsigned(col), unsigned(SIZE - 1 - row))[ch])));
 
 				checked++;
 			}
@@ -167,7 +167,7 @@ TEST_P(Features, TranslucentLayersCompositePremultiplied) {
 			const osg::Vec4d dst(red.r * red.a * a, 0, 0, red.a * a);
 			const osg::Vec4d want = src + dst * (1.0 - src.w());
 
-			for(int ch = 0; ch < 4; ch++) worst = std::max(worst, std::abs(int(std::lround(want[ch] * 255)) - int(image->data(col, SIZE - 1 - row)[ch])));
+			for(unsigned ch = 0; ch < 4; ch++) worst = std::max(worst, std::abs(int(std::lround(want[ch] * 255)) - int(image->data(unsigned(col), unsigned(SIZE - 1 - row))[ch])));
 		}
 	}
 
@@ -204,8 +204,8 @@ TEST_P(Features, SetLayerColorChangesOnlyThatLayer) {
 
 	for(int row = 0; row < SIZE; row++) {
 		for(int col = 0; col < SIZE; col++) {
-			const unsigned char* b = before->data(col, SIZE - 1 - row);
-			const unsigned char* a = after->data(col, SIZE - 1 - row);
+			const unsigned char* b = before->data(unsigned(col), unsigned(SIZE - 1 - row));
+			const unsigned char* a = after->data(unsigned(col), unsigned(SIZE - 1 - row));
 			const osg::Vec2d p = pixelCenter(row, col);
 			// The disc layer covers [0.6, 1.6]^2 em; only there may red and blue go.
 			const bool inDisc = p.x() > 0.6 - 1.0 / PPEM && p.y() > 0.6 - 1.0 / PPEM;
@@ -247,13 +247,13 @@ TEST_P(Features, LayerMaskHidesExactlyTheMaskedLayers) {
 		const int row = int((FRAME.top - y) * PPEM);
 		const bool shown = i == 2 || i == 35;
 
-		EXPECT_EQ(image->data(col, SIZE - 1 - row)[3], shown ? 255 : 0) << "layer " << i;
+		EXPECT_EQ(image->data(unsigned(col), unsigned(SIZE - 1 - row))[3], shown ? 255 : 0) << "layer " << i;
 	}
 
 	osgSlug::setLayerMask(drawable->getOrCreateStateSet(), {});
 	image = draw(drawable.get());
 
-	EXPECT_EQ(image->data(int((0.1 - FRAME.left) * PPEM), SIZE - 1 - int((FRAME.top + 0.4) * PPEM))[3], 255) << "no mask shows every layer";
+	EXPECT_EQ(image->data(unsigned(int((0.1 - FRAME.left) * PPEM)), unsigned(SIZE - 1 - int((FRAME.top + 0.4) * PPEM)))[3], 255) << "no mask shows every layer";
 }
 
 // The shader takes the constant-cell exit where the CPU renderer does: in the heat mode a pixel
@@ -284,7 +284,7 @@ TEST_P(Features, ConstantCellsEvaluateNoCurvesOnTheGpu) {
 
 	const osg::ref_ptr<osg::Image> image = draw(drawable.get());
 	const auto rgb = [&](int row, int col) {
-		const unsigned char* p = image->data(col, SIZE - 1 - row);
+		const unsigned char* p = image->data(unsigned(col), unsigned(SIZE - 1 - row));
 
 		return osg::Vec3i(p[0], p[1], p[2]);
 	};
@@ -341,7 +341,7 @@ TEST_P(Features, DebugModesDrawTheirDiagnostics) {
 	const int cornerRow = int((FRAME.top - 0.04) * PPEM);
 	const int centerCol = int((0.5 - FRAME.left) * PPEM);
 	const int centerRow = int((FRAME.top - 0.45) * PPEM);
-	const auto pixel = [&](const osg::Image& image, int row, int col) { return image.data(col, SIZE - 1 - row); };
+	const auto pixel = [&](const osg::Image& image, int row, int col) { return image.data(unsigned(col), unsigned(SIZE - 1 - row)); };
 
 	osgSlug::setDebugMode(ss, 6);
 	osg::ref_ptr<osg::Image> image = draw(drawable.get());
@@ -418,7 +418,7 @@ TEST_P(Features, BoundingBoxContainsEveryLitPixel) {
 
 	for(int row = 0; row < SIZE; row++) {
 		for(int col = 0; col < SIZE; col++) {
-			if(image->data(col, SIZE - 1 - row)[3] == 0) continue;
+			if(image->data(unsigned(col), unsigned(SIZE - 1 - row))[3] == 0) continue;
 
 			const osg::Vec2d p = pixelCenter(row, col);
 
@@ -492,9 +492,9 @@ TEST_P(Features, CopiesOwnTheirLayers) {
 	osg::ref_ptr<osg::Image> after = draw(original.get());
 	const int center = SIZE / 2;
 
-	EXPECT_EQ(after->data(center, center)[0], 255) << "the original stays white";
-	EXPECT_EQ(copied->data(center, center)[0], 0) << "the copy turned blue";
-	EXPECT_EQ(copied->data(center, center)[2], 255);
+	EXPECT_EQ(after->data(unsigned(center), unsigned(center))[0], 255) << "the original stays white";
+	EXPECT_EQ(copied->data(unsigned(center), unsigned(center))[0], 0) << "the copy turned blue";
+	EXPECT_EQ(copied->data(unsigned(center), unsigned(center))[2], 255);
 }
 
 // Hidden layers neither draw nor pick.
@@ -528,7 +528,7 @@ TEST_P(Features, HiddenLayersDoNotDrawOrPick) {
 
 	drawable->setLayerVisible(0, true);
 	drawable->dirtyLayers(0);
-	EXPECT_EQ(draw(drawable.get())->data(SIZE / 2, SIZE / 2)[3], 255);
+	EXPECT_EQ(draw(drawable.get())->data(unsigned(SIZE / 2), unsigned(SIZE / 2))[3], 255);
 }
 
 INSTANTIATE_TEST_SUITE_P(Paths, Features, testing::Values(Path::SSBO, Path::GL3), [](const testing::TestParamInfo<Path>& info) { return std::string(pathName(info.param)); });

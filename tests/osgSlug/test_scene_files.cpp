@@ -150,7 +150,7 @@ int worstDifference(const osg::Image& a, const osg::Image& b) {
 
 	for(int row = 0; row < a.t(); row++)
 		for(int col = 0; col < a.s(); col++)
-			for(int c = 0; c < 4; c++) worst = std::max(worst, std::abs(int(a.data(col, row)[c]) - int(b.data(col, row)[c])));
+			for(int c = 0; c < 4; c++) worst = std::max(worst, std::abs(int(a.data(unsigned(col), unsigned(row))[c]) - int(b.data(unsigned(col), unsigned(row))[c])));
 
 	return worst;
 }
@@ -159,7 +159,7 @@ std::size_t inkPixels(const osg::Image& image) {
 	std::size_t count = 0;
 
 	for(int row = 0; row < image.t(); row++)
-		for(int col = 0; col < image.s(); col++) count += image.data(col, row)[3] > 0;
+		for(int col = 0; col < image.s(); col++) count += image.data(unsigned(col), unsigned(row))[3] > 0;
 
 	return count;
 }

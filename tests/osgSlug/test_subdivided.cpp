@@ -172,7 +172,7 @@ TEST(SubdividedDrawable, CylinderKeepsCoverageExact) {
 				want += s.renderSampleBanded(slughorn::cv((flatX - layer.transform.x) / scale), slughorn::cv(p.y() / scale), slughorn::cv(ppem)).fill;
 			}
 
-			const int got = image->data(col, view.height - 1 - row)[3];
+			const int got = image->data(unsigned(col), unsigned(view.height - 1 - row))[3];
 
 			worst = std::max(worst, std::abs(int(std::lround(std::min(want, 1.0f) * 255)) - got));
 			lit += got > 0;

@@ -107,7 +107,16 @@ struct Estimates {
 // On x86-64 GNU/Linux (ifunc) GCC and Clang also compile the candidate loop for AVX2 (8 lanes,
 // native 32-bit multiply and min), chosen at load time where the CPU has it: less than half
 // the instructions of the SSE2 loop. Integer math either way, so the counts are the same.
-#if defined(__x86_64__) && defined(__GNUC__) && defined(__gnu_linux__)
+// Not under ThreadSanitizer: it instruments the ifunc resolver too, which the dynamic loader runs
+// before TSan's runtime is up (a crash while relocating a shared library holding this code).
+#if defined(__SANITIZE_THREAD__)
+#define SLUGHORN_TSAN
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define SLUGHORN_TSAN
+#endif
+#endif
+#if defined(__x86_64__) && defined(__GNUC__) && defined(__gnu_linux__) && !defined(SLUGHORN_TSAN)
 #define SLUGHORN_AVX2_CLONE __attribute__((target_clones("avx2", "default")))
 #else
 #define SLUGHORN_AVX2_CLONE
