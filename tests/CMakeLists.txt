@@ -219,13 +219,19 @@ if(SLUGHORN_BUILD_TESTS AND TARGET osgSlug)
     find_program(OSGCONV_PROGRAM osgconv)
     find_program(XVFB_RUN_PROGRAM xvfb-run)
     add_dependencies(osgSlug_tests osgdb_slug osgdb_serializers_osgslug)
-    # Programs not built with sanitizers load the sanitized plugin only with the ASan runtime
-    # preloaded (and their own leaks are not ours to report).
+    # Programs not built with sanitizers load the sanitized plugin only with the sanitizer's
+    # runtime preloaded (ASan: and their own leaks are not ours to report; TSan: ./build.sh tsan's
+    # flags, with GCC's libtsan, which clang finds too: clang 14's shared libclang_rt.tsan crashes
+    # any program it is preloaded into here, /bin/true included, and libtsan serves its code).
     set(OSGDB_SLUG_PROGRAM_ENV "")
     if(SLUGHORN_SANITIZE)
       execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
         OUTPUT_VARIABLE _asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
       set(OSGDB_SLUG_PROGRAM_ENV "LD_PRELOAD=${_asan_runtime} ASAN_OPTIONS=detect_leaks=0")
+    elseif(CMAKE_CXX_FLAGS MATCHES "-fsanitize=thread")
+      execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libtsan.so
+        OUTPUT_VARIABLE _tsan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+      set(OSGDB_SLUG_PROGRAM_ENV "LD_PRELOAD=${_tsan_runtime}")
     endif()
     target_compile_definitions(osgSlug_tests PRIVATE
       OSGDB_SLUG_PROGRAM_ENV="${OSGDB_SLUG_PROGRAM_ENV}"

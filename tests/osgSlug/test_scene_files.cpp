@@ -274,10 +274,11 @@ TEST(SceneFileVersions, ADamagedAtlasIsRefusedByName) {
 
 	std::ofstream(file) << damaged;
 
-	osgSlug::test::NoticeLog* log = new osgSlug::test::NoticeLog;
+	// Held here: restoring the previous handler drops osg's reference to it.
+	const osg::ref_ptr<osgSlug::test::NoticeLog> log = new osgSlug::test::NoticeLog;
 	osg::ref_ptr<osg::NotifyHandler> previous = osg::getNotifyHandler();
 
-	osg::setNotifyHandler(log);
+	osg::setNotifyHandler(log.get());
 
 	const osg::ref_ptr<osg::Node> read = osgDB::readNodeFile(file);
 
