@@ -352,6 +352,11 @@ TEST(Text, TenThousandUpdatesKeepMemoryFlat) {
 #if defined(__SANITIZE_ADDRESS__)
 	GTEST_SKIP() << "AddressSanitizer keeps freed memory in quarantine: RSS says nothing about leaks there (LeakSanitizer checks them)";
 #endif
+#if defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+	GTEST_SKIP() << "ThreadSanitizer's shadow memory and access history grow with the updates themselves: RSS says nothing about ours";
+#endif
+#endif
 	osgSlug::Font* font = sansFont();
 	osg::ref_ptr<osgSlug::Text> text = new osgSlug::Text(font);
 	osg::ref_ptr<osgSlug::Text> other = new osgSlug::Text(font);
