@@ -150,7 +150,7 @@ int worstDifference(const osg::Image& a, const osg::Image& b) {
 
 	for(int row = 0; row < a.t(); row++)
 		for(int col = 0; col < a.s(); col++)
-			for(int c = 0; c < 4; c++) worst = std::max(worst, std::abs(int(a.data(col, row)[c]) - int(b.data(col, row)[c])));
+			for(int c = 0; c < 4; c++) worst = std::max(worst, std::abs(int(a.data(unsigned(col), unsigned(row))[c]) - int(b.data(unsigned(col), unsigned(row))[c])));
 
 	return worst;
 }
@@ -159,7 +159,7 @@ std::size_t inkPixels(const osg::Image& image) {
 	std::size_t count = 0;
 
 	for(int row = 0; row < image.t(); row++)
-		for(int col = 0; col < image.s(); col++) count += image.data(col, row)[3] > 0;
+		for(int col = 0; col < image.s(); col++) count += image.data(unsigned(col), unsigned(row))[3] > 0;
 
 	return count;
 }
@@ -274,10 +274,11 @@ TEST(SceneFileVersions, ADamagedAtlasIsRefusedByName) {
 
 	std::ofstream(file) << damaged;
 
-	osgSlug::test::NoticeLog* log = new osgSlug::test::NoticeLog;
+	// Held here: restoring the previous handler drops osg's reference to it.
+	const osg::ref_ptr<osgSlug::test::NoticeLog> log = new osgSlug::test::NoticeLog;
 	osg::ref_ptr<osg::NotifyHandler> previous = osg::getNotifyHandler();
 
-	osg::setNotifyHandler(log);
+	osg::setNotifyHandler(log.get());
 
 	const osg::ref_ptr<osg::Node> read = osgDB::readNodeFile(file);
 

@@ -332,7 +332,7 @@ TEST(Text, SetTextRewritesOnlyTheLayersThatChanged) {
 
 	for(uint32_t row = 0; row < frame.height; row++) {
 		for(uint32_t col = 0; col < frame.width; col++)
-			worst = std::max(worst, std::abs(int(std::lround(expected.at(row, col).a * 255)) - int(image->data(int(col), int(frame.height - 1 - row))[3])));
+			worst = std::max(worst, std::abs(int(std::lround(expected.at(row, col).a * 255)) - int(image->data(unsigned(int(col)), unsigned(int(frame.height - 1 - row)))[3])));
 	}
 
 	EXPECT_LE(worst, 3);
@@ -351,6 +351,11 @@ std::size_t residentBytes() {
 TEST(Text, TenThousandUpdatesKeepMemoryFlat) {
 #if defined(__SANITIZE_ADDRESS__)
 	GTEST_SKIP() << "AddressSanitizer keeps freed memory in quarantine: RSS says nothing about leaks there (LeakSanitizer checks them)";
+#endif
+#if defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+	GTEST_SKIP() << "ThreadSanitizer's shadow memory and access history grow with the updates themselves: RSS says nothing about ours";
+#endif
 #endif
 	osgSlug::Font* font = sansFont();
 	osg::ref_ptr<osgSlug::Text> text = new osgSlug::Text(font);
