@@ -30,6 +30,7 @@ set(OSGSLUG_SOURCES
   src/EGLGraphicsContext.cpp
   src/Font.cpp
   src/FontCache.cpp
+  src/FrameReadBack.cpp
   src/GL3LayerStore.cpp
   src/HeadlessRenderer.cpp
   src/Notify.cpp

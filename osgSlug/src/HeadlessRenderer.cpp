@@ -1,49 +1,12 @@
 #include "osgSlug/HeadlessRenderer.hpp"
 
-#include <condition_variable>
-#include <mutex>
 #include <stdexcept>
 
 #include <osgDB/WriteFile>
 
+#include "osgSlug/FrameReadBack.hpp"
+
 namespace osgSlug {
-
-// Reads the color buffer into an image after the camera has drawn, on whichever thread draws,
-// and lets the caller wait for a given frame.
-class FrameReadBack: public osg::Camera::DrawCallback {
-public:
-	void operator()(osg::RenderInfo& info) const override {
-		const osg::Viewport* viewport = info.getCurrentCamera()->getViewport();
-		osg::ref_ptr<osg::Image> image = new osg::Image;
-
-		image->readPixels(int(viewport->x()), int(viewport->y()), int(viewport->width()), int(viewport->height()), GL_RGBA, GL_UNSIGNED_BYTE);
-
-		{
-			std::lock_guard<std::mutex> lock(_mutex);
-
-			_image = image;
-			_reads++;
-		}
-
-		_done.notify_all();
-	}
-
-	// The image of the `reads`-th frame drawn, once it is read back (one read per frame: frame
-	// numbers can't tell, as the draw thread may see the next frame's stamp).
-	osg::ref_ptr<osg::Image> wait(unsigned long reads) const {
-		std::unique_lock<std::mutex> lock(_mutex);
-
-		_done.wait(lock, [&] { return _reads >= reads; });
-
-		return _image;
-	}
-
-private:
-	mutable std::mutex _mutex;
-	mutable std::condition_variable _done;
-	mutable osg::ref_ptr<osg::Image> _image;
-	mutable unsigned long _reads = 0;
-};
 
 namespace {
 

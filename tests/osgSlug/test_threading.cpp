@@ -8,11 +8,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <condition_variable>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
-#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -20,6 +18,7 @@
 #include <osg/Camera>
 #include <osg/Geode>
 #include <osgSlug/EGLGraphicsContext.hpp>
+#include <osgSlug/FrameReadBack.hpp>
 #include <osgSlug/Text.hpp>
 #include <osgViewer/Viewer>
 #include <slughorn/utf8.hpp>
@@ -39,40 +38,6 @@ const slughorn::GridFrame FRAME{-4.13, 36.37, 1, 256, 48};
 // Frames per threading model: each sets a string of new glyphs.
 constexpr std::size_t FRAMES = 24;
 constexpr std::size_t GLYPHS_PER_FRAME = 6;
-
-// Copies each frame a camera draws, on the thread that draws it; wait() hands over the n-th.
-class ReadBack: public osg::Camera::DrawCallback {
-public:
-	void operator()(osg::RenderInfo& info) const override {
-		const osg::Viewport* viewport = info.getCurrentCamera()->getViewport();
-		osg::ref_ptr<osg::Image> image = new osg::Image;
-
-		image->readPixels(int(viewport->x()), int(viewport->y()), int(viewport->width()), int(viewport->height()), GL_RGBA, GL_UNSIGNED_BYTE);
-
-		{
-			std::lock_guard<std::mutex> lock(_mutex);
-
-			_image = image;
-			_reads++;
-		}
-
-		_done.notify_all();
-	}
-
-	osg::ref_ptr<osg::Image> wait(std::size_t reads) const {
-		std::unique_lock<std::mutex> lock(_mutex);
-
-		_done.wait(lock, [&] { return _reads >= reads; });
-
-		return _image;
-	}
-
-private:
-	mutable std::mutex _mutex;
-	mutable std::condition_variable _done;
-	mutable osg::ref_ptr<osg::Image> _image;
-	mutable std::size_t _reads = 0;
-};
 
 // What the update traversal changes, frame by frame: the string, one layer's color and another's
 // visibility.
@@ -190,7 +155,7 @@ TEST_P(Threading, TwoContextsDrawWhatTheUpdatesLeft) {
 	Scene scene;
 	osg::ref_ptr<SceneUpdate> update = new SceneUpdate(scene.text.get(), scene.layers.get(), strings);
 	const View view = View::ortho(FRAME);
-	std::vector<osg::ref_ptr<ReadBack>> readBacks;
+	std::vector<osg::ref_ptr<osgSlug::FrameReadBack>> readBacks;
 
 	ASSERT_EQ(strings.size(), FRAMES);
 
@@ -213,7 +178,7 @@ TEST_P(Threading, TwoContextsDrawWhatTheUpdatesLeft) {
 		camera->setReadBuffer(GL_BACK);
 		camera->setClearColor(osg::Vec4(0, 0, 0, 0));
 		camera->setComputeNearFarMode(osg::CullSettings::DO_NOT_COMPUTE_NEAR_FAR);
-		readBacks.push_back(new ReadBack);
+		readBacks.push_back(new osgSlug::FrameReadBack);
 		camera->setFinalDrawCallback(readBacks.back().get());
 		viewer->addSlave(camera.get(), osg::Matrixd(), osg::Matrixd());
 	}
@@ -229,7 +194,7 @@ TEST_P(Threading, TwoContextsDrawWhatTheUpdatesLeft) {
 
 	std::vector<osg::ref_ptr<osg::Image>> images;
 
-	for(const osg::ref_ptr<ReadBack>& readBack : readBacks) images.push_back(readBack->wait(FRAMES + 1));
+	for(const osg::ref_ptr<osgSlug::FrameReadBack>& readBack : readBacks) images.push_back(readBack->wait(FRAMES + 1));
 
 	EXPECT_EQ(update->frames(), FRAMES);
 	EXPECT_EQ(scene.text->getText(), strings.back());
