@@ -1,5 +1,8 @@
 #include "osgSlug/FrameReadBack.hpp"
 
+#include <osg/RenderInfo>
+#include <osg/Viewport>
+
 namespace osgSlug {
 
 void FrameReadBack::operator()(osg::RenderInfo& info) const {
