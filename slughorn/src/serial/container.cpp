@@ -17,8 +17,6 @@ constexpr uint32_t CHUNK_BIN = 0x004E4942;  // "BIN\0"
 constexpr std::size_t HEADER_BYTES = 12;
 constexpr std::size_t CHUNK_HEADER_BYTES = 8;
 constexpr std::size_t ALIGNMENT = 4;
-// More bufferViews than any layout uses: a bound on the work a lying file can ask for.
-constexpr std::size_t MAX_VIEWS = 64;
 
 uint32_t readU32(std::span<const uint8_t> bytes, std::size_t at) {
 	return uint32_t(bytes[at]) | uint32_t(bytes[at + 1]) << 8 | uint32_t(bytes[at + 2]) << 16 | uint32_t(bytes[at + 3]) << 24;

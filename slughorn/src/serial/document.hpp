@@ -3,6 +3,7 @@
 // The parts of an atlas file shared by its two forms (.slug JSON, .slugb container) and by the
 // readers of the two layouts (this library's, slughorn 1.x's). slughorn/FORMAT.md describes them.
 
+#include <cstddef>
 #include <cstdint>
 #include <iosfwd>
 #include <span>
@@ -13,6 +14,9 @@
 #include "slughorn/atlas.hpp"
 
 namespace slughorn::serial::detail {
+
+// More bufferViews than any layout uses: a bound on the work a lying file can ask for (both forms).
+inline constexpr std::size_t MAX_VIEWS = 64;
 
 // A parsed file: the JSON and the bytes of each bufferView (checked against its byteLength).
 struct Document {

@@ -13,9 +13,6 @@ namespace slughorn::serial::detail {
 
 namespace {
 
-// More bufferViews than any layout uses: a bound on the work a lying file can ask for.
-constexpr std::size_t MAX_VIEWS = 64;
-
 bool isBase64Character(char c) {
 	return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '+' || c == '/' || c == '=';
 }
