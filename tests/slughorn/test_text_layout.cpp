@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <fribidi.h>
@@ -153,6 +154,32 @@ TEST(TextLayout, MandatoryBreaksAndNewlinesStartLines) {
 	for(const Line& line : out.lines) lines.push_back(text.substr(line.begin, line.end - line.begin));
 
 	EXPECT_EQ(lines, (std::vector<std::string>{"one", "two", "three", ""}));
+}
+
+// U+FFFF is libunibreak's end-of-string marker: a text holding one (CI's text layout fuzzer found
+// "\0\0 U+FFFF o(") stopped its walk early, an assertion inside it. It breaks like U+FFFE now.
+TEST(TextLayout, TheNoncharacterUFFFFBreaksLikeAnyUnassignedCodepoint) {
+	const CodepointShaper shaper(1.0);
+	LayoutOptions options;
+
+	options.maximumWidth = 3;
+
+	// Both noncharacters are 3 bytes in UTF-8: the lines must cut the two texts at the same offsets.
+	const auto lines = [&](const std::string& noncharacter) {
+		const std::string text = "ab" + noncharacter + " cd " + noncharacter + "o(";
+		std::vector<std::pair<std::size_t, std::size_t>> cuts;
+
+		for(const Line& line : layout(text, shaper, options).lines) cuts.emplace_back(line.begin, line.end);
+
+		return cuts;
+	};
+	const auto ffff = lines("\xEF\xBF\xBF");
+
+	EXPECT_EQ(ffff, lines("\xEF\xBF\xBE"));
+	EXPECT_EQ(ffff.size(), 3u);
+
+	// The fuzzer's input itself, with its NULs.
+	EXPECT_EQ(layout(std::string("\0\0\xEF\xBF\xBFo(", 7), shaper).lines.size(), 1u);
 }
 
 TEST(TextLayout, AlignmentShiftsEachLine) {

@@ -1,5 +1,6 @@
 #include "line_breaks.hpp"
 
+#include <algorithm>
 #include <mutex>
 
 #include <linebreak.h>
@@ -17,7 +18,13 @@ std::vector<BreakAfter> lineBreaks(const std::vector<uint32_t>& codepoints) {
 
 	if(codepoints.empty()) return breaks;
 
-	set_linebreaks_utf32(codepoints.data(), codepoints.size(), nullptr, raw.data());
+	// libunibreak reads 0xFFFF as its end of string (EOS), so a U+FFFF in the text stopped its walk
+	// short of the length it was given (an assertion). U+FFFE, the other noncharacter of the plane,
+	// has the same line-breaking class (XX, unassigned): breaks come out as they would for U+FFFF.
+	std::vector<uint32_t> text(codepoints);
+
+	std::replace(text.begin(), text.end(), uint32_t(0xFFFF), uint32_t(0xFFFE));
+	set_linebreaks_utf32(text.data(), text.size(), nullptr, raw.data());
 
 	for(std::size_t i = 0; i < raw.size(); i++) {
 		if(raw[i] == LINEBREAK_MUSTBREAK) breaks[i] = BreakAfter::Must;
