@@ -198,7 +198,7 @@ TEST_P(Features, SpreadsAndFocalRadialsMatchTheCpu) {
 				if(edge) continue;
 
 				const slughorn::Color want = slughorn::render::sampleGradient(*atlas, id, p.x(), p.y());
-				const unsigned char* got = image->data(col, SIZE - 1 - row);
+				const unsigned char* got = image->data(unsigned(col), unsigned(SIZE - 1 - row));
 
 				const slug_t channels[] = {want.r, want.g, want.b, want.a};
 
