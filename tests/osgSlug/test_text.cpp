@@ -348,8 +348,17 @@ std::size_t residentBytes() {
 	return resident * std::size_t(sysconf(_SC_PAGESIZE));
 }
 
-TEST(Text, TenThousandUpdatesKeepMemoryFlat) {
+// GCC says __SANITIZE_ADDRESS__, clang 14 only __has_feature(address_sanitizer).
 #if defined(__SANITIZE_ADDRESS__)
+#define TEXT_TEST_ASAN
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define TEXT_TEST_ASAN
+#endif
+#endif
+
+TEST(Text, TenThousandUpdatesKeepMemoryFlat) {
+#ifdef TEXT_TEST_ASAN
 	GTEST_SKIP() << "AddressSanitizer keeps freed memory in quarantine: RSS says nothing about leaks there (LeakSanitizer checks them)";
 #endif
 #if defined(__has_feature)
