@@ -26,7 +26,7 @@ Features featuresOf(const slughorn::CompositeShape& composite, const slughorn::A
 			const slughorn::GradientInfo& gradient = atlas.gradients()[layer.gradientId - 1];
 
 			f.spread = f.spread || gradient.spread != slughorn::GradientInfo::Spread::Pad;
-			f.focal = f.focal || gradient.focalX != 0 || gradient.focalY != 0;
+			f.focal = f.focal || gradient.offCenter();
 		}
 
 		f.overlaps = f.overlaps || shape->windingOverlaps;

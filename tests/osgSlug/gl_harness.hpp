@@ -3,6 +3,7 @@
 // Shared by the GL tests: one headless renderer per image size, scenes aimed through an
 // explicit model-view-projection, and the CPU renderer's coverage for the same pixels.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -218,6 +219,21 @@ inline slughorn::render::Grid cpuCoverage(const slughorn::render::Sampler& sampl
 	}
 
 	return grid;
+}
+
+// Pixels whose alpha is above `threshold` (in 1/255 steps).
+inline int litPixels(const osg::Image& image, int threshold) {
+	int lit = 0;
+
+	for(int row = 0; row < image.t(); row++)
+		for(int col = 0; col < image.s(); col++) lit += pixel(image, row, col)[3] > threshold;
+
+	return lit;
+}
+
+// Whether two images hold the same bytes.
+inline bool samePixels(const osg::Image& a, const osg::Image& b) {
+	return a.getTotalSizeInBytes() == b.getTotalSizeInBytes() && std::equal(a.data(), a.data() + a.getTotalSizeInBytes(), b.data());
 }
 
 // The largest difference, in 1/255 steps over all four channels, between an RGBA image and the

@@ -41,20 +41,6 @@ int worstAgainstCpu(const osg::Image& image, const osgSlug::Text& text, const sl
 	return worstChannelDifference(image, slughorn::render::renderComposite(*text.getAtlas(), text.getComposite(), frame));
 }
 
-int litPixels(const osg::Image& image) {
-	int lit = 0;
-
-	for(int row = 0; row < image.t(); row++) {
-		for(int col = 0; col < image.s(); col++) lit += image.data(unsigned(col), unsigned(row))[3] > 128;
-	}
-
-	return lit;
-}
-
-bool samePixels(const osg::Image& a, const osg::Image& b) {
-	return a.getTotalSizeInBytes() == b.getTotalSizeInBytes() && std::equal(a.data(), a.data() + a.getTotalSizeInBytes(), b.data());
-}
-
 TEST(DrawPath, PresetsAndDefaults) {
 	osg::ref_ptr<osgSlug::Text> text = new osgSlug::Text;
 	osg::ref_ptr<osgSlug::ShapeDrawable> plain = new osgSlug::ShapeDrawable;
@@ -74,7 +60,7 @@ TEST(DrawPath, TextDrawsTheSamePixelsThroughBothPaths) {
 	osg::ref_ptr<osg::Image> viaSSBO = render(geodeOf(ssbo.get()).get(), View::ortho(TEXT_FRAME));
 	osg::ref_ptr<osg::Image> viaGL3 = render(geodeOf(gl3.get()).get(), View::ortho(TEXT_FRAME));
 
-	EXPECT_GT(litPixels(*viaSSBO), 400);
+	EXPECT_GT(litPixels(*viaSSBO, 128), 400);
 	EXPECT_TRUE(samePixels(*viaSSBO, *viaGL3));
 	EXPECT_LE(worstAgainstCpu(*viaGL3, *gl3, TEXT_FRAME), 3);
 
@@ -145,7 +131,7 @@ TEST(DrawPath, UncompiledDrawablesDrawNothing) {
 	osg::ref_ptr<osgSlug::ShapeDrawable> empty = new osgSlug::ShapeDrawable;
 	osg::ref_ptr<osg::Image> image = render(geodeOf(empty.get()).get(), View::ortho(TEXT_FRAME));
 
-	EXPECT_EQ(litPixels(*image), 0);
+	EXPECT_EQ(litPixels(*image, 128), 0);
 	EXPECT_TRUE(empty->getLayerBuffer().empty());
 }
 
@@ -201,9 +187,9 @@ TEST(DrawPathFallback, SSBODrawablesDrawThroughGL3WithoutStorageBuffers) {
 	osg::setNotifyHandler(previous.get());
 	osg::setNotifyLevel(level);
 
-	EXPECT_GT(litPixels(*image), 400);
+	EXPECT_GT(litPixels(*image, 128), 400);
 	EXPECT_LE(worstAgainstCpu(*image, *text, TEXT_FRAME), 3);
-	EXPECT_GT(litPixels(*glyphImage), 300);
+	EXPECT_GT(litPixels(*glyphImage, 128), 300);
 
 	const std::string notices = log->text();
 

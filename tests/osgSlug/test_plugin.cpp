@@ -760,7 +760,7 @@ TEST(PluginOptions, BackgroundClearsTheViewBehindTheScene) {
 			for(unsigned c = 0; c < 4; c++) {
 				const float want = background[c] * (1.0f - a) + yellow[c] * a;
 
-				worst = std::max(worst, int(std::abs(std::lround(want * 255.0f) - long(image->data(unsigned(int(col)), unsigned(image->t() - 1 - int(row)))[c]))));
+				worst = std::max(worst, int(std::abs(std::lround(want * 255.0f) - long(image->data(col, unsigned(image->t() - 1 - int(row)))[c]))));
 			}
 		}
 	}
@@ -1340,7 +1340,7 @@ TEST(PluginImage, ReadImageIsTheCpuRenderersPicture) {
 
 	for(uint32_t row = 0; row < frame.height; row++) {
 		for(uint32_t col = 0; col < frame.width; col++) {
-			const unsigned char* p = image->data(unsigned(int(col)), unsigned(int(frame.height - 1 - row)));
+			const unsigned char* p = image->data(col, frame.height - 1 - row);
 			const float alpha = expected.at(row, col).a;
 
 			worst = std::max(worst, std::abs(int(p[3]) - int(std::lround(alpha * 255.0f))));
@@ -1368,10 +1368,10 @@ TEST(PluginImage, ReadImageIsTheCpuRenderersPicture) {
 
 	for(uint32_t row = 0; row < frame.height; row++) {
 		for(uint32_t col = 0; col < frame.width; col++) {
-			const int alpha = exactImage->data(unsigned(int(col)), unsigned(int(frame.height - 1 - row)))[3];
+			const int alpha = exactImage->data(col, frame.height - 1 - row)[3];
 
 			exactWorst = std::max(exactWorst, std::abs(alpha - int(std::lround(exact.at(row, col).a * 255.0f))));
-			changed += alpha != image->data(unsigned(int(col)), unsigned(int(frame.height - 1 - row)))[3];
+			changed += alpha != image->data(col, frame.height - 1 - row)[3];
 		}
 	}
 
@@ -1387,7 +1387,7 @@ TEST(PluginImage, ReadImageIsTheCpuRenderersPicture) {
 
 	for(uint32_t row = 0; row < frame.height; row += 7) {
 		for(uint32_t col = 0; col < frame.width; col += 5) {
-			const unsigned char* p = over->data(unsigned(int(col)), unsigned(int(frame.height - 1 - row)));
+			const unsigned char* p = over->data(col, frame.height - 1 - row);
 
 			EXPECT_EQ(int(p[3]), 255);
 			EXPECT_LE(std::abs(int(p[0]) - int(std::lround(expected.at(row, col).a * 255.0f))), 1);

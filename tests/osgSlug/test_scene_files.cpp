@@ -145,25 +145,6 @@ std::vector<T*> drawablesOf(osg::Node* root) {
 	return found;
 }
 
-int worstDifference(const osg::Image& a, const osg::Image& b) {
-	int worst = 0;
-
-	for(int row = 0; row < a.t(); row++)
-		for(int col = 0; col < a.s(); col++)
-			for(int c = 0; c < 4; c++) worst = std::max(worst, std::abs(int(a.data(unsigned(col), unsigned(row))[c]) - int(b.data(unsigned(col), unsigned(row))[c])));
-
-	return worst;
-}
-
-std::size_t inkPixels(const osg::Image& image) {
-	std::size_t count = 0;
-
-	for(int row = 0; row < image.t(); row++)
-		for(int col = 0; col < image.s(); col++) count += image.data(unsigned(col), unsigned(row))[3] > 0;
-
-	return count;
-}
-
 class SceneFile: public testing::TestWithParam<const char*> {};
 
 TEST_P(SceneFile, ReadsBackAsTheSamePixelsAndLayerState) {
@@ -206,8 +187,8 @@ TEST_P(SceneFile, ReadsBackAsTheSamePixelsAndLayerState) {
 
 	const osg::ref_ptr<osg::Image> after = osgSlug::test::render(read.get(), sceneView());
 
-	EXPECT_GT(inkPixels(*before), std::size_t(2000)) << "the scene draws";
-	EXPECT_EQ(worstDifference(*before, *after), 0) << "the read scene draws the same pixels";
+	EXPECT_GT(osgSlug::test::litPixels(*before, 0), 2000) << "the scene draws";
+	EXPECT_TRUE(osgSlug::test::samePixels(*before, *after)) << "the read scene draws the same pixels";
 }
 
 INSTANTIATE_TEST_SUITE_P(Formats, SceneFile, testing::Values("osgt", "osgb"), [](const testing::TestParamInfo<const char*>& info) { return std::string(info.param); });
@@ -251,8 +232,8 @@ TEST(SceneFileVersions, ASavedSceneStillLoads) {
 	const osg::ref_ptr<osg::Image> saved = osgSlug::test::render(read.get(), view);
 	const osg::ref_ptr<osg::Image> now = osgSlug::test::render(osgSlug::test::geodeOf(osgSlug::test::makeDrawable(osgSlug::test::Path::SSBO, atlas.get(), composite).get()).get(), view);
 
-	EXPECT_GT(inkPixels(*now), std::size_t(500));
-	EXPECT_EQ(worstDifference(*saved, *now), 0);
+	EXPECT_GT(osgSlug::test::litPixels(*now, 0), 500);
+	EXPECT_TRUE(osgSlug::test::samePixels(*saved, *now));
 }
 
 // A scene whose atlas was damaged is not read, and osgDB says why in the atlas reader's words.

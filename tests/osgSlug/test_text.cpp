@@ -332,7 +332,7 @@ TEST(Text, SetTextRewritesOnlyTheLayersThatChanged) {
 
 	for(uint32_t row = 0; row < frame.height; row++) {
 		for(uint32_t col = 0; col < frame.width; col++)
-			worst = std::max(worst, std::abs(int(std::lround(expected.at(row, col).a * 255)) - int(image->data(unsigned(int(col)), unsigned(int(frame.height - 1 - row)))[3])));
+			worst = std::max(worst, std::abs(int(std::lround(expected.at(row, col).a * 255)) - int(image->data(col, frame.height - 1 - row)[3])));
 	}
 
 	EXPECT_LE(worst, 3);

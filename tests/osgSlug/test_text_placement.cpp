@@ -76,7 +76,7 @@ int worstIn(const osg::Image& image, const slughorn::render::ColorGrid& expected
 	for(uint32_t row = 0; row < expected.height; row++) {
 		for(uint32_t col = 0; col < expected.width; col++) {
 			const slughorn::Color& want = expected.at(row, col);
-			const unsigned char* got = image.data(unsigned(int(colOffset + col)), unsigned(image.t() - 1 - int(row)));
+			const unsigned char* got = image.data(colOffset + col, unsigned(image.t() - 1 - int(row)));
 			const float channels[4] = {want.r, want.g, want.b, want.a};
 
 			for(int c = 0; c < 4; c++) worst = std::max(worst, std::abs(int(std::lround(channels[c] * 255)) - int(got[c])));

@@ -7,10 +7,8 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cstddef>
 #include <cstdint>
-#include <cstdlib>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -128,26 +126,6 @@ osg::ref_ptr<osgSlug::EGLGraphicsContext> debugContext() {
 	return context;
 }
 
-int worstDifference(const osg::Image& a, const osg::Image& b) {
-	int worst = 0;
-	const unsigned char* p = a.data();
-	const unsigned char* q = b.data();
-
-	for(unsigned i = 0; i < a.getTotalSizeInBytes(); i++) worst = std::max(worst, std::abs(int(p[i]) - int(q[i])));
-
-	return worst;
-}
-
-// Pixels with any alpha: the scene is not blank.
-int litPixels(const osg::Image& image) {
-	int lit = 0;
-
-	for(int row = 0; row < image.t(); row++)
-		for(int col = 0; col < image.s(); col++) lit += pixel(image, row, col)[3] > 0;
-
-	return lit;
-}
-
 class Threading: public ::testing::TestWithParam<osgViewer::ViewerBase::ThreadingModel> {};
 
 TEST_P(Threading, TwoContextsDrawWhatTheUpdatesLeft) {
@@ -207,9 +185,9 @@ TEST_P(Threading, TwoContextsDrawWhatTheUpdatesLeft) {
 
 	osg::ref_ptr<osg::Image> expected = reference.render(1);
 
-	EXPECT_GT(litPixels(*expected), 500);
+	EXPECT_GT(litPixels(*expected, 0), 500);
 
-	for(std::size_t c = 0; c < images.size(); c++) EXPECT_EQ(worstDifference(*images[c], *expected), 0) << "context " << c;
+	for(std::size_t c = 0; c < images.size(); c++) EXPECT_TRUE(samePixels(*images[c], *expected)) << "context " << c;
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryModel, Threading,

@@ -4,6 +4,8 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <ft2build.h>
 #include FT_FREETYPE_H
@@ -18,6 +20,12 @@ public:
 	explicit Face(const std::string& path) {
 		EXPECT_EQ(FT_Init_FreeType(&_library), 0);
 		EXPECT_EQ(FT_New_Face(_library, path.c_str(), 0, &_face), 0) << path;
+	}
+
+	// A face over font bytes held in memory (kept for the face's life, as FreeType needs).
+	explicit Face(std::vector<uint8_t> bytes): _bytes(std::move(bytes)) {
+		EXPECT_EQ(FT_Init_FreeType(&_library), 0);
+		EXPECT_EQ(FT_New_Memory_Face(_library, _bytes.data(), static_cast<FT_Long>(_bytes.size()), 0, &_face), 0);
 	}
 
 	~Face() {
@@ -49,6 +57,7 @@ public:
 	}
 
 private:
+	std::vector<uint8_t> _bytes;
 	FT_Library _library = nullptr;
 	FT_Face _face = nullptr;
 };

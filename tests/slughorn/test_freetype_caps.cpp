@@ -18,6 +18,7 @@
 
 #include "expect_error.hpp"
 #include "sfnt_tables.hpp"
+#include "test_face.hpp"
 
 namespace ft = slughorn::freetype;
 using slughorn::Atlas;
@@ -116,30 +117,6 @@ std::vector<uint8_t> withLayers(uint32_t layers) {
 	return slughorn::test::replaceTable(slughorn::test::readFile(COLRV0_FONT), "COLR", colr);
 }
 
-// A face over font bytes held in memory.
-class MemoryFace {
-public:
-	explicit MemoryFace(std::vector<uint8_t> bytes): _bytes(std::move(bytes)) {
-		EXPECT_EQ(FT_Init_FreeType(&_library), 0);
-		EXPECT_EQ(FT_New_Memory_Face(_library, _bytes.data(), static_cast<FT_Long>(_bytes.size()), 0, &_face), 0);
-	}
-
-	~MemoryFace() {
-		FT_Done_Face(_face);
-		FT_Done_FreeType(_library);
-	}
-
-	MemoryFace(const MemoryFace&) = delete;
-	MemoryFace& operator=(const MemoryFace&) = delete;
-
-	FT_Face get() const { return _face; }
-
-private:
-	std::vector<uint8_t> _bytes;
-	FT_Library _library = nullptr;
-	FT_Face _face = nullptr;
-};
-
 // The LOG_WARN lines of a load.
 struct Warnings {
 	std::vector<std::string> lines;
@@ -163,7 +140,7 @@ struct Warnings {
 };
 
 void expectSkippedOutline(uint32_t contours, uint32_t points, const std::string& field) {
-	const MemoryFace face(withLastGlyph(simpleGlyph(contours, points)));
+	const slughorn::test::Face face(withLastGlyph(simpleGlyph(contours, points)));
 
 	ASSERT_NE(face.get(), nullptr);
 
@@ -196,7 +173,7 @@ TEST(FreetypeCaps, GlyphWithMoreContoursThanTheCapIsSkippedByName) {
 }
 
 TEST(FreetypeCaps, GlyphAtTheCapsLoads) {
-	const MemoryFace face(withLastGlyph(simpleGlyph(ft::MAX_GLYPH_CONTOURS, ft::MAX_GLYPH_POINTS)));
+	const slughorn::test::Face face(withLastGlyph(simpleGlyph(ft::MAX_GLYPH_CONTOURS, ft::MAX_GLYPH_POINTS)));
 	Atlas atlas;
 	Warnings warnings;
 
@@ -210,7 +187,7 @@ TEST(FreetypeCaps, ColorGlyphWithMoreLayersThanTheCapIsSkippedByName) {
 	static_assert(ft::MAX_COLOR_GLYPH_LAYERS == 4096);
 
 	for(const uint32_t layers : {uint32_t(ft::MAX_COLOR_GLYPH_LAYERS + 1), uint32_t(60000)}) {
-		const MemoryFace face(withLayers(layers));
+		const slughorn::test::Face face(withLayers(layers));
 		Atlas atlas;
 		Warnings warnings;
 
@@ -221,7 +198,7 @@ TEST(FreetypeCaps, ColorGlyphWithMoreLayersThanTheCapIsSkippedByName) {
 	}
 
 	// At the cap, every layer is read.
-	const MemoryFace face(withLayers(ft::MAX_COLOR_GLYPH_LAYERS));
+	const slughorn::test::Face face(withLayers(ft::MAX_COLOR_GLYPH_LAYERS));
 	Atlas atlas;
 	std::vector<ft::IndexedGlyph> uncolored;
 
@@ -233,7 +210,7 @@ TEST(FreetypeCaps, ColorGlyphWithMoreLayersThanTheCapIsSkippedByName) {
 // No sfnt font can declare more than 65535 glyphs (maxp's count is 16-bit), so the face's
 // count is patched where FreeType keeps it, as another format's loader would set it.
 TEST(FreetypeCaps, FaceWithMoreGlyphsThanTheCapIsRefusedByName) {
-	const MemoryFace face(slughorn::test::readFile(COLRV0_FONT));
+	const slughorn::test::Face face(slughorn::test::readFile(COLRV0_FONT));
 	const FT_Long declared = face.get()->num_glyphs;
 	const std::string message = "slughorn::freetype: " + FONT_NAME + " declares 65537 glyphs (num_glyphs), more than MAX_FONT_GLYPHS (65536)";
 	Atlas atlas;

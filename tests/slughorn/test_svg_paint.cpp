@@ -37,6 +37,12 @@ double parameterAt(const slughorn::test::ImportedSvg& svg, double x, double y) {
 
 const std::string STOPS = "<stop offset=\"0\" stop-color=\"red\"/><stop offset=\"1\" stop-color=\"blue\"/>";
 
+// The 100 x 100 test box filled by a userSpaceOnUse radial gradient of STOPS with `geometry`.
+slughorn::test::ImportedSvg userRadial(const std::string& geometry) {
+	return importBody("<radialGradient id=\"g\" gradientUnits=\"userSpaceOnUse\" " + geometry + ">" + STOPS +
+		"</radialGradient><rect width=\"100\" height=\"100\" fill=\"url(#g)\"/>");
+}
+
 // The em^2 area the strokes of `element` cover (its only layer), in user units^2.
 double strokeArea(const std::string& element) {
 	const auto svg = importBody(element);
@@ -117,8 +123,7 @@ TEST(SvgPaint, GradientStopsClampAndInheritStyle) {
 
 TEST(SvgPaint, RadialGradientsFollowTheirDefinition) {
 	// t = (distance - fr) / (r - fr) from the center.
-	const auto svg = importBody("<radialGradient id=\"g\" gradientUnits=\"userSpaceOnUse\" cx=\"50\" cy=\"50\" r=\"40\" fr=\"10\">" +
-		STOPS + "</radialGradient><rect width=\"100\" height=\"100\" fill=\"url(#g)\"/>");
+	const auto svg = userRadial("cx=\"50\" cy=\"50\" r=\"40\" fr=\"10\"");
 
 	EXPECT_TRUE(svg.result.warnings.empty());
 	EXPECT_NEAR(parameterAt(svg, 60, 50), 0.0, 1e-5);
@@ -130,14 +135,12 @@ TEST(SvgPaint, RadialGradientsFollowTheirDefinition) {
 
 	EXPECT_NEAR(parameterAt(box, 90, 50), 1.0, 1e-5);
 	EXPECT_NEAR(parameterAt(box, 50, 60), 0.5, 1e-5);
-
 }
 
 TEST(SvgPaint, FocalRadialsAreTwoCircleGradients) {
 	// Focus (30, 50), end circle (50, 50, 40): along y = 50 the circle of parameter t has center
 	// 30 + 20 t and radius 40 t, so t = (x - 30) / 60 right of the focus and (30 - x) / 20 left of it.
-	const auto svg = importBody("<radialGradient id=\"g\" gradientUnits=\"userSpaceOnUse\" cx=\"50\" cy=\"50\" r=\"40\" fx=\"30\">" +
-		STOPS + "</radialGradient><rect width=\"100\" height=\"100\" fill=\"url(#g)\"/>");
+	const auto svg = userRadial("cx=\"50\" cy=\"50\" r=\"40\" fx=\"30\"");
 
 	EXPECT_TRUE(svg.result.warnings.empty());
 	EXPECT_NEAR(parameterAt(svg, 30, 50), 0.0, 1e-5);
@@ -147,16 +150,14 @@ TEST(SvgPaint, FocalRadialsAreTwoCircleGradients) {
 	EXPECT_NEAR(parameterAt(svg, 10, 50), 1.0, 1e-5);
 
 	// A focal radius: the start circle (30, 50, 10) is t = 0 (its right edge at 40).
-	const auto fr = importBody("<radialGradient id=\"g\" gradientUnits=\"userSpaceOnUse\" cx=\"50\" cy=\"50\" r=\"40\" fx=\"30\" fr=\"10\">" +
-		STOPS + "</radialGradient><rect width=\"100\" height=\"100\" fill=\"url(#g)\"/>");
+	const auto fr = userRadial("cx=\"50\" cy=\"50\" r=\"40\" fx=\"30\" fr=\"10\"");
 
 	EXPECT_NEAR(parameterAt(fr, 40, 50), 0.0, 1e-5);
 	EXPECT_NEAR(parameterAt(fr, 90, 50), 1.0, 1e-5);
 
 	// A focus outside the end circle makes a cone (SVG 2, as librsvg draws it): behind the focus
 	// and outside the cone no circle passes, nothing is painted.
-	const auto cone = importBody("<radialGradient id=\"g\" gradientUnits=\"userSpaceOnUse\" cx=\"50\" cy=\"50\" r=\"30\" fx=\"95\">" +
-		STOPS + "</radialGradient><rect width=\"100\" height=\"100\" fill=\"url(#g)\"/>");
+	const auto cone = userRadial("cx=\"50\" cy=\"50\" r=\"30\" fx=\"95\"");
 
 	// On y = 50 the circles have center 95 - 45 t and radius 30 t: x = 85 lies on those of t = 2/15
 	// and 2/3, the end circle's center on t = 0.6 and 3; the larger wins.

@@ -48,6 +48,9 @@ struct GradientInfo {
 	slug_t focalY = 0;
 	Spread spread = Spread::Pad;
 
+	// Whether the start circle's center is off the end circle's (a two-circle radial).
+	bool offCenter() const noexcept { return focalX != 0 || focalY != 0; }
+
 	friend bool operator==(const GradientInfo&, const GradientInfo&) = default;
 };
 

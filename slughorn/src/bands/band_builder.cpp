@@ -124,15 +124,14 @@ struct MarginEdges {
 // band ranges are sorted).
 std::pair<uint32_t, uint32_t> overlappedBands(const MarginEdges& edges, double lo, double hi) {
 	const uint32_t n = edges.count;
-	const auto clampedIndex = [n](double estimate) { return clampedBandIndex(estimate, n); };
 	// first: the lowest band whose upper edge (plus margin) reaches lo.
-	uint32_t first = clampedIndex((lo - edges.origin) * edges.perUnit);
+	uint32_t first = clampedBandIndex((lo - edges.origin) * edges.perUnit, n);
 
 	while(first > 0 && !(edges.upper[first - 1] < lo)) first--;
 	while(first < n && edges.upper[first] < lo) first++;
 
 	// end: one past the highest band whose lower edge (minus margin) is at or below hi.
-	uint32_t end = clampedIndex((hi - edges.origin) * edges.perUnit + 1);
+	uint32_t end = clampedBandIndex((hi - edges.origin) * edges.perUnit + 1, n);
 
 	while(end > 0 && hi < edges.lower[end - 1]) end--;
 	while(end < n && !(hi < edges.lower[end])) end++;

@@ -68,20 +68,19 @@ std::size_t exactEntries(uint32_t n, AxisRange span, const std::vector<AxisRange
 	}
 
 	const double bandsPerUnit = double(n) / (span.hi - span.lo);
-	const auto clampedIndex = [n](double estimate) { return clampedBandIndex(estimate, n); };
 	const double firstBias = (BAND_OVERLAP + span.lo) * bandsPerUnit;
 	const double endBias = 1 + (BAND_OVERLAP - span.lo) * bandsPerUnit;
 	std::size_t entries = 0;
 
 	for(const AxisRange& r : ranges) {
 		// first: the lowest band whose upper edge (plus margin) reaches r.lo.
-		uint32_t first = clampedIndex(r.lo * bandsPerUnit - firstBias);
+		uint32_t first = clampedBandIndex(r.lo * bandsPerUnit - firstBias, n);
 
 		while(first > 0 && !(upper[first - 1] < r.lo)) first--;
 		while(first < n && upper[first] < r.lo) first++;
 
 		// end: one past the highest band whose lower edge (minus margin) is at or below r.hi.
-		uint32_t end = clampedIndex(r.hi * bandsPerUnit + endBias);
+		uint32_t end = clampedBandIndex(r.hi * bandsPerUnit + endBias, n);
 
 		while(end > 0 && r.hi < lower[end - 1]) end--;
 		while(end < n && !(r.hi < lower[end])) end++;

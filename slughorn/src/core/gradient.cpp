@@ -106,9 +106,9 @@ std::string validateGradient(const GradientInfo& gradient) {
 		return why.str();
 	}
 
-	if(!radial && (gradient.focalX != 0 || gradient.focalY != 0)) return "a focal point belongs to radial gradients only";
+	if(!radial && gradient.offCenter()) return "a focal point belongs to radial gradients only";
 
-	if(radial && gradient.focalX == 0 && gradient.focalY == 0 && gradient.innerRadius == 1)
+	if(radial && !gradient.offCenter() && gradient.innerRadius == 1)
 		return "its start and end circles coincide";
 
 	return {};

@@ -91,7 +91,7 @@ double gradientParameter(const GradientInfo& gradient, double x, double y) {
 	case GradientInfo::Type::AffineRadial: {
 		const double inner = gradient.innerRadius;
 
-		if(gradient.focalX != 0 || gradient.focalY != 0) return twoCircleParameter(qx, qy, gradient.focalX, gradient.focalY, inner);
+		if(gradient.offCenter()) return twoCircleParameter(qx, qy, gradient.focalX, gradient.focalY, inner);
 
 		return (std::hypot(qx, qy) - inner) / (1.0 - inner);
 	}

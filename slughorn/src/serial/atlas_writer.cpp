@@ -103,7 +103,7 @@ Json gradientJson(std::size_t index, const GradientInfo& g) {
 
 	// Format 3's fields, only where they differ from what format 2 means.
 	if(g.spread != GradientInfo::Spread::Pad) json["spread"] = nameOf(GRADIENT_SPREADS, g.spread);
-	if(g.focalX != 0 || g.focalY != 0) json["focal"] = Json::array({number(g.focalX, owner, "focal"), number(g.focalY, owner, "focal")});
+	if(g.offCenter()) json["focal"] = Json::array({number(g.focalX, owner, "focal"), number(g.focalY, owner, "focal")});
 
 	return json;
 }
@@ -111,7 +111,7 @@ Json gradientJson(std::size_t index, const GradientInfo& g) {
 // The lowest format version that holds the atlas (serial.hpp).
 uint32_t formatVersionOf(const Atlas& atlas) {
 	for(const GradientInfo& g : atlas.gradients())
-		if(g.spread != GradientInfo::Spread::Pad || g.focalX != 0 || g.focalY != 0) return FORMAT_VERSION;
+		if(g.spread != GradientInfo::Spread::Pad || g.offCenter()) return FORMAT_VERSION;
 
 	return OLDEST_FORMAT_VERSION;
 }

@@ -485,20 +485,16 @@ private:
 			// A layer without width along the gradient shows one color; any span will do.
 			if(!(hi > lo)) hi = lo + 1;
 
-			info.type = GradientInfo::Type::Linear;
+			// t = 0 and 1 where the line's first and last stops lie, its extend the spread; with all
+			// stops at one position (a hard edge there) the line is resampled over the layer instead.
+			const bool own = last > first;
+			const double from = own ? first : lo, to = own ? last : hi;
 
-			if(last > first) {
-				// t = 0 and 1 where the line's first and last stops lie; the extend is the spread.
-				info.stops = ownStops(*line);
-				info.spread = spreadOf(line->extend);
-				info.transform = buildLinearGradientMatrix(cv(p.x0 + first * d.x), cv(p.y0 + first * d.y), cv(p.x0 + last * d.x),
-					cv(p.y0 + last * d.y)) * toMatrix(emToPaint);
-			} else {
-				// All stops at one position: a hard edge there, resampled over the layer.
-				info.stops = resample(*line, lo, hi);
-				info.transform = buildLinearGradientMatrix(cv(p.x0 + lo * d.x), cv(p.y0 + lo * d.y), cv(p.x0 + hi * d.x),
-					cv(p.y0 + hi * d.y)) * toMatrix(emToPaint);
-			}
+			info.type = GradientInfo::Type::Linear;
+			info.stops = own ? ownStops(*line) : resample(*line, lo, hi);
+			info.spread = own ? spreadOf(line->extend) : GradientInfo::Spread::Pad;
+			info.transform = buildLinearGradientMatrix(cv(p.x0 + from * d.x), cv(p.y0 + from * d.y), cv(p.x0 + to * d.x),
+				cv(p.y0 + to * d.y)) * toMatrix(emToPaint);
 		} else if(p.type == colr::Paint::Type::RadialGradient) {
 			// Circles stay circles under a similarity (rotation, uniform scale, reflection).
 			const colr::Affine& m = emToPaint;
@@ -528,32 +524,25 @@ private:
 				info.focalX = cv((start.x - end.x) / endRadius);
 				info.focalY = cv((start.y - end.y) / endRadius);
 				info.transform = buildRadialGradientMatrix(cv(end.x), cv(end.y), cv(endRadius)) * toMatrix(emToPaint);
+			} else {
+				if(p.x0 != p.x1 || p.y0 != p.y1)
+					warn("a radial gradient's circles are not concentric and its color line reaches a negative radius, which cannot be represented; drawn around c1");
 
-				if(const std::string problem = validateGradient(info); !problem.empty()) {
-					warn("a gradient cannot be used (" + problem + "); its layer is skipped");
+				if(p.r0 == p.r1) {
+					warn("a radial gradient has equal radii; its layer is skipped");
 					return std::nullopt;
 				}
 
-				return info;
+				double reach = 0;
+
+				for(const Point& c : corners) reach = std::max(reach, std::hypot(c.x - p.x1, c.y - p.y1));
+
+				if(!(reach > 0)) reach = 1;
+
+				// t' = distance / reach here, so the font's t = (distance - r0) / (r1 - r0) runs over:
+				info.stops = resample(*line, -p.r0 / (p.r1 - p.r0), (reach - p.r0) / (p.r1 - p.r0));
+				info.transform = buildRadialGradientMatrix(cv(p.x1), cv(p.y1), cv(reach)) * toMatrix(emToPaint);
 			}
-
-			if(p.x0 != p.x1 || p.y0 != p.y1)
-				warn("a radial gradient's circles are not concentric and its color line reaches a negative radius, which cannot be represented; drawn around c1");
-
-			if(p.r0 == p.r1) {
-				warn("a radial gradient has equal radii; its layer is skipped");
-				return std::nullopt;
-			}
-
-			double reach = 0;
-
-			for(const Point& c : corners) reach = std::max(reach, std::hypot(c.x - p.x1, c.y - p.y1));
-
-			if(!(reach > 0)) reach = 1;
-
-			// t' = distance / reach here, so the font's t = (distance - r0) / (r1 - r0) runs over:
-			info.stops = resample(*line, -p.r0 / (p.r1 - p.r0), (reach - p.r0) / (p.r1 - p.r0));
-			info.transform = buildRadialGradientMatrix(cv(p.x1), cv(p.y1), cv(reach)) * toMatrix(emToPaint);
 		} else {
 			if(p.startAngle == p.endAngle) {
 				warn("a sweep gradient has equal start and end angles; its layer is skipped");
