@@ -53,6 +53,18 @@ struct Program {
 		return value;
 	}
 
+	// N numbers in input order. An operation's operands are read through this, never as several
+	// number() calls in one argument list: the order of those is unspecified (GCC reads the last
+	// first, clang the first), and a seed must be the same program under every compiler.
+	template <std::size_t N>
+	std::array<slug_t, N> numbers() {
+		std::array<slug_t, N> values;
+
+		for(slug_t& value : values) value = number();
+
+		return values;
+	}
+
 	bool done() const { return at >= size; }
 };
 
@@ -65,22 +77,82 @@ void run(Program& p) {
 
 	while(!p.done() && paints < MAX_PAINTS) {
 		switch(p.byte() % 24) {
-		case 0: canvas.moveTo(p.number(), p.number()); break;
-		case 1: canvas.lineTo(p.number(), p.number()); break;
-		case 2: canvas.quadTo(p.number(), p.number(), p.number(), p.number()); break;
-		case 3: canvas.bezierTo(p.number(), p.number(), p.number(), p.number(), p.number(), p.number()); break;
+		case 0: {
+			const auto [x, y] = p.numbers<2>();
+
+			canvas.moveTo(x, y);
+			break;
+		}
+		case 1: {
+			const auto [x, y] = p.numbers<2>();
+
+			canvas.lineTo(x, y);
+			break;
+		}
+		case 2: {
+			const auto [cx, cy, x, y] = p.numbers<4>();
+
+			canvas.quadTo(cx, cy, x, y);
+			break;
+		}
+		case 3: {
+			const auto [c1x, c1y, c2x, c2y, x, y] = p.numbers<6>();
+
+			canvas.bezierTo(c1x, c1y, c2x, c2y, x, y);
+			break;
+		}
 		case 4: canvas.closePath(); break;
-		case 5: canvas.rect(p.number(), p.number(), p.number(), p.number()); break;
-		case 6: canvas.roundedRect(p.number(), p.number(), p.number(), p.number(), p.number()); break;
-		case 7: canvas.circle(p.number(), p.number(), p.number()); break;
-		case 8: canvas.ellipse(p.number(), p.number(), p.number(), p.number()); break;
-		case 9: canvas.arc(p.number(), p.number(), p.number(), p.number(), p.number(), p.byte() % 2 != 0); break;
-		case 10: canvas.arcTo(p.number(), p.number(), p.number(), p.number(), p.number()); break;
+		case 5: {
+			const auto [x, y, w, h] = p.numbers<4>();
+
+			canvas.rect(x, y, w, h);
+			break;
+		}
+		case 6: {
+			const auto [x, y, w, h, r] = p.numbers<5>();
+
+			canvas.roundedRect(x, y, w, h, r);
+			break;
+		}
+		case 7: {
+			const auto [x, y, r] = p.numbers<3>();
+
+			canvas.circle(x, y, r);
+			break;
+		}
+		case 8: {
+			const auto [x, y, rx, ry] = p.numbers<4>();
+
+			canvas.ellipse(x, y, rx, ry);
+			break;
+		}
+		case 9: {
+			const auto [x, y, r, from, to] = p.numbers<5>();
+
+			canvas.arc(x, y, r, from, to, p.byte() % 2 != 0);
+			break;
+		}
+		case 10: {
+			const auto [x1, y1, x2, y2, r] = p.numbers<5>();
+
+			canvas.arcTo(x1, y1, x2, y2, r);
+			break;
+		}
 		case 11: canvas.save(); break;
 		case 12: canvas.restore(); break;
-		case 13: canvas.translate(p.number(), p.number()); break;
+		case 13: {
+			const auto [x, y] = p.numbers<2>();
+
+			canvas.translate(x, y);
+			break;
+		}
 		case 14: canvas.rotate(p.number()); break;
-		case 15: canvas.scale(p.number(), p.number()); break;
+		case 15: {
+			const auto [x, y] = p.numbers<2>();
+
+			canvas.scale(x, y);
+			break;
+		}
 		case 16: canvas.setLineCap(slughorn::canvas::LineCap(p.byte() % 3)).setLineJoin(slughorn::canvas::LineJoin(p.byte() % 3)); break;
 		case 17: canvas.setMiterLimit(p.number()); break;
 		case 18: canvas.setFillRule(p.byte() % 2 ? slughorn::FillRule::EvenOdd : slughorn::FillRule::NonZero); break;
@@ -89,8 +161,8 @@ void run(Program& p) {
 		case 21: {
 			paints++;
 
-			const slughorn::canvas::GradientHandle gradient = canvas.createLinearGradient(p.number(), p.number(), p.number(), p.number(),
-				{{p.number(), {1, 1, 0, 1}}, {p.number(), {0, 1, 1, 1}}});
+			const auto [x0, y0, x1, y1, stop0, stop1] = p.numbers<6>();
+			const slughorn::canvas::GradientHandle gradient = canvas.createLinearGradient(x0, y0, x1, y1, {{stop0, {1, 1, 0, 1}}, {stop1, {0, 1, 1, 1}}});
 
 			canvas.fillGradient(gradient);
 			break;
@@ -99,8 +171,9 @@ void run(Program& p) {
 			paints++;
 
 			const auto spread = slughorn::GradientInfo::Spread(p.byte() % 3);
-			const slughorn::canvas::GradientHandle gradient = canvas.createRadialGradient(p.number(), p.number(), p.number(), p.number(), p.number(),
-				p.number(), {{p.number(), {1, 0, 1, 1}}, {p.number(), {0, 1, 0, 0.5f}}}, spread);
+			const auto [x0, y0, r0, x1, y1, r1, stop0, stop1] = p.numbers<8>();
+			const slughorn::canvas::GradientHandle gradient = canvas.createRadialGradient(x0, y0, r0, x1, y1, r1,
+				{{stop0, {1, 0, 1, 1}}, {stop1, {0, 1, 0, 0.5f}}}, spread);
 
 			canvas.fillGradient(gradient);
 			break;
@@ -109,8 +182,8 @@ void run(Program& p) {
 			paints++;
 
 			const auto spread = slughorn::GradientInfo::Spread(p.byte() % 3);
-			const slughorn::canvas::GradientHandle gradient = canvas.createSweepGradient(p.number(), p.number(), p.number(), p.number(),
-				{{p.number(), {1, 0, 0, 1}}, {p.number(), {0, 0, 1, 1}}}, spread);
+			const auto [x, y, from, to, stop0, stop1] = p.numbers<6>();
+			const slughorn::canvas::GradientHandle gradient = canvas.createSweepGradient(x, y, from, to, {{stop0, {1, 0, 0, 1}}, {stop1, {0, 0, 1, 1}}}, spread);
 
 			canvas.strokeGradient(p.number(), gradient);
 			break;
@@ -128,7 +201,11 @@ void run(Program& p) {
 	// Every gradient sampled where the program's numbers put it (NaN, infinities and 1e38
 	// included): spreads and two-circle roots of any input.
 	for(uint32_t id = 1; id <= atlas.gradients().size(); id++)
-		for(int i = 0; i < 4 && !p.done(); i++) slughorn::render::sampleGradient(atlas, id, p.number(), p.number());
+		for(int i = 0; i < 4 && !p.done(); i++) {
+			const auto [x, y] = p.numbers<2>();
+
+			slughorn::render::sampleGradient(atlas, id, x, y);
+		}
 }
 
 } // namespace

@@ -117,6 +117,63 @@ std::vector<uint8_t> withLayers(uint32_t layers) {
 	return slughorn::test::replaceTable(slughorn::test::readFile(COLRV0_FONT), "COLR", colr);
 }
 
+// The test font with a COLRv1 table whose one base glyph (the last) is a PaintColrLayers of one
+// PaintColrLayers per entry of `groups` (a PaintColrLayers holds at most 255 layers), group g of
+// groups[g] layers, each layer the one PaintGlyph of the square over a PaintSolid of palette color 0.
+std::vector<uint8_t> withColrV1Layers(const std::vector<uint32_t>& groups) {
+	constexpr uint32_t HEADER = 34, BASE_GLYPH_LIST = HEADER, BASE_GLYPH_LIST_SIZE = 4 + 6, PAINT_COLR_LAYERS_SIZE = 6;
+	constexpr uint32_t LAYER_LIST = BASE_GLYPH_LIST + BASE_GLYPH_LIST_SIZE, PAINT_GLYPH_SIZE = 6;
+	const auto groupCount = static_cast<uint32_t>(groups.size());
+	const uint32_t largest = *std::max_element(groups.begin(), groups.end());
+	// The LayerList: the groups, then `largest` entries that are all the PaintGlyph; then the
+	// paints: the root, the groups, the PaintGlyph, its PaintSolid.
+	const uint32_t root = LAYER_LIST + 4 + 4 * (groupCount + largest);
+	const uint32_t firstGroup = root + PAINT_COLR_LAYERS_SIZE;
+	const uint32_t paintGlyph = firstGroup + PAINT_COLR_LAYERS_SIZE * groupCount;
+	const uint32_t solid = paintGlyph + PAINT_GLYPH_SIZE;
+	std::vector<uint8_t> colr;
+
+	put16(colr, 1); // version
+	put16(colr, 0); // no base glyph records (COLRv0)
+	put32(colr, 0); // their offset
+	put32(colr, 0); // the layer records' offset
+	put16(colr, 0); // layer records
+	put32(colr, BASE_GLYPH_LIST);
+	put32(colr, LAYER_LIST);
+	put32(colr, 0); // ClipList
+	put32(colr, 0); // DeltaSetIndexMap
+	put32(colr, 0); // ItemVariationStore
+
+	put32(colr, 1); // BaseGlyphList: one record
+	put16(colr, LAST_GLYPH);
+	put32(colr, root - BASE_GLYPH_LIST);
+
+	put32(colr, groupCount + largest);
+
+	for(uint32_t g = 0; g < groupCount; g++) put32(colr, firstGroup + PAINT_COLR_LAYERS_SIZE * g - LAYER_LIST);
+	for(uint32_t i = 0; i < largest; i++) put32(colr, paintGlyph - LAYER_LIST);
+
+	const auto colrLayers = [&](uint32_t count, uint32_t first) {
+		colr.push_back(1); // PaintColrLayers
+		colr.push_back(static_cast<uint8_t>(count));
+		put32(colr, first);
+	};
+
+	colrLayers(groupCount, 0);
+
+	for(const uint32_t layers : groups) colrLayers(layers, groupCount);
+
+	colr.push_back(10); // PaintGlyph, its paint an Offset24
+	colr.push_back(0);
+	put16(colr, solid - paintGlyph);
+	put16(colr, SQUARE_GLYPH);
+	colr.push_back(2);    // PaintSolid
+	put16(colr, 0);       // palette index
+	put16(colr, 0x4000);  // alpha 1.0 (F2DOT14)
+
+	return slughorn::test::replaceTable(slughorn::test::readFile(COLRV0_FONT), "COLR", colr);
+}
+
 // The LOG_WARN lines of a load.
 struct Warnings {
 	std::vector<std::string> lines;
@@ -205,6 +262,35 @@ TEST(FreetypeCaps, ColorGlyphWithMoreLayersThanTheCapIsSkippedByName) {
 	EXPECT_EQ(ft::loadColorGlyphIndices(face.get(), {{LAST_GLYPH, Key("patched")}}, nullptr, atlas, &uncolored), 1u);
 	ASSERT_NE(atlas.getComposite(Key("patched")), nullptr);
 	EXPECT_EQ(atlas.getComposite(Key("patched"))->layers.size(), ft::MAX_COLOR_GLYPH_LAYERS);
+}
+
+// A COLRv1 glyph declares no layer count: its layers are counted as its paint graph reaches them.
+TEST(FreetypeCaps, ColorV1GlyphReachingMoreLayersThanTheCapIsSkippedByName) {
+	// 16 groups of 255 and one of 16 are the cap's 4096 layers; one more is refused.
+	std::vector<uint32_t> groups(16, 255);
+
+	groups.push_back(17);
+
+	const slughorn::test::Face over(withColrV1Layers(groups));
+	Atlas atlas;
+	Warnings warnings;
+
+	EXPECT_EQ(ft::loadColorGlyphIndices(over.get(), {{LAST_GLYPH, Key("patched")}}, nullptr, atlas, nullptr, warnings.config()), 0u);
+	EXPECT_TRUE(atlas.shapes().empty());
+	EXPECT_EQ(warnings.only(), "slughorn::freetype: patched: " + FONT_NAME +
+		": the color glyph has at least 4097 layers (PaintGlyph), more than MAX_COLOR_GLYPH_LAYERS (4096); skipped");
+
+	// At the cap, every layer is read.
+	groups.back() = 16;
+
+	const slughorn::test::Face atCap(withColrV1Layers(groups));
+	Atlas read;
+	Warnings quiet;
+
+	EXPECT_EQ(ft::loadColorGlyphIndices(atCap.get(), {{LAST_GLYPH, Key("patched")}}, nullptr, read, nullptr, quiet.config()), 1u);
+	ASSERT_NE(read.getComposite(Key("patched")), nullptr);
+	EXPECT_EQ(read.getComposite(Key("patched"))->layers.size(), ft::MAX_COLOR_GLYPH_LAYERS);
+	EXPECT_TRUE(quiet.lines.empty()) << quiet.only();
 }
 
 // No sfnt font can declare more than 65535 glyphs (maxp's count is 16-bit), so the face's
