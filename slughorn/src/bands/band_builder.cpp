@@ -109,38 +109,6 @@ double bandsPerUnit(const AxisBands& bands) {
 	return std::isfinite(perUnit) ? perUnit : 0;
 }
 
-// One axis's band edges with the overlap margin applied (upper + margin, lower - margin), as
-// the search below compares them: computed once per axis, not once per comparison.
-struct MarginEdges {
-	uint32_t count = 0;
-	double origin = 0;
-	double perUnit = 0;
-	const double* upper = nullptr;
-	const double* lower = nullptr;
-};
-
-// The bands (first, last) that the range [lo, hi] overlaps, margin included (first > last
-// when none): estimated from the band size, then moved to the exact boundary comparisons (the
-// band ranges are sorted).
-std::pair<uint32_t, uint32_t> overlappedBands(const MarginEdges& edges, double lo, double hi) {
-	const uint32_t n = edges.count;
-	// first: the lowest band whose upper edge (plus margin) reaches lo.
-	uint32_t first = clampedBandIndex((lo - edges.origin) * edges.perUnit, n);
-
-	while(first > 0 && !(edges.upper[first - 1] < lo)) first--;
-	while(first < n && edges.upper[first] < lo) first++;
-
-	// end: one past the highest band whose lower edge (minus margin) is at or below hi.
-	uint32_t end = clampedBandIndex((hi - edges.origin) * edges.perUnit + 1, n);
-
-	while(end > 0 && hi < edges.lower[end - 1]) end--;
-	while(end < n && !(hi < edges.lower[end])) end++;
-
-	if(end == 0) return {1, 0};
-
-	return {first, end - 1};
-}
-
 slug_t maxControl(const Curve& c, AxisView axis) {
 	return std::max({axis.p1(c), axis.p2(c), axis.p3(c)});
 }

@@ -54,11 +54,9 @@ int32_t nearInteger(int32_t value) {
 	return int32_t(((value + (ESTIMATE_GUARD - 1)) & (ONE - 1)) < 2 * ESTIMATE_GUARD - 1);
 }
 
-// Curve references of n uniform bands, counted against the boundary values that
-// overlappedBands() searches in the built bands. Each range's first and last band are
-// estimated from the band size and then corrected against those values.
+// Curve references of n uniform bands, counted by the search that fills the built bands' lists
+// (overlappedBands()) against the same boundary values.
 std::size_t exactEntries(uint32_t n, AxisRange span, const std::vector<AxisRange>& ranges) {
-	// Band edges with the margin applied, as overlappedBands() compares them.
 	std::array<double, MAX_AUTO_BANDS> upper;
 	std::array<double, MAX_AUTO_BANDS> lower;
 
@@ -67,25 +65,13 @@ std::size_t exactEntries(uint32_t n, AxisRange span, const std::vector<AxisRange
 		lower[j] = uniformBoundary(span, n, j) - BAND_OVERLAP;
 	}
 
-	const double bandsPerUnit = double(n) / (span.hi - span.lo);
-	const double firstBias = (BAND_OVERLAP + span.lo) * bandsPerUnit;
-	const double endBias = 1 + (BAND_OVERLAP - span.lo) * bandsPerUnit;
+	const MarginEdges edges{n, span.lo, double(n) / (span.hi - span.lo), upper.data(), lower.data()};
 	std::size_t entries = 0;
 
 	for(const AxisRange& r : ranges) {
-		// first: the lowest band whose upper edge (plus margin) reaches r.lo.
-		uint32_t first = clampedBandIndex(r.lo * bandsPerUnit - firstBias, n);
+		const auto [first, last] = overlappedBands(edges, r.lo, r.hi);
 
-		while(first > 0 && !(upper[first - 1] < r.lo)) first--;
-		while(first < n && upper[first] < r.lo) first++;
-
-		// end: one past the highest band whose lower edge (minus margin) is at or below r.hi.
-		uint32_t end = clampedBandIndex(r.hi * bandsPerUnit + endBias, n);
-
-		while(end > 0 && r.hi < lower[end - 1]) end--;
-		while(end < n && !(r.hi < lower[end])) end++;
-
-		if(first < end) entries += end - first;
+		if(first <= last) entries += last - first + 1;
 	}
 
 	return entries;

@@ -4,6 +4,7 @@
 // minimizing (mean list length + AUTO_BAND_PENALTY * n) over n uniform bands.
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace slughorn {
@@ -36,6 +37,41 @@ inline double uniformBoundary(AxisRange span, uint32_t n, uint32_t k) {
 // an axis of zero extent) gives 0. The searches that follow correct it by exact comparisons.
 inline uint32_t clampedBandIndex(double estimate, uint32_t n) {
 	return estimate >= double(n) ? n : (estimate > 0.0 ? static_cast<uint32_t>(estimate) : 0u);
+}
+
+// One axis's band edges with the overlap margin applied (upper + BAND_OVERLAP, lower -
+// BAND_OVERLAP), as the band search compares them: `count` bands from `origin` (the first
+// band's lower edge), `perUnit` bands per local unit for the search's first guess (exact for
+// uniform bands, a starting point otherwise; 0 searches from the ends).
+struct MarginEdges {
+	uint32_t count = 0;
+	double origin = 0;
+	double perUnit = 0;
+	const double* upper = nullptr;
+	const double* lower = nullptr;
+};
+
+// The bands (first, last) that the closed range [lo, hi] overlaps, margin included (first > last
+// when none): guessed from the band size, then moved to the exact boundary comparisons (the
+// band ranges are sorted). The builder's lists and the automatic count's candidates both count
+// through this search, so the count chosen is what the built bands hold.
+inline std::pair<uint32_t, uint32_t> overlappedBands(const MarginEdges& edges, double lo, double hi) {
+	const uint32_t n = edges.count;
+	// first: the lowest band whose upper edge (plus margin) reaches lo.
+	uint32_t first = clampedBandIndex((lo - edges.origin) * edges.perUnit, n);
+
+	while(first > 0 && !(edges.upper[first - 1] < lo)) first--;
+	while(first < n && edges.upper[first] < lo) first++;
+
+	// end: one past the highest band whose lower edge (minus margin) is at or below hi.
+	uint32_t end = clampedBandIndex((hi - edges.origin) * edges.perUnit + 1, n);
+
+	while(end > 0 && hi < edges.lower[end - 1]) end--;
+	while(end < n && !(hi < edges.lower[end])) end++;
+
+	if(end == 0) return {1, 0};
+
+	return {first, end - 1};
 }
 
 // The count with the lowest cost for curves with these exact ranges (`ranges` inside `span`,

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstring>
-#include <set>
 #include <stdexcept>
 #include <tuple>
 
@@ -225,7 +224,8 @@ Sampler decode(const Shape& shape, const Atlas::TextureData& curveTexture, const
 
 		return Curve{t[0], t[1], t[2], t[3], t[4], t[5]};
 	};
-	std::set<uint32_t> refs;
+	// The referenced curves, each once, in texel order.
+	std::vector<uint32_t> refs;
 
 	sampler._listStart.push_back(0);
 
@@ -236,13 +236,16 @@ Sampler decode(const Shape& shape, const Atlas::TextureData& curveTexture, const
 			const uint32_t ref = sampler.curveRef(list.offset, i);
 			const Curve c = curveAt(ref);
 
-			refs.insert(ref);
+			refs.push_back(ref);
 			sampler._listCurves.push_back(c);
 			sampler._listReach.push_back(h < block.bandsY ? coverage::alongMax(c.x1, c.x2, c.x3) : coverage::alongMax(c.y1, c.y2, c.y3));
 		}
 
 		sampler._listStart.push_back(uint32_t(sampler._listCurves.size()));
 	}
+
+	std::sort(refs.begin(), refs.end());
+	refs.erase(std::unique(refs.begin(), refs.end()), refs.end());
 
 	for(uint32_t ref : refs) sampler._curves.push_back(curveAt(ref));
 
