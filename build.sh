@@ -9,8 +9,8 @@
 #   ./build.sh bench [name]  build with benchmarks, run build/bin/slughorn_bench_<name> (or all)
 #   ./build.sh sanitize      ASan+UBSan Debug build in build-asan/, run the tests there
 #   ./build.sh fuzz [secs]   clang libFuzzer build in build-fuzz/, run each fuzzer (default 60 s)
-#   ./build.sh fuzz budget   the same, to issue 19's budgets (1,000,000 runs per atlas reader,
-#                            10 min per other harness; 1 s, 256 MB per input), then a table
+#   ./build.sh fuzz budget [harness...]  the same, to issue 19's budgets (1,000,000 runs per atlas
+#                            reader on $JOBS cores, 10 min per other harness; 1 s, 256 MB per input), then a table
 #   ./build.sh ci-sanitize [secs]  clang ASan+UBSan in build-fuzz/: the library's unit tests, then
 #                            each fuzzer for a few seconds (default 10 s) from a fixed seed; what
 #                            CI runs beside `test`
@@ -287,67 +287,119 @@ run_fuzzers() {
 
 # Issue 19's fuzz budgets: the atlas readers (the file reader, the plugin's readNode) run 1,000,000
 # inputs each, every other harness 10 minutes. A finding ends that harness's run. An input over 1 s
-# (-timeout), a process over 256 MB (-rss_limit_mb) or one allocation over 256 MB (-malloc_limit_mb)
-# is a finding; -report_slow_units=1 keeps an input of a second or more as a slow-unit artifact.
-# libFuzzer's times are wall-clock: on a loaded machine (a run under nice, beside builds) a starved
-# process's 20 ms input can take seconds, so FUZZ_TIMEOUT (default 1) raises -timeout there; the
-# slow-unit artifacts and the corpus's slowest then say which inputs took a second or more.
+# (-timeout) or one allocation over 256 MB (-malloc_limit_mb) is a finding; -report_slow_units=1
+# keeps an input of a second or more as a slow-unit artifact. libFuzzer's times are wall-clock: on
+# a loaded machine (a run under nice, beside builds) a starved process's 20 ms input can take
+# seconds, so FUZZ_TIMEOUT (default 1) raises -timeout there; the slow-unit artifacts and the
+# corpus's slowest then say which inputs took a second or more. The 256 MB of memory per input is
+# checked when the corpus is replayed (FUZZ_REPLAY_LIMITS): the fuzzing process itself also holds
+# its growing corpus in memory (the atlas readers' seeds are up to 290 KB: after some 50,000 runs
+# that corpus alone is 130 MB), so it runs under libFuzzer's default process limit of 2 GB.
 FUZZ_ATLAS_READERS=(slughorn_fuzz_read slughorn_fuzz_plugin)
-FUZZ_LIMITS=(-rss_limit_mb=256 -malloc_limit_mb=256 "-timeout=${FUZZ_TIMEOUT:-1}" -report_slow_units=1)
+FUZZ_LIMITS=(-malloc_limit_mb=256 "-timeout=${FUZZ_TIMEOUT:-1}" -report_slow_units=1)
+FUZZ_REPLAY_LIMITS=("${FUZZ_LIMITS[@]}" -rss_limit_mb=256 -print_final_stats=1)
 # ASan holds freed memory in a quarantine of 256 MB by default, which alone fills the process
 # limit above (the plugin's harness peaked at 480 MB with it, 152 MB with 16 MB); 16 MB still
 # catches a use of memory freed by the same or a recent input.
 FUZZ_BUDGET_ASAN_OPTIONS="quarantine_size_mb=16${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
 
-# fuzz_slowest_ms <harness>: the slowest input of its corpus (seeds and what fuzzing kept), in ms,
-# by running each file once: libFuzzer's own figure (stat::slowest_unit_time_sec) is whole seconds.
-fuzz_slowest_ms() {
+# fuzz_replay <harness>: its corpus (seeds and what fuzzing kept) run once each under the
+# per-input limits, 256 MB of process memory included; prints the slowest input in ms (libFuzzer's
+# own figure, stat::slowest_unit_time_sec, is whole seconds) and the replay's peak RSS in MB, or
+# fails when an input broke a limit.
+fuzz_replay() {
   local fuzzer="$1" seeds
   read -r -a seeds <<<"${FUZZ_SEEDS[$fuzzer]}"
   find "$FUZZ_DIR/corpus/$fuzzer" "${seeds[@]}" -type f -print0 |
-    xargs -0 -r "$FUZZ_DIR/bin/$fuzzer" "${FUZZ_LIMITS[@]}" 2>&1 |
-    awk '/^Executed .* in [0-9]+ ms$/ { ms = $(NF - 1) + 0; if (ms > max) max = ms } END { print max + 0 }'
+    xargs -0 -r "$FUZZ_DIR/bin/$fuzzer" "${FUZZ_REPLAY_LIMITS[@]}" -artifact_prefix="$FUZZ_DIR/artifacts/$fuzzer-replay-" 2>&1 |
+    awk '/^Executed .* in [0-9]+ ms$/ { ms = $(NF - 1) + 0; if (ms > max) max = ms }
+      $1 == "stat::peak_rss_mb:" { if ($2 + 0 > peak) peak = $2 + 0 }
+      /^SUMMARY: / { failed = 1 }
+      END { printf "%s %s\n", (failed ? "FAILED" : max + 0), peak + 0 }'
 }
 
-# fuzz_stat <log> <name>: libFuzzer's last stat::<name> in <log> (-print_final_stats=1), or "-".
+# fuzz_stat <log> <name>: libFuzzer's stat::<name> in <log> (-print_final_stats=1), or "-": the
+# sum over the log's processes for the executions (run_fuzzer_jobs' log holds one per job), else
+# the largest.
 fuzz_stat() {
-  awk -v key="stat::$2:" '$1 == key { value = $2 } END { print (value == "" ? "-" : value) }' "$1"
+  awk -v key="stat::$2:" -v sum="$([[ $2 == number_of_executed_units ]] && echo 1)" \
+    '$1 == key { if (!seen || sum) value += $2; else if ($2 + 0 > value) value = $2 + 0; seen = 1 }
+     END { print (seen ? value : "-") }' "$1"
+}
+
+# run_fuzzer_jobs <runs> <harness...> [-- libFuzzer flag...]: each harness for <runs> inputs in all,
+# as $JOBS libFuzzer jobs of <runs> / $JOBS sharing its corpus (-jobs, one process per core); the
+# jobs' logs (fuzz-N.log in logs/<harness>-jobs/) are joined into logs/<harness>.log.
+run_fuzzer_jobs() {
+  local runs="$1" fuzzer seeds status=0 found dir
+  shift
+  local fuzzers=()
+  while [[ $# -gt 0 && "$1" != "--" ]]; do
+    fuzzers+=("$1")
+    shift
+  done
+  [[ $# -gt 0 ]] && shift
+  mkdir -p "$FUZZ_DIR/artifacts"
+  for fuzzer in "${fuzzers[@]}"; do
+    mkdir -p "$FUZZ_DIR/corpus/$fuzzer"
+    read -r -a seeds <<<"${FUZZ_SEEDS[$fuzzer]}"
+    dir="$FUZZ_DIR/logs/$fuzzer-jobs"
+    log "fuzzing $fuzzer for $runs inputs ($JOBS jobs)"
+    rm -rf -- "$dir" "$FUZZ_DIR/artifacts/$fuzzer-"*
+    mkdir -p "$dir"
+    found=0
+    (cd "$dir" && "$ROOT/$FUZZ_DIR/bin/$fuzzer" -jobs="$JOBS" -workers="$JOBS" -runs=$((runs / JOBS)) -print_final_stats=1 "$@" \
+      -artifact_prefix="$ROOT/$FUZZ_DIR/artifacts/$fuzzer-" "$ROOT/$FUZZ_DIR/corpus/$fuzzer" "${seeds[@]/#/$ROOT/}") || found=$?
+    cat "$dir"/fuzz-*.log > "$FUZZ_DIR/logs/$fuzzer.log"
+    if ((found != 0)); then
+      status=$found
+      log "$fuzzer failed with status $found (its jobs' logs: $dir)"
+    fi
+  done
+  return "$status"
 }
 
 # fuzz_summary <harness...>: one row per harness from its log and artifacts: executions, crashes
 # (crash, timeout and out-of-memory artifacts), leaks, slow inputs (a second or more), libFuzzer's
-# slowest input (whole seconds), the corpus's slowest (ms) and the peak RSS.
+# slowest input (whole seconds), the fuzzing process's peak RSS (its corpus included), then its
+# corpus replayed (fuzz_replay): the slowest input (ms) and the replay's peak RSS, the per-input
+# memory figure ("FAILED" where an input broke a limit there; its artifact is `<harness>-replay-*`).
 fuzz_summary() {
-  local fuzzer logfile crashes leaks slow
-  printf '%-26s %11s %8s %6s %5s %9s %10s %8s\n' harness executions crashes leaks slow slowest_s corpus_ms peak_MB
+  local fuzzer logfile crashes leaks slow replay
+  printf '%-26s %11s %8s %6s %5s %9s %12s %10s %14s\n' harness executions crashes leaks slow slowest_s fuzz_peak_MB corpus_ms input_peak_MB
   for fuzzer in "$@"; do
     logfile="$FUZZ_DIR/logs/$fuzzer.log"
     crashes=$(find "$FUZZ_DIR/artifacts" -name "$fuzzer-crash-*" -o -name "$fuzzer-timeout-*" -o -name "$fuzzer-oom-*" | wc -l)
     leaks=$(find "$FUZZ_DIR/artifacts" -name "$fuzzer-leak-*" | wc -l)
     slow=$(find "$FUZZ_DIR/artifacts" -name "$fuzzer-slow-unit-*" | wc -l)
-    printf '%-26s %11s %8s %6s %5s %9s %10s %8s\n' "$fuzzer" "$(fuzz_stat "$logfile" number_of_executed_units)" "$crashes" \
-      "$leaks" "$slow" "$(fuzz_stat "$logfile" slowest_unit_time_sec)" "$(fuzz_slowest_ms "$fuzzer")" "$(fuzz_stat "$logfile" peak_rss_mb)"
+    read -r -a replay <<<"$(fuzz_replay "$fuzzer")"
+    printf '%-26s %11s %8s %6s %5s %9s %12s %10s %14s\n' "$fuzzer" "$(fuzz_stat "$logfile" number_of_executed_units)" "$crashes" \
+      "$leaks" "$slow" "$(fuzz_stat "$logfile" slowest_unit_time_sec)" "$(fuzz_stat "$logfile" peak_rss_mb)" "${replay[0]}" "${replay[1]}"
   done
 }
 
+# fuzz [seconds] | fuzz budget [harness...]: the budgets of every harness, or of those named.
 mode_fuzz() {
-  local seconds="${1:-60}" status=0 fuzzer others=()
+  local seconds="${1:-60}" status=0 fuzzer others=() readers=() chosen=("${@:2}")
   configure_fuzz ON
   cmake --build "$FUZZ_DIR" -j"$JOBS" --target "${FUZZERS[@]}" "${FUZZERS_OSGSLUG[@]}"
   if [[ "$seconds" != budget ]]; then
     run_fuzzers "$seconds" "${FUZZERS[@]}" "${FUZZERS_OSGSLUG[@]}"
     return
   fi
-  for fuzzer in "${FUZZERS[@]}" "${FUZZERS_OSGSLUG[@]}"; do
-    [[ " ${FUZZ_ATLAS_READERS[*]} " == *" $fuzzer "* ]] || others+=("$fuzzer")
+  ((${#chosen[@]})) || chosen=("${FUZZERS[@]}" "${FUZZERS_OSGSLUG[@]}")
+  for fuzzer in "${chosen[@]}"; do
+    [[ " ${FUZZERS[*]} ${FUZZERS_OSGSLUG[*]} " == *" $fuzzer "* ]] || die "no fuzz harness '$fuzzer'"
+    if [[ " ${FUZZ_ATLAS_READERS[*]} " == *" $fuzzer "* ]]; then readers+=("$fuzzer"); else others+=("$fuzzer"); fi
   done
   export ASAN_OPTIONS="$FUZZ_BUDGET_ASAN_OPTIONS"
-  # The timed runs first: their end is known. -max_total_time=0 is no time limit: -runs ends the
-  # atlas readers' runs (about an hour each on one core).
-  run_fuzzers 600 "${others[@]}" -- "${FUZZ_LIMITS[@]}" || status=$?
-  run_fuzzers 0 "${FUZZ_ATLAS_READERS[@]}" -- -runs=1000000 "${FUZZ_LIMITS[@]}" || status=$?
+  # The timed runs first: their end is known. The atlas readers' runs end by count: about 3 hours
+  # each on one core of a 2-core box (100 inputs/s under ASan: their seeds are up to 290 KB), split
+  # over $JOBS cores.
+  ((${#others[@]} == 0)) || run_fuzzers 600 "${others[@]}" -- "${FUZZ_LIMITS[@]}" || status=$?
+  ((${#readers[@]} == 0)) || run_fuzzer_jobs 1000000 "${readers[@]}" -- "${FUZZ_LIMITS[@]}" || status=$?
   log "fuzz budget summary"
-  fuzz_summary "${others[@]}" "${FUZZ_ATLAS_READERS[@]}"
+  fuzz_summary "${others[@]}" "${readers[@]}"
   return "$status"
 }
 
