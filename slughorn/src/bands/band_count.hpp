@@ -1,7 +1,8 @@
 #pragma once
 
 // The automatic band count of one axis (FORMAT.md "Band counts"): the n in 1..MAX_AUTO_BANDS
-// minimizing (mean list length + AUTO_BAND_PENALTY * n) over n uniform bands.
+// minimizing (mean list length + AUTO_BAND_PENALTY * n) over n uniform bands; and the search for
+// the bands a curve's range overlaps, which counts those lengths and fills the built lists.
 
 #include <cstdint>
 #include <utility>
