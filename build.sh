@@ -252,7 +252,7 @@ configure_fuzz() {
 # when one fails; a failing input is kept in $FUZZ_DIR/artifacts/ and printed in base64, so that
 # a finding on a machine that is gone (CI) can be reproduced: base64 -d > input; <harness> input.
 run_fuzzers() {
-  local seconds="$1" fuzzer seeds status=0 found artifact fuzzers=()
+  local seconds="$1" fuzzer seeds status=0 found fuzzers=()
   shift
   while [[ $# -gt 0 && "$1" != "--" ]]; do
     fuzzers+=("$1")
@@ -274,15 +274,21 @@ run_fuzzers() {
     if ((found != 0)); then
       status=$found
       log "$fuzzer failed with status $found"
-      for artifact in "$FUZZ_DIR/artifacts/$fuzzer-"*; do
-        [[ -f "$artifact" ]] || continue
-        log "input $artifact ($(stat -c %s "$artifact") bytes), base64 (first 6000 characters):"
-        base64 -w 120 "$artifact" | head -c 6000 >&2
-        echo >&2
-      done
+      print_artifacts "$fuzzer"
     fi
   done
   return "$status"
+}
+
+# print_artifacts <harness>: each input it kept in $FUZZ_DIR/artifacts/, in base64.
+print_artifacts() {
+  local artifact
+  for artifact in "$FUZZ_DIR/artifacts/$1-"*; do
+    [[ -f "$artifact" ]] || continue
+    log "input $artifact ($(stat -c %s "$artifact") bytes), base64 (first 6000 characters):"
+    base64 -w 120 "$artifact" | head -c 6000 >&2
+    echo >&2
+  done
 }
 
 # Issue 19's fuzz budgets: the atlas readers (the file reader, the plugin's readNode) run 1,000,000
@@ -354,6 +360,7 @@ run_fuzzer_jobs() {
     if ((found != 0)); then
       status=$found
       log "$fuzzer failed with status $found (its jobs' logs: $dir)"
+      print_artifacts "$fuzzer"
     fi
   done
   return "$status"

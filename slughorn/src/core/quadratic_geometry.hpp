@@ -76,8 +76,10 @@ struct Box {
 
 // The box of the control points, which contains the curve (convex hull property).
 inline Box controlBox(const Quadratic& q) {
-	return {std::min({q.p0.x, q.p1.x, q.p2.x}), std::min({q.p0.y, q.p1.y, q.p2.y}), std::max({q.p0.x, q.p1.x, q.p2.x}),
-		std::max({q.p0.y, q.p1.y, q.p2.y})};
+	// Pairwise, not std::min({...}): the same values, without the initializer list's loop, which
+	// unoptimized and sanitized builds call (a fifth of an overlap test's subdivision there).
+	return {std::min(std::min(q.p0.x, q.p1.x), q.p2.x), std::min(std::min(q.p0.y, q.p1.y), q.p2.y),
+		std::max(std::max(q.p0.x, q.p1.x), q.p2.x), std::max(std::max(q.p0.y, q.p1.y), q.p2.y)};
 }
 
 // Whether two boxes, each grown by `margin`, overlap (touching counts).

@@ -18,10 +18,11 @@ namespace {
 constexpr double MEETING_TOLERANCE = 1e-9;
 constexpr int MAX_MEETING_DEPTH = 60;
 // The budget bounds the build time of an adversarial shape (2^22 let a fuzzed stroke around a
-// control point at 1e7 spend 150-190 ms here in a clang release build, 2.8 s under ASan). The most any real shape measured
+// control point at 1e7 spend 150-190 ms here in a clang release build, 2.8 s under ASan; 2^19 let
+// mutated 1.x DejaVu files take 1.1 s in the fuzzing build). The most any real shape measured
 // needs: 3,019 tests (full DejaVu Sans charmap), 14,620 (Adwaita's icons), 72,380 (400 Papirus
-// icons); 2^19 leaves 7x of that.
-constexpr std::size_t MAX_PAIR_TESTS = std::size_t{1} << 19;
+// icons); 2^18 leaves 3.6x of that.
+constexpr std::size_t MAX_PAIR_TESTS = std::size_t{1} << 18;
 
 constexpr std::size_t NO_NEXT = std::numeric_limits<std::size_t>::max();
 
