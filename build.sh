@@ -247,30 +247,41 @@ configure_fuzz() {
     -DSLUGHORN_BUILD_TOOLS=ON "-DSLUGHORN_BUILD_OSGSLUG=$1" "-DCMAKE_CXX_FLAGS=$flags" "-DCMAKE_C_FLAGS=$flags"
 }
 
-# run_fuzzers <seconds> <harness...> [-- libFuzzer flag...]: each harness for <seconds>; new inputs go
-# to a scratch corpus per harness, the committed seeds stay as they are. Every harness runs even
-# when one fails; a failing input is kept in $FUZZ_DIR/artifacts/ and printed in base64, so that
+# run_fuzzers <seconds>|runs=<N> <harness...> [-- libFuzzer flag...]: each harness for <seconds>, or
+# for N inputs in all as $JOBS libFuzzer jobs of N / $JOBS sharing its corpus (-jobs, one process per
+# core; the jobs' logs, fuzz-K.log in logs/<harness>-jobs/, are joined into logs/<harness>.log). New
+# inputs go to a scratch corpus per harness, the committed seeds stay as they are. Every harness runs
+# even when one fails; a failing input is kept in $FUZZ_DIR/artifacts/ and printed in base64, so that
 # a finding on a machine that is gone (CI) can be reproduced: base64 -d > input; <harness> input.
 run_fuzzers() {
-  local seconds="$1" fuzzer seeds status=0 found fuzzers=()
+  local length="$1" fuzzer seeds status=0 found dir fuzzers=()
   shift
   while [[ $# -gt 0 && "$1" != "--" ]]; do
     fuzzers+=("$1")
     shift
   done
   [[ $# -gt 0 ]] && shift
-  mkdir -p "$FUZZ_DIR/artifacts"
+  mkdir -p "$FUZZ_DIR/artifacts" "$FUZZ_DIR/logs"
   for fuzzer in "${fuzzers[@]}"; do
     mkdir -p "$FUZZ_DIR/corpus/$fuzzer"
     read -r -a seeds <<<"${FUZZ_SEEDS[$fuzzer]}"
-    log "fuzzing $fuzzer for $seconds s"
     found=0
     rm -f -- "$FUZZ_DIR/artifacts/$fuzzer-"*
-    mkdir -p "$FUZZ_DIR/logs"
-    # libFuzzer's output is kept per harness too: fuzz_summary reads its final stats.
-    "$FUZZ_DIR/bin/$fuzzer" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \
-      "$@" -artifact_prefix="$FUZZ_DIR/artifacts/$fuzzer-" "$FUZZ_DIR/corpus/$fuzzer" "${seeds[@]}" \
-      2> >(tee "$FUZZ_DIR/logs/$fuzzer.log" >&2) || found=$?
+    if [[ "$length" == runs=* ]]; then
+      dir="$FUZZ_DIR/logs/$fuzzer-jobs"
+      log "fuzzing $fuzzer for ${length#runs=} inputs ($JOBS jobs)"
+      rm -rf -- "$dir"
+      mkdir -p "$dir"
+      (cd "$dir" && "$ROOT/$FUZZ_DIR/bin/$fuzzer" -jobs="$JOBS" -workers="$JOBS" -runs=$((${length#runs=} / JOBS)) -print_final_stats=1 "$@" \
+        -artifact_prefix="$ROOT/$FUZZ_DIR/artifacts/$fuzzer-" "$ROOT/$FUZZ_DIR/corpus/$fuzzer" "${seeds[@]/#/$ROOT/}") || found=$?
+      cat "$dir"/fuzz-*.log > "$FUZZ_DIR/logs/$fuzzer.log"
+    else
+      log "fuzzing $fuzzer for $length s"
+      # libFuzzer's output is kept per harness too: fuzz_summary reads its final stats.
+      "$FUZZ_DIR/bin/$fuzzer" -max_total_time="$length" -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \
+        "$@" -artifact_prefix="$FUZZ_DIR/artifacts/$fuzzer-" "$FUZZ_DIR/corpus/$fuzzer" "${seeds[@]}" \
+        2> >(tee "$FUZZ_DIR/logs/$fuzzer.log" >&2) || found=$?
+    fi
     if ((found != 0)); then
       status=$found
       log "$fuzzer failed with status $found"
@@ -325,45 +336,12 @@ fuzz_replay() {
 }
 
 # fuzz_stat <log> <name>: libFuzzer's stat::<name> in <log> (-print_final_stats=1), or "-": the
-# sum over the log's processes for the executions (run_fuzzer_jobs' log holds one per job), else
+# sum over the log's processes for the executions (a jobs run's log holds one per job), else
 # the largest.
 fuzz_stat() {
   awk -v key="stat::$2:" -v sum="$([[ $2 == number_of_executed_units ]] && echo 1)" \
     '$1 == key { if (!seen || sum) value += $2; else if ($2 + 0 > value) value = $2 + 0; seen = 1 }
      END { print (seen ? value : "-") }' "$1"
-}
-
-# run_fuzzer_jobs <runs> <harness...> [-- libFuzzer flag...]: each harness for <runs> inputs in all,
-# as $JOBS libFuzzer jobs of <runs> / $JOBS sharing its corpus (-jobs, one process per core); the
-# jobs' logs (fuzz-N.log in logs/<harness>-jobs/) are joined into logs/<harness>.log.
-run_fuzzer_jobs() {
-  local runs="$1" fuzzer seeds status=0 found dir
-  shift
-  local fuzzers=()
-  while [[ $# -gt 0 && "$1" != "--" ]]; do
-    fuzzers+=("$1")
-    shift
-  done
-  [[ $# -gt 0 ]] && shift
-  mkdir -p "$FUZZ_DIR/artifacts"
-  for fuzzer in "${fuzzers[@]}"; do
-    mkdir -p "$FUZZ_DIR/corpus/$fuzzer"
-    read -r -a seeds <<<"${FUZZ_SEEDS[$fuzzer]}"
-    dir="$FUZZ_DIR/logs/$fuzzer-jobs"
-    log "fuzzing $fuzzer for $runs inputs ($JOBS jobs)"
-    rm -rf -- "$dir" "$FUZZ_DIR/artifacts/$fuzzer-"*
-    mkdir -p "$dir"
-    found=0
-    (cd "$dir" && "$ROOT/$FUZZ_DIR/bin/$fuzzer" -jobs="$JOBS" -workers="$JOBS" -runs=$((runs / JOBS)) -print_final_stats=1 "$@" \
-      -artifact_prefix="$ROOT/$FUZZ_DIR/artifacts/$fuzzer-" "$ROOT/$FUZZ_DIR/corpus/$fuzzer" "${seeds[@]/#/$ROOT/}") || found=$?
-    cat "$dir"/fuzz-*.log > "$FUZZ_DIR/logs/$fuzzer.log"
-    if ((found != 0)); then
-      status=$found
-      log "$fuzzer failed with status $found (its jobs' logs: $dir)"
-      print_artifacts "$fuzzer"
-    fi
-  done
-  return "$status"
 }
 
 # fuzz_summary <harness...>: one row per harness from its log and artifacts: executions, crashes
@@ -404,7 +382,7 @@ mode_fuzz() {
   # each on one core of a 2-core box (100 inputs/s under ASan: their seeds are up to 290 KB), split
   # over $JOBS cores.
   ((${#others[@]} == 0)) || run_fuzzers 600 "${others[@]}" -- "${FUZZ_LIMITS[@]}" || status=$?
-  ((${#readers[@]} == 0)) || run_fuzzer_jobs 1000000 "${readers[@]}" -- "${FUZZ_LIMITS[@]}" || status=$?
+  ((${#readers[@]} == 0)) || run_fuzzers runs=1000000 "${readers[@]}" -- "${FUZZ_LIMITS[@]}" || status=$?
   log "fuzz budget summary"
   fuzz_summary "${others[@]}" "${readers[@]}"
   return "$status"
