@@ -12,6 +12,7 @@
 #include <cstring>
 #include <limits>
 #include <stdexcept>
+#include <tuple>
 
 #include <slughorn/canvas.hpp>
 #include <slughorn/composite_render.hpp>
@@ -65,6 +66,12 @@ struct Program {
 		return values;
 	}
 
+	// `operation` called with N numbers read in input order (numbers()).
+	template <std::size_t N, class Operation>
+	void with(Operation operation) {
+		std::apply(operation, numbers<N>());
+	}
+
 	bool done() const { return at >= size; }
 };
 
@@ -77,82 +84,27 @@ void run(Program& p) {
 
 	while(!p.done() && paints < MAX_PAINTS) {
 		switch(p.byte() % 24) {
-		case 0: {
-			const auto [x, y] = p.numbers<2>();
-
-			canvas.moveTo(x, y);
-			break;
-		}
-		case 1: {
-			const auto [x, y] = p.numbers<2>();
-
-			canvas.lineTo(x, y);
-			break;
-		}
-		case 2: {
-			const auto [cx, cy, x, y] = p.numbers<4>();
-
-			canvas.quadTo(cx, cy, x, y);
-			break;
-		}
-		case 3: {
-			const auto [c1x, c1y, c2x, c2y, x, y] = p.numbers<6>();
-
-			canvas.bezierTo(c1x, c1y, c2x, c2y, x, y);
-			break;
-		}
+		case 0: p.with<2>([&](auto... v) { canvas.moveTo(v...); }); break;
+		case 1: p.with<2>([&](auto... v) { canvas.lineTo(v...); }); break;
+		case 2: p.with<4>([&](auto... v) { canvas.quadTo(v...); }); break;
+		case 3: p.with<6>([&](auto... v) { canvas.bezierTo(v...); }); break;
 		case 4: canvas.closePath(); break;
-		case 5: {
-			const auto [x, y, w, h] = p.numbers<4>();
-
-			canvas.rect(x, y, w, h);
-			break;
-		}
-		case 6: {
-			const auto [x, y, w, h, r] = p.numbers<5>();
-
-			canvas.roundedRect(x, y, w, h, r);
-			break;
-		}
-		case 7: {
-			const auto [x, y, r] = p.numbers<3>();
-
-			canvas.circle(x, y, r);
-			break;
-		}
-		case 8: {
-			const auto [x, y, rx, ry] = p.numbers<4>();
-
-			canvas.ellipse(x, y, rx, ry);
-			break;
-		}
+		case 5: p.with<4>([&](auto... v) { canvas.rect(v...); }); break;
+		case 6: p.with<5>([&](auto... v) { canvas.roundedRect(v...); }); break;
+		case 7: p.with<3>([&](auto... v) { canvas.circle(v...); }); break;
+		case 8: p.with<4>([&](auto... v) { canvas.ellipse(v...); }); break;
 		case 9: {
 			const auto [x, y, r, from, to] = p.numbers<5>();
 
 			canvas.arc(x, y, r, from, to, p.byte() % 2 != 0);
 			break;
 		}
-		case 10: {
-			const auto [x1, y1, x2, y2, r] = p.numbers<5>();
-
-			canvas.arcTo(x1, y1, x2, y2, r);
-			break;
-		}
+		case 10: p.with<5>([&](auto... v) { canvas.arcTo(v...); }); break;
 		case 11: canvas.save(); break;
 		case 12: canvas.restore(); break;
-		case 13: {
-			const auto [x, y] = p.numbers<2>();
-
-			canvas.translate(x, y);
-			break;
-		}
+		case 13: p.with<2>([&](auto... v) { canvas.translate(v...); }); break;
 		case 14: canvas.rotate(p.number()); break;
-		case 15: {
-			const auto [x, y] = p.numbers<2>();
-
-			canvas.scale(x, y);
-			break;
-		}
+		case 15: p.with<2>([&](auto... v) { canvas.scale(v...); }); break;
 		case 16: canvas.setLineCap(slughorn::canvas::LineCap(p.byte() % 3)).setLineJoin(slughorn::canvas::LineJoin(p.byte() % 3)); break;
 		case 17: canvas.setMiterLimit(p.number()); break;
 		case 18: canvas.setFillRule(p.byte() % 2 ? slughorn::FillRule::EvenOdd : slughorn::FillRule::NonZero); break;
