@@ -5,16 +5,30 @@
 #include <thread>
 #include <vector>
 
+#if defined(__linux__)
+#include <sched.h>
+#endif
+
 namespace slughorn {
+
+std::size_t usableThreads() {
+#if defined(__linux__)
+	// The CPUs this thread may run on (taskset, cgroup cpusets): threads beyond them would share
+	// those CPUs and only add their start and switches. One system call.
+	cpu_set_t allowed;
+
+	if(sched_getaffinity(0, sizeof allowed, &allowed) == 0) return std::size_t(CPU_COUNT(&allowed));
+#endif
+	// Asked once: glibc reads it from /sys on every call (three system calls).
+	static const std::size_t hardware = std::thread::hardware_concurrency();
+
+	return hardware;
+}
 
 std::size_t chunkCount(std::size_t work, std::size_t minPerChunk) {
 	if(work / minPerChunk <= 1) return 1;
 
-	// Asked once: glibc reads it from /sys on every call (three system calls), and a load asks
-	// several times.
-	static const std::size_t threads = std::thread::hardware_concurrency();
-
-	return std::max<std::size_t>(1, std::min<std::size_t>(threads, work / minPerChunk));
+	return std::max<std::size_t>(1, std::min<std::size_t>(usableThreads(), work / minPerChunk));
 }
 
 void runChunks(std::size_t count, const std::function<void(std::size_t)>& task) {

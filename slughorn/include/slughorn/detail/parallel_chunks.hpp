@@ -6,8 +6,12 @@
 
 namespace slughorn {
 
-// How many chunks `work` units justify: one per hardware thread at most, each with at least
-// `minPerChunk` units (1 when there is too little work or the hardware count is unknown).
+// The CPUs the calling thread may run on (its affinity mask where the system has one, else the
+// hardware thread count; 0 when that is unknown).
+std::size_t usableThreads();
+
+// How many chunks `work` units justify: one per usable CPU (usableThreads()) at most, each with
+// at least `minPerChunk` units (1 when there is too little work or the CPU count is unknown).
 std::size_t chunkCount(std::size_t work, std::size_t minPerChunk);
 
 // Items [begin, end) of chunk c when `count` items are split into `chunks` equal runs.
