@@ -14,7 +14,7 @@ constexpr unsigned int SHARED_ATTRIBUTES[] = {0, 1, 9, 10, 11};
 
 } // namespace
 
-void GL3LayerStore::resize(Atlas&, const osg::Geometry& mesh, std::size_t layers, std::size_t verticesPerLayer) {
+void GL3LayerStore::resize(Atlas&, const osg::Geometry& mesh, std::size_t layers, std::size_t verticesPerLayer, bool gradients) {
 	const auto vertices = unsigned(layers * verticesPerLayer);
 
 	_verticesPerLayer = verticesPerLayer;
@@ -33,9 +33,12 @@ void GL3LayerStore::resize(Atlas&, const osg::Geometry& mesh, std::size_t layers
 	_bandXforms = new osg::Vec4Array(vertices);
 	_shapeData = new osg::Vec4uiArray(vertices);
 	_effectData = new osg::Vec4Array(vertices);
-	_gradientMeta = new osg::Vec4Array(vertices);
-	_gradientXforms = new osg::Vec4Array(vertices);
-	_gradientModes = new osg::Vec4Array(vertices);
+	// 48 bytes a vertex that only gradient variants read (OSGSLUG_GRADIENTS): a drawable whose
+	// layers name none (ShapeDrawable::namesGradient at compile()) neither stores nor uploads
+	// them, and its shader reads no such attribute.
+	_gradientMeta = gradients ? new osg::Vec4Array(vertices) : nullptr;
+	_gradientXforms = gradients ? new osg::Vec4Array(vertices) : nullptr;
+	_gradientModes = gradients ? new osg::Vec4Array(vertices) : nullptr;
 	_frames = new osg::Vec4Array(vertices);
 	_walks = new osg::Vec4Array(vertices);
 	// Integer attribute: glVertexAttribIPointer, not converted to float.
@@ -45,9 +48,12 @@ void GL3LayerStore::resize(Atlas&, const osg::Geometry& mesh, std::size_t layers
 	_geometry->setVertexAttribArray(BAND_XFORM, _bandXforms.get(), osg::Array::BIND_PER_VERTEX);
 	_geometry->setVertexAttribArray(SHAPE_DATA, _shapeData.get(), osg::Array::BIND_PER_VERTEX);
 	_geometry->setVertexAttribArray(EFFECT_DATA, _effectData.get(), osg::Array::BIND_PER_VERTEX);
-	_geometry->setVertexAttribArray(GRADIENT_META, _gradientMeta.get(), osg::Array::BIND_PER_VERTEX);
-	_geometry->setVertexAttribArray(GRADIENT_XFORM, _gradientXforms.get(), osg::Array::BIND_PER_VERTEX);
-	_geometry->setVertexAttribArray(GRADIENT_MODE, _gradientModes.get(), osg::Array::BIND_PER_VERTEX);
+	if(gradients) {
+		_geometry->setVertexAttribArray(GRADIENT_META, _gradientMeta.get(), osg::Array::BIND_PER_VERTEX);
+		_geometry->setVertexAttribArray(GRADIENT_XFORM, _gradientXforms.get(), osg::Array::BIND_PER_VERTEX);
+		_geometry->setVertexAttribArray(GRADIENT_MODE, _gradientModes.get(), osg::Array::BIND_PER_VERTEX);
+	}
+
 	_geometry->setVertexAttribArray(FRAME, _frames.get(), osg::Array::BIND_PER_VERTEX);
 	_geometry->setVertexAttribArray(WALK, _walks.get(), osg::Array::BIND_PER_VERTEX);
 	// Layers change at run time (dirtyLayers() uploads their vertices' records in place).
@@ -65,11 +71,14 @@ void GL3LayerStore::write(std::size_t layer, const LayerRecord& record, const re
 		(*_bandXforms)[at] = s.bandXform;
 		(*_shapeData)[at] = s.data;
 		(*_effectData)[at] = effect;
-		(*_gradientMeta)[at] = record.gradientMeta;
-		(*_gradientXforms)[at] = record.gradientXform;
-		(*_gradientModes)[at] = record.gradientMode;
 		(*_frames)[at] = s.frame;
 		(*_walks)[at] = s.walk;
+
+		if(_gradientMeta) {
+			(*_gradientMeta)[at] = record.gradientMeta;
+			(*_gradientXforms)[at] = record.gradientXform;
+			(*_gradientModes)[at] = record.gradientMode;
+		}
 	}
 }
 
@@ -82,7 +91,7 @@ void GL3LayerStore::dirtyAll() {
 	for(osg::Array* array : {static_cast<osg::Array*>(_colors.get()), static_cast<osg::Array*>(_bandXforms.get()), static_cast<osg::Array*>(_shapeData.get()),
 		    static_cast<osg::Array*>(_effectData.get()), static_cast<osg::Array*>(_gradientMeta.get()), static_cast<osg::Array*>(_gradientXforms.get()),
 		    static_cast<osg::Array*>(_gradientModes.get()), static_cast<osg::Array*>(_frames.get()), static_cast<osg::Array*>(_walks.get())})
-		array->dirty();
+		if(array) array->dirty();
 }
 
 void GL3LayerStore::draw(osg::RenderInfo& renderInfo, const osg::Geometry&) const {

@@ -18,8 +18,9 @@ namespace osgSlug {
 class LayerStore: public osg::Referenced {
 public:
 	// Sizes the store for `layers` layers of `mesh` (the drawable's own vertex arrays and
-	// triangles, verticesPerLayer vertices per layer) drawn from `atlas`.
-	virtual void resize(Atlas& atlas, const osg::Geometry& mesh, std::size_t layers, std::size_t verticesPerLayer) = 0;
+	// triangles, verticesPerLayer vertices per layer) drawn from `atlas`; `gradients`: some layer
+	// names a gradient (a store may leave out what only gradients read).
+	virtual void resize(Atlas& atlas, const osg::Geometry& mesh, std::size_t layers, std::size_t verticesPerLayer, bool gradients) = 0;
 
 	// Layer `layer`'s record and the record of the shape it draws (all zero: none).
 	virtual void write(std::size_t layer, const LayerRecord& record, const records::ShapeRecord& shape) = 0;
@@ -40,7 +41,7 @@ protected:
 
 class SSBOLayerStore: public LayerStore {
 public:
-	void resize(Atlas& atlas, const osg::Geometry& mesh, std::size_t layers, std::size_t verticesPerLayer) override;
+	void resize(Atlas& atlas, const osg::Geometry& mesh, std::size_t layers, std::size_t verticesPerLayer, bool gradients) override;
 	void write(std::size_t layer, const LayerRecord& record, const records::ShapeRecord& shape) override;
 	void dirty(std::size_t layer) override;
 	void dirtyAll() override;
@@ -59,7 +60,7 @@ private:
 
 class GL3LayerStore: public LayerStore {
 public:
-	void resize(Atlas& atlas, const osg::Geometry& mesh, std::size_t layers, std::size_t verticesPerLayer) override;
+	void resize(Atlas& atlas, const osg::Geometry& mesh, std::size_t layers, std::size_t verticesPerLayer, bool gradients) override;
 	void write(std::size_t layer, const LayerRecord& record, const records::ShapeRecord& shape) override;
 	void dirty(std::size_t layer) override;
 	void dirtyAll() override;
@@ -69,7 +70,8 @@ public:
 
 private:
 	std::size_t _verticesPerLayer = 4;
-	// The drawable's arrays and triangles plus the nine per-vertex copies (locations 2..8, 12, 13).
+	// The drawable's arrays and triangles plus the per-vertex copies (locations 2..8, 12, 13); the
+	// three gradient arrays (6, 7, 13) only where some layer names a gradient.
 	osg::ref_ptr<osg::Geometry> _geometry;
 	osg::ref_ptr<osg::Vec4Array> _colors;
 	osg::ref_ptr<osg::Vec4Array> _bandXforms;

@@ -22,7 +22,7 @@ void bindStorage(osg::State& state, const osg::BufferData& data, GLuint index, G
 
 } // namespace
 
-void SSBOLayerStore::resize(Atlas& atlas, const osg::Geometry&, std::size_t layers, std::size_t) {
+void SSBOLayerStore::resize(Atlas& atlas, const osg::Geometry&, std::size_t layers, std::size_t, bool) {
 	_atlas = &atlas;
 	_buffer = new osg::ShaderStorageBufferObject;
 	// Layers change at run time (dirtyLayers() uploads one record in place).

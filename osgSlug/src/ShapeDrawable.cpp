@@ -240,8 +240,12 @@ void ShapeDrawable::updateRecord(std::size_t i) {
 	}
 }
 
+bool ShapeDrawable::namesGradient(const slughorn::CompositeShape& composite) {
+	return std::any_of(composite.layers.begin(), composite.layers.end(), [](const slughorn::Layer& l) { return l.gradientId != 0; });
+}
+
 void ShapeDrawable::fill(LayerStore& store) const {
-	store.resize(*_atlas, *this, _records.size(), verticesPerLayer());
+	store.resize(*_atlas, *this, _records.size(), verticesPerLayer(), namesGradient(_composite));
 
 	for(std::size_t i = 0; i < _records.size(); i++) store.write(i, _records[i], _shapeRecords[i]);
 }

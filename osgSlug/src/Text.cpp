@@ -761,8 +761,10 @@ void Text::apply(slughorn::CompositeShape&& composite, std::vector<osg::Vec4>&& 
 		[this](const slughorn::Layer& layer) { return getAtlas()->getShape(layer.key) != nullptr; });
 	// In place only when the layer count is the same (false: a gradient came or went).
 	const bool gradientInPlace = setColorGradient(std::move(gradientBoxes), _colorGradientCorners) && sameCount;
+	// A glyph gradient (color glyphs) where none was needs the gradient attributes compile() makes.
+	const bool gradientsFit = !namesGradient(composite) || namesGradient(_composite);
 
-	if(!packed || newAtlas || !sameCount || !allPresent || !gradientInPlace) {
+	if(!packed || newAtlas || !sameCount || !allPresent || !gradientInPlace || !gradientsFit) {
 		const bool recompiles = isCompiled();
 
 		_composite = std::move(composite);

@@ -108,6 +108,45 @@ TEST_P(OnDemand, ColorGlyphsLoadAsTheirLayers) {
 	EXPECT_LE(worstAgainstCpu(*text, *image), 3);
 }
 
+// A drawable whose layers name no gradient carries no gradient data (the GL3 path leaves its
+// per-vertex gradient attributes out); a setText of as many layers, all loaded, that brings
+// color glyphs with gradients draws them, on both paths.
+TEST_P(OnDemand, GradientGlyphsReplacingPlainLayersInPlaceDrawTheirGradients) {
+	osg::ref_ptr<osgSlug::Font> font = emptyPackedFont(COLOR_FONT, 0x110000);
+	osg::ref_ptr<osgSlug::Text> text = textOf(font.get(), GetParam());
+	osg::ref_ptr<osg::Geode> geode = geodeOf(text.get());
+
+	// solidLayers (two solid layers), then linearPad twice (one gradient layer each).
+	font->loadColor({0xE100, 0xE101});
+	text->setText("\xEE\x84\x80");
+	ASSERT_EQ(text->getComposite().layers.size(), 2u);
+	EXPECT_LE(worstAgainstCpu(*text, *render(geode.get(), View::ortho(FRAME))), 3);
+
+	text->setText("\xEE\x84\x81\xEE\x84\x81");
+	ASSERT_EQ(text->getComposite().layers.size(), 2u);
+	ASSERT_NE(text->getComposite().layers[0].gradientId, 0u);
+
+	osg::ref_ptr<osg::Image> image = render(geode.get(), View::ortho(FRAME));
+	const slughorn::render::ColorGrid expected = slughorn::render::renderComposite(*text->getAtlas(), text->getComposite(), FRAME);
+	// A gradient, not one flat color: the opaque pixels' red and blue each span most of [0, 1].
+	float red[2] = {1, 0};
+	float blue[2] = {1, 0};
+
+	for(const slughorn::Color& c : expected.pixels) {
+		if(c.a < 0.99f) continue;
+
+		red[0] = std::min(red[0], c.r);
+		red[1] = std::max(red[1], c.r);
+		blue[0] = std::min(blue[0], c.b);
+		blue[1] = std::max(blue[1], c.b);
+	}
+
+	EXPECT_GT(red[1] - red[0], 0.5f);
+	EXPECT_GT(blue[1] - blue[0], 0.5f);
+
+	EXPECT_LE(worstChannelDifference(*image, expected), 3);
+}
+
 // A setText that adds one glyph uploads the rows it changed and its shape record, no more.
 TEST_P(OnDemand, AnAppendUploadsOnlyTheChangedRows) {
 	osg::ref_ptr<osgSlug::Font> font = emptyPackedFont(SANS);

@@ -166,6 +166,9 @@ protected:
 
 	void requireCompiled(const char* what, std::size_t layer) const;
 	void markDynamic();
+	// Whether some layer of `composite` names a gradient: compile() sizes the GL3 path's
+	// per-vertex data by it, so a layer changed in place (without compile()) must not change it.
+	static bool namesGradient(const slughorn::CompositeShape& composite);
 
 	osg::ref_ptr<Atlas> _atlas;
 	slughorn::CompositeShape _composite;
