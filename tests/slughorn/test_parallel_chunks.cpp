@@ -1,12 +1,12 @@
 // Chunked parallel work (slughorn/detail/parallel_chunks.hpp): how many chunks a load or build
-// splits into (never more than the CPUs the process may use), and that every chunk runs once
-// with the lowest failing chunk's error rethrown.
+// splits into (never more than the CPUs the calling thread may use), and that every chunk runs
+// once with the lowest failing chunk's error rethrown.
 
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <stdexcept>
-#include <thread>
+#include <string>
 #include <vector>
 
 #if defined(__linux__)
