@@ -39,6 +39,23 @@ std::vector<slughorn::freetype::IndexedGlyph> glyphsOf(const Font& font, FT_Face
 	return glyphs;
 }
 
+// Loads `glyphs` of `face` without packing: a color font's as their color layers (first palette,
+// `palette`) where they have them, the others as outlines, as Text draws them; returns how many
+// it added.
+std::size_t loadColoredOrOutlines(FT_Face face, const FT_Color* palette, std::vector<slughorn::freetype::IndexedGlyph> glyphs, Atlas& atlas,
+	const slughorn::freetype::LoadConfig& config) {
+	std::size_t added = 0;
+
+	if(FT_HAS_COLOR(face)) {
+		std::vector<slughorn::freetype::IndexedGlyph> outlines;
+
+		added += slughorn::freetype::loadColorGlyphIndices(face, glyphs, palette, atlas, &outlines, config);
+		glyphs = std::move(outlines);
+	}
+
+	return added + slughorn::freetype::loadGlyphIndices(face, glyphs, atlas, config);
+}
+
 // `shape` grown by `distance` ems: its contours' stroke 2 * distance wide (round joins: the
 // exact offset, to the stroker's tolerance) and the shape itself, all wound as its outer
 // contours are, so that the nonzero rule fills their union. Empty when the stroke draws nothing.
@@ -145,7 +162,7 @@ std::size_t Font::packed(std::size_t added) {
 }
 
 std::size_t Font::load(const std::vector<uint32_t>& codepoints) {
-	return packed(slughorn::freetype::loadGlyphIndices(_face->face, glyphsOf(*this, _face->face, codepoints), *_atlas, _config));
+	return packed(loadColoredOrOutlines(_face->face, _face->palette(), glyphsOf(*this, _face->face, codepoints), *_atlas, _config));
 }
 
 std::size_t Font::loadText(std::string_view utf8, Direction direction) {
@@ -184,17 +201,7 @@ std::size_t Font::loadGlyphIndices(const std::vector<uint32_t>& glyphIndices) {
 
 	for(const uint32_t index : glyphIndices) glyphs.push_back({index, glyphKey(index)});
 
-	std::size_t added = 0;
-
-	// A color font's glyphs load as their color layers where they have them.
-	if(FT_HAS_COLOR(_face->face)) {
-		std::vector<slughorn::freetype::IndexedGlyph> outlines;
-
-		added += slughorn::freetype::loadColorGlyphIndices(_face->face, glyphs, _face->palette(), *_atlas, &outlines, _config);
-		glyphs = std::move(outlines);
-	}
-
-	return added + slughorn::freetype::loadGlyphIndices(_face->face, glyphs, *_atlas, _config);
+	return loadColoredOrOutlines(_face->face, _face->palette(), std::move(glyphs), *_atlas, _config);
 }
 
 void Font::addFallback(Font* fallback) {

@@ -108,6 +108,34 @@ TEST_P(OnDemand, ColorGlyphsLoadAsTheirLayers) {
 	EXPECT_LE(worstAgainstCpu(*text, *image), 3);
 }
 
+// Preloading (Font::load) loads what Text would load on demand: a color font's glyphs as their
+// layers, so a preloaded color glyph does not draw as its plain base outline.
+TEST_P(OnDemand, PreloadedColorGlyphsDrawAsTheirLayers) {
+	const char* const glyphs = "\xEE\x84\x80\xEE\x84\x81";
+	osg::ref_ptr<osgSlug::Font> onDemand = emptyPackedFont(COLOR_FONT, 0x110000);
+	osg::ref_ptr<osgSlug::Text> expected = textOf(onDemand.get(), GetParam());
+
+	expected->setText(glyphs);
+
+	osg::ref_ptr<osgSlug::Font> preloaded = emptyPackedFont(COLOR_FONT, 0x110000);
+
+	EXPECT_EQ(preloaded->load({0xE100, 0xE101}), 2u);
+	ASSERT_NE(preloaded->getAtlas()->getComposite(preloaded->codepointKey(0xE100)), nullptr);
+
+	osg::ref_ptr<osgSlug::Text> text = textOf(preloaded.get(), GetParam());
+	const std::size_t shapes = preloaded->getAtlas()->shapes().size();
+
+	text->setText(glyphs);
+
+	// Nothing loaded on demand; the same layers as on demand, and drawn as the CPU draws them.
+	EXPECT_EQ(preloaded->getAtlas()->shapes().size(), shapes);
+	ASSERT_EQ(text->getComposite().layers.size(), expected->getComposite().layers.size());
+
+	for(std::size_t i = 0; i < text->getComposite().layers.size(); i++) EXPECT_EQ(text->getComposite().layers[i], expected->getComposite().layers[i]) << i;
+
+	EXPECT_LE(worstAgainstCpu(*text, *render(geodeOf(text.get()).get(), View::ortho(FRAME))), 3);
+}
+
 // A drawable whose layers name no gradient carries no gradient data (the GL3 path leaves its
 // per-vertex gradient attributes out); a setText of as many layers, all loaded, that brings
 // color glyphs with gradients draws them, on both paths.
@@ -117,7 +145,7 @@ TEST_P(OnDemand, GradientGlyphsReplacingPlainLayersInPlaceDrawTheirGradients) {
 	osg::ref_ptr<osg::Geode> geode = geodeOf(text.get());
 
 	// solidLayers (two solid layers), then linearPad twice (one gradient layer each).
-	font->loadColor({0xE100, 0xE101});
+	font->load({0xE100, 0xE101});
 	text->setText("\xEE\x84\x80");
 	ASSERT_EQ(text->getComposite().layers.size(), 2u);
 	EXPECT_LE(worstAgainstCpu(*text, *render(geode.get(), View::ortho(FRAME))), 3);

@@ -48,7 +48,8 @@ public:
 	// Load glyphs into the atlas; each returns how many it added. Before the atlas is packed they
 	// wait for packTextures(); after, each loader that adds glyphs packs them itself (they are
 	// drawn from the next frame on). Text loads what it draws on demand (loadGlyphs), so these
-	// only preload.
+	// only preload, and load the same: a color font's glyphs as their COLR layers where they
+	// have them, the others as outlines.
 	// Printable ASCII, 32..126.
 	std::size_t load();
 	// Any codepoint set.
