@@ -53,8 +53,10 @@ double segmentDistance(Point a, Point b, Point c, Point d) {
 	if(((abc > 0.0 && abd < 0.0) || (abc < 0.0 && abd > 0.0)) && ((cda > 0.0 && cdb < 0.0) || (cda < 0.0 && cdb > 0.0)))
 		return 0.0;
 
-	return std::min({pointSegmentDistance(a, c, d), pointSegmentDistance(b, c, d), pointSegmentDistance(c, a, b),
-		pointSegmentDistance(d, a, b)});
+	// Pairwise, as controlBox (quadratic_geometry.hpp): the same value without the initializer
+	// list's loop, 9% of an overlap test's subdivision in the fuzzing build.
+	return std::min(std::min(pointSegmentDistance(a, c, d), pointSegmentDistance(b, c, d)),
+		std::min(pointSegmentDistance(c, a, b), pointSegmentDistance(d, a, b)));
 }
 
 // The cone, with its apex at one end of a piece, that holds the piece.
