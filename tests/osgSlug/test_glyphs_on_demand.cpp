@@ -136,9 +136,9 @@ TEST_P(OnDemand, PreloadedColorGlyphsDrawAsTheirLayers) {
 	EXPECT_LE(worstAgainstCpu(*text, *render(geodeOf(text.get()).get(), View::ortho(FRAME))), 3);
 }
 
-// A drawable whose layers name no gradient carries no gradient data (the GL3 path leaves its
-// per-vertex gradient attributes out); a setText of as many layers, all loaded, that brings
-// color glyphs with gradients draws them, on both paths.
+// The GL3 path leaves its per-vertex gradient attributes out of a drawable whose layers name no
+// gradient; a setText of as many layers, all loaded, that brings color glyphs with gradients
+// must still draw them, on both paths.
 TEST_P(OnDemand, GradientGlyphsReplacingPlainLayersInPlaceDrawTheirGradients) {
 	osg::ref_ptr<osgSlug::Font> font = emptyPackedFont(COLOR_FONT, 0x110000);
 	osg::ref_ptr<osgSlug::Text> text = textOf(font.get(), GetParam());
@@ -156,7 +156,8 @@ TEST_P(OnDemand, GradientGlyphsReplacingPlainLayersInPlaceDrawTheirGradients) {
 
 	osg::ref_ptr<osg::Image> image = render(geode.get(), View::ortho(FRAME));
 	const slughorn::render::ColorGrid expected = slughorn::render::renderComposite(*text->getAtlas(), text->getComposite(), FRAME);
-	// A gradient, not one flat color: the opaque pixels' red and blue each span most of [0, 1].
+	// A gradient, not one flat color: the opaque pixels' red and blue each span more than half of
+	// [0, 1] (0.87 and 0.80 measured).
 	float red[2] = {1, 0};
 	float blue[2] = {1, 0};
 
