@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -51,18 +52,23 @@ TEST(ParallelChunks, AThreadPinnedToOneCpuWorksInOneChunk) {
 
 	CPU_ZERO(&one);
 	CPU_SET(first, &one);
-	ASSERT_EQ(sched_setaffinity(0, sizeof one, &one), 0);
 
-	const std::size_t pinned = usableThreads();
-	const std::size_t chunks = chunkCount(100 * 1000, 100);
-
-	// The charmap build still gives the same atlas on one chunk.
+	std::size_t pinned = 0;
+	std::size_t chunks = 0;
 	Atlas atlas;
 
-	freetype::loadAllFontGlyphs(FONT, atlas);
-	atlas.build();
+	{
+		// The mask comes back however this block ends (a throw included), so no later test runs pinned.
+		ASSERT_EQ(sched_setaffinity(0, sizeof one, &one), 0);
 
-	ASSERT_EQ(sched_setaffinity(0, sizeof before, &before), 0);
+		const std::unique_ptr<cpu_set_t, void (*)(cpu_set_t*)> restore(&before, [](cpu_set_t* mask) { sched_setaffinity(0, sizeof *mask, mask); });
+
+		pinned = usableThreads();
+		chunks = chunkCount(100 * 1000, 100);
+		// The charmap build still gives the same atlas on one chunk.
+		freetype::loadAllFontGlyphs(FONT, atlas);
+		atlas.build();
+	}
 
 	EXPECT_EQ(pinned, 1u);
 	EXPECT_EQ(chunks, 1u);
