@@ -87,6 +87,14 @@ TEST(WindingOverlaps, DisjointContoursOverlapOnlyWithOppositeWindings) {
 	expectOverlaps(joined(rectangle(0, 0, 0.4, 0.4), clockwiseRectangle(0.6, 0.6, 1, 1)), true);
 }
 
+// A ring whose hole runs 1e-5 of the extent inside its rim: no curves meet, so it is simple.
+// Boxes alone do not part the close arcs (their pieces' boxes overlap down to pieces as short
+// as the gap, past the pair tests' budget, which counts as meeting); the chord bands do.
+TEST(WindingOverlaps, CloseParallelArcsDoNotMeet) {
+	expectOverlaps(joined(circle(0.5, 0.5, 0.5), circle(0.5, 0.5, 0.49999, 16, true)), false);
+	expectOverlaps(joined(circle(0.5, 0.5, 0.5), circle(0.5, 0.5, 0.49999, 16, false)), true);
+}
+
 // Contours that touch at a corner meet (within the tolerance), whatever their windings.
 TEST(WindingOverlaps, TouchingContoursOverlap) {
 	expectOverlaps(joined(rectangle(0, 0, 0.5, 0.5), rectangle(0.5, 0.5, 1, 1)), true);

@@ -13,15 +13,16 @@ namespace slughorn {
 namespace {
 
 // Curves closer than this fraction of the extent meet; a pair still undecided at this depth, or
-// a shape whose pair tests exceed the budget, counts as meeting (so does a pathological shape:
+// a shape whose pair tests exceed its budget, counts as meeting (so does a pathological shape:
 // the per-crossing fill rule and exact coverage's supersampled path are right for any shape).
 constexpr double MEETING_TOLERANCE = 1e-9;
 constexpr int MAX_MEETING_DEPTH = 60;
-// The budget bounds the build time of an adversarial shape (2^22 let a fuzzed stroke around a
-// control point at 1e7 spend 150-190 ms here in a clang release build, 2.8 s under ASan; 2^19 let
-// mutated 1.x DejaVu files take 1.1 s in the fuzzing build). The most any real shape measured
-// needs: 3,019 tests (full DejaVu Sans charmap), 14,620 (Adwaita's icons), 72,380 (400 Papirus
-// icons); 2^18 leaves 3.6x of that.
+// The budget bounds the build time of an adversarial shape: pair tests per curve, at most
+// 2^18 per shape (which let mutated 1.x DejaVu files, several such shapes each, take 0.8-1.3 s
+// in the fuzzing build before the fat-line test). The most any real shape measured needs:
+// 41 tests per curve (952 for 23 curves, 1,500 Papirus app icons), 6.4 (full DejaVu Sans
+// charmap), 2.5 (400 Adwaita icons); the largest shape totals 4,477 (Papirus).
+constexpr std::size_t MAX_PAIR_TESTS_PER_CURVE = 256;
 constexpr std::size_t MAX_PAIR_TESTS = std::size_t{1} << 18;
 
 constexpr std::size_t NO_NEXT = std::numeric_limits<std::size_t>::max();
@@ -103,11 +104,12 @@ bool conesDisjoint(Cone a, Cone b) {
 // Control boxes are computed once per piece.
 class MeetingTest {
 public:
-	explicit MeetingTest(double tolerance): _tolerance(tolerance) {}
+	MeetingTest(double tolerance, std::size_t curves):
+		_tolerance(tolerance), _budget(std::min(MAX_PAIR_TESTS, MAX_PAIR_TESTS_PER_CURVE * curves)) {}
 
 	// A pair whose control boxes the sweep found overlapping.
 	bool meetOverlapping(const CurvePiece& a, const CurvePiece& b, bool joinAB, bool joinBA) {
-		if(++_tests > MAX_PAIR_TESTS) return true;
+		if(++_tests > _budget) return true;
 
 		return decide(a, b, joinAB, joinBA, 0);
 	}
@@ -115,13 +117,14 @@ public:
 private:
 	bool meet(const CurvePiece& a, const Box& boxA, const CurvePiece& b, const Box& boxB, bool joinAB, bool joinBA,
 		int depth) {
-		if(++_tests > MAX_PAIR_TESTS) return true;
+		if(++_tests > _budget) return true;
 		if(!boxesOverlap(boxA, boxB, _tolerance)) return false;
 
 		return decide(a, b, joinAB, joinBA, depth);
 	}
 
-	// A counted pair whose boxes overlap: decided at the joint or from the chords, else halved.
+	// A counted pair whose boxes overlap: decided at the joint, from the chords or by a chord's band
+	// (fatLineSeparates), else halved.
 	bool decide(const CurvePiece& a, const CurvePiece& b, bool joinAB, bool joinBA, int depth) {
 		const bool atAB = joinAB && a.hasEnd && b.hasStart;
 		const bool atBA = joinBA && b.hasEnd && a.hasStart;
@@ -141,6 +144,7 @@ private:
 					deviationA + deviationB + _tolerance;
 		}
 
+		if(fatLineSeparates(a.curve, b.curve) || fatLineSeparates(b.curve, a.curve)) return false;
 		if(depth >= MAX_MEETING_DEPTH) return true;
 
 		const auto [a0, a1] = splitPiece(a);
@@ -154,6 +158,30 @@ private:
 			meet(a1, boxA1, b0, boxB0, joinAB, joinBA, depth + 1) || meet(a1, boxA1, b1, boxB1, joinAB, joinBA, depth + 1);
 	}
 
+	// Whether b lies wholly to one side of the band around a's chord that holds a, by more than
+	// the tolerance. Boxes alone cannot part two close parallel curves that run diagonally:
+	// their pieces' boxes overlap down to pieces as short as the gap, 2^20 of them for a gap of
+	// 1e-6 of the extent, where the band parts them once a piece's bulge is under the gap.
+	bool fatLineSeparates(const Quadratic& a, const Quadratic& b) const {
+		const Point chord = a.p2 - a.p0;
+		const double chordLength = length(chord);
+
+		if(!(chordLength > 0.0)) return false;
+
+		// Distances from the chord's line, scaled by the chord's length. The curve's own reach
+		// 2t(1 - t) d(p1) is largest at t = 1/2.
+		const auto distance = [&](Point p) { return cross(chord, p - a.p0); };
+		const double bulge = 0.5 * distance(a.p1);
+		const double margin = _tolerance * chordLength;
+		const double below = std::min(0.0, bulge) - margin;
+		const double above = std::max(0.0, bulge) + margin;
+		const double d0 = distance(b.p0);
+		const double d1 = distance(b.p1);
+		const double d2 = distance(b.p2);
+
+		return (d0 > above && d1 > above && d2 > above) || (d0 < below && d1 < below && d2 < below);
+	}
+
 	// Whether chordDeviation(q) may be within the tolerance: the length it takes is at least the
 	// larger component, so most pieces are ruled out without the square root.
 	bool mayBeFlat(const Quadratic& q) const {
@@ -163,6 +191,7 @@ private:
 	}
 
 	double _tolerance;
+	std::size_t _budget;
 	std::size_t _tests = 0;
 };
 
@@ -193,7 +222,7 @@ bool WindingOverlapTest::anyCurvesMeet(double tolerance) {
 
 	std::sort(_entries.begin(), _entries.end(), [](const Entry& a, const Entry& b) { return a.lo < b.lo; });
 
-	MeetingTest test(tolerance);
+	MeetingTest test(tolerance, count);
 
 	for(std::size_t i = 0; i < count; i++) {
 		const Entry& a = _entries[i];
