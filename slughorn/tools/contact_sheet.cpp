@@ -1,6 +1,7 @@
 #include "contact_sheet.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <stdexcept>
 

@@ -5,18 +5,15 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
-#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#if defined(__linux__)
-#include <sched.h>
-#endif
-
 #include <slughorn/atlas.hpp>
 #include <slughorn/detail/parallel_chunks.hpp>
 #include <slughorn/freetype.hpp>
+
+#include "one_cpu.hpp"
 
 using namespace slughorn;
 
@@ -36,33 +33,52 @@ TEST(ParallelChunks, ChunksAreBoundedByWorkAndUsableCpus) {
 	EXPECT_EQ(chunkCount(100 * 1000, 100), cpus);
 }
 
+// Contiguous chunks covering every item in order, at most as many as the total weight justifies,
+// each within one item's weight of an equal share (the read and build split shapes by their
+// curve counts so).
+TEST(ParallelChunks, ChunkBoundsShareTheWeightOut) {
+	const std::vector<std::size_t> weights{5, 1, 1, 9, 2, 2, 2, 7, 1, 1, 3, 6};
+	std::size_t total = 0;
+
+	for(std::size_t w : weights) total += w;
+
+	for(const std::size_t minPerChunk : {std::size_t(1), std::size_t(10), std::size_t(100)}) {
+		const std::vector<std::size_t> bounds = chunkBounds(weights.size(), [&](std::size_t i) { return weights[i]; }, minPerChunk);
+		const std::size_t chunks = chunkCount(total, minPerChunk);
+
+		ASSERT_GE(bounds.size(), 2u);
+		ASSERT_LE(bounds.size(), chunks + 1) << minPerChunk;
+		EXPECT_EQ(bounds.front(), 0u);
+		EXPECT_EQ(bounds.back(), weights.size());
+
+		for(std::size_t c = 0; c + 1 < bounds.size(); c++) {
+			std::size_t weight = 0;
+
+			EXPECT_LE(bounds[c], bounds[c + 1]) << "chunk " << c;
+
+			for(std::size_t i = bounds[c]; i < bounds[c + 1]; i++) weight += weights[i];
+
+			EXPECT_LE(weight, total / chunks + 9) << "chunk " << c;
+		}
+	}
+
+	EXPECT_EQ(chunkBounds(0, [](std::size_t) { return std::size_t(1); }, 1), (std::vector<std::size_t>{0, 0}));
+}
+
 #if defined(__linux__)
 TEST(ParallelChunks, AThreadPinnedToOneCpuWorksInOneChunk) {
 	// What `taskset -c N` or a one-CPU cpuset gives a program: a thread that may run on one CPU
 	// starts no other (they would only take turns on it).
-	cpu_set_t before;
-
-	ASSERT_EQ(sched_getaffinity(0, sizeof before, &before), 0);
-
-	int first = 0;
-
-	while(!CPU_ISSET(first, &before)) first++;
-
-	cpu_set_t one;
-
-	CPU_ZERO(&one);
-	CPU_SET(first, &one);
-
 	std::size_t pinned = 0;
 	std::size_t chunks = 0;
+	std::size_t before = 0;
 	Atlas atlas;
 
 	{
-		// The mask comes back however this block ends (a throw included), so no later test runs pinned.
-		ASSERT_EQ(sched_setaffinity(0, sizeof one, &one), 0);
+		const test::OneCpu one;
 
-		const std::unique_ptr<cpu_set_t, void (*)(cpu_set_t*)> restore(&before, [](cpu_set_t* mask) { sched_setaffinity(0, sizeof *mask, mask); });
-
+		ASSERT_TRUE(one.pinned());
+		before = std::size_t(CPU_COUNT(&one.before()));
 		pinned = usableThreads();
 		chunks = chunkCount(100 * 1000, 100);
 		// The charmap build still gives the same atlas on one chunk.
@@ -72,7 +88,7 @@ TEST(ParallelChunks, AThreadPinnedToOneCpuWorksInOneChunk) {
 
 	EXPECT_EQ(pinned, 1u);
 	EXPECT_EQ(chunks, 1u);
-	EXPECT_EQ(usableThreads(), std::size_t(CPU_COUNT(&before)));
+	EXPECT_EQ(usableThreads(), before);
 
 	Atlas unpinned;
 

@@ -4,15 +4,18 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <vector>
 #include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include <slughorn/freetype.hpp>
 #include <slughorn/serial.hpp>
 
 #include "atlas_equality.hpp"
 #include "feature_atlas.hpp"
+#include "one_cpu.hpp"
 #include "serial_strings.hpp"
 #include "test_shapes.hpp"
 
@@ -400,3 +403,90 @@ TEST(SerialBinary, TheContentDigestCatchesChangedBytes) {
 	parts.checkCellTables = false;
 	EXPECT_NO_THROW(Atlas::restore(std::move(parts)));
 }
+
+#if defined(__linux__)
+// A read checks and decodes its shapes in chunks of about equal curve counts, one per CPU (the
+// charmap's 141,000 curves make several wherever there are CPUs for them): it gives what a read
+// in one chunk gives, bit for bit, and of two bad shapes in different chunks names the first,
+// whatever the CPU count.
+TEST(SerialBinary, AReadInChunksGivesWhatOneChunkGives) {
+	Atlas atlas;
+
+	freetype::loadAllFontGlyphs(SLUGHORN_DATA_DIR "/DejaVuSans.ttf", atlas);
+	atlas.build();
+
+	const BinaryFile file(atlas);
+	const auto onOneCpu = [](const auto& read) {
+		const test::OneCpu one;
+
+		EXPECT_TRUE(one.pinned());
+
+		return read();
+	};
+	const Atlas one = onOneCpu([&] { return fromString(file.bytes); });
+	const Atlas chunked = fromString(file.bytes);
+
+	EXPECT_EQ(one.getCurveTextureData(), chunked.getCurveTextureData());
+	EXPECT_EQ(one.getBandTextureData(), chunked.getBandTextureData());
+	EXPECT_EQ(chunked.getCurveTextureData(), atlas.getCurveTextureData());
+	expectSameCurveBits(atlas, one);
+	expectSameCurveBits(atlas, chunked);
+
+	const std::size_t shapes = atlas.shapes().size();
+	const std::size_t early = 100;
+	const std::size_t late = shapes - 100;
+	const auto expectFirstNamed = [&](const std::string& bytes, const std::string& first) {
+		const std::string error = readError(bytes);
+
+		EXPECT_EQ(onOneCpu([&] { return readError(bytes); }), error);
+		EXPECT_TRUE(contains(error, first)) << error;
+	};
+
+	// A run of no curves: each shape's segment is its three header words, its run lengths, then
+	// its points (int16 pairs, or float32 pairs in coding 0xFFFFFFFF).
+	std::string runs = file.bytes;
+	std::size_t at = file.offset("curves");
+
+	for(std::size_t s = 0; s <= late; s++) {
+		const auto curves = file.get<uint32_t>(at);
+		const auto runCount = file.get<uint32_t>(at + 4);
+		const auto coding = file.get<uint32_t>(at + 8);
+
+		if(s == early || s == late) {
+			ASSERT_GT(runCount, 0u) << s;
+			std::memset(runs.data() + at + 12, 0, 4);
+		}
+
+		at += 12 + 4 * std::size_t(runCount) + (std::size_t(runCount) + 2 * std::size_t(curves)) * (coding == 0xFFFFFFFFu ? 8 : 4);
+	}
+
+	expectFirstNamed(runs, "shape " + std::to_string(early) + ": run 0 has no curves");
+
+	// A band list entry changed to another curve (a texel the charmap's texture has: the cell
+	// table's check is what refuses it), in the first shapes from `early` and from `late` with a
+	// cell table whose band headers start the block (no indirection tables) and list curves.
+	std::string lists = file.bytes;
+	const std::size_t band = file.offset("band_texture");
+	std::vector<std::size_t> tampered;
+
+	for(const std::size_t from : {early, late}) {
+		for(std::size_t s = from; s < shapes; s++) {
+			const Shape& shape = atlas.shapes()[s];
+			const std::size_t texel = band + 8 * (std::size_t(shape.bandTexY) * atlas.width() + shape.bandTexX);
+
+			if(!shape.bandCells || shape.bandIndirectX || shape.bandIndirectY || file.get<uint16_t>(texel) == 0) continue;
+
+			const std::size_t list = band + 8 * (std::size_t(shape.bandTexY) * atlas.width() + shape.bandTexX + file.get<uint16_t>(texel + 2));
+			const uint16_t past = 60000;
+
+			std::memcpy(lists.data() + list, &past, sizeof past);
+			tampered.push_back(s);
+
+			break;
+		}
+	}
+
+	ASSERT_EQ(tampered.size(), 2u);
+	expectFirstNamed(lists, "'bad.slugb': shapes[" + std::to_string(tampered[0]) + "].band_cells: ");
+}
+#endif

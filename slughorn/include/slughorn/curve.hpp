@@ -1,6 +1,5 @@
 #pragma once
 
-#include <cmath>
 #include <vector>
 
 #include "scalar.hpp"
@@ -37,10 +36,14 @@ CurveExtent exactExtent(const Curve& curve);
 // The union of the exact extents of all curves; all zeros for an empty list.
 CurveExtent exactExtent(const Curves& curves);
 
-// True when all six coordinates are finite. Inline: Atlas::restore() checks every curve it is given.
+// True when all six coordinates are finite. Inline and without branches: Atlas::restore() checks
+// every curve it is given. v - v is 0 for a finite v and NaN for an infinite or NaN one, and a
+// sum with a NaN term is NaN, which alone compares unequal to itself.
 inline bool isFinite(const Curve& curve) {
-	return std::isfinite(curve.x1) && std::isfinite(curve.y1) && std::isfinite(curve.x2) && std::isfinite(curve.y2) &&
-		std::isfinite(curve.x3) && std::isfinite(curve.y3);
+	const slug_t zero = (curve.x1 - curve.x1) + (curve.y1 - curve.y1) + (curve.x2 - curve.x2) + (curve.y2 - curve.y2) +
+		(curve.x3 - curve.x3) + (curve.y3 - curve.y3);
+
+	return zero == zero;
 }
 
 // Splits a curve list into contours: a new contour starts wherever the end of one curve is not

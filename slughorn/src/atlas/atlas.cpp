@@ -127,35 +127,13 @@ std::string alreadyPresent(const Key& key) {
 	return "Atlas::addShape: shape " + describe(key) + " is already present; the new one is skipped";
 }
 
-// Curves a packing or checking thread should get at least: starting a thread costs about as much
-// as packing a few hundred curves or checking a few thousand, so small atlases stay on the
-// calling thread.
-constexpr std::size_t MIN_CURVES_PER_THREAD = 16384;
-
 // Band texels to make room for per curve: the DejaVu atlases use 3.2 (charmap) to 3.7 (ASCII).
 // Curve texels are at most 2 per curve (one per curve and one per contour run).
 constexpr std::size_t BAND_TEXELS_PER_CURVE = 4;
 
-// Shape index bounds of contiguous chunks with about equal curve counts, one per hardware
-// thread the curve count justifies: chunk c is [bounds[c], bounds[c + 1]).
-std::vector<std::size_t> chunkBounds(std::span<const Shape> shapes) {
-	std::size_t curves = 0;
-
-	for(const Shape& shape : shapes) curves += shape.curves.size();
-
-	const std::size_t threads = chunkCount(curves, MIN_CURVES_PER_THREAD);
-	std::vector<std::size_t> bounds{0};
-	std::size_t done = 0;
-
-	for(std::size_t s = 0; s < shapes.size() && bounds.size() < threads; s++) {
-		done += shapes[s].curves.size();
-
-		if(done * threads >= curves * bounds.size()) bounds.push_back(s + 1);
-	}
-
-	bounds.push_back(shapes.size());
-
-	return bounds;
+// Shape index bounds of contiguous chunks with about equal curve counts (chunkBounds).
+std::vector<std::size_t> shapeChunkBounds(std::span<const Shape> shapes) {
+	return chunkBounds(shapes.size(), [&](std::size_t s) { return shapes[s].curves.size(); }, MIN_CURVES_PER_THREAD);
 }
 
 } // namespace
@@ -430,7 +408,7 @@ void Atlas::discardPending() {
 void Atlas::buildPending() {
 	const uint32_t shift = layout::widthShift(_width);
 	const std::span<const Shape> pending(_shapes.data() + _builtShapes, _shapes.size() - _builtShapes);
-	const std::vector<std::size_t> bounds = chunkBounds(pending);
+	const std::vector<std::size_t> bounds = shapeChunkBounds(pending);
 	std::vector<PackedChunk> chunks(bounds.size() - 1);
 
 	runChunks(chunks.size(), [&](std::size_t c) {
@@ -590,29 +568,49 @@ Atlas Atlas::restore(BuiltParts parts) {
 		fail("the gradient texture has " + std::to_string(parts.textures.gradientTexture.height) + " rows for " +
 			std::to_string(parts.gradients.size()) + " gradients");
 
-	std::size_t curveEnd = 0;
-	std::size_t bandEnd = 0;
+	// Named only when something fails: a read restores thousands of good shapes.
+	const auto name = [](const Shape& shape) { return "shape " + describe(shape.key); };
+
+	atlas._shapeIndex.reserve(parts.shapes.size());
 
 	for(std::size_t i = 0; i < parts.shapes.size(); i++) {
 		const Shape& shape = parts.shapes[i];
-		// Named only when something fails: a read restores thousands of good shapes.
-		const auto name = [&] { return "shape " + describe(shape.key); };
 
-		if(shape.index != i) fail(name() + " has index " + std::to_string(shape.index) + " at position " + std::to_string(i));
-		if(!atlas._shapeIndex.emplace(shape.key, i).second) fail(name() + " appears twice");
+		if(shape.index != i) fail(name(shape) + " has index " + std::to_string(shape.index) + " at position " + std::to_string(i));
+		if(!atlas._shapeIndex.emplace(shape.key, i).second) fail(name(shape) + " appears twice");
+	}
 
-		for(const Curve& c : shape.curves)
-			if(!isFinite(c)) fail(name() + " has a non-finite curve");
+	// Each shape's curves and band block, the most of a read's time, chunk by chunk in parallel:
+	// a chunk stops at its first bad shape, and runChunks rethrows the lowest chunk's error, so
+	// the first bad shape is named whatever the CPU count. Then where the texels end.
+	const std::vector<std::size_t> bounds = shapeChunkBounds(parts.shapes);
+	std::vector<std::pair<std::size_t, std::size_t>> ends(bounds.size() - 1, {0, 0});
 
-		try {
-			const BandBlockLayout block = decodeBandBlock(shape, parts.textures.curveTexture, parts.textures.bandTexture,
-				parts.checkCellTables ? CellTables::Check : CellTables::Trust);
+	runChunks(ends.size(), [&](std::size_t c) {
+		for(std::size_t i = bounds[c]; i < bounds[c + 1]; i++) {
+			const Shape& shape = parts.shapes[i];
 
-			curveEnd = std::max(curveEnd, block.curveBase + block.curveTexels);
-			bandEnd = std::max(bandEnd, block.blockBase + block.texels);
-		} catch(const BandBlockError& error) {
-			throw BandBlockError(shape, error.field(), error.problem(), "Atlas::restore");
+			for(const Curve& curve : shape.curves)
+				if(!isFinite(curve)) fail(name(shape) + " has a non-finite curve");
+
+			try {
+				const BandBlockLayout block = decodeBandBlock(shape, parts.textures.curveTexture, parts.textures.bandTexture,
+					parts.checkCellTables ? CellTables::Check : CellTables::Trust);
+
+				ends[c].first = std::max(ends[c].first, block.curveBase + block.curveTexels);
+				ends[c].second = std::max(ends[c].second, block.blockBase + block.texels);
+			} catch(const BandBlockError& error) {
+				throw BandBlockError(shape, error.field(), error.problem(), "Atlas::restore");
+			}
 		}
+	});
+
+	std::size_t curveEnd = 0;
+	std::size_t bandEnd = 0;
+
+	for(const auto& [curve, band] : ends) {
+		curveEnd = std::max(curveEnd, curve);
+		bandEnd = std::max(bandEnd, band);
 	}
 
 	// Where build() appends next: the counters, unless some shape's texels reach past them.

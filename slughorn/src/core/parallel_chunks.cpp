@@ -31,6 +31,26 @@ std::size_t chunkCount(std::size_t work, std::size_t minPerChunk) {
 	return std::max<std::size_t>(1, std::min<std::size_t>(usableThreads(), work / minPerChunk));
 }
 
+std::vector<std::size_t> chunkBounds(std::size_t count, const std::function<std::size_t(std::size_t)>& weight, std::size_t minPerChunk) {
+	std::size_t total = 0;
+
+	for(std::size_t i = 0; i < count; i++) total += weight(i);
+
+	const std::size_t chunks = chunkCount(total, minPerChunk);
+	std::vector<std::size_t> bounds{0};
+	std::size_t done = 0;
+
+	for(std::size_t i = 0; i < count && bounds.size() < chunks; i++) {
+		done += weight(i);
+
+		if(done * chunks >= total * bounds.size()) bounds.push_back(i + 1);
+	}
+
+	bounds.push_back(count);
+
+	return bounds;
+}
+
 void runChunks(std::size_t count, const std::function<void(std::size_t)>& task) {
 	std::vector<std::exception_ptr> failures(count);
 	const auto guarded = [&](std::size_t c) {

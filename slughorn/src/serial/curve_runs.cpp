@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "serial/bytes.hpp"
+#include "slughorn/detail/parallel_chunks.hpp"
 
 namespace slughorn::serial::detail {
 
@@ -62,6 +63,28 @@ uint32_t codingOf(const Curves& curves) {
 	if(exponent > MAX_EXPONENT || std::ldexp(double(largest), exponent) > INT16_MAX) return FLOAT_CODING;
 
 	return static_cast<uint32_t>(exponent);
+}
+
+// Bytes of one point in a coding.
+std::size_t pointBytes(uint32_t coding) {
+	return coding == FLOAT_CODING ? 2 * sizeof(slug_t) : 2 * sizeof(int16_t);
+}
+
+// A shape's segment header.
+struct SegmentHeader {
+	uint32_t curveCount;
+	uint32_t runCount;
+	uint32_t coding;
+};
+
+SegmentHeader readHeader(ByteReader& reader) {
+	SegmentHeader header;
+
+	header.curveCount = reader.read<uint32_t>("a segment header");
+	header.runCount = reader.read<uint32_t>("a segment header");
+	header.coding = reader.read<uint32_t>("a segment header");
+
+	return header;
 }
 
 // Appends the points of one shape in its coding.
@@ -145,7 +168,7 @@ std::vector<uint8_t> encodeCurveRuns(const std::vector<Shape>& shapes) {
 
 		codings.push_back(codingOf(curves));
 		runCounts.push_back(runCount);
-		total += SEGMENT_HEADER_BYTES + 4 * runCount + points * (codings.back() == FLOAT_CODING ? 2 * sizeof(slug_t) : 2 * sizeof(int16_t));
+		total += SEGMENT_HEADER_BYTES + 4 * runCount + points * pointBytes(codings.back());
 	}
 
 	std::vector<uint8_t> out(total);
@@ -183,81 +206,102 @@ std::vector<uint8_t> encodeCurveRuns(const std::vector<Shape>& shapes) {
 
 std::vector<Curves> decodeCurveRuns(std::span<const uint8_t> bytes, std::size_t shapeCount, const Field& view) {
 	ByteReader reader(bytes, view);
-	std::vector<Curves> out;
 
 	// Each shape needs its segment header: a bound before reserving.
 	if(shapeCount > bytes.size() / SEGMENT_HEADER_BYTES)
 		view.fail("holds " + std::to_string(bytes.size()) + " bytes, too few for the segments of " + std::to_string(shapeCount) + " shapes");
 
-	out.reserve(shapeCount);
-
-	std::vector<uint32_t> runs;
+	// First every segment's header, in order: each says how long its segment is. Then the
+	// segments, chunk by chunk in parallel, from where their headers start. Among the headers,
+	// and then among the segments, the first bad shape is the one named (runChunks rethrows the
+	// lowest chunk's error).
+	std::vector<std::size_t> starts(shapeCount);
 
 	for(std::size_t s = 0; s < shapeCount; s++) {
 		const auto fail = [&](const std::string& problem) { view.fail("shape " + std::to_string(s) + ": " + problem); };
-		const uint32_t curveCount = reader.read<uint32_t>("a segment header");
-		const uint32_t runCount = reader.read<uint32_t>("a segment header");
-		const uint32_t coding = reader.read<uint32_t>("a segment header");
 
-		if(coding != FLOAT_CODING && coding > uint32_t(MAX_EXPONENT))
-			fail("coding " + std::to_string(coding) + " is neither an exponent in [0, " + std::to_string(MAX_EXPONENT) + "] nor " +
+		starts[s] = reader.offset();
+
+		const SegmentHeader header = readHeader(reader);
+
+		if(header.coding != FLOAT_CODING && header.coding > uint32_t(MAX_EXPONENT))
+			fail("coding " + std::to_string(header.coding) + " is neither an exponent in [0, " + std::to_string(MAX_EXPONENT) + "] nor " +
 				std::to_string(FLOAT_CODING) + " (float32)");
-		if(runCount > curveCount || (curveCount > 0 && runCount == 0))
-			fail(std::to_string(runCount) + " runs for " + std::to_string(curveCount) + " curves");
-		if(curveCount > reader.left() / MIN_CURVE_BYTES)
-			fail(std::to_string(curveCount) + " curves cannot fit in the " + std::to_string(reader.left()) + " bytes left");
+		if(header.runCount > header.curveCount || (header.curveCount > 0 && header.runCount == 0))
+			fail(std::to_string(header.runCount) + " runs for " + std::to_string(header.curveCount) + " curves");
+		if(header.curveCount > reader.left() / MIN_CURVE_BYTES)
+			fail(std::to_string(header.curveCount) + " curves cannot fit in the " + std::to_string(reader.left()) + " bytes left");
 
-		const std::span<const uint8_t> lengths = reader.take(std::size_t(runCount) * 4, "the run lengths");
-		uint64_t total = 0;
-
-		runs.resize(runCount);
-
-		if(runCount) std::memcpy(runs.data(), lengths.data(), lengths.size());
-
-		for(uint32_t r = 0; r < runCount; r++) {
-			if(runs[r] == 0) fail("run " + std::to_string(r) + " has no curves");
-
-			total += runs[r];
-		}
-
-		if(total != curveCount) fail("the run lengths add up to " + std::to_string(total) + ", not its " + std::to_string(curveCount) + " curves");
-
-		const std::size_t pointBytes = coding == FLOAT_CODING ? 2 * sizeof(slug_t) : 2 * sizeof(int16_t);
-		const uint8_t* points = reader.take((std::size_t(runCount) + 2 * std::size_t(curveCount)) * pointBytes, "the points").data();
-		Curves curves(curveCount);
-
-		if(coding == FLOAT_CODING) {
-			readRuns(points, runs, curves, [](const uint8_t* at, slug_t& x, slug_t& y) {
-				std::memcpy(&x, at, sizeof(slug_t));
-				std::memcpy(&y, at + sizeof(slug_t), sizeof(slug_t));
-
-				return 2 * sizeof(slug_t);
-			});
-
-			for(std::size_t i = 0; i < curves.size(); i++)
-				if(!isFinite(curves[i])) fail("curve " + std::to_string(i) + " has a non-finite coordinate");
-		}
-
-		else {
-			// int16 * 2^-coding is exact in float (MAX_EXPONENT).
-			const slug_t scale = std::ldexp(1.0f, -int(coding));
-
-			readRuns(points, runs, curves, [scale](const uint8_t* at, slug_t& x, slug_t& y) {
-				int16_t xy[2];
-
-				std::memcpy(xy, at, sizeof(xy));
-				x = slug_t(xy[0]) * scale;
-				y = slug_t(xy[1]) * scale;
-
-				return sizeof(xy);
-			});
-		}
-
-		out.push_back(std::move(curves));
+		reader.take(std::size_t(header.runCount) * 4, "the run lengths");
+		reader.take((std::size_t(header.runCount) + 2 * std::size_t(header.curveCount)) * pointBytes(header.coding), "the points");
 	}
 
 	if(reader.left() != 0)
 		view.fail(std::to_string(reader.left()) + " bytes are left after the segments of the " + std::to_string(shapeCount) + " shapes");
+
+	const auto headerAt = [&](std::size_t s) {
+		ByteReader at(bytes.subspan(starts[s]), view);
+
+		return readHeader(at);
+	};
+	std::vector<Curves> out(shapeCount);
+	const std::vector<std::size_t> bounds = chunkBounds(shapeCount, [&](std::size_t s) { return std::size_t(headerAt(s).curveCount); }, MIN_CURVES_PER_THREAD);
+
+	runChunks(bounds.size() - 1, [&](std::size_t c) {
+		std::vector<uint32_t> runs;
+
+		for(std::size_t s = bounds[c]; s < bounds[c + 1]; s++) {
+			const auto fail = [&](const std::string& problem) { view.fail("shape " + std::to_string(s) + ": " + problem); };
+			const SegmentHeader header = headerAt(s);
+			const uint8_t* lengths = bytes.data() + starts[s] + SEGMENT_HEADER_BYTES;
+			uint64_t total = 0;
+
+			runs.resize(header.runCount);
+
+			if(header.runCount) std::memcpy(runs.data(), lengths, std::size_t(header.runCount) * 4);
+
+			for(uint32_t r = 0; r < header.runCount; r++) {
+				if(runs[r] == 0) fail("run " + std::to_string(r) + " has no curves");
+
+				total += runs[r];
+			}
+
+			if(total != header.curveCount)
+				fail("the run lengths add up to " + std::to_string(total) + ", not its " + std::to_string(header.curveCount) + " curves");
+
+			const uint8_t* points = lengths + std::size_t(header.runCount) * 4;
+			Curves& curves = out[s];
+
+			curves.resize(header.curveCount);
+
+			if(header.coding == FLOAT_CODING) {
+				readRuns(points, runs, curves, [](const uint8_t* at, slug_t& x, slug_t& y) {
+					std::memcpy(&x, at, sizeof(slug_t));
+					std::memcpy(&y, at + sizeof(slug_t), sizeof(slug_t));
+
+					return 2 * sizeof(slug_t);
+				});
+
+				for(std::size_t i = 0; i < curves.size(); i++)
+					if(!isFinite(curves[i])) fail("curve " + std::to_string(i) + " has a non-finite coordinate");
+			}
+
+			else {
+				// int16 * 2^-coding is exact in float (MAX_EXPONENT).
+				const slug_t scale = std::ldexp(1.0f, -int(header.coding));
+
+				readRuns(points, runs, curves, [scale](const uint8_t* at, slug_t& x, slug_t& y) {
+					int16_t xy[2];
+
+					std::memcpy(xy, at, sizeof(xy));
+					x = slug_t(xy[0]) * scale;
+					y = slug_t(xy[1]) * scale;
+
+					return sizeof(xy);
+				});
+			}
+		}
+	});
 
 	return out;
 }

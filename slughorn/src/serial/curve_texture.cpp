@@ -3,26 +3,47 @@
 #include <algorithm>
 
 #include "atlas/curve_texels.hpp"
+#include "slughorn/detail/parallel_chunks.hpp"
 
 namespace slughorn::serial::detail {
 
 Atlas::TextureData packCurveTexture(const std::vector<Shape>& shapes, uint32_t width, std::vector<std::size_t>& bases) {
-	std::size_t curveCount = 0;
+	const std::vector<std::size_t> bounds =
+		chunkBounds(shapes.size(), [&](std::size_t s) { return shapes[s].curves.size(); }, MIN_CURVES_PER_THREAD);
+	// Each chunk's texels, and its shapes' bases counted from its start: chunk 0 writes straight
+	// into the texture's bytes, the others are appended after it in order.
+	std::vector<std::vector<uint8_t>> chunks(bounds.size() - 1);
 
-	for(const Shape& shape : shapes) curveCount += shape.curves.size();
+	bases.resize(shapes.size());
 
-	// A run of n curves takes n + 1 texels: at most two per curve, plus the last row's padding.
-	std::vector<uint8_t> bytes;
-	Curves local;
+	runChunks(chunks.size(), [&](std::size_t c) {
+		std::size_t curves = 0;
 
-	bytes.reserve((2 * curveCount + width) * CURVE_TEXEL_BYTES);
-	bases.clear();
-	bases.reserve(shapes.size());
+		// Chunk 0's buffer becomes the texture: room for every shape, pages never written cost
+		// nothing. A run of n curves takes n + 1 texels: at most two per curve, plus the last
+		// row's padding.
+		for(std::size_t s = c == 0 ? 0 : bounds[c]; s < (c == 0 ? shapes.size() : bounds[c + 1]); s++) curves += shapes[s].curves.size();
 
-	for(const Shape& shape : shapes) {
-		shape.toLocal(local);
-		bases.push_back(bytes.size() / CURVE_TEXEL_BYTES);
-		appendCurveTexels(local, curveRunCount(local), bytes, nullptr);
+		std::vector<uint8_t>& bytes = chunks[c];
+		Curves local;
+
+		bytes.reserve((2 * curves + width) * CURVE_TEXEL_BYTES);
+
+		for(std::size_t s = bounds[c]; s < bounds[c + 1]; s++) {
+			shapes[s].toLocal(local);
+			bases[s] = bytes.size() / CURVE_TEXEL_BYTES;
+			appendCurveTexels(local, curveRunCount(local), bytes, nullptr);
+		}
+	});
+
+	std::vector<uint8_t> bytes = std::move(chunks[0]);
+
+	for(std::size_t c = 1; c < chunks.size(); c++) {
+		const std::size_t offset = bytes.size() / CURVE_TEXEL_BYTES;
+
+		for(std::size_t s = bounds[c]; s < bounds[c + 1]; s++) bases[s] += offset;
+
+		bytes.insert(bytes.end(), chunks[c].begin(), chunks[c].end());
 	}
 
 	const std::size_t texels = bytes.size() / CURVE_TEXEL_BYTES;
