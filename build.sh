@@ -302,8 +302,10 @@ print_artifacts() {
   done
 }
 
-# Issue 19's fuzz budgets: the atlas readers (the file reader, the plugin's readNode) run 1,000,000
-# inputs each, every other harness 10 minutes. A finding ends that harness's run. An input over 1 s
+# Issue 19's fuzz budgets: the atlas file reader (serial::read: .slug and .slugb, the project's
+# format and 1.x's) runs 1,000,000 inputs, every other harness 10 minutes, the osgdb_slug plugin's
+# readNode included (it reads through serial::read, then builds a scene; each of its inputs is read
+# twice, about 60 a second per core, so its million would take 4 to 5 hours of both cores). A finding ends that harness's run. An input over 1 s
 # (-timeout) or one allocation over 256 MB (-malloc_limit_mb) is a finding; -report_slow_units=1
 # keeps an input of a second or more as a slow-unit artifact. libFuzzer's times are wall-clock: on
 # a loaded machine (a run under nice, beside builds) a starved process's 20 ms input can take
@@ -312,7 +314,7 @@ print_artifacts() {
 # checked when the corpus is replayed (FUZZ_REPLAY_LIMITS): the fuzzing process itself also holds
 # its growing corpus in memory (the atlas readers' seeds are up to 290 KB: after some 50,000 runs
 # that corpus alone is 130 MB), so it runs under libFuzzer's default process limit of 2 GB.
-FUZZ_ATLAS_READERS=(slughorn_fuzz_read slughorn_fuzz_plugin)
+FUZZ_ATLAS_READERS=(slughorn_fuzz_read)
 FUZZ_LIMITS=(-malloc_limit_mb=256 "-timeout=${FUZZ_TIMEOUT:-1}" -report_slow_units=1)
 FUZZ_REPLAY_LIMITS=("${FUZZ_LIMITS[@]}" -rss_limit_mb=256 -print_final_stats=1)
 # ASan holds freed memory in a quarantine of 256 MB by default, which alone fills the process
@@ -378,9 +380,9 @@ mode_fuzz() {
     if [[ " ${FUZZ_ATLAS_READERS[*]} " == *" $fuzzer "* ]]; then readers+=("$fuzzer"); else others+=("$fuzzer"); fi
   done
   export ASAN_OPTIONS="$FUZZ_BUDGET_ASAN_OPTIONS"
-  # The timed runs first: their end is known. The atlas readers' runs end by count: about 3 hours
-  # each on one core of a 2-core box (100 inputs/s under ASan: their seeds are up to 290 KB), split
-  # over $JOBS cores.
+  # The timed runs first: their end is known. The atlas reader's run ends by count: about 3 hours
+  # on one core of a 2-core box (100 inputs/s under ASan: its seeds are up to 290 KB), split over
+  # $JOBS cores.
   ((${#others[@]} == 0)) || run_fuzzers 600 "${others[@]}" -- "${FUZZ_LIMITS[@]}" || status=$?
   ((${#readers[@]} == 0)) || run_fuzzers runs=1000000 "${readers[@]}" -- "${FUZZ_LIMITS[@]}" || status=$?
   log "fuzz budget summary"
