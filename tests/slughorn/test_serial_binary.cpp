@@ -83,7 +83,11 @@ void expectSameCurveBits(const Atlas& a, const Atlas& b) {
 		const Curves& y = b.shapes()[i].curves;
 
 		ASSERT_EQ(x.size(), y.size()) << a.shapes()[i].key;
-		EXPECT_EQ(std::memcmp(x.data(), y.data(), x.size() * sizeof(Curve)), 0) << a.shapes()[i].key;
+
+		// An empty shape's data() may be null, which memcmp may not be given even for 0 bytes.
+		if(!x.empty()) {
+			EXPECT_EQ(std::memcmp(x.data(), y.data(), x.size() * sizeof(Curve)), 0) << a.shapes()[i].key;
+		}
 	}
 }
 
