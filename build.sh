@@ -305,7 +305,8 @@ print_artifacts() {
 # Issue 19's fuzz budgets: the atlas file reader (serial::read: .slug and .slugb, the project's
 # format and 1.x's) runs 1,000,000 inputs, every other harness 10 minutes, the osgdb_slug plugin's
 # readNode included (it reads through serial::read, then builds a scene; each of its inputs is read
-# twice, about 60 a second per core, so its million would take 4 to 5 hours of both cores). A finding ends that harness's run. An input over 1 s
+# twice: about 80 a second on a free core of a 2-core box under ASan, so its million would take about
+# 2 hours of both cores, and far more beside other work). A finding ends that harness's run. An input over 1 s
 # (-timeout) or one allocation over 256 MB (-malloc_limit_mb) is a finding; -report_slow_units=1
 # keeps an input of a second or more as a slow-unit artifact. libFuzzer's times are wall-clock: on
 # a loaded machine (a run under nice, beside builds) a starved process's 20 ms input can take

@@ -17,12 +17,14 @@ Atlas::TextureData packCurveTexture(const std::vector<Shape>& shapes, uint32_t w
 	bases.resize(shapes.size());
 
 	runChunks(chunks.size(), [&](std::size_t c) {
-		std::size_t curves = 0;
-
 		// Chunk 0's buffer becomes the texture: room for every shape, pages never written cost
 		// nothing. A run of n curves takes n + 1 texels: at most two per curve, plus the last
 		// row's padding.
-		for(std::size_t s = c == 0 ? 0 : bounds[c]; s < (c == 0 ? shapes.size() : bounds[c + 1]); s++) curves += shapes[s].curves.size();
+		const std::size_t from = c == 0 ? 0 : bounds[c];
+		const std::size_t to = c == 0 ? shapes.size() : bounds[c + 1];
+		std::size_t curves = 0;
+
+		for(std::size_t s = from; s < to; s++) curves += shapes[s].curves.size();
 
 		std::vector<uint8_t>& bytes = chunks[c];
 		Curves local;
